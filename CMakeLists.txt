@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(usv_planning VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+option(USV_BUILD_TESTS "Build the unit and integration tests" ON)
+option(USV_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+
+find_package(Threads REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings apply to our own code only (generated IDL code opts out).
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Where the project's shipped data lives, so binaries run from any working directory.
+add_compile_definitions(USV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(USV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(nodes)
+add_subdirectory(tools)
+if(USV_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,44 @@
+# usv_generate_idl(TARGET <lib> IDL_ROOT <dir> FILES <pkg/msg/Name.idl>...)
+#
+# Runs fastddsgen once per IDL file at build time and compiles the generated type
+# support into one static library. Each file is generated into a folder that mirrors
+# its package path (build/idl_gen/<pkg>/msg/), so a generated header's
+# `#include "builtin_interfaces/msg/Time.h"` resolves against one include root.
+# fastddsgen also writes code for every IDL a file includes; only the file's own
+# outputs are compiled, so each type is compiled exactly once.
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+function(usv_generate_idl)
+  cmake_parse_arguments(ARG "" "TARGET;IDL_ROOT" "FILES" ${ARGN})
+  set(gen_root "${CMAKE_BINARY_DIR}/idl_gen")
+  set(sources "")
+  foreach(rel IN LISTS ARG_FILES)
+    get_filename_component(rel_dir "${rel}" DIRECTORY)
+    get_filename_component(name "${rel}" NAME_WE)
+    set(out_dir "${gen_root}/${rel_dir}")
+    set(outputs
+      "${out_dir}/${name}.cxx" "${out_dir}/${name}.h"
+      "${out_dir}/${name}PubSubTypes.cxx" "${out_dir}/${name}PubSubTypes.h")
+    # Every IDL is a dependency of every output: an edit to an included type must
+    # regenerate its users too, and the set is small enough not to matter.
+    set(all_idl "")
+    foreach(dep IN LISTS ARG_FILES)
+      list(APPEND all_idl "${ARG_IDL_ROOT}/${dep}")
+    endforeach()
+    add_custom_command(
+      OUTPUT ${outputs}
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${out_dir}"
+      COMMAND ${FASTDDSGEN} -cs -typeros2 -replace -I "${ARG_IDL_ROOT}" -d "${out_dir}"
+              "${ARG_IDL_ROOT}/${rel}" > "${out_dir}/${name}.fastddsgen.log"
+      DEPENDS ${all_idl}
+      COMMENT "fastddsgen ${rel}"
+      VERBATIM)
+    list(APPEND sources "${out_dir}/${name}.cxx" "${out_dir}/${name}PubSubTypes.cxx")
+  endforeach()
+  add_library(${ARG_TARGET} STATIC ${sources})
+  target_include_directories(${ARG_TARGET} PUBLIC "${gen_root}")
+  target_link_libraries(${ARG_TARGET} PUBLIC fastrtps fastcdr)
+  # Generated code is not ours to lint or warn about.
+  target_compile_options(${ARG_TARGET} PRIVATE -w)
+  set_target_properties(${ARG_TARGET} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
