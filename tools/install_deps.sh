@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   fastddsgen libfastrtps-dev libfastcdr-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-dev
   libzstd-dev liblz4-dev
   libgtest-dev libgmock-dev
 )
