@@ -14,6 +14,7 @@ option(USV_BUILD_TESTS "Build the unit and integration tests" ON)
 option(USV_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+include(FastDdsIdl)
 
 find_package(Threads REQUIRED)
 find_package(fastcdr REQUIRED)
