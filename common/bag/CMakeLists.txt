@@ -1,0 +1,28 @@
+# usv_bag_mcap: MCAP file writer, reader, recovery and info; no DDS.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(USV_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(USV_LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+add_library(usv_bag_mcap STATIC
+  src/crc32.cpp
+  src/compression.cpp
+  src/records.cpp
+  src/mcap_writer.cpp
+  src/mcap_reader.cpp
+  src/bag_tools.cpp
+  src/channel_qos.cpp)
+target_include_directories(usv_bag_mcap PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                                        PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(usv_bag_mcap PRIVATE PkgConfig::USV_ZSTD PkgConfig::USV_LZ4)
+target_compile_features(usv_bag_mcap PUBLIC cxx_std_17)
+set_target_properties(usv_bag_mcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The fuzz target is clang-only (libFuzzer); the top level does not know the folder, so the
+# library that it exercises adds it.
+option(USV_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(USV_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "USV_BUILD_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_subdirectory("${PROJECT_SOURCE_DIR}/fuzz/bag" "${CMAKE_BINARY_DIR}/fuzz/bag")
+endif()
