@@ -1,0 +1,251 @@
+#include "nn/safetensors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "file_support.hpp"
+
+namespace usv::nn {
+namespace {
+
+TensorMap sample_tensors() {
+  TensorMap tensors;
+  tensors["b.weight"] = {{2, 3}, {1.5f, -0.0f, 3.25f, std::numeric_limits<float>::infinity(),
+                                  std::numeric_limits<float>::denorm_min(),
+                                  std::numeric_limits<float>::quiet_NaN()}};
+  tensors["a.bias"] = {{3}, {0.1f, 0.2f, 0.3f}};
+  tensors["empty"] = {{0, 4}, {}};
+  tensors["scalar"] = {{}, {42.0f}};
+  return tensors;
+}
+
+TEST(Safetensors, round_trip_is_bit_exact_and_keeps_the_metadata) {
+  test::TempDir dir;
+  const std::string path = dir.file("model.safetensors");
+  const TensorMap tensors = sample_tensors();
+  save_safetensors(path, tensors, {{"seed", "7"}, {"algorithm", R"({"name":"ppo"})"}});
+  const SafetensorsFile file = load_safetensors(path);
+  ASSERT_EQ(file.tensors.size(), tensors.size());
+  for (const auto& [name, tensor] : tensors) {
+    const TensorData& loaded = file.tensors.at(name);
+    EXPECT_EQ(loaded.shape, tensor.shape) << name;
+    ASSERT_EQ(loaded.values.size(), tensor.values.size()) << name;
+    EXPECT_EQ(std::memcmp(loaded.values.data(), tensor.values.data(),
+                          tensor.values.size() * sizeof(float)),
+              0)
+        << name;
+  }
+  EXPECT_EQ(file.metadata.at("seed"), "7");
+  EXPECT_EQ(file.metadata.at("algorithm"), R"({"name":"ppo"})");
+  EXPECT_EQ(file.metadata.at("format"), "usv-planning-model");
+  EXPECT_EQ(file.metadata.at("format_version"), "1");
+}
+
+TEST(Safetensors, writes_the_documented_layout_with_an_aligned_data_section) {
+  test::TempDir dir;
+  const std::string path = dir.file("layout.safetensors");
+  save_safetensors(path, {{"w", {{2}, {1.0f, 2.0f}}}}, {});
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::uint64_t n = 0;
+  for (int i = 7; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(bytes[i]);
+  EXPECT_EQ(n % 8, 0u);
+  ASSERT_EQ(bytes.size(), 8 + n + 8);
+  const auto header = nlohmann::json::parse(bytes.substr(8, n));
+  EXPECT_EQ(header.at("w").at("dtype"), "F32");
+  EXPECT_EQ(header.at("w").at("data_offsets"), nlohmann::json::parse("[0, 8]"));
+  EXPECT_EQ(bytes.substr(8 + n), test::float_bytes({1.0f, 2.0f}));
+}
+
+TEST(Safetensors, replaces_an_existing_file_and_leaves_no_temporary_behind) {
+  test::TempDir dir;
+  const std::string path = dir.file("model.safetensors");
+  save_safetensors(path, {{"w", {{1}, {1.0f}}}}, {});
+  save_safetensors(path, {{"w", {{1}, {2.0f}}}}, {});
+  EXPECT_EQ(load_safetensors(path).tensors.at("w").values[0], 2.0f);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+TEST(Safetensors, a_python_reader_using_only_the_standard_library_parses_the_file) {
+  if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  test::TempDir dir;
+  const std::string path = dir.file("model.safetensors");
+  save_safetensors(path, sample_tensors(), {{"seed", "7"}});
+  const std::string command = std::string("python3 ") + USV_NN_TEST_DIR +
+                              "/check_safetensors.py " + path + " > " + dir.file("out.txt");
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream in(dir.file("out.txt"));
+  const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(out.find("a.bias F32 [3] 0.1 0.2 0.3"), std::string::npos) << out;
+  EXPECT_NE(out.find("scalar F32 [] 42.0"), std::string::npos) << out;
+  EXPECT_NE(out.find("metadata seed 7"), std::string::npos) << out;
+}
+
+TEST(Safetensors, refuses_to_save_a_tensor_whose_values_do_not_fill_its_shape) {
+  test::TempDir dir;
+  EXPECT_THROW(save_safetensors(dir.file("x"), {{"w", {{2, 2}, {1, 2, 3}}}}, {}), ModelFileError);
+}
+
+TEST(Safetensors, refuses_to_let_the_caller_override_the_format_keys) {
+  test::TempDir dir;
+  EXPECT_THROW(save_safetensors(dir.file("x"), {}, {{"format_version", "2"}}), ModelFileError);
+}
+
+TEST(Safetensors, reports_a_missing_file) {
+  test::TempDir dir;
+  test::expect_load_error(dir.file("nowhere.safetensors"), "does not exist");
+}
+
+TEST(Safetensors, reports_a_file_shorter_than_the_length_field) {
+  test::TempDir dir;
+  const std::string path = dir.file("short.safetensors");
+  std::ofstream(path, std::ios::binary) << "abc";
+  test::expect_load_error(path, "truncated");
+}
+
+TEST(Safetensors, reports_a_header_length_larger_than_the_file) {
+  test::TempDir dir;
+  const std::string path = dir.file("long_header.safetensors");
+  test::write_raw(path, std::string("{") + test::kGoodMetadata + "}", "", 4096);
+  test::expect_load_error(path, "truncated: header length 4096");
+}
+
+TEST(Safetensors, reports_a_header_that_is_not_json) {
+  test::TempDir dir;
+  const std::string path = dir.file("garbage.safetensors");
+  test::write_raw(path, "this is not json", "");
+  test::expect_load_error(path, "not valid JSON");
+}
+
+TEST(Safetensors, reports_a_header_that_is_not_an_object) {
+  test::TempDir dir;
+  const std::string path = dir.file("array.safetensors");
+  test::write_raw(path, "[1, 2]", "");
+  test::expect_load_error(path, "not a JSON object");
+}
+
+TEST(Safetensors, reports_a_dtype_other_than_f32) {
+  test::TempDir dir;
+  const std::string path = dir.file("f16.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "w": {"dtype": "F16", "shape": [2], "data_offsets": [0, 4]}})",
+                  std::string(4, '\0'));
+  test::expect_load_error(path, "dtype \"F16\"");
+}
+
+TEST(Safetensors, reports_a_shape_that_disagrees_with_the_byte_count) {
+  test::TempDir dir;
+  const std::string path = dir.file("shape.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "w": {"dtype": "F32", "shape": [3], "data_offsets": [0, 8]}})",
+                  test::float_bytes({1, 2}));
+  test::expect_load_error(path, "has shape [3] but data_offsets [0,8] span 8 bytes");
+}
+
+TEST(Safetensors, reports_data_offsets_past_the_end_of_the_file) {
+  test::TempDir dir;
+  const std::string path = dir.file("cut.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "w": {"dtype": "F32", "shape": [4], "data_offsets": [0, 16]}})",
+                  test::float_bytes({1, 2}));
+  test::expect_load_error(path, "truncated: tensor 'w' data_offsets end at 16");
+}
+
+TEST(Safetensors, reports_overlapping_tensors) {
+  test::TempDir dir;
+  const std::string path = dir.file("overlap.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "a": {"dtype": "F32", "shape": [2], "data_offsets": [0, 8]},
+                           "b": {"dtype": "F32", "shape": [2], "data_offsets": [4, 12]}})",
+                  test::float_bytes({1, 2, 3}));
+  test::expect_load_error(path, "tensor 'b' data overlaps tensor 'a'");
+}
+
+TEST(Safetensors, reports_offsets_whose_end_comes_before_their_begin) {
+  test::TempDir dir;
+  const std::string path = dir.file("reversed.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "w": {"dtype": "F32", "shape": [1], "data_offsets": [4, 0]}})",
+                  test::float_bytes({1}));
+  test::expect_load_error(path, "out of order");
+}
+
+TEST(Safetensors, reports_a_gap_between_tensors) {
+  test::TempDir dir;
+  const std::string path = dir.file("gap.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "w": {"dtype": "F32", "shape": [1], "data_offsets": [4, 8]}})",
+                  test::float_bytes({1, 2}));
+  test::expect_load_error(path, "gap in the data section before tensor 'w'");
+}
+
+TEST(Safetensors, reports_trailing_bytes_after_the_last_tensor) {
+  test::TempDir dir;
+  const std::string path = dir.file("trailing.safetensors");
+  test::write_raw(path,
+                  std::string("{") + test::kGoodMetadata +
+                      R"(, "w": {"dtype": "F32", "shape": [1], "data_offsets": [0, 4]}})",
+                  test::float_bytes({1, 2}));
+  test::expect_load_error(path, "4 trailing bytes");
+}
+
+TEST(Safetensors, reports_a_metadata_value_that_is_not_a_string) {
+  test::TempDir dir;
+  const std::string path = dir.file("meta_number.safetensors");
+  test::write_raw(path,
+                  R"({"__metadata__": {"format": "usv-planning-model", "format_version": 1}})",
+                  "");
+  test::expect_load_error(path, "metadata value of 'format_version' is not a string");
+}
+
+TEST(Safetensors, reports_a_missing_metadata_section) {
+  test::TempDir dir;
+  const std::string path = dir.file("no_meta.safetensors");
+  test::write_raw(path, R"({"w": {"dtype": "F32", "shape": [1], "data_offsets": [0, 4]}})",
+                  test::float_bytes({1}));
+  test::expect_load_error(path, "no \"__metadata__\"");
+}
+
+TEST(Safetensors, reports_a_missing_format_version_key) {
+  test::TempDir dir;
+  const std::string path = dir.file("no_version.safetensors");
+  test::write_raw(path, R"({"__metadata__": {"format": "usv-planning-model"}})", "");
+  test::expect_load_error(path, "metadata key 'format_version' is missing");
+}
+
+TEST(Safetensors, reports_a_file_of_another_format) {
+  test::TempDir dir;
+  const std::string path = dir.file("other.safetensors");
+  test::write_raw(path, R"({"__metadata__": {"format": "pt", "format_version": "1"}})", "");
+  test::expect_load_error(path, "metadata format is 'pt'");
+}
+
+TEST(Safetensors, reports_an_unsupported_format_version) {
+  test::TempDir dir;
+  const std::string path = dir.file("v2.safetensors");
+  test::write_raw(
+      path, R"({"__metadata__": {"format": "usv-planning-model", "format_version": "2"}})", "");
+  test::expect_load_error(path, "unsupported format_version '2'");
+}
+
+TEST(Safetensors, reports_a_tensor_entry_without_its_fields) {
+  test::TempDir dir;
+  const std::string path = dir.file("fields.safetensors");
+  test::write_raw(path, std::string("{") + test::kGoodMetadata + R"(, "w": {"dtype": "F32"}})",
+                  "");
+  test::expect_load_error(path, "tensor 'w' needs");
+}
+
+}  // namespace
+}  // namespace usv::nn
