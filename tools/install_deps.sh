@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev
   libzstd-dev liblz4-dev
+  nodejs npm
   libgtest-dev libgmock-dev
 )
 

@@ -7,3 +7,29 @@ gtest_discover_tests(bag_mcap_test PROPERTIES LABELS unit)
 add_executable(bag_mcap_mutation_test mcap_mutation_test.cpp)
 target_link_libraries(bag_mcap_mutation_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_mcap_mutation_test PROPERTIES LABELS unit)
+
+# Third-party check: the official Node.js MCAP and OMG IDL packages read our files.
+find_program(USV_NODE node)
+find_program(USV_NPM npm)
+if(USV_NODE AND USV_NPM)
+  set(js_dir "${CMAKE_CURRENT_BINARY_DIR}/js")
+  foreach(f package.json package-lock.json check_mcap.js)
+    configure_file(js/${f} "${js_dir}/${f}" COPYONLY)
+  endforeach()
+  add_test(NAME bag_js_npm_ci
+           COMMAND ${CMAKE_COMMAND} -DNPM=${USV_NPM} -DDIR=${js_dir}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/js/npm_ci.cmake")
+  set_tests_properties(bag_js_npm_ci PROPERTIES FIXTURES_SETUP bag_js LABELS integration)
+
+  add_executable(bag_mcap_js_interop_test mcap_js_interop_test.cpp)
+  target_link_libraries(bag_mcap_js_interop_test
+                        PRIVATE usv_bag_mcap nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(bag_mcap_js_interop_test PRIVATE
+                             USV_NODE_EXECUTABLE="${USV_NODE}" USV_BAG_JS_DIR="${js_dir}")
+  gtest_discover_tests(bag_mcap_js_interop_test
+                       PROPERTIES LABELS integration FIXTURES_REQUIRED bag_js)
+else()
+  # Fail loudly rather than skip: install nodejs and npm (tools/install_deps.sh does).
+  add_test(NAME bag_js_interop_needs_node_and_npm COMMAND ${CMAKE_COMMAND} -E false)
+  set_tests_properties(bag_js_interop_needs_node_and_npm PROPERTIES LABELS integration)
+endif()
