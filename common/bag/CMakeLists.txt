@@ -24,5 +24,8 @@ if(USV_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "USV_BUILD_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
   endif()
+  # The library is instrumented too, so the sanitizers see inside the parser.
+  target_compile_options(usv_bag_mcap PRIVATE -fsanitize=fuzzer-no-link,address,undefined -g)
+  target_link_options(usv_bag_mcap INTERFACE -fsanitize=address,undefined)
   add_subdirectory("${PROJECT_SOURCE_DIR}/fuzz/bag" "${CMAKE_BINARY_DIR}/fuzz/bag")
 endif()

@@ -80,10 +80,22 @@ std::vector<std::uint8_t> decompress_lz4(const std::uint8_t* data, std::size_t s
   }
   std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> ctx(
       raw, &LZ4F_freeDecompressionContext);
+  // As for zstd: a frame that declares its content size must declare the chunk's, checked
+  // before the output buffer is allocated.
+  LZ4F_frameInfo_t frame{};
+  std::size_t in_pos = size;
+  std::size_t hint = LZ4F_getFrameInfo(ctx.get(), &frame, data, &in_pos);
+  if (LZ4F_isError(hint)) {
+    throw McapError(McapError::Kind::kDecompression, file, offset,
+                    std::string("lz4: ") + LZ4F_getErrorName(hint));
+  }
+  if (frame.contentSize != 0 && frame.contentSize != expected) {
+    throw McapError(McapError::Kind::kDecompression, file, offset,
+                    "lz4 frame holds " + std::to_string(frame.contentSize) +
+                        " bytes, chunk says " + std::to_string(expected));
+  }
   std::vector<std::uint8_t> out(expected);
-  std::size_t in_pos = 0;
   std::size_t out_pos = 0;
-  std::size_t hint = 1;
   while (hint != 0) {
     std::size_t in_n = size - in_pos;
     std::size_t out_n = out.size() - out_pos;

@@ -21,7 +21,7 @@ struct ReaderOptions {
   bool force_linear_scan = false;
   // Chunks claiming more uncompressed bytes than this are rejected (kMalformed) before any
   // allocation, so a corrupt size field cannot exhaust memory.
-  std::uint64_t max_chunk_uncompressed_size = std::uint64_t{1} << 32;
+  std::uint64_t max_chunk_uncompressed_size = std::uint64_t{1} << 30;
 };
 
 enum class ReadOrder {

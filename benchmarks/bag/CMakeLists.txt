@@ -1,0 +1,2 @@
+add_executable(bench_mcap_writer bench_mcap_writer.cpp)
+target_link_libraries(bench_mcap_writer PRIVATE usv_bag_mcap)
