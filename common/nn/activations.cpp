@@ -23,7 +23,7 @@ auto ReluT<Scalar>::forward(const Input& input) -> const Matrix& {
 template <typename Scalar>
 auto ReluT<Scalar>::backward(const Input& grad_output) -> const Matrix& {
   // The output is positive exactly where the input was, so it doubles as the mask.
-  grad_input_ = (output_.array() > Scalar(0)).select(grad_output, Scalar(0));
+  grad_input_ = grad_output.array() * (output_.array() > Scalar(0)).template cast<Scalar>();
   return grad_input_;
 }
 

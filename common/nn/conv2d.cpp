@@ -1,5 +1,6 @@
 #include "nn/conv2d.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace usv::nn {
@@ -13,6 +14,21 @@ std::string describe(const ImageShape& shape) {
 
 Eigen::Index output_extent(Eigen::Index in, const Conv2dOptions& options) {
   return (in + 2 * options.padding - options.kernel_size) / options.stride + 1;
+}
+
+// Output positions [begin, end) along one axis whose input index o * stride + offset
+// lies inside [0, in_extent).
+struct ValidRange {
+  Eigen::Index begin;
+  Eigen::Index end;
+};
+
+ValidRange valid_range(Eigen::Index offset, Eigen::Index stride, Eigen::Index in_extent,
+                       Eigen::Index out_extent) {
+  const Eigen::Index begin = offset >= 0 ? 0 : (-offset + stride - 1) / stride;
+  const Eigen::Index last = in_extent - 1 - offset;  // largest allowed o * stride
+  const Eigen::Index end = last < 0 ? 0 : std::min(out_extent, last / stride + 1);
+  return {std::min(begin, out_extent), std::max(std::min(begin, out_extent), end)};
 }
 
 }  // namespace
@@ -53,17 +69,27 @@ void Conv2dT<Scalar>::im2col(const Input& input) {
   columns_.resize(batch * out_h * out_w, weight_.cols());
   for (Eigen::Index c = 0; c < input_shape_.channels; ++c) {
     for (Eigen::Index ky = 0; ky < k; ++ky) {
+      const ValidRange rows = valid_range(ky - p, s, in_h, out_h);
       for (Eigen::Index kx = 0; kx < k; ++kx) {
+        // Output pixels whose tap falls inside the image form one interval per row, so
+        // each row is zeros, a (strided) copy, zeros: no per-pixel bounds test.
+        const ValidRange cols = valid_range(kx - p, s, in_w, out_w);
         Scalar* dst = columns_.col((c * k + ky) * k + kx).data();
         for (Eigen::Index b = 0; b < batch; ++b) {
           const Scalar* image = input.col(b).data() + c * in_h * in_w;
-          for (Eigen::Index oy = 0; oy < out_h; ++oy) {
-            const Eigen::Index iy = oy * s + ky - p;
-            const bool row_inside = iy >= 0 && iy < in_h;
-            for (Eigen::Index ox = 0; ox < out_w; ++ox) {
-              const Eigen::Index ix = ox * s + kx - p;
-              *dst++ = (row_inside && ix >= 0 && ix < in_w) ? image[iy * in_w + ix] : Scalar(0);
+          for (Eigen::Index oy = 0; oy < out_h; ++oy, dst += out_w) {
+            if (oy < rows.begin || oy >= rows.end) {
+              std::fill(dst, dst + out_w, Scalar(0));
+              continue;
             }
+            const Scalar* src = image + (oy * s + ky - p) * in_w + (cols.begin * s + kx - p);
+            std::fill(dst, dst + cols.begin, Scalar(0));
+            if (s == 1) {
+              std::copy(src, src + (cols.end - cols.begin), dst + cols.begin);
+            } else {
+              for (Eigen::Index ox = cols.begin; ox < cols.end; ++ox, src += s) dst[ox] = *src;
+            }
+            std::fill(dst + cols.end, dst + out_w, Scalar(0));
           }
         }
       }
@@ -79,17 +105,16 @@ void Conv2dT<Scalar>::col2im(Eigen::Index batch) {
   grad_input_.setZero(input_shape_.size(), batch);
   for (Eigen::Index c = 0; c < input_shape_.channels; ++c) {
     for (Eigen::Index ky = 0; ky < k; ++ky) {
+      const ValidRange rows = valid_range(ky - p, s, in_h, out_h);
       for (Eigen::Index kx = 0; kx < k; ++kx) {
+        const ValidRange cols = valid_range(kx - p, s, in_w, out_w);
         const Scalar* src = grad_columns_.col((c * k + ky) * k + kx).data();
         for (Eigen::Index b = 0; b < batch; ++b) {
           Scalar* image = grad_input_.col(b).data() + c * in_h * in_w;
-          for (Eigen::Index oy = 0; oy < out_h; ++oy) {
-            const Eigen::Index iy = oy * s + ky - p;
-            const bool row_inside = iy >= 0 && iy < in_h;
-            for (Eigen::Index ox = 0; ox < out_w; ++ox, ++src) {
-              const Eigen::Index ix = ox * s + kx - p;
-              if (row_inside && ix >= 0 && ix < in_w) image[iy * in_w + ix] += *src;
-            }
+          for (Eigen::Index oy = 0; oy < out_h; ++oy, src += out_w) {
+            if (oy < rows.begin || oy >= rows.end) continue;
+            Scalar* dst = image + (oy * s + ky - p) * in_w + (cols.begin * s + kx - p);
+            for (Eigen::Index ox = cols.begin; ox < cols.end; ++ox, dst += s) *dst += src[ox];
           }
         }
       }

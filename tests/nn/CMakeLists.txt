@@ -12,7 +12,7 @@ add_executable(usv_nn_tests
   network_test.cpp
   safetensors_test.cpp
 )
-target_link_libraries(usv_nn_tests PRIVATE usv_nn GTest::gtest_main)
+target_link_libraries(usv_nn_tests PRIVATE usv_nn GTest::gtest_main Threads::Threads)
 target_compile_definitions(usv_nn_tests PRIVATE
   USV_NN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # The "nn." prefix lets `ctest -R nn` select this library's tests.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <thread>
 
 #include "test_support.hpp"
 
@@ -141,6 +142,39 @@ TEST(Network, batched_forward_matches_one_sample_at_a_time) {
   const Eigen::MatrixXd batched = net.forward(observation);
   for (Eigen::Index b = 0; b < 6; ++b) {
     EXPECT_TRUE(net.forward(observation.col(b)).isApprox(batched.col(b), 1e-12));
+  }
+}
+
+TEST(Network, separate_networks_on_separate_threads_give_the_serial_bytes) {
+  const Architecture a = image_and_scalars(Activation::relu);
+  const Matrix observation = test::random_matrix(a.observation_dim(), 8, 13).cast<float>();
+  const Matrix grad_output = test::random_matrix(a.output_dim, 8, 14).cast<float>();
+  struct Result {
+    Matrix output;
+    Tensor conv_weight_grad;
+  };
+  auto run = [&](Result* result) {
+    Rng rng(21);
+    Network net(a, rng);
+    for (int i = 0; i < 20; ++i) {
+      net.forward(observation);
+      net.backward(grad_output);
+    }
+    result->output = net.forward(observation);
+    result->conv_weight_grad = *net.parameters()[0].grad;
+  };
+  Result serial, first, second;
+  run(&serial);
+  std::thread t1(run, &first), t2(run, &second);
+  t1.join();
+  t2.join();
+  for (const Result* r : {&first, &second}) {
+    EXPECT_EQ(std::memcmp(r->output.data(), serial.output.data(),
+                          sizeof(float) * serial.output.size()),
+              0);
+    EXPECT_EQ(std::memcmp(r->conv_weight_grad.data(), serial.conv_weight_grad.data(),
+                          sizeof(float) * serial.conv_weight_grad.size()),
+              0);
   }
 }
 
