@@ -29,3 +29,9 @@ if(USV_BUILD_FUZZ)
   target_link_options(usv_bag_mcap INTERFACE -fsanitize=address,undefined)
   add_subdirectory("${PROJECT_SOURCE_DIR}/fuzz/bag" "${CMAKE_BINARY_DIR}/fuzz/bag")
 endif()
+
+# usv_bag: the DDS side of recording (pass-through type support); the recorder and player
+# build on it.
+add_library(usv_bag STATIC src/passthrough_type.cpp)
+target_include_directories(usv_bag PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr)

@@ -33,3 +33,10 @@ else()
   add_test(NAME bag_js_interop_needs_node_and_npm COMMAND ${CMAKE_COMMAND} -E false)
   set_tests_properties(bag_js_interop_needs_node_and_npm PROPERTIES LABELS integration)
 endif()
+
+# Pass-through DDS type: a typed writer and a pass-through reader exchange bytes exactly.
+usv_generate_idl(TARGET bag_test_idl IDL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/idl"
+                 FILES bag_test_msgs/msg/Sample.idl)
+add_executable(bag_passthrough_type_test passthrough_type_test.cpp)
+target_link_libraries(bag_passthrough_type_test PRIVATE usv_bag bag_test_idl GTest::gtest_main)
+gtest_discover_tests(bag_passthrough_type_test PROPERTIES LABELS unit)
