@@ -13,7 +13,8 @@ AdamT<Scalar>::AdamT(ParameterList<Scalar> parameters, AdamOptions options)
     throw std::invalid_argument("Adam: need lr >= 0, 0 <= beta1, beta2 < 1, eps >= 0");
   }
   for (const auto& p : parameters_) {
-    if (!p.value || !p.grad) throw std::invalid_argument("Adam: parameter '" + p.name + "' is null");
+    if (!p.value || !p.grad)
+      throw std::invalid_argument("Adam: parameter '" + p.name + "' is null");
     first_moment_.push_back(TensorT<Scalar>::Zero(p.value->rows(), p.value->cols()));
     second_moment_.push_back(TensorT<Scalar>::Zero(p.value->rows(), p.value->cols()));
   }

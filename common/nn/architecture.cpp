@@ -68,17 +68,16 @@ bool Architecture::operator==(const Architecture& other) const {
   return image == other.image && conv_channels == other.conv_channels &&
          conv.kernel_size == other.conv.kernel_size && conv.stride == other.conv.stride &&
          conv.padding == other.conv.padding && scalar_dim == other.scalar_dim &&
-         hidden == other.hidden && activation == other.activation &&
-         output_dim == other.output_dim;
+         hidden == other.hidden && activation == other.activation && output_dim == other.output_dim;
 }
 
 nlohmann::json to_json(const Architecture& architecture) {
   nlohmann::json json;
-  json["image"] = architecture.image
-                      ? nlohmann::json::array({architecture.image->channels,
-                                               architecture.image->height,
-                                               architecture.image->width})
-                      : nlohmann::json(nullptr);
+  json["image"] =
+      architecture.image
+          ? nlohmann::json::array({architecture.image->channels, architecture.image->height,
+                                   architecture.image->width})
+          : nlohmann::json(nullptr);
   json["conv_channels"] = architecture.conv_channels;
   json["conv_kernel"] = architecture.conv.kernel_size;
   json["conv_stride"] = architecture.conv.stride;
@@ -92,9 +91,9 @@ nlohmann::json to_json(const Architecture& architecture) {
 
 Architecture architecture_from_json(const nlohmann::json& json) {
   if (!json.is_object()) throw std::invalid_argument("architecture: must be a JSON object");
-  static const std::set<std::string> known = {
-      "image",  "conv_channels", "conv_kernel", "conv_stride", "conv_padding",
-      "scalar_dim", "hidden",    "activation",  "output_dim"};
+  static const std::set<std::string> known = {"image",       "conv_channels", "conv_kernel",
+                                              "conv_stride", "conv_padding",  "scalar_dim",
+                                              "hidden",      "activation",    "output_dim"};
   for (const auto& item : json.items()) {
     if (!known.count(item.key())) fail(item.key(), "is not an architecture field");
   }

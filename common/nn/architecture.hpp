@@ -18,13 +18,13 @@ namespace usv::nn {
 // The observation a network takes is one column of image_size() + scalar_dim values:
 // the C×H×W image (channel-major) first, then the scalars.
 struct Architecture {
-  std::optional<ImageShape> image;          // no image input (and no conv stack) if empty
-  std::vector<Eigen::Index> conv_channels;  // output channels of each conv layer
-  Conv2dOptions conv;                       // shared by every conv layer
-  Eigen::Index scalar_dim = 0;              // scalar features appended after the image
-  std::vector<Eigen::Index> hidden;         // widths of the hidden MLP layers
+  std::optional<ImageShape> image;           // no image input (and no conv stack) if empty
+  std::vector<Eigen::Index> conv_channels;   // output channels of each conv layer
+  Conv2dOptions conv;                        // shared by every conv layer
+  Eigen::Index scalar_dim = 0;               // scalar features appended after the image
+  std::vector<Eigen::Index> hidden;          // widths of the hidden MLP layers
   Activation activation = Activation::tanh;  // after every conv and hidden layer
-  Eigen::Index output_dim = 1;              // logits for an actor, 1 for a critic
+  Eigen::Index output_dim = 1;               // logits for an actor, 1 for a critic
 
   Eigen::Index image_size() const { return image ? image->size() : 0; }
   Eigen::Index observation_dim() const { return image_size() + scalar_dim; }

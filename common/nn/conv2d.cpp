@@ -34,8 +34,7 @@ ValidRange valid_range(Eigen::Index offset, Eigen::Index stride, Eigen::Index in
 }  // namespace
 
 template <typename Scalar>
-Conv2dT<Scalar>::Conv2dT(ImageShape input_shape, Eigen::Index out_channels,
-                         Conv2dOptions options)
+Conv2dT<Scalar>::Conv2dT(ImageShape input_shape, Eigen::Index out_channels, Conv2dOptions options)
     : input_shape_(input_shape), options_(options) {
   if (input_shape.channels <= 0 || input_shape.height <= 0 || input_shape.width <= 0 ||
       out_channels <= 0) {
@@ -173,7 +172,9 @@ auto Conv2dT<Scalar>::backward(const Input& grad_output) -> const Matrix& {
 template <typename Scalar>
 ParameterList<Scalar> Conv2dT<Scalar>::parameters(const std::string& prefix) {
   const Eigen::Index k = options_.kernel_size;
-  return {{prefix + "weight", {output_shape_.channels, input_shape_.channels, k, k}, &weight_,
+  return {{prefix + "weight",
+           {output_shape_.channels, input_shape_.channels, k, k},
+           &weight_,
            &weight_grad_},
           {prefix + "bias", {output_shape_.channels}, &bias_, &bias_grad_}};
 }

@@ -7,9 +7,9 @@
 namespace usv::nn {
 
 struct GradientCheckOptions {
-  double step = 1e-5;                 // central-difference step h
-  double relative_tolerance = 1e-6;   // of max(|analytic|, |numeric|)
-  double absolute_tolerance = 1e-9;   // for entries whose gradient is ~0
+  double step = 1e-5;                // central-difference step h
+  double relative_tolerance = 1e-6;  // of max(|analytic|, |numeric|)
+  double absolute_tolerance = 1e-9;  // for entries whose gradient is ~0
 };
 
 struct GradientCheckResult {

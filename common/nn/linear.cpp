@@ -7,9 +7,9 @@ namespace usv::nn {
 template <typename Scalar>
 LinearT<Scalar>::LinearT(Eigen::Index in_features, Eigen::Index out_features) {
   if (in_features <= 0 || out_features <= 0) {
-    throw std::invalid_argument("Linear: feature counts must be positive, got in=" +
-                                std::to_string(in_features) +
-                                " out=" + std::to_string(out_features));
+    throw std::invalid_argument(
+        "Linear: feature counts must be positive, got in=" + std::to_string(in_features) +
+        " out=" + std::to_string(out_features));
   }
   weight_.setZero(out_features, in_features);
   bias_.setZero(out_features, 1);

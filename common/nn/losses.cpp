@@ -34,16 +34,16 @@ Scalar huber_loss(const MatrixT<Scalar>& prediction, const MatrixT<Scalar>& targ
   using Array = Eigen::Array<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   const Array diff = (prediction - target).array();
   const Array abs_diff = diff.abs();
-  const Scalar total = (abs_diff <= delta)
-                           .select(Scalar(0.5) * diff.square(), delta * (abs_diff - Scalar(0.5) * delta))
-                           .sum();
+  const Scalar total =
+      (abs_diff <= delta)
+          .select(Scalar(0.5) * diff.square(), delta * (abs_diff - Scalar(0.5) * delta))
+          .sum();
   if (grad) *grad = ((abs_diff <= delta).select(diff, delta * diff.sign()) / n).matrix();
   return total / n;
 }
 
 template float mse_loss<float>(const MatrixT<float>&, const MatrixT<float>&, MatrixT<float>*);
-template double mse_loss<double>(const MatrixT<double>&, const MatrixT<double>&,
-                                 MatrixT<double>*);
+template double mse_loss<double>(const MatrixT<double>&, const MatrixT<double>&, MatrixT<double>*);
 template float huber_loss<float>(const MatrixT<float>&, const MatrixT<float>&, float,
                                  MatrixT<float>*);
 template double huber_loss<double>(const MatrixT<double>&, const MatrixT<double>&, double,

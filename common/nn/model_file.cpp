@@ -79,7 +79,8 @@ std::vector<std::string> network_names(const SafetensorsFile& file) {
     return names.get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& error) {
     throw ModelFileError(file.path, std::string("metadata 'networks' is not a JSON array of "
-                                                "strings: ") + error.what());
+                                                "strings: ") +
+                                        error.what());
   }
 }
 
@@ -108,8 +109,8 @@ void load_parameters(const SafetensorsFile& file, const std::string& name, Netwo
   const std::string prefix = name + ".";
   for (const auto& [key, tensor] : file.tensors) {
     if (key.compare(0, prefix.size(), prefix) == 0 && !expected.count(key)) {
-      throw ModelFileError(file.path, "tensor '" + key + "' is not a parameter of network '" +
-                                          name + "'");
+      throw ModelFileError(file.path,
+                           "tensor '" + key + "' is not a parameter of network '" + name + "'");
     }
   }
 }

@@ -18,7 +18,8 @@ NetworkT<Scalar>::NetworkT(const Architecture& architecture) : architecture_(arc
     }
   }
   mlp_ = make_mlp<Scalar>(features, architecture_.hidden, 0, architecture_.activation);
-  const Eigen::Index head_in = architecture_.hidden.empty() ? features : architecture_.hidden.back();
+  const Eigen::Index head_in =
+      architecture_.hidden.empty() ? features : architecture_.hidden.back();
   head_ = std::make_unique<LinearT<Scalar>>(head_in, architecture_.output_dim);
 
   parameters_ = encoder_.parameters("conv.");
@@ -58,7 +59,8 @@ auto NetworkT<Scalar>::forward(const Input& observation) -> const Matrix& {
   if (!architecture_.image) return head_->forward(mlp_.forward(observation));
   const Matrix& features = encoder_.forward(observation.topRows(image_rows));
   if (scalar_rows == 0) return head_->forward(mlp_.forward(features));
-  return head_->forward(mlp_.forward(concat_.forward(features, observation.bottomRows(scalar_rows))));
+  return head_->forward(
+      mlp_.forward(concat_.forward(features, observation.bottomRows(scalar_rows))));
 }
 
 template <typename Scalar>
@@ -112,8 +114,7 @@ void NetworkT<Scalar>::zero_grad() {
 }
 
 template <typename Scalar>
-void NetworkT<Scalar>::check_same_architecture(const NetworkT& other,
-                                               const char* operation) const {
+void NetworkT<Scalar>::check_same_architecture(const NetworkT& other, const char* operation) const {
   if (architecture_ != other.architecture_) {
     throw std::invalid_argument(std::string("Network::") + operation +
                                 ": architectures differ: " + to_json(architecture_).dump() +
@@ -138,7 +139,8 @@ void NetworkT<Scalar>::polyak_update(const NetworkT& other, double tau) {
   }
   const Scalar t = static_cast<Scalar>(tau);
   for (std::size_t i = 0; i < parameters_.size(); ++i) {
-    *parameters_[i].value = t * *other.parameters_[i].value + (Scalar(1) - t) * *parameters_[i].value;
+    *parameters_[i].value =
+        t * *other.parameters_[i].value + (Scalar(1) - t) * *parameters_[i].value;
   }
 }
 

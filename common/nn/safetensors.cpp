@@ -64,8 +64,7 @@ struct Entry {
 ModelFileError::ModelFileError(const std::string& path, const std::string& problem)
     : std::runtime_error("model file '" + path + "': " + problem), path_(path) {}
 
-void save_safetensors(const std::string& path, const TensorMap& tensors,
-                      const Metadata& metadata) {
+void save_safetensors(const std::string& path, const TensorMap& tensors, const Metadata& metadata) {
   if (!host_is_little_endian()) throw ModelFileError(path, "big-endian hosts are not supported");
   nlohmann::json header = nlohmann::json::object();
   nlohmann::json meta = nlohmann::json::object();
@@ -91,7 +90,8 @@ void save_safetensors(const std::string& path, const TensorMap& tensors,
                                      " but " + std::to_string(tensor.values.size()) + " values");
     }
     const std::uint64_t bytes = static_cast<std::uint64_t>(count) * sizeof(float);
-    header[name] = {{"dtype", "F32"}, {"shape", tensor.shape}, {"data_offsets", {offset, offset + bytes}}};
+    header[name] = {
+        {"dtype", "F32"}, {"shape", tensor.shape}, {"data_offsets", {offset, offset + bytes}}};
     offset += bytes;
   }
   std::string header_text = header.dump();
@@ -113,7 +113,8 @@ void save_safetensors(const std::string& path, const TensorMap& tensors,
     }
     // Durable before it becomes visible: the rename must not publish a file whose data
     // is still only in the page cache.
-    if (::fsync(fd) != 0) throw ModelFileError(tmp_path, std::string("fsync failed: ") + std::strerror(errno));
+    if (::fsync(fd) != 0)
+      throw ModelFileError(tmp_path, std::string("fsync failed: ") + std::strerror(errno));
   } catch (...) {
     ::close(fd);
     ::unlink(tmp_path.c_str());
@@ -146,7 +147,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
   }
   std::uint64_t header_size = 0;
   for (int i = 7; i >= 0; --i) {
-    header_size = (header_size << 8) | static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)]);
+    header_size =
+        (header_size << 8) | static_cast<unsigned char>(bytes[static_cast<std::size_t>(i)]);
   }
   const std::uint64_t after_length = bytes.size() - 8;
   if (header_size > kMaxHeaderBytes) {
@@ -160,7 +162,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
   }
   nlohmann::json header;
   try {
-    header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_size));
+    header = nlohmann::json::parse(bytes.begin() + 8,
+                                   bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_size));
   } catch (const nlohmann::json::parse_error& error) {
     throw ModelFileError(path, std::string("header is not valid JSON: ") + error.what());
   }
@@ -175,8 +178,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
   if (!meta.is_object()) throw ModelFileError(path, "\"__metadata__\" is not a JSON object");
   for (const auto& item : meta.items()) {
     if (!item.value().is_string()) {
-      throw ModelFileError(path, "metadata value of '" + item.key() +
-                                     "' is not a string: " + item.value().dump());
+      throw ModelFileError(
+          path, "metadata value of '" + item.key() + "' is not a string: " + item.value().dump());
     }
     file.metadata[item.key()] = item.value().get<std::string>();
   }
@@ -190,9 +193,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
                                    "', expected '" + kModelFormat + "'");
   }
   if (file.metadata.at("format_version") != kModelFormatVersion) {
-    throw ModelFileError(path, "unsupported format_version '" +
-                                   file.metadata.at("format_version") + "' (this build reads '" +
-                                   kModelFormatVersion + "')");
+    throw ModelFileError(path, "unsupported format_version '" + file.metadata.at("format_version") +
+                                   "' (this build reads '" + kModelFormatVersion + "')");
   }
 
   const std::uint64_t data_size = after_length - header_size;
@@ -207,8 +209,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
       throw ModelFileError(path, where + " needs \"dtype\", \"shape\" and \"data_offsets\"");
     }
     if (!info.at("dtype").is_string() || info.at("dtype").get<std::string>() != "F32") {
-      throw ModelFileError(path, where + " has dtype " + info.at("dtype").dump() +
-                                     "; only \"F32\" is supported");
+      throw ModelFileError(
+          path, where + " has dtype " + info.at("dtype").dump() + "; only \"F32\" is supported");
     }
     const nlohmann::json& shape_json = info.at("shape");
     TensorData tensor;
@@ -267,8 +269,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
     covered = entries[i].end;
   }
   if (covered != data_size) {
-    throw ModelFileError(path, std::to_string(data_size - covered) +
-                                   " trailing bytes after the last tensor");
+    throw ModelFileError(
+        path, std::to_string(data_size - covered) + " trailing bytes after the last tensor");
   }
   return file;
 }

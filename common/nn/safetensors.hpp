@@ -42,8 +42,7 @@ struct SafetensorsFile {
 // first and renames it over path, so a crash never leaves a half-written model behind.
 // Throws ModelFileError if a tensor's value count does not match its shape, a caller
 // key collides with format/format_version, or the file cannot be written.
-void save_safetensors(const std::string& path, const TensorMap& tensors,
-                      const Metadata& metadata);
+void save_safetensors(const std::string& path, const TensorMap& tensors, const Metadata& metadata);
 
 // Reads and validates the whole file. Throws ModelFileError for a missing or truncated
 // file, a header that is not JSON or not the expected structure, a dtype other than F32,

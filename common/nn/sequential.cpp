@@ -99,8 +99,7 @@ template SequentialT<double> make_mlp<double>(Eigen::Index, const std::vector<Ei
                                               Eigen::Index, Activation);
 template SequentialT<float> make_conv_encoder<float>(ImageShape, const std::vector<Eigen::Index>&,
                                                      Conv2dOptions, Activation);
-template SequentialT<double> make_conv_encoder<double>(ImageShape,
-                                                       const std::vector<Eigen::Index>&,
+template SequentialT<double> make_conv_encoder<double>(ImageShape, const std::vector<Eigen::Index>&,
                                                        Conv2dOptions, Activation);
 
 }  // namespace usv::nn

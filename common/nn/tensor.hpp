@@ -34,7 +34,7 @@ using Tensor = TensorT<float>;
 // stable for its lifetime (layers are heap-allocated and never reallocate parameters).
 template <typename Scalar>
 struct ParameterT {
-  std::string name;                // e.g. "conv.0.weight", "mlp.1.bias", "head.weight"
+  std::string name;                 // e.g. "conv.0.weight", "mlp.1.bias", "head.weight"
   std::vector<std::int64_t> shape;  // logical shape; value->size() is its product
   TensorT<Scalar>* value = nullptr;
   TensorT<Scalar>* grad = nullptr;

@@ -60,7 +60,8 @@ TEST(Architecture, rejects_bad_fields_naming_the_key) {
   expect_rejected(R"({"scalar_dim": 3, "conv_channels": [4], "output_dim": 2})", "conv_channels");
   expect_rejected(R"({"output_dim": 2})", "no input");
   expect_rejected(R"({"image": [1, 2, 2], "conv_channels": [4], "conv_padding": 0,
-                      "output_dim": 2})", "conv_kernel");
+                      "output_dim": 2})",
+                  "conv_kernel");
   expect_rejected("{not json", "not valid JSON");
 }
 

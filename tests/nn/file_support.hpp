@@ -4,11 +4,11 @@
 // model-file tests.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 #include <string>
 
 #include "nn/safetensors.hpp"

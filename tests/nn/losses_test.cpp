@@ -41,8 +41,8 @@ TEST(Losses, gradients_match_finite_differences) {
                              prediction.size(), grad.data())
                   .passed);
   huber_loss(prediction, target, 0.7, &grad);
-  EXPECT_TRUE(check_gradient([&] { return huber_loss(prediction, target, 0.7); },
-                             prediction.data(), prediction.size(), grad.data())
+  EXPECT_TRUE(check_gradient([&] { return huber_loss(prediction, target, 0.7); }, prediction.data(),
+                             prediction.size(), grad.data())
                   .passed);
 }
 

@@ -135,9 +135,8 @@ TEST(ModelFile, reports_an_invalid_architecture) {
 
 TEST(ModelFile, reports_a_missing_tensor) {
   test::TempDir dir;
-  const std::string path = write_modified(dir, "missing.safetensors", [](TensorMap& t, Metadata&) {
-    t.erase("critic.mlp.1.bias");
-  });
+  const std::string path = write_modified(
+      dir, "missing.safetensors", [](TensorMap& t, Metadata&) { t.erase("critic.mlp.1.bias"); });
   expect_network_error(path, "critic", "tensor 'critic.mlp.1.bias' is missing");
 }
 
@@ -146,8 +145,9 @@ TEST(ModelFile, reports_a_tensor_of_the_wrong_shape) {
   const std::string path = write_modified(dir, "shape.safetensors", [](TensorMap& t, Metadata&) {
     t["critic.head.weight"].shape = {8, 1};
   });
-  expect_network_error(path, "critic",
-                       "tensor 'critic.head.weight' has shape [8, 1], the architecture needs [1, 8]");
+  expect_network_error(
+      path, "critic",
+      "tensor 'critic.head.weight' has shape [8, 1], the architecture needs [1, 8]");
 }
 
 TEST(ModelFile, reports_a_tensor_the_architecture_does_not_have) {

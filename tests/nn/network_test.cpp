@@ -83,10 +83,10 @@ TEST(Network, names_parameters_in_order_with_torch_shapes) {
   Network net(a);
   std::vector<std::string> names;
   for (const auto& p : net.parameters()) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"conv.0.weight", "conv.0.bias", "conv.1.weight",
-                                             "conv.1.bias", "mlp.0.weight", "mlp.0.bias",
-                                             "mlp.1.weight", "mlp.1.bias", "head.weight",
-                                             "head.bias"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"conv.0.weight", "conv.0.bias", "conv.1.weight",
+                                      "conv.1.bias", "mlp.0.weight", "mlp.0.bias", "mlp.1.weight",
+                                      "mlp.1.bias", "head.weight", "head.bias"}));
   EXPECT_EQ(net.parameters()[2].shape, (std::vector<std::int64_t>{4, 3, 3, 3}));
   // 4 channels × 5 × 4 image features + 3 scalars feed the first hidden layer.
   EXPECT_EQ(net.parameters()[4].shape, (std::vector<std::int64_t>{6, 83}));
@@ -103,8 +103,10 @@ TEST(Network, applies_the_hidden_and_output_gains_and_zeroes_biases) {
   NetworkT<double> net(a, rng, {2.0, 0.5});
   const auto& p = net.parameters();
   // mlp.0.weight is 8 × 16 (wide): rows orthonormal times gain 2.
-  EXPECT_TRUE((*p[0].value * p[0].value->transpose()).isApprox(4.0 * Eigen::MatrixXd::Identity(8, 8)));
-  EXPECT_TRUE((*p[2].value * p[2].value->transpose()).isApprox(0.25 * Eigen::MatrixXd::Identity(4, 4)));
+  EXPECT_TRUE(
+      (*p[0].value * p[0].value->transpose()).isApprox(4.0 * Eigen::MatrixXd::Identity(8, 8)));
+  EXPECT_TRUE(
+      (*p[2].value * p[2].value->transpose()).isApprox(0.25 * Eigen::MatrixXd::Identity(4, 4)));
   EXPECT_TRUE(p[1].value->isZero());
   EXPECT_TRUE(p[3].value->isZero());
 }
@@ -169,9 +171,9 @@ TEST(Network, separate_networks_on_separate_threads_give_the_serial_bytes) {
   t1.join();
   t2.join();
   for (const Result* r : {&first, &second}) {
-    EXPECT_EQ(std::memcmp(r->output.data(), serial.output.data(),
-                          sizeof(float) * serial.output.size()),
-              0);
+    EXPECT_EQ(
+        std::memcmp(r->output.data(), serial.output.data(), sizeof(float) * serial.output.size()),
+        0);
     EXPECT_EQ(std::memcmp(r->conv_weight_grad.data(), serial.conv_weight_grad.data(),
                           sizeof(float) * serial.conv_weight_grad.size()),
               0);

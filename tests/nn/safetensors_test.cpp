@@ -15,9 +15,10 @@ namespace {
 
 TensorMap sample_tensors() {
   TensorMap tensors;
-  tensors["b.weight"] = {{2, 3}, {1.5f, -0.0f, 3.25f, std::numeric_limits<float>::infinity(),
-                                  std::numeric_limits<float>::denorm_min(),
-                                  std::numeric_limits<float>::quiet_NaN()}};
+  tensors["b.weight"] = {
+      {2, 3},
+      {1.5f, -0.0f, 3.25f, std::numeric_limits<float>::infinity(),
+       std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::quiet_NaN()}};
   tensors["a.bias"] = {{3}, {0.1f, 0.2f, 0.3f}};
   tensors["empty"] = {{0, 4}, {}};
   tensors["scalar"] = {{}, {42.0f}};
@@ -76,8 +77,8 @@ TEST(Safetensors, a_python_reader_using_only_the_standard_library_parses_the_fil
   test::TempDir dir;
   const std::string path = dir.file("model.safetensors");
   save_safetensors(path, sample_tensors(), {{"seed", "7"}});
-  const std::string command = std::string("python3 ") + USV_NN_TEST_DIR +
-                              "/check_safetensors.py " + path + " > " + dir.file("out.txt");
+  const std::string command = std::string("python3 ") + USV_NN_TEST_DIR + "/check_safetensors.py " +
+                              path + " > " + dir.file("out.txt");
   ASSERT_EQ(std::system(command.c_str()), 0);
   std::ifstream in(dir.file("out.txt"));
   const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -204,8 +205,7 @@ TEST(Safetensors, reports_a_metadata_value_that_is_not_a_string) {
   test::TempDir dir;
   const std::string path = dir.file("meta_number.safetensors");
   test::write_raw(path,
-                  R"({"__metadata__": {"format": "usv-planning-model", "format_version": 1}})",
-                  "");
+                  R"({"__metadata__": {"format": "usv-planning-model", "format_version": 1}})", "");
   test::expect_load_error(path, "metadata value of 'format_version' is not a string");
 }
 
@@ -242,8 +242,7 @@ TEST(Safetensors, reports_an_unsupported_format_version) {
 TEST(Safetensors, reports_a_tensor_entry_without_its_fields) {
   test::TempDir dir;
   const std::string path = dir.file("fields.safetensors");
-  test::write_raw(path, std::string("{") + test::kGoodMetadata + R"(, "w": {"dtype": "F32"}})",
-                  "");
+  test::write_raw(path, std::string("{") + test::kGoodMetadata + R"(, "w": {"dtype": "F32"}})", "");
   test::expect_load_error(path, "tensor 'w' needs");
 }
 
