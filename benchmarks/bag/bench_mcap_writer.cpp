@@ -20,9 +20,10 @@ using Clock = std::chrono::steady_clock;
 
 // Payloads shaped like the real traffic, since compression ratios depend on content: a state
 // message is mostly doubles that change every step; a chart tile is long runs of the same cell
-// value with coastline noise.
+// value with coastline noise. Every message is distinct (generated before timing starts), so
+// the compressors cannot profit from repeats a real recording would not have.
 std::vector<std::vector<std::uint8_t>> make_payloads(std::size_t size, bool chart, int variants) {
-  std::mt19937 rng(42);
+  std::mt19937_64 rng(42);
   std::vector<std::vector<std::uint8_t>> out;
   for (int v = 0; v < variants; ++v) {
     std::vector<std::uint8_t> p(size);
@@ -47,7 +48,7 @@ std::vector<std::vector<std::uint8_t>> make_payloads(std::size_t size, bool char
 
 void run(const std::string& dir, const char* label, std::size_t size, bool chart,
          std::size_t count, Compression compression) {
-  const auto payloads = make_payloads(size, chart, 64);
+  const auto payloads = make_payloads(size, chart, static_cast<int>(count));
   const std::string path = dir + "/bench_" + label + "_" +
                            (compression == Compression::kNone ? "none" : std::string(usv::bag::to_string(compression))) +
                            ".mcap";

@@ -2,11 +2,11 @@
 # and installs its pinned packages into the build tree once.
 add_executable(bag_mcap_test mcap_test.cpp)
 target_link_libraries(bag_mcap_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_mcap_test PROPERTIES LABELS unit)
+gtest_discover_tests(bag_mcap_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 add_executable(bag_mcap_mutation_test mcap_mutation_test.cpp)
 target_link_libraries(bag_mcap_mutation_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_mcap_mutation_test PROPERTIES LABELS unit)
+gtest_discover_tests(bag_mcap_mutation_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 # Third-party check: the official Node.js MCAP and OMG IDL packages read our files.
 find_program(USV_NODE node)
@@ -26,7 +26,7 @@ if(USV_NODE AND USV_NPM)
                         PRIVATE usv_bag_mcap nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(bag_mcap_js_interop_test PRIVATE
                              USV_NODE_EXECUTABLE="${USV_NODE}" USV_BAG_JS_DIR="${js_dir}")
-  gtest_discover_tests(bag_mcap_js_interop_test
+  gtest_discover_tests(bag_mcap_js_interop_test TEST_PREFIX "bag."
                        PROPERTIES LABELS integration FIXTURES_REQUIRED bag_js)
 else()
   # Fail loudly rather than skip: install nodejs and npm (tools/install_deps.sh does).
@@ -39,4 +39,4 @@ usv_generate_idl(TARGET bag_test_idl IDL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/idl"
                  FILES bag_test_msgs/msg/Sample.idl)
 add_executable(bag_passthrough_type_test passthrough_type_test.cpp)
 target_link_libraries(bag_passthrough_type_test PRIVATE usv_bag bag_test_idl GTest::gtest_main)
-gtest_discover_tests(bag_passthrough_type_test PROPERTIES LABELS unit)
+gtest_discover_tests(bag_passthrough_type_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
