@@ -3,8 +3,8 @@
 //
 //   bench_mcap_writer [OUT_DIR]   (default: the system temp dir)
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -46,12 +46,13 @@ std::vector<std::vector<std::uint8_t>> make_payloads(std::size_t size, bool char
   return out;
 }
 
-void run(const std::string& dir, const char* label, std::size_t size, bool chart,
-         std::size_t count, Compression compression) {
+void run(const std::string& dir, const char* label, std::size_t size, bool chart, std::size_t count,
+         Compression compression) {
   const auto payloads = make_payloads(size, chart, static_cast<int>(count));
-  const std::string path = dir + "/bench_" + label + "_" +
-                           (compression == Compression::kNone ? "none" : std::string(usv::bag::to_string(compression))) +
-                           ".mcap";
+  const std::string path =
+      dir + "/bench_" + label + "_" +
+      (compression == Compression::kNone ? "none" : std::string(usv::bag::to_string(compression))) +
+      ".mcap";
   usv::bag::WriterOptions options;
   options.compression = compression;
   const auto t0 = Clock::now();
@@ -78,11 +79,14 @@ void run(const std::string& dir, const char* label, std::size_t size, bool chart
                             [&](const usv::bag::Channel&, const usv::bag::Message&) { ++read; });
   }
   const double read_s = std::chrono::duration<double>(Clock::now() - t1).count();
-  std::printf("%-6s %6zu B x %7zu  %-5s  write %9.0f msg/s %7.1f MB/s | file %6.1f MB (%5.1f%%) | read %9.0f msg/s %7.1f MB/s\n",
-              label, size, count,
-              compression == Compression::kNone ? "none" : std::string(usv::bag::to_string(compression)).c_str(),
-              static_cast<double>(count) / write_s, payload_mb / write_s, file_mb,
-              100.0 * file_mb / payload_mb, static_cast<double>(read) / read_s, payload_mb / read_s);
+  std::printf(
+      "%-6s %6zu B x %7zu  %-5s  write %9.0f msg/s %7.1f MB/s | file %6.1f MB (%5.1f%%) | read "
+      "%9.0f msg/s %7.1f MB/s\n",
+      label, size, count,
+      compression == Compression::kNone ? "none"
+                                        : std::string(usv::bag::to_string(compression)).c_str(),
+      static_cast<double>(count) / write_s, payload_mb / write_s, file_mb,
+      100.0 * file_mb / payload_mb, static_cast<double>(read) / read_s, payload_mb / read_s);
   std::filesystem::remove(path);
 }
 

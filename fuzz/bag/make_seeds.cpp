@@ -23,20 +23,24 @@ int main(int argc, char** argv) {
     const std::string path = dir + "/seed_" + std::to_string(k++) + ".mcap";
     {
       McapWriter w(path, options);
-      const std::uint16_t s = w.add_schema("a::B", "omgidl", std::string("module a { struct B { double x; }; };"));
+      const std::uint16_t s =
+          w.add_schema("a::B", "omgidl", std::string("module a { struct B { double x; }; };"));
       const std::uint16_t ch = w.add_channel(s, "/t", "cdr", {{"durability", "volatile"}});
       const std::uint16_t ch2 = w.add_channel(0, "/u", "cdr");
       w.add_metadata({"run", {{"seed", "1"}}});
       for (int i = 0; i < 12; ++i) {
-        std::vector<std::uint8_t> payload(static_cast<std::size_t>(4 + i), static_cast<std::uint8_t>(i));
-        w.write(i % 2 ? ch : ch2, static_cast<Timestamp>(100 - i * 3), 0, payload.data(), payload.size());
+        std::vector<std::uint8_t> payload(static_cast<std::size_t>(4 + i),
+                                          static_cast<std::uint8_t>(i));
+        w.write(i % 2 ? ch : ch2, static_cast<Timestamp>(100 - i * 3), 0, payload.data(),
+                payload.size());
       }
       w.add_attachment({1, 2, "n.txt", "text/plain", {'x'}});
       w.close();
     }
     std::ifstream in(path, std::ios::binary);
     std::vector<char> bytes(std::istreambuf_iterator<char>(in), {});
-    std::ofstream(path + ".cut", std::ios::binary).write(bytes.data(), static_cast<long>(bytes.size() * 2 / 3));
+    std::ofstream(path + ".cut", std::ios::binary)
+        .write(bytes.data(), static_cast<long>(bytes.size() * 2 / 3));
   }
   return 0;
 }

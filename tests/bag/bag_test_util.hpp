@@ -64,13 +64,15 @@ inline std::vector<Message> write_sample(const std::string& path, WriterOptions 
                                             std::string("module usv_msgs { module msg { "
                                                         "struct State { double x; }; }; };"));
   const std::uint16_t a = w.add_channel(schema, "/usv/state", "cdr", {{"durability", "volatile"}});
-  const std::uint16_t b = w.add_channel(schema, "/usv/cmd", "cdr", {{"durability", "transient_local"}});
+  const std::uint16_t b =
+      w.add_channel(schema, "/usv/cmd", "cdr", {{"durability", "transient_local"}});
   std::vector<Message> written;
   for (int i = 0; i < count; ++i) {
     Message m;
     m.channel_id = (i % 3 == 0) ? b : a;
     m.sequence = static_cast<std::uint32_t>(i);
-    m.log_time = 1'000'000'000ull + static_cast<std::uint64_t>(i) * 1000 - ((i % 7 == 3) ? 1500 : 0);
+    m.log_time =
+        1'000'000'000ull + static_cast<std::uint64_t>(i) * 1000 - ((i % 7 == 3) ? 1500 : 0);
     m.publish_time = m.log_time - 10;
     m.data.resize(static_cast<std::size_t>(8 + (i * 13) % 40));
     for (std::size_t k = 0; k < m.data.size(); ++k) {

@@ -210,7 +210,8 @@ TEST_P(NodeReaderTest, DecodesEveryFieldWeWroteWithTheOfficialPackages) {
                             {kRosTypeNameKey, "std_msgs/msg/Header"}};
     write_qos({Durability::kTransientLocal, Reliability::kReliable, History::kKeepLast, 1},
               header_meta);
-    const std::uint16_t list_channel = writer.add_channel(list_schema, "/usv/contacts", "cdr", list_meta);
+    const std::uint16_t list_channel =
+        writer.add_channel(list_schema, "/usv/contacts", "cdr", list_meta);
     const std::uint16_t header_channel =
         writer.add_channel(header_schema, "/usv/frame", "cdr", header_meta);
     expected["channels"]["/usv/contacts"] = {{"schema_name", list_name}, {"metadata", list_meta}};
@@ -233,10 +234,10 @@ TEST_P(NodeReaderTest, DecodesEveryFieldWeWroteWithTheOfficialPackages) {
   std::ofstream(expected_path) << expected.dump(1);
 
   int status = 0;
-  const std::string output = run(std::string("\"") + USV_NODE_EXECUTABLE + "\" \"" +
-                                     USV_BAG_JS_DIR + "/check_mcap.js\" \"" + path + "\" \"" +
-                                     expected_path + "\"",
-                                 status);
+  const std::string output =
+      run(std::string("\"") + USV_NODE_EXECUTABLE + "\" \"" + USV_BAG_JS_DIR +
+              "/check_mcap.js\" \"" + path + "\" \"" + expected_path + "\"",
+          status);
   std::printf("%s", output.c_str());
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("check_mcap: OK"), std::string::npos) << output;

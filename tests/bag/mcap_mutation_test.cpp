@@ -23,13 +23,16 @@ constexpr std::uint32_t kSeed = 20261213;
 constexpr int kMutationsPerBase = 1200;
 
 std::string mutate(std::vector<std::uint8_t>& b, std::mt19937_64& rng) {
-  auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % std::max<std::size_t>(n, 1)); };
+  auto pick = [&](std::size_t n) {
+    return static_cast<std::size_t>(rng() % std::max<std::size_t>(n, 1));
+  };
   const int kind = static_cast<int>(rng() % 7);
   const std::size_t at = pick(b.size());
   switch (kind) {
     case 0: {
       const int flips = 1 + static_cast<int>(rng() % 4);
-      for (int i = 0; i < flips; ++i) b[pick(b.size())] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+      for (int i = 0; i < flips; ++i)
+        b[pick(b.size())] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
       return "flip bits x" + std::to_string(flips);
     }
     case 1:
@@ -37,10 +40,11 @@ std::string mutate(std::vector<std::uint8_t>& b, std::mt19937_64& rng) {
       return "set byte " + std::to_string(at);
     case 2: {
       // Plant a length-like value: small, near the file size, or huge.
-      const std::uint64_t values[] = {0, 1, b.size(), b.size() + 1, ~std::uint64_t{0},
-                                      std::uint64_t{1} << 40, rng()};
+      const std::uint64_t values[] = {
+          0, 1, b.size(), b.size() + 1, ~std::uint64_t{0}, std::uint64_t{1} << 40, rng()};
       const std::uint64_t v = values[rng() % 7];
-      for (int i = 0; i < 8 && at + i < b.size(); ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+      for (int i = 0; i < 8 && at + i < b.size(); ++i)
+        b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
       return "plant u64 at " + std::to_string(at);
     }
     case 3:
@@ -63,7 +67,8 @@ std::string mutate(std::vector<std::uint8_t>& b, std::mt19937_64& rng) {
       const std::size_t n = std::min({b.size() - from, b.size() - at, 1 + pick(128)});
       std::copy(b.begin() + static_cast<long>(from), b.begin() + static_cast<long>(from + n),
                 b.begin() + static_cast<long>(at));
-      return "copy " + std::to_string(n) + " from " + std::to_string(from) + " to " + std::to_string(at);
+      return "copy " + std::to_string(n) + " from " + std::to_string(from) + " to " +
+             std::to_string(at);
     }
   }
 }

@@ -430,7 +430,8 @@ TEST(McapWriter, LeavesCompletedChunksReadableBeforeItIsClosed) {
   McapWriter writer(path, small_chunks(Compression::kZstd));
   const std::uint16_t ch = writer.add_channel(0, "/live", "cdr");
   std::vector<std::uint8_t> payload(100, 7);
-  for (int i = 0; i < 20; ++i) writer.write(ch, static_cast<Timestamp>(i), 0, payload.data(), payload.size());
+  for (int i = 0; i < 20; ++i)
+    writer.write(ch, static_cast<Timestamp>(i), 0, payload.data(), payload.size());
   // Nothing flushed by hand: only chunks the writer closed itself are expected on disk.
   McapReader live(path);
   EXPECT_FALSE(live.report().complete);

@@ -1,5 +1,8 @@
 // A typed Fast DDS writer and a pass-through reader (and the reverse) in one process, on two
 // participants: the pass-through side must see and send exactly the typed side's bytes.
+#include "usv/bag/passthrough_type.hpp"
+
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,13 +15,11 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/rtps/common/SerializedPayload.h>
 #include <stdexcept>
 #include <thread>
 
 #include "bag_test_msgs/msg/Sample.h"
 #include "bag_test_msgs/msg/SamplePubSubTypes.h"
-#include "usv/bag/passthrough_type.hpp"
 
 namespace usv::bag {
 namespace {

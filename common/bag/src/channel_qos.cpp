@@ -7,10 +7,14 @@ namespace {
 
 const char* to_word(Durability d) {
   switch (d) {
-    case Durability::kVolatile: return "volatile";
-    case Durability::kTransientLocal: return "transient_local";
-    case Durability::kTransient: return "transient";
-    case Durability::kPersistent: return "persistent";
+    case Durability::kVolatile:
+      return "volatile";
+    case Durability::kTransientLocal:
+      return "transient_local";
+    case Durability::kTransient:
+      return "transient";
+    case Durability::kPersistent:
+      return "persistent";
   }
   return "volatile";
 }
@@ -46,25 +50,36 @@ std::optional<ChannelQos> read_qos(const KeyValueMap& metadata) {
   if (auto it = metadata.find(kQosDurabilityKey); it != metadata.end()) {
     any = true;
     const std::string& v = it->second;
-    if (v == "volatile") qos.durability = Durability::kVolatile;
-    else if (v == "transient_local") qos.durability = Durability::kTransientLocal;
-    else if (v == "transient") qos.durability = Durability::kTransient;
-    else if (v == "persistent") qos.durability = Durability::kPersistent;
-    else bad(kQosDurabilityKey, v, "volatile, transient_local, transient or persistent");
+    if (v == "volatile")
+      qos.durability = Durability::kVolatile;
+    else if (v == "transient_local")
+      qos.durability = Durability::kTransientLocal;
+    else if (v == "transient")
+      qos.durability = Durability::kTransient;
+    else if (v == "persistent")
+      qos.durability = Durability::kPersistent;
+    else
+      bad(kQosDurabilityKey, v, "volatile, transient_local, transient or persistent");
   }
   if (auto it = metadata.find(kQosReliabilityKey); it != metadata.end()) {
     any = true;
     const std::string& v = it->second;
-    if (v == "reliable") qos.reliability = Reliability::kReliable;
-    else if (v == "best_effort") qos.reliability = Reliability::kBestEffort;
-    else bad(kQosReliabilityKey, v, "reliable or best_effort");
+    if (v == "reliable")
+      qos.reliability = Reliability::kReliable;
+    else if (v == "best_effort")
+      qos.reliability = Reliability::kBestEffort;
+    else
+      bad(kQosReliabilityKey, v, "reliable or best_effort");
   }
   if (auto it = metadata.find(kQosHistoryKey); it != metadata.end()) {
     any = true;
     const std::string& v = it->second;
-    if (v == "keep_last") qos.history = History::kKeepLast;
-    else if (v == "keep_all") qos.history = History::kKeepAll;
-    else bad(kQosHistoryKey, v, "keep_last or keep_all");
+    if (v == "keep_last")
+      qos.history = History::kKeepLast;
+    else if (v == "keep_all")
+      qos.history = History::kKeepAll;
+    else
+      bad(kQosHistoryKey, v, "keep_last or keep_all");
   }
   if (auto it = metadata.find(kQosDepthKey); it != metadata.end()) {
     any = true;

@@ -64,9 +64,9 @@ std::vector<std::uint8_t> decompress_zstd(const std::uint8_t* data, std::size_t 
                     std::string("zstd: ") + ZSTD_getErrorName(n));
   }
   if (n != expected) {
-    throw McapError(McapError::Kind::kDecompression, file, offset,
-                    "zstd produced " + std::to_string(n) + " bytes, chunk says " +
-                        std::to_string(expected));
+    throw McapError(
+        McapError::Kind::kDecompression, file, offset,
+        "zstd produced " + std::to_string(n) + " bytes, chunk says " + std::to_string(expected));
   }
   return out;
 }
@@ -91,8 +91,8 @@ std::vector<std::uint8_t> decompress_lz4(const std::uint8_t* data, std::size_t s
   }
   if (frame.contentSize != 0 && frame.contentSize != expected) {
     throw McapError(McapError::Kind::kDecompression, file, offset,
-                    "lz4 frame holds " + std::to_string(frame.contentSize) +
-                        " bytes, chunk says " + std::to_string(expected));
+                    "lz4 frame holds " + std::to_string(frame.contentSize) + " bytes, chunk says " +
+                        std::to_string(expected));
   }
   std::vector<std::uint8_t> out(expected);
   std::size_t out_pos = 0;
@@ -111,9 +111,9 @@ std::vector<std::uint8_t> decompress_lz4(const std::uint8_t* data, std::size_t s
     out_pos += out_n;
     if (in_n == 0 && out_n == 0 && hint != 0) {
       // No progress: the output is full but the frame wants to write more.
-      throw McapError(McapError::Kind::kDecompression, file, offset,
-                      "lz4 frame holds more than the chunk's " + std::to_string(expected) +
-                          " bytes");
+      throw McapError(
+          McapError::Kind::kDecompression, file, offset,
+          "lz4 frame holds more than the chunk's " + std::to_string(expected) + " bytes");
     }
   }
   if (out_pos != expected) {
@@ -147,8 +147,8 @@ std::vector<std::uint8_t> decompress(const std::string& compression, const std::
   if (compression.empty()) {
     if (size != uncompressed_size) {
       throw McapError(McapError::Kind::kMalformed, file, offset,
-                      "uncompressed chunk holds " + std::to_string(size) +
-                          " bytes but declares " + std::to_string(uncompressed_size));
+                      "uncompressed chunk holds " + std::to_string(size) + " bytes but declares " +
+                          std::to_string(uncompressed_size));
     }
     return std::vector<std::uint8_t>(data, data + size);
   }

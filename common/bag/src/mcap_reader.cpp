@@ -128,9 +128,9 @@ void for_each_chunk_record(const DecodedChunk& chunk, const std::string& path, F
                           " bytes, past the chunk's end");
     }
     // Offsets inside a chunk are not file offsets; errors name the chunk's records field.
-    ByteCursor c(&r[pos + kRecordHeaderSize], len, path, chunk.records_file_offset,
-                 op == static_cast<std::uint8_t>(Opcode::kMessage) ? "Message in chunk"
-                                                                   : "record in chunk");
+    ByteCursor c(
+        &r[pos + kRecordHeaderSize], len, path, chunk.records_file_offset,
+        op == static_cast<std::uint8_t>(Opcode::kMessage) ? "Message in chunk" : "record in chunk");
     on_record(op, c, pos);
     pos += kRecordHeaderSize + len;
   }
@@ -173,8 +173,7 @@ McapReader::McapReader(const std::string& path, ReaderOptions options)
       if (magic_ok && footer_ok) {
         report_.complete = true;
         const std::uint64_t summary_start = detail::load_le(&tail[9], 8);
-        const std::uint32_t summary_crc =
-            static_cast<std::uint32_t>(detail::load_le(&tail[25], 4));
+        const std::uint32_t summary_crc = static_cast<std::uint32_t>(detail::load_le(&tail[25], 4));
         if (summary_start != 0 && !options_.force_linear_scan) {
           if (summary_start < 8 + kRecordHeaderSize || summary_start > footer_offset) {
             throw McapError(Kind::kLengthPastEnd, path, footer_offset + 9,
@@ -289,7 +288,8 @@ void McapReader::open_with_summary(std::uint64_t footer_offset, std::uint64_t su
 
   for (const ChunkIndex& ci : chunk_indexes_) {
     if (ci.chunk_start_offset < 8 || ci.chunk_length < kRecordHeaderSize ||
-        ci.chunk_start_offset > footer_offset || ci.chunk_length > footer_offset - ci.chunk_start_offset) {
+        ci.chunk_start_offset > footer_offset ||
+        ci.chunk_length > footer_offset - ci.chunk_start_offset) {
       throw McapError(Kind::kLengthPastEnd, path_, ci.chunk_start_offset,
                       "chunk index points at " + std::to_string(ci.chunk_length) +
                           " bytes past the data section");
@@ -322,7 +322,8 @@ void McapReader::verify_data_section_crc(std::uint64_t summary_start) {
   std::vector<std::uint8_t> block(1 << 20);
   std::uint32_t state = detail::kCrc32Init;
   for (std::uint64_t at = 0; at < data_end;) {
-    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(block.size(), data_end - at));
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(block.size(), data_end - at));
     read_exact(fd_, path_, at, block.data(), n);
     state = detail::crc32_update(state, block.data(), n);
     at += n;
@@ -330,8 +331,8 @@ void McapReader::verify_data_section_crc(std::uint64_t summary_start) {
   const std::uint32_t actual = detail::crc32_final(state);
   if (actual != stored) {
     throw McapError(Kind::kBadCrc, path_, data_end,
-                    "data section CRC mismatch: stored " + std::to_string(stored) +
-                        ", computed " + std::to_string(actual));
+                    "data section CRC mismatch: stored " + std::to_string(stored) + ", computed " +
+                        std::to_string(actual));
   }
   report_.data_crc_checked = 1;
 }
@@ -373,8 +374,8 @@ void McapReader::scan_linear() {
                         "record (opcode " + hex(op) + ") claims " + std::to_string(len) +
                             " bytes, past the end of the file");
       }
-      stop_truncated("record (opcode " + hex(op) + ") at byte " + std::to_string(pos) +
-                     " needs " + std::to_string(len) + " bytes, only " +
+      stop_truncated("record (opcode " + hex(op) + ") at byte " + std::to_string(pos) + " needs " +
+                     std::to_string(len) + " bytes, only " +
                      std::to_string(size - pos - kRecordHeaderSize) + " remain");
       break;
     }
@@ -423,8 +424,8 @@ void McapReader::scan_linear() {
         break;
       }
       case Opcode::kChunk: {
-        const DecodedChunk chunk = decode_chunk(content.data(), content.size(), content_at,
-                                                path_, options_.max_chunk_uncompressed_size);
+        const DecodedChunk chunk = decode_chunk(content.data(), content.size(), content_at, path_,
+                                                options_.max_chunk_uncompressed_size);
         auto slot = std::make_unique<Slot>();
         slot->offset = pos;
         slot->length = kRecordHeaderSize + len;
@@ -555,7 +556,8 @@ std::vector<Message> McapReader::load_slot(const Slot& slot) {
         break;
       case Opcode::kSchema: {
         Schema schema = detail::decode_schema(c);
-        if (schema.id != 0 && schemas_.count(schema.id) == 0) schemas_[schema.id] = std::move(schema);
+        if (schema.id != 0 && schemas_.count(schema.id) == 0)
+          schemas_[schema.id] = std::move(schema);
         break;
       }
       case Opcode::kChannel: {
@@ -625,7 +627,8 @@ void McapReader::for_each_message(
   std::priority_queue<Entry, std::vector<Entry>, decltype(later)> heap(later);
   std::size_t next = 0;
   while (true) {
-    while (next < candidates.size() && (heap.empty() || candidates[next]->start <= heap.top().time)) {
+    while (next < candidates.size() &&
+           (heap.empty() || candidates[next]->start <= heap.top().time)) {
       const Slot* slot = candidates[next++];
       std::vector<Message> messages = load_slot(*slot);
       for (std::size_t i = 0; i < messages.size(); ++i) {

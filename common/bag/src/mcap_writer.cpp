@@ -327,7 +327,8 @@ void McapWriter::write_summary_and_footer() {
   auto group = [&](Opcode op, auto&& emit) {
     const std::size_t begin = summary.size();
     emit();
-    if (summary.size() > begin) groups.push_back({op, summary_start + begin, summary.size() - begin});
+    if (summary.size() > begin)
+      groups.push_back({op, summary_start + begin, summary.size() - begin});
   };
   group(Opcode::kSchema, [&] {
     for (const auto& [id, schema] : schemas_) detail::encode_schema(s, schema);
@@ -410,8 +411,7 @@ void McapWriter::write_summary_and_footer() {
   s.u64(8 + 8 + 4);
   s.u64(has_summary ? summary_start : 0);
   s.u64(has_summary ? summary_offset_start : 0);
-  const std::uint32_t summary_crc =
-      has_summary ? detail::crc32(summary.data(), summary.size()) : 0;
+  const std::uint32_t summary_crc = has_summary ? detail::crc32(summary.data(), summary.size()) : 0;
   s.u32(summary_crc);
   write_raw(summary, false);
   write_raw(detail::kMagic, sizeof(detail::kMagic), false);

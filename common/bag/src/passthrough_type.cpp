@@ -1,8 +1,8 @@
 #include "usv/bag/passthrough_type.hpp"
 
-#include <cstring>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstring>
 
 namespace usv::bag {
 
@@ -26,8 +26,7 @@ bool PassthroughType::serialize(void* data, SerializedPayload_t* payload) {
   std::memcpy(payload->data, sample->bytes.data(), n);
   payload->length = static_cast<std::uint32_t>(n);
   // The payload's encapsulation mirrors the first two header bytes (big-endian on the wire).
-  payload->encapsulation =
-      static_cast<std::uint16_t>((sample->bytes[0] << 8) | sample->bytes[1]);
+  payload->encapsulation = static_cast<std::uint16_t>((sample->bytes[0] << 8) | sample->bytes[1]);
   return true;
 }
 

@@ -13,25 +13,38 @@ McapError::McapError(Kind kind, std::string file, std::uint64_t offset, std::str
 
 const char* to_string(McapError::Kind kind) {
   switch (kind) {
-    case McapError::Kind::kIo: return "io";
-    case McapError::Kind::kTooShort: return "too_short";
-    case McapError::Kind::kBadMagic: return "bad_magic";
-    case McapError::Kind::kBadCrc: return "bad_crc";
-    case McapError::Kind::kLengthPastEnd: return "length_past_end";
-    case McapError::Kind::kUnknownCompression: return "unknown_compression";
-    case McapError::Kind::kUnexpectedOpcode: return "unexpected_opcode";
-    case McapError::Kind::kDecompression: return "decompression";
-    case McapError::Kind::kUnknownChannel: return "unknown_channel";
-    case McapError::Kind::kMalformed: return "malformed";
+    case McapError::Kind::kIo:
+      return "io";
+    case McapError::Kind::kTooShort:
+      return "too_short";
+    case McapError::Kind::kBadMagic:
+      return "bad_magic";
+    case McapError::Kind::kBadCrc:
+      return "bad_crc";
+    case McapError::Kind::kLengthPastEnd:
+      return "length_past_end";
+    case McapError::Kind::kUnknownCompression:
+      return "unknown_compression";
+    case McapError::Kind::kUnexpectedOpcode:
+      return "unexpected_opcode";
+    case McapError::Kind::kDecompression:
+      return "decompression";
+    case McapError::Kind::kUnknownChannel:
+      return "unknown_channel";
+    case McapError::Kind::kMalformed:
+      return "malformed";
   }
   return "unknown";
 }
 
 std::string_view to_string(Compression compression) {
   switch (compression) {
-    case Compression::kNone: return "";
-    case Compression::kLz4: return "lz4";
-    case Compression::kZstd: return "zstd";
+    case Compression::kNone:
+      return "";
+    case Compression::kLz4:
+      return "lz4";
+    case Compression::kZstd:
+      return "zstd";
   }
   return "";
 }

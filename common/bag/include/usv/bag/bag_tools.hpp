@@ -32,9 +32,9 @@ struct BagInfo {
   Timestamp duration = 0;  // end_time - start_time
   std::uint64_t chunk_count = 0;
   std::map<std::string, std::uint64_t> chunks_by_compression;  // "" = uncompressed
-  std::uint64_t compressed_bytes = 0;    // chunk records as stored
-  std::uint64_t uncompressed_bytes = 0;  // chunk records once decompressed
-  std::vector<ChannelInfo> channels;     // by channel id
+  std::uint64_t compressed_bytes = 0;                          // chunk records as stored
+  std::uint64_t uncompressed_bytes = 0;                        // chunk records once decompressed
+  std::vector<ChannelInfo> channels;                           // by channel id
 };
 
 // Summarises a file like `rosbag info`. Uses only the summary when it is present and carries our

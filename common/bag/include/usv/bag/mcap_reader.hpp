@@ -30,8 +30,8 @@ enum class ReadOrder {
 };
 
 struct MessageFilter {
-  std::set<std::string> topics;  // empty: every topic
-  Timestamp start_time = 0;      // inclusive
+  std::set<std::string> topics;        // empty: every topic
+  Timestamp start_time = 0;            // inclusive
   Timestamp end_time = ~Timestamp{0};  // inclusive
 };
 
@@ -43,7 +43,7 @@ struct ScanReport {
   // Bytes after the last complete record (a truncated record, or a zero-filled tail); 0 for a
   // complete file. Completed chunks before that point are all readable.
   std::uint64_t unreadable_bytes = 0;
-  std::string stop_reason;  // why the linear scan stopped early, empty otherwise
+  std::string stop_reason;             // why the linear scan stopped early, empty otherwise
   std::uint64_t data_crc_checked = 0;  // 1 when a non-zero data-section CRC was verified
 };
 

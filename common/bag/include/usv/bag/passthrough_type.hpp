@@ -1,11 +1,10 @@
 #pragma once
 
 #include <cstdint>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <fastdds/dds/topic/TopicDataType.hpp>
 
 namespace usv::bag {
 
@@ -27,7 +26,8 @@ class PassthroughType : public eprosima::fastdds::dds::TopicDataType {
  public:
   // `max_serialized_size` sizes the preallocated payloads; larger samples still pass, as the
   // default memory policy reallocates.
-  explicit PassthroughType(const std::string& type_name, std::uint32_t max_serialized_size = 64 * 1024);
+  explicit PassthroughType(const std::string& type_name,
+                           std::uint32_t max_serialized_size = 64 * 1024);
 
   // Copies `data` (a SerializedSample*) into the payload. Fails for fewer than 4 bytes (no
   // encapsulation header) or a payload too small.
