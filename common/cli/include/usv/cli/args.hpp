@@ -1,0 +1,73 @@
+#pragma once
+// A small declarative argument parser: declare options, parse, read typed values.
+//   ArgParser p("usv eval", "Runs a planner over episodes in process.");
+//   p.option("--episodes", "N", "how many episodes", "5");
+//   p.flag("--verbose", "print every step");
+//   p.parse(argc, argv);            // throws UsageError; handles --help
+//   int n = p.get_int("--episodes", 1);
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace usv::cli {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Thrown by parse() after printing help, so the caller can exit 0.
+struct HelpRequested {};
+
+class ArgParser {
+ public:
+  ArgParser(std::string program, std::string summary);
+
+  // An option with a value. `fallback` empty and required true: must be given.
+  void option(const std::string& name, const std::string& metavar, const std::string& help,
+              std::optional<std::string> fallback = std::nullopt, bool required = false);
+  // An option that may repeat (e.g. --topic a --topic b).
+  void multi_option(const std::string& name, const std::string& metavar, const std::string& help);
+  void flag(const std::string& name, const std::string& help);
+  void positional(const std::string& name, const std::string& help, bool required = true);
+  // Remaining positionals after the declared ones (e.g. topic names).
+  void rest(const std::string& name, const std::string& help);
+
+  void parse(int argc, const char* const* argv);  // argv[0] is not a program name here
+  void parse(const std::vector<std::string>& args);
+
+  bool has(const std::string& name) const;
+  bool flag_set(const std::string& name) const;
+  std::string get(const std::string& name) const;
+  std::optional<std::string> get_optional(const std::string& name) const;
+  std::vector<std::string> get_all(const std::string& name) const;
+  long long get_int(const std::string& name, long long min_value) const;
+  double get_double(const std::string& name) const;
+  const std::vector<std::string>& rest_values() const { return rest_; }
+
+  std::string help() const;
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  struct Spec {
+    std::string name, metavar, help;
+    std::optional<std::string> fallback;
+    bool required = false, is_flag = false, multi = false;
+  };
+  struct Positional {
+    std::string name, help;
+    bool required;
+  };
+  const Spec* find(const std::string& name) const;
+
+  std::string program_, summary_;
+  std::vector<Spec> specs_;
+  std::vector<Positional> positionals_;
+  std::optional<Positional> rest_spec_;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::vector<std::string> rest_;
+};
+
+}  // namespace usv::cli
