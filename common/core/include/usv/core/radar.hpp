@@ -1,0 +1,37 @@
+#pragma once
+// The 360-degree radar: every cell whose centre lies within the radius of the USV's
+// cell centre, as a square image centred on the USV.
+#include <cstdint>
+#include <vector>
+
+#include "usv/core/grid.hpp"
+
+namespace usv::core {
+
+struct RadarConfig {
+  double range_m = 153.0;  // the paper's experiments: 153 m, about 1.5 cells of 102 m
+  // Cells beyond the chart's edge read as obstacles: the edge ends the episode like
+  // land does, so a planner should see it coming.
+  bool off_chart_as_obstacle = true;
+};
+
+// Half the window's side in cells: floor(range / resolution).
+int radar_half_size(const RadarConfig& config, double resolution_m);
+
+// Window of (2h+1)^2 cells around the USV, laid out like an OccupancyGrid: index =
+// (dy + h) * side + (dx + h), dy growing north. kFree, kOccupied, or kUnknown for the
+// corners beyond the radius.
+struct RadarImage {
+  int half_size = 0;
+  std::vector<std::int8_t> cells;
+  int side() const { return 2 * half_size + 1; }
+  std::int8_t at(int dx, int dy) const {
+    return cells[static_cast<std::size_t>((dy + half_size) * side() + (dx + half_size))];
+  }
+};
+
+RadarImage radar_scan(const Grid& grid, Cell centre, const RadarConfig& config);
+// Same as radar_scan, into a reused image (no allocation once sized).
+void radar_scan_into(const Grid& grid, Cell centre, const RadarConfig& config, RadarImage& out);
+
+}  // namespace usv::core

@@ -1,0 +1,42 @@
+#include "usv/core/components.hpp"
+
+#include <algorithm>
+
+namespace usv::core {
+
+WaterComponents::WaterComponents(const Grid& grid, const MotionRules& rules)
+    : width_(grid.width()), height_(grid.height()),
+      label_(static_cast<std::size_t>(grid.width()) * grid.height(), -1) {
+  std::vector<int> stack;
+  for (int start = 0; start < static_cast<int>(label_.size()); ++start) {
+    if (label_[start] >= 0 || !grid.is_water(grid.cell_at(start))) continue;
+    const int id = static_cast<int>(members_.size());
+    members_.emplace_back();
+    label_[start] = id;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      members_.back().push_back(i);
+      const Cell c = grid.cell_at(i);
+      for (int a = 0; a < kActionCount; ++a) {
+        // Moves are symmetric under the corner rule, so reachability is an
+        // equivalence and one flood fill per component suffices.
+        if (!can_move(grid, c, static_cast<Action>(a), rules)) continue;
+        const int j = grid.index(apply(c, static_cast<Action>(a)));
+        if (label_[j] < 0) {
+          label_[j] = id;
+          stack.push_back(j);
+        }
+      }
+    }
+    std::sort(members_.back().begin(), members_.back().end());
+  }
+}
+
+int WaterComponents::id(Cell c) const {
+  if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return -1;
+  return label_[static_cast<std::size_t>(c.y) * width_ + c.x];
+}
+
+}  // namespace usv::core

@@ -1,0 +1,42 @@
+#include "usv/core/radar.hpp"
+
+#include <cmath>
+
+namespace usv::core {
+
+int radar_half_size(const RadarConfig& config, double resolution_m) {
+  // The small epsilon keeps a radius of exactly k cells from flooring to k - 1.
+  return static_cast<int>(std::floor(config.range_m / resolution_m + 1e-9));
+}
+
+void radar_scan_into(const Grid& grid, Cell centre, const RadarConfig& config, RadarImage& out) {
+  const int h = radar_half_size(config, grid.resolution());
+  const int side = 2 * h + 1;
+  out.half_size = h;
+  out.cells.resize(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
+  const double r_cells = config.range_m / grid.resolution();
+  const double r2 = r_cells * r_cells + 1e-9;
+  std::size_t i = 0;
+  for (int dy = -h; dy <= h; ++dy) {
+    for (int dx = -h; dx <= h; ++dx, ++i) {
+      if (dx * dx + dy * dy > r2) {
+        out.cells[i] = kUnknown;
+        continue;
+      }
+      const Cell c{centre.x + dx, centre.y + dy};
+      if (!grid.in_bounds(c)) {
+        out.cells[i] = config.off_chart_as_obstacle ? kOccupied : kUnknown;
+      } else {
+        out.cells[i] = grid.is_water(c) ? kFree : kOccupied;
+      }
+    }
+  }
+}
+
+RadarImage radar_scan(const Grid& grid, Cell centre, const RadarConfig& config) {
+  RadarImage image;
+  radar_scan_into(grid, centre, config, image);
+  return image;
+}
+
+}  // namespace usv::core
