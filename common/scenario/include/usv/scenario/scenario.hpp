@@ -1,0 +1,59 @@
+#pragma once
+// A scenario file says what episodes to run; the simulator node, `usv eval` and the
+// trainers read the same format, so the same file and seed give the same episodes
+// everywhere. Keys (all optional but `chart`):
+//
+//   chart: ../charts/zhoushan.yaml   # map_server YAML, relative to this file
+//   episodes: 5                      # how many episodes a run has
+//   seed: 1                          # seeds start/goal sampling (episode i: own stream)
+//   step_limit: 400                  # an episode times out after this many steps
+//   edge_policy: terminate           # terminate | mask (see core/episode.hpp)
+//   allow_corner_cutting: false
+//   radar: {range_m: 153, off_chart_as_obstacle: true}
+//   reward: {closer: 5, not_closer: -7, collision: -5, idle: -0.002, goal: 100,
+//            terminal_penalty: -5, goal_tolerance_cells: 0.1}
+//   start_goal:
+//     mode: random                   # random | fixed
+//     min_separation_m: 1500         # random: straight-line distance bounds
+//     max_separation_m: 0            # 0: no upper bound
+//     pairs:                         # fixed: cycled through by episode index
+//       - {start: [20, 10], goal: [150, 70]}
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "usv/config/config_node.hpp"
+#include "usv/core/episode.hpp"
+#include "usv/core/sampling.hpp"
+
+namespace usv::scenario {
+
+enum class StartGoalMode { kRandom, kFixed };
+
+struct StartGoalConfig {
+  StartGoalMode mode = StartGoalMode::kRandom;
+  core::SamplingConfig sampling;
+  std::vector<core::StartGoal> pairs;  // fixed mode
+};
+
+struct Scenario {
+  std::string file;                  // where it was read from ("" if built in code)
+  std::filesystem::path chart_path;  // resolved against the file's folder
+  core::EpisodeConfig episode;
+  StartGoalConfig start_goal;
+  int episodes = 5;
+  std::uint64_t seed = 1;
+};
+
+Scenario load_scenario(const std::filesystem::path& path);
+
+// The blocks, for files that embed them (trainer configs, node configs).
+core::EpisodeConfig read_episode_config(const config::ConfigNode& node);
+StartGoalConfig read_start_goal(const config::ConfigNode& node);
+// The keys read_episode_config() and read_start_goal() understand.
+std::vector<std::string> scenario_keys();
+Scenario read_scenario(const config::ConfigNode& node);
+
+}  // namespace usv::scenario

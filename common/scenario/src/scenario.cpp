@@ -1,0 +1,110 @@
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::scenario {
+
+namespace {
+
+core::Cell read_cell(const config::ConfigNode& node, const std::string& key) {
+  const auto v = node.required<std::vector<int>>(key);
+  if (v.size() != 2) node.fail(key, "expected a cell [x, y], got " + std::to_string(v.size()) + " numbers");
+  return {v[0], v[1]};
+}
+
+core::RadarConfig read_radar(const config::ConfigNode& node) {
+  node.allow_only({"range_m", "off_chart_as_obstacle"});
+  core::RadarConfig r;
+  r.range_m = node.optional<double>("range_m", r.range_m);
+  if (!(r.range_m >= 0.0)) node.fail("range_m", "must be a distance in metres >= 0, got " + std::to_string(r.range_m));
+  r.off_chart_as_obstacle = node.optional<bool>("off_chart_as_obstacle", r.off_chart_as_obstacle);
+  return r;
+}
+
+core::RewardConfig read_reward(const config::ConfigNode& node) {
+  node.allow_only({"closer", "not_closer", "collision", "idle", "goal", "terminal_penalty",
+                   "goal_tolerance_cells"});
+  core::RewardConfig r;
+  r.closer = node.optional<double>("closer", r.closer);
+  r.not_closer = node.optional<double>("not_closer", r.not_closer);
+  r.collision = node.optional<double>("collision", r.collision);
+  r.idle = node.optional<double>("idle", r.idle);
+  r.goal = node.optional<double>("goal", r.goal);
+  r.terminal_penalty = node.optional<double>("terminal_penalty", r.terminal_penalty);
+  r.goal_tolerance_cells = node.optional<double>("goal_tolerance_cells", r.goal_tolerance_cells);
+  if (r.goal_tolerance_cells < 0.0 || r.goal_tolerance_cells >= 1.0) {
+    node.fail("goal_tolerance_cells", "expected a number in [0, 1) (cells), got " +
+                                          std::to_string(r.goal_tolerance_cells));
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::string> scenario_keys() {
+  return {"chart", "episodes", "seed", "step_limit", "edge_policy", "allow_corner_cutting",
+          "radar", "reward", "start_goal"};
+}
+
+core::EpisodeConfig read_episode_config(const config::ConfigNode& node) {
+  core::EpisodeConfig e;
+  e.step_limit = node.optional<int>("step_limit", e.step_limit);
+  if (e.step_limit <= 0) node.fail("step_limit", "must be a positive number of steps, got " + std::to_string(e.step_limit));
+  const auto edge = node.optional<std::string>("edge_policy", "terminate");
+  if (edge == "terminate") e.edge_policy = core::EdgePolicy::kTerminate;
+  else if (edge == "mask") e.edge_policy = core::EdgePolicy::kMask;
+  else node.fail("edge_policy", "expected terminate or mask, got \"" + edge + "\"");
+  e.motion.allow_corner_cutting = node.optional<bool>("allow_corner_cutting", false);
+  if (auto radar = node.optional_child("radar")) e.radar = read_radar(*radar);
+  if (auto reward = node.optional_child("reward")) e.reward = read_reward(*reward);
+  return e;
+}
+
+StartGoalConfig read_start_goal(const config::ConfigNode& node) {
+  node.allow_only({"mode", "min_separation_m", "max_separation_m", "pairs", "max_attempts"});
+  StartGoalConfig sg;
+  const auto mode = node.optional<std::string>("mode", "random");
+  if (mode == "random") sg.mode = StartGoalMode::kRandom;
+  else if (mode == "fixed") sg.mode = StartGoalMode::kFixed;
+  else node.fail("mode", "expected random or fixed, got \"" + mode + "\"");
+  sg.sampling.min_separation_m = node.optional<double>("min_separation_m", sg.sampling.min_separation_m);
+  sg.sampling.max_separation_m = node.optional<double>("max_separation_m", sg.sampling.max_separation_m);
+  sg.sampling.max_attempts = node.optional<int>("max_attempts", sg.sampling.max_attempts);
+  if (sg.sampling.min_separation_m < 0) node.fail("min_separation_m", "must be >= 0 metres");
+  if (sg.sampling.max_separation_m < 0) node.fail("max_separation_m", "must be >= 0 metres (0: no bound)");
+  if (sg.sampling.max_separation_m > 0 && sg.sampling.max_separation_m < sg.sampling.min_separation_m) {
+    node.fail("max_separation_m", "must be 0 or at least min_separation_m");
+  }
+  if (sg.sampling.max_attempts <= 0) node.fail("max_attempts", "must be positive");
+  if (sg.mode == StartGoalMode::kFixed) {
+    for (const auto& pair : node.elements("pairs")) {
+      pair.allow_only({"start", "goal"});
+      sg.pairs.push_back({read_cell(pair, "start"), read_cell(pair, "goal")});
+    }
+    if (sg.pairs.empty()) node.fail("pairs", "fixed mode needs at least one {start, goal} pair");
+  } else if (node.has("pairs")) {
+    node.fail("pairs", "pairs are only used with mode: fixed");
+  }
+  return sg;
+}
+
+Scenario read_scenario(const config::ConfigNode& node) {
+  Scenario s;
+  s.file = node.file();
+  s.chart_path = node.resolve_path(node.required<std::string>("chart"));
+  s.episodes = node.optional<int>("episodes", s.episodes);
+  if (s.episodes <= 0) node.fail("episodes", "must be a positive number, got " + std::to_string(s.episodes));
+  const auto seed = node.optional<long long>("seed", 1);
+  if (seed < 0) node.fail("seed", "must be a non-negative integer, got " + std::to_string(seed));
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.episode = read_episode_config(node);
+  if (auto sg = node.optional_child("start_goal")) s.start_goal = read_start_goal(*sg);
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  const auto node = config::ConfigNode::load_file(path);
+  if (!node.is_map()) node.fail("", "a scenario must be a mapping with at least a chart key");
+  node.allow_only(scenario_keys());
+  return read_scenario(node);
+}
+
+}  // namespace usv::scenario
