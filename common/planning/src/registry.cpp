@@ -1,0 +1,93 @@
+#include "usv/planning/registry.hpp"
+
+#include <mutex>
+
+#include "usv/planning/greedy_planner.hpp"
+#include "usv/planning/route_planners.hpp"
+
+namespace usv::planning {
+
+void PlannerRegistry::add(const std::string& type, std::string description,
+                          PlannerFactory factory) {
+  entries_[type] = Entry{std::move(description), std::move(factory)};
+}
+
+std::vector<std::string> PlannerRegistry::types() const {
+  std::vector<std::string> out;
+  for (const auto& [type, entry] : entries_) out.push_back(type);
+  return out;
+}
+
+const std::string& PlannerRegistry::description(const std::string& type) const {
+  return entries_.at(type).description;
+}
+
+std::unique_ptr<Planner> PlannerRegistry::create(const std::string& type,
+                                                 const config::ConfigNode& params) const {
+  const auto it = entries_.find(type);
+  if (it == entries_.end()) {
+    std::string known;
+    for (const auto& t : types()) known += (known.empty() ? "" : ", ") + t;
+    throw UnknownPlannerError("unknown planner type \"" + type + "\" (known types: " + known + ")");
+  }
+  return it->second.factory(params);
+}
+
+void register_builtin_planners(PlannerRegistry& registry) {
+  registry.add("astar", "A* on the known chart (octile heuristic), then follows the route",
+               [](const config::ConfigNode& p) {
+                 p.allow_only({"plugin"});
+                 return std::make_unique<RoutePlanner>("astar", 1.0);
+               });
+  registry.add("dijkstra", "Dijkstra on the known chart, then follows the route",
+               [](const config::ConfigNode& p) {
+                 p.allow_only({"plugin"});
+                 return std::make_unique<RoutePlanner>("dijkstra", 0.0);
+               });
+  registry.add("greedy", "reactive: the radar-free move closest to the goal, avoiding revisits",
+               [](const config::ConfigNode& p) {
+                 p.allow_only({"plugin"});
+                 return std::make_unique<GreedyPlanner>();
+               });
+}
+
+namespace {
+std::vector<std::function<void(PlannerRegistry&)>>& hooks() {
+  static std::vector<std::function<void(PlannerRegistry&)>> h;
+  return h;
+}
+}  // namespace
+
+void add_planner_registration(std::function<void(PlannerRegistry&)> hook) {
+  hooks().push_back(std::move(hook));
+}
+
+const PlannerRegistry& builtin_registry() {
+  static const PlannerRegistry registry = [] {
+    PlannerRegistry r;
+    register_builtin_planners(r);
+    for (const auto& hook : hooks()) hook(r);
+    return r;
+  }();
+  return registry;
+}
+
+std::unique_ptr<Planner> make_planner(const std::optional<std::string>& config_file,
+                                      const std::optional<std::string>& type_override) {
+  config::ConfigNode params = config_file
+                                  ? config::ConfigNode::load_file(*config_file)
+                                  : config::ConfigNode(YAML::Node(YAML::NodeType::Map), "", "");
+  if (config_file && !params.is_map()) params.fail("", "a planner config must be a mapping with a plugin key");
+  std::string type;
+  if (type_override) type = *type_override;
+  else if (config_file) type = params.required<std::string>("plugin");
+  else throw UnknownPlannerError("no planner given: pass a planner type or a planner config file");
+  try {
+    return builtin_registry().create(type, params);
+  } catch (const UnknownPlannerError& e) {
+    if (config_file && !type_override) params.fail("plugin", e.what());
+    throw;
+  }
+}
+
+}  // namespace usv::planning
