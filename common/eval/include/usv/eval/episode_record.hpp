@@ -1,0 +1,70 @@
+#pragma once
+// One finished episode and a run's summary, in the one JSON layout that `usv eval`
+// and the logger node both write, so their files compare cell for cell:
+//
+// {"chart": "zhoushan", "planner": "astar", "seed": 1,
+//  "episodes": [{"index": 0, "start": [x, y], "goal": [x, y], "outcome": "goal",
+//                "steps": 57, "path_length_m": 6124.3, "optimal_length_m": 6124.3,
+//                "return": 212.9, "path": [[x, y], ...]}, ...],
+//  "summary": {"episodes": 5, "success_rate": 1.0, "mean_path_length_ratio": 1.0,
+//              "collisions": 0, "out_of_bounds": 0, "timeouts": 0, "mean_return": ...}}
+//
+// mean_path_length_ratio is over successful episodes: path_length_m / optimal_length_m.
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "usv/core/grid.hpp"
+#include "usv/core/reward.hpp"
+
+namespace usv::eval {
+
+struct EpisodeRecord {
+  int index = 0;
+  core::Cell start;
+  core::Cell goal;
+  core::Outcome outcome = core::Outcome::kRunning;
+  int steps = 0;
+  double path_length_m = 0.0;
+  double optimal_length_m = 0.0;  // A* on the known chart; 0 if unreachable
+  double episode_return = 0.0;
+  std::vector<core::Cell> path;
+};
+
+struct Summary {
+  int episodes = 0;
+  double success_rate = 0.0;
+  double mean_path_length_ratio = 0.0;
+  int goals = 0;
+  int collisions = 0;
+  int out_of_bounds = 0;
+  int timeouts = 0;
+  double mean_return = 0.0;
+  double mean_steps = 0.0;
+};
+
+struct EvalReport {
+  std::string chart;
+  std::string planner;
+  std::uint64_t seed = 0;
+  std::vector<EpisodeRecord> episodes;
+};
+
+Summary summarise(const std::vector<EpisodeRecord>& episodes);
+
+nlohmann::json to_json(const EpisodeRecord& record);
+nlohmann::json to_json(const EvalReport& report);  // includes the summary
+EpisodeRecord episode_from_json(const nlohmann::json& j);
+// Writes atomically (temp file, then rename): a reader never sees half a file.
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& j);
+
+// A plain-text table, one row per episode, and a summary line.
+std::string format_table_header();
+std::string format_table_row(const EpisodeRecord& record);
+std::string format_summary(const Summary& summary);
+
+core::Outcome outcome_from_name(const std::string& name);
+
+}  // namespace usv::eval

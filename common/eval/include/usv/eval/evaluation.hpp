@@ -1,0 +1,32 @@
+#pragma once
+// Runs a planner over a scenario's episodes in this process: the same core and the
+// same per-episode seeds as the simulator node, so the two agree cell for cell.
+#include <functional>
+#include <memory>
+
+#include "usv/core/grid.hpp"
+#include "usv/eval/episode_record.hpp"
+#include "usv/planning/planner.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::eval {
+
+// The A* length of the shortest water path, 0 when there is none.
+double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, core::Cell start,
+                        core::Cell goal);
+
+// Runs one episode to its end. The planner has had set_environment() already.
+EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
+                          int index);
+
+struct EvaluationOptions {
+  int episodes = 5;
+  std::uint64_t seed = 1;
+  std::function<void(const EpisodeRecord&)> on_episode;  // called after each episode
+};
+
+EvalReport run_evaluation(std::shared_ptr<const core::Grid> chart, const std::string& chart_name,
+                          const scenario::Scenario& scenario, planning::Planner& planner,
+                          const EvaluationOptions& options);
+
+}  // namespace usv::eval
