@@ -1,0 +1,28 @@
+#pragma once
+// A node's log: each line goes to stderr and, as rcl_interfaces/Log, to /rosout,
+// where the logger node (or any ROS 2 tool) collects it.
+#include <string>
+
+#include "rcl_interfaces/msg/LogPubSubTypes.h"
+#include "usv/dds/node.hpp"
+
+namespace usv::dds {
+
+enum class LogLevel : std::uint8_t { kDebug = 10, kInfo = 20, kWarn = 30, kError = 40, kFatal = 50 };
+const char* level_name(LogLevel level);
+
+class RosoutLogger {
+ public:
+  explicit RosoutLogger(DdsNode& node);
+  void log(LogLevel level, const std::string& message, const char* file = "",
+           const char* function = "", unsigned line = 0);
+  void info(const std::string& m) { log(LogLevel::kInfo, m); }
+  void warn(const std::string& m) { log(LogLevel::kWarn, m); }
+  void error(const std::string& m) { log(LogLevel::kError, m); }
+
+ private:
+  std::string name_;
+  Writer<rcl_interfaces::msg::LogPubSubType> writer_;
+};
+
+}  // namespace usv::dds

@@ -1,0 +1,41 @@
+#include "usv/dds/rosout.hpp"
+
+#include <cstdio>
+
+#include "usv/dds/qos.hpp"
+#include "usv/dds/ros_time.hpp"
+
+namespace usv::dds {
+
+const char* level_name(LogLevel level) {
+  switch (level) {
+    case LogLevel::kDebug: return "DEBUG";
+    case LogLevel::kInfo: return "INFO";
+    case LogLevel::kWarn: return "WARN";
+    case LogLevel::kError: return "ERROR";
+    case LogLevel::kFatal: return "FATAL";
+  }
+  return "?";
+}
+
+RosoutLogger::RosoutLogger(DdsNode& node)
+    : name_(node.name()),
+      writer_(node.make_writer<rcl_interfaces::msg::LogPubSubType>(topics::kRosout,
+                                                                   profiles::kRosoutWriter)) {}
+
+void RosoutLogger::log(LogLevel level, const std::string& message, const char* file,
+                       const char* function, unsigned line) {
+  std::fprintf(stderr, "[%s] [%s]: %s\n", level_name(level), name_.c_str(), message.c_str());
+  std::fflush(stderr);
+  rcl_interfaces::msg::Log msg;
+  msg.stamp(now_msg());
+  msg.level(static_cast<std::uint8_t>(level));
+  msg.name(name_);
+  msg.msg(message);
+  msg.file(file);
+  msg.function(function);
+  msg.line(line);
+  writer_.write(msg);
+}
+
+}  // namespace usv::dds
