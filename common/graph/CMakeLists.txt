@@ -1,0 +1,11 @@
+# usv_graph: the four nodes of the DDS graph as application objects (chart,
+# radar simulator, planner, logger): each wires a core/planning object to its
+# topics. The mains in nodes/ only parse arguments and run one of these.
+add_library(usv_graph STATIC
+  src/chart_app.cpp
+  src/simulator_app.cpp
+  src/planner_app.cpp
+  src/logger_app.cpp
+  src/episode_assembler.cpp)
+target_include_directories(usv_graph PUBLIC include)
+target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io)

@@ -1,0 +1,34 @@
+#pragma once
+// The radar simulator node. It owns time: for each step k of each episode it
+// publishes /usv/state and /usv/radar for step k, waits for the /usv/cmd that
+// answers step k, applies it through core::Episode, and publishes /usv/episode.
+#include <chrono>
+#include <string>
+
+#include "usv/dds/node.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::graph {
+
+struct SimulatorAppConfig {
+  scenario::Scenario scenario;
+  int episodes = 0;     // 0: the scenario's
+  long long seed = -1;  // -1: the scenario's
+  int domain_id = 0;
+  bool wait_for_logger = false;  // hold the first step until /usv/episode has a reader
+  std::chrono::milliseconds step_timeout{10000};  // a planner silent this long is an error
+};
+
+class SimulatorApp {
+ public:
+  explicit SimulatorApp(const SimulatorAppConfig& config);
+  // 0 when every episode ran; 1 on a timeout or a bad chart.
+  int run();
+  void stop() { node_.stop(); }
+
+ private:
+  SimulatorAppConfig config_;
+  dds::DdsNode node_;
+};
+
+}  // namespace usv::graph

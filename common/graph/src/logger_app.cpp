@@ -1,0 +1,136 @@
+#include "usv/graph/logger_app.hpp"
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
+#include "rcl_interfaces/msg/LogPubSubTypes.h"
+#include "usv/chart_io/chart_render.hpp"
+#include "usv/dds/conversions.hpp"
+#include "usv/dds/qos.hpp"
+#include "usv/dds/rosout.hpp"
+#include "usv/eval/evaluation.hpp"
+#include "usv/graph/episode_assembler.hpp"
+#include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
+
+namespace usv::graph {
+
+using namespace std::chrono_literals;
+
+namespace {
+std::string format_stamp(const builtin_interfaces::msg::Time& t) {
+  std::time_t secs = t.sec();
+  std::tm tm{};
+  gmtime_r(&secs, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[96];
+  std::snprintf(out, sizeof out, "%s.%03uZ", buf, t.nanosec() / 1000000u);
+  return out;
+}
+
+std::string csv_path(const std::vector<core::Cell>& cells) {
+  std::string s;
+  for (const auto& c : cells) s += (s.empty() ? "" : ";") + std::to_string(c.x) + ":" + std::to_string(c.y);
+  return s;
+}
+}  // namespace
+
+LoggerApp::LoggerApp(const LoggerAppConfig& config) : config_(config), node_("logger", config.domain_id) {
+  std::error_code ec;
+  std::filesystem::create_directories(config_.out_dir, ec);
+  if (ec || !std::filesystem::is_directory(config_.out_dir)) {
+    throw std::runtime_error("--out " + config_.out_dir + ": cannot create the output folder (" + ec.message() + ")");
+  }
+}
+
+int LoggerApp::run() {
+  const std::filesystem::path out(config_.out_dir);
+  std::ofstream log_file(out / "log.txt", std::ios::trunc);
+  std::ofstream csv(out / "episodes.csv", std::ios::trunc);
+  if (!log_file || !csv) throw std::runtime_error(config_.out_dir + ": cannot write log.txt / episodes.csv");
+  csv << "episode,start_x,start_y,goal_x,goal_y,outcome,steps,path_length_m,optimal_length_m,return,path\n";
+  csv.flush();
+
+  auto rosout_reader = node_.make_reader<rcl_interfaces::msg::LogPubSubType>(dds::topics::kRosout,
+                                                                           dds::profiles::kRosoutReader);
+  auto event_reader = node_.make_reader<usv_msgs::msg::EpisodeEventPubSubType>(
+      dds::topics::kEpisode, dds::profiles::kEventsReader);
+  auto chart_reader = node_.make_reader<nav_msgs::msg::OccupancyGridPubSubType>(
+      dds::topics::kChart, dds::profiles::kLatchedReader);
+  dds::RosoutLogger log(node_);
+  log.info("logging to " + config_.out_dir);
+
+  std::shared_ptr<const core::Grid> grid;
+  const core::MotionRules rules = config_.rules;
+  EpisodeAssembler assembler;
+  eval::EvalReport report;
+  report.planner = "dds";
+  bool last_seen = false;
+  bool header_printed = false;
+  rcl_interfaces::msg::Log line;
+  usv_msgs::msg::EpisodeEvent ev;
+  nav_msgs::msg::OccupancyGrid chart_msg;
+
+  auto write_outputs = [&] {
+    eval::write_json_file(out / "episodes.json", eval::to_json(report));
+    if (grid) {
+      std::vector<chart_io::DrawnPath> paths;
+      for (const auto& e : report.episodes) {
+        paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
+      }
+      chart_io::render_chart_png(*grid, paths, out / "paths.png",
+                                 {6, report.chart + ": " + std::to_string(report.episodes.size()) + " episodes"});
+    }
+  };
+
+  // Drain everything received, even after a stop request, so nothing is lost.
+  auto drain = [&] {
+    while (chart_reader.take(chart_msg)) {
+      grid = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+      report.chart = "chart " + std::to_string(grid->width()) + "x" + std::to_string(grid->height());
+    }
+    while (rosout_reader.take(line)) {
+      log_file << format_stamp(line.stamp()) << " [" << dds::level_name(static_cast<dds::LogLevel>(line.level()))
+               << "] [" << line.name() << "]: " << line.msg() << "\n";
+      log_file.flush();
+    }
+    while (event_reader.take(ev)) {
+      last_seen = last_seen || ev.last_episode();
+      auto done = assembler.add(ev);
+      if (!done) continue;
+      if (grid) done->optimal_length_m = eval::optimal_length_m(*grid, rules, done->start, done->goal);
+      report.episodes.push_back(*done);
+      const auto& r = report.episodes.back();
+      csv << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y << ","
+          << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m << ","
+          << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path) << "\n";
+      csv.flush();
+      if (!header_printed) {
+        std::cout << eval::format_table_header() << "\n";
+        header_printed = true;
+      }
+      std::cout << eval::format_table_row(r) << std::endl;
+      write_outputs();
+    }
+  };
+
+  while (!node_.stopping()) {
+    node_.wait({&rosout_reader.data_condition(), &event_reader.data_condition(),
+                &chart_reader.data_condition()},
+               500ms);
+    drain();
+    if (last_seen && config_.exit_after_last_episode) break;
+  }
+  drain();
+  write_outputs();
+  if (!report.episodes.empty()) std::cout << eval::format_summary(eval::summarise(report.episodes)) << std::endl;
+  if (assembler.gaps() > 0) {
+    std::cerr << "[WARN] [logger]: " << assembler.gaps() << " gaps in the lockstep step numbers\n";
+  }
+  return 0;
+}
+
+}  // namespace usv::graph

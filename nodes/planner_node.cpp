@@ -1,0 +1,25 @@
+// usv_planner_node: answers each step with a move from the configured planner.
+#include "usv/cli/guarded_main.hpp"
+#include "usv/dds/domain.hpp"
+#include "usv/dds/shutdown.hpp"
+#include "usv/graph/planner_app.hpp"
+#include "usv/planning/registry.hpp"
+
+int main(int argc, char** argv) {
+  usv::dds::block_shutdown_signals();
+  return usv::cli::guarded_main("usv_planner_node", [&] {
+    usv::cli::ArgParser args("usv_planner_node", "Plans moves for the USV; the planner is chosen by configuration.");
+    args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus its parameters");
+    args.option("--planner", "TYPE", "planner type, overriding the config's plugin");
+    args.option("--scenario", "FILE.yaml", "the simulator's scenario, for its rules (corner cutting, radar)");
+    args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+    args.parse(argc - 1, argv + 1);
+    usv::graph::PlannerAppConfig config;
+    if (auto s = args.get_optional("--scenario")) config.episode = usv::scenario::load_scenario(*s).episode;
+    config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
+    auto planner = usv::planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
+    usv::graph::PlannerApp app(config, std::move(planner));
+    usv::dds::on_shutdown([&app] { app.stop(); });
+    return app.run();
+  });
+}

@@ -1,0 +1,30 @@
+// usv_radar_sim_node: runs a scenario's episodes in lockstep over DDS.
+#include "usv/cli/guarded_main.hpp"
+#include "usv/dds/domain.hpp"
+#include "usv/dds/shutdown.hpp"
+#include "usv/graph/simulator_app.hpp"
+
+int main(int argc, char** argv) {
+  usv::dds::block_shutdown_signals();
+  return usv::cli::guarded_main("usv_radar_sim_node", [&] {
+    usv::cli::ArgParser args("usv_radar_sim_node",
+                             "Runs episodes in lockstep: state and radar for step k, then the command answering k.");
+    args.option("--scenario", "FILE.yaml", "scenario (episode rules, rewards, start/goal)", std::nullopt, true);
+    args.option("--episodes", "N", "episodes to run (default: the scenario's)");
+    args.option("--seed", "S", "seed (default: the scenario's)");
+    args.flag("--wait-for-logger", "hold the first step until /usv/episode has a reader");
+    args.option("--step-timeout-ms", "MS", "fail if no command answers a step within this", "10000");
+    args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+    args.parse(argc - 1, argv + 1);
+    usv::graph::SimulatorAppConfig config;
+    config.scenario = usv::scenario::load_scenario(args.get("--scenario"));
+    if (args.has("--episodes")) config.episodes = static_cast<int>(args.get_int("--episodes", 1));
+    if (args.has("--seed")) config.seed = args.get_int("--seed", 0);
+    config.wait_for_logger = args.flag_set("--wait-for-logger");
+    config.step_timeout = std::chrono::milliseconds(args.get_int("--step-timeout-ms", 1));
+    config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
+    usv::graph::SimulatorApp app(config);
+    usv::dds::on_shutdown([&app] { app.stop(); });
+    return app.run();
+  });
+}
