@@ -1,0 +1,58 @@
+#pragma once
+// A launch file lists the nodes of a graph, each a separate process:
+//
+//   arguments:                       # overridable on the command line: name:=value
+//     planner: {default: "$(share)/config/planners/astar.yaml", description: "..."}
+//   nodes:
+//     - name: chart                  # prefixes the node's output
+//       executable: usv_chart_node   # looked up next to `usv`, then on PATH
+//       args: [--chart, "$(share)/config/charts/zhoushan.yaml"]
+//       required: false              # true (default): the graph stops when it exits
+//
+// Substitutions in `executable` and `args`: $(dir) the launch file's folder,
+// $(share) the project's source folder, $(bin) the folder of the `usv` binary,
+// $(out) the run's output folder, $(domain) the DDS domain id, $(arg NAME) a
+// declared argument, $(env NAME) an environment variable.
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace usv::launch {
+
+class LaunchError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeSpec {
+  std::string name;
+  std::string executable;  // resolved to a path by resolve_executables()
+  std::vector<std::string> args;
+  bool required = true;
+};
+
+struct SubstitutionContext {
+  std::string share_dir;
+  std::string bin_dir;
+  std::string out_dir;
+  int domain_id = 0;
+  std::map<std::string, std::string> argument_overrides;  // from name:=value
+};
+
+struct LaunchDescription {
+  std::string file;
+  std::vector<NodeSpec> nodes;
+  std::map<std::string, std::string> arguments;  // final values
+};
+
+// Throws config::ConfigError for a malformed file, LaunchError for an unknown
+// substitution or argument.
+LaunchDescription load_launch_file(const std::filesystem::path& path, const SubstitutionContext& ctx);
+
+// Replaces each node's executable with a path that exists and is executable;
+// throws LaunchError naming the node and the executable otherwise.
+void resolve_executables(LaunchDescription& description, const std::string& bin_dir);
+
+}  // namespace usv::launch

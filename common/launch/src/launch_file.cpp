@@ -1,0 +1,140 @@
+#include "usv/launch/launch_file.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <set>
+
+#include "usv/config/config_node.hpp"
+
+namespace usv::launch {
+
+namespace {
+
+std::string substitute(const std::string& text, const std::string& where,
+                       const std::map<std::string, std::string>& simple,
+                       const std::map<std::string, std::string>& arguments) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto open = text.find("$(", i);
+    if (open == std::string::npos) {
+      out += text.substr(i);
+      break;
+    }
+    out += text.substr(i, open - i);
+    const auto close = text.find(')', open);
+    if (close == std::string::npos) throw LaunchError(where + ": unclosed $( in \"" + text + "\"");
+    const std::string expr = text.substr(open + 2, close - open - 2);
+    const auto space = expr.find(' ');
+    const std::string head = expr.substr(0, space);
+    const std::string arg = space == std::string::npos ? "" : expr.substr(space + 1);
+    if (head == "arg") {
+      const auto it = arguments.find(arg);
+      if (it == arguments.end()) throw LaunchError(where + ": $(arg " + arg + ") is not a declared argument");
+      out += it->second;
+    } else if (head == "env") {
+      const char* v = std::getenv(arg.c_str());
+      if (!v) throw LaunchError(where + ": $(env " + arg + "): environment variable not set");
+      out += v;
+    } else if (auto it = simple.find(head); it != simple.end() && arg.empty()) {
+      out += it->second;
+    } else {
+      throw LaunchError(where + ": unknown substitution $(" + expr +
+                        ") (known: dir, share, bin, out, domain, arg NAME, env NAME)");
+    }
+    i = close + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+LaunchDescription load_launch_file(const std::filesystem::path& path, const SubstitutionContext& ctx) {
+  const auto doc = config::ConfigNode::load_file(path);
+  if (!doc.is_map()) doc.fail("", "a launch file must be a mapping with a nodes list");
+  doc.allow_only({"arguments", "nodes"});
+  LaunchDescription d;
+  d.file = path.string();
+  const std::map<std::string, std::string> simple = {
+      {"dir", std::filesystem::absolute(path).parent_path().string()},
+      {"share", ctx.share_dir},
+      {"bin", ctx.bin_dir},
+      {"out", ctx.out_dir},
+      {"domain", std::to_string(ctx.domain_id)}};
+
+  std::set<std::string> declared;
+  if (auto args = doc.optional_child("arguments")) {
+    for (const auto& name : args->keys()) {
+      const auto spec = args->child(name);
+      spec.allow_only({"default", "description"});
+      declared.insert(name);
+      const auto it = ctx.argument_overrides.find(name);
+      const std::string raw = it != ctx.argument_overrides.end() ? it->second
+                                                                 : spec.required<std::string>("default");
+      d.arguments[name] = substitute(raw, d.file + ": arguments." + name, simple, {});
+    }
+  }
+  for (const auto& [name, value] : ctx.argument_overrides) {
+    if (!declared.count(name)) {
+      std::string known;
+      for (const auto& k : declared) known += (known.empty() ? "" : ", ") + k;
+      throw LaunchError(d.file + ": " + name + ":=" + value + ": no such argument (declared: " +
+                        (known.empty() ? "none" : known) + ")");
+    }
+  }
+
+  std::set<std::string> names;
+  for (const auto& n : doc.elements("nodes")) {
+    n.allow_only({"name", "executable", "args", "required"});
+    NodeSpec spec;
+    spec.name = n.required<std::string>("name");
+    if (spec.name.empty()) n.fail("name", "must not be empty");
+    if (!names.insert(spec.name).second) n.fail("name", "two nodes are named \"" + spec.name + "\"");
+    const std::string where = d.file + ": " + n.key_path("");
+    spec.executable = substitute(n.required<std::string>("executable"), where + ".executable", simple, d.arguments);
+    for (const auto& a : n.optional<std::vector<std::string>>("args", {})) {
+      spec.args.push_back(substitute(a, where + ".args", simple, d.arguments));
+    }
+    spec.required = n.optional<bool>("required", true);
+    d.nodes.push_back(std::move(spec));
+  }
+  if (d.nodes.empty()) doc.fail("nodes", "a launch file needs at least one node");
+  return d;
+}
+
+void resolve_executables(LaunchDescription& description, const std::string& bin_dir) {
+  for (auto& node : description.nodes) {
+    std::vector<std::string> candidates;
+    if (node.executable.find('/') != std::string::npos) {
+      candidates.push_back(node.executable);
+    } else {
+      candidates.push_back(bin_dir + "/" + node.executable);
+      if (const char* path = std::getenv("PATH")) {
+        std::string p(path);
+        std::size_t start = 0;
+        while (start <= p.size()) {
+          const auto end = p.find(':', start);
+          const auto dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
+          if (!dir.empty()) candidates.push_back(dir + "/" + node.executable);
+          if (end == std::string::npos) break;
+          start = end + 1;
+        }
+      }
+    }
+    bool found = false;
+    for (const auto& c : candidates) {
+      if (std::filesystem::is_regular_file(c) && access(c.c_str(), X_OK) == 0) {
+        node.executable = c;
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      throw LaunchError(description.file + ": node " + node.name + ": executable \"" + node.executable +
+                        "\" not found (looked in " + bin_dir + " and PATH)");
+    }
+  }
+}
+
+}  // namespace usv::launch

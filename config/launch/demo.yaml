@@ -1,0 +1,35 @@
+# The demo graph: chart, radar simulator, planner and logger as four processes on
+# the paper's Zhoushan chart. Swap the planner without rebuilding:
+#   usv launch config/launch/demo.yaml planner:=$PWD/config/planners/astar.yaml
+arguments:
+  scenario:
+    default: "$(share)/config/scenarios/zhoushan_random.yaml"
+    description: scenario the simulator runs (chart, rules, start/goal choice)
+  chart:
+    default: "$(share)/config/charts/zhoushan.yaml"
+    description: chart the chart node publishes
+  planner:
+    default: "$(share)/config/planners/astar.yaml"
+    description: planner config (plugin + parameters)
+  episodes:
+    default: "5"
+    description: number of episodes
+  seed:
+    default: "1"
+    description: seed of the start/goal sampling
+nodes:
+  - name: chart
+    executable: usv_chart_node
+    args: [--chart, "$(arg chart)"]
+    required: false
+  - name: logger
+    executable: usv_logger_node
+    args: [--out, "$(out)", --scenario, "$(arg scenario)"]
+    required: false
+  - name: planner
+    executable: usv_planner_node
+    args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)"]
+    required: false
+  - name: simulator
+    executable: usv_radar_sim_node
+    args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger]

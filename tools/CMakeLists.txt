@@ -1,0 +1,6 @@
+# The `usv` command: one file per verb under tools/usv/.
+add_executable(usv
+  usv/main.cpp
+  usv/cmd_eval.cpp
+  usv/cmd_launch.cpp)
+target_link_libraries(usv PRIVATE usv_cli usv_eval usv_chart_io usv_planning usv_scenario usv_launch)

@@ -1,0 +1,67 @@
+// usv eval: runs a planner over a scenario's episodes in this process and writes
+// the episodes and a summary as JSON (layout: common/eval/episode_record.hpp).
+#include <iostream>
+
+#include "commands.hpp"
+#include "usv/chart_io/chart_loader.hpp"
+#include "usv/chart_io/chart_render.hpp"
+#include "usv/cli/args.hpp"
+#include "usv/cli/progress.hpp"
+#include "usv/eval/evaluation.hpp"
+#include "usv/planning/registry.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::tools {
+
+int run_eval(const Args& argv) {
+  cli::ArgParser args("usv eval", "Runs a planner over episodes in process and writes the results as JSON.");
+  args.option("--scenario", "FILE.yaml", "scenario: chart, rules, start/goal choice",
+              std::string(USV_SOURCE_DIR) + "/config/scenarios/zhoushan_random.yaml");
+  args.option("--chart", "FILE.yaml", "chart, replacing the scenario's");
+  args.option("--planner", "TYPE", "planner type (astar, dijkstra, greedy, ...)");
+  args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus parameters");
+  args.option("--episodes", "N", "episodes (default: the scenario's)");
+  args.option("--seed", "S", "seed (default: the scenario's)");
+  args.option("--json", "OUT.json", "where to write the episodes and summary");
+  args.option("--png", "OUT.png", "also draw the chart with every path");
+  args.flag("--quiet", "no table on stdout");
+  args.parse(argv);
+  if (!args.has("--planner") && !args.has("--planner-config")) args.fail("give --planner TYPE or --planner-config FILE");
+
+  auto scenario = scenario::load_scenario(args.get("--scenario"));
+  if (auto chart = args.get_optional("--chart")) scenario.chart_path = *chart;
+  const auto chart = chart_io::load_chart(scenario.chart_path);
+  auto planner = planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
+
+  eval::EvaluationOptions options;
+  options.episodes = args.has("--episodes") ? static_cast<int>(args.get_int("--episodes", 1)) : scenario.episodes;
+  options.seed = args.has("--seed") ? static_cast<std::uint64_t>(args.get_int("--seed", 0)) : scenario.seed;
+  const bool quiet = args.flag_set("--quiet");
+  cli::ProgressBar progress(options.episodes, "episodes");
+  int done = 0;
+  if (!quiet) std::cout << eval::format_table_header() << "\n";
+  options.on_episode = [&](const eval::EpisodeRecord& r) {
+    if (!quiet) std::cout << eval::format_table_row(r) << std::endl;
+    if (quiet) progress.update(++done);
+  };
+  const auto grid = std::make_shared<const core::Grid>(chart.grid);
+  auto report = eval::run_evaluation(grid, chart.name, scenario, *planner, options);
+  if (quiet) progress.finish();
+  const auto summary = eval::summarise(report.episodes);
+  std::cout << eval::format_summary(summary) << "\n";
+  if (auto out = args.get_optional("--json")) {
+    eval::write_json_file(*out, eval::to_json(report));
+    std::cout << "wrote " << *out << "\n";
+  }
+  if (auto png = args.get_optional("--png")) {
+    std::vector<chart_io::DrawnPath> paths;
+    for (const auto& e : report.episodes) {
+      paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
+    }
+    chart_io::render_chart_png(chart.grid, paths, *png, {6, chart.name + " - " + report.planner});
+    std::cout << "wrote " << *png << "\n";
+  }
+  return 0;
+}
+
+}  // namespace usv::tools

@@ -1,0 +1,14 @@
+#pragma once
+// The verbs of the `usv` command. Each takes the arguments after the verb and
+// returns the process exit status; errors are thrown and reported by main.
+#include <string>
+#include <vector>
+
+namespace usv::tools {
+
+using Args = std::vector<std::string>;
+
+int run_launch(const Args& args);
+int run_eval(const Args& args);
+
+}  // namespace usv::tools

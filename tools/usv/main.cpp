@@ -1,0 +1,45 @@
+// usv: the project's command line, in the ROS 2 manner (`usv launch`, `usv eval`, ...).
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "usv/cli/guarded_main.hpp"
+
+namespace {
+
+struct Verb {
+  std::function<int(const usv::tools::Args&)> run;
+  const char* summary;
+};
+
+const std::map<std::string, Verb>& verbs() {
+  static const std::map<std::string, Verb> table = {
+      {"launch", {usv::tools::run_launch, "start a graph of nodes from a launch file"}},
+      {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
+  };
+  return table;
+}
+
+void print_usage() {
+  std::cout << "usage: usv VERB [options]   (usv VERB --help for each)\n\nverbs:\n";
+  for (const auto& [name, verb] : verbs()) std::cout << "  " << name << "\t" << verb.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    print_usage();
+    return argc < 2 ? 2 : 0;
+  }
+  const auto it = verbs().find(argv[1]);
+  if (it == verbs().end()) {
+    std::cerr << "usv: unknown verb \"" << argv[1] << "\"\n";
+    print_usage();
+    return 2;
+  }
+  const usv::tools::Args args(argv + 2, argv + argc);
+  return usv::cli::guarded_main((std::string("usv ") + argv[1]).c_str(), [&] { return it->second.run(args); });
+}
