@@ -21,15 +21,12 @@ nodes:
   - name: chart
     executable: usv_chart_node
     args: [--chart, "$(arg chart)"]
-    required: false
   - name: logger
     executable: usv_logger_node
     args: [--out, "$(out)", --scenario, "$(arg scenario)"]
-    required: false
   - name: planner
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)"]
-    required: false
   - name: simulator
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger]

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "usv/chart_io/chart_loader.hpp"
+#include "usv/scenario/episode_source.hpp"
+#include "usv/scenario/scenario.hpp"
+
+using namespace usv;
+
+namespace {
+const std::string kChart = std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml";
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+scenario::Scenario load(const usv::testing::TempDir& dir, const std::string& text) {
+  return scenario::load_scenario(dir.write("s.yaml", "chart: " + kChart + "\n" + text));
+}
+
+core::Cell first_land(const core::Grid& g) {
+  for (int i = 0;; ++i) {
+    if (!g.is_water(g.cell_at(i))) return g.cell_at(i);
+  }
+}
+}  // namespace
+
+TEST(Scenario, ReadsEveryBlock) {
+  usv::testing::TempDir dir;
+  const auto s = load(dir, "episodes: 3\nseed: 9\nstep_limit: 50\nradar: {range_m: 204}\n"
+                           "reward: {closer: 1}\nstart_goal: {mode: random, min_separation_m: 800}\n");
+  EXPECT_EQ(s.episodes, 3);
+  EXPECT_EQ(s.seed, 9u);
+  EXPECT_EQ(s.episode.step_limit, 50);
+  EXPECT_DOUBLE_EQ(s.episode.radar.range_m, 204.0);
+  EXPECT_DOUBLE_EQ(s.episode.reward.closer, 1.0);
+  EXPECT_DOUBLE_EQ(s.episode.reward.not_closer, -7.0);
+  EXPECT_DOUBLE_EQ(s.start_goal.sampling.min_separation_m, 800.0);
+}
+
+TEST(Scenario, NamesAWronglyTypedKey) {
+  usv::testing::TempDir dir;
+  const auto err = error_of([&] { load(dir, "step_limit: many\n"); });
+  EXPECT_NE(err.find("s.yaml: step_limit: expected an integer"), std::string::npos) << err;
+}
+
+TEST(Scenario, NamesAnUnknownKeyAndListsTheKnownOnes) {
+  usv::testing::TempDir dir;
+  const auto err = error_of([&] { load(dir, "radar: {rnage_m: 3}\n"); });
+  EXPECT_NE(err.find("radar.rnage_m: unknown key"), std::string::npos) << err;
+  EXPECT_NE(err.find("range_m"), std::string::npos) << err;
+}
+
+TEST(Scenario, RejectsNonPositiveStepLimitsAndEpisodes) {
+  usv::testing::TempDir dir;
+  EXPECT_NE(error_of([&] { load(dir, "step_limit: 0\n"); }).find("step_limit: must be a positive"), std::string::npos);
+  EXPECT_NE(error_of([&] { load(dir, "episodes: -1\n"); }).find("episodes"), std::string::npos);
+}
+
+TEST(EpisodeSource, RejectsAFixedStartOnLand) {
+  usv::testing::TempDir dir;
+  const auto chart = chart_io::load_chart(kChart);
+  const auto land = first_land(chart.grid);
+  const auto s = load(dir, "start_goal: {mode: fixed, pairs: [{start: [" + std::to_string(land.x) + ", " +
+                               std::to_string(land.y) + "], goal: [60, 20]}]}\n");
+  const auto err = error_of([&] { scenario::EpisodeSource(chart.grid, s.episode, s.start_goal, 1); });
+  EXPECT_NE(err.find("start"), std::string::npos) << err;
+  EXPECT_NE(err.find("on land"), std::string::npos) << err;
+}
+
+TEST(EpisodeSource, RejectsAFixedGoalOffTheChart) {
+  usv::testing::TempDir dir;
+  const auto chart = chart_io::load_chart(kChart);
+  const auto s = load(dir, "start_goal: {mode: fixed, pairs: [{start: [60, 20], goal: [500, 20]}]}\n");
+  const auto err = error_of([&] { scenario::EpisodeSource(chart.grid, s.episode, s.start_goal, 1); });
+  EXPECT_NE(err.find("goal (500, 20) is off the chart"), std::string::npos) << err;
+}
+
+TEST(EpisodeSource, RejectsAPairWithNoWaterPathBetween) {
+  // Two basins split by a wall of land.
+  std::vector<std::int8_t> occ(6 * 2, 0);
+  occ[2] = occ[8] = 100;
+  const core::Grid g(6, 2, 10.0, occ);
+  scenario::StartGoalConfig sg;
+  sg.mode = scenario::StartGoalMode::kFixed;
+  sg.pairs = {{{0, 0}, {5, 1}}};
+  const auto err = error_of([&] { scenario::EpisodeSource(g, {}, sg, 1); });
+  EXPECT_NE(err.find("no water path"), std::string::npos) << err;
+}
+
+TEST(EpisodeSource, GivesEachEpisodeItsOwnReproduciblePair) {
+  const auto chart = chart_io::load_chart(kChart);
+  scenario::StartGoalConfig sg;
+  const scenario::EpisodeSource a(chart.grid, {}, sg, 5), b(chart.grid, {}, sg, 5);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(a.episode(i).start, b.episode(i).start);
+    EXPECT_EQ(a.episode(i).goal, b.episode(i).goal);
+    EXPECT_TRUE(a.components().connected(a.episode(i).start, a.episode(i).goal));
+  }
+  EXPECT_FALSE(a.episode(0).start == a.episode(1).start && a.episode(0).goal == a.episode(1).goal);
+}

@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include "usv/core/radar.hpp"
+
+using namespace usv::core;
+
+namespace {
+Grid open_grid(int w, int h) { return Grid(w, h, 102.0, std::vector<std::int8_t>(static_cast<std::size_t>(w * h), 0)); }
+}  // namespace
+
+TEST(Radar, SeesTheThreeByThreeNeighbourhoodAtThePapersRange) {
+  const RadarConfig cfg;  // 153 m on 102 m cells: 1.5 cells, corners at 1.41 are in range
+  EXPECT_EQ(radar_half_size(cfg, 102.0), 1);
+  const auto img = radar_scan(open_grid(5, 5), {2, 2}, cfg);
+  ASSERT_EQ(img.side(), 3);
+  for (auto v : img.cells) EXPECT_EQ(v, kFree);
+}
+
+TEST(Radar, MarksCornersBeyondTheRadiusAsUnknown) {
+  RadarConfig cfg;
+  cfg.range_m = 2.0 * 102.0;  // half size 2; corner (2,2) is at 2.83 cells
+  const auto img = radar_scan(open_grid(9, 9), {4, 4}, cfg);
+  ASSERT_EQ(img.half_size, 2);
+  EXPECT_EQ(img.at(2, 2), kUnknown);
+  EXPECT_EQ(img.at(2, 0), kFree);
+  EXPECT_EQ(img.at(1, 1), kFree);
+}
+
+TEST(Radar, ShowsTheChartEdgeAsObstacleAtTheSouthWestCorner) {
+  const RadarConfig cfg;
+  const auto img = radar_scan(open_grid(4, 4), {0, 0}, cfg);
+  EXPECT_EQ(img.at(-1, 0), kOccupied);
+  EXPECT_EQ(img.at(0, -1), kOccupied);
+  EXPECT_EQ(img.at(-1, -1), kOccupied);
+  EXPECT_EQ(img.at(1, 1), kFree);
+  EXPECT_EQ(img.at(0, 0), kFree);
+}
+
+TEST(Radar, CanLeaveTheEdgeUnknownInstead) {
+  RadarConfig cfg;
+  cfg.off_chart_as_obstacle = false;
+  const auto img = radar_scan(open_grid(4, 4), {3, 3}, cfg);
+  EXPECT_EQ(img.at(1, 0), kUnknown);
+  EXPECT_EQ(img.at(0, 1), kUnknown);
+}
+
+TEST(Radar, PutsNorthernCellsInHigherRows) {
+  std::vector<std::int8_t> occ(9, 0);
+  occ[2 * 3 + 1] = 100;  // (1, 2): north of the centre
+  const auto img = radar_scan(Grid(3, 3, 102.0, occ), {1, 1}, RadarConfig{});
+  EXPECT_EQ(img.at(0, 1), kOccupied);
+  EXPECT_EQ(img.cells[2 * 3 + 1], kOccupied);
+  EXPECT_EQ(img.at(0, -1), kFree);
+}
+
+TEST(Radar, SeesOnlyItsOwnCellAtZeroRange) {
+  RadarConfig cfg;
+  cfg.range_m = 0.0;
+  const auto img = radar_scan(open_grid(3, 3), {1, 1}, cfg);
+  EXPECT_EQ(img.side(), 1);
+}

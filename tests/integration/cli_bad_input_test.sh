@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Bad input at the command line: each case must exit non-zero with a message that
+# names what is wrong, and must not crash (exit codes >= 128 are signals).
+set -u
+bin="$1"
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+pass=0
+
+expect_error() {  # expect_error "what it checks" "expected text" command...
+  local what="$1" text="$2"
+  shift 2
+  local out rc
+  out="$(timeout 60 "$@" 2>&1)"
+  rc=$?
+  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out"; then
+    echo "FAIL: $what (exit $rc): expected \"$text\" in:"
+    echo "$out" | head -5
+    fails=$((fails + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+
+printf 'plugin: teleport\n' > "$tmp/planner.yaml"
+printf 'chart: %s/config/charts/zhoushan.yaml\nstart_goal: {mode: fixed, pairs: [{start: [0, 81], goal: [60, 20]}]}\n' "$share" > "$tmp/land.yaml"
+printf 'chart: %s/config/charts/zhoushan.yaml\nstart_goal: {mode: fixed, pairs: [{start: [60, 20], goal: [999, 5]}]}\n' "$share" > "$tmp/off.yaml"
+printf 'image: none.png\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n' > "$tmp/chart.yaml"
+printf 'nodes:\n  - {name: sim, executable: usv_no_such_node}\n' > "$tmp/launch.yaml"
+printf 'nodes: [oops\n' > "$tmp/broken.yaml"
+
+expect_error "unknown planner type" 'unknown planner type "teleport"' "$bin/usv" eval --planner teleport
+expect_error "unknown plugin in a planner file" 'planner.yaml: plugin: unknown planner type' "$bin/usv" eval --planner-config "$tmp/planner.yaml"
+expect_error "start on land" 'start (0, 81) is on land' "$bin/usv" eval --planner astar --scenario "$tmp/land.yaml"
+expect_error "goal off the chart" 'goal (999, 5) is off the chart' "$bin/usv" eval --planner astar --scenario "$tmp/off.yaml"
+expect_error "missing chart image" 'does not exist' "$bin/usv" eval --planner astar --chart "$tmp/chart.yaml"
+expect_error "missing scenario file" 'nothere.yaml: cannot open' "$bin/usv" eval --planner astar --scenario "$tmp/nothere.yaml"
+expect_error "bad episode count" '--episodes: must be at least 1' "$bin/usv" eval --planner astar --episodes 0
+expect_error "missing node binary" 'node sim: executable "usv_no_such_node" not found' "$bin/usv" launch "$tmp/launch.yaml"
+expect_error "malformed launch file" 'broken.yaml: not valid YAML' "$bin/usv" launch "$tmp/broken.yaml"
+expect_error "unknown verb" 'unknown verb "fly"' "$bin/usv" fly
+expect_error "chart node with a bad chart" 'does not exist' "$bin/usv_chart_node" --chart "$tmp/chart.yaml" --domain 231
+expect_error "bad domain id" 'expected a DDS domain id 0..232' "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" --domain 999
+expect_error "simulator with an unknown scenario key" 'unknown key' "$bin/usv_radar_sim_node" --scenario <(printf 'chart: x.yaml\nspeed: 9\n')
+
+echo "cli bad input: $pass passed, $fails failed"
+[ "$fails" -eq 0 ]

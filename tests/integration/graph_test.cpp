@@ -1,0 +1,88 @@
+// The whole graph as separate processes: chart, simulator, planner and logger over
+// Fast DDS, launched by `usv launch`, against `usv eval` in process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/temp_dir.hpp"
+#include "usv/eval/episode_record.hpp"
+
+namespace {
+
+const std::string kBin = USV_BIN_DIR;
+const std::string kShare = USV_SOURCE_DIR;
+
+// A domain per test process, so parallel test runs never hear each other.
+int test_domain(int offset) { return 100 + (static_cast<int>(getpid()) * 7 + offset) % 120; }
+
+int run(const std::string& cmd, std::string* output = nullptr) {
+  std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
+  usv::testing::TempDir dir;
+  const int episodes = 6;
+  const int seed = 11;
+  std::string out;
+  const int rc = run("timeout 120 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --domain " +
+                         std::to_string(test_domain(1)) + " --out " + (dir.path() / "live").string() +
+                         " episodes:=" + std::to_string(episodes) + " seed:=" + std::to_string(seed),
+                     &out);
+  ASSERT_EQ(rc, 0) << out;
+  ASSERT_EQ(run(kBin + "/usv eval --planner astar --quiet --episodes " + std::to_string(episodes) + " --seed " +
+                std::to_string(seed) + " --json " + (dir.path() / "eval.json").string()),
+            0);
+  const auto live = read_json(dir.path() / "live" / "episodes.json");
+  const auto eval = read_json(dir.path() / "eval.json");
+  ASSERT_EQ(live["episodes"].size(), static_cast<std::size_t>(episodes)) << out;
+  ASSERT_EQ(eval["episodes"].size(), static_cast<std::size_t>(episodes));
+  for (int i = 0; i < episodes; ++i) {
+    const auto a = usv::eval::episode_from_json(live["episodes"][i]);
+    const auto b = usv::eval::episode_from_json(eval["episodes"][i]);
+    EXPECT_EQ(a.outcome, usv::core::Outcome::kGoal) << "episode " << i;
+    EXPECT_EQ(a.start, b.start);
+    EXPECT_EQ(a.goal, b.goal);
+    EXPECT_EQ(a.outcome, b.outcome);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.path, b.path) << "episode " << i;
+    EXPECT_DOUBLE_EQ(a.episode_return, b.episode_return);
+    EXPECT_DOUBLE_EQ(a.path_length_m, b.path_length_m);
+    EXPECT_DOUBLE_EQ(a.optimal_length_m, b.optimal_length_m);
+  }
+  EXPECT_TRUE(std::filesystem::file_size(dir.path() / "live" / "paths.png") > 1000);
+  std::ifstream log(dir.path() / "live" / "log.txt");
+  const std::string log_text((std::istreambuf_iterator<char>(log)), {});
+  for (const char* node : {"[chart]", "[radar_simulator]", "[planner]", "[logger]"}) {
+    EXPECT_NE(log_text.find(node), std::string::npos) << node << " missing from /rosout log:\n" << log_text;
+  }
+}
+
+TEST(Graph, StopsWithAnErrorWhenThePlannerCannotStart) {
+  usv::testing::TempDir dir;
+  const auto bad = dir.write("p.yaml", "plugin: teleport\n");
+  std::string out;
+  const int rc = run("timeout 60 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --grace-ms 500 --domain " +
+                         std::to_string(test_domain(2)) + " --out " + (dir.path() / "live").string() +
+                         " planner:=" + bad.string(),
+                     &out);
+  // The planner exits at once; the simulator keeps waiting for one, so the launcher
+  // is stopped by timeout or reports the failure: never a success.
+  EXPECT_NE(rc, 0) << out;
+  EXPECT_NE(out.find("unknown planner type \"teleport\""), std::string::npos) << out;
+}

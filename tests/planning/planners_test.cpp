@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "usv/eval/evaluation.hpp"
+#include "usv/planning/registry.hpp"
+
+using namespace usv;
+
+namespace {
+std::shared_ptr<const core::Grid> bay() {
+  // A wall with one gap forces a detour: . water, # land (north row first).
+  const std::vector<std::string> rows = {
+      "..........",
+      "..........",
+      "#######...",
+      "..........",
+      ".........."};
+  const int h = 5, w = 10;
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h));
+  for (int r = 0; r < h; ++r) {
+    for (int x = 0; x < w; ++x) occ[static_cast<std::size_t>((h - 1 - r) * w + x)] = rows[r][x] == '#' ? 100 : 0;
+  }
+  return std::make_shared<const core::Grid>(w, h, 100.0, occ);
+}
+}  // namespace
+
+TEST(Registry, BuildsEveryBuiltinPlannerByName) {
+  for (const auto& type : {"astar", "dijkstra", "greedy"}) {
+    auto p = planning::make_planner(std::nullopt, std::string(type));
+    EXPECT_EQ(p->type(), type);
+  }
+}
+
+TEST(Registry, NamesTheKnownTypesForAnUnknownOne) {
+  try {
+    planning::make_planner(std::nullopt, std::string("rrt"));
+    FAIL();
+  } catch (const planning::UnknownPlannerError& e) {
+    EXPECT_NE(std::string(e.what()).find("rrt"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("astar"), std::string::npos);
+  }
+}
+
+TEST(Registry, ReportsAnUnknownPluginWithTheConfigFile) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write("p.yaml", "plugin: nope\n");
+  try {
+    planning::make_planner(f.string(), std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml: plugin"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Registry, RejectsParametersAPlannerDoesNotHave) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write("p.yaml", "plugin: astar\nheuristc: octile\n");
+  EXPECT_THROW(planning::make_planner(f.string(), std::nullopt), config::ConfigError);
+}
+
+TEST(RoutePlanners, ReachTheGoalAroundAWallOnTheOptimalPath) {
+  const auto g = bay();
+  for (const auto& type : {"astar", "dijkstra"}) {
+    auto p = planning::make_planner(std::nullopt, std::string(type));
+    core::Episode env(g, {});
+    p->set_environment(g, {});
+    const auto r = eval::run_episode(env, *p, {{0, 0}, {0, 4}}, 0);
+    EXPECT_EQ(r.outcome, core::Outcome::kGoal) << type;
+    EXPECT_NEAR(r.path_length_m, r.optimal_length_m, 1e-9);
+    EXPECT_EQ(p->global_plan().front(), (core::Cell{0, 0}));
+    EXPECT_EQ(p->global_plan().back(), (core::Cell{0, 4}));
+  }
+}
+
+TEST(RoutePlanners, ReportTypedStatusForBadEndpoints) {
+  const auto g = bay();
+  auto p = planning::make_planner(std::nullopt, std::string("astar"));
+  p->set_environment(g, {});
+  EXPECT_EQ(p->begin_episode({-1, 0}, {0, 4}), planning::PlanStatus::kStartOutsideMap);
+  EXPECT_EQ(p->begin_episode({0, 0}, {0, 9}), planning::PlanStatus::kGoalOutsideMap);
+  EXPECT_EQ(p->begin_episode({0, 2}, {0, 4}), planning::PlanStatus::kStartOccupied);
+  EXPECT_EQ(p->begin_episode({0, 0}, {1, 2}), planning::PlanStatus::kGoalOccupied);
+}
+
+TEST(RoutePlanners, ReportNoPathBetweenSeparateBasins) {
+  std::vector<std::int8_t> occ(5 * 3, 0);
+  for (int y = 0; y < 3; ++y) occ[static_cast<std::size_t>(y * 5 + 2)] = 100;
+  const auto g = std::make_shared<const core::Grid>(5, 3, 1.0, occ);
+  auto p = planning::make_planner(std::nullopt, std::string("astar"));
+  p->set_environment(g, {});
+  EXPECT_EQ(p->begin_episode({0, 0}, {4, 0}), planning::PlanStatus::kNoPath);
+}
+
+TEST(GreedyPlanner, CrossesOpenWaterStraightToTheGoal) {
+  const auto g = std::make_shared<const core::Grid>(12, 12, 100.0, std::vector<std::int8_t>(144, 0));
+  auto p = planning::make_planner(std::nullopt, std::string("greedy"));
+  core::Episode env(g, {});
+  p->set_environment(g, {});
+  const auto r = eval::run_episode(env, *p, {{1, 1}, {10, 7}}, 0);
+  EXPECT_EQ(r.outcome, core::Outcome::kGoal);
+  EXPECT_NEAR(r.path_length_m, r.optimal_length_m, 1e-9);
+}
