@@ -1,5 +1,8 @@
 #include "usv/graph/simulator_app.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "usv/core/episode.hpp"
@@ -70,6 +73,8 @@ int SimulatorApp::run() {
   log.info("running " + std::to_string(episodes) + " episodes, seed " + std::to_string(seed));
 
   usv_msgs::msg::MoveCommand cmd;
+  std::vector<double> latency_us;
+  const auto loop_start = std::chrono::steady_clock::now();
   for (int ep = 0; ep < episodes; ++ep) {
     const auto pair = source->episode(ep);
     env.reset(pair.start, pair.goal);
@@ -77,6 +82,7 @@ int SimulatorApp::run() {
     while (!env.done()) {
       const auto& obs = env.observation();
       const auto step = static_cast<std::uint32_t>(obs.step);
+      const auto sent = std::chrono::steady_clock::now();
       state_writer.write(dds::to_state(*grid, obs, static_cast<std::uint32_t>(ep)));
       radar_writer.write(dds::to_radar(*grid, obs, sc.episode.radar.range_m, static_cast<std::uint32_t>(ep)));
       // Wait for the command that answers this step; older ones are stale.
@@ -97,6 +103,9 @@ int SimulatorApp::run() {
           return 1;
         }
         node_.wait({&cmd_reader.data_condition()}, 100ms);
+      }
+      if (config_.print_stats) {
+        latency_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
       }
       core::Action action;
       try {
@@ -127,6 +136,14 @@ int SimulatorApp::run() {
     }
     log.info("episode " + std::to_string(ep) + ": " + core::outcome_name(env.outcome()) + " after " +
              std::to_string(env.steps()) + " steps");
+  }
+  if (config_.print_stats && !latency_us.empty()) {
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+    const std::size_t n = latency_us.size();
+    std::sort(latency_us.begin(), latency_us.end());
+    std::printf("loop_stats steps=%zu seconds=%.3f steps_per_s=%.1f p50_us=%.1f p99_us=%.1f\n", n, secs, n / secs,
+                latency_us[n / 2], latency_us[std::min(n - 1, n * 99 / 100)]);
+    std::fflush(stdout);
   }
   // The logger must have every event before the graph is stopped.
   if (!event_writer.wait_for_acknowledgments(5000ms)) log.warn("not every episode event was acknowledged");

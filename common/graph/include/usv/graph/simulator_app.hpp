@@ -17,6 +17,7 @@ struct SimulatorAppConfig {
   int domain_id = 0;
   bool wait_for_logger = false;  // hold the first step until /usv/episode has a reader
   std::chrono::milliseconds step_timeout{10000};  // a planner silent this long is an error
+  bool print_stats = false;  // loop rate and per-step latency (state out -> command in)
 };
 
 class SimulatorApp {
