@@ -10,7 +10,6 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev
   libzstd-dev liblz4-dev
-  nodejs npm
   libgtest-dev libgmock-dev
 )
 
@@ -18,6 +17,11 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js runs the third-party MCAP reader check. A machine may already have a
+# newer Node.js from elsewhere (whose nodejs package conflicts with Debian's npm):
+# take Debian's only where the commands are missing.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install_deps: all ${#packages[@]} Debian packages present"
   exit 0
