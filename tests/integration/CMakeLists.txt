@@ -9,3 +9,6 @@ gtest_discover_tests(graph_integration_test PROPERTIES LABELS integration DISCOV
 
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.bad_input PROPERTIES LABELS integration)
+
+add_test(NAME launch.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_interrupt_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(launch.interrupt PROPERTIES LABELS integration)

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Ctrl-C on `usv launch`: every node gets SIGINT, stops cleanly, the logger still
+# writes what it has, and the launcher exits 0 within the grace period.
+set -u
+bin="$1"
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+domain=$(( 20 + $$ % 60 ))
+"$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
+  planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
+launcher=$!
+for _ in $(seq 1 100); do
+  grep -q "episode 0:" "$tmp/out.txt" && break
+  sleep 0.1
+done
+kill -INT "$launcher"
+start=$(date +%s)
+wait "$launcher"
+rc=$?
+took=$(( $(date +%s) - start ))
+fails=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
+check "launcher exits 0 after Ctrl-C (got $rc)" '[ "$rc" -eq 0 ]'
+check "graph stops within 10 s (took $took s)" '[ "$took" -le 10 ]'
+check "every node stopped cleanly" '[ "$(grep -c "exited with status 0" "$tmp/out.txt")" -eq 4 ]'
+check "logger kept the finished episodes" 'grep -q "\"outcome\"" "$tmp/run/episodes.json"'
+check "no node process is left" '! pgrep -f "domain $domain" >/dev/null && ! pgrep -f "$tmp/run" >/dev/null'
+[ "$fails" -eq 0 ] || { cat "$tmp/out.txt" | tail -20; }
+echo "launch interrupt: $(( 5 - fails )) passed, $fails failed"
+[ "$fails" -eq 0 ]
