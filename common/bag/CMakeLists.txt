@@ -30,8 +30,20 @@ if(USV_BUILD_FUZZ)
   add_subdirectory("${PROJECT_SOURCE_DIR}/fuzz/bag" "${CMAKE_BINARY_DIR}/fuzz/bag")
 endif()
 
-# usv_bag: the DDS side of recording (pass-through type support); the recorder and player
-# build on it.
-add_library(usv_bag STATIC src/passthrough_type.cpp)
+# usv_bag: the DDS side of recording: pass-through type, recorder, player, and the omgidl
+# schema texts of idl/ (embedded at build time, regenerated when an IDL file changes).
+file(GLOB_RECURSE usv_bag_idl_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/idl/*.idl")
+set(usv_bag_idl_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_idl.cpp")
+add_custom_command(
+  OUTPUT "${usv_bag_idl_cpp}"
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/idl -DOUT=${usv_bag_idl_cpp}
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_idl.cmake"
+  DEPENDS ${usv_bag_idl_files} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_idl.cmake")
+add_library(usv_bag STATIC
+  src/passthrough_type.cpp
+  src/idl_schemas.cpp
+  src/recorder.cpp
+  src/player.cpp
+  "${usv_bag_idl_cpp}")
 target_include_directories(usv_bag PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr)
+target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr Threads::Threads)

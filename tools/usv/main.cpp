@@ -18,6 +18,7 @@ const std::map<std::string, Verb>& verbs() {
   static const std::map<std::string, Verb> table = {
       {"launch", {usv::tools::run_launch, "start a graph of nodes from a launch file"}},
       {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
+      {"bag", {usv::tools::run_bag, "record, inspect, recover and play MCAP recordings of topics"}},
   };
   return table;
 }

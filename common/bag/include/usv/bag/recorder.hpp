@@ -1,0 +1,86 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "usv/bag/channel_qos.hpp"
+#include "usv/bag/mcap_types.hpp"
+
+namespace usv::bag {
+
+struct RecorderOptions {
+  // A folder, created by the recorder (it must not exist): OUT/<name>_0.mcap, <name>_1.mcap, ...
+  // and OUT/metadata.yaml, where <name> is the folder's last path component.
+  std::string output;
+  bool all_topics = false;           // -a
+  std::vector<std::string> topics;   // DDS ("rt/usv/chart") or ROS ("/usv/chart") names
+  std::string include_regex;         // -e, matched against both names; "" = none
+  std::string exclude_regex;         // -x, applied after the others; "" = none
+  std::uint64_t max_bag_size = 0;    // bytes per file; 0 = no split by size
+  double max_bag_duration_s = 0;     // seconds per file; 0 = no split by time
+  Compression compression = Compression::kZstd;
+  std::uint64_t chunk_size = 1024 * 1024;
+  int domain_id = 0;
+};
+
+// What the recorder saw on one topic.
+struct TopicRecordStats {
+  std::string topic;
+  std::string dds_type_name;
+  bool has_schema = false;       // an omgidl schema from idl/ was written
+  ChannelQos qos;
+  std::uint64_t writers = 0;     // writers discovered
+  std::uint64_t messages = 0;
+  std::uint64_t bytes = 0;
+  std::uint64_t lost = 0;        // SAMPLE_LOST status of the reader
+  std::uint64_t rejected = 0;    // SAMPLE_REJECTED status of the reader
+  std::uint64_t sequence_gaps = 0;  // samples missing between two received from one writer
+};
+
+struct RecordSummary {
+  std::vector<std::string> files;
+  std::vector<TopicRecordStats> topics;  // by topic name
+  std::uint64_t messages = 0;
+  std::uint64_t lost = 0;  // lost + rejected + sequence gaps over all topics
+};
+
+// Records DDS topics into split MCAP files, like `ros2 bag record`.
+//
+// Topics and types come from DDS discovery at run time (a participant listener's
+// on_publisher_discovery, which only queues the writer's topic, type and QoS and wakes the
+// recorder thread); the recorder thread creates one pass-through reader per topic, with the
+// first writer's reliability and durability (so a latched topic's last sample reaches a late
+// recorder), KEEP_ALL history, and stores the serialized bytes as received.
+class Recorder {
+ public:
+  // Creates the output folder, the first file and the participant. Throws std::runtime_error
+  // (or McapError) naming the path when the folder exists or cannot be created, and
+  // std::regex_error for a bad expression.
+  explicit Recorder(RecorderOptions options);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Records until stop(); then takes what is left, closes the file (summary, footer) and
+  // writes metadata.yaml. Call from one thread.
+  void run();
+  // Thread-safe, also from a signal-handling thread.
+  void stop();
+
+  RecordSummary summary() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// The MCAP files of a recording: a folder's <name>_N.mcap in index order, or the file itself.
+// Throws std::runtime_error when the path does not exist or a folder holds no .mcap file.
+std::vector<std::string> bag_files(const std::string& path);
+
+}  // namespace usv::bag

@@ -1,0 +1,332 @@
+#include "usv/bag/player.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "usv/bag/channel_qos.hpp"
+#include "usv/bag/mcap_reader.hpp"
+#include "usv/bag/passthrough_type.hpp"
+
+namespace usv::bag {
+
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string dds_topic_name(const std::string& name) {
+  return !name.empty() && name[0] == '/' ? "rt" + name : name;
+}
+
+// "a::b::C" (an omgidl schema name) -> "a::b::dds_::C_", the name fastddsgen -typeros2 and ROS 2
+// register, for files from recorders that did not store dds_type_name.
+std::string dds_type_from_schema_name(const std::string& name) {
+  const std::size_t at = name.rfind("::");
+  if (at == std::string::npos) return name;
+  return name.substr(0, at) + "::dds_::" + name.substr(at + 2) + "_";
+}
+
+struct FirstMessage {
+  Timestamp log_time;
+};
+
+constexpr const char* kClockTopic = "rt/clock";
+constexpr const char* kClockType = "rosgraph_msgs::msg::dds_::Clock_";
+
+}  // namespace
+
+struct Player::Impl {
+  PlayerOptions options;
+  std::vector<std::unique_ptr<McapReader>> readers;
+  std::set<std::string> topics;  // normalised filter
+
+  struct Out {
+    dds::DataWriter* writer = nullptr;
+    bool latched = false;
+  };
+  std::map<std::string, Out> outs;  // by topic
+  dds::DataWriter* clock_writer = nullptr;
+
+  dds::DomainParticipant* participant = nullptr;
+  dds::Publisher* publisher = nullptr;
+
+  std::atomic<bool> stopping{false};
+  std::mutex mutex;
+  std::condition_variable cv;
+  PlayStats stats;
+  double error_sum = 0;
+  std::uint64_t timed = 0;
+
+  // The playback clock, for --clock: bag time = base + (now - wall0) * rate while playing.
+  std::mutex clock_mutex;
+  std::optional<std::pair<Clock::time_point, Timestamp>> clock_origin;
+
+  bool selected(const std::string& topic) const { return topics.empty() || topics.count(topic); }
+
+  dds::DataWriter* make_writer(const std::string& topic, const std::string& type_name,
+                               const std::optional<ChannelQos>& recorded) {
+    if (participant->find_type(type_name).empty()) {
+      dds::TypeSupport type(new PassthroughType(type_name, 4096));
+      if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("cannot register type " + type_name);
+      }
+    }
+    dds::Topic* t = participant->create_topic(topic, type_name, dds::TOPIC_QOS_DEFAULT);
+    if (!t) throw std::runtime_error("cannot create topic " + topic + " of type " + type_name);
+    ChannelQos qos;  // reliable, volatile when the file does not say
+    qos.history = History::kKeepAll;
+    if (recorded) qos = *recorded;
+    dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
+    wq.reliability().kind = qos.reliability == Reliability::kReliable ? dds::RELIABLE_RELIABILITY_QOS
+                                                                      : dds::BEST_EFFORT_RELIABILITY_QOS;
+    wq.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(5, 0);
+    wq.durability().kind = qos.durability == Durability::kVolatile ? dds::VOLATILE_DURABILITY_QOS
+                                                                    : dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    if (qos.history == History::kKeepAll) {
+      wq.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      wq.resource_limits().max_samples = 10000;
+      wq.resource_limits().max_samples_per_instance = 10000;
+    } else {
+      wq.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      wq.history().depth = static_cast<std::int32_t>(qos.depth);
+    }
+    wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
+    wq.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    dds::DataWriter* w = publisher->create_datawriter(t, wq);
+    if (!w) throw std::runtime_error("cannot create a writer on " + topic);
+    return w;
+  }
+
+  void publish(const std::string& topic, const std::vector<std::uint8_t>& data) {
+    auto it = outs.find(topic);
+    if (it == outs.end()) return;
+    SerializedSample s;
+    s.bytes = data;
+    const bool ok = it->second.writer->write(&s);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (ok) {
+      ++stats.published;
+    } else {
+      ++stats.failed;
+    }
+  }
+
+  bool wait_until(Clock::time_point t) {
+    std::unique_lock<std::mutex> lock(mutex);
+    return !cv.wait_until(lock, t, [this] { return stopping.load(); });
+  }
+
+  Timestamp first_log_time() {
+    std::optional<Timestamp> first;
+    for (auto& r : readers) {
+      try {
+        r->for_each_message({}, ReadOrder::kLogTime,
+                            [](const Channel&, const Message& m) { throw FirstMessage{m.log_time}; });
+      } catch (const FirstMessage& f) {
+        if (!first || f.log_time < *first) first = f.log_time;
+      }
+    }
+    return first.value_or(0);
+  }
+
+  void clock_loop() {
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / std::max(options.clock_hz, 0.1)));
+    auto next = Clock::now();
+    while (!stopping) {
+      std::optional<std::pair<Clock::time_point, Timestamp>> origin;
+      {
+        std::lock_guard<std::mutex> lock(clock_mutex);
+        origin = clock_origin;
+      }
+      if (origin) {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - origin->first).count();
+        const auto t = static_cast<Timestamp>(static_cast<double>(origin->second) + elapsed * options.rate * 1e9);
+        SerializedSample s;
+        s.bytes = {0x00, 0x01, 0x00, 0x00};
+        const std::int32_t sec = static_cast<std::int32_t>(t / 1000000000ull);
+        const std::uint32_t nsec = static_cast<std::uint32_t>(t % 1000000000ull);
+        s.bytes.resize(12);
+        std::memcpy(s.bytes.data() + 4, &sec, 4);  // little endian, as the header says
+        std::memcpy(s.bytes.data() + 8, &nsec, 4);
+        clock_writer->write(&s);
+      }
+      next += period;
+      if (!wait_until(next)) break;
+    }
+  }
+
+  // One pass over every file; false when stopped.
+  bool play_once() {
+    const Timestamp base = first_log_time();
+    const Timestamp offset_time =
+        base + static_cast<Timestamp>(std::max(options.start_offset_s, 0.0) * 1e9);
+    // Latched topics: the last sample before the offset goes out first.
+    if (offset_time > base) {
+      std::map<std::string, std::vector<std::uint8_t>> last;
+      MessageFilter before;
+      before.end_time = offset_time - 1;
+      for (auto& r : readers) {
+        r->for_each_message(before, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
+          auto it = outs.find(c.topic);
+          if (it != outs.end() && it->second.latched) last[c.topic] = m.data;
+        });
+      }
+      for (const auto& [topic, data] : last) {
+        publish(topic, data);
+        ++stats.latched_primed;
+      }
+    }
+    const Clock::time_point wall0 = Clock::now();
+    {
+      std::lock_guard<std::mutex> lock(clock_mutex);
+      clock_origin = std::make_pair(wall0, offset_time);
+    }
+    Timestamp previous_end = 0;
+    bool stopped = false;
+    struct Stop {};
+    for (std::size_t i = 0; i < readers.size() && !stopped; ++i) {
+      MessageFilter filter;
+      // A split file repeats the latched samples of the one before; they were played already.
+      filter.start_time = std::max(offset_time, i > 0 ? previous_end + 1 : offset_time);
+      Timestamp file_end = previous_end;
+      try {
+        readers[i]->for_each_message(filter, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
+          file_end = std::max(file_end, m.log_time);
+          if (outs.find(c.topic) == outs.end()) return;
+          const auto target = wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                          static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
+          if (!wait_until(target)) throw Stop{};
+          publish(c.topic, m.data);
+          const double error = std::abs(std::chrono::duration<double>(Clock::now() - target).count());
+          std::lock_guard<std::mutex> lock(mutex);
+          error_sum += error;
+          ++timed;
+          stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
+          stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
+        });
+      } catch (const Stop&) {
+        stopped = true;
+      }
+      previous_end = file_end;
+    }
+    return !stopped;
+  }
+};
+
+Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = std::move(options);
+  if (!(m.options.rate > 0)) throw std::invalid_argument("--rate must be > 0");
+  if (m.options.files.empty()) throw std::invalid_argument("no file to play");
+  for (const auto& t : m.options.topics) m.topics.insert(dds_topic_name(t));
+  ReaderOptions ro;
+  ro.verify_data_crc = false;  // chunks are CRC-checked as they are read
+  for (const auto& f : m.options.files) m.readers.push_back(std::make_unique<McapReader>(f, ro));
+
+  m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(
+      m.options.domain_id, dds::PARTICIPANT_QOS_DEFAULT);
+  if (!m.participant) {
+    throw std::runtime_error("cannot create a participant on domain " + std::to_string(m.options.domain_id));
+  }
+  m.publisher = m.participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  if (!m.publisher) throw std::runtime_error("cannot create a publisher");
+
+  for (auto& r : m.readers) {
+    for (const auto& [id, c] : r->channels()) {
+      if (m.outs.count(c.topic) || !m.selected(c.topic)) continue;
+      if (m.options.clock && c.topic == kClockTopic) continue;
+      std::string type_name;
+      if (auto it = c.metadata.find(kDdsTypeNameKey); it != c.metadata.end()) type_name = it->second;
+      if (type_name.empty() && c.schema_id != 0) {
+        auto s = r->schemas().find(c.schema_id);
+        if (s != r->schemas().end()) type_name = dds_type_from_schema_name(s->second.name);
+      }
+      if (type_name.empty()) {
+        std::cerr << "usv bag play: skipping " << c.topic << ": no type name in the file\n";
+        continue;
+      }
+      const std::optional<ChannelQos> qos = read_qos(c.metadata);
+      Impl::Out out;
+      out.writer = m.make_writer(c.topic, type_name, qos);
+      out.latched = qos && qos->durability != Durability::kVolatile;
+      m.outs[c.topic] = out;
+    }
+  }
+  for (const auto& t : m.options.wait_for_match) {
+    if (!m.outs.count(dds_topic_name(t))) {
+      throw std::runtime_error("--wait-for-match " + t + ": topic is not played from the file");
+    }
+  }
+  if (m.options.clock) {
+    ChannelQos clock_qos;
+    clock_qos.reliability = Reliability::kBestEffort;
+    m.clock_writer = m.make_writer(kClockTopic, kClockType, clock_qos);
+  }
+}
+
+Player::~Player() {
+  Impl& m = *impl_;
+  if (m.participant) {
+    m.participant->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(m.participant);
+  }
+}
+
+bool Player::run() {
+  Impl& m = *impl_;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(m.options.wait_timeout_s));
+  for (const auto& t : m.options.wait_for_match) {
+    dds::DataWriter* w = m.outs.at(dds_topic_name(t)).writer;
+    while (!m.stopping) {
+      dds::PublicationMatchedStatus s;
+      w->get_publication_matched_status(s);
+      if (s.current_count > 0) break;
+      if (Clock::now() > deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  if (m.options.delay_s > 0) {
+    m.wait_until(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(m.options.delay_s)));
+  }
+  std::thread clock_thread;
+  if (m.clock_writer) clock_thread = std::thread([&m] { m.clock_loop(); });
+  while (!m.stopping) {
+    if (!m.play_once() || !m.options.loop) break;
+  }
+  for (auto& [topic, out] : m.outs) out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  stop();
+  if (clock_thread.joinable()) clock_thread.join();
+  return true;
+}
+
+void Player::stop() {
+  Impl& m = *impl_;
+  {
+    std::lock_guard<std::mutex> lock(m.mutex);
+    m.stopping = true;
+  }
+  m.cv.notify_all();
+}
+
+const PlayStats& Player::stats() const { return impl_->stats; }
+
+}  // namespace usv::bag

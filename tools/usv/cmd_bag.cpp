@@ -1,0 +1,225 @@
+// usv bag: record DDS topics into MCAP files, inspect, recover and play them back, in the
+// manner of `ros2 bag` (design: common/bag/README.md).
+#include <cstdio>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "usv/bag/bag_tools.hpp"
+#include "usv/bag/channel_qos.hpp"
+#include "usv/bag/mcap_error.hpp"
+#include "usv/bag/player.hpp"
+#include "usv/bag/recorder.hpp"
+#include "usv/cli/args.hpp"
+#include "usv/dds/domain.hpp"
+#include "usv/dds/shutdown.hpp"
+
+namespace usv::tools {
+
+namespace {
+
+std::string format_time(bag::Timestamp t) {
+  const std::time_t secs = static_cast<std::time_t>(t / 1000000000ull);
+  std::tm tm{};
+  gmtime_r(&secs, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+  std::ostringstream out;
+  out << buf << "." << std::setw(3) << std::setfill('0') << (t / 1000000ull) % 1000 << " UTC ("
+      << t / 1000000000ull << "." << std::setw(9) << std::setfill('0') << t % 1000000000ull << ")";
+  return out.str();
+}
+
+std::string format_bytes(std::uint64_t n) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  if (n >= (1ull << 30)) out << static_cast<double>(n) / (1ull << 30) << " GiB";
+  else if (n >= (1ull << 20)) out << static_cast<double>(n) / (1ull << 20) << " MiB";
+  else if (n >= (1ull << 10)) out << static_cast<double>(n) / (1ull << 10) << " KiB";
+  else out << n << " B";
+  return out.str();
+}
+
+void print_info(const bag::BagInfo& i) {
+  std::cout << "Files:             " << i.path << "\n"
+            << "Bag size:          " << format_bytes(i.file_size) << "\n"
+            << "Storage id:        mcap\n"
+            << "Complete:          "
+            << (i.complete ? "yes (summary and footer)"
+                           : "no (no summary: read by scanning; " + std::to_string(i.unreadable_bytes) +
+                                 " unreadable bytes at the end; `usv bag recover` rewrites it)")
+            << "\n"
+            << "Duration:          " << std::fixed << std::setprecision(3)
+            << static_cast<double>(i.duration) / 1e9 << " s\n"
+            << "Start:             " << format_time(i.start_time) << "\n"
+            << "End:               " << format_time(i.end_time) << "\n"
+            << "Messages:          " << i.message_count << "\n"
+            << "Chunks:            " << i.chunk_count;
+  for (const auto& [c, n] : i.chunks_by_compression) std::cout << "  " << (c.empty() ? "none" : c) << ": " << n;
+  std::cout << "\nCompression:       " << format_bytes(i.compressed_bytes) << " stored, "
+            << format_bytes(i.uncompressed_bytes) << " uncompressed\n"
+            << "Topic information:\n";
+  for (const auto& c : i.channels) {
+    std::string qos;
+    if (auto q = bag::read_qos(c.metadata)) {
+      qos = std::string(q->reliability == bag::Reliability::kReliable ? "reliable" : "best_effort") + ", " +
+            (q->durability == bag::Durability::kVolatile ? "volatile" : "transient_local");
+    }
+    std::cout << "  Topic: " << c.topic << " | Type: " << (c.schema_name.empty() ? "(no schema)" : c.schema_name)
+              << " | Count: " << c.message_count << " | Size: " << format_bytes(c.byte_size)
+              << " | Serialization: " << c.message_encoding
+              << " | Schema encoding: " << (c.schema_encoding.empty() ? "(none)" : c.schema_encoding);
+    if (!qos.empty()) std::cout << " | QoS: " << qos;
+    std::cout << "\n";
+  }
+}
+
+int bag_info(const Args& argv) {
+  cli::ArgParser args("usv bag info", "Summarises a recording (a file, or a folder of split files).");
+  args.positional("BAG", "an .mcap file or a recording folder");
+  args.parse(argv);
+  const auto files = bag::bag_files(args.get("BAG"));
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    if (k) std::cout << "\n";
+    print_info(bag::info(files[k]));
+  }
+  return 0;
+}
+
+int bag_recover(const Args& argv) {
+  cli::ArgParser args("usv bag recover", "Rewrites a file cut short (killed recorder) as a complete one.");
+  args.positional("FILE", "the .mcap file to recover");
+  args.option("-o", "OUT.mcap", "the complete file to write (must not exist)", std::nullopt, true);
+  args.parse(argv);
+  const std::string out = args.get("-o");
+  if (std::FILE* f = std::fopen(out.c_str(), "rb")) {
+    std::fclose(f);
+    throw std::runtime_error(out + ": output file already exists");
+  }
+  const auto r = bag::recover(args.get("FILE"), out);
+  std::cout << "wrote " << out << ": " << r.messages_kept << " messages in " << r.chunks_kept << " chunks"
+            << (r.input_was_complete ? " (the input was complete)" : "") << "; " << r.unreadable_bytes
+            << " unreadable bytes dropped" << (r.stop_reason.empty() ? "" : " (" + r.stop_reason + ")") << "\n";
+  return 0;
+}
+
+int bag_record(const Args& argv) {
+  cli::ArgParser args("usv bag record", "Records DDS topics, discovered at run time, into MCAP files.");
+  args.flag("-a", "record every topic, including ones that appear later");
+  args.rest("TOPIC", "topics to record (/usv/state or rt/usv/state)");
+  args.option("-e", "REGEX", "also record topics matching REGEX");
+  args.option("-x", "REGEX", "do not record topics matching REGEX");
+  args.option("-o", "OUT", "output folder (must not exist): OUT/OUT_0.mcap ... and metadata.yaml",
+              std::nullopt, true);
+  args.option("--max-bag-size", "BYTES", "start a new file after this many bytes (0: never)", "0");
+  args.option("--max-bag-duration", "S", "start a new file after this many seconds (0: never)", "0");
+  args.option("--compression", "zstd|lz4|none", "chunk compression", "zstd");
+  args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  args.parse(argv);
+
+  bag::RecorderOptions o;
+  o.output = args.get("-o");
+  o.all_topics = args.flag_set("-a");
+  o.topics = args.rest_values();
+  o.include_regex = args.get_optional("-e").value_or("");
+  o.exclude_regex = args.get_optional("-x").value_or("");
+  o.max_bag_size = static_cast<std::uint64_t>(args.get_int("--max-bag-size", 0));
+  o.max_bag_duration_s = args.get_double("--max-bag-duration");
+  if (o.max_bag_duration_s < 0) args.fail("--max-bag-duration: expected >= 0");
+  const std::string c = args.get("--compression");
+  if (c == "zstd") o.compression = bag::Compression::kZstd;
+  else if (c == "lz4") o.compression = bag::Compression::kLz4;
+  else if (c == "none") o.compression = bag::Compression::kNone;
+  else args.fail("--compression: expected zstd, lz4 or none, got \"" + c + "\"");
+  if (!o.all_topics && o.topics.empty() && o.include_regex.empty()) args.fail("give -a, topics or -e REGEX");
+  o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
+
+  dds::block_shutdown_signals();
+  bag::Recorder recorder(o);
+  dds::on_shutdown([&recorder] { recorder.stop(); });
+  std::cout << "recording to " << o.output << " on domain " << o.domain_id << " (Ctrl-C to stop)" << std::endl;
+  recorder.run();
+  const auto s = recorder.summary();
+  std::cout << "recorded " << s.messages << " messages on " << s.topics.size() << " topics into "
+            << s.files.size() << " file(s); lost " << s.lost << "\n";
+  for (const auto& t : s.topics) {
+    std::cout << "  " << t.topic << " [" << t.dds_type_name << (t.has_schema ? "" : ", no schema") << "] "
+              << t.messages << " msgs, " << format_bytes(t.bytes) << ", lost " << t.lost << ", rejected "
+              << t.rejected << ", sequence gaps " << t.sequence_gaps << "\n";
+  }
+  return 0;
+}
+
+int bag_play(const Args& argv) {
+  cli::ArgParser args("usv bag play", "Republishes a recording under its recorded types and QoS.");
+  args.positional("BAG", "an .mcap file or a recording folder");
+  args.option("--rate", "R", "playback speed factor", "1");
+  args.flag("--loop", "play again from the start when done");
+  args.multi_option("--topics", "TOPIC", "play only this topic (repeatable)");
+  args.option("--start-offset", "S", "start this many seconds into the recording", "0");
+  args.flag("--clock", "publish rosgraph_msgs/Clock with the playback time on /clock");
+  args.option("--clock-rate", "HZ", "how often --clock publishes", "40");
+  args.option("--delay", "S", "wait this long after creating the writers", "0");
+  args.multi_option("--wait-for-match", "TOPIC", "first wait until TOPIC has a subscriber (repeatable)");
+  args.option("--wait-timeout", "S", "how long --wait-for-match waits", "10");
+  args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  args.parse(argv);
+
+  bag::PlayerOptions o;
+  o.files = bag::bag_files(args.get("BAG"));
+  o.rate = args.get_double("--rate");
+  if (!(o.rate > 0)) args.fail("--rate: expected > 0");
+  o.loop = args.flag_set("--loop");
+  for (const auto& t : args.get_all("--topics")) o.topics.insert(t);
+  o.start_offset_s = args.get_double("--start-offset");
+  if (o.start_offset_s < 0) args.fail("--start-offset: expected >= 0");
+  o.clock = args.flag_set("--clock");
+  o.clock_hz = args.get_double("--clock-rate");
+  if (!(o.clock_hz > 0)) args.fail("--clock-rate: expected > 0");
+  o.delay_s = args.get_double("--delay");
+  o.wait_for_match = args.get_all("--wait-for-match");
+  o.wait_timeout_s = args.get_double("--wait-timeout");
+  o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
+
+  dds::block_shutdown_signals();
+  bag::Player player(o);
+  dds::on_shutdown([&player] { player.stop(); });
+  if (!player.run()) {
+    std::cerr << "usv bag play: no subscriber matched the --wait-for-match topics within "
+              << o.wait_timeout_s << " s\n";
+    return 1;
+  }
+  const auto& s = player.stats();
+  std::cout << "published " << s.published << " messages (" << s.latched_primed
+            << " latched from before the offset), " << s.failed << " failed; timing error mean "
+            << std::setprecision(3) << s.mean_abs_timing_error_s * 1e3 << " ms, max "
+            << s.max_abs_timing_error_s * 1e3 << " ms\n";
+  return s.failed ? 1 : 0;
+}
+
+}  // namespace
+
+int run_bag(const Args& args) {
+  static const char* usage =
+      "usage: usv bag SUBVERB [options]   (usv bag SUBVERB --help for each)\n\n"
+      "subverbs:\n"
+      "  record   record DDS topics into MCAP files\n"
+      "  info     summarise a recording (works without a summary)\n"
+      "  play     republish a recording under its types and QoS\n"
+      "  recover  rewrite a file cut short as a complete one\n";
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << usage;
+    return args.empty() ? 2 : 0;
+  }
+  const Args rest(args.begin() + 1, args.end());
+  if (args[0] == "record") return bag_record(rest);
+  if (args[0] == "info") return bag_info(rest);
+  if (args[0] == "play") return bag_play(rest);
+  if (args[0] == "recover") return bag_recover(rest);
+  std::cerr << "usv bag: unknown subverb \"" << args[0] << "\"\n" << usage;
+  return 2;
+}
+
+}  // namespace usv::tools
