@@ -11,5 +11,6 @@ using Args = std::vector<std::string>;
 int run_launch(const Args& args);
 int run_eval(const Args& args);
 int run_bag(const Args& args);
+int run_train(const Args& args);
 
 }  // namespace usv::tools

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "usv/cli/guarded_main.hpp"
+#include "usv/rl/policy_planner.hpp"
 
 namespace {
 
@@ -19,6 +20,7 @@ const std::map<std::string, Verb>& verbs() {
       {"launch", {usv::tools::run_launch, "start a graph of nodes from a launch file"}},
       {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
       {"bag", {usv::tools::run_bag, "record, inspect, recover and play MCAP recordings of topics"}},
+      {"train", {usv::tools::run_train, "train a learner (PPO, CNN-PPO): model, metrics, curve, summary"}},
   };
   return table;
 }
@@ -31,6 +33,7 @@ void print_usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  usv::rl::register_policy_planner();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     print_usage();
     return argc < 2 ? 2 : 0;

@@ -1,0 +1,20 @@
+#pragma once
+// Learning curves as PNG (OpenCV): axes with ticks and labels, one line per series,
+// like the paper's Figures 9 and 23.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace usv::rl {
+
+struct CurveSeries {
+  std::string label;
+  std::vector<double> steps;   // x: env steps
+  std::vector<double> values;  // y
+};
+
+// Throws std::runtime_error naming the path if it cannot be written.
+void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesystem::path& out,
+                    const std::string& y_label);
+
+}  // namespace usv::rl

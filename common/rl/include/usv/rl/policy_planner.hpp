@@ -1,0 +1,53 @@
+#pragma once
+// The `policy` planner: runs a trained actor from a model file, encoding each
+// observation with the same encoder as training (observation.hpp).
+//
+//   plugin: policy
+//   model: ../../models/cnn_ppo_zhoushan.safetensors   # relative to this file
+//   deterministic: true    # argmax of the logits; false: sample
+//   seed: 1                # sampling stream (deterministic: false); reset per episode
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "nn/distributions.hpp"
+#include "nn/network.hpp"
+#include "usv/planning/planner.hpp"
+#include "usv/rl/observation.hpp"
+
+namespace usv::rl {
+
+class PolicyPlanner : public planning::Planner {
+ public:
+  // Throws nn::ModelFileError for a missing, truncated or corrupt file, or one without
+  // an actor and an observation spec.
+  PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed);
+
+  std::string type() const override { return "policy"; }
+  // Throws ObservationSpecError when the model cannot see these episodes.
+  void set_environment(std::shared_ptr<const core::Grid> chart, const core::EpisodeConfig& episode) override;
+  planning::PlanStatus begin_episode(core::Cell start, core::Cell goal) override;
+  core::Action next_action(const core::Observation& observation) override;
+
+  const ObservationSpec& spec() const { return spec_; }
+  const std::string& algorithm() const { return algorithm_; }
+
+ private:
+  std::string path_;
+  bool deterministic_;
+  std::uint64_t seed_;
+  std::uint64_t episode_count_ = 0;
+  std::unique_ptr<nn::Network> actor_;
+  ObservationSpec spec_;
+  std::string algorithm_;
+  bool environment_set_ = false;
+  nn::Matrix input_;
+  nn::Categorical dist_;
+  nn::Rng rng_;
+};
+
+// Adds `policy` to planning::builtin_registry(); call once at the start of a program,
+// before the registry's first use (usv, the planner node).
+void register_policy_planner();
+
+}  // namespace usv::rl

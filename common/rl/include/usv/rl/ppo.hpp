@@ -1,0 +1,82 @@
+#pragma once
+// PPO-Clip (Schulman et al. 2017) in the manner of CleanRL's ppo.py: a rollout of
+// n_envs x n_steps, GAE, then `epochs` passes of shuffled minibatches with the clipped
+// surrogate, an entropy bonus and a squared-error value loss. Unlike ppo.py the actor
+// and critic are separate networks with separate Adam optimisers (the paper's Table 2
+// learning rates), so each gets its own global-norm gradient clip.
+//
+// Threads: with threads = 2 each minibatch is split into two halves whose gradients are
+// computed on two network copies and summed in a fixed order (half 0 + half 1), so a
+// seed and a thread count give the same bytes every time.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "nn/adam.hpp"
+#include "nn/network.hpp"
+#include "usv/rl/train_config.hpp"
+#include "usv/rl/vec_env.hpp"
+
+namespace usv::rl {
+
+// One row of metrics.csv.
+struct UpdateMetrics {
+  int update = 0;
+  long long global_step = 0;
+  double actor_lr = 0.0;
+  double critic_lr = 0.0;
+  double policy_loss = 0.0;  // means over every minibatch of the update
+  double value_loss = 0.0;
+  double entropy = 0.0;
+  double approx_kl = 0.0;
+  double clip_frac = 0.0;
+  double explained_var = 0.0;
+  double actor_grad_norm = 0.0;
+  double critic_grad_norm = 0.0;
+  double rollout_seconds = 0.0;
+  double update_seconds = 0.0;
+  double steps_per_second = 0.0;  // this update's batch / (rollout + update time)
+};
+
+// The two networks of the config (actor: 8 logits, head gain 0.01; critic: 1 value).
+nn::Architecture actor_architecture(const NetworkConfig& net, const ObservationSpec& spec);
+nn::Architecture critic_architecture(const NetworkConfig& net, const ObservationSpec& spec);
+
+class PpoTrainer {
+ public:
+  PpoTrainer(const TrainConfig& config, std::shared_ptr<const core::Grid> grid);
+  ~PpoTrainer();
+
+  // Runs until total_steps env steps (rounded up to whole batches).
+  void train(const std::function<void(const UpdateMetrics&)>& on_update,
+             const std::function<void(const EpisodeStats&)>& on_episode);
+
+  const nn::Network& actor() const { return *actor_[0]; }
+  const nn::Network& critic() const { return *critic_[0]; }
+  const ObservationSpec& spec() const { return spec_; }
+
+ private:
+  struct Half;
+  void rollout();
+  UpdateMetrics update();
+
+  TrainConfig config_;
+  ObservationSpec spec_;
+  std::unique_ptr<VecEnv> envs_;
+  std::vector<std::unique_ptr<nn::Network>> actor_;   // [0] is the trained one; others copies
+  std::vector<std::unique_ptr<nn::Network>> critic_;
+  std::unique_ptr<nn::Adam> actor_opt_;
+  std::unique_ptr<nn::Adam> critic_opt_;
+  nn::Rng sample_rng_;
+  std::uint64_t shuffle_seed_;
+  int update_index_ = 0;
+
+  // Rollout buffers, index t * n_envs + e (observations: one column each).
+  nn::Matrix obs_;
+  std::vector<int> actions_;
+  std::vector<float> logp_, values_, rewards_, dones_, advantages_, returns_;
+  double rollout_seconds_ = 0.0;
+  std::function<void(const EpisodeStats&)> on_episode_;
+};
+
+}  // namespace usv::rl

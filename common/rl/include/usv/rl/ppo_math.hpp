@@ -1,0 +1,42 @@
+#pragma once
+// The arithmetic of a PPO update, as free functions so that tests can check each one
+// against hand-computed numbers (STYLE.md: the `a - mean / std` precedence bug).
+#include <vector>
+
+#include "nn/tensor.hpp"
+
+namespace usv::rl {
+
+// Generalised advantage estimation (Schulman et al. 2016) over a rollout of n_steps x
+// n_envs, stored step-major: index t * n_envs + e.
+//   dones[t*n+e] = 1 when env e's episode ended with the step taken at t (the value of
+//   the next state is then not bootstrapped); last_values = V(s_T) of each env.
+//   delta_t = r_t + gamma V(s_{t+1}) (1 - done_t) - V(s_t)
+//   A_t     = delta_t + gamma lambda (1 - done_t) A_{t+1},    returns = A + V.
+void compute_gae(const std::vector<float>& rewards, const std::vector<float>& values,
+                 const std::vector<float>& dones, const std::vector<float>& last_values, int n_steps,
+                 int n_envs, double gamma, double lambda, std::vector<float>& advantages,
+                 std::vector<float>& returns);
+
+// (a - mean(a)) / (std(a) + 1e-8), std with Bessel's correction like torch.std.
+// Fewer than two values: only centred.
+void normalize_advantages(std::vector<float>& advantages);
+
+// The clipped surrogate of PPO-Clip for a set of samples, to be minimised:
+//   L = (1/normaliser) sum_b max(-A_b r_b, -A_b clip(r_b, 1 - eps, 1 + eps)),
+//   r_b = exp(new_logp_b - old_logp_b).
+// `normaliser` is the minibatch size (a thread may hold only part of the minibatch).
+struct ClippedLoss {
+  double loss = 0.0;         // L
+  nn::Vector grad;           // dL / d new_logp_b
+  double approx_kl_sum = 0;  // sum_b (r_b - 1) - log r_b  (Schulman's low-variance k3)
+  int clipped = 0;           // samples with |r_b - 1| > eps
+};
+ClippedLoss clipped_policy_loss(const nn::Vector& new_logp, const nn::Vector& old_logp,
+                                const std::vector<float>& advantages, double clip_eps,
+                                double normaliser);
+
+// 1 - Var(returns - values) / Var(returns); NaN when Var(returns) is 0 (as CleanRL).
+double explained_variance(const std::vector<float>& values, const std::vector<float>& returns);
+
+}  // namespace usv::rl

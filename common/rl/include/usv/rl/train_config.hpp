@@ -1,0 +1,87 @@
+#pragma once
+// A training run, read from one YAML file and validated in one place. Keys:
+//
+//   algorithm: ppo                  # ppo (CNN-PPO with sensing, vanilla PPO without)
+//   scenario: ../scenarios/x.yaml   # chart, rules, rewards, start/goal (relative to this file)
+//   seed: 1                         # the one seeding point (networks, envs, sampling)
+//   total_steps: 300000             # env steps over all envs (> 0)
+//   threads: 2                      # 1 or 2: workers for the gradient (same seed and
+//                                   # thread count -> same bytes)
+//   observation: {mode: paper, sensing: true}   # paper | egocentric; sensing false: no image
+//   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh}
+//   ppo: {...}                      # see PpoConfig
+//   convergence: {window: 50, band: 0.1}        # see summary.hpp
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "nn/activations.hpp"
+#include "usv/config/config_node.hpp"
+#include "usv/rl/observation.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::rl {
+
+struct PpoConfig {
+  int n_envs = 10;              // parallel envs; batch = n_envs * n_steps
+  int n_steps = 150;            // steps per env per rollout (10 x 150 = 1500, Table 2)
+  int epochs = 10;              // passes over each batch
+  int minibatches = 4;          // minibatches per epoch
+  double gamma = 0.99;          // discount (Table 2)
+  double gae_lambda = 0.95;     // GAE lambda
+  double clip = 0.2;            // PPO clip range (Table 2)
+  double entropy_coef = 0.01;   // entropy bonus weight
+  double value_coef = 0.5;      // critic loss weight (CleanRL's vf_coef)
+  double max_grad_norm = 0.5;   // global norm clip, per network
+  double actor_lr = 1e-4;       // Table 2
+  double critic_lr = 3e-4;      // Table 2
+  bool anneal_lr = false;       // linear decay to 0 over the run
+  bool normalize_advantages = true;  // per minibatch, as CleanRL
+  // The learner sees reward x reward_scale (logs and returns stay unscaled). The paper's
+  // rewards reach +-300 per episode; at Table 2's critic lr the value head would take
+  // most of a run just to reach that scale (explained variance < 0.1 for 1e5 steps).
+  double reward_scale = 1.0;
+  int batch() const { return n_envs * n_steps; }
+  int minibatch_size() const { return batch() / minibatches; }
+};
+
+struct NetworkConfig {
+  std::vector<int> conv_channels{8, 8};  // 3x3 convs on the radar image (no-op without sensing)
+  std::vector<int> hidden{64, 64};
+  nn::Activation activation = nn::Activation::tanh;
+};
+
+struct ConvergenceConfig {
+  int window = 50;      // episodes in the moving average of return
+  double band = 0.1;    // half-width, as a fraction of the moving average's range
+};
+
+struct TrainConfig {
+  std::string file;  // where it was read from
+  std::string algorithm = "ppo";
+  std::filesystem::path scenario_path;
+  scenario::Scenario scenario;
+  std::uint64_t seed = 1;
+  long long total_steps = 300000;
+  int threads = 2;
+  ObservationMode observation_mode = ObservationMode::kPaper;
+  bool sensing = true;
+  NetworkConfig network;
+  PpoConfig ppo;
+  ConvergenceConfig convergence;
+};
+
+// Known algorithms (the `algorithm:` values).
+std::vector<std::string> known_algorithms();
+
+// Throws config::ConfigError naming file, key and value for anything wrong.
+TrainConfig load_train_config(const std::filesystem::path& path);
+TrainConfig read_train_config(const config::ConfigNode& node);
+
+// Everything that shaped the run, for the model file and summary.json.
+nlohmann::json to_json(const TrainConfig& config);
+
+}  // namespace usv::rl

@@ -1,0 +1,70 @@
+#include "usv/rl/policy_planner.hpp"
+
+#include "nn/model_file.hpp"
+#include "usv/core/rng.hpp"
+#include "usv/planning/registry.hpp"
+
+namespace usv::rl {
+
+PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed)
+    : path_(model_path), deterministic_(deterministic), seed_(seed), rng_(seed) {
+  const nn::SafetensorsFile file = nn::load_safetensors(model_path);
+  const auto it = file.metadata.find("observation_spec");
+  if (it == file.metadata.end()) throw nn::ModelFileError(model_path, "no observation_spec in the metadata");
+  try {
+    spec_ = observation_spec_from_json(nlohmann::json::parse(it->second));
+  } catch (const std::exception& e) {
+    throw nn::ModelFileError(model_path, std::string("bad observation_spec: ") + e.what());
+  }
+  const auto alg = file.metadata.find("algorithm");
+  algorithm_ = alg == file.metadata.end() ? "" : alg->second;
+  actor_ = std::make_unique<nn::Network>(nn::load_network(file, "actor"));
+  const auto& arch = actor_->architecture();
+  if (arch.observation_dim() != spec_.input_dim() || arch.output_dim != core::kActionCount) {
+    throw nn::ModelFileError(model_path, "the actor takes " + std::to_string(arch.observation_dim()) +
+                                             " inputs and gives " + std::to_string(arch.output_dim) +
+                                             " outputs; the observation spec needs " +
+                                             std::to_string(spec_.input_dim()) + " inputs and 8 actions");
+  }
+  input_.resize(spec_.input_dim(), 1);
+}
+
+void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart, const core::EpisodeConfig& episode) {
+  try {
+    check_compatible(spec_, *chart, episode);
+  } catch (const ObservationSpecError& e) {
+    throw ObservationSpecError("model '" + path_ + "': " + e.what());
+  }
+  environment_set_ = true;
+}
+
+planning::PlanStatus PolicyPlanner::begin_episode(core::Cell, core::Cell) {
+  // Each episode its own sampling stream, so episode k does not depend on earlier ones.
+  rng_.seed(core::mix_seed(seed_, episode_count_++));
+  return planning::PlanStatus::kOk;
+}
+
+core::Action PolicyPlanner::next_action(const core::Observation& observation) {
+  if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
+  encode_observation(spec_, observation, input_.data());
+  dist_.set_logits(actor_->forward(input_));
+  const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
+  return core::action_from_int(a);
+}
+
+void register_policy_planner() {
+  static bool registered = false;
+  if (registered) return;
+  registered = true;
+  planning::add_planner_registration([](planning::PlannerRegistry& registry) {
+    registry.add("policy", "a trained network (PPO, ...) from a model file: argmax or sampled moves",
+                 [](const config::ConfigNode& p) -> std::unique_ptr<planning::Planner> {
+                   p.allow_only({"plugin", "model", "deterministic", "seed"});
+                   const auto model = p.resolve_path(p.required<std::string>("model"));
+                   return std::make_unique<PolicyPlanner>(model.string(), p.optional<bool>("deterministic", true),
+                                                          p.optional<unsigned long long>("seed", 1));
+                 });
+  });
+}
+
+}  // namespace usv::rl

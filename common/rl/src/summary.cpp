@@ -1,0 +1,33 @@
+#include "usv/rl/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace usv::rl {
+
+std::vector<double> moving_average(const std::vector<double>& values, int window) {
+  std::vector<double> out(values.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    sum += values[i];
+    if (i >= static_cast<std::size_t>(window)) sum -= values[i - static_cast<std::size_t>(window)];
+    out[i] = sum / static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(window)));
+  }
+  return out;
+}
+
+long long convergence_step(const std::vector<EpisodeStats>& episodes, int window, double band_fraction) {
+  if (episodes.empty()) return -1;
+  std::vector<double> returns;
+  returns.reserve(episodes.size());
+  for (const auto& e : episodes) returns.push_back(e.episode_return);
+  const auto ma = moving_average(returns, window);
+  const double final_value = ma.back();
+  const auto [lo, hi] = std::minmax_element(ma.begin(), ma.end());
+  const double band = band_fraction * (*hi - *lo);
+  std::size_t k = ma.size();
+  while (k > 0 && std::abs(ma[k - 1] - final_value) <= band) --k;
+  return episodes[std::min(k, ma.size() - 1)].end_step;
+}
+
+}  // namespace usv::rl

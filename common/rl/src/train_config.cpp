@@ -1,0 +1,136 @@
+#include "usv/rl/train_config.hpp"
+
+#include <algorithm>
+
+namespace usv::rl {
+
+std::vector<std::string> known_algorithms() { return {"ppo"}; }
+
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+template <class T>
+T positive(const config::ConfigNode& node, const std::string& key, T fallback) {
+  const T v = node.optional<T>(key, fallback);
+  if (!(v > 0)) node.fail(key, "must be positive, got " + std::to_string(v));
+  return v;
+}
+
+double in_unit(const config::ConfigNode& node, const std::string& key, double fallback) {
+  const double v = node.optional<double>(key, fallback);
+  if (v < 0.0 || v > 1.0) node.fail(key, "must be in [0, 1], got " + std::to_string(v));
+  return v;
+}
+
+std::vector<int> widths(const config::ConfigNode& node, const std::string& key, const std::vector<int>& fallback) {
+  const auto v = node.optional<std::vector<int>>(key, fallback);
+  for (int w : v) {
+    if (w <= 0) node.fail(key, "every width must be positive, got " + std::to_string(w));
+  }
+  return v;
+}
+
+PpoConfig read_ppo(const config::ConfigNode& n) {
+  n.allow_only({"n_envs", "n_steps", "epochs", "minibatches", "gamma", "gae_lambda", "clip",
+                "entropy_coef", "value_coef", "max_grad_norm", "actor_lr", "critic_lr", "anneal_lr",
+                "normalize_advantages", "reward_scale"});
+  PpoConfig c;
+  c.n_envs = positive<int>(n, "n_envs", c.n_envs);
+  c.n_steps = positive<int>(n, "n_steps", c.n_steps);
+  c.epochs = positive<int>(n, "epochs", c.epochs);
+  c.minibatches = positive<int>(n, "minibatches", c.minibatches);
+  if (c.minibatches > c.batch()) n.fail("minibatches", "more minibatches than samples in a batch");
+  c.gamma = in_unit(n, "gamma", c.gamma);
+  c.gae_lambda = in_unit(n, "gae_lambda", c.gae_lambda);
+  c.clip = positive<double>(n, "clip", c.clip);
+  c.entropy_coef = n.optional<double>("entropy_coef", c.entropy_coef);
+  c.value_coef = positive<double>(n, "value_coef", c.value_coef);
+  c.max_grad_norm = positive<double>(n, "max_grad_norm", c.max_grad_norm);
+  c.actor_lr = positive<double>(n, "actor_lr", c.actor_lr);
+  c.critic_lr = positive<double>(n, "critic_lr", c.critic_lr);
+  c.anneal_lr = n.optional<bool>("anneal_lr", c.anneal_lr);
+  c.normalize_advantages = n.optional<bool>("normalize_advantages", c.normalize_advantages);
+  c.reward_scale = positive<double>(n, "reward_scale", c.reward_scale);
+  return c;
+}
+
+}  // namespace
+
+TrainConfig load_train_config(const std::filesystem::path& path) {
+  return read_train_config(config::ConfigNode::load_file(path));
+}
+
+TrainConfig read_train_config(const config::ConfigNode& node) {
+  if (!node.is_map()) node.fail("", "a training config must be a mapping");
+  node.allow_only({"algorithm", "scenario", "seed", "total_steps", "threads", "observation", "network",
+                   "ppo", "convergence"});
+  TrainConfig c;
+  c.file = node.file();
+  c.algorithm = node.required<std::string>("algorithm");
+  const auto known = known_algorithms();
+  if (std::find(known.begin(), known.end(), c.algorithm) == known.end()) {
+    node.fail("algorithm", "unknown algorithm \"" + c.algorithm + "\" (known: " + joined(known) + ")");
+  }
+  c.scenario_path = node.resolve_path(node.required<std::string>("scenario"));
+  c.scenario = scenario::load_scenario(c.scenario_path);
+  c.seed = node.optional<unsigned long long>("seed", c.seed);
+  c.total_steps = positive<long long>(node, "total_steps", c.total_steps);
+  c.threads = node.optional<int>("threads", c.threads);
+  if (c.threads < 1 || c.threads > 2) node.fail("threads", "must be 1 or 2, got " + std::to_string(c.threads));
+
+  if (auto obs = node.optional_child("observation")) {
+    obs->allow_only({"mode", "sensing"});
+    const auto mode = obs->optional<std::string>("mode", "paper");
+    try {
+      c.observation_mode = observation_mode_from_string(mode);
+    } catch (const std::invalid_argument& e) {
+      obs->fail("mode", e.what());
+    }
+    c.sensing = obs->optional<bool>("sensing", c.sensing);
+  }
+  if (auto net = node.optional_child("network")) {
+    net->allow_only({"conv_channels", "hidden", "activation"});
+    c.network.conv_channels = widths(*net, "conv_channels", c.network.conv_channels);
+    c.network.hidden = widths(*net, "hidden", c.network.hidden);
+    const auto act = net->optional<std::string>("activation", "tanh");
+    if (act != "tanh" && act != "relu") net->fail("activation", "unknown activation \"" + act + "\" (known: tanh, relu)");
+    c.network.activation = act == "tanh" ? nn::Activation::tanh : nn::Activation::relu;
+  }
+  if (auto ppo = node.optional_child("ppo")) c.ppo = read_ppo(*ppo);
+  if (auto conv = node.optional_child("convergence")) {
+    conv->allow_only({"window", "band"});
+    c.convergence.window = positive<int>(*conv, "window", c.convergence.window);
+    c.convergence.band = positive<double>(*conv, "band", c.convergence.band);
+  }
+  return c;
+}
+
+nlohmann::json to_json(const TrainConfig& c) {
+  const auto& p = c.ppo;
+  return {{"file", c.file},
+          {"algorithm", c.algorithm},
+          {"scenario", c.scenario_path.string()},
+          {"seed", c.seed},
+          {"total_steps", c.total_steps},
+          {"threads", c.threads},
+          {"observation", {{"mode", to_string(c.observation_mode)}, {"sensing", c.sensing}}},
+          {"network",
+           {{"conv_channels", c.network.conv_channels},
+            {"hidden", c.network.hidden},
+            {"activation", nn::to_string(c.network.activation)}}},
+          {"ppo",
+           {{"n_envs", p.n_envs}, {"n_steps", p.n_steps}, {"epochs", p.epochs},
+            {"minibatches", p.minibatches}, {"gamma", p.gamma}, {"gae_lambda", p.gae_lambda},
+            {"clip", p.clip}, {"entropy_coef", p.entropy_coef}, {"value_coef", p.value_coef},
+            {"max_grad_norm", p.max_grad_norm}, {"actor_lr", p.actor_lr}, {"critic_lr", p.critic_lr},
+            {"anneal_lr", p.anneal_lr}, {"normalize_advantages", p.normalize_advantages},
+            {"reward_scale", p.reward_scale}}},
+          {"convergence", {{"window", c.convergence.window}, {"band", c.convergence.band}}}};
+}
+
+}  // namespace usv::rl

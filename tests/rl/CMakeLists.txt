@@ -1,0 +1,10 @@
+add_executable(usv_rl_tests
+  learning_test.cpp
+  observation_test.cpp
+  policy_planner_test.cpp
+  ppo_math_test.cpp
+  train_config_test.cpp
+  vec_env_test.cpp)
+target_link_libraries(usv_rl_tests PRIVATE usv_rl usv_chart_io usv_eval GTest::gtest_main Threads::Threads)
+# The "rl." prefix lets `ctest -R rl` select this library's tests.
+gtest_discover_tests(usv_rl_tests TEST_PREFIX "rl." PROPERTIES LABELS unit)

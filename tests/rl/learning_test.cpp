@@ -1,0 +1,100 @@
+// Seeded training runs on an 8x8 chart: PPO must learn to reach the goal round a wall,
+// and the same seed and thread count must give the same bytes.
+#include <gtest/gtest.h>
+
+#include "rl_test_support.hpp"
+#include "usv/chart_io/chart_loader.hpp"
+#include "usv/eval/evaluation.hpp"
+#include "usv/rl/policy_planner.hpp"
+#include "usv/rl/summary.hpp"
+#include "usv/rl/training_run.hpp"
+
+namespace usv::rl {
+namespace {
+
+using test::TempDir;
+
+class SmallRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto chart = test::write_small_chart(dir_);
+    test::write_scenario(dir_, chart.filename().string());
+  }
+  TrainConfig config(long long steps, int threads = 2, const std::string& mode = "egocentric",
+                     const std::string& sensing = "true") {
+    return load_train_config(dir_.write("train.yaml", test::small_train_yaml(steps, mode, sensing, threads)));
+  }
+  TempDir dir_;
+};
+
+TEST_F(SmallRun, PpoLearnsToReachTheGoalRoundAWall) {
+  const auto result = run_training(config(25000), {dir_.path() / "out", nullptr});
+  EXPECT_GE(result.summary["final_success_rate"].get<double>(), 0.9) << result.summary.dump(2);
+
+  // The trained actor, run deterministically as a planner, reaches the goal too.
+  const auto scenario = scenario::load_scenario(dir_.path() / "scenario.yaml");
+  const auto chart = chart_io::load_chart(scenario.chart_path);
+  PolicyPlanner planner(result.model_path.string(), true, 1);
+  eval::EvaluationOptions options;
+  options.episodes = 1;
+  const auto report = eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid), chart.name, scenario,
+                                           planner, options);
+  EXPECT_EQ(report.episodes[0].outcome, core::Outcome::kGoal);
+}
+
+TEST_F(SmallRun, WritesEveryOutputFile) {
+  run_training(config(600), {dir_.path() / "out", nullptr});
+  for (const char* f : {"model.safetensors", "metrics.csv", "episodes.csv", "curve.png", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_.path() / "out" / f)) << f;
+  }
+  const auto metrics = test::read_bytes(dir_.path() / "out" / "metrics.csv");
+  EXPECT_EQ(metrics.substr(0, metrics.find('\n')), kMetricsColumns);
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 1 + 3);  // 600 steps: 3 batches of 256
+}
+
+TEST_F(SmallRun, SameSeedAndThreadsGiveIdenticalModelAndMetrics) {
+  for (int threads : {1, 2}) {
+    run_training(config(1024, threads), {dir_.path() / "a", nullptr});
+    run_training(config(1024, threads), {dir_.path() / "b", nullptr});
+    for (const char* f : {"model.safetensors", "episodes.csv"}) {
+      EXPECT_EQ(test::read_bytes(dir_.path() / "a" / f), test::read_bytes(dir_.path() / "b" / f))
+          << f << " with " << threads << " threads";
+    }
+    // metrics.csv holds timings; every other column must agree.
+    auto strip_times = [](const std::string& csv) {
+      std::string out;
+      std::istringstream in(csv);
+      for (std::string line; std::getline(in, line);) {
+        for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
+        out += line + "\n";
+      }
+      return out;
+    };
+    EXPECT_EQ(strip_times(test::read_bytes(dir_.path() / "a" / "metrics.csv")),
+              strip_times(test::read_bytes(dir_.path() / "b" / "metrics.csv")));
+  }
+}
+
+TEST_F(SmallRun, VanillaPpoTrainsWithoutAnImage) {
+  const auto result = run_training(config(512, 2, "paper", "false"), {dir_.path() / "out", nullptr});
+  EXPECT_EQ(result.summary["observation_spec"]["image"], nullptr);
+  PolicyPlanner planner(result.model_path.string(), true, 1);
+  EXPECT_FALSE(planner.spec().sensing);
+}
+
+TEST(Convergence, IsTheFirstEpisodeAfterWhichTheMovingAverageStaysInTheBand) {
+  // Window 1: the MA is the return itself. Range 0..10, band 1; final 10.
+  std::vector<EpisodeStats> e;
+  const std::vector<double> returns{0, 5, 9.5, 3, 9.2, 10, 9.8, 10};
+  for (std::size_t i = 0; i < returns.size(); ++i) e.push_back({0, static_cast<long long>(100 * (i + 1)), returns[i], 1, core::Outcome::kGoal});
+  EXPECT_EQ(convergence_step(e, 1, 0.1), 500);  // episode 4 (9.2), after the dip to 3
+  EXPECT_EQ(convergence_step({}, 1, 0.1), -1);
+}
+
+TEST(Convergence, MovingAverageUsesFewerValuesAtTheStart) {
+  const auto ma = moving_average({2, 4, 6, 8}, 2);
+  EXPECT_EQ(ma, (std::vector<double>{2, 3, 5, 7}));
+}
+
+}  // namespace
+}  // namespace usv::rl

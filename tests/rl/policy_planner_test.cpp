@@ -1,0 +1,150 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "nn/model_file.hpp"
+#include "rl_test_support.hpp"
+#include "usv/planning/registry.hpp"
+#include "usv/rl/policy_planner.hpp"
+#include "usv/rl/ppo.hpp"
+
+namespace usv::rl {
+namespace {
+
+using test::TempDir;
+
+std::shared_ptr<const core::Grid> open_grid(int w = 8, int h = 8) {
+  return std::make_shared<const core::Grid>(w, h, 100.0, std::vector<std::int8_t>(w * h, core::kFree));
+}
+
+core::EpisodeConfig radar(double range_m) {
+  core::EpisodeConfig c;
+  c.radar.range_m = range_m;
+  return c;
+}
+
+// A model with an untrained actor whose head bias makes action `favourite` the argmax.
+std::string write_model(const TempDir& dir, const ObservationSpec& spec, int favourite = 2,
+                        const std::string& name = "model.safetensors") {
+  const NetworkConfig net{{4}, {16}, nn::Activation::tanh};
+  nn::Rng rng(1);
+  nn::Network actor(actor_architecture(net, spec), rng, {std::sqrt(2.0), 0.01});
+  nn::Network critic(critic_architecture(net, spec), rng);
+  for (const auto& p : actor.parameters()) {
+    if (p.name == "head.bias") (*p.value)(favourite, 0) = 5.0f;
+  }
+  const auto path = (dir.path() / name).string();
+  nn::save_networks(path, {{"actor", &actor}, {"critic", &critic}},
+                    {{"algorithm", "ppo"}, {"observation_spec", to_json(spec).dump()}});
+  return path;
+}
+
+TEST(PolicyPlanner, ChoosesTheArgmaxOfTheActor) {
+  TempDir dir;
+  const auto grid = open_grid();
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
+  PolicyPlanner planner(write_model(dir, spec, 3), true, 1);
+  planner.set_environment(grid, radar(100));
+  core::Episode env(grid, radar(100));
+  env.reset({2, 2}, {6, 6});
+  EXPECT_EQ(planner.begin_episode({2, 2}, {6, 6}), planning::PlanStatus::kOk);
+  EXPECT_EQ(planner.next_action(env.observation()), core::Action::kNorthWest);
+  EXPECT_EQ(planner.algorithm(), "ppo");
+}
+
+TEST(PolicyPlanner, IsBuiltFromAPlannerConfigWithAModelPathRelativeToIt) {
+  TempDir dir;
+  const auto grid = open_grid();
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
+  std::filesystem::create_directories(dir.path() / "models");
+  write_model(dir, spec, 0, "models/m.safetensors");
+  const auto cfg = dir.write("policy.yaml", "plugin: policy\nmodel: models/m.safetensors\ndeterministic: false\nseed: 4\n");
+  register_policy_planner();
+  auto planner = planning::make_planner(cfg.string(), std::nullopt);
+  EXPECT_EQ(planner->type(), "policy");
+  planner->set_environment(grid, radar(100));
+  core::Episode env(grid, radar(100));
+  env.reset({2, 2}, {6, 6});
+  planner->begin_episode({2, 2}, {6, 6});
+  // Logit 5 against 0: sampling picks action 0 most of the time, but not always.
+  int east = 0;
+  for (int i = 0; i < 200; ++i) east += planner->next_action(env.observation()) == core::Action::kEast;
+  EXPECT_GT(east, 150);
+  EXPECT_LT(east, 200);
+}
+
+TEST(PolicyPlanner, RejectsAnUnknownKeyInItsConfig) {
+  TempDir dir;
+  const auto cfg = dir.write("policy.yaml", "plugin: policy\nmodel: m.safetensors\nargmax: true\n");
+  register_policy_planner();
+  EXPECT_THROW(planning::make_planner(cfg.string(), std::nullopt), config::ConfigError);
+}
+
+TEST(PolicyPlanner, ReportsAMissingModelFile) {
+  try {
+    PolicyPlanner planner("/nonexistent/model.safetensors", true, 1);
+    FAIL() << "no error";
+  } catch (const nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/model.safetensors"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PolicyPlanner, ReportsATruncatedModelFile) {
+  TempDir dir;
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *open_grid(), radar(100));
+  const auto path = write_model(dir, spec);
+  const auto bytes = test::read_bytes(path);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 10);
+  EXPECT_THROW(PolicyPlanner(path, true, 1), nn::ModelFileError);
+}
+
+TEST(PolicyPlanner, ReportsACorruptHeader) {
+  TempDir dir;
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *open_grid(), radar(100));
+  const auto path = write_model(dir, spec);
+  auto bytes = test::read_bytes(path);
+  bytes[9] = '#';  // inside the JSON header
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  EXPECT_THROW(PolicyPlanner(path, true, 1), nn::ModelFileError);
+}
+
+TEST(PolicyPlanner, ReportsAModelWithoutAnObservationSpec) {
+  TempDir dir;
+  nn::Rng rng(1);
+  nn::Network actor(actor_architecture({{}, {8}, nn::Activation::tanh},
+                                       make_observation_spec(ObservationMode::kPaper, false, *open_grid(), radar(100))),
+                    rng);
+  const auto path = (dir.path() / "bare.safetensors").string();
+  nn::save_networks(path, {{"actor", &actor}});
+  try {
+    PolicyPlanner planner(path, true, 1);
+    FAIL() << "no error";
+  } catch (const nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("observation_spec"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PolicyPlanner, ReportsARadarSizeTheModelWasNotTrainedFor) {
+  TempDir dir;
+  const auto grid = open_grid();
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
+  PolicyPlanner planner(write_model(dir, spec), true, 1);
+  try {
+    planner.set_environment(grid, radar(300));
+    FAIL() << "no error";
+  } catch (const ObservationSpecError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("model.safetensors"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("half size 3"), std::string::npos) << msg;
+  }
+}
+
+TEST(PolicyPlanner, ReportsAPaperModelOnAChartOfAnotherSize) {
+  TempDir dir;
+  const auto spec = make_observation_spec(ObservationMode::kPaper, true, *open_grid(), radar(100));
+  PolicyPlanner planner(write_model(dir, spec), true, 1);
+  EXPECT_THROW(planner.set_environment(open_grid(9, 8), radar(100)), ObservationSpecError);
+}
+
+}  // namespace
+}  // namespace usv::rl

@@ -1,0 +1,68 @@
+#include <gtest/gtest.h>
+
+#include "usv/rl/vec_env.hpp"
+
+namespace usv::rl {
+namespace {
+
+std::shared_ptr<const core::Grid> open_grid() {
+  return std::make_shared<const core::Grid>(6, 6, 100.0, std::vector<std::int8_t>(36, core::kFree));
+}
+
+scenario::StartGoalConfig fixed_pair(core::Cell s, core::Cell g) {
+  scenario::StartGoalConfig c;
+  c.mode = scenario::StartGoalMode::kFixed;
+  c.pairs = {{s, g}};
+  return c;
+}
+
+TEST(VecEnv, ResetsAnEnvWhoseEpisodeEndedAndReportsIt) {
+  const auto grid = open_grid();
+  core::EpisodeConfig cfg;
+  cfg.radar.range_m = 100;
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, cfg);
+  VecEnv envs(grid, cfg, fixed_pair({1, 1}, {2, 1}), spec, 2, 7);
+  const nn::Matrix first = envs.observations();
+  envs.step({0, 4});  // env 0 reaches the goal; env 1 moves away
+  EXPECT_EQ(envs.dones()[0], 1.0f);
+  EXPECT_EQ(envs.dones()[1], 0.0f);
+  EXPECT_FLOAT_EQ(envs.rewards()[0], 5.0f - 0.002f + 100.0f);  // closer, idle, goal
+  ASSERT_EQ(envs.finished().size(), 1u);
+  EXPECT_EQ(envs.finished()[0].env, 0);
+  EXPECT_EQ(envs.finished()[0].outcome, core::Outcome::kGoal);
+  EXPECT_EQ(envs.finished()[0].length, 1);
+  EXPECT_EQ(envs.env(0).position(), (core::Cell{1, 1}));  // a new episode at the start
+  EXPECT_TRUE(envs.observations().col(0).isApprox(first.col(0)));
+  EXPECT_FALSE(envs.observations().col(1).isApprox(first.col(1)));
+  EXPECT_EQ(envs.total_steps(), 2);
+}
+
+TEST(VecEnv, GivesEachEnvItsOwnRandomStartsAndRepeatsThemForTheSameSeed) {
+  const auto grid = open_grid();
+  core::EpisodeConfig cfg;
+  scenario::StartGoalConfig random;
+  random.sampling.min_separation_m = 200;
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, cfg);
+  VecEnv a(grid, cfg, random, spec, 3, 11), b(grid, cfg, random, spec, 3, 11), c(grid, cfg, random, spec, 3, 12);
+  EXPECT_TRUE(a.observations().isApprox(b.observations()));
+  EXPECT_FALSE(a.observations().isApprox(c.observations()));
+  EXPECT_FALSE(a.observations().col(0).isApprox(a.observations().col(1)) &&
+               a.observations().col(1).isApprox(a.observations().col(2)));
+}
+
+TEST(VecEnv, RejectsAFixedStartOnLand) {
+  std::vector<std::int8_t> occ(36, core::kFree);
+  occ[1 * 6 + 1] = core::kOccupied;
+  const auto grid = std::make_shared<const core::Grid>(6, 6, 100.0, occ);
+  core::EpisodeConfig cfg;
+  const auto spec = make_observation_spec(ObservationMode::kPaper, true, *grid, cfg);
+  try {
+    VecEnv envs(grid, cfg, fixed_pair({1, 1}, {4, 4}), spec, 1, 1);
+    FAIL() << "no error";
+  } catch (const core::EpisodeSetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("on land"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace usv::rl

@@ -1,0 +1,54 @@
+// usv train: trains a learner from a training config and writes the model, metrics,
+// curve and summary (layout: common/rl/include/usv/rl/training_run.hpp).
+#include <iostream>
+
+#include "commands.hpp"
+#include "usv/cli/args.hpp"
+#include "usv/cli/progress.hpp"
+#include "usv/rl/training_run.hpp"
+
+namespace usv::tools {
+
+int run_train(const Args& argv) {
+  cli::ArgParser args("usv train", "Trains a learner (PPO, CNN-PPO) and writes model, metrics, curve and summary.");
+  args.option("--config", "FILE.yaml", "training config (config/train/*.yaml)", std::nullopt, true);
+  args.option("--seed", "S", "seed (default: the config's)");
+  args.option("--steps", "N", "total env steps (default: the config's)");
+  args.option("--threads", "T", "1 or 2 (default: the config's)");
+  args.option("--out", "DIR", "output directory", "runs/train");
+  args.parse(argv);
+
+  rl::TrainConfig config = rl::load_train_config(args.get("--config"));
+  if (args.has("--seed")) config.seed = static_cast<std::uint64_t>(args.get_int("--seed", 0));
+  if (args.has("--steps")) config.total_steps = args.get_int("--steps", 1);
+  if (args.has("--threads")) {
+    config.threads = static_cast<int>(args.get_int("--threads", 1));
+    if (config.threads > 2) args.fail("--threads must be 1 or 2");
+  }
+  const long long batch = config.ppo.batch();
+  const long long steps = (config.total_steps + batch - 1) / batch * batch;
+  std::cout << "training " << config.algorithm << " (" << rl::to_string(config.observation_mode)
+            << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps << " steps, seed "
+            << config.seed << ", " << config.threads << " thread(s) -> " << args.get("--out") << std::endl;
+
+  cli::ProgressBar progress(steps, "steps");
+  rl::RunOptions options;
+  options.out_dir = args.get("--out");
+  std::string last_status;
+  options.on_progress = [&](long long done, const std::string& status) {
+    last_status = status;
+    progress.update(done, status);
+  };
+  const rl::RunResult result = rl::run_training(config, options);
+  progress.finish(last_status);
+  const auto& s = result.summary;
+  std::cout << "final mean return " << s["final_mean_return"].get<double>() << ", success rate "
+            << s["final_success_rate"].get<double>() << " (last " << s["final_window_episodes"].get<std::size_t>()
+            << " episodes), convergence step " << s["convergence_step"].get<long long>() << "\n"
+            << "wall " << s["wall_seconds"].get<double>() << " s, " << s["steps_per_second"].get<double>()
+            << " steps/s (rollout alone " << s["rollout_steps_per_second"].get<double>() << " steps/s)\n"
+            << "wrote " << result.model_path.string() << ", metrics.csv, episodes.csv, curve.png, summary.json\n";
+  return 0;
+}
+
+}  // namespace usv::tools
