@@ -40,3 +40,28 @@ usv_generate_idl(TARGET bag_test_idl IDL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/idl"
 add_executable(bag_passthrough_type_test passthrough_type_test.cpp)
 target_link_libraries(bag_passthrough_type_test PRIVATE usv_bag bag_test_idl GTest::gtest_main)
 gtest_discover_tests(bag_passthrough_type_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
+# Recorder and player through the `usv` binary: bad input at the command line (no DDS beyond
+# a participant), a real recorder process killed with SIGINT and SIGKILL, and the demo graph
+# recorded through the integration harness (tests/integration/recording_harness.*) and
+# replayed into a fresh logger. Each uses DDS domains of its own (unique_domain()).
+add_library(usv_recording_harness STATIC "${PROJECT_SOURCE_DIR}/tests/integration/recording_harness.cpp")
+target_include_directories(usv_recording_harness PUBLIC "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(usv_recording_harness PUBLIC usv_bag usv_graph usv_idl)
+target_compile_definitions(usv_recording_harness PUBLIC USV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
+add_executable(bag_cli_test bag_cli_test.cpp)
+target_link_libraries(bag_cli_test PRIVATE usv_recording_harness GTest::gtest_main)
+add_dependencies(bag_cli_test usv)
+gtest_discover_tests(bag_cli_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
+
+add_executable(bag_record_process_test record_process_test.cpp)
+target_link_libraries(bag_record_process_test PRIVATE usv_recording_harness usv_dds GTest::gtest_main)
+add_dependencies(bag_record_process_test usv)
+gtest_discover_tests(bag_record_process_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
+
+add_executable(bag_recording_integration_test recording_integration_test.cpp)
+target_link_libraries(bag_recording_integration_test PRIVATE usv_recording_harness GTest::gtest_main)
+add_dependencies(bag_recording_integration_test usv usv_chart_node usv_radar_sim_node usv_planner_node
+                 usv_logger_node)
+gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag." PROPERTIES LABELS integration)

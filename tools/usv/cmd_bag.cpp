@@ -116,10 +116,12 @@ int bag_record(const Args& argv) {
   args.option("--max-bag-size", "BYTES", "start a new file after this many bytes (0: never)", "0");
   args.option("--max-bag-duration", "S", "start a new file after this many seconds (0: never)", "0");
   args.option("--compression", "zstd|lz4|none", "chunk compression", "zstd");
+  args.option("--chunk-size", "BYTES", "close a chunk at this size; a crash loses at most one chunk", "1048576");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
   args.parse(argv);
 
   bag::RecorderOptions o;
+  o.chunk_size = static_cast<std::uint64_t>(args.get_int("--chunk-size", 1));
   o.output = args.get("-o");
   o.all_topics = args.flag_set("-a");
   o.topics = args.rest_values();

@@ -1,0 +1,168 @@
+// A real `usv bag record` process against a publisher in this test: graceful stop on SIGINT
+// records every reliable sample; SIGKILL mid-run leaves a file that `usv bag info` and `play`
+// read and `usv bag recover` completes; a latched topic is replayed even with a start offset.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "bag_test_util.hpp"
+#include "integration/recording_harness.hpp"
+#include "usv/bag/bag_tools.hpp"
+#include "usv/bag/mcap_reader.hpp"
+#include "usv/dds/node.hpp"
+#include "usv/dds/qos.hpp"
+#include "usv_msgs/msg/UsvStatePubSubTypes.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using usv::bag::testing::TempDir;
+using usv::testing::ChildProcess;
+using usv::testing::run_command;
+using StateType = usv_msgs::msg::UsvStatePubSubType;
+
+const std::string kUsv = usv::testing::bin_dir() + "/usv";
+
+usv_msgs::msg::UsvState state(std::uint32_t step) {
+  usv_msgs::msg::UsvState s;
+  s.step(step);
+  s.cell_x(static_cast<std::int32_t>(step * 3));
+  return s;
+}
+
+// Starts a recorder and waits until its first file exists.
+std::unique_ptr<ChildProcess> start_recorder(const TempDir& dir, int domain, std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv = {kUsv, "bag", "record", "-a", "-o", dir.file("rec"), "--domain", std::to_string(domain)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  auto p = std::make_unique<ChildProcess>(argv, dir.file("record.log"));
+  for (int i = 0; i < 500 && !fs::exists(dir.file("rec/rec_0.mcap")); ++i) std::this_thread::sleep_for(10ms);
+  return p;
+}
+
+template <class W>
+void wait_matched(W& writer) {
+  for (int i = 0; i < 500 && writer.matched() == 0; ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_GT(writer.matched(), 0) << "the recorder never subscribed";
+}
+
+}  // namespace
+
+TEST(BagRecordProcess, SigintFinishesTheFileWithEveryReliableSampleAndNoLoss) {
+  TempDir dir;
+  const int domain = usv::testing::unique_domain(31);
+  auto recorder = start_recorder(dir, domain);
+  usv::dds::DdsNode node("publisher", domain);
+  auto writer = node.make_writer<StateType>("rt/test/state", usv::dds::profiles::kEventsWriter);
+  wait_matched(writer);
+  for (std::uint32_t i = 0; i < 5000; ++i) ASSERT_TRUE(writer.write(state(i)));
+  ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms));
+  recorder->signal(SIGINT);
+  ASSERT_EQ(recorder->wait(15s), 0);
+
+  usv::bag::McapReader reader(dir.file("rec/rec_0.mcap"));
+  EXPECT_TRUE(reader.report().complete);
+  const auto messages = reader.read_messages({{"rt/test/state"}});
+  ASSERT_EQ(messages.size(), 5000u);
+  const auto& ch = reader.channels().begin()->second;
+  EXPECT_EQ(ch.message_encoding, "cdr");
+  EXPECT_EQ(ch.metadata.at("dds_type_name"), "usv_msgs::msg::dds_::UsvState_");
+  EXPECT_EQ(ch.metadata.at("reliability"), "reliable");
+  EXPECT_EQ(reader.schemas().at(ch.schema_id).name, "usv_msgs::msg::UsvState");
+  EXPECT_EQ(reader.schemas().at(ch.schema_id).encoding, "omgidl");
+  EXPECT_TRUE(fs::exists(dir.file("rec/metadata.yaml")));
+}
+
+TEST(BagRecordProcess, AfterSigkillInfoAndPlayReadTheFileAndRecoverCompletesIt) {
+  TempDir dir;
+  const int domain = usv::testing::unique_domain(32);
+  auto recorder = start_recorder(dir, domain, {"--chunk-size", "4096"});
+  {
+    usv::dds::DdsNode node("publisher", domain);
+    auto writer = node.make_writer<StateType>("rt/test/state", usv::dds::profiles::kEventsWriter);
+    wait_matched(writer);
+    for (std::uint32_t i = 0; i < 3000; ++i) ASSERT_TRUE(writer.write(state(i)));
+    ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms));
+    std::this_thread::sleep_for(200ms);
+    recorder->kill_group();
+    EXPECT_EQ(recorder->wait(5s), 128 + SIGKILL);
+  }
+  const std::string file = dir.file("rec/rec_0.mcap");
+  std::string out;
+  ASSERT_EQ(run_command({kUsv, "bag", "info", file}, &out), 0) << out;
+  EXPECT_NE(out.find("Complete:          no"), std::string::npos) << out;
+  const auto info = usv::bag::info(file);
+  // At most the chunk being filled is lost: 4 KiB of ~100-byte records.
+  EXPECT_GT(info.message_count, 3000u - 60u);
+  EXPECT_LE(info.message_count, 3000u);
+
+  out.clear();
+  ASSERT_EQ(run_command({kUsv, "bag", "play", file, "--rate", "1000", "--domain",
+                         std::to_string(usv::testing::unique_domain(33))},
+                        &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("published " + std::to_string(info.message_count) + " messages"), std::string::npos) << out;
+
+  out.clear();
+  const std::string fixed = dir.file("fixed.mcap");
+  ASSERT_EQ(run_command({kUsv, "bag", "recover", file, "-o", fixed}, &out), 0) << out;
+  usv::bag::McapReader reader(fixed);
+  EXPECT_TRUE(reader.report().complete);
+  EXPECT_TRUE(reader.report().summary_present);
+  const auto messages = reader.read_messages();
+  EXPECT_EQ(messages.size(), info.message_count);
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    ASSERT_EQ(messages[i].sequence, i) << "recovered messages keep their order";
+  }
+}
+
+TEST(BagRecordProcess, ALatchedTopicIsRecordedLateAndReplayedLatchedEvenWithAStartOffset) {
+  TempDir dir;
+  const int domain = usv::testing::unique_domain(34);
+  {
+    usv::dds::DdsNode node("publisher", domain);
+    auto latched = node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
+    auto stream = node.make_writer<StateType>("rt/test/stream", usv::dds::profiles::kEventsWriter);
+    ASSERT_TRUE(latched.write(state(77)));  // before the recorder exists
+    auto recorder = start_recorder(dir, domain);
+    wait_matched(stream);
+    for (std::uint32_t i = 0; i < 40; ++i) {
+      ASSERT_TRUE(stream.write(state(i)));
+      std::this_thread::sleep_for(25ms);
+    }
+    ASSERT_TRUE(stream.wait_for_acknowledgments(5000ms));
+    recorder->signal(SIGINT);
+    ASSERT_EQ(recorder->wait(15s), 0);
+  }
+  usv::bag::McapReader reader(dir.file("rec/rec_0.mcap"));
+  ASSERT_EQ(reader.read_messages({{"rt/test/latched"}}).size(), 1u);
+
+  // Play from 0.6 s in, into a late-joining latched reader: it still gets the latched sample.
+  const int play_domain = usv::testing::unique_domain(35);
+  ChildProcess player({kUsv, "bag", "play", dir.file("rec"), "--start-offset", "0.6", "--delay", "1.5",
+                       "--domain", std::to_string(play_domain)},
+                      dir.file("play.log"));
+  std::this_thread::sleep_for(300ms);
+  usv::dds::DdsNode node("subscriber", play_domain);
+  auto reader_latched = node.make_reader<StateType>("rt/test/latched", usv::dds::profiles::kLatchedReader);
+  auto reader_stream = node.make_reader<StateType>("rt/test/stream", usv::dds::profiles::kEventsReader);
+  usv_msgs::msg::UsvState got;
+  bool latched_seen = false;
+  std::vector<std::uint32_t> stream_steps;
+  const auto deadline = std::chrono::steady_clock::now() + 15s;
+  while (std::chrono::steady_clock::now() < deadline && player.running()) {
+    node.wait({&reader_latched.data_condition(), &reader_stream.data_condition()}, 100ms);
+    while (reader_latched.take(got)) latched_seen = latched_seen || got.step() == 77;
+    while (reader_stream.take(got)) stream_steps.push_back(got.step());
+  }
+  while (reader_stream.take(got)) stream_steps.push_back(got.step());
+  EXPECT_EQ(player.wait(10s), 0);
+  EXPECT_TRUE(latched_seen);
+  ASSERT_FALSE(stream_steps.empty());
+  // 40 samples 25 ms apart: the offset skips the first ones.
+  EXPECT_GT(stream_steps.front(), 0u);
+  EXPECT_EQ(stream_steps.back(), 39u);
+}

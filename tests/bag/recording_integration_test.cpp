@@ -1,0 +1,109 @@
+// The demo graph recorded by `usv bag record -a` through the integration harness: the
+// recording shows every goal reached with lockstep steps and no gaps, and replaying it into a
+// fresh logger gives the live run's episode table.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "bag_test_util.hpp"
+#include "integration/recording_harness.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+constexpr int kEpisodes = 3;
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+class RecordedDemo : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new usv::bag::testing::TempDir();
+    const fs::path work = fs::path(dir_->file("run"));
+    fs::create_directories(work);
+    const auto launch = usv::testing::write_demo_launch_file(work);
+    run_ = new usv::testing::RecordedRun(usv::testing::record_launch(
+        work, launch, {"episodes:=" + std::to_string(kEpisodes), "seed:=5"}, usv::testing::unique_domain(41)));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete dir_;
+  }
+  static usv::bag::testing::TempDir* dir_;
+  static usv::testing::RecordedRun* run_;
+};
+
+usv::bag::testing::TempDir* RecordedDemo::dir_ = nullptr;
+usv::testing::RecordedRun* RecordedDemo::run_ = nullptr;
+
+}  // namespace
+
+TEST_F(RecordedDemo, RecordingShowsEveryGoalReachedInLockstepWithoutGapsOrLoss) {
+  ASSERT_EQ(run_->launch_status, 0) << run_->launch_log;
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  EXPECT_NE(run_->record_log.find("; lost 0\n"), std::string::npos) << run_->record_log;
+  const auto rec = usv::testing::load_recording(run_->bag);
+
+  ASSERT_EQ(rec.episodes.size(), static_cast<std::size_t>(kEpisodes)) << run_->record_log;
+  std::size_t steps = 0;
+  for (const auto& e : rec.episodes) {
+    EXPECT_EQ(e.outcome, usv::core::Outcome::kGoal) << "episode " << e.index;
+    EXPECT_NE(e.outcome, usv::core::Outcome::kCollision);
+    steps += static_cast<std::size_t>(e.steps);
+  }
+  EXPECT_EQ(rec.event_step_gaps, 0);
+  EXPECT_EQ(rec.state_step_gaps, 0);
+  // One state, radar scan, command and event per step; chart once; goal and plan per episode.
+  EXPECT_EQ(rec.count("rt/usv/episode"), steps);
+  EXPECT_EQ(rec.count("rt/usv/state"), steps);
+  EXPECT_EQ(rec.count("rt/usv/radar"), steps);
+  EXPECT_EQ(rec.count("rt/usv/cmd"), steps);
+  EXPECT_EQ(rec.count("rt/usv/chart"), 1u) << run_->record_log;
+  EXPECT_EQ(rec.count("rt/usv/goal"), static_cast<std::size_t>(kEpisodes));
+  EXPECT_EQ(rec.count("rt/usv/plan"), static_cast<std::size_t>(kEpisodes));
+  EXPECT_GE(rec.count("rt/rosout"), 4u);
+  EXPECT_TRUE(rec.events.back().last_episode());
+  // Every topic decodes in Foxglove: an omgidl schema from idl/.
+  EXPECT_EQ(rec.types.at("rt/usv/state"), "usv_msgs::msg::UsvState");
+  EXPECT_EQ(rec.types.at("rt/usv/chart"), "nav_msgs::msg::OccupancyGrid");
+  EXPECT_EQ(rec.types.at("rt/rosout"), "rcl_interfaces::msg::Log");
+
+  // The recording agrees with the live logger cell for cell.
+  const auto live = read_json(run_->out_dir / "episodes.json");
+  ASSERT_EQ(live["episodes"].size(), rec.episodes.size());
+  for (std::size_t i = 0; i < rec.episodes.size(); ++i) {
+    const auto l = usv::eval::episode_from_json(live["episodes"][i]);
+    EXPECT_EQ(l.path, rec.episodes[i].path) << "episode " << i;
+    EXPECT_EQ(l.steps, rec.episodes[i].steps);
+    EXPECT_DOUBLE_EQ(l.episode_return, rec.episodes[i].episode_return);
+  }
+}
+
+TEST_F(RecordedDemo, ReplayIntoAFreshLoggerGivesTheLiveEpisodeTable) {
+  ASSERT_EQ(run_->launch_status, 0) << run_->launch_log;
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const fs::path replay = fs::path(dir_->file("replay"));
+  const int domain = usv::testing::unique_domain(42);
+  usv::testing::ChildProcess logger(
+      {usv::testing::bin_dir() + "/usv_logger_node", "--out", replay.string(), "--domain", std::to_string(domain),
+       "--scenario", std::string(USV_SOURCE_DIR) + "/config/scenarios/zhoushan_random.yaml",
+       "--exit-after-last-episode"},
+      dir_->file("replay_logger.log"));
+  std::string out;
+  ASSERT_EQ(usv::testing::run_command({usv::testing::bin_dir() + "/usv", "bag", "play", run_->bag.string(),
+                                       "--domain", std::to_string(domain), "--wait-for-match", "/usv/episode"},
+                                      &out),
+            0)
+      << out;
+  ASSERT_EQ(logger.wait(30s), 0);
+  const auto live = read_json(run_->out_dir / "episodes.json");
+  const auto replayed = read_json(replay / "episodes.json");
+  EXPECT_EQ(replayed["episodes"], live["episodes"]);
+  EXPECT_EQ(replayed["summary"], live["summary"]);
+}

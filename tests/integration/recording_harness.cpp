@@ -1,0 +1,224 @@
+#include "recording_harness.hpp"
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "usv/bag/mcap_reader.hpp"
+#include "usv/bag/recorder.hpp"
+#include "usv/graph/episode_assembler.hpp"
+#include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
+#include "usv_msgs/msg/UsvStatePubSubTypes.h"
+
+namespace usv::testing {
+
+namespace fs = std::filesystem;
+
+std::string bin_dir() { return USV_BIN_DIR; }
+
+int unique_domain(int offset) { return 1 + (static_cast<int>(getpid()) * 11 + offset) % 98; }
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const fs::path& log_file) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    setpgid(0, 0);
+    const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    // Signals blocked or ignored by the test runner must not leak into the child.
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    execv(args[0], args.data());
+    std::fprintf(stderr, "exec %s: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  setpgid(pid_, pid_);
+}
+
+ChildProcess::~ChildProcess() {
+  if (pid_ > 0 && running()) {
+    kill_group();
+    wait(std::chrono::seconds(5));
+  }
+}
+
+void ChildProcess::signal(int sig) {
+  if (pid_ > 0 && !reaped_) ::kill(pid_, sig);
+}
+
+void ChildProcess::kill_group() {
+  if (pid_ > 0) ::kill(-pid_, SIGKILL);
+}
+
+bool ChildProcess::running() {
+  if (reaped_) return false;
+  int status = 0;
+  const pid_t r = waitpid(pid_, &status, WNOHANG);
+  if (r == pid_) {
+    reaped_ = true;
+    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return false;
+  }
+  return true;
+}
+
+int ChildProcess::wait(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (running()) {
+    if (std::chrono::steady_clock::now() > deadline) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return status_;
+}
+
+int run_command(const std::vector<std::string>& argv, std::string* output, std::chrono::milliseconds timeout) {
+  char tmpl[] = "/tmp/usv_cmd_XXXXXX";
+  const int fd = mkstemp(tmpl);
+  if (fd >= 0) close(fd);
+  int status;
+  {
+    ChildProcess p(argv, tmpl);
+    status = p.wait(timeout);
+  }
+  if (output) {
+    std::ifstream in(tmpl);
+    output->append(std::istreambuf_iterator<char>(in), {});
+  }
+  unlink(tmpl);
+  return status;
+}
+
+fs::path write_demo_launch_file(const fs::path& folder, double sim_delay_s) {
+  const std::string share = USV_SOURCE_DIR;
+  const fs::path path = folder / "recorded_demo.yaml";
+  std::ofstream out(path);
+  out << "# config/launch/demo.yaml with the simulator started " << sim_delay_s << " s late.\n"
+      << "arguments:\n"
+      << "  episodes: {default: \"3\", description: episodes}\n"
+      << "  seed: {default: \"1\", description: seed}\n"
+      << "nodes:\n"
+      << "  - name: chart\n    executable: usv_chart_node\n"
+      << "    args: [--chart, \"" << share << "/config/charts/zhoushan.yaml\"]\n    required: false\n"
+      << "  - name: logger\n    executable: usv_logger_node\n"
+      << "    args: [--out, \"$(out)\", --scenario, \"" << share << "/config/scenarios/zhoushan_random.yaml\"]\n"
+      << "    required: false\n"
+      << "  - name: planner\n    executable: usv_planner_node\n"
+      << "    args: [--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \"" << share
+      << "/config/scenarios/zhoushan_random.yaml\"]\n    required: false\n"
+      << "  - name: simulator\n    executable: bash\n"
+      << "    args: [-c, 'sleep " << sim_delay_s << " && exec \"$0\" \"$@\"', \"$(bin)/usv_radar_sim_node\", --scenario, \""
+      << share << "/config/scenarios/zhoushan_random.yaml\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "
+      << "--wait-for-logger]\n";
+  return path;
+}
+
+namespace {
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+}  // namespace
+
+RecordedRun record_launch(const fs::path& work, const fs::path& launch_file,
+                          const std::vector<std::string>& launch_args, int domain, std::chrono::seconds timeout) {
+  RecordedRun run;
+  run.bag = work / "bag";
+  run.out_dir = work / "live";
+  const fs::path record_log = work / "record.log";
+  const fs::path launch_log = work / "launch.log";
+  ChildProcess recorder({bin_dir() + "/usv", "bag", "record", "-a", "-o", run.bag.string(), "--domain",
+                         std::to_string(domain)},
+                        record_log);
+  const fs::path first_file = run.bag / "bag_0.mcap";
+  for (int i = 0; i < 500 && !fs::exists(first_file) && recorder.running(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::vector<std::string> argv = {bin_dir() + "/usv", "launch", launch_file.string(), "--out",
+                                   run.out_dir.string(), "--domain", std::to_string(domain)};
+  argv.insert(argv.end(), launch_args.begin(), launch_args.end());
+  {
+    ChildProcess launch(argv, launch_log);
+    run.launch_status = launch.wait(timeout);
+  }
+  // Let the last acknowledgements and the recorder's final take happen.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  recorder.signal(SIGINT);
+  run.record_status = recorder.wait(std::chrono::seconds(15));
+  run.record_log = read_text(record_log);
+  run.launch_log = read_text(launch_log);
+  return run;
+}
+
+std::size_t Recording::count(const std::string& topic) const {
+  const auto it = messages.find(topic);
+  return it == messages.end() ? 0 : it->second.size();
+}
+
+namespace {
+template <class PubSubType>
+typename PubSubType::type decode(const bag::Message& m) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.data.size()));
+  std::memcpy(payload.data, m.data.data(), m.data.size());
+  payload.length = static_cast<std::uint32_t>(m.data.size());
+  typename PubSubType::type out;
+  if (!type.deserialize(&payload, &out)) throw std::runtime_error(std::string("cannot decode a ") + type.getName());
+  return out;
+}
+}  // namespace
+
+Recording load_recording(const fs::path& bag) {
+  Recording rec;
+  bag::Timestamp previous_end = 0;
+  for (const auto& file : bag::bag_files(bag.string())) {
+    bag::McapReader reader(file);
+    for (const auto& [id, c] : reader.channels()) {
+      const auto s = reader.schemas().find(c.schema_id);
+      rec.types[c.topic] = s == reader.schemas().end() ? "" : s->second.name;
+    }
+    bag::Timestamp end = previous_end;
+    bag::MessageFilter filter;
+    // A split file starts with copies of the latched samples of the one before.
+    filter.start_time = previous_end ? previous_end + 1 : 0;
+    reader.for_each_message(filter, bag::ReadOrder::kLogTime, [&](const bag::Channel& c, const bag::Message& m) {
+      rec.messages[c.topic].push_back(m);
+      end = std::max(end, m.log_time);
+    });
+    previous_end = end;
+  }
+  graph::EpisodeAssembler assembler;
+  for (const auto& m : rec.messages["rt/usv/episode"]) {
+    rec.events.push_back(decode<usv_msgs::msg::EpisodeEventPubSubType>(m));
+    if (auto done = assembler.add(rec.events.back())) rec.episodes.push_back(*done);
+  }
+  rec.event_step_gaps = assembler.gaps();
+  std::map<std::uint32_t, std::uint32_t> next_step;
+  for (const auto& m : rec.messages["rt/usv/state"]) {
+    rec.states.push_back(decode<usv_msgs::msg::UsvStatePubSubType>(m));
+    const auto& s = rec.states.back();
+    auto& expected = next_step[s.episode()];
+    if (s.step() != expected) ++rec.state_step_gaps;
+    expected = s.step() + 1;
+  }
+  return rec;
+}
+
+}  // namespace usv::testing

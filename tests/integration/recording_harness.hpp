@@ -1,0 +1,91 @@
+#pragma once
+// Integration harness for recordings: runs a scenario's graph with `usv launch` on a domain of
+// its own, records every topic with `usv bag record -a`, and decodes the recording so a test
+// can assert on it (goals reached, no collision, message counts, lockstep steps without gaps).
+//
+// Every process is started in a process group of its own and killed (SIGKILL to the group)
+// when its handle goes out of scope still running, so a failing test leaves nothing behind.
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "usv/bag/mcap_types.hpp"
+#include "usv/eval/episode_record.hpp"
+#include "usv_msgs/msg/EpisodeEvent.h"
+#include "usv_msgs/msg/UsvState.h"
+
+namespace usv::testing {
+
+// The folder holding `usv` and the node binaries.
+std::string bin_dir();
+
+// A DDS domain for this test process: 1..98, derived from the pid and `offset`, away from the
+// 100..219 range the graph tests use.
+int unique_domain(int offset);
+
+class ChildProcess {
+ public:
+  // Starts argv[0] (a path) with stdout and stderr appended to `log_file`.
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
+  ~ChildProcess();  // SIGKILLs the group if still running
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  void signal(int sig);       // to the process only (it forwards to its own children)
+  void kill_group();          // SIGKILL to the whole group
+  // The exit status (128 + signal for a signalled process), or -1 on timeout.
+  int wait(std::chrono::milliseconds timeout);
+  bool running();
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = -1;
+};
+
+// Runs a command to completion; returns its exit status and appends its output to `output`.
+int run_command(const std::vector<std::string>& argv, std::string* output = nullptr,
+                std::chrono::milliseconds timeout = std::chrono::seconds(60));
+
+// A launch file like config/launch/demo.yaml, with absolute paths, whose simulator starts
+// `sim_delay_s` after the others. The delay is there because the recorder is a reader of
+// /usv/episode too: the simulator's --wait-for-logger is satisfied by whichever reader
+// matches first, so without it a slow-to-discover logger may miss the first events.
+std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder, double sim_delay_s = 1.0);
+
+struct RecordedRun {
+  int launch_status = -1;
+  int record_status = -1;
+  std::filesystem::path bag;      // the recording folder
+  std::filesystem::path out_dir;  // the launch's --out (the logger's files)
+  std::string launch_log, record_log;
+};
+
+// Starts `usv bag record -a`, waits until its first file exists, runs `usv launch FILE ARGS
+// --out OUT --domain D`, then stops the recorder with SIGINT once the launch has exited.
+RecordedRun record_launch(const std::filesystem::path& work, const std::filesystem::path& launch_file,
+                          const std::vector<std::string>& launch_args, int domain,
+                          std::chrono::seconds timeout = std::chrono::seconds(120));
+
+// The decoded recording.
+struct Recording {
+  std::map<std::string, std::vector<bag::Message>> messages;  // by topic, in log-time order
+  std::map<std::string, std::string> types;                   // topic -> schema name
+  std::vector<usv_msgs::msg::EpisodeEvent> events;            // rt/usv/episode
+  std::vector<usv_msgs::msg::UsvState> states;                // rt/usv/state
+  std::vector<eval::EpisodeRecord> episodes;                  // reassembled from events
+  long long event_step_gaps = 0;   // from EpisodeAssembler
+  long long state_step_gaps = 0;   // UsvState steps not 0,1,2,... within an episode
+
+  std::size_t count(const std::string& topic) const;
+};
+
+// Reads every file of a recording (folder or file). Throws on a bad file or undecodable sample.
+Recording load_recording(const std::filesystem::path& bag);
+
+}  // namespace usv::testing
