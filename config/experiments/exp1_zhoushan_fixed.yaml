@@ -6,11 +6,13 @@
 # the straight line crosses land and the USV must go round the island's north or south
 # end, accepting steps that do not bring it closer (r1 = -7). Both cells are water and
 # connected (EpisodeSource checks this; A* length 4.92 km, 42 moves; the greedy planner needs 83).
+# step_limit 100 (2.4x the optimal 42 moves): see common/rl/README.md, "The paper's reward
+# on this grid", for why a long limit lets a learner profit from zigzags and loops.
 # Used by config/train/{cnn_ppo,ppo}_zhoushan.yaml and for `usv eval` of the trained model.
 chart: ../charts/zhoushan.yaml
 episodes: 5
 seed: 1
-step_limit: 200
+step_limit: 100
 edge_policy: terminate
 allow_corner_cutting: false
 radar:

@@ -30,6 +30,7 @@ ppo:
   critic_lr: 3.0e-4
   anneal_lr: false
   normalize_advantages: true
+  reward_scale: 0.02   # the critic sees returns of about +-6, not +-300 (common/rl/README.md)
 convergence:
   window: 50
   band: 0.1
