@@ -4,9 +4,11 @@
 #include "usv/dds/shutdown.hpp"
 #include "usv/graph/planner_app.hpp"
 #include "usv/planning/registry.hpp"
+#include "usv/rl/policy_planner.hpp"
 
 int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
+  usv::rl::register_policy_planner();  // trained models plug in as `plugin: policy`
   return usv::cli::guarded_main("usv_planner_node", [&] {
     usv::cli::ArgParser args("usv_planner_node", "Plans moves for the USV; the planner is chosen by configuration.");
     args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus its parameters");
