@@ -9,7 +9,9 @@ add_library(usv_rl STATIC
   src/summary.cpp
   src/curve.cpp
   src/training_run.cpp
-  src/policy_planner.cpp)
+  src/policy_planner.cpp
+  src/learner.cpp
+  src/dqn.cpp)
 target_include_directories(usv_rl PUBLIC include)
 target_link_libraries(usv_rl
   PUBLIC usv_core usv_config usv_scenario usv_planning usv_nn nlohmann_json::nlohmann_json

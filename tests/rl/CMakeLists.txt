@@ -2,6 +2,7 @@ add_executable(usv_rl_tests
   learning_test.cpp
   observation_test.cpp
   policy_planner_test.cpp
+  dqn_test.cpp
   ppo_math_test.cpp
   train_config_test.cpp
   vec_env_test.cpp)

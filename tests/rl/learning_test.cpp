@@ -48,7 +48,7 @@ TEST_F(SmallRun, WritesEveryOutputFile) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "out" / f)) << f;
   }
   const auto metrics = test::read_bytes(dir_.path() / "out" / "metrics.csv");
-  EXPECT_EQ(metrics.substr(0, metrics.find('\n')), kMetricsColumns);
+  EXPECT_EQ(metrics.substr(0, metrics.find('\n')), kPpoMetricsColumns);
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 1 + 3);  // 600 steps: 3 batches of 256
 }
 

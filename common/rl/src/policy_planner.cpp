@@ -18,10 +18,13 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   }
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
-  actor_ = std::make_unique<nn::Network>(nn::load_network(file, "actor"));
+  // PPO runs its actor's logits; DQN its Q values (argmax: greedy; sampled: softmax).
+  const auto net = file.metadata.find("policy_network");
+  const std::string network = net == file.metadata.end() ? "actor" : net->second;
+  actor_ = std::make_unique<nn::Network>(nn::load_network(file, network));
   const auto& arch = actor_->architecture();
   if (arch.observation_dim() != spec_.input_dim() || arch.output_dim != core::kActionCount) {
-    throw nn::ModelFileError(model_path, "the actor takes " + std::to_string(arch.observation_dim()) +
+    throw nn::ModelFileError(model_path, "network '" + network + "' takes " + std::to_string(arch.observation_dim()) +
                                              " inputs and gives " + std::to_string(arch.output_dim) +
                                              " outputs; the observation spec needs " +
                                              std::to_string(spec_.input_dim()) + " inputs and 8 actions");

@@ -4,7 +4,7 @@
 
 namespace usv::rl {
 
-std::vector<std::string> known_algorithms() { return {"ppo"}; }
+std::vector<std::string> known_algorithms() { return {"dqn", "ppo"}; }
 
 namespace {
 
@@ -59,6 +59,34 @@ PpoConfig read_ppo(const config::ConfigNode& n) {
   return c;
 }
 
+DqnConfig read_dqn(const config::ConfigNode& n) {
+  n.allow_only({"n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
+                "target_update_interval", "tau", "learning_rate", "gamma", "epsilon_start", "epsilon_end",
+                "exploration_fraction", "double_dqn", "huber_delta", "max_grad_norm", "log_interval",
+                "reward_scale"});
+  DqnConfig c;
+  c.n_envs = positive<int>(n, "n_envs", c.n_envs);
+  c.buffer_size = positive<int>(n, "buffer_size", c.buffer_size);
+  c.learning_starts = n.optional<long long>("learning_starts", c.learning_starts);
+  if (c.learning_starts < 0) n.fail("learning_starts", "must not be negative");
+  c.batch_size = positive<int>(n, "batch_size", c.batch_size);
+  c.train_frequency = positive<int>(n, "train_frequency", c.train_frequency);
+  c.target_update_interval = positive<long long>(n, "target_update_interval", c.target_update_interval);
+  c.tau = in_unit(n, "tau", c.tau);
+  if (c.tau <= 0) n.fail("tau", "must be positive");
+  c.learning_rate = positive<double>(n, "learning_rate", c.learning_rate);
+  c.gamma = in_unit(n, "gamma", c.gamma);
+  c.epsilon_start = in_unit(n, "epsilon_start", c.epsilon_start);
+  c.epsilon_end = in_unit(n, "epsilon_end", c.epsilon_end);
+  c.exploration_fraction = in_unit(n, "exploration_fraction", c.exploration_fraction);
+  c.double_dqn = n.optional<bool>("double_dqn", c.double_dqn);
+  c.huber_delta = positive<double>(n, "huber_delta", c.huber_delta);
+  c.max_grad_norm = positive<double>(n, "max_grad_norm", c.max_grad_norm);
+  c.log_interval = positive<long long>(n, "log_interval", c.log_interval);
+  c.reward_scale = positive<double>(n, "reward_scale", c.reward_scale);
+  return c;
+}
+
 }  // namespace
 
 TrainConfig load_train_config(const std::filesystem::path& path) {
@@ -68,7 +96,7 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
 TrainConfig read_train_config(const config::ConfigNode& node) {
   if (!node.is_map()) node.fail("", "a training config must be a mapping");
   node.allow_only({"algorithm", "scenario", "seed", "total_steps", "threads", "observation", "network",
-                   "ppo", "convergence"});
+                   "ppo", "dqn", "convergence"});
   TrainConfig c;
   c.file = node.file();
   c.algorithm = node.required<std::string>("algorithm");
@@ -102,6 +130,7 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
     c.network.activation = act == "tanh" ? nn::Activation::tanh : nn::Activation::relu;
   }
   if (auto ppo = node.optional_child("ppo")) c.ppo = read_ppo(*ppo);
+  if (auto dqn = node.optional_child("dqn")) c.dqn = read_dqn(*dqn);
   if (auto conv = node.optional_child("convergence")) {
     conv->allow_only({"window", "band"});
     c.convergence.window = positive<int>(*conv, "window", c.convergence.window);
@@ -130,6 +159,15 @@ nlohmann::json to_json(const TrainConfig& c) {
             {"max_grad_norm", p.max_grad_norm}, {"actor_lr", p.actor_lr}, {"critic_lr", p.critic_lr},
             {"anneal_lr", p.anneal_lr}, {"normalize_advantages", p.normalize_advantages},
             {"reward_scale", p.reward_scale}}},
+          {"dqn",
+           {{"n_envs", c.dqn.n_envs}, {"buffer_size", c.dqn.buffer_size},
+            {"learning_starts", c.dqn.learning_starts}, {"batch_size", c.dqn.batch_size},
+            {"train_frequency", c.dqn.train_frequency}, {"target_update_interval", c.dqn.target_update_interval},
+            {"tau", c.dqn.tau}, {"learning_rate", c.dqn.learning_rate}, {"gamma", c.dqn.gamma},
+            {"epsilon_start", c.dqn.epsilon_start}, {"epsilon_end", c.dqn.epsilon_end},
+            {"exploration_fraction", c.dqn.exploration_fraction}, {"double_dqn", c.dqn.double_dqn},
+            {"huber_delta", c.dqn.huber_delta}, {"max_grad_norm", c.dqn.max_grad_norm},
+            {"log_interval", c.dqn.log_interval}, {"reward_scale", c.dqn.reward_scale}}},
           {"convergence", {{"window", c.convergence.window}, {"band", c.convergence.band}}}};
 }
 

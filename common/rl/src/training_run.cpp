@@ -9,11 +9,12 @@
 #include "nn/model_file.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/rl/curve.hpp"
+#include "usv/rl/learner.hpp"
 #include "usv/rl/summary.hpp"
 
 namespace usv::rl {
 
-const char* const kMetricsColumns =
+const char* const kPpoMetricsColumns =
     "update,global_step,actor_lr,critic_lr,policy_loss,value_loss,entropy,approx_kl,clip_frac,"
     "explained_var,actor_grad_norm,critic_grad_norm,rollout_s,update_s,steps_per_s";
 
@@ -49,23 +50,27 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   check_writable_dir(options.out_dir);
   const auto chart = chart_io::load_chart(config.scenario.chart_path);
   const auto grid = std::make_shared<const core::Grid>(chart.grid);
-  PpoTrainer trainer(config, grid);
+  const std::unique_ptr<Learner> learner = make_learner(config, grid);
 
   auto metrics = open_out(options.out_dir / "metrics.csv");
-  metrics << kMetricsColumns << "\n";
   auto episodes_csv = open_out(options.out_dir / "episodes.csv");
   episodes_csv << "end_step,env,return,length,outcome\n";
 
   std::vector<EpisodeStats> episodes;
   const auto t0 = std::chrono::steady_clock::now();
   double update_seconds = 0.0, rollout_seconds = 0.0;
-  trainer.train(
-      [&](const UpdateMetrics& m) {
-        metrics << m.update << ',' << m.global_step << ',' << m.actor_lr << ',' << m.critic_lr << ','
-                << m.policy_loss << ',' << m.value_loss << ',' << m.entropy << ',' << m.approx_kl << ','
-                << m.clip_frac << ',' << m.explained_var << ',' << m.actor_grad_norm << ','
-                << m.critic_grad_norm << ',' << m.rollout_seconds << ',' << m.update_seconds << ','
-                << m.steps_per_second << "\n";
+  bool header_written = false;
+  learner->train(
+      [&](const MetricsRow& m) {
+        if (!header_written) {
+          metrics << "update,global_step";
+          for (const auto& [name, value] : m.values) metrics << ',' << name;
+          metrics << ",rollout_s,update_s,steps_per_s\n";
+          header_written = true;
+        }
+        metrics << m.update << ',' << m.global_step;
+        for (const auto& [name, value] : m.values) metrics << ',' << value;
+        metrics << ',' << m.rollout_seconds << ',' << m.update_seconds << ',' << m.steps_per_second << "\n";
         update_seconds += m.update_seconds;
         rollout_seconds += m.rollout_seconds;
         if (options.on_progress) {
@@ -78,8 +83,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
           }
           std::ostringstream s;
           s << std::fixed << std::setprecision(1) << "return " << (n ? ret / n : 0.0) << "  success "
-            << std::setprecision(0) << (n ? 100.0 * goals / n : 0.0) << "%  kl " << std::setprecision(4)
-            << m.approx_kl;
+            << std::setprecision(0) << (n ? 100.0 * goals / n : 0.0) << "%";
           options.on_progress(m.global_step, s.str());
         }
       },
@@ -93,14 +97,14 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   episodes_csv.close();
   if (!metrics || !episodes_csv) throw std::runtime_error("writing the CSV files in '" + options.out_dir.string() + "' failed");
 
-  const long long steps = static_cast<long long>(
-      (config.total_steps + config.ppo.batch() - 1) / config.ppo.batch() * config.ppo.batch());
+  const long long steps = learner->planned_steps();
   const auto cfg_json = to_json(config);
   RunResult result;
   result.model_path = options.out_dir / "model.safetensors";
-  nn::save_networks(result.model_path.string(), {{"actor", &trainer.actor()}, {"critic", &trainer.critic()}},
+  nn::save_networks(result.model_path.string(), learner->networks(),
                     {{"algorithm", config.algorithm},
-                     {"observation_spec", to_json(trainer.spec()).dump()},
+                     {"policy_network", learner->policy_network()},
+                     {"observation_spec", to_json(learner->spec()).dump()},
                      {"training_config", cfg_json.dump()},
                      {"seed", std::to_string(config.seed)}});
 
@@ -133,7 +137,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["rollout_seconds"] = rollout_seconds;
   s["update_seconds"] = update_seconds;
   s["threads"] = config.threads;
-  s["observation_spec"] = to_json(trainer.spec());
+  s["observation_spec"] = to_json(learner->spec());
   s["config"] = cfg_json;
   {
     auto f = open_out(options.out_dir / "summary.json");

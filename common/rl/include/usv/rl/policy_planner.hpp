@@ -4,7 +4,9 @@
 //
 //   plugin: policy
 //   model: ../../models/cnn_ppo_zhoushan.safetensors   # relative to this file
-//   deterministic: true    # argmax of the logits; false: sample
+//   deterministic: true    # argmax of the outputs; false: sample from their softmax
+// The network run is the one the metadata key "policy_network" names ("actor" for PPO,
+// "q" for DQN), "actor" if absent.
 //   seed: 1                # sampling stream (deterministic: false); reset per episode
 #include <cstdint>
 #include <memory>

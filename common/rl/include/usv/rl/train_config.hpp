@@ -1,7 +1,7 @@
 #pragma once
 // A training run, read from one YAML file and validated in one place. Keys:
 //
-//   algorithm: ppo                  # ppo (CNN-PPO with sensing, vanilla PPO without)
+//   algorithm: ppo                  # ppo (CNN-PPO with sensing, vanilla PPO without) | dqn
 //   scenario: ../scenarios/x.yaml   # chart, rules, rewards, start/goal (relative to this file)
 //   seed: 1                         # the one seeding point (networks, envs, sampling)
 //   total_steps: 300000             # env steps over all envs (> 0)
@@ -9,7 +9,8 @@
 //                                   # thread count -> same bytes)
 //   observation: {mode: paper, sensing: true}   # paper | egocentric; sensing false: no image
 //   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh}
-//   ppo: {...}                      # see PpoConfig
+//   ppo: {...}                      # see PpoConfig (algorithm ppo)
+//   dqn: {...}                      # see DqnConfig (algorithm dqn)
 //   convergence: {window: 50, band: 0.1}        # see summary.hpp
 #include <cstdint>
 #include <filesystem>
@@ -48,6 +49,26 @@ struct PpoConfig {
   int minibatch_size() const { return batch() / minibatches; }
 };
 
+struct DqnConfig {
+  int n_envs = 4;                    // parallel envs; one vec step = n_envs env steps
+  int buffer_size = 50000;           // replay capacity (transitions)
+  long long learning_starts = 5000;  // env steps of pure exploration before learning
+  int batch_size = 128;              // transitions per gradient step
+  int train_frequency = 2;           // a gradient step every this many vec steps
+  long long target_update_interval = 500;  // env steps between target updates
+  double tau = 1.0;                  // target update: 1 = copy, < 1 = Polyak
+  double learning_rate = 2.5e-4;     // Adam
+  double gamma = 0.99;
+  double epsilon_start = 1.0;
+  double epsilon_end = 0.05;
+  double exploration_fraction = 0.5;  // of total_steps, for the linear epsilon decay
+  bool double_dqn = true;
+  double huber_delta = 1.0;
+  double max_grad_norm = 10.0;
+  long long log_interval = 1500;     // env steps per metrics.csv row
+  double reward_scale = 1.0;         // as PpoConfig::reward_scale
+};
+
 struct NetworkConfig {
   std::vector<int> conv_channels{8, 8};  // 3x3 convs on the radar image (no-op without sensing)
   std::vector<int> hidden{64, 64};
@@ -71,6 +92,7 @@ struct TrainConfig {
   bool sensing = true;
   NetworkConfig network;
   PpoConfig ppo;
+  DqnConfig dqn;
   ConvergenceConfig convergence;
 };
 

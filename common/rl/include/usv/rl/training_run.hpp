@@ -4,7 +4,7 @@
 //   model.safetensors  actor and critic (nn::save_networks); metadata keys
 //                      "algorithm", "observation_spec" (JSON), "training_config"
 //                      (JSON), "seed"
-//   metrics.csv        one row per update (columns: kMetricsColumns)
+//   metrics.csv        one row per update (PPO columns: kPpoMetricsColumns)
 //   episodes.csv       one row per finished episode: end_step, env, return, length, outcome
 //   curve.png          moving-average episode return against env steps
 //   summary.json       convergence step, final mean return, success rate, wall time,
@@ -15,12 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "usv/rl/ppo.hpp"
 #include "usv/rl/train_config.hpp"
 
 namespace usv::rl {
 
-extern const char* const kMetricsColumns;
+// The metrics.csv header of a PPO run (other algorithms: their own value columns
+// between global_step and rollout_s).
+extern const char* const kPpoMetricsColumns;
 
 struct RunOptions {
   std::filesystem::path out_dir;

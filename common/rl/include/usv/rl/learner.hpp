@@ -1,0 +1,42 @@
+#pragma once
+// What `usv train` needs from any algorithm: train with callbacks, then the networks to
+// save and the name of the one the `policy` planner runs.
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "nn/model_file.hpp"
+#include "usv/rl/train_config.hpp"
+#include "usv/rl/vec_env.hpp"
+
+namespace usv::rl {
+
+// One row of metrics.csv: update, global_step, the algorithm's values, timings.
+struct MetricsRow {
+  int update = 0;
+  long long global_step = 0;
+  std::vector<std::pair<std::string, double>> values;  // in column order
+  double rollout_seconds = 0.0;                        // acting in the envs
+  double update_seconds = 0.0;                         // gradient steps
+  double steps_per_second = 0.0;                       // since the previous row
+};
+
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  virtual void train(const std::function<void(const MetricsRow&)>& on_update,
+                     const std::function<void(const EpisodeStats&)>& on_episode) = 0;
+  virtual std::vector<nn::NamedNetwork> networks() const = 0;
+  // The network whose outputs rank the 8 actions ("actor" logits, "q" values).
+  virtual std::string policy_network() const = 0;
+  virtual const ObservationSpec& spec() const = 0;
+  // Env steps the run will take (total_steps rounded up to whole batches).
+  virtual long long planned_steps() const = 0;
+};
+
+// Throws std::invalid_argument for an algorithm without a learner.
+std::unique_ptr<Learner> make_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid);
+
+}  // namespace usv::rl
