@@ -4,6 +4,8 @@
 
 #include "nn/model_file.hpp"
 #include "rl_test_support.hpp"
+#include "usv/chart_io/chart_loader.hpp"
+#include "usv/eval/evaluation.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/rl/policy_planner.hpp"
 #include "usv/rl/ppo.hpp"
@@ -144,6 +146,19 @@ TEST(PolicyPlanner, ReportsAPaperModelOnAChartOfAnotherSize) {
   const auto spec = make_observation_spec(ObservationMode::kPaper, true, *open_grid(), radar(100));
   PolicyPlanner planner(write_model(dir, spec), true, 1);
   EXPECT_THROW(planner.set_environment(open_grid(9, 8), radar(100)), ObservationSpecError);
+}
+
+TEST(ShippedModel, ReachesTheGoalOfExperimentOneThroughItsPlannerConfig) {
+  register_policy_planner();
+  const std::string root = USV_SOURCE_DIR;
+  auto planner = planning::make_planner(root + "/config/planners/cnn_ppo.yaml", std::nullopt);
+  const auto scenario = scenario::load_scenario(root + "/config/experiments/exp1_zhoushan_fixed.yaml");
+  const auto chart = chart_io::load_chart(scenario.chart_path);
+  eval::EvaluationOptions options;
+  options.episodes = 1;
+  const auto report =
+      eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid), chart.name, scenario, *planner, options);
+  EXPECT_EQ(report.episodes[0].outcome, core::Outcome::kGoal);
 }
 
 }  // namespace

@@ -46,12 +46,19 @@ TEST_F(TrainConfigFile, ReadsEverySection) {
 }
 
 TEST_F(TrainConfigFile, ShippedConfigsLoad) {
-  for (const char* name : {"cnn_ppo_zhoushan.yaml", "ppo_zhoushan.yaml"}) {
+  for (const char* name : {"cnn_ppo_zhoushan.yaml", "ppo_zhoushan.yaml"}) {  // PPO: Table 2
     const auto c = load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/" + name);
     EXPECT_EQ(c.ppo.batch(), 1500) << name;
     EXPECT_DOUBLE_EQ(c.ppo.actor_lr, 1e-4) << name;
     EXPECT_DOUBLE_EQ(c.ppo.critic_lr, 3e-4) << name;
   }
+}
+
+TEST_F(TrainConfigFile, ShippedDqnAndModelConfigsLoad) {
+  EXPECT_EQ(load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/dqn_zhoushan.yaml").algorithm, "dqn");
+  const auto shipped = load_train_config(std::string(USV_SOURCE_DIR) + "/models/cnn_ppo_zhoushan.yaml");
+  EXPECT_EQ(shipped.observation_mode, ObservationMode::kEgocentric);
+  EXPECT_DOUBLE_EQ(shipped.scenario.episode.reward.closer, 1.0);
 }
 
 TEST_F(TrainConfigFile, RejectsAnUnknownAlgorithm) {

@@ -25,6 +25,7 @@ double tick_step(double range, int target) {
 }
 
 std::string tick_label(double v, double step) {
+  if (std::abs(v) < 1e-9 * step) v = 0.0;  // no "-0" from accumulated rounding
   std::ostringstream s;
   if (std::abs(v) >= 10000 && step >= 1000) {
     s << std::setprecision(3) << v / 1000.0 << "k";
