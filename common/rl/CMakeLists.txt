@@ -11,7 +11,8 @@ add_library(usv_rl STATIC
   src/training_run.cpp
   src/policy_planner.cpp
   src/learner.cpp
-  src/dqn.cpp)
+  src/dqn.cpp
+  src/sac.cpp)
 target_include_directories(usv_rl PUBLIC include)
 target_link_libraries(usv_rl
   PUBLIC usv_core usv_config usv_scenario usv_planning usv_nn nlohmann_json::nlohmann_json

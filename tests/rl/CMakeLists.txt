@@ -4,6 +4,7 @@ add_executable(usv_rl_tests
   policy_planner_test.cpp
   dqn_test.cpp
   ppo_math_test.cpp
+  sac_test.cpp
   train_config_test.cpp
   vec_env_test.cpp)
 target_link_libraries(usv_rl_tests PRIVATE usv_rl usv_chart_io usv_eval GTest::gtest_main Threads::Threads)

@@ -98,3 +98,28 @@ TEST(Convergence, MovingAverageUsesFewerValuesAtTheStart) {
 
 }  // namespace
 }  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+TEST_F(SmallRun, ExperimentWritesATableRowPerRunAndCombinedCurves) {
+  dir_.write("ego.yaml", test::small_train_yaml(512));
+  dir_.write("vanilla.yaml", test::small_train_yaml(512, "paper", "false"));
+  const auto file = dir_.write("exp.yaml",
+                               "runs:\n  - {name: CNN-PPO, config: ego.yaml}\n  - {name: PPO, config: vanilla.yaml}\n"
+                               "seeds: [1, 2]\n");
+  const auto table = run_experiment(load_experiment(file), {dir_.path() / "exp", nullptr});
+  EXPECT_NE(table.find("| CNN-PPO | 2 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| PPO | 2 |"), std::string::npos) << table;
+  for (const char* f : {"results.md", "curves.png", "CNN-PPO_seed1/summary.json", "PPO_seed2/model.safetensors"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_.path() / "exp" / f)) << f;
+  }
+}
+
+TEST_F(SmallRun, ExperimentRejectsAnEmptyRunList) {
+  const auto file = dir_.write("exp.yaml", "runs: []\n");
+  EXPECT_THROW(load_experiment(file), config::ConfigError);
+}
+
+}  // namespace
+}  // namespace usv::rl

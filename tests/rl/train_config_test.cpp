@@ -55,7 +55,17 @@ TEST_F(TrainConfigFile, ShippedConfigsLoad) {
 }
 
 TEST_F(TrainConfigFile, ShippedDqnAndModelConfigsLoad) {
-  EXPECT_EQ(load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/dqn_zhoushan.yaml").algorithm, "dqn");
+  const std::string train = std::string(USV_SOURCE_DIR) + "/config/train/";
+  EXPECT_EQ(load_train_config(train + "dqn_zhoushan.yaml").algorithm, "dqn");
+  EXPECT_EQ(load_train_config(train + "sac_zhoushan.yaml").algorithm, "sac");
+  for (const char* name : {"cnn_ppo", "ppo", "dqn", "sac"}) {
+    EXPECT_EQ(load_train_config(train + name + "_zhoushan_egocentric.yaml").observation_mode,
+              ObservationMode::kEgocentric)
+        << name;
+  }
+  for (const char* name : {"exp5.yaml", "exp5_egocentric.yaml"}) {
+    EXPECT_EQ(load_experiment(std::string(USV_SOURCE_DIR) + "/config/experiments/" + name).runs.size(), 4u) << name;
+  }
   const auto shipped = load_train_config(std::string(USV_SOURCE_DIR) + "/models/cnn_ppo_zhoushan.yaml");
   EXPECT_EQ(shipped.observation_mode, ObservationMode::kEgocentric);
   EXPECT_DOUBLE_EQ(shipped.scenario.episode.reward.closer, 1.0);

@@ -4,6 +4,7 @@
 
 #include "usv/rl/dqn.hpp"
 #include "usv/rl/ppo.hpp"
+#include "usv/rl/sac.hpp"
 
 namespace usv::rl {
 
@@ -57,6 +58,7 @@ class PpoLearner : public Learner {
 std::unique_ptr<Learner> make_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid) {
   if (config.algorithm == "ppo") return std::make_unique<PpoLearner>(config, std::move(grid));
   if (config.algorithm == "dqn") return make_dqn_learner(config, std::move(grid));
+  if (config.algorithm == "sac") return make_sac_learner(config, std::move(grid));
   throw std::invalid_argument("no learner for algorithm \"" + config.algorithm + "\"");
 }
 

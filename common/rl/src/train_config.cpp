@@ -4,7 +4,7 @@
 
 namespace usv::rl {
 
-std::vector<std::string> known_algorithms() { return {"dqn", "ppo"}; }
+std::vector<std::string> known_algorithms() { return {"dqn", "ppo", "sac"}; }
 
 namespace {
 
@@ -87,6 +87,33 @@ DqnConfig read_dqn(const config::ConfigNode& n) {
   return c;
 }
 
+SacConfig read_sac(const config::ConfigNode& n) {
+  n.allow_only({"n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
+                "target_update_interval", "tau", "actor_lr", "critic_lr", "alpha_lr", "gamma", "alpha", "autotune",
+                "target_entropy_scale", "max_grad_norm", "log_interval", "reward_scale"});
+  SacConfig c;
+  c.n_envs = positive<int>(n, "n_envs", c.n_envs);
+  c.buffer_size = positive<int>(n, "buffer_size", c.buffer_size);
+  c.learning_starts = n.optional<long long>("learning_starts", c.learning_starts);
+  if (c.learning_starts < 0) n.fail("learning_starts", "must not be negative");
+  c.batch_size = positive<int>(n, "batch_size", c.batch_size);
+  c.train_frequency = positive<int>(n, "train_frequency", c.train_frequency);
+  c.target_update_interval = positive<long long>(n, "target_update_interval", c.target_update_interval);
+  c.tau = in_unit(n, "tau", c.tau);
+  if (c.tau <= 0) n.fail("tau", "must be positive");
+  c.actor_lr = positive<double>(n, "actor_lr", c.actor_lr);
+  c.critic_lr = positive<double>(n, "critic_lr", c.critic_lr);
+  c.alpha_lr = positive<double>(n, "alpha_lr", c.alpha_lr);
+  c.gamma = in_unit(n, "gamma", c.gamma);
+  c.alpha = positive<double>(n, "alpha", c.alpha);
+  c.autotune = n.optional<bool>("autotune", c.autotune);
+  c.target_entropy_scale = in_unit(n, "target_entropy_scale", c.target_entropy_scale);
+  c.max_grad_norm = positive<double>(n, "max_grad_norm", c.max_grad_norm);
+  c.log_interval = positive<long long>(n, "log_interval", c.log_interval);
+  c.reward_scale = positive<double>(n, "reward_scale", c.reward_scale);
+  return c;
+}
+
 }  // namespace
 
 TrainConfig load_train_config(const std::filesystem::path& path) {
@@ -96,7 +123,7 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
 TrainConfig read_train_config(const config::ConfigNode& node) {
   if (!node.is_map()) node.fail("", "a training config must be a mapping");
   node.allow_only({"algorithm", "scenario", "seed", "total_steps", "threads", "observation", "network",
-                   "ppo", "dqn", "convergence"});
+                   "ppo", "dqn", "sac", "convergence"});
   TrainConfig c;
   c.file = node.file();
   c.algorithm = node.required<std::string>("algorithm");
@@ -131,6 +158,7 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
   }
   if (auto ppo = node.optional_child("ppo")) c.ppo = read_ppo(*ppo);
   if (auto dqn = node.optional_child("dqn")) c.dqn = read_dqn(*dqn);
+  if (auto sac = node.optional_child("sac")) c.sac = read_sac(*sac);
   if (auto conv = node.optional_child("convergence")) {
     conv->allow_only({"window", "band"});
     c.convergence.window = positive<int>(*conv, "window", c.convergence.window);
@@ -168,6 +196,15 @@ nlohmann::json to_json(const TrainConfig& c) {
             {"exploration_fraction", c.dqn.exploration_fraction}, {"double_dqn", c.dqn.double_dqn},
             {"huber_delta", c.dqn.huber_delta}, {"max_grad_norm", c.dqn.max_grad_norm},
             {"log_interval", c.dqn.log_interval}, {"reward_scale", c.dqn.reward_scale}}},
+          {"sac",
+           {{"n_envs", c.sac.n_envs}, {"buffer_size", c.sac.buffer_size},
+            {"learning_starts", c.sac.learning_starts}, {"batch_size", c.sac.batch_size},
+            {"train_frequency", c.sac.train_frequency}, {"target_update_interval", c.sac.target_update_interval},
+            {"tau", c.sac.tau}, {"actor_lr", c.sac.actor_lr}, {"critic_lr", c.sac.critic_lr},
+            {"alpha_lr", c.sac.alpha_lr}, {"gamma", c.sac.gamma}, {"alpha", c.sac.alpha},
+            {"autotune", c.sac.autotune}, {"target_entropy_scale", c.sac.target_entropy_scale},
+            {"max_grad_norm", c.sac.max_grad_norm}, {"log_interval", c.sac.log_interval},
+            {"reward_scale", c.sac.reward_scale}}},
           {"convergence", {{"window", c.convergence.window}, {"band", c.convergence.band}}}};
 }
 

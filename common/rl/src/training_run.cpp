@@ -1,5 +1,6 @@
 #include "usv/rl/training_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -154,7 +155,108 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   draw_curve_png(series, options.out_dir / "curve.png",
                  "average reward (moving mean of " + std::to_string(config.convergence.window) + " episodes)");
   result.summary = s;
+  result.curve = series[0];
   return result;
+}
+
+Experiment load_experiment(const std::filesystem::path& path) {
+  const auto node = config::ConfigNode::load_file(path);
+  node.allow_only({"runs", "seeds", "total_steps"});
+  Experiment e;
+  for (const auto& run : node.elements("runs")) {
+    run.allow_only({"name", "config"});
+    const auto name = run.required<std::string>("name");
+    if (name.empty() || name.find('/') != std::string::npos) run.fail("name", "must be non-empty without '/'");
+    e.runs.push_back({name, run.resolve_path(run.required<std::string>("config"))});
+  }
+  if (e.runs.empty()) node.fail("runs", "needs at least one run");
+  if (node.has("seeds")) {
+    e.seeds.clear();
+    for (int s : node.required<std::vector<int>>("seeds")) {
+      if (s < 0) node.fail("seeds", "seeds must not be negative");
+      e.seeds.push_back(static_cast<std::uint64_t>(s));
+    }
+    if (e.seeds.empty()) node.fail("seeds", "needs at least one seed");
+  }
+  e.total_steps = node.optional<long long>("total_steps", 0);
+  if (e.total_steps < 0) node.fail("total_steps", "must be positive (or absent)");
+  return e;
+}
+
+namespace {
+std::pair<double, double> mean_std(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  double var = 0.0;
+  for (double x : v) var += (x - m) * (x - m);
+  return {m, v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0};
+}
+std::string fmt(std::pair<double, double> ms, int precision) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << ms.first << " ± " << ms.second;
+  return s.str();
+}
+}  // namespace
+
+std::string run_experiment(const Experiment& experiment, const RunOptions& options,
+                           const std::function<void(const std::string&)>& on_run) {
+  check_writable_dir(options.out_dir);
+  std::ostringstream table;
+  table << "| learner | seeds | convergence step | final mean return | success rate | wall s | steps/s |\n"
+        << "|---|---|---|---|---|---|---|\n";
+  std::vector<CurveSeries> curves;
+  for (const auto& run : experiment.runs) {
+    std::vector<double> conv, ret, success, wall, rate;
+    std::vector<CurveSeries> seed_curves;
+    for (const auto seed : experiment.seeds) {
+      TrainConfig config = load_train_config(run.config);
+      config.seed = seed;
+      if (experiment.total_steps > 0) config.total_steps = experiment.total_steps;
+      RunOptions one = options;
+      one.out_dir = options.out_dir / (run.name + "_seed" + std::to_string(seed));
+      if (on_run) on_run(run.name + " seed " + std::to_string(seed));
+      const RunResult r = run_training(config, one);
+      conv.push_back(static_cast<double>(r.summary["convergence_step"].get<long long>()));
+      ret.push_back(r.summary["final_mean_return"].get<double>());
+      success.push_back(r.summary["final_success_rate"].get<double>());
+      wall.push_back(r.summary["wall_seconds"].get<double>());
+      rate.push_back(r.summary["steps_per_second"].get<double>());
+      seed_curves.push_back(r.curve);
+    }
+    table << "| " << run.name << " | " << experiment.seeds.size() << " | " << fmt(mean_std(conv), 0) << " | "
+          << fmt(mean_std(ret), 1) << " | " << fmt(mean_std(success), 2) << " | " << fmt(mean_std(wall), 1) << " | "
+          << fmt(mean_std(rate), 0) << " |\n";
+    // Seed-mean curve on a common grid of 200 step values (each seed's curve is a step
+    // function of its episode end steps).
+    CurveSeries mean{run.name, {}, {}};
+    double x_max = 0.0;
+    for (const auto& c : seed_curves) {
+      if (!c.steps.empty()) x_max = std::max(x_max, c.steps.back());
+    }
+    for (int k = 1; k <= 200; ++k) {
+      const double x = x_max * k / 200.0;
+      double sum = 0.0;
+      int count = 0;
+      for (const auto& c : seed_curves) {
+        const auto it = std::upper_bound(c.steps.begin(), c.steps.end(), x);
+        if (it == c.steps.begin()) continue;
+        sum += c.values[static_cast<std::size_t>(it - c.steps.begin() - 1)];
+        ++count;
+      }
+      if (count > 0) {
+        mean.steps.push_back(x);
+        mean.values.push_back(sum / count);
+      }
+    }
+    curves.push_back(mean);
+  }
+  {
+    auto f = open_out(options.out_dir / "results.md");
+    f << table.str();
+  }
+  draw_curve_png(curves, options.out_dir / "curves.png", "average reward (mean over seeds)");
+  return table.str();
 }
 
 }  // namespace usv::rl

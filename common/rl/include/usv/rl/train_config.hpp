@@ -1,7 +1,7 @@
 #pragma once
 // A training run, read from one YAML file and validated in one place. Keys:
 //
-//   algorithm: ppo                  # ppo (CNN-PPO with sensing, vanilla PPO without) | dqn
+//   algorithm: ppo                  # ppo (CNN-PPO with sensing, vanilla PPO without) | dqn | sac
 //   scenario: ../scenarios/x.yaml   # chart, rules, rewards, start/goal (relative to this file)
 //   seed: 1                         # the one seeding point (networks, envs, sampling)
 //   total_steps: 300000             # env steps over all envs (> 0)
@@ -11,6 +11,7 @@
 //   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh}
 //   ppo: {...}                      # see PpoConfig (algorithm ppo)
 //   dqn: {...}                      # see DqnConfig (algorithm dqn)
+//   sac: {...}                      # see SacConfig (algorithm sac: discrete SAC)
 //   convergence: {window: 50, band: 0.1}        # see summary.hpp
 #include <cstdint>
 #include <filesystem>
@@ -69,6 +70,28 @@ struct DqnConfig {
   double reward_scale = 1.0;         // as PpoConfig::reward_scale
 };
 
+struct SacConfig {
+  int n_envs = 4;
+  int buffer_size = 50000;
+  long long learning_starts = 5000;  // env steps of uniform random actions first
+  int batch_size = 128;
+  int train_frequency = 2;           // a gradient step (critic, actor, alpha) every this many vec steps
+  long long target_update_interval = 1;   // env steps between target updates
+  double tau = 0.005;                // Polyak factor of the target critics (1: copy)
+  double actor_lr = 3e-4;
+  double critic_lr = 3e-4;
+  double alpha_lr = 3e-4;
+  double gamma = 0.99;
+  double alpha = 0.2;                // initial (autotune) or fixed temperature
+  bool autotune = true;
+  // Target entropy = scale * log(8). CleanRL sac_atari uses 0.89, which keeps the policy
+  // near uniform (1.85 of at most 2.08 nats) here: its sampled episodes rarely reach a goal.
+  double target_entropy_scale = 0.3;
+  double max_grad_norm = 10.0;
+  long long log_interval = 1500;
+  double reward_scale = 1.0;
+};
+
 struct NetworkConfig {
   std::vector<int> conv_channels{8, 8};  // 3x3 convs on the radar image (no-op without sensing)
   std::vector<int> hidden{64, 64};
@@ -93,6 +116,7 @@ struct TrainConfig {
   NetworkConfig network;
   PpoConfig ppo;
   DqnConfig dqn;
+  SacConfig sac;
   ConvergenceConfig convergence;
 };
 

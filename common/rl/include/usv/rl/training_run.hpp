@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/rl/curve.hpp"
 #include "usv/rl/train_config.hpp"
 
 namespace usv::rl {
@@ -32,10 +33,36 @@ struct RunOptions {
 struct RunResult {
   nlohmann::json summary;
   std::filesystem::path model_path;
+  CurveSeries curve;  // what curve.png shows
 };
 
 // Throws std::runtime_error naming the directory if it cannot be created or written
 // (checked before training starts), config/setup errors as they come.
 RunResult run_training(const TrainConfig& config, const RunOptions& options);
+
+// An experiment file runs several training configs over several seeds:
+//
+//   runs:                                  # one row of the table each
+//     - {name: CNN-PPO, config: ../train/cnn_ppo_zhoushan.yaml}
+//     - {name: PPO, config: ../train/ppo_zhoushan.yaml}
+//   seeds: [1, 2, 3]
+//   total_steps: 300000                    # optional: replaces every config's
+//
+// Writes DIR/<name>_seed<S>/ (a training run each), DIR/results.md (per run: mean and
+// standard deviation over seeds of convergence step, final mean return, success rate,
+// wall time, steps/s) and DIR/curves.png (every run's seed-mean curve).
+struct ExperimentRun {
+  std::string name;
+  std::filesystem::path config;
+};
+struct Experiment {
+  std::vector<ExperimentRun> runs;
+  std::vector<std::uint64_t> seeds{1};
+  long long total_steps = 0;  // 0: each config's own
+};
+Experiment load_experiment(const std::filesystem::path& path);
+// Returns the Markdown table it wrote to results.md.
+std::string run_experiment(const Experiment& experiment, const RunOptions& options,
+                           const std::function<void(const std::string& what)>& on_run = nullptr);
 
 }  // namespace usv::rl
