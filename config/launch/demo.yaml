@@ -1,5 +1,6 @@
 # The demo graph: chart, radar simulator, planner and logger as four processes on
-# the paper's Zhoushan chart. Swap the planner without rebuilding:
+# the paper's Zhoushan chart, planning with the shipped CNN-PPO model
+# (models/cnn_ppo_zhoushan.safetensors). Swap the planner without rebuilding:
 #   usv launch config/launch/demo.yaml planner:=$PWD/config/planners/astar.yaml
 arguments:
   scenario:
@@ -9,7 +10,7 @@ arguments:
     default: "$(share)/config/charts/zhoushan.yaml"
     description: chart the chart node publishes
   planner:
-    default: "$(share)/config/planners/astar.yaml"
+    default: "$(share)/config/planners/cnn_ppo.yaml"
     description: planner config (plugin + parameters)
   episodes:
     default: "5"

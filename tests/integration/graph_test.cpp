@@ -42,7 +42,8 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
   std::string out;
   const int rc = run("timeout 120 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --domain " +
                          std::to_string(test_domain(1)) + " --out " + (dir.path() / "live").string() +
-                         " episodes:=" + std::to_string(episodes) + " seed:=" + std::to_string(seed),
+                         " episodes:=" + std::to_string(episodes) + " seed:=" + std::to_string(seed) + " planner:=" + kShare +
+                         "/config/planners/astar.yaml",
                      &out);
   ASSERT_EQ(rc, 0) << out;
   ASSERT_EQ(run(kBin + "/usv eval --planner astar --quiet --episodes " + std::to_string(episodes) + " --seed " +
