@@ -15,7 +15,8 @@ std::string dqn_yaml(long long steps, bool double_dqn = true) {
   return "algorithm: dqn\nscenario: scenario.yaml\nseed: 5\ntotal_steps: " + std::to_string(steps) +
          "\nobservation: {mode: egocentric, sensing: true}\n"
          "network: {conv_channels: [4], hidden: [32, 32], activation: tanh}\n"
-         "dqn: {n_envs: 4, buffer_size: 5000, learning_starts: 500, batch_size: 32, train_frequency: 1,\n"
+         "dqn: {n_envs: 4, buffer_size: 5000, learning_starts: 500, batch_size: 32, "
+         "train_frequency: 1,\n"
          "      target_update_interval: 200, learning_rate: 0.001, exploration_fraction: 0.4,\n"
          "      epsilon_end: 0.02, log_interval: 500, reward_scale: 0.05, double_dqn: " +
          std::string(double_dqn ? "true" : "false") + "}\nconvergence: {window: 20, band: 0.1}\n";
@@ -27,9 +28,10 @@ class DqnRun : public ::testing::Test {
     const auto chart = test::write_small_chart(dir_);
     // r1 = +1 / -1.5 instead of the paper's +5 / -7, whose zigzags and loops pay more
     // than the goal within 40 steps (common/rl/README.md); DQN finds them here.
-    test::write_scenario(dir_, chart.filename().string(),
-                         "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
-                         "    - {start: [1, 3], goal: [6, 4]}\n");
+    test::write_scenario(
+        dir_, chart.filename().string(),
+        "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
+        "    - {start: [1, 3], goal: [6, 4]}\n");
   }
   TempDir dir_;
 };
@@ -40,7 +42,8 @@ TEST_F(DqnRun, LearnsToReachTheGoalRoundAWall) {
   EXPECT_GE(result.summary["final_success_rate"].get<double>(), 0.8) << result.summary.dump(2);
   const auto metrics = test::read_bytes(dir_.path() / "out" / "metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
-            "update,global_step,learning_rate,epsilon,td_loss,q_mean,gradient_steps,buffer_size,rollout_s,"
+            "update,global_step,learning_rate,epsilon,td_loss,q_mean,gradient_steps,buffer_size,"
+            "rollout_s,"
             "update_s,steps_per_s");
   PolicyPlanner planner(result.model_path.string(), true, 1);
   EXPECT_EQ(planner.algorithm(), "dqn");
@@ -53,12 +56,14 @@ TEST_F(DqnRun, SameSeedGivesIdenticalModelBytes) {
     run_training(c, {dir_.path() / "b", nullptr});
     EXPECT_EQ(test::read_bytes(dir_.path() / "a" / "model.safetensors"),
               test::read_bytes(dir_.path() / "b" / "model.safetensors"));
-    EXPECT_EQ(test::read_bytes(dir_.path() / "a" / "episodes.csv"), test::read_bytes(dir_.path() / "b" / "episodes.csv"));
+    EXPECT_EQ(test::read_bytes(dir_.path() / "a" / "episodes.csv"),
+              test::read_bytes(dir_.path() / "b" / "episodes.csv"));
   }
 }
 
 TEST_F(DqnRun, RejectsAnOutOfRangeSetting) {
-  const auto file = dir_.write("train.yaml", "algorithm: dqn\nscenario: scenario.yaml\ndqn: {tau: 1.5}\n");
+  const auto file =
+      dir_.write("train.yaml", "algorithm: dqn\nscenario: scenario.yaml\ndqn: {tau: 1.5}\n");
   EXPECT_THROW(load_train_config(file), config::ConfigError);
 }
 

@@ -22,7 +22,8 @@ class SmallRun : public ::testing::Test {
   }
   TrainConfig config(long long steps, int threads = 2, const std::string& mode = "egocentric",
                      const std::string& sensing = "true") {
-    return load_train_config(dir_.write("train.yaml", test::small_train_yaml(steps, mode, sensing, threads)));
+    return load_train_config(
+        dir_.write("train.yaml", test::small_train_yaml(steps, mode, sensing, threads)));
   }
   TempDir dir_;
 };
@@ -37,19 +38,21 @@ TEST_F(SmallRun, PpoLearnsToReachTheGoalRoundAWall) {
   PolicyPlanner planner(result.model_path.string(), true, 1);
   eval::EvaluationOptions options;
   options.episodes = 1;
-  const auto report = eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid), chart.name, scenario,
-                                           planner, options);
+  const auto report = eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid),
+                                           chart.name, scenario, planner, options);
   EXPECT_EQ(report.episodes[0].outcome, core::Outcome::kGoal);
 }
 
 TEST_F(SmallRun, WritesEveryOutputFile) {
   run_training(config(600), {dir_.path() / "out", nullptr});
-  for (const char* f : {"model.safetensors", "metrics.csv", "episodes.csv", "curve.png", "summary.json"}) {
+  for (const char* f :
+       {"model.safetensors", "metrics.csv", "episodes.csv", "curve.png", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "out" / f)) << f;
   }
   const auto metrics = test::read_bytes(dir_.path() / "out" / "metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')), kPpoMetricsColumns);
-  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 1 + 3);  // 600 steps: 3 batches of 256
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'),
+            1 + 3);  // 600 steps: 3 batches of 256
 }
 
 TEST_F(SmallRun, SameSeedAndThreadsGiveIdenticalModelAndMetrics) {
@@ -76,7 +79,8 @@ TEST_F(SmallRun, SameSeedAndThreadsGiveIdenticalModelAndMetrics) {
 }
 
 TEST_F(SmallRun, VanillaPpoTrainsWithoutAnImage) {
-  const auto result = run_training(config(512, 2, "paper", "false"), {dir_.path() / "out", nullptr});
+  const auto result =
+      run_training(config(512, 2, "paper", "false"), {dir_.path() / "out", nullptr});
   EXPECT_EQ(result.summary["observation_spec"]["image"], nullptr);
   PolicyPlanner planner(result.model_path.string(), true, 1);
   EXPECT_FALSE(planner.spec().sensing);
@@ -86,7 +90,8 @@ TEST(Convergence, IsTheFirstEpisodeAfterWhichTheMovingAverageStaysInTheBand) {
   // Window 1: the MA is the return itself. Range 0..10, band 1; final 10.
   std::vector<EpisodeStats> e;
   const std::vector<double> returns{0, 5, 9.5, 3, 9.2, 10, 9.8, 10};
-  for (std::size_t i = 0; i < returns.size(); ++i) e.push_back({0, static_cast<long long>(100 * (i + 1)), returns[i], 1, core::Outcome::kGoal});
+  for (std::size_t i = 0; i < returns.size(); ++i)
+    e.push_back({0, static_cast<long long>(100 * (i + 1)), returns[i], 1, core::Outcome::kGoal});
   EXPECT_EQ(convergence_step(e, 1, 0.1), 500);  // episode 4 (9.2), after the dip to 3
   EXPECT_EQ(convergence_step({}, 1, 0.1), -1);
 }
@@ -105,13 +110,15 @@ namespace {
 TEST_F(SmallRun, ExperimentWritesATableRowPerRunAndCombinedCurves) {
   dir_.write("ego.yaml", test::small_train_yaml(512));
   dir_.write("vanilla.yaml", test::small_train_yaml(512, "paper", "false"));
-  const auto file = dir_.write("exp.yaml",
-                               "runs:\n  - {name: CNN-PPO, config: ego.yaml}\n  - {name: PPO, config: vanilla.yaml}\n"
-                               "seeds: [1, 2]\n");
+  const auto file = dir_.write(
+      "exp.yaml",
+      "runs:\n  - {name: CNN-PPO, config: ego.yaml}\n  - {name: PPO, config: vanilla.yaml}\n"
+      "seeds: [1, 2]\n");
   const auto table = run_experiment(load_experiment(file), {dir_.path() / "exp", nullptr});
   EXPECT_NE(table.find("| CNN-PPO | 2 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| PPO | 2 |"), std::string::npos) << table;
-  for (const char* f : {"results.md", "curves.png", "CNN-PPO_seed1/summary.json", "PPO_seed2/model.safetensors"}) {
+  for (const char* f :
+       {"results.md", "curves.png", "CNN-PPO_seed1/summary.json", "PPO_seed2/model.safetensors"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "exp" / f)) << f;
   }
 }

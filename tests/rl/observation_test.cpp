@@ -1,10 +1,11 @@
+#include "usv/rl/observation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
 #include "usv/core/episode.hpp"
-#include "usv/rl/observation.hpp"
 
 namespace usv::rl {
 namespace {
@@ -34,7 +35,8 @@ TEST(ObservationEncoder, PaperModeGivesObstacleImageThenCellAndDistance) {
   encode_observation(spec, env.observation(), x.data());
   // Row dy = 0 (the middle row), dx = +1 is the land cell (3, 2).
   const std::vector<float> image{0, 0, 0, 0, 0, 1, 0, 0, 0};
-  for (int i = 0; i < 9; ++i) EXPECT_EQ(x[static_cast<std::size_t>(i)], image[static_cast<std::size_t>(i)]) << i;
+  for (int i = 0; i < 9; ++i)
+    EXPECT_EQ(x[static_cast<std::size_t>(i)], image[static_cast<std::size_t>(i)]) << i;
   EXPECT_FLOAT_EQ(x[9], 0.5f);   // x = 2 of 0..4
   EXPECT_FLOAT_EQ(x[10], 0.5f);  // y = 2 of 0..4
   EXPECT_NEAR(x[11], std::hypot(2.0, 2.0) / std::hypot(5.0, 5.0), 1e-6);
@@ -79,13 +81,15 @@ TEST(ObservationEncoder, WithoutSensingHasOnlyTheScalars) {
 
 TEST(ObservationSpec, SurvivesAJsonRoundTrip) {
   const auto grid = small_grid();
-  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar_cfg(250));
+  const auto spec =
+      make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar_cfg(250));
   EXPECT_EQ(observation_spec_from_json(to_json(spec)), spec);
   EXPECT_EQ(to_json(spec)["image"], nlohmann::json::array({1, 5, 5}));
 }
 
 TEST(ObservationSpec, RejectsAnUnknownModeAndMissingKeys) {
-  auto j = to_json(make_observation_spec(ObservationMode::kPaper, true, *small_grid(), radar_cfg(150)));
+  auto j =
+      to_json(make_observation_spec(ObservationMode::kPaper, true, *small_grid(), radar_cfg(150)));
   j["mode"] = "bird";
   EXPECT_THROW(observation_spec_from_json(j), std::invalid_argument);
   j.erase("mode");
@@ -95,7 +99,8 @@ TEST(ObservationSpec, RejectsAnUnknownModeAndMissingKeys) {
 
 TEST(ObservationSpec, ReportsAnotherRadarSizeAsAMismatch) {
   const auto grid = small_grid();
-  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar_cfg(150));
+  const auto spec =
+      make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar_cfg(150));
   EXPECT_NO_THROW(check_compatible(spec, *grid, radar_cfg(199)));
   try {
     check_compatible(spec, *grid, radar_cfg(250));
@@ -107,7 +112,8 @@ TEST(ObservationSpec, ReportsAnotherRadarSizeAsAMismatch) {
 }
 
 TEST(ObservationSpec, PaperModeRejectsAChartOfAnotherSize) {
-  const auto spec = make_observation_spec(ObservationMode::kPaper, true, *small_grid(), radar_cfg(150));
+  const auto spec =
+      make_observation_spec(ObservationMode::kPaper, true, *small_grid(), radar_cfg(150));
   const core::Grid other(6, 5, 100.0, std::vector<std::int8_t>(30, core::kFree));
   EXPECT_THROW(check_compatible(spec, other, radar_cfg(150)), ObservationSpecError);
   auto ego = spec;

@@ -1,3 +1,5 @@
+#include "usv/rl/policy_planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,7 +9,6 @@
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/planning/registry.hpp"
-#include "usv/rl/policy_planner.hpp"
 #include "usv/rl/ppo.hpp"
 
 namespace usv::rl {
@@ -16,7 +17,8 @@ namespace {
 using test::TempDir;
 
 std::shared_ptr<const core::Grid> open_grid(int w = 8, int h = 8) {
-  return std::make_shared<const core::Grid>(w, h, 100.0, std::vector<std::int8_t>(w * h, core::kFree));
+  return std::make_shared<const core::Grid>(w, h, 100.0,
+                                            std::vector<std::int8_t>(w * h, core::kFree));
 }
 
 core::EpisodeConfig radar(double range_m) {
@@ -60,7 +62,9 @@ TEST(PolicyPlanner, IsBuiltFromAPlannerConfigWithAModelPathRelativeToIt) {
   const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
   std::filesystem::create_directories(dir.path() / "models");
   write_model(dir, spec, 0, "models/m.safetensors");
-  const auto cfg = dir.write("policy.yaml", "plugin: policy\nmodel: models/m.safetensors\ndeterministic: false\nseed: 4\n");
+  const auto cfg =
+      dir.write("policy.yaml",
+                "plugin: policy\nmodel: models/m.safetensors\ndeterministic: false\nseed: 4\n");
   register_policy_planner();
   auto planner = planning::make_planner(cfg.string(), std::nullopt);
   EXPECT_EQ(planner->type(), "policy");
@@ -70,7 +74,8 @@ TEST(PolicyPlanner, IsBuiltFromAPlannerConfigWithAModelPathRelativeToIt) {
   planner->begin_episode({2, 2}, {6, 6});
   // Logit 5 against 0: sampling picks action 0 most of the time, but not always.
   int east = 0;
-  for (int i = 0; i < 200; ++i) east += planner->next_action(env.observation()) == core::Action::kEast;
+  for (int i = 0; i < 200; ++i)
+    east += planner->next_action(env.observation()) == core::Action::kEast;
   EXPECT_GT(east, 150);
   EXPECT_LT(east, 200);
 }
@@ -87,13 +92,15 @@ TEST(PolicyPlanner, ReportsAMissingModelFile) {
     PolicyPlanner planner("/nonexistent/model.safetensors", true, 1);
     FAIL() << "no error";
   } catch (const nn::ModelFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/model.safetensors"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/model.safetensors"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(PolicyPlanner, ReportsATruncatedModelFile) {
   TempDir dir;
-  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *open_grid(), radar(100));
+  const auto spec =
+      make_observation_spec(ObservationMode::kEgocentric, true, *open_grid(), radar(100));
   const auto path = write_model(dir, spec);
   const auto bytes = test::read_bytes(path);
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 10);
@@ -102,7 +109,8 @@ TEST(PolicyPlanner, ReportsATruncatedModelFile) {
 
 TEST(PolicyPlanner, ReportsACorruptHeader) {
   TempDir dir;
-  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *open_grid(), radar(100));
+  const auto spec =
+      make_observation_spec(ObservationMode::kEgocentric, true, *open_grid(), radar(100));
   const auto path = write_model(dir, spec);
   auto bytes = test::read_bytes(path);
   bytes[9] = '#';  // inside the JSON header
@@ -114,7 +122,8 @@ TEST(PolicyPlanner, ReportsAModelWithoutAnObservationSpec) {
   TempDir dir;
   nn::Rng rng(1);
   nn::Network actor(actor_architecture({{}, {8}, nn::Activation::tanh},
-                                       make_observation_spec(ObservationMode::kPaper, false, *open_grid(), radar(100))),
+                                       make_observation_spec(ObservationMode::kPaper, false,
+                                                             *open_grid(), radar(100))),
                     rng);
   const auto path = (dir.path() / "bare.safetensors").string();
   nn::save_networks(path, {{"actor", &actor}});
@@ -152,12 +161,13 @@ TEST(ShippedModel, ReachesTheGoalOfExperimentOneThroughItsPlannerConfig) {
   register_policy_planner();
   const std::string root = USV_SOURCE_DIR;
   auto planner = planning::make_planner(root + "/config/planners/cnn_ppo.yaml", std::nullopt);
-  const auto scenario = scenario::load_scenario(root + "/config/experiments/exp1_zhoushan_fixed.yaml");
+  const auto scenario =
+      scenario::load_scenario(root + "/config/experiments/exp1_zhoushan_fixed.yaml");
   const auto chart = chart_io::load_chart(scenario.chart_path);
   eval::EvaluationOptions options;
   options.episodes = 1;
-  const auto report =
-      eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid), chart.name, scenario, *planner, options);
+  const auto report = eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid),
+                                           chart.name, scenario, *planner, options);
   EXPECT_EQ(report.episodes[0].outcome, core::Outcome::kGoal);
 }
 

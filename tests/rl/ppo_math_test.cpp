@@ -1,8 +1,8 @@
+#include "usv/rl/ppo_math.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "usv/rl/ppo_math.hpp"
 
 namespace usv::rl {
 namespace {
@@ -34,7 +34,8 @@ TEST(Gae, DoesNotBootstrapAcrossAnEpisodeEnd) {
 TEST(Gae, KeepsEnvsApartInTheStepMajorLayout) {
   // Two envs, index t * 2 + e. Env 0 as in the first test, env 1 all zeros except r.
   std::vector<float> adv, ret;
-  compute_gae({1, 3, 2, 0}, {0.5f, 0, 1.0f, 0}, {0, 0, 0, 0}, {2.0f, 0.0f}, 2, 2, 0.9, 0.8, adv, ret);
+  compute_gae({1, 3, 2, 0}, {0.5f, 0, 1.0f, 0}, {0, 0, 0, 0}, {2.0f, 0.0f}, 2, 2, 0.9, 0.8, adv,
+              ret);
   EXPECT_NEAR(adv[0], 3.416, 1e-6);
   EXPECT_NEAR(adv[2], 2.8, 1e-6);
   EXPECT_NEAR(adv[1], 3.0, 1e-6);
@@ -43,7 +44,8 @@ TEST(Gae, KeepsEnvsApartInTheStepMajorLayout) {
 
 TEST(Gae, RejectsBuffersOfTheWrongSize) {
   std::vector<float> adv, ret;
-  EXPECT_THROW(compute_gae({1}, {0, 0}, {0, 0}, {0}, 2, 1, 0.9, 0.9, adv, ret), std::invalid_argument);
+  EXPECT_THROW(compute_gae({1}, {0, 0}, {0, 0}, {0}, 2, 1, 0.9, 0.9, adv, ret),
+               std::invalid_argument);
 }
 
 TEST(AdvantageNormalisation, SubtractsTheMeanBeforeDividingByTheStd) {
@@ -94,7 +96,8 @@ TEST(ClippedLoss, GradientAgreesWithFiniteDifferencesAwayFromTheKinks) {
     up[i] += 1e-3f;
     down[i] -= 1e-3f;
     const double fd = (clipped_policy_loss(up, old_logp, adv, 0.3, 3.0).loss -
-                       clipped_policy_loss(down, old_logp, adv, 0.3, 3.0).loss) / 2e-3;
+                       clipped_policy_loss(down, old_logp, adv, 0.3, 3.0).loss) /
+                      2e-3;
     EXPECT_NEAR(l.grad[i], fd, 1e-3) << "sample " << i;
   }
 }

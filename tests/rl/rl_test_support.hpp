@@ -18,7 +18,8 @@ class TempDir {
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
-            ("usv_rl_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
+            ("usv_rl_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+             std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -48,36 +49,35 @@ inline std::filesystem::path write_chart(const TempDir& dir, const std::string& 
     for (char c : r) pgm.push_back(c == '#' ? static_cast<char>(0) : static_cast<char>(255));
   }
   dir.write(name + ".pgm", pgm);
-  return dir.write(name + ".yaml", "image: " + name + ".pgm\nresolution: 100\norigin: [0.0, 0.0, 0.0]\n"
-                                   "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  return dir.write(name + ".yaml", "image: " + name +
+                                       ".pgm\nresolution: 100\norigin: [0.0, 0.0, 0.0]\n"
+                                       "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
 }
 
 // An 8x8 open chart with a short wall in the middle.
 inline std::filesystem::path write_small_chart(const TempDir& dir) {
-  return write_chart(dir, "small", {"........",
-                                    "........",
-                                    "........",
-                                    "...##...",
-                                    "...##...",
-                                    "........",
-                                    "........",
-                                    "........"});
+  return write_chart(dir, "small",
+                     {"........", "........", "........", "...##...", "...##...", "........",
+                      "........", "........"});
 }
 
 inline std::filesystem::path write_scenario(const TempDir& dir, const std::string& chart_file,
                                             const std::string& start_goal =
                                                 "start_goal:\n  mode: fixed\n  pairs:\n"
                                                 "    - {start: [1, 3], goal: [6, 4]}\n") {
-  return dir.write("scenario.yaml", "chart: " + chart_file + "\nstep_limit: 40\nradar: {range_m: 150}\n" + start_goal);
+  return dir.write("scenario.yaml", "chart: " + chart_file +
+                                        "\nstep_limit: 40\nradar: {range_m: 150}\n" + start_goal);
 }
 
 // A complete training config for the small chart; `extra` is appended (top-level keys).
 inline std::string small_train_yaml(long long steps, const std::string& mode = "egocentric",
                                     const std::string& sensing = "true", int threads = 2) {
   return "algorithm: ppo\nscenario: scenario.yaml\nseed: 3\ntotal_steps: " + std::to_string(steps) +
-         "\nthreads: " + std::to_string(threads) + "\nobservation: {mode: " + mode + ", sensing: " + sensing +
+         "\nthreads: " + std::to_string(threads) + "\nobservation: {mode: " + mode +
+         ", sensing: " + sensing +
          "}\nnetwork: {conv_channels: [4], hidden: [32, 32], activation: tanh}\n"
-         "ppo: {n_envs: 4, n_steps: 64, epochs: 4, minibatches: 2, actor_lr: 0.001, critic_lr: 0.001}\n"
+         "ppo: {n_envs: 4, n_steps: 64, epochs: 4, minibatches: 2, actor_lr: 0.001, critic_lr: "
+         "0.001}\n"
          "convergence: {window: 20, band: 0.1}\n";
 }
 

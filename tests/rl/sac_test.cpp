@@ -14,19 +14,23 @@ std::string sac_yaml(long long steps, bool autotune = true) {
   return "algorithm: sac\nscenario: scenario.yaml\nseed: 5\ntotal_steps: " + std::to_string(steps) +
          "\nobservation: {mode: egocentric, sensing: true}\n"
          "network: {conv_channels: [4], hidden: [32, 32], activation: tanh}\n"
-         "sac: {n_envs: 4, buffer_size: 5000, learning_starts: 500, batch_size: 32, train_frequency: 1,\n"
-         "      actor_lr: 0.001, critic_lr: 0.001, alpha_lr: 0.001, log_interval: 500, reward_scale: 0.05,\n"
+         "sac: {n_envs: 4, buffer_size: 5000, learning_starts: 500, batch_size: 32, "
+         "train_frequency: 1,\n"
+         "      actor_lr: 0.001, critic_lr: 0.001, alpha_lr: 0.001, log_interval: 500, "
+         "reward_scale: 0.05,\n"
          "      target_entropy_scale: 0.3,\n"
-         "      autotune: " + std::string(autotune ? "true" : "false") + "}\nconvergence: {window: 20, band: 0.1}\n";
+         "      autotune: " +
+         std::string(autotune ? "true" : "false") + "}\nconvergence: {window: 20, band: 0.1}\n";
 }
 
 class SacRun : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto chart = test::write_small_chart(dir_);
-    test::write_scenario(dir_, chart.filename().string(),
-                         "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
-                         "    - {start: [1, 3], goal: [6, 4]}\n");
+    test::write_scenario(
+        dir_, chart.filename().string(),
+        "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
+        "    - {start: [1, 3], goal: [6, 4]}\n");
   }
   TempDir dir_;
 };
@@ -37,7 +41,8 @@ TEST_F(SacRun, LearnsToReachTheGoalRoundAWall) {
   EXPECT_GE(result.summary["final_success_rate"].get<double>(), 0.8) << result.summary.dump(2);
   const auto metrics = test::read_bytes(dir_.path() / "out" / "metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
-            "update,global_step,alpha,q_loss,actor_loss,entropy,gradient_steps,buffer_size,rollout_s,update_s,"
+            "update,global_step,alpha,q_loss,actor_loss,entropy,gradient_steps,buffer_size,rollout_"
+            "s,update_s,"
             "steps_per_s");
   PolicyPlanner planner(result.model_path.string(), true, 1);
   EXPECT_EQ(planner.algorithm(), "sac");

@@ -64,41 +64,50 @@ TEST_F(TrainConfigFile, ShippedDqnAndModelConfigsLoad) {
         << name;
   }
   for (const char* name : {"exp5.yaml", "exp5_egocentric.yaml"}) {
-    EXPECT_EQ(load_experiment(std::string(USV_SOURCE_DIR) + "/config/experiments/" + name).runs.size(), 4u) << name;
+    EXPECT_EQ(
+        load_experiment(std::string(USV_SOURCE_DIR) + "/config/experiments/" + name).runs.size(),
+        4u)
+        << name;
   }
-  const auto shipped = load_train_config(std::string(USV_SOURCE_DIR) + "/models/cnn_ppo_zhoushan.yaml");
+  const auto shipped =
+      load_train_config(std::string(USV_SOURCE_DIR) + "/models/cnn_ppo_zhoushan.yaml");
   EXPECT_EQ(shipped.observation_mode, ObservationMode::kEgocentric);
   EXPECT_DOUBLE_EQ(shipped.scenario.episode.reward.closer, 1.0);
 }
 
 TEST_F(TrainConfigFile, RejectsAnUnknownAlgorithm) {
-  expect_error("algorithm: ppo2\nscenario: scenario.yaml\n", "algorithm", "unknown algorithm \"ppo2\"");
+  expect_error("algorithm: ppo2\nscenario: scenario.yaml\n", "algorithm",
+               "unknown algorithm \"ppo2\"");
 }
 
 TEST_F(TrainConfigFile, RejectsAnUnknownObservationMode) {
-  expect_error("algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: allocentric}\n", "observation.mode",
-               "allocentric");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: allocentric}\n",
+               "observation.mode", "allocentric");
 }
 
 TEST_F(TrainConfigFile, RejectsAKeyOfTheWrongType) {
-  expect_error("algorithm: ppo\nscenario: scenario.yaml\nppo: {n_envs: many}\n", "ppo.n_envs", "an integer");
-  expect_error("algorithm: ppo\nscenario: scenario.yaml\nobservation: {sensing: maybe}\n", "observation.sensing",
-               "boolean");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nppo: {n_envs: many}\n", "ppo.n_envs",
+               "an integer");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nobservation: {sensing: maybe}\n",
+               "observation.sensing", "boolean");
 }
 
 TEST_F(TrainConfigFile, RejectsStepsThatAreNotPositive) {
-  expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: 0\n", "total_steps", "positive");
-  expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: -5\n", "total_steps", "positive");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: 0\n", "total_steps",
+               "positive");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: -5\n", "total_steps",
+               "positive");
 }
 
 TEST_F(TrainConfigFile, RejectsAMisspeltKey) {
-  expect_error("algorithm: ppo\nscenario: scenario.yaml\nppo: {actor_learning_rate: 0.1}\n", "actor_learning_rate",
-               "");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nppo: {actor_learning_rate: 0.1}\n",
+               "actor_learning_rate", "");
 }
 
 TEST_F(TrainConfigFile, RejectsAStartOnLandBeforeTraining) {
-  test::write_scenario(dir_, "small.yaml",
-                       "start_goal:\n  mode: fixed\n  pairs:\n    - {start: [3, 4], goal: [6, 4]}\n");
+  test::write_scenario(
+      dir_, "small.yaml",
+      "start_goal:\n  mode: fixed\n  pairs:\n    - {start: [3, 4], goal: [6, 4]}\n");
   const auto c = load_train_config(dir_.write("train.yaml", test::small_train_yaml(1000)));
   try {
     run_training(c, {dir_.path() / "out", nullptr});

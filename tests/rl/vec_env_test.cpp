@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "usv/rl/vec_env.hpp"
+
+#include <gtest/gtest.h>
 
 namespace usv::rl {
 namespace {
@@ -43,7 +43,8 @@ TEST(VecEnv, GivesEachEnvItsOwnRandomStartsAndRepeatsThemForTheSameSeed) {
   scenario::StartGoalConfig random;
   random.sampling.min_separation_m = 200;
   const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, cfg);
-  VecEnv a(grid, cfg, random, spec, 3, 11), b(grid, cfg, random, spec, 3, 11), c(grid, cfg, random, spec, 3, 12);
+  VecEnv a(grid, cfg, random, spec, 3, 11), b(grid, cfg, random, spec, 3, 11),
+      c(grid, cfg, random, spec, 3, 12);
   EXPECT_TRUE(a.observations().isApprox(b.observations()));
   EXPECT_FALSE(a.observations().isApprox(c.observations()));
   EXPECT_FALSE(a.observations().col(0).isApprox(a.observations().col(1)) &&

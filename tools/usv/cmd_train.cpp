@@ -10,20 +10,24 @@
 namespace usv::tools {
 
 int run_train(const Args& argv) {
-  cli::ArgParser args("usv train", "Trains a learner (PPO, CNN-PPO) and writes model, metrics, curve and summary.");
+  cli::ArgParser args(
+      "usv train", "Trains a learner (PPO, CNN-PPO) and writes model, metrics, curve and summary.");
   args.option("--config", "FILE.yaml", "training config (config/train/*.yaml)");
-  args.option("--experiment", "FILE.yaml", "instead: several configs over several seeds (config/experiments/exp*.yaml)");
+  args.option("--experiment", "FILE.yaml",
+              "instead: several configs over several seeds (config/experiments/exp*.yaml)");
   args.option("--seed", "S", "seed (default: the config's)");
   args.option("--steps", "N", "total env steps (default: the config's)");
   args.option("--threads", "T", "1 or 2 (default: the config's)");
   args.option("--out", "DIR", "output directory", "runs/train");
   args.parse(argv);
-  if (args.has("--config") == args.has("--experiment")) args.fail("give one of --config FILE or --experiment FILE");
+  if (args.has("--config") == args.has("--experiment"))
+    args.fail("give one of --config FILE or --experiment FILE");
 
   if (args.has("--experiment")) {
     rl::Experiment experiment = rl::load_experiment(args.get("--experiment"));
     if (args.has("--steps")) experiment.total_steps = args.get_int("--steps", 1);
-    if (args.has("--seed")) experiment.seeds = {static_cast<std::uint64_t>(args.get_int("--seed", 0))};
+    if (args.has("--seed"))
+      experiment.seeds = {static_cast<std::uint64_t>(args.get_int("--seed", 0))};
     rl::RunOptions options;
     options.out_dir = args.get("--out");
     const std::string table = rl::run_experiment(experiment, options, [](const std::string& what) {
@@ -44,8 +48,10 @@ int run_train(const Args& argv) {
   const long long batch = config.ppo.batch();
   const long long steps = (config.total_steps + batch - 1) / batch * batch;
   std::cout << "training " << config.algorithm << " (" << rl::to_string(config.observation_mode)
-            << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps << " steps, seed "
-            << config.seed << ", " << (config.algorithm == "ppo" ? config.threads : 1) << " thread(s) -> " << args.get("--out") << std::endl;
+            << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps
+            << " steps, seed " << config.seed << ", "
+            << (config.algorithm == "ppo" ? config.threads : 1) << " thread(s) -> "
+            << args.get("--out") << std::endl;
 
   cli::ProgressBar progress(steps, "steps");
   rl::RunOptions options;
@@ -59,11 +65,14 @@ int run_train(const Args& argv) {
   progress.finish(last_status);
   const auto& s = result.summary;
   std::cout << "final mean return " << s["final_mean_return"].get<double>() << ", success rate "
-            << s["final_success_rate"].get<double>() << " (last " << s["final_window_episodes"].get<std::size_t>()
-            << " episodes), convergence step " << s["convergence_step"].get<long long>() << "\n"
-            << "wall " << s["wall_seconds"].get<double>() << " s, " << s["steps_per_second"].get<double>()
-            << " steps/s (rollout alone " << s["rollout_steps_per_second"].get<double>() << " steps/s)\n"
-            << "wrote " << result.model_path.string() << ", metrics.csv, episodes.csv, curve.png, summary.json\n";
+            << s["final_success_rate"].get<double>() << " (last "
+            << s["final_window_episodes"].get<std::size_t>() << " episodes), convergence step "
+            << s["convergence_step"].get<long long>() << "\n"
+            << "wall " << s["wall_seconds"].get<double>() << " s, "
+            << s["steps_per_second"].get<double>() << " steps/s (rollout alone "
+            << s["rollout_steps_per_second"].get<double>() << " steps/s)\n"
+            << "wrote " << result.model_path.string()
+            << ", metrics.csv, episodes.csv, curve.png, summary.json\n";
   return 0;
 }
 

@@ -57,8 +57,12 @@ void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesyste
   y_min -= pad;
   y_max += pad;
   const int pw = width - left - right, ph = height - top - bottom;
-  auto px = [&](double x) { return left + static_cast<int>(std::lround((x - x_min) / (x_max - x_min) * pw)); };
-  auto py = [&](double y) { return top + ph - static_cast<int>(std::lround((y - y_min) / (y_max - y_min) * ph)); };
+  auto px = [&](double x) {
+    return left + static_cast<int>(std::lround((x - x_min) / (x_max - x_min) * pw));
+  };
+  auto py = [&](double y) {
+    return top + ph - static_cast<int>(std::lround((y - y_min) / (y_max - y_min) * ph));
+  };
   const cv::Scalar axis(0, 0, 0), grid(225, 225, 225);
   const int font = cv::FONT_HERSHEY_SIMPLEX;
 
@@ -67,30 +71,33 @@ void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesyste
     cv::line(img, {px(x), top}, {px(x), top + ph}, grid, 1);
     cv::line(img, {px(x), top + ph}, {px(x), top + ph + 5}, axis, 1);
     const auto label = tick_label(x, xs);
-    cv::putText(img, label, {px(x) - 4 * static_cast<int>(label.size()), top + ph + 22}, font, 0.45, axis, 1,
-                cv::LINE_AA);
+    cv::putText(img, label, {px(x) - 4 * static_cast<int>(label.size()), top + ph + 22}, font, 0.45,
+                axis, 1, cv::LINE_AA);
   }
   const double ys = tick_step(y_max - y_min, 6);
   for (double y = std::ceil(y_min / ys) * ys; y <= y_max + 1e-9; y += ys) {
     cv::line(img, {left, py(y)}, {left + pw, py(y)}, grid, 1);
     cv::line(img, {left - 5, py(y)}, {left, py(y)}, axis, 1);
     const auto label = tick_label(y, ys);
-    cv::putText(img, label, {left - 10 - 8 * static_cast<int>(label.size()), py(y) + 5}, font, 0.45, axis, 1,
-                cv::LINE_AA);
+    cv::putText(img, label, {left - 10 - 8 * static_cast<int>(label.size()), py(y) + 5}, font, 0.45,
+                axis, 1, cv::LINE_AA);
   }
   cv::rectangle(img, {left, top}, {left + pw, top + ph}, axis, 1);
-  cv::putText(img, "time steps", {left + pw / 2 - 40, height - 20}, font, 0.55, axis, 1, cv::LINE_AA);
+  cv::putText(img, "time steps", {left + pw / 2 - 40, height - 20}, font, 0.55, axis, 1,
+              cv::LINE_AA);
   cv::putText(img, y_label, {left, top - 14}, font, 0.55, axis, 1, cv::LINE_AA);
 
-  const std::vector<cv::Scalar> colours{{180, 80, 20}, {30, 30, 200}, {40, 150, 40}, {160, 40, 160},
-                                        {20, 140, 200}, {100, 100, 100}};
+  const std::vector<cv::Scalar> colours{{180, 80, 20},  {30, 30, 200},  {40, 150, 40},
+                                        {160, 40, 160}, {20, 140, 200}, {100, 100, 100}};
   for (std::size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     const auto c = colours[k % colours.size()];
     std::vector<cv::Point> pts;
-    for (std::size_t i = 0; i < s.steps.size() && i < s.values.size(); ++i) pts.emplace_back(px(s.steps[i]), py(s.values[i]));
+    for (std::size_t i = 0; i < s.steps.size() && i < s.values.size(); ++i)
+      pts.emplace_back(px(s.steps[i]), py(s.values[i]));
     if (pts.size() >= 2) cv::polylines(img, pts, false, c, 2, cv::LINE_AA);
-    const int ly = top + 20 + 20 * static_cast<int>(k);
+    // Bottom right: learning curves rise, so that corner is usually empty.
+    const int ly = top + ph - 12 - 20 * static_cast<int>(series.size() - 1 - k);
     cv::line(img, {left + pw - 230, ly - 4}, {left + pw - 200, ly - 4}, c, 2);
     cv::putText(img, s.label, {left + pw - 192, ly}, font, 0.45, axis, 1, cv::LINE_AA);
   }

@@ -15,9 +15,16 @@ namespace usv::rl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
-enum Stream : std::uint64_t { kEnvStream = 1, kInitStream = 2, kExploreStream = 3, kReplayStream = 4 };
+enum Stream : std::uint64_t {
+  kEnvStream = 1,
+  kInitStream = 2,
+  kExploreStream = 3,
+  kReplayStream = 4
+};
 
 int argmax_column(const nn::Matrix& m, Eigen::Index col) {
   Eigen::Index best = 0;
@@ -32,11 +39,12 @@ class DqnLearner : public Learner {
   DqnLearner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
       : config_(config),
         c_(config.dqn),
-        spec_(make_observation_spec(config.observation_mode, config.sensing, *grid, config.scenario.episode)),
+        spec_(make_observation_spec(config.observation_mode, config.sensing, *grid,
+                                    config.scenario.episode)),
         explore_(core::mix_seed(config.seed, kExploreStream)),
         replay_rng_(core::mix_seed(config.seed, kReplayStream)) {
-    envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal, spec_, c_.n_envs,
-                                     core::mix_seed(config_.seed, kEnvStream));
+    envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal,
+                                     spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto arch = critic_architecture(config_.network, spec_);
     auto q_arch = arch;
@@ -44,7 +52,8 @@ class DqnLearner : public Learner {
     q_ = std::make_unique<nn::Network>(q_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 1.0});
     target_ = std::make_unique<nn::Network>(q_arch);
     target_->copy_from(*q_);
-    opt_ = std::make_unique<nn::Adam>(q_->parameters(), nn::AdamOptions{c_.learning_rate, 0.9, 0.999, 1e-8});
+    opt_ = std::make_unique<nn::Adam>(q_->parameters(),
+                                      nn::AdamOptions{c_.learning_rate, 0.9, 0.999, 1e-8});
     const int dim = spec_.input_dim();
     obs_.resize(dim, c_.buffer_size);
     next_obs_.resize(dim, c_.buffer_size);
@@ -70,12 +79,15 @@ class DqnLearner : public Learner {
       const auto t_act = Clock::now();
       const long long global = envs_->total_steps();
       const double epsilon =
-          c_.epsilon_start + (c_.epsilon_end - c_.epsilon_start) * std::min(1.0, static_cast<double>(global) / decay_steps);
+          c_.epsilon_start + (c_.epsilon_end - c_.epsilon_start) *
+                                 std::min(1.0, static_cast<double>(global) / decay_steps);
       before = envs_->observations();
       const nn::Matrix& q = q_->forward(before);
       for (int e = 0; e < n; ++e) {
         actions[static_cast<std::size_t>(e)] =
-            explore_.uniform01() < epsilon ? static_cast<int>(explore_.uniform_int(core::kActionCount)) : argmax_column(q, e);
+            explore_.uniform01() < epsilon
+                ? static_cast<int>(explore_.uniform_int(core::kActionCount))
+                : argmax_column(q, e);
       }
       envs_->step(actions);
       for (int e = 0; e < n; ++e) {
@@ -83,7 +95,8 @@ class DqnLearner : public Learner {
         obs_.col(slot) = before.col(e);
         next_obs_.col(slot) = envs_->observations().col(e);
         actions_[cursor_] = actions[static_cast<std::size_t>(e)];
-        rewards_[cursor_] = static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale);
+        rewards_[cursor_] =
+            static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale);
         dones_[cursor_] = envs_->dones()[static_cast<std::size_t>(e)];
         cursor_ = (cursor_ + 1) % static_cast<std::size_t>(c_.buffer_size);
         size_ = std::min(size_ + 1, static_cast<std::size_t>(c_.buffer_size));
@@ -136,7 +149,9 @@ class DqnLearner : public Learner {
     }
   }
 
-  std::vector<nn::NamedNetwork> networks() const override { return {{"q", q_.get()}, {"q_target", target_.get()}}; }
+  std::vector<nn::NamedNetwork> networks() const override {
+    return {{"q", q_.get()}, {"q_target", target_.get()}};
+  }
   std::string policy_network() const override { return "q"; }
   const ObservationSpec& spec() const override { return spec_; }
   long long planned_steps() const override { return steps_; }
@@ -158,24 +173,30 @@ class DqnLearner : public Learner {
     std::vector<int> next_action(static_cast<std::size_t>(b));
     if (c_.double_dqn) {
       const nn::Matrix& q_next_online = q_->forward(batch_next_);
-      for (int j = 0; j < b; ++j) next_action[static_cast<std::size_t>(j)] = argmax_column(q_next_online, j);
+      for (int j = 0; j < b; ++j)
+        next_action[static_cast<std::size_t>(j)] = argmax_column(q_next_online, j);
     } else {
-      for (int j = 0; j < b; ++j) next_action[static_cast<std::size_t>(j)] = argmax_column(q_next_target, j);
+      for (int j = 0; j < b; ++j)
+        next_action[static_cast<std::size_t>(j)] = argmax_column(q_next_target, j);
     }
     target_y_.resize(1, b);
     for (int j = 0; j < b; ++j) {
       const std::size_t i = batch_index_[static_cast<std::size_t>(j)];
-      target_y_(0, j) = static_cast<float>(rewards_[i] + c_.gamma * (1.0 - dones_[i]) *
-                                                             q_next_target(next_action[static_cast<std::size_t>(j)], j));
+      target_y_(0, j) = static_cast<float>(
+          rewards_[i] + c_.gamma * (1.0 - dones_[i]) *
+                            q_next_target(next_action[static_cast<std::size_t>(j)], j));
     }
     // The online forward for the loss comes last: backward uses its cached activations.
     const nn::Matrix& q_all = q_->forward(batch_obs_);
     taken_.resize(1, b);
-    for (int j = 0; j < b; ++j) taken_(0, j) = q_all(actions_[batch_index_[static_cast<std::size_t>(j)]], j);
+    for (int j = 0; j < b; ++j)
+      taken_(0, j) = q_all(actions_[batch_index_[static_cast<std::size_t>(j)]], j);
     nn::Matrix grad_taken;
-    const double loss = nn::huber_loss<float>(taken_, target_y_, static_cast<float>(c_.huber_delta), &grad_taken);
+    const double loss =
+        nn::huber_loss<float>(taken_, target_y_, static_cast<float>(c_.huber_delta), &grad_taken);
     grad_q_ = nn::Matrix::Zero(core::kActionCount, b);
-    for (int j = 0; j < b; ++j) grad_q_(actions_[batch_index_[static_cast<std::size_t>(j)]], j) = grad_taken(0, j);
+    for (int j = 0; j < b; ++j)
+      grad_q_(actions_[batch_index_[static_cast<std::size_t>(j)]], j) = grad_taken(0, j);
     q_->zero_grad();
     q_->backward(grad_q_);
     nn::clip_grad_norm(q_->parameters(), c_.max_grad_norm);
@@ -204,7 +225,8 @@ class DqnLearner : public Learner {
 
 }  // namespace
 
-std::unique_ptr<Learner> make_dqn_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid) {
+std::unique_ptr<Learner> make_dqn_learner(const TrainConfig& config,
+                                          std::shared_ptr<const core::Grid> grid) {
   return std::make_unique<DqnLearner>(config, std::move(grid));
 }
 

@@ -14,7 +14,8 @@ class PpoLearner : public Learner {
  public:
   PpoLearner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
       : trainer_(config, std::move(grid)),
-        steps_((config.total_steps + config.ppo.batch() - 1) / config.ppo.batch() * config.ppo.batch()) {}
+        steps_((config.total_steps + config.ppo.batch() - 1) / config.ppo.batch() *
+               config.ppo.batch()) {}
 
   void train(const std::function<void(const MetricsRow&)>& on_update,
              const std::function<void(const EpisodeStats&)>& on_episode) override {
@@ -55,7 +56,8 @@ class PpoLearner : public Learner {
 
 }  // namespace
 
-std::unique_ptr<Learner> make_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid) {
+std::unique_ptr<Learner> make_learner(const TrainConfig& config,
+                                      std::shared_ptr<const core::Grid> grid) {
   if (config.algorithm == "ppo") return std::make_unique<PpoLearner>(config, std::move(grid));
   if (config.algorithm == "dqn") return make_dqn_learner(config, std::move(grid));
   if (config.algorithm == "sac") return make_sac_learner(config, std::move(grid));

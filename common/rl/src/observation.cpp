@@ -14,7 +14,8 @@ const char* to_string(ObservationMode mode) {
 ObservationMode observation_mode_from_string(const std::string& name) {
   if (name == "paper") return ObservationMode::kPaper;
   if (name == "egocentric") return ObservationMode::kEgocentric;
-  throw std::invalid_argument("unknown observation mode \"" + name + "\" (known: paper, egocentric)");
+  throw std::invalid_argument("unknown observation mode \"" + name +
+                              "\" (known: paper, egocentric)");
 }
 
 bool ObservationSpec::operator==(const ObservationSpec& o) const {
@@ -31,7 +32,8 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   spec.radar_half_size = sensing ? core::radar_half_size(episode.radar, grid.resolution()) : 0;
   spec.chart_width = grid.width();
   spec.chart_height = grid.height();
-  spec.distance_scale_cells = std::hypot(static_cast<double>(grid.width()), static_cast<double>(grid.height()));
+  spec.distance_scale_cells =
+      std::hypot(static_cast<double>(grid.width()), static_cast<double>(grid.height()));
   return spec;
 }
 
@@ -56,8 +58,8 @@ T get(const nlohmann::json& j, const char* key) {
   try {
     return j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(std::string("observation spec: bad value for \"") + key + "\": " +
-                                j.at(key).dump());
+    throw std::invalid_argument(std::string("observation spec: bad value for \"") + key +
+                                "\": " + j.at(key).dump());
   }
 }
 }  // namespace
@@ -83,18 +85,20 @@ void check_compatible(const ObservationSpec& spec, const core::Grid& grid,
     const int h = core::radar_half_size(episode.radar, grid.resolution());
     if (h != spec.radar_half_size) {
       throw ObservationSpecError(
-          "the model was trained with a radar image of half size " + std::to_string(spec.radar_half_size) +
-          " cells (" + std::to_string(spec.image_side()) + "x" + std::to_string(spec.image_side()) +
-          "), but radar range " + std::to_string(episode.radar.range_m) + " m at " +
-          std::to_string(grid.resolution()) + " m/cell gives half size " + std::to_string(h));
+          "the model was trained with a radar image of half size " +
+          std::to_string(spec.radar_half_size) + " cells (" + std::to_string(spec.image_side()) +
+          "x" + std::to_string(spec.image_side()) + "), but radar range " +
+          std::to_string(episode.radar.range_m) + " m at " + std::to_string(grid.resolution()) +
+          " m/cell gives half size " + std::to_string(h));
     }
   }
   if (spec.mode == ObservationMode::kPaper &&
       (spec.chart_width != grid.width() || spec.chart_height != grid.height())) {
-    throw ObservationSpecError("the model uses the paper observation (position as a fraction of a " +
-                               std::to_string(spec.chart_width) + "x" + std::to_string(spec.chart_height) +
-                               " chart) but this chart is " + std::to_string(grid.width()) + "x" +
-                               std::to_string(grid.height()) + "; use an egocentric model on other charts");
+    throw ObservationSpecError(
+        "the model uses the paper observation (position as a fraction of a " +
+        std::to_string(spec.chart_width) + "x" + std::to_string(spec.chart_height) +
+        " chart) but this chart is " + std::to_string(grid.width()) + "x" +
+        std::to_string(grid.height()) + "; use an egocentric model on other charts");
   }
 }
 
@@ -102,12 +106,14 @@ void encode_observation(const ObservationSpec& spec, const core::Observation& ob
   if (spec.sensing) {
     if (obs.radar.half_size != spec.radar_half_size) {
       throw ObservationSpecError("radar image half size " + std::to_string(obs.radar.half_size) +
-                                 " differs from the model's " + std::to_string(spec.radar_half_size));
+                                 " differs from the model's " +
+                                 std::to_string(spec.radar_half_size));
     }
     // Image row 0 is dy = -h (south), as in the radar's own layout; the network only
     // needs a fixed order, and this one needs no copy logic.
     const auto& cells = obs.radar.cells;
-    for (std::size_t i = 0; i < cells.size(); ++i) out[i] = cells[i] == core::kOccupied ? 1.0f : 0.0f;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      out[i] = cells[i] == core::kOccupied ? 1.0f : 0.0f;
     out += cells.size();
   }
   const double d = obs.goal_distance_cells / spec.distance_scale_cells;

@@ -10,7 +10,8 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
     : path_(model_path), deterministic_(deterministic), seed_(seed), rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   const auto it = file.metadata.find("observation_spec");
-  if (it == file.metadata.end()) throw nn::ModelFileError(model_path, "no observation_spec in the metadata");
+  if (it == file.metadata.end())
+    throw nn::ModelFileError(model_path, "no observation_spec in the metadata");
   try {
     spec_ = observation_spec_from_json(nlohmann::json::parse(it->second));
   } catch (const std::exception& e) {
@@ -24,15 +25,17 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   actor_ = std::make_unique<nn::Network>(nn::load_network(file, network));
   const auto& arch = actor_->architecture();
   if (arch.observation_dim() != spec_.input_dim() || arch.output_dim != core::kActionCount) {
-    throw nn::ModelFileError(model_path, "network '" + network + "' takes " + std::to_string(arch.observation_dim()) +
-                                             " inputs and gives " + std::to_string(arch.output_dim) +
-                                             " outputs; the observation spec needs " +
-                                             std::to_string(spec_.input_dim()) + " inputs and 8 actions");
+    throw nn::ModelFileError(
+        model_path, "network '" + network + "' takes " + std::to_string(arch.observation_dim()) +
+                        " inputs and gives " + std::to_string(arch.output_dim) +
+                        " outputs; the observation spec needs " +
+                        std::to_string(spec_.input_dim()) + " inputs and 8 actions");
   }
   input_.resize(spec_.input_dim(), 1);
 }
 
-void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart, const core::EpisodeConfig& episode) {
+void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart,
+                                    const core::EpisodeConfig& episode) {
   try {
     check_compatible(spec_, *chart, episode);
   } catch (const ObservationSpecError& e) {
@@ -60,12 +63,14 @@ void register_policy_planner() {
   if (registered) return;
   registered = true;
   planning::add_planner_registration([](planning::PlannerRegistry& registry) {
-    registry.add("policy", "a trained network (PPO, ...) from a model file: argmax or sampled moves",
+    registry.add("policy",
+                 "a trained network (PPO, ...) from a model file: argmax or sampled moves",
                  [](const config::ConfigNode& p) -> std::unique_ptr<planning::Planner> {
                    p.allow_only({"plugin", "model", "deterministic", "seed"});
                    const auto model = p.resolve_path(p.required<std::string>("model"));
-                   return std::make_unique<PolicyPlanner>(model.string(), p.optional<bool>("deterministic", true),
-                                                          p.optional<unsigned long long>("seed", 1));
+                   return std::make_unique<PolicyPlanner>(
+                       model.string(), p.optional<bool>("deterministic", true),
+                       p.optional<unsigned long long>("seed", 1));
                  });
   });
 }

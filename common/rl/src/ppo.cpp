@@ -14,7 +14,9 @@ namespace usv::rl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 nn::Architecture base_architecture(const NetworkConfig& net, const ObservationSpec& spec) {
   nn::Architecture a;
@@ -29,7 +31,12 @@ nn::Architecture base_architecture(const NetworkConfig& net, const ObservationSp
 }
 
 // Seeds of the run's independent random streams, all derived from the one seed.
-enum Stream : std::uint64_t { kEnvStream = 1, kInitStream = 2, kSampleStream = 3, kShuffleStream = 4 };
+enum Stream : std::uint64_t {
+  kEnvStream = 1,
+  kInitStream = 2,
+  kSampleStream = 3,
+  kShuffleStream = 4
+};
 
 }  // namespace
 
@@ -61,26 +68,31 @@ struct PpoTrainer::Half {
 
 PpoTrainer::PpoTrainer(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
     : config_(config),
-      spec_(make_observation_spec(config.observation_mode, config.sensing, *grid, config.scenario.episode)),
+      spec_(make_observation_spec(config.observation_mode, config.sensing, *grid,
+                                  config.scenario.episode)),
       sample_rng_(core::mix_seed(config.seed, kSampleStream)),
       shuffle_seed_(core::mix_seed(config.seed, kShuffleStream)) {
   const auto& p = config_.ppo;
-  envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal, spec_, p.n_envs,
-                                   core::mix_seed(config_.seed, kEnvStream));
+  envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal,
+                                   spec_, p.n_envs, core::mix_seed(config_.seed, kEnvStream));
   nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
   const auto actor_arch = actor_architecture(config_.network, spec_);
   const auto critic_arch = critic_architecture(config_.network, spec_);
   // CleanRL's layer_init: sqrt(2) hidden gain, 0.01 for the logits, 1 for the value.
-  actor_.push_back(std::make_unique<nn::Network>(actor_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 0.01}));
-  critic_.push_back(std::make_unique<nn::Network>(critic_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 1.0}));
+  actor_.push_back(
+      std::make_unique<nn::Network>(actor_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 0.01}));
+  critic_.push_back(
+      std::make_unique<nn::Network>(critic_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 1.0}));
   for (int t = 1; t < config_.threads; ++t) {
     actor_.push_back(std::make_unique<nn::Network>(actor_arch));
     critic_.push_back(std::make_unique<nn::Network>(critic_arch));
     actor_.back()->copy_from(*actor_[0]);
     critic_.back()->copy_from(*critic_[0]);
   }
-  actor_opt_ = std::make_unique<nn::Adam>(actor_[0]->parameters(), nn::AdamOptions{p.actor_lr, 0.9, 0.999, 1e-5});
-  critic_opt_ = std::make_unique<nn::Adam>(critic_[0]->parameters(), nn::AdamOptions{p.critic_lr, 0.9, 0.999, 1e-5});
+  actor_opt_ = std::make_unique<nn::Adam>(actor_[0]->parameters(),
+                                          nn::AdamOptions{p.actor_lr, 0.9, 0.999, 1e-5});
+  critic_opt_ = std::make_unique<nn::Adam>(critic_[0]->parameters(),
+                                           nn::AdamOptions{p.critic_lr, 0.9, 0.999, 1e-5});
   const int batch = p.batch();
   obs_.resize(spec_.input_dim(), batch);
   actions_.assign(static_cast<std::size_t>(batch), 0);
@@ -110,7 +122,8 @@ void PpoTrainer::rollout() {
     }
     envs_->step(actions);
     for (int e = 0; e < n; ++e) {
-      rewards_[base + e] = static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * config_.ppo.reward_scale);
+      rewards_[base + e] = static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] *
+                                              config_.ppo.reward_scale);
       dones_[base + e] = envs_->dones()[static_cast<std::size_t>(e)];
     }
     if (on_episode_) {
@@ -168,9 +181,11 @@ UpdateMetrics PpoTrainer::update() {
     h.dist.set_logits(actor.forward(h.obs));
     const nn::Vector new_logp = h.dist.log_prob(h.actions);
     const nn::Vector entropy = h.dist.entropy();
-    const ClippedLoss cl = clipped_policy_loss(new_logp, h.old_logp, h.advantages, p.clip, normaliser);
+    const ClippedLoss cl =
+        clipped_policy_loss(new_logp, h.old_logp, h.advantages, p.clip, normaliser);
     // Minimising -entropy_coef * mean(H): weight -entropy_coef / M per sample.
-    const nn::Vector ent_weight = nn::Vector::Constant(count, static_cast<float>(-p.entropy_coef / normaliser));
+    const nn::Vector ent_weight =
+        nn::Vector::Constant(count, static_cast<float>(-p.entropy_coef / normaliser));
     h.grad_logits = h.dist.log_prob_grad(h.actions, cl.grad) + h.dist.entropy_grad(ent_weight);
     actor.backward(h.grad_logits);
     const nn::Matrix& v = critic.forward(h.obs);
@@ -193,7 +208,8 @@ UpdateMetrics PpoTrainer::update() {
     for (int start = 0; start + mb_size <= batch; start += mb_size) {
       const int* idx = order.data() + start;
       mb_adv.resize(static_cast<std::size_t>(mb_size));
-      for (int j = 0; j < mb_size; ++j) mb_adv[static_cast<std::size_t>(j)] = advantages_[static_cast<std::size_t>(idx[j])];
+      for (int j = 0; j < mb_size; ++j)
+        mb_adv[static_cast<std::size_t>(j)] = advantages_[static_cast<std::size_t>(idx[j])];
       if (p.normalize_advantages) normalize_advantages(mb_adv);
       for (int w = 0; w < threads; ++w) {
         actor_[static_cast<std::size_t>(w)]->zero_grad();
@@ -201,7 +217,8 @@ UpdateMetrics PpoTrainer::update() {
       }
       const int split = threads == 2 ? mb_size / 2 : mb_size;
       if (threads == 2) {
-        std::thread worker(run_half, 1, idx + split, mb_size - split, mb_size, mb_adv.data() + split);
+        std::thread worker(run_half, 1, idx + split, mb_size - split, mb_size,
+                           mb_adv.data() + split);
         run_half(0, idx, split, mb_size, mb_adv.data());
         worker.join();
         // Fixed reduction order: half 0 + half 1.

@@ -8,9 +8,9 @@
 namespace usv::rl {
 
 void compute_gae(const std::vector<float>& rewards, const std::vector<float>& values,
-                 const std::vector<float>& dones, const std::vector<float>& last_values, int n_steps,
-                 int n_envs, double gamma, double lambda, std::vector<float>& advantages,
-                 std::vector<float>& returns) {
+                 const std::vector<float>& dones, const std::vector<float>& last_values,
+                 int n_steps, int n_envs, double gamma, double lambda,
+                 std::vector<float>& advantages, std::vector<float>& returns) {
   const auto size = static_cast<std::size_t>(n_steps) * static_cast<std::size_t>(n_envs);
   if (rewards.size() != size || values.size() != size || dones.size() != size ||
       last_values.size() != static_cast<std::size_t>(n_envs)) {

@@ -16,40 +16,52 @@ namespace usv::rl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
-enum Stream : std::uint64_t { kEnvStream = 1, kInitStream = 2, kExploreStream = 3, kReplayStream = 4 };
+enum Stream : std::uint64_t {
+  kEnvStream = 1,
+  kInitStream = 2,
+  kExploreStream = 3,
+  kReplayStream = 4
+};
 
 class SacLearner : public Learner {
  public:
   SacLearner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
       : config_(config),
         c_(config.sac),
-        spec_(make_observation_spec(config.observation_mode, config.sensing, *grid, config.scenario.episode)),
+        spec_(make_observation_spec(config.observation_mode, config.sensing, *grid,
+                                    config.scenario.episode)),
         explore_(core::mix_seed(config.seed, kExploreStream)),
         replay_rng_(core::mix_seed(config.seed, kReplayStream)),
         sample_rng_(core::mix_seed(config.seed, kExploreStream + 16)),
         replay_(spec_.input_dim(), c_.buffer_size) {
-    envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal, spec_, c_.n_envs,
-                                     core::mix_seed(config_.seed, kEnvStream));
+    envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal,
+                                     spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto actor_arch = actor_architecture(config_.network, spec_);
     auto q_arch = critic_architecture(config_.network, spec_);
     q_arch.output_dim = core::kActionCount;
-    actor_ = std::make_unique<nn::Network>(actor_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 0.01});
+    actor_ =
+        std::make_unique<nn::Network>(actor_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 0.01});
     for (int k = 0; k < 2; ++k) {
       q_[k] = std::make_unique<nn::Network>(q_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 1.0});
       q_target_[k] = std::make_unique<nn::Network>(q_arch);
       q_target_[k]->copy_from(*q_[k]);
     }
-    actor_opt_ = std::make_unique<nn::Adam>(actor_->parameters(), nn::AdamOptions{c_.actor_lr, 0.9, 0.999, 1e-4});
+    actor_opt_ = std::make_unique<nn::Adam>(actor_->parameters(),
+                                            nn::AdamOptions{c_.actor_lr, 0.9, 0.999, 1e-4});
     auto q_params = q_[0]->parameters();
     for (const auto& p : q_[1]->parameters()) q_params.push_back(p);
-    critic_opt_ = std::make_unique<nn::Adam>(q_params, nn::AdamOptions{c_.critic_lr, 0.9, 0.999, 1e-4});
+    critic_opt_ =
+        std::make_unique<nn::Adam>(q_params, nn::AdamOptions{c_.critic_lr, 0.9, 0.999, 1e-4});
     log_alpha_ = nn::Tensor::Constant(1, 1, static_cast<float>(std::log(c_.alpha)));
     log_alpha_grad_ = nn::Tensor::Zero(1, 1);
-    alpha_opt_ = std::make_unique<nn::Adam>(nn::ParameterList<float>{{"log_alpha", {1}, &log_alpha_, &log_alpha_grad_}},
-                                            nn::AdamOptions{c_.alpha_lr, 0.9, 0.999, 1e-4});
+    alpha_opt_ = std::make_unique<nn::Adam>(
+        nn::ParameterList<float>{{"log_alpha", {1}, &log_alpha_, &log_alpha_grad_}},
+        nn::AdamOptions{c_.alpha_lr, 0.9, 0.999, 1e-4});
     target_entropy_ = c_.target_entropy_scale * std::log(static_cast<double>(core::kActionCount));
     steps_ = (config_.total_steps + c_.n_envs - 1) / c_.n_envs * c_.n_envs;
   }
@@ -70,16 +82,19 @@ class SacLearner : public Learner {
       const auto t_act = Clock::now();
       before = envs_->observations();
       if (envs_->total_steps() < c_.learning_starts) {
-        for (int e = 0; e < n; ++e) actions[static_cast<std::size_t>(e)] = static_cast<int>(explore_.uniform_int(core::kActionCount));
+        for (int e = 0; e < n; ++e)
+          actions[static_cast<std::size_t>(e)] =
+              static_cast<int>(explore_.uniform_int(core::kActionCount));
       } else {
         dist.set_logits(actor_->forward(before));
         actions = dist.sample(sample_rng_);
       }
       envs_->step(actions);
       for (int e = 0; e < n; ++e) {
-        replay_.add(before.col(e), envs_->observations().col(e), actions[static_cast<std::size_t>(e)],
-                    static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale),
-                    envs_->dones()[static_cast<std::size_t>(e)]);
+        replay_.add(
+            before.col(e), envs_->observations().col(e), actions[static_cast<std::size_t>(e)],
+            static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale),
+            envs_->dones()[static_cast<std::size_t>(e)]);
       }
       if (on_episode) {
         for (const auto& s : envs_->finished()) on_episode(s);
@@ -157,7 +172,8 @@ class SacLearner : public Learner {
         v += next_pi.probs()(a, j) * (q - alpha * next_pi.log_probs()(a, j));
       }
       const auto jj = static_cast<std::size_t>(j);
-      target_(0, j) = static_cast<float>(replay_.batch_rewards[jj] + c_.gamma * (1.0 - replay_.batch_dones[jj]) * v);
+      target_(0, j) = static_cast<float>(replay_.batch_rewards[jj] +
+                                         c_.gamma * (1.0 - replay_.batch_dones[jj]) * v);
     }
     for (int k = 0; k < 2; ++k) {
       q_[k]->zero_grad();
@@ -227,7 +243,8 @@ class SacLearner : public Learner {
 
 }  // namespace
 
-std::unique_ptr<Learner> make_sac_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid) {
+std::unique_ptr<Learner> make_sac_learner(const TrainConfig& config,
+                                          std::shared_ptr<const core::Grid> grid) {
   return std::make_unique<SacLearner>(config, std::move(grid));
 }
 

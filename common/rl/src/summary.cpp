@@ -11,12 +11,14 @@ std::vector<double> moving_average(const std::vector<double>& values, int window
   for (std::size_t i = 0; i < values.size(); ++i) {
     sum += values[i];
     if (i >= static_cast<std::size_t>(window)) sum -= values[i - static_cast<std::size_t>(window)];
-    out[i] = sum / static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(window)));
+    out[i] =
+        sum / static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(window)));
   }
   return out;
 }
 
-long long convergence_step(const std::vector<EpisodeStats>& episodes, int window, double band_fraction) {
+long long convergence_step(const std::vector<EpisodeStats>& episodes, int window,
+                           double band_fraction) {
   if (episodes.empty()) return -1;
   std::vector<double> returns;
   returns.reserve(episodes.size());

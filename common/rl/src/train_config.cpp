@@ -27,7 +27,8 @@ double in_unit(const config::ConfigNode& node, const std::string& key, double fa
   return v;
 }
 
-std::vector<int> widths(const config::ConfigNode& node, const std::string& key, const std::vector<int>& fallback) {
+std::vector<int> widths(const config::ConfigNode& node, const std::string& key,
+                        const std::vector<int>& fallback) {
   const auto v = node.optional<std::vector<int>>(key, fallback);
   for (int w : v) {
     if (w <= 0) node.fail(key, "every width must be positive, got " + std::to_string(w));
@@ -61,9 +62,9 @@ PpoConfig read_ppo(const config::ConfigNode& n) {
 
 DqnConfig read_dqn(const config::ConfigNode& n) {
   n.allow_only({"n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
-                "target_update_interval", "tau", "learning_rate", "gamma", "epsilon_start", "epsilon_end",
-                "exploration_fraction", "double_dqn", "huber_delta", "max_grad_norm", "log_interval",
-                "reward_scale"});
+                "target_update_interval", "tau", "learning_rate", "gamma", "epsilon_start",
+                "epsilon_end", "exploration_fraction", "double_dqn", "huber_delta", "max_grad_norm",
+                "log_interval", "reward_scale"});
   DqnConfig c;
   c.n_envs = positive<int>(n, "n_envs", c.n_envs);
   c.buffer_size = positive<int>(n, "buffer_size", c.buffer_size);
@@ -71,7 +72,8 @@ DqnConfig read_dqn(const config::ConfigNode& n) {
   if (c.learning_starts < 0) n.fail("learning_starts", "must not be negative");
   c.batch_size = positive<int>(n, "batch_size", c.batch_size);
   c.train_frequency = positive<int>(n, "train_frequency", c.train_frequency);
-  c.target_update_interval = positive<long long>(n, "target_update_interval", c.target_update_interval);
+  c.target_update_interval =
+      positive<long long>(n, "target_update_interval", c.target_update_interval);
   c.tau = in_unit(n, "tau", c.tau);
   if (c.tau <= 0) n.fail("tau", "must be positive");
   c.learning_rate = positive<double>(n, "learning_rate", c.learning_rate);
@@ -89,8 +91,9 @@ DqnConfig read_dqn(const config::ConfigNode& n) {
 
 SacConfig read_sac(const config::ConfigNode& n) {
   n.allow_only({"n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
-                "target_update_interval", "tau", "actor_lr", "critic_lr", "alpha_lr", "gamma", "alpha", "autotune",
-                "target_entropy_scale", "max_grad_norm", "log_interval", "reward_scale"});
+                "target_update_interval", "tau", "actor_lr", "critic_lr", "alpha_lr", "gamma",
+                "alpha", "autotune", "target_entropy_scale", "max_grad_norm", "log_interval",
+                "reward_scale"});
   SacConfig c;
   c.n_envs = positive<int>(n, "n_envs", c.n_envs);
   c.buffer_size = positive<int>(n, "buffer_size", c.buffer_size);
@@ -98,7 +101,8 @@ SacConfig read_sac(const config::ConfigNode& n) {
   if (c.learning_starts < 0) n.fail("learning_starts", "must not be negative");
   c.batch_size = positive<int>(n, "batch_size", c.batch_size);
   c.train_frequency = positive<int>(n, "train_frequency", c.train_frequency);
-  c.target_update_interval = positive<long long>(n, "target_update_interval", c.target_update_interval);
+  c.target_update_interval =
+      positive<long long>(n, "target_update_interval", c.target_update_interval);
   c.tau = in_unit(n, "tau", c.tau);
   if (c.tau <= 0) n.fail("tau", "must be positive");
   c.actor_lr = positive<double>(n, "actor_lr", c.actor_lr);
@@ -122,21 +126,23 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
 
 TrainConfig read_train_config(const config::ConfigNode& node) {
   if (!node.is_map()) node.fail("", "a training config must be a mapping");
-  node.allow_only({"algorithm", "scenario", "seed", "total_steps", "threads", "observation", "network",
-                   "ppo", "dqn", "sac", "convergence"});
+  node.allow_only({"algorithm", "scenario", "seed", "total_steps", "threads", "observation",
+                   "network", "ppo", "dqn", "sac", "convergence"});
   TrainConfig c;
   c.file = node.file();
   c.algorithm = node.required<std::string>("algorithm");
   const auto known = known_algorithms();
   if (std::find(known.begin(), known.end(), c.algorithm) == known.end()) {
-    node.fail("algorithm", "unknown algorithm \"" + c.algorithm + "\" (known: " + joined(known) + ")");
+    node.fail("algorithm",
+              "unknown algorithm \"" + c.algorithm + "\" (known: " + joined(known) + ")");
   }
   c.scenario_path = node.resolve_path(node.required<std::string>("scenario"));
   c.scenario = scenario::load_scenario(c.scenario_path);
   c.seed = node.optional<unsigned long long>("seed", c.seed);
   c.total_steps = positive<long long>(node, "total_steps", c.total_steps);
   c.threads = node.optional<int>("threads", c.threads);
-  if (c.threads < 1 || c.threads > 2) node.fail("threads", "must be 1 or 2, got " + std::to_string(c.threads));
+  if (c.threads < 1 || c.threads > 2)
+    node.fail("threads", "must be 1 or 2, got " + std::to_string(c.threads));
 
   if (auto obs = node.optional_child("observation")) {
     obs->allow_only({"mode", "sensing"});
@@ -153,7 +159,8 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
     c.network.conv_channels = widths(*net, "conv_channels", c.network.conv_channels);
     c.network.hidden = widths(*net, "hidden", c.network.hidden);
     const auto act = net->optional<std::string>("activation", "tanh");
-    if (act != "tanh" && act != "relu") net->fail("activation", "unknown activation \"" + act + "\" (known: tanh, relu)");
+    if (act != "tanh" && act != "relu")
+      net->fail("activation", "unknown activation \"" + act + "\" (known: tanh, relu)");
     c.network.activation = act == "tanh" ? nn::Activation::tanh : nn::Activation::relu;
   }
   if (auto ppo = node.optional_child("ppo")) c.ppo = read_ppo(*ppo);
@@ -181,29 +188,56 @@ nlohmann::json to_json(const TrainConfig& c) {
             {"hidden", c.network.hidden},
             {"activation", nn::to_string(c.network.activation)}}},
           {"ppo",
-           {{"n_envs", p.n_envs}, {"n_steps", p.n_steps}, {"epochs", p.epochs},
-            {"minibatches", p.minibatches}, {"gamma", p.gamma}, {"gae_lambda", p.gae_lambda},
-            {"clip", p.clip}, {"entropy_coef", p.entropy_coef}, {"value_coef", p.value_coef},
-            {"max_grad_norm", p.max_grad_norm}, {"actor_lr", p.actor_lr}, {"critic_lr", p.critic_lr},
-            {"anneal_lr", p.anneal_lr}, {"normalize_advantages", p.normalize_advantages},
+           {{"n_envs", p.n_envs},
+            {"n_steps", p.n_steps},
+            {"epochs", p.epochs},
+            {"minibatches", p.minibatches},
+            {"gamma", p.gamma},
+            {"gae_lambda", p.gae_lambda},
+            {"clip", p.clip},
+            {"entropy_coef", p.entropy_coef},
+            {"value_coef", p.value_coef},
+            {"max_grad_norm", p.max_grad_norm},
+            {"actor_lr", p.actor_lr},
+            {"critic_lr", p.critic_lr},
+            {"anneal_lr", p.anneal_lr},
+            {"normalize_advantages", p.normalize_advantages},
             {"reward_scale", p.reward_scale}}},
           {"dqn",
-           {{"n_envs", c.dqn.n_envs}, {"buffer_size", c.dqn.buffer_size},
-            {"learning_starts", c.dqn.learning_starts}, {"batch_size", c.dqn.batch_size},
-            {"train_frequency", c.dqn.train_frequency}, {"target_update_interval", c.dqn.target_update_interval},
-            {"tau", c.dqn.tau}, {"learning_rate", c.dqn.learning_rate}, {"gamma", c.dqn.gamma},
-            {"epsilon_start", c.dqn.epsilon_start}, {"epsilon_end", c.dqn.epsilon_end},
-            {"exploration_fraction", c.dqn.exploration_fraction}, {"double_dqn", c.dqn.double_dqn},
-            {"huber_delta", c.dqn.huber_delta}, {"max_grad_norm", c.dqn.max_grad_norm},
-            {"log_interval", c.dqn.log_interval}, {"reward_scale", c.dqn.reward_scale}}},
+           {{"n_envs", c.dqn.n_envs},
+            {"buffer_size", c.dqn.buffer_size},
+            {"learning_starts", c.dqn.learning_starts},
+            {"batch_size", c.dqn.batch_size},
+            {"train_frequency", c.dqn.train_frequency},
+            {"target_update_interval", c.dqn.target_update_interval},
+            {"tau", c.dqn.tau},
+            {"learning_rate", c.dqn.learning_rate},
+            {"gamma", c.dqn.gamma},
+            {"epsilon_start", c.dqn.epsilon_start},
+            {"epsilon_end", c.dqn.epsilon_end},
+            {"exploration_fraction", c.dqn.exploration_fraction},
+            {"double_dqn", c.dqn.double_dqn},
+            {"huber_delta", c.dqn.huber_delta},
+            {"max_grad_norm", c.dqn.max_grad_norm},
+            {"log_interval", c.dqn.log_interval},
+            {"reward_scale", c.dqn.reward_scale}}},
           {"sac",
-           {{"n_envs", c.sac.n_envs}, {"buffer_size", c.sac.buffer_size},
-            {"learning_starts", c.sac.learning_starts}, {"batch_size", c.sac.batch_size},
-            {"train_frequency", c.sac.train_frequency}, {"target_update_interval", c.sac.target_update_interval},
-            {"tau", c.sac.tau}, {"actor_lr", c.sac.actor_lr}, {"critic_lr", c.sac.critic_lr},
-            {"alpha_lr", c.sac.alpha_lr}, {"gamma", c.sac.gamma}, {"alpha", c.sac.alpha},
-            {"autotune", c.sac.autotune}, {"target_entropy_scale", c.sac.target_entropy_scale},
-            {"max_grad_norm", c.sac.max_grad_norm}, {"log_interval", c.sac.log_interval},
+           {{"n_envs", c.sac.n_envs},
+            {"buffer_size", c.sac.buffer_size},
+            {"learning_starts", c.sac.learning_starts},
+            {"batch_size", c.sac.batch_size},
+            {"train_frequency", c.sac.train_frequency},
+            {"target_update_interval", c.sac.target_update_interval},
+            {"tau", c.sac.tau},
+            {"actor_lr", c.sac.actor_lr},
+            {"critic_lr", c.sac.critic_lr},
+            {"alpha_lr", c.sac.alpha_lr},
+            {"gamma", c.sac.gamma},
+            {"alpha", c.sac.alpha},
+            {"autotune", c.sac.autotune},
+            {"target_entropy_scale", c.sac.target_entropy_scale},
+            {"max_grad_norm", c.sac.max_grad_norm},
+            {"log_interval", c.sac.log_interval},
             {"reward_scale", c.sac.reward_scale}}},
           {"convergence", {{"window", c.convergence.window}, {"band", c.convergence.band}}}};
 }

@@ -71,7 +71,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
         }
         metrics << m.update << ',' << m.global_step;
         for (const auto& [name, value] : m.values) metrics << ',' << value;
-        metrics << ',' << m.rollout_seconds << ',' << m.update_seconds << ',' << m.steps_per_second << "\n";
+        metrics << ',' << m.rollout_seconds << ',' << m.update_seconds << ',' << m.steps_per_second
+                << "\n";
         update_seconds += m.update_seconds;
         rollout_seconds += m.rollout_seconds;
         if (options.on_progress) {
@@ -83,20 +84,21 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
             goals += episodes[i].outcome == core::Outcome::kGoal;
           }
           std::ostringstream s;
-          s << std::fixed << std::setprecision(1) << "return " << (n ? ret / n : 0.0) << "  success "
-            << std::setprecision(0) << (n ? 100.0 * goals / n : 0.0) << "%";
+          s << std::fixed << std::setprecision(1) << "return " << (n ? ret / n : 0.0)
+            << "  success " << std::setprecision(0) << (n ? 100.0 * goals / n : 0.0) << "%";
           options.on_progress(m.global_step, s.str());
         }
       },
       [&](const EpisodeStats& e) {
         episodes.push_back(e);
-        episodes_csv << e.end_step << ',' << e.env << ',' << e.episode_return << ',' << e.length << ','
-                     << core::outcome_name(e.outcome) << "\n";
+        episodes_csv << e.end_step << ',' << e.env << ',' << e.episode_return << ',' << e.length
+                     << ',' << core::outcome_name(e.outcome) << "\n";
       });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   metrics.close();
   episodes_csv.close();
-  if (!metrics || !episodes_csv) throw std::runtime_error("writing the CSV files in '" + options.out_dir.string() + "' failed");
+  if (!metrics || !episodes_csv)
+    throw std::runtime_error("writing the CSV files in '" + options.out_dir.string() + "' failed");
 
   const long long steps = learner->planned_steps();
   const auto cfg_json = to_json(config);
@@ -110,7 +112,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
                      {"seed", std::to_string(config.seed)}});
 
   // Final figures: the last `window` episodes.
-  const std::size_t n = std::min<std::size_t>(episodes.size(), static_cast<std::size_t>(config.convergence.window));
+  const std::size_t n =
+      std::min<std::size_t>(episodes.size(), static_cast<std::size_t>(config.convergence.window));
   double ret = 0.0, len = 0.0;
   int goals = 0;
   for (std::size_t i = episodes.size() - n; i < episodes.size(); ++i) {
@@ -123,11 +126,13 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["seed"] = config.seed;
   s["total_steps"] = steps;
   s["episodes"] = episodes.size();
-  s["convergence_step"] = convergence_step(episodes, config.convergence.window, config.convergence.band);
+  s["convergence_step"] =
+      convergence_step(episodes, config.convergence.window, config.convergence.band);
   s["convergence_definition"] =
       "end step of the first episode after which the moving average of episode return (window " +
       std::to_string(config.convergence.window) + " episodes) stays within " +
-      std::to_string(config.convergence.band) + " x (its max - min over the run) of its final value";
+      std::to_string(config.convergence.band) +
+      " x (its max - min over the run) of its final value";
   s["final_window_episodes"] = n;
   s["final_mean_return"] = n ? ret / n : 0.0;
   s["final_mean_length"] = n ? len / n : 0.0;
@@ -144,7 +149,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     auto f = open_out(options.out_dir / "summary.json");
     f << s.dump(2) << "\n";
   }
-  std::vector<CurveSeries> series{{config.algorithm + " seed " + std::to_string(config.seed), {}, {}}};
+  std::vector<CurveSeries> series{
+      {config.algorithm + " seed " + std::to_string(config.seed), {}, {}}};
   std::vector<double> returns;
   for (const auto& e : episodes) returns.push_back(e.episode_return);
   const auto ma = moving_average(returns, config.convergence.window);
@@ -152,8 +158,9 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     series[0].steps.push_back(static_cast<double>(episodes[i].end_step));
     series[0].values.push_back(ma[i]);
   }
-  draw_curve_png(series, options.out_dir / "curve.png",
-                 "average reward (moving mean of " + std::to_string(config.convergence.window) + " episodes)");
+  draw_curve_png(
+      series, options.out_dir / "curve.png",
+      "average reward (moving mean of " + std::to_string(config.convergence.window) + " episodes)");
   result.summary = s;
   result.curve = series[0];
   return result;
@@ -166,7 +173,8 @@ Experiment load_experiment(const std::filesystem::path& path) {
   for (const auto& run : node.elements("runs")) {
     run.allow_only({"name", "config"});
     const auto name = run.required<std::string>("name");
-    if (name.empty() || name.find('/') != std::string::npos) run.fail("name", "must be non-empty without '/'");
+    if (name.empty() || name.find('/') != std::string::npos)
+      run.fail("name", "must be non-empty without '/'");
     e.runs.push_back({name, run.resolve_path(run.required<std::string>("config"))});
   }
   if (e.runs.empty()) node.fail("runs", "needs at least one run");
@@ -203,7 +211,8 @@ std::string run_experiment(const Experiment& experiment, const RunOptions& optio
                            const std::function<void(const std::string&)>& on_run) {
   check_writable_dir(options.out_dir);
   std::ostringstream table;
-  table << "| learner | seeds | convergence step | final mean return | success rate | wall s | steps/s |\n"
+  table << "| learner | seeds | convergence step | final mean return | success rate | wall s | "
+           "steps/s |\n"
         << "|---|---|---|---|---|---|---|\n";
   std::vector<CurveSeries> curves;
   for (const auto& run : experiment.runs) {
@@ -224,9 +233,9 @@ std::string run_experiment(const Experiment& experiment, const RunOptions& optio
       rate.push_back(r.summary["steps_per_second"].get<double>());
       seed_curves.push_back(r.curve);
     }
-    table << "| " << run.name << " | " << experiment.seeds.size() << " | " << fmt(mean_std(conv), 0) << " | "
-          << fmt(mean_std(ret), 1) << " | " << fmt(mean_std(success), 2) << " | " << fmt(mean_std(wall), 1) << " | "
-          << fmt(mean_std(rate), 0) << " |\n";
+    table << "| " << run.name << " | " << experiment.seeds.size() << " | " << fmt(mean_std(conv), 0)
+          << " | " << fmt(mean_std(ret), 1) << " | " << fmt(mean_std(success), 2) << " | "
+          << fmt(mean_std(wall), 1) << " | " << fmt(mean_std(rate), 0) << " |\n";
     // Seed-mean curve on a common grid of 200 step values (each seed's curve is a step
     // function of its episode end steps).
     CurveSeries mean{run.name, {}, {}};

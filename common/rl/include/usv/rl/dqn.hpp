@@ -13,6 +13,7 @@
 
 namespace usv::rl {
 
-std::unique_ptr<Learner> make_dqn_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid);
+std::unique_ptr<Learner> make_dqn_learner(const TrainConfig& config,
+                                          std::shared_ptr<const core::Grid> grid);
 
 }  // namespace usv::rl

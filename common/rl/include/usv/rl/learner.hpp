@@ -37,6 +37,7 @@ class Learner {
 };
 
 // Throws std::invalid_argument for an algorithm without a learner.
-std::unique_ptr<Learner> make_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid);
+std::unique_ptr<Learner> make_learner(const TrainConfig& config,
+                                      std::shared_ptr<const core::Grid> grid);
 
 }  // namespace usv::rl

@@ -37,9 +37,9 @@ class ObservationSpecError : public std::runtime_error {
 
 struct ObservationSpec {
   ObservationMode mode = ObservationMode::kPaper;
-  bool sensing = true;          // false: no image (vanilla PPO, zero radar radius)
-  int radar_half_size = 1;      // image side 2h+1; only meaningful with sensing
-  int chart_width = 1;          // paper mode: position normalisation
+  bool sensing = true;      // false: no image (vanilla PPO, zero radar radius)
+  int radar_half_size = 1;  // image side 2h+1; only meaningful with sensing
+  int chart_width = 1;      // paper mode: position normalisation
   int chart_height = 1;
   double distance_scale_cells = 1.0;  // d is divided by this
 

@@ -27,7 +27,8 @@ class PolicyPlanner : public planning::Planner {
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
-  void set_environment(std::shared_ptr<const core::Grid> chart, const core::EpisodeConfig& episode) override;
+  void set_environment(std::shared_ptr<const core::Grid> chart,
+                       const core::EpisodeConfig& episode) override;
   planning::PlanStatus begin_episode(core::Cell start, core::Cell goal) override;
   core::Action next_action(const core::Observation& observation) override;
 

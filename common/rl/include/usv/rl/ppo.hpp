@@ -63,7 +63,7 @@ class PpoTrainer {
   TrainConfig config_;
   ObservationSpec spec_;
   std::unique_ptr<VecEnv> envs_;
-  std::vector<std::unique_ptr<nn::Network>> actor_;   // [0] is the trained one; others copies
+  std::vector<std::unique_ptr<nn::Network>> actor_;  // [0] is the trained one; others copies
   std::vector<std::unique_ptr<nn::Network>> critic_;
   std::unique_ptr<nn::Adam> actor_opt_;
   std::unique_ptr<nn::Adam> critic_opt_;

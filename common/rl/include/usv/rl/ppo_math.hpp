@@ -14,9 +14,9 @@ namespace usv::rl {
 //   delta_t = r_t + gamma V(s_{t+1}) (1 - done_t) - V(s_t)
 //   A_t     = delta_t + gamma lambda (1 - done_t) A_{t+1},    returns = A + V.
 void compute_gae(const std::vector<float>& rewards, const std::vector<float>& values,
-                 const std::vector<float>& dones, const std::vector<float>& last_values, int n_steps,
-                 int n_envs, double gamma, double lambda, std::vector<float>& advantages,
-                 std::vector<float>& returns);
+                 const std::vector<float>& dones, const std::vector<float>& last_values,
+                 int n_steps, int n_envs, double gamma, double lambda,
+                 std::vector<float>& advantages, std::vector<float>& returns);
 
 // (a - mean(a)) / (std(a) + 1e-8), std with Bessel's correction like torch.std.
 // Fewer than two values: only centred.

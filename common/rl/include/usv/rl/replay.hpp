@@ -18,8 +18,8 @@ class ReplayBuffer {
         rewards_(static_cast<std::size_t>(capacity)),
         dones_(static_cast<std::size_t>(capacity)) {}
 
-  void add(const Eigen::Ref<const nn::Matrix>& obs, const Eigen::Ref<const nn::Matrix>& next_obs, int action,
-           float reward, float done) {
+  void add(const Eigen::Ref<const nn::Matrix>& obs, const Eigen::Ref<const nn::Matrix>& next_obs,
+           int action, float reward, float done) {
     const auto c = static_cast<Eigen::Index>(cursor_);
     obs_.col(c) = obs;
     next_obs_.col(c) = next_obs;

@@ -15,6 +15,7 @@
 
 namespace usv::rl {
 
-std::unique_ptr<Learner> make_sac_learner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid);
+std::unique_ptr<Learner> make_sac_learner(const TrainConfig& config,
+                                          std::shared_ptr<const core::Grid> grid);
 
 }  // namespace usv::rl

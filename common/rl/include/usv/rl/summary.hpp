@@ -18,6 +18,7 @@ namespace usv::rl {
 std::vector<double> moving_average(const std::vector<double>& values, int window);
 
 // -1 for no episodes.
-long long convergence_step(const std::vector<EpisodeStats>& episodes, int window, double band_fraction);
+long long convergence_step(const std::vector<EpisodeStats>& episodes, int window,
+                           double band_fraction);
 
 }  // namespace usv::rl

@@ -15,10 +15,9 @@
 //   convergence: {window: 50, band: 0.1}        # see summary.hpp
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "nn/activations.hpp"
 #include "usv/config/config_node.hpp"
@@ -28,19 +27,19 @@
 namespace usv::rl {
 
 struct PpoConfig {
-  int n_envs = 10;              // parallel envs; batch = n_envs * n_steps
-  int n_steps = 150;            // steps per env per rollout (10 x 150 = 1500, Table 2)
-  int epochs = 10;              // passes over each batch
-  int minibatches = 4;          // minibatches per epoch
-  double gamma = 0.99;          // discount (Table 2)
-  double gae_lambda = 0.95;     // GAE lambda
-  double clip = 0.2;            // PPO clip range (Table 2)
-  double entropy_coef = 0.01;   // entropy bonus weight
-  double value_coef = 0.5;      // critic loss weight (CleanRL's vf_coef)
-  double max_grad_norm = 0.5;   // global norm clip, per network
-  double actor_lr = 1e-4;       // Table 2
-  double critic_lr = 3e-4;      // Table 2
-  bool anneal_lr = false;       // linear decay to 0 over the run
+  int n_envs = 10;                   // parallel envs; batch = n_envs * n_steps
+  int n_steps = 150;                 // steps per env per rollout (10 x 150 = 1500, Table 2)
+  int epochs = 10;                   // passes over each batch
+  int minibatches = 4;               // minibatches per epoch
+  double gamma = 0.99;               // discount (Table 2)
+  double gae_lambda = 0.95;          // GAE lambda
+  double clip = 0.2;                 // PPO clip range (Table 2)
+  double entropy_coef = 0.01;        // entropy bonus weight
+  double value_coef = 0.5;           // critic loss weight (CleanRL's vf_coef)
+  double max_grad_norm = 0.5;        // global norm clip, per network
+  double actor_lr = 1e-4;            // Table 2
+  double critic_lr = 3e-4;           // Table 2
+  bool anneal_lr = false;            // linear decay to 0 over the run
   bool normalize_advantages = true;  // per minibatch, as CleanRL
   // The learner sees reward x reward_scale (logs and returns stay unscaled). The paper's
   // rewards reach +-300 per episode; at Table 2's critic lr the value head would take
@@ -51,14 +50,14 @@ struct PpoConfig {
 };
 
 struct DqnConfig {
-  int n_envs = 4;                    // parallel envs; one vec step = n_envs env steps
-  int buffer_size = 50000;           // replay capacity (transitions)
-  long long learning_starts = 5000;  // env steps of pure exploration before learning
-  int batch_size = 128;              // transitions per gradient step
-  int train_frequency = 2;           // a gradient step every this many vec steps
+  int n_envs = 4;                          // parallel envs; one vec step = n_envs env steps
+  int buffer_size = 50000;                 // replay capacity (transitions)
+  long long learning_starts = 5000;        // env steps of pure exploration before learning
+  int batch_size = 128;                    // transitions per gradient step
+  int train_frequency = 2;                 // a gradient step every this many vec steps
   long long target_update_interval = 500;  // env steps between target updates
-  double tau = 1.0;                  // target update: 1 = copy, < 1 = Polyak
-  double learning_rate = 2.5e-4;     // Adam
+  double tau = 1.0;                        // target update: 1 = copy, < 1 = Polyak
+  double learning_rate = 2.5e-4;           // Adam
   double gamma = 0.99;
   double epsilon_start = 1.0;
   double epsilon_end = 0.05;
@@ -66,8 +65,8 @@ struct DqnConfig {
   bool double_dqn = true;
   double huber_delta = 1.0;
   double max_grad_norm = 10.0;
-  long long log_interval = 1500;     // env steps per metrics.csv row
-  double reward_scale = 1.0;         // as PpoConfig::reward_scale
+  long long log_interval = 1500;  // env steps per metrics.csv row
+  double reward_scale = 1.0;      // as PpoConfig::reward_scale
 };
 
 struct SacConfig {
@@ -75,14 +74,14 @@ struct SacConfig {
   int buffer_size = 50000;
   long long learning_starts = 5000;  // env steps of uniform random actions first
   int batch_size = 128;
-  int train_frequency = 2;           // a gradient step (critic, actor, alpha) every this many vec steps
-  long long target_update_interval = 1;   // env steps between target updates
-  double tau = 0.005;                // Polyak factor of the target critics (1: copy)
+  int train_frequency = 2;  // a gradient step (critic, actor, alpha) every this many vec steps
+  long long target_update_interval = 1;  // env steps between target updates
+  double tau = 0.005;                    // Polyak factor of the target critics (1: copy)
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
   double alpha_lr = 3e-4;
   double gamma = 0.99;
-  double alpha = 0.2;                // initial (autotune) or fixed temperature
+  double alpha = 0.2;  // initial (autotune) or fixed temperature
   bool autotune = true;
   // Target entropy = scale * log(8). CleanRL sac_atari uses 0.89, which keeps the policy
   // near uniform (1.85 of at most 2.08 nats) here: its sampled episodes rarely reach a goal.
@@ -99,8 +98,8 @@ struct NetworkConfig {
 };
 
 struct ConvergenceConfig {
-  int window = 50;      // episodes in the moving average of return
-  double band = 0.1;    // half-width, as a fraction of the moving average's range
+  int window = 50;    // episodes in the moving average of return
+  double band = 0.1;  // half-width, as a fraction of the moving average's range
 };
 
 struct TrainConfig {
