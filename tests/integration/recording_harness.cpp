@@ -106,11 +106,12 @@ int run_command(const std::vector<std::string>& argv, std::string* output, std::
   return status;
 }
 
-fs::path write_demo_launch_file(const fs::path& folder, double sim_delay_s) {
+fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s) {
   const std::string share = USV_SOURCE_DIR;
+  const std::string scenario = share + "/config/scenarios/zhoushan_random.yaml";
   const fs::path path = folder / "recorded_demo.yaml";
   std::ofstream out(path);
-  out << "# config/launch/demo.yaml with the simulator started " << sim_delay_s << " s late.\n"
+  out << "# config/launch/demo.yaml with the planner started " << planner_delay_s << " s late.\n"
       << "arguments:\n"
       << "  episodes: {default: \"3\", description: episodes}\n"
       << "  seed: {default: \"1\", description: seed}\n"
@@ -118,14 +119,13 @@ fs::path write_demo_launch_file(const fs::path& folder, double sim_delay_s) {
       << "  - name: chart\n    executable: usv_chart_node\n"
       << "    args: [--chart, \"" << share << "/config/charts/zhoushan.yaml\"]\n    required: false\n"
       << "  - name: logger\n    executable: usv_logger_node\n"
-      << "    args: [--out, \"$(out)\", --scenario, \"" << share << "/config/scenarios/zhoushan_random.yaml\"]\n"
-      << "    required: false\n"
-      << "  - name: planner\n    executable: usv_planner_node\n"
-      << "    args: [--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \"" << share
-      << "/config/scenarios/zhoushan_random.yaml\"]\n    required: false\n"
-      << "  - name: simulator\n    executable: bash\n"
-      << "    args: [-c, 'sleep " << sim_delay_s << " && exec \"$0\" \"$@\"', \"$(bin)/usv_radar_sim_node\", --scenario, \""
-      << share << "/config/scenarios/zhoushan_random.yaml\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "
+      << "    args: [--out, \"$(out)\", --scenario, \"" << scenario << "\"]\n    required: false\n"
+      << "  - name: planner\n    executable: bash\n"
+      << "    args: [-c, 'sleep " << planner_delay_s << " && exec \"$0\" \"$@\"', \"$(bin)/usv_planner_node\", "
+      << "--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \"" << scenario
+      << "\"]\n    required: false\n"
+      << "  - name: simulator\n    executable: usv_radar_sim_node\n"
+      << "    args: [--scenario, \"" << scenario << "\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "
       << "--wait-for-logger]\n";
   return path;
 }

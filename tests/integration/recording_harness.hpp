@@ -52,11 +52,12 @@ class ChildProcess {
 int run_command(const std::vector<std::string>& argv, std::string* output = nullptr,
                 std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
-// A launch file like config/launch/demo.yaml, with absolute paths, whose simulator starts
-// `sim_delay_s` after the others. The delay is there because the recorder is a reader of
-// /usv/episode too: the simulator's --wait-for-logger is satisfied by whichever reader
-// matches first, so without it a slow-to-discover logger may miss the first events.
-std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder, double sim_delay_s = 1.0);
+// A launch file like config/launch/demo.yaml, with absolute paths, whose planner starts
+// `planner_delay_s` after the others. The simulator cannot start an episode without a planner,
+// so by then the recorder has discovered the simulator's writers and its readers are matched:
+// a volatile topic's first samples go only to readers matched when they are written, and the
+// simulator waits for the planner and the logger, not for a recorder.
+std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder, double planner_delay_s = 1.0);
 
 struct RecordedRun {
   int launch_status = -1;

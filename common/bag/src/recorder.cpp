@@ -5,6 +5,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -12,7 +13,11 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -52,11 +57,14 @@ std::string dds_topic_name(const std::string& name) {
   return !name.empty() && name[0] == '/' ? "rt" + name : name;
 }
 
+FASTDDS_SEQUENCE(SampleSeq, SerializedSample);
+
 struct Discovery {
   std::string topic;
   std::string type_name;
   ChannelQos qos;
   rtps::GUID_t guid;
+  bool from_reader = false;  // announced by a remote reader, not a writer
 };
 
 }  // namespace
@@ -82,6 +90,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
   std::set<std::string> explicit_topics;
 
   dds::DomainParticipant* participant = nullptr;
+  rtps::GuidPrefix_t participant_prefix;
   dds::Subscriber* subscriber = nullptr;
   dds::GuardCondition wake;
   std::atomic<bool> stopping{false};
@@ -99,11 +108,37 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
   std::unique_ptr<McapWriter> writer;
   Timestamp file_started = 0;
   std::chrono::steady_clock::time_point file_started_steady;
-  SerializedSample sample;
+
+  template <class Qos>
+  static ChannelQos channel_qos(const Qos& q) {
+    ChannelQos c;
+    switch (q.m_durability.kind) {
+      case dds::VOLATILE_DURABILITY_QOS: c.durability = Durability::kVolatile; break;
+      case dds::TRANSIENT_LOCAL_DURABILITY_QOS: c.durability = Durability::kTransientLocal; break;
+      case dds::TRANSIENT_DURABILITY_QOS: c.durability = Durability::kTransient; break;
+      case dds::PERSISTENT_DURABILITY_QOS: c.durability = Durability::kPersistent; break;
+    }
+    c.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::kReliable
+                                                                           : Reliability::kBestEffort;
+    // Discovery does not carry the writer's history: latched topics are replayed with their
+    // last sample (depth 1, what a late joiner of a ROS 2 latched topic expects), others with
+    // every sample kept.
+    c.history = c.durability == Durability::kVolatile ? History::kKeepAll : History::kKeepLast;
+    c.depth = 1;
+    return c;
+  }
+
+  void queue(Discovery d) {
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex);
+      discovered.push_back(std::move(d));
+    }
+    wake.set_trigger_value(true);
+  }
 
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     if (std::getenv("USV_BAG_DEBUG")) {
-      std::fprintf(stderr, "discovery status %d topic %s\n", static_cast<int>(info.status),
+      std::fprintf(stderr, "writer discovery status %d topic %s\n", static_cast<int>(info.status),
                    info.info.topicName().c_str());
     }
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
@@ -111,31 +146,26 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     d.topic = info.info.topicName().to_string();
     d.type_name = info.info.typeName().to_string();
     d.guid = info.info.guid();
-    const auto& q = info.info.m_qos;
-    switch (q.m_durability.kind) {
-      case dds::VOLATILE_DURABILITY_QOS: d.qos.durability = Durability::kVolatile; break;
-      case dds::TRANSIENT_LOCAL_DURABILITY_QOS: d.qos.durability = Durability::kTransientLocal; break;
-      case dds::TRANSIENT_DURABILITY_QOS: d.qos.durability = Durability::kTransient; break;
-      case dds::PERSISTENT_DURABILITY_QOS: d.qos.durability = Durability::kPersistent; break;
-    }
-    d.qos.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS
-                            ? Reliability::kReliable
-                            : Reliability::kBestEffort;
-    // Discovery does not carry the writer's history: latched topics are replayed with their
-    // last sample (depth 1, what a late joiner of a ROS 2 latched topic expects), others with
-    // every sample kept.
-    if (d.qos.durability == Durability::kVolatile) {
-      d.qos.history = History::kKeepAll;
-      d.qos.depth = 1;
-    } else {
-      d.qos.history = History::kKeepLast;
-      d.qos.depth = 1;
-    }
-    {
-      std::lock_guard<std::mutex> lock(queue_mutex);
-      discovered.push_back(std::move(d));
-    }
-    wake.set_trigger_value(true);
+    d.qos = channel_qos(info.info.m_qos);
+    queue(std::move(d));
+  }
+
+  // A remote reader announces a topic before its writer may exist (the planner's /usv/state
+  // reader is up before the simulator starts). Subscribing then, with the reader's QoS (any
+  // writer that reader matches, ours matches too), means our reader already exists when the
+  // writer appears and is matched with the others: subscribing only on writer discovery loses
+  // a volatile topic's first samples to the race between the writer's first write and our
+  // reader's creation.
+  void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status != rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
+    if (info.info.guid().guidPrefix == participant_prefix) return;
+    Discovery d;
+    d.topic = info.info.topicName().to_string();
+    d.type_name = info.info.typeName().to_string();
+    d.guid = info.info.guid();
+    d.qos = channel_qos(info.info.m_qos);
+    d.from_reader = true;
+    queue(std::move(d));
   }
 
   bool wanted(const std::string& topic) const {
@@ -228,7 +258,17 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
       std::lock_guard<std::mutex> lock(state_mutex);
       auto it = entries.find(d.topic);
       if (it != entries.end()) {
-        ++it->second.stats.writers;
+        if (!d.from_reader) {
+          ++it->second.stats.writers;
+          const ChannelQos& have = it->second.stats.qos;
+          if ((have.reliability == Reliability::kReliable && d.qos.reliability == Reliability::kBestEffort) ||
+              (have.durability == Durability::kVolatile && d.qos.durability != Durability::kVolatile)) {
+            std::fprintf(stderr, "usv bag record: %s: a writer offers other QoS than the topic was subscribed "
+                                 "with; its samples may be missed or not latched\n", d.topic.c_str());
+          }
+          // Subscribed on a reader's announcement: the first writer's QoS is what to replay with.
+          if (it->second.stats.writers == 1) it->second.stats.qos = d.qos;
+        }
         continue;
       }
       if (!wanted(d.topic)) {
@@ -244,7 +284,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     e.stats.topic = d.topic;
     e.stats.dds_type_name = d.type_name;
     e.stats.qos = d.qos;
-    e.stats.writers = 1;
+    e.stats.writers = d.from_reader ? 0 : 1;
     e.ros_type_name = ros_name_from_dds_type(d.type_name);
     e.schema_text = omgidl_schema_text(e.ros_type_name);
     e.stats.has_schema = e.schema_text.has_value();
@@ -285,29 +325,37 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
   }
 
   void take_all(TopicEntry& e) {
-    dds::SampleInfo info;
-    while (e.reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+    // Batches under one lock of the reader: taking one sample at a time hands the reader's
+    // mutex back and forth with the receiving thread, a futex wake per sample.
+    SampleSeq data;
+    dds::SampleInfoSeq infos;
+    while (e.reader->take(data, infos, 1024) == ReturnCode_t::RETCODE_OK) {
       const Timestamp log_time = now_ns();
-      const Timestamp publish_time = static_cast<Timestamp>(info.source_timestamp.to_ns());
-      writer->write(e.channel_id, log_time, publish_time, sample.bytes.data(), sample.bytes.size());
-      const std::int64_t seq = info.sample_identity.sequence_number().to64long();
-      auto [it, first] = e.last_sequence.emplace(info.sample_identity.writer_guid(), seq);
       std::lock_guard<std::mutex> lock(state_mutex);
-      if (!first) {
-        if (seq > it->second + 1) e.stats.sequence_gaps += static_cast<std::uint64_t>(seq - it->second - 1);
-        it->second = std::max(it->second, seq);
+      for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+        const dds::SampleInfo& info = infos[i];
+        if (!info.valid_data) continue;
+        const SerializedSample& sample = data[i];
+        const Timestamp publish_time = static_cast<Timestamp>(info.source_timestamp.to_ns());
+        writer->write(e.channel_id, log_time, publish_time, sample.bytes.data(), sample.bytes.size());
+        const std::int64_t seq = info.sample_identity.sequence_number().to64long();
+        auto [it, first] = e.last_sequence.emplace(info.sample_identity.writer_guid(), seq);
+        if (!first) {
+          if (seq > it->second + 1) e.stats.sequence_gaps += static_cast<std::uint64_t>(seq - it->second - 1);
+          it->second = std::max(it->second, seq);
+        }
+        ++e.stats.messages;
+        e.stats.bytes += sample.bytes.size();
+        ++file_messages.back();
+        if (e.stats.qos.durability != Durability::kVolatile) {
+          Message m;
+          m.log_time = log_time;
+          m.publish_time = publish_time;
+          m.data = sample.bytes;
+          e.last_latched = std::move(m);
+        }
       }
-      ++e.stats.messages;
-      e.stats.bytes += sample.bytes.size();
-      ++file_messages.back();
-      if (e.stats.qos.durability != Durability::kVolatile) {
-        Message m;
-        m.log_time = log_time;
-        m.publish_time = publish_time;
-        m.data = sample.bytes;
-        e.last_latched = std::move(m);
-      }
+      e.reader->return_loan(data, infos);
     }
     dds::SampleLostStatus lost;
     if (e.reader->get_sample_lost_status(lost) == ReturnCode_t::RETCODE_OK) {
@@ -367,6 +415,17 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
 
   dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
   pqos.name("usv_bag_recorder");
+  // A recorder takes samples in bursts from many writers: a deep shared-memory port queue keeps
+  // a burst from overflowing it (a dropped datagram costs a NACK/repair round trip), and UDP
+  // stays for other hosts.
+  auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+  shm->segment_size(16 * 1024 * 1024);
+  shm->port_queue_capacity(16384);
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->receiveBufferSize = 8 * 1024 * 1024;
+  pqos.transport().use_builtin_transports = false;
+  pqos.transport().user_transports.push_back(shm);
+  pqos.transport().user_transports.push_back(udp);
   // Created disabled so that no discovery callback is missed between creation and listener.
   dds::DomainParticipantFactoryQos fqos;
   dds::DomainParticipantFactory::get_instance()->get_qos(fqos);
@@ -380,6 +439,7 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
   if (!m.participant) {
     throw std::runtime_error("cannot create a participant on domain " + std::to_string(m.options.domain_id));
   }
+  m.participant_prefix = m.participant->guid().guidPrefix;
   if (m.participant->enable() != ReturnCode_t::RETCODE_OK) throw std::runtime_error("cannot enable the participant");
   m.subscriber = m.participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!m.subscriber) throw std::runtime_error("cannot create a subscriber");
