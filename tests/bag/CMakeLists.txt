@@ -13,7 +13,7 @@ find_program(USV_NODE node)
 find_program(USV_NPM npm)
 if(USV_NODE AND USV_NPM)
   set(js_dir "${CMAKE_CURRENT_BINARY_DIR}/js")
-  foreach(f package.json package-lock.json check_mcap.js)
+  foreach(f package.json package-lock.json check_mcap.js decode_recording.js)
     configure_file(js/${f} "${js_dir}/${f}" COPYONLY)
   endforeach()
   add_test(NAME bag_js_npm_ci
@@ -64,4 +64,12 @@ add_executable(bag_recording_integration_test recording_integration_test.cpp)
 target_link_libraries(bag_recording_integration_test PRIVATE usv_recording_harness GTest::gtest_main)
 add_dependencies(bag_recording_integration_test usv usv_chart_node usv_radar_sim_node usv_planner_node
                  usv_logger_node)
-gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
+if(USV_NODE AND USV_NPM)
+  # Also decodes the recording with the Foxglove npm packages (installed by bag_js_npm_ci).
+  target_compile_definitions(bag_recording_integration_test PRIVATE
+                             USV_NODE_EXECUTABLE="${USV_NODE}" USV_BAG_JS_DIR="${js_dir}")
+  gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag."
+                       PROPERTIES LABELS integration FIXTURES_REQUIRED bag_js)
+else()
+  gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
+endif()

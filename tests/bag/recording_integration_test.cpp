@@ -107,3 +107,20 @@ TEST_F(RecordedDemo, ReplayIntoAFreshLoggerGivesTheLiveEpisodeTable) {
   EXPECT_EQ(replayed["episodes"], live["episodes"]);
   EXPECT_EQ(replayed["summary"], live["summary"]);
 }
+
+#ifdef USV_NODE_EXECUTABLE
+TEST_F(RecordedDemo, FoxgloveDecodersReadEveryRecordedMessage) {
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  std::string out;
+  const int rc = usv::testing::run_command(
+      {USV_NODE_EXECUTABLE, std::string(USV_BAG_JS_DIR) + "/decode_recording.js", (run_->bag / "bag_0.mcap").string()},
+      &out);
+  ASSERT_EQ(rc, 0) << out;
+  const auto counts = nlohmann::json::parse(out.substr(out.find('{')));
+  const auto rec = usv::testing::load_recording(run_->bag);
+  ASSERT_EQ(counts.size(), rec.messages.size()) << out;
+  for (const auto& [topic, messages] : rec.messages) {
+    EXPECT_EQ(counts.value(topic, 0u), messages.size()) << topic;
+  }
+}
+#endif
