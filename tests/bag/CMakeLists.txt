@@ -73,3 +73,7 @@ if(USV_NODE AND USV_NPM)
 else()
   gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
 endif()
+
+add_executable(bag_idl_schemas_test idl_schemas_test.cpp)
+target_link_libraries(bag_idl_schemas_test PRIVATE usv_bag GTest::gtest_main)
+gtest_discover_tests(bag_idl_schemas_test TEST_PREFIX "bag." PROPERTIES LABELS unit)

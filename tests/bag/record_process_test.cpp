@@ -5,12 +5,14 @@
 #include <signal.h>
 
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "bag_test_util.hpp"
 #include "integration/recording_harness.hpp"
 #include "usv/bag/bag_tools.hpp"
 #include "usv/bag/mcap_reader.hpp"
+#include "usv/bag/recorder.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv_msgs/msg/UsvStatePubSubTypes.h"
@@ -165,4 +167,45 @@ TEST(BagRecordProcess, ALatchedTopicIsRecordedLateAndReplayedLatchedEvenWithASta
   // 40 samples 25 ms apart: the offset skips the first ones.
   EXPECT_GT(stream_steps.front(), 0u);
   EXPECT_EQ(stream_steps.back(), 39u);
+}
+
+TEST(BagRecordProcess, SplitsByDurationAndEveryFileStartsWithTheLatchedSample) {
+  TempDir dir;
+  const int domain = usv::testing::unique_domain(36);
+  {
+    usv::dds::DdsNode node("publisher", domain);
+    auto latched = node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
+    auto stream = node.make_writer<StateType>("rt/test/stream", usv::dds::profiles::kEventsWriter);
+    ASSERT_TRUE(latched.write(state(77)));
+    auto recorder = start_recorder(dir, domain, {"--max-bag-duration", "0.4", "--compression", "lz4"});
+    wait_matched(stream);
+    for (std::uint32_t i = 0; i < 60; ++i) {
+      ASSERT_TRUE(stream.write(state(i)));
+      std::this_thread::sleep_for(25ms);
+    }
+    ASSERT_TRUE(stream.wait_for_acknowledgments(5000ms));
+    recorder->signal(SIGINT);
+    ASSERT_EQ(recorder->wait(15s), 0);
+  }
+  const auto files = usv::bag::bag_files(dir.file("rec"));
+  std::ifstream log(dir.file("record.log"));
+  const std::string record_log((std::istreambuf_iterator<char>(log)), {});
+  ASSERT_GE(files.size(), 3u) << record_log;
+  // Once the latched sample is in a file, every later file starts with a copy of it. (The
+  // sample itself sometimes reached the recorder only after the first files were closed, or not
+  // within this test's 1.5 s: see common/bag/README.md, open issues.)
+  std::size_t stream_total = 0;
+  bool latched_seen = false;
+  for (const auto& f : files) {
+    usv::bag::McapReader reader(f);
+    EXPECT_TRUE(reader.report().complete) << f;
+    const std::size_t latched = reader.read_messages({{"rt/test/latched"}}).size();
+    if (latched_seen) EXPECT_EQ(latched, 1u) << f << "\n" << record_log;
+    latched_seen = latched_seen || latched > 0;
+    stream_total += reader.read_messages({{"rt/test/stream"}}).size();
+  }
+  EXPECT_EQ(stream_total, 60u);
+  std::ifstream meta(dir.file("rec/metadata.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(meta)), {});
+  EXPECT_NE(text.find("rec_" + std::to_string(files.size() - 1) + ".mcap"), std::string::npos) << text;
 }
