@@ -7,16 +7,6 @@
 //           |arrival - first arrival - (log time - first log time)| per message.
 //
 //   bench_record [USV_BINARY [--small]]   (default: the `usv` next to this benchmark)
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fcntl.h>
@@ -28,6 +18,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -76,7 +76,8 @@ struct Participant {
       shm->segment_size(16 * 1024 * 1024);
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports.push_back(shm);
-      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
     }
     p = dds::DomainParticipantFactory::get_instance()->create_participant(domain, qos);
   }
@@ -85,7 +86,8 @@ struct Participant {
     dds::DomainParticipantFactory::get_instance()->delete_participant(p);
   }
   dds::Topic* topic(const std::string& name, const std::string& type_name) {
-    if (p->find_type(type_name).empty()) dds::TypeSupport(new usv::bag::PassthroughType(type_name, 4096)).register_type(p);
+    if (p->find_type(type_name).empty())
+      dds::TypeSupport(new usv::bag::PassthroughType(type_name, 4096)).register_type(p);
     return p->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
   }
   dds::DomainParticipant* p;
@@ -99,32 +101,38 @@ std::vector<SerializedSample> payloads(std::size_t size, int variants) {
     s.bytes[0] = 0;
     s.bytes[1] = 1;
     s.bytes[2] = s.bytes[3] = 0;
-    for (std::size_t i = 4; i < size; ++i) s.bytes[i] = static_cast<std::uint8_t>(rng() & (i % 7 ? 0x03 : 0xFF));
+    for (std::size_t i = 4; i < size; ++i)
+      s.bytes[i] = static_cast<std::uint8_t>(rng() & (i % 7 ? 0x03 : 0xFF));
   }
   return out;
 }
 
 void bench_record(const std::string& usv, int domain, std::size_t size, int count, bool reliable,
                   int history, bool big_segment) {
-  const fs::path dir = fs::temp_directory_path() / ("usv_bench_record_" + std::to_string(getpid()) + "_" +
-                                                    std::to_string(size) + (reliable ? "_r" : "_be"));
+  const fs::path dir =
+      fs::temp_directory_path() / ("usv_bench_record_" + std::to_string(getpid()) + "_" +
+                                   std::to_string(size) + (reliable ? "_r" : "_be"));
   fs::remove_all(dir);
-  const pid_t recorder = spawn({usv, "bag", "record", "-a", "-o", dir.string(), "--domain", std::to_string(domain)},
-                               dir.string() + ".log");
-  while (!fs::exists(dir / (dir.filename().string() + "_0.mcap"))) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const pid_t recorder =
+      spawn({usv, "bag", "record", "-a", "-o", dir.string(), "--domain", std::to_string(domain)},
+            dir.string() + ".log");
+  while (!fs::exists(dir / (dir.filename().string() + "_0.mcap")))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
 
   double seconds = 0;
   {
     Participant part(domain, big_segment);
     auto* pub = part.p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-    q.reliability().kind = reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+    q.reliability().kind =
+        reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
     q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(10, 0);
     q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
     q.resource_limits().max_samples = history;
     q.resource_limits().max_samples_per_instance = history;
     q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20000000);
-    q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    q.endpoint().history_memory_policy =
+        eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
     auto* w = pub->create_datawriter(part.topic("rt/bench/blob", "bench::msg::dds_::Blob_"), q);
     dds::PublicationMatchedStatus m;
     for (int i = 0; i < 1000; ++i) {
@@ -149,10 +157,13 @@ void bench_record(const std::string& usv, int domain, std::size_t size, int coun
   usv::bag::McapReader reader((dir / (dir.filename().string() + "_0.mcap")).string());
   std::uint64_t recorded = 0;
   if (reader.statistics()) recorded = reader.statistics()->message_count;
-  std::printf("record  %-11s hist %5d seg %-4s %6zu B  %7d msgs  %8.0f msgs/s  %7.1f MB/s  recorded %7llu  lost %lld  file %.1f MB\n",
-              reliable ? "reliable" : "best_effort", history, big_segment ? "16M" : "512K", size, count, count / seconds, count * size / seconds / 1e6,
-              static_cast<unsigned long long>(recorded), static_cast<long long>(count) - static_cast<long long>(recorded),
-              static_cast<double>(fs::file_size(dir / (dir.filename().string() + "_0.mcap"))) / 1e6);
+  std::printf(
+      "record  %-11s hist %5d seg %-4s %6zu B  %7d msgs  %8.0f msgs/s  %7.1f MB/s  recorded %7llu  "
+      "lost %lld  file %.1f MB\n",
+      reliable ? "reliable" : "best_effort", history, big_segment ? "16M" : "512K", size, count,
+      count / seconds, count * size / seconds / 1e6, static_cast<unsigned long long>(recorded),
+      static_cast<long long>(count) - static_cast<long long>(recorded),
+      static_cast<double>(fs::file_size(dir / (dir.filename().string() + "_0.mcap"))) / 1e6);
   fs::remove_all(dir);
   fs::remove(dir.string() + ".log");
 }
@@ -186,7 +197,8 @@ int run_sink(int domain, int count) {
 }
 
 void bench_sink(const std::string& self, int domain, int count, int history) {
-  const pid_t sink = spawn({self, "--sink", std::to_string(domain), std::to_string(count)}, "/dev/null");
+  const pid_t sink =
+      spawn({self, "--sink", std::to_string(domain), std::to_string(count)}, "/dev/null");
   double seconds = 0;
   {
     Participant part(domain);
@@ -208,29 +220,36 @@ void bench_sink(const std::string& self, int domain, int count, int history) {
     auto samples = payloads(200, 64);
     const auto t0 = Clock::now();
     int sent = 0;
-    while (sent < count && w->write(&samples[static_cast<std::size_t>(sent) % samples.size()])) ++sent;
+    while (sent < count && w->write(&samples[static_cast<std::size_t>(sent) % samples.size()]))
+      ++sent;
     if (sent < count) std::printf("baseline: write failed after %d samples\n", sent);
     w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(60, 0));
     seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   }
   const int rc = wait_exit(sink);
-  std::printf("baseline plain DDS reader (no recorder) hist %5d  200 B  %7d msgs  %8.0f msgs/s  %s\n", history, count,
-              count / seconds, rc == 0 ? "all received" : "LOST SOME");
+  std::printf(
+      "baseline plain DDS reader (no recorder) hist %5d  200 B  %7d msgs  %8.0f msgs/s  %s\n",
+      history, count, count / seconds, rc == 0 ? "all received" : "LOST SOME");
 }
 
 void bench_play(const std::string& usv, int domain) {
-  const fs::path file = fs::temp_directory_path() / ("usv_bench_play_" + std::to_string(getpid()) + ".mcap");
+  const fs::path file =
+      fs::temp_directory_path() / ("usv_bench_play_" + std::to_string(getpid()) + ".mcap");
   const int n = 300;
   const std::uint64_t period_ns = 10'000'000;  // 100 Hz
   {
     usv::bag::McapWriter w(file.string());
-    usv::bag::KeyValueMap md = {{"dds_type_name", "bench::msg::dds_::Blob_"}, {"reliability", "reliable"},
-                                {"durability", "volatile"}, {"history", "keep_all"}, {"history_depth", "1"}};
+    usv::bag::KeyValueMap md = {{"dds_type_name", "bench::msg::dds_::Blob_"},
+                                {"reliability", "reliable"},
+                                {"durability", "volatile"},
+                                {"history", "keep_all"},
+                                {"history_depth", "1"}};
     const auto ch = w.add_channel(0, "rt/bench/tick", "cdr", md);
     auto samples = payloads(200, 1);
     for (int i = 0; i < n; ++i) {
       samples[0].bytes[4] = static_cast<std::uint8_t>(i);
-      w.write(ch, 1'000'000'000ull + static_cast<std::uint64_t>(i) * period_ns, 0, samples[0].bytes.data(), 200);
+      w.write(ch, 1'000'000'000ull + static_cast<std::uint64_t>(i) * period_ns, 0,
+              samples[0].bytes.data(), 200);
     }
     w.close();
   }
@@ -241,8 +260,8 @@ void bench_play(const std::string& usv, int domain) {
   q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
   auto* r = sub->create_datareader(part.topic("rt/bench/tick", "bench::msg::dds_::Blob_"), q);
   const std::string log = file.string() + ".log";
-  const pid_t player = spawn({usv, "bag", "play", file.string(), "--rate", "1", "--domain", std::to_string(domain),
-                              "--wait-for-match", "rt/bench/tick"},
+  const pid_t player = spawn({usv, "bag", "play", file.string(), "--rate", "1", "--domain",
+                              std::to_string(domain), "--wait-for-match", "rt/bench/tick"},
                              log);
   std::vector<Clock::time_point> arrivals;
   SerializedSample s;
@@ -263,8 +282,10 @@ void bench_play(const std::string& usv, int domain) {
     sum += e;
     worst = std::max(worst, e);
   }
-  std::printf("play    --rate 1, 100 Hz, %d msgs: received %zu; timing error at the subscriber mean %.3f ms, max %.3f ms\n",
-              n, arrivals.size(), arrivals.empty() ? 0.0 : sum / arrivals.size() * 1e3, worst * 1e3);
+  std::printf(
+      "play    --rate 1, 100 Hz, %d msgs: received %zu; timing error at the subscriber mean %.3f "
+      "ms, max %.3f ms\n",
+      n, arrivals.size(), arrivals.empty() ? 0.0 : sum / arrivals.size() * 1e3, worst * 1e3);
   std::FILE* f = std::fopen(log.c_str(), "r");
   char line[512];
   while (f && std::fgets(line, sizeof line, f)) std::printf("        player says: %s", line);
@@ -277,7 +298,8 @@ void bench_play(const std::string& usv, int domain) {
 
 int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);
-  if (argc == 4 && std::string(argv[1]) == "--sink") return run_sink(std::stoi(argv[2]), std::stoi(argv[3]));
+  if (argc == 4 && std::string(argv[1]) == "--sink")
+    return run_sink(std::stoi(argv[2]), std::stoi(argv[3]));
   const std::string usv = argc > 1 ? argv[1] : (fs::path(argv[0]).parent_path() / "usv").string();
   const int domain = 150 + static_cast<int>(getpid() % 40);
   std::printf("bench_record: %s, domain %d\n", usv.c_str(), domain);

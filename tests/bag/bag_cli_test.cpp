@@ -12,23 +12,27 @@
 
 namespace {
 
-using usv::bag::testing::TempDir;
 using usv::bag::testing::read_bytes;
+using usv::bag::testing::TempDir;
 using usv::testing::run_command;
 
 const std::string kUsv = usv::testing::bin_dir() + "/usv";
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 std::string good_file(const TempDir& dir, usv::bag::Compression compression) {
-  const std::string path = dir.file(std::string("good_") + std::string(usv::bag::to_string(compression)) + ".mcap");
+  const std::string path =
+      dir.file(std::string("good_") + std::string(usv::bag::to_string(compression)) + ".mcap");
   usv::bag::WriterOptions o;
   o.compression = compression;
   usv::bag::McapWriter w(path, o);
-  const auto schema = w.add_schema("pkg::msg::M", "omgidl", std::string("module pkg { module msg { struct M { uint32 a; }; }; };"));
+  const auto schema =
+      w.add_schema("pkg::msg::M", "omgidl",
+                   std::string("module pkg { module msg { struct M { uint32 a; }; }; };"));
   usv::bag::KeyValueMap md = {{"dds_type_name", "pkg::msg::dds_::M_"}};
   const auto ch = w.add_channel(schema, "rt/m", "cdr", md);
   for (std::uint32_t i = 0; i < 50; ++i) {
@@ -95,8 +99,10 @@ TEST(BagCli, InfoPlayAndRecoverRejectAFileCutInsideItsHeader) {
   b.resize(12);
   const std::string bad = dir.file("short.mcap");
   write_bytes(bad, b);
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"info", bad}, {"play", bad, "--domain", "3"}, {"recover", bad, "-o", dir.file("out.mcap")}}) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"info", bad},
+                                             {"play", bad, "--domain", "3"},
+                                             {"recover", bad, "-o", dir.file("out.mcap")}}) {
     const Result r = usv_bag_cli(args);
     EXPECT_EQ(r.status, 1) << args[0] << ": " << r.output;
     EXPECT_NE(r.output.find(bad), std::string::npos) << r.output;
@@ -125,8 +131,8 @@ TEST(BagCli, PlayAndRecoverRejectAChunkWhoseRecordsRunPastItsEnd) {
   std::memcpy(b.data() + records_length, &huge, 8);
   const std::string bad = dir.file("past_end.mcap");
   write_bytes(bad, b);
-  for (const auto& args : std::vector<std::vector<std::string>>{{"play", bad, "--domain", "3"},
-                                                                {"recover", bad, "-o", dir.file("out.mcap")}}) {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"play", bad, "--domain", "3"}, {"recover", bad, "-o", dir.file("out.mcap")}}) {
     const Result r = usv_bag_cli(args);
     EXPECT_EQ(r.status, 1) << args[0] << ": " << r.output;
     EXPECT_NE(r.output.find(bad), std::string::npos) << r.output;
@@ -148,7 +154,8 @@ TEST(BagCli, PlayAndRecoverRejectAnUnknownCompression) {
 
 TEST(BagCli, InfoOfAMissingFileSaysSo) {
   TempDir dir;
-  expect_clear_error(usv_bag_cli({"info", dir.file("nope.mcap")}), dir.file("nope.mcap"), "no such file");
+  expect_clear_error(usv_bag_cli({"info", dir.file("nope.mcap")}), dir.file("nope.mcap"),
+                     "no such file");
 }
 
 TEST(BagCli, RecoverRefusesToOverwriteAnExistingFile) {
@@ -161,14 +168,16 @@ TEST(BagCli, RecordRefusesAnOutputPathThatExists) {
   TempDir dir;
   const std::string existing = dir.file("rec");
   std::filesystem::create_directories(existing);
-  expect_clear_error(usv_bag_cli({"record", "-a", "-o", existing, "--domain", "3"}), existing, "already exists");
+  expect_clear_error(usv_bag_cli({"record", "-a", "-o", existing, "--domain", "3"}), existing,
+                     "already exists");
 }
 
 TEST(BagCli, RecordRefusesAnOutputPathThatCannotBeCreated) {
   TempDir dir;
   const std::string file = good_file(dir, usv::bag::Compression::kNone);
   const std::string below_a_file = file + "/rec";
-  expect_clear_error(usv_bag_cli({"record", "-a", "-o", below_a_file, "--domain", "3"}), below_a_file, "cannot create");
+  expect_clear_error(usv_bag_cli({"record", "-a", "-o", below_a_file, "--domain", "3"}),
+                     below_a_file, "cannot create");
 }
 
 TEST(BagCli, RecordRejectsABadCompressionNameAsAUsageError) {
@@ -184,5 +193,6 @@ TEST(BagCli, InfoReadsAGoodFile) {
   const Result r = usv_bag_cli({"info", good});
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("Messages:          50"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("Topic: rt/m | Type: pkg::msg::M | Count: 50"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Topic: rt/m | Type: pkg::msg::M | Count: 50"), std::string::npos)
+      << r.output;
 }

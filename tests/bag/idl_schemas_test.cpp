@@ -1,7 +1,7 @@
 // The omgidl schema texts the recorder writes, built from idl/.
-#include <gtest/gtest.h>
-
 #include "usv/bag/idl_schemas.hpp"
+
+#include <gtest/gtest.h>
 
 using usv::bag::omgidl_schema_text;
 using usv::bag::ros_name_from_dds_type;

@@ -36,11 +36,14 @@ usv_msgs::msg::UsvState state(std::uint32_t step) {
 }
 
 // Starts a recorder and waits until its first file exists.
-std::unique_ptr<ChildProcess> start_recorder(const TempDir& dir, int domain, std::vector<std::string> extra = {}) {
-  std::vector<std::string> argv = {kUsv, "bag", "record", "-a", "-o", dir.file("rec"), "--domain", std::to_string(domain)};
+std::unique_ptr<ChildProcess> start_recorder(const TempDir& dir, int domain,
+                                             std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv = {kUsv, "bag",           "record",   "-a",
+                                   "-o", dir.file("rec"), "--domain", std::to_string(domain)};
   argv.insert(argv.end(), extra.begin(), extra.end());
   auto p = std::make_unique<ChildProcess>(argv, dir.file("record.log"));
-  for (int i = 0; i < 500 && !fs::exists(dir.file("rec/rec_0.mcap")); ++i) std::this_thread::sleep_for(10ms);
+  for (int i = 0; i < 500 && !fs::exists(dir.file("rec/rec_0.mcap")); ++i)
+    std::this_thread::sleep_for(10ms);
   return p;
 }
 
@@ -106,7 +109,9 @@ TEST(BagRecordProcess, AfterSigkillInfoAndPlayReadTheFileAndRecoverCompletesIt) 
                         &out),
             0)
       << out;
-  EXPECT_NE(out.find("published " + std::to_string(info.message_count) + " messages"), std::string::npos) << out;
+  EXPECT_NE(out.find("published " + std::to_string(info.message_count) + " messages"),
+            std::string::npos)
+      << out;
 
   out.clear();
   const std::string fixed = dir.file("fixed.mcap");
@@ -126,7 +131,8 @@ TEST(BagRecordProcess, ALatchedTopicIsRecordedLateAndReplayedLatchedEvenWithASta
   const int domain = usv::testing::unique_domain(34);
   {
     usv::dds::DdsNode node("publisher", domain);
-    auto latched = node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
+    auto latched =
+        node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
     auto stream = node.make_writer<StateType>("rt/test/stream", usv::dds::profiles::kEventsWriter);
     ASSERT_TRUE(latched.write(state(77)));  // before the recorder exists
     auto recorder = start_recorder(dir, domain);
@@ -144,13 +150,15 @@ TEST(BagRecordProcess, ALatchedTopicIsRecordedLateAndReplayedLatchedEvenWithASta
 
   // Play from 0.6 s in, into a late-joining latched reader: it still gets the latched sample.
   const int play_domain = usv::testing::unique_domain(35);
-  ChildProcess player({kUsv, "bag", "play", dir.file("rec"), "--start-offset", "0.6", "--delay", "1.5",
-                       "--domain", std::to_string(play_domain)},
+  ChildProcess player({kUsv, "bag", "play", dir.file("rec"), "--start-offset", "0.6", "--delay",
+                       "1.5", "--domain", std::to_string(play_domain)},
                       dir.file("play.log"));
   std::this_thread::sleep_for(300ms);
   usv::dds::DdsNode node("subscriber", play_domain);
-  auto reader_latched = node.make_reader<StateType>("rt/test/latched", usv::dds::profiles::kLatchedReader);
-  auto reader_stream = node.make_reader<StateType>("rt/test/stream", usv::dds::profiles::kEventsReader);
+  auto reader_latched =
+      node.make_reader<StateType>("rt/test/latched", usv::dds::profiles::kLatchedReader);
+  auto reader_stream =
+      node.make_reader<StateType>("rt/test/stream", usv::dds::profiles::kEventsReader);
   usv_msgs::msg::UsvState got;
   bool latched_seen = false;
   std::vector<std::uint32_t> stream_steps;
@@ -174,10 +182,12 @@ TEST(BagRecordProcess, SplitsByDurationAndEveryFileStartsWithTheLatchedSample) {
   const int domain = usv::testing::unique_domain(36);
   {
     usv::dds::DdsNode node("publisher", domain);
-    auto latched = node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
+    auto latched =
+        node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
     auto stream = node.make_writer<StateType>("rt/test/stream", usv::dds::profiles::kEventsWriter);
     ASSERT_TRUE(latched.write(state(77)));
-    auto recorder = start_recorder(dir, domain, {"--max-bag-duration", "0.4", "--compression", "lz4"});
+    auto recorder =
+        start_recorder(dir, domain, {"--max-bag-duration", "0.4", "--compression", "lz4"});
     wait_matched(stream);
     for (std::uint32_t i = 0; i < 60; ++i) {
       ASSERT_TRUE(stream.write(state(i)));
@@ -200,12 +210,15 @@ TEST(BagRecordProcess, SplitsByDurationAndEveryFileStartsWithTheLatchedSample) {
     usv::bag::McapReader reader(f);
     EXPECT_TRUE(reader.report().complete) << f;
     const std::size_t latched = reader.read_messages({{"rt/test/latched"}}).size();
-    if (latched_seen) EXPECT_EQ(latched, 1u) << f << "\n" << record_log;
+    if (latched_seen) {
+      EXPECT_EQ(latched, 1u) << f << "\n" << record_log;
+    }
     latched_seen = latched_seen || latched > 0;
     stream_total += reader.read_messages({{"rt/test/stream"}}).size();
   }
   EXPECT_EQ(stream_total, 60u);
   std::ifstream meta(dir.file("rec/metadata.yaml"));
   const std::string text((std::istreambuf_iterator<char>(meta)), {});
-  EXPECT_NE(text.find("rec_" + std::to_string(files.size() - 1) + ".mcap"), std::string::npos) << text;
+  EXPECT_NE(text.find("rec_" + std::to_string(files.size() - 1) + ".mcap"), std::string::npos)
+      << text;
 }

@@ -29,7 +29,8 @@ class RecordedDemo : public ::testing::Test {
     fs::create_directories(work);
     const auto launch = usv::testing::write_demo_launch_file(work);
     run_ = new usv::testing::RecordedRun(usv::testing::record_launch(
-        work, launch, {"episodes:=" + std::to_string(kEpisodes), "seed:=5"}, usv::testing::unique_domain(41)));
+        work, launch, {"episodes:=" + std::to_string(kEpisodes), "seed:=5"},
+        usv::testing::unique_domain(41)));
   }
   static void TearDownTestSuite() {
     delete run_;
@@ -91,14 +92,16 @@ TEST_F(RecordedDemo, ReplayIntoAFreshLoggerGivesTheLiveEpisodeTable) {
   const fs::path replay = fs::path(dir_->file("replay"));
   const int domain = usv::testing::unique_domain(42);
   usv::testing::ChildProcess logger(
-      {usv::testing::bin_dir() + "/usv_logger_node", "--out", replay.string(), "--domain", std::to_string(domain),
-       "--scenario", std::string(USV_SOURCE_DIR) + "/config/scenarios/zhoushan_random.yaml",
+      {usv::testing::bin_dir() + "/usv_logger_node", "--out", replay.string(), "--domain",
+       std::to_string(domain), "--scenario",
+       std::string(USV_SOURCE_DIR) + "/config/scenarios/zhoushan_random.yaml",
        "--exit-after-last-episode"},
       dir_->file("replay_logger.log"));
   std::string out;
-  ASSERT_EQ(usv::testing::run_command({usv::testing::bin_dir() + "/usv", "bag", "play", run_->bag.string(),
-                                       "--domain", std::to_string(domain), "--wait-for-match", "/usv/episode"},
-                                      &out),
+  ASSERT_EQ(usv::testing::run_command(
+                {usv::testing::bin_dir() + "/usv", "bag", "play", run_->bag.string(), "--domain",
+                 std::to_string(domain), "--wait-for-match", "/usv/episode"},
+                &out),
             0)
       << out;
   ASSERT_EQ(logger.wait(30s), 0);
@@ -113,7 +116,8 @@ TEST_F(RecordedDemo, FoxgloveDecodersReadEveryRecordedMessage) {
   ASSERT_EQ(run_->record_status, 0) << run_->record_log;
   std::string out;
   const int rc = usv::testing::run_command(
-      {USV_NODE_EXECUTABLE, std::string(USV_BAG_JS_DIR) + "/decode_recording.js", (run_->bag / "bag_0.mcap").string()},
+      {USV_NODE_EXECUTABLE, std::string(USV_BAG_JS_DIR) + "/decode_recording.js",
+       (run_->bag / "bag_0.mcap").string()},
       &out);
   ASSERT_EQ(rc, 0) << out;
   const auto counts = nlohmann::json::parse(out.substr(out.find('{')));

@@ -89,7 +89,8 @@ int ChildProcess::wait(std::chrono::milliseconds timeout) {
   return status_;
 }
 
-int run_command(const std::vector<std::string>& argv, std::string* output, std::chrono::milliseconds timeout) {
+int run_command(const std::vector<std::string>& argv, std::string* output,
+                std::chrono::milliseconds timeout) {
   char tmpl[] = "/tmp/usv_cmd_XXXXXX";
   const int fd = mkstemp(tmpl);
   if (fd >= 0) close(fd);
@@ -117,15 +118,18 @@ fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s) 
       << "  seed: {default: \"1\", description: seed}\n"
       << "nodes:\n"
       << "  - name: chart\n    executable: usv_chart_node\n"
-      << "    args: [--chart, \"" << share << "/config/charts/zhoushan.yaml\"]\n    required: false\n"
+      << "    args: [--chart, \"" << share
+      << "/config/charts/zhoushan.yaml\"]\n    required: false\n"
       << "  - name: logger\n    executable: usv_logger_node\n"
       << "    args: [--out, \"$(out)\", --scenario, \"" << scenario << "\"]\n    required: false\n"
       << "  - name: planner\n    executable: bash\n"
-      << "    args: [-c, 'sleep " << planner_delay_s << " && exec \"$0\" \"$@\"', \"$(bin)/usv_planner_node\", "
-      << "--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \"" << scenario
-      << "\"]\n    required: false\n"
+      << "    args: [-c, 'sleep " << planner_delay_s
+      << " && exec \"$0\" \"$@\"', \"$(bin)/usv_planner_node\", "
+      << "--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \""
+      << scenario << "\"]\n    required: false\n"
       << "  - name: simulator\n    executable: usv_radar_sim_node\n"
-      << "    args: [--scenario, \"" << scenario << "\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "
+      << "    args: [--scenario, \"" << scenario
+      << "\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "
       << "--wait-for-logger]\n";
   return path;
 }
@@ -138,20 +142,21 @@ std::string read_text(const fs::path& p) {
 }  // namespace
 
 RecordedRun record_launch(const fs::path& work, const fs::path& launch_file,
-                          const std::vector<std::string>& launch_args, int domain, std::chrono::seconds timeout) {
+                          const std::vector<std::string>& launch_args, int domain,
+                          std::chrono::seconds timeout) {
   RecordedRun run;
   run.bag = work / "bag";
   run.out_dir = work / "live";
   const fs::path record_log = work / "record.log";
   const fs::path launch_log = work / "launch.log";
-  ChildProcess recorder({bin_dir() + "/usv", "bag", "record", "-a", "-o", run.bag.string(), "--domain",
-                         std::to_string(domain)},
+  ChildProcess recorder({bin_dir() + "/usv", "bag", "record", "-a", "-o", run.bag.string(),
+                         "--domain", std::to_string(domain)},
                         record_log);
   const fs::path first_file = run.bag / "bag_0.mcap";
   for (int i = 0; i < 500 && !fs::exists(first_file) && recorder.running(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::vector<std::string> argv = {bin_dir() + "/usv", "launch", launch_file.string(), "--out",
+  std::vector<std::string> argv = {bin_dir() + "/usv",   "launch",   launch_file.string(),  "--out",
                                    run.out_dir.string(), "--domain", std::to_string(domain)};
   argv.insert(argv.end(), launch_args.begin(), launch_args.end());
   {
@@ -180,7 +185,8 @@ typename PubSubType::type decode(const bag::Message& m) {
   std::memcpy(payload.data, m.data.data(), m.data.size());
   payload.length = static_cast<std::uint32_t>(m.data.size());
   typename PubSubType::type out;
-  if (!type.deserialize(&payload, &out)) throw std::runtime_error(std::string("cannot decode a ") + type.getName());
+  if (!type.deserialize(&payload, &out))
+    throw std::runtime_error(std::string("cannot decode a ") + type.getName());
   return out;
 }
 }  // namespace
@@ -198,10 +204,11 @@ Recording load_recording(const fs::path& bag) {
     bag::MessageFilter filter;
     // A split file starts with copies of the latched samples of the one before.
     filter.start_time = previous_end ? previous_end + 1 : 0;
-    reader.for_each_message(filter, bag::ReadOrder::kLogTime, [&](const bag::Channel& c, const bag::Message& m) {
-      rec.messages[c.topic].push_back(m);
-      end = std::max(end, m.log_time);
-    });
+    reader.for_each_message(filter, bag::ReadOrder::kLogTime,
+                            [&](const bag::Channel& c, const bag::Message& m) {
+                              rec.messages[c.topic].push_back(m);
+                              end = std::max(end, m.log_time);
+                            });
     previous_end = end;
   }
   graph::EpisodeAssembler assembler;

@@ -35,8 +35,8 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  void signal(int sig);       // to the process only (it forwards to its own children)
-  void kill_group();          // SIGKILL to the whole group
+  void signal(int sig);  // to the process only (it forwards to its own children)
+  void kill_group();     // SIGKILL to the whole group
   // The exit status (128 + signal for a signalled process), or -1 on timeout.
   int wait(std::chrono::milliseconds timeout);
   bool running();
@@ -57,7 +57,8 @@ int run_command(const std::vector<std::string>& argv, std::string* output = null
 // so by then the recorder has discovered the simulator's writers and its readers are matched:
 // a volatile topic's first samples go only to readers matched when they are written, and the
 // simulator waits for the planner and the logger, not for a recorder.
-std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder, double planner_delay_s = 1.0);
+std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder,
+                                             double planner_delay_s = 1.0);
 
 struct RecordedRun {
   int launch_status = -1;
@@ -69,7 +70,8 @@ struct RecordedRun {
 
 // Starts `usv bag record -a`, waits until its first file exists, runs `usv launch FILE ARGS
 // --out OUT --domain D`, then stops the recorder with SIGINT once the launch has exited.
-RecordedRun record_launch(const std::filesystem::path& work, const std::filesystem::path& launch_file,
+RecordedRun record_launch(const std::filesystem::path& work,
+                          const std::filesystem::path& launch_file,
                           const std::vector<std::string>& launch_args, int domain,
                           std::chrono::seconds timeout = std::chrono::seconds(120));
 
@@ -80,8 +82,8 @@ struct Recording {
   std::vector<usv_msgs::msg::EpisodeEvent> events;            // rt/usv/episode
   std::vector<usv_msgs::msg::UsvState> states;                // rt/usv/state
   std::vector<eval::EpisodeRecord> episodes;                  // reassembled from events
-  long long event_step_gaps = 0;   // from EpisodeAssembler
-  long long state_step_gaps = 0;   // UsvState steps not 0,1,2,... within an episode
+  long long event_step_gaps = 0;                              // from EpisodeAssembler
+  long long state_step_gaps = 0;  // UsvState steps not 0,1,2,... within an episode
 
   std::size_t count(const std::string& topic) const;
 };

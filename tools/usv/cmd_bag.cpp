@@ -35,10 +35,14 @@ std::string format_time(bag::Timestamp t) {
 std::string format_bytes(std::uint64_t n) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
-  if (n >= (1ull << 30)) out << static_cast<double>(n) / (1ull << 30) << " GiB";
-  else if (n >= (1ull << 20)) out << static_cast<double>(n) / (1ull << 20) << " MiB";
-  else if (n >= (1ull << 10)) out << static_cast<double>(n) / (1ull << 10) << " KiB";
-  else out << n << " B";
+  if (n >= (1ull << 30))
+    out << static_cast<double>(n) / (1ull << 30) << " GiB";
+  else if (n >= (1ull << 20))
+    out << static_cast<double>(n) / (1ull << 20) << " MiB";
+  else if (n >= (1ull << 10))
+    out << static_cast<double>(n) / (1ull << 10) << " KiB";
+  else
+    out << n << " B";
   return out.str();
 }
 
@@ -47,9 +51,10 @@ void print_info(const bag::BagInfo& i) {
             << "Bag size:          " << format_bytes(i.file_size) << "\n"
             << "Storage id:        mcap\n"
             << "Complete:          "
-            << (i.complete ? "yes (summary and footer)"
-                           : "no (no summary: read by scanning; " + std::to_string(i.unreadable_bytes) +
-                                 " unreadable bytes at the end; `usv bag recover` rewrites it)")
+            << (i.complete
+                    ? "yes (summary and footer)"
+                    : "no (no summary: read by scanning; " + std::to_string(i.unreadable_bytes) +
+                          " unreadable bytes at the end; `usv bag recover` rewrites it)")
             << "\n"
             << "Duration:          " << std::fixed << std::setprecision(3)
             << static_cast<double>(i.duration) / 1e9 << " s\n"
@@ -57,27 +62,31 @@ void print_info(const bag::BagInfo& i) {
             << "End:               " << format_time(i.end_time) << "\n"
             << "Messages:          " << i.message_count << "\n"
             << "Chunks:            " << i.chunk_count;
-  for (const auto& [c, n] : i.chunks_by_compression) std::cout << "  " << (c.empty() ? "none" : c) << ": " << n;
+  for (const auto& [c, n] : i.chunks_by_compression)
+    std::cout << "  " << (c.empty() ? "none" : c) << ": " << n;
   std::cout << "\nCompression:       " << format_bytes(i.compressed_bytes) << " stored, "
             << format_bytes(i.uncompressed_bytes) << " uncompressed\n"
             << "Topic information:\n";
   for (const auto& c : i.channels) {
     std::string qos;
     if (auto q = bag::read_qos(c.metadata)) {
-      qos = std::string(q->reliability == bag::Reliability::kReliable ? "reliable" : "best_effort") + ", " +
-            (q->durability == bag::Durability::kVolatile ? "volatile" : "transient_local");
+      qos =
+          std::string(q->reliability == bag::Reliability::kReliable ? "reliable" : "best_effort") +
+          ", " + (q->durability == bag::Durability::kVolatile ? "volatile" : "transient_local");
     }
-    std::cout << "  Topic: " << c.topic << " | Type: " << (c.schema_name.empty() ? "(no schema)" : c.schema_name)
+    std::cout << "  Topic: " << c.topic
+              << " | Type: " << (c.schema_name.empty() ? "(no schema)" : c.schema_name)
               << " | Count: " << c.message_count << " | Size: " << format_bytes(c.byte_size)
-              << " | Serialization: " << c.message_encoding
-              << " | Schema encoding: " << (c.schema_encoding.empty() ? "(none)" : c.schema_encoding);
+              << " | Serialization: " << c.message_encoding << " | Schema encoding: "
+              << (c.schema_encoding.empty() ? "(none)" : c.schema_encoding);
     if (!qos.empty()) std::cout << " | QoS: " << qos;
     std::cout << "\n";
   }
 }
 
 int bag_info(const Args& argv) {
-  cli::ArgParser args("usv bag info", "Summarises a recording (a file, or a folder of split files).");
+  cli::ArgParser args("usv bag info",
+                      "Summarises a recording (a file, or a folder of split files).");
   args.positional("BAG", "an .mcap file or a recording folder");
   args.parse(argv);
   const auto files = bag::bag_files(args.get("BAG"));
@@ -89,7 +98,8 @@ int bag_info(const Args& argv) {
 }
 
 int bag_recover(const Args& argv) {
-  cli::ArgParser args("usv bag recover", "Rewrites a file cut short (killed recorder) as a complete one.");
+  cli::ArgParser args("usv bag recover",
+                      "Rewrites a file cut short (killed recorder) as a complete one.");
   args.positional("FILE", "the .mcap file to recover");
   args.option("-o", "OUT.mcap", "the complete file to write (must not exist)", std::nullopt, true);
   args.parse(argv);
@@ -99,14 +109,16 @@ int bag_recover(const Args& argv) {
     throw std::runtime_error(out + ": output file already exists");
   }
   const auto r = bag::recover(args.get("FILE"), out);
-  std::cout << "wrote " << out << ": " << r.messages_kept << " messages in " << r.chunks_kept << " chunks"
-            << (r.input_was_complete ? " (the input was complete)" : "") << "; " << r.unreadable_bytes
-            << " unreadable bytes dropped" << (r.stop_reason.empty() ? "" : " (" + r.stop_reason + ")") << "\n";
+  std::cout << "wrote " << out << ": " << r.messages_kept << " messages in " << r.chunks_kept
+            << " chunks" << (r.input_was_complete ? " (the input was complete)" : "") << "; "
+            << r.unreadable_bytes << " unreadable bytes dropped"
+            << (r.stop_reason.empty() ? "" : " (" + r.stop_reason + ")") << "\n";
   return 0;
 }
 
 int bag_record(const Args& argv) {
-  cli::ArgParser args("usv bag record", "Records DDS topics, discovered at run time, into MCAP files.");
+  cli::ArgParser args("usv bag record",
+                      "Records DDS topics, discovered at run time, into MCAP files.");
   args.flag("-a", "record every topic, including ones that appear later");
   args.rest("TOPIC", "topics to record (/usv/state or rt/usv/state)");
   args.option("-e", "REGEX", "also record topics matching REGEX");
@@ -114,9 +126,11 @@ int bag_record(const Args& argv) {
   args.option("-o", "OUT", "output folder (must not exist): OUT/OUT_0.mcap ... and metadata.yaml",
               std::nullopt, true);
   args.option("--max-bag-size", "BYTES", "start a new file after this many bytes (0: never)", "0");
-  args.option("--max-bag-duration", "S", "start a new file after this many seconds (0: never)", "0");
+  args.option("--max-bag-duration", "S", "start a new file after this many seconds (0: never)",
+              "0");
   args.option("--compression", "zstd|lz4|none", "chunk compression", "zstd");
-  args.option("--chunk-size", "BYTES", "close a chunk at this size; a crash loses at most one chunk", "1048576");
+  args.option("--chunk-size", "BYTES",
+              "close a chunk at this size; a crash loses at most one chunk", "1048576");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
   args.parse(argv);
 
@@ -131,25 +145,31 @@ int bag_record(const Args& argv) {
   o.max_bag_duration_s = args.get_double("--max-bag-duration");
   if (o.max_bag_duration_s < 0) args.fail("--max-bag-duration: expected >= 0");
   const std::string c = args.get("--compression");
-  if (c == "zstd") o.compression = bag::Compression::kZstd;
-  else if (c == "lz4") o.compression = bag::Compression::kLz4;
-  else if (c == "none") o.compression = bag::Compression::kNone;
-  else args.fail("--compression: expected zstd, lz4 or none, got \"" + c + "\"");
-  if (!o.all_topics && o.topics.empty() && o.include_regex.empty()) args.fail("give -a, topics or -e REGEX");
+  if (c == "zstd")
+    o.compression = bag::Compression::kZstd;
+  else if (c == "lz4")
+    o.compression = bag::Compression::kLz4;
+  else if (c == "none")
+    o.compression = bag::Compression::kNone;
+  else
+    args.fail("--compression: expected zstd, lz4 or none, got \"" + c + "\"");
+  if (!o.all_topics && o.topics.empty() && o.include_regex.empty())
+    args.fail("give -a, topics or -e REGEX");
   o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
 
   dds::block_shutdown_signals();
   bag::Recorder recorder(o);
   dds::on_shutdown([&recorder] { recorder.stop(); });
-  std::cout << "recording to " << o.output << " on domain " << o.domain_id << " (Ctrl-C to stop)" << std::endl;
+  std::cout << "recording to " << o.output << " on domain " << o.domain_id << " (Ctrl-C to stop)"
+            << std::endl;
   recorder.run();
   const auto s = recorder.summary();
   std::cout << "recorded " << s.messages << " messages on " << s.topics.size() << " topics into "
             << s.files.size() << " file(s); lost " << s.lost << "\n";
   for (const auto& t : s.topics) {
-    std::cout << "  " << t.topic << " [" << t.dds_type_name << (t.has_schema ? "" : ", no schema") << "] "
-              << t.messages << " msgs, " << format_bytes(t.bytes) << ", lost " << t.lost << ", rejected "
-              << t.rejected << ", sequence gaps " << t.sequence_gaps << "\n";
+    std::cout << "  " << t.topic << " [" << t.dds_type_name << (t.has_schema ? "" : ", no schema")
+              << "] " << t.messages << " msgs, " << format_bytes(t.bytes) << ", lost " << t.lost
+              << ", rejected " << t.rejected << ", sequence gaps " << t.sequence_gaps << "\n";
   }
   return 0;
 }
@@ -164,7 +184,8 @@ int bag_play(const Args& argv) {
   args.flag("--clock", "publish rosgraph_msgs/Clock with the playback time on /clock");
   args.option("--clock-rate", "HZ", "how often --clock publishes", "40");
   args.option("--delay", "S", "wait this long after creating the writers", "0");
-  args.multi_option("--wait-for-match", "TOPIC", "first wait until TOPIC has a subscriber (repeatable)");
+  args.multi_option("--wait-for-match", "TOPIC",
+                    "first wait until TOPIC has a subscriber (repeatable)");
   args.option("--wait-timeout", "S", "how long --wait-for-match waits", "10");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
   args.parse(argv);

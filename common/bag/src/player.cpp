@@ -1,5 +1,9 @@
 #include "usv/bag/player.hpp"
 
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -7,11 +11,6 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
-#include <chrono>
-#include <cmath>
-#include <condition_variable>
-#include <cstring>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -93,11 +92,13 @@ struct Player::Impl {
     qos.history = History::kKeepAll;
     if (recorded) qos = *recorded;
     dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
-    wq.reliability().kind = qos.reliability == Reliability::kReliable ? dds::RELIABLE_RELIABILITY_QOS
-                                                                      : dds::BEST_EFFORT_RELIABILITY_QOS;
+    wq.reliability().kind = qos.reliability == Reliability::kReliable
+                                ? dds::RELIABLE_RELIABILITY_QOS
+                                : dds::BEST_EFFORT_RELIABILITY_QOS;
     wq.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(5, 0);
-    wq.durability().kind = qos.durability == Durability::kVolatile ? dds::VOLATILE_DURABILITY_QOS
-                                                                    : dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    wq.durability().kind = qos.durability == Durability::kVolatile
+                               ? dds::VOLATILE_DURABILITY_QOS
+                               : dds::TRANSIENT_LOCAL_DURABILITY_QOS;
     if (qos.history == History::kKeepAll) {
       wq.history().kind = dds::KEEP_ALL_HISTORY_QOS;
       wq.resource_limits().max_samples = 10000;
@@ -107,7 +108,8 @@ struct Player::Impl {
       wq.history().depth = static_cast<std::int32_t>(qos.depth);
     }
     wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
-    wq.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    wq.endpoint().history_memory_policy =
+        eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
     dds::DataWriter* w = publisher->create_datawriter(t, wq);
     if (!w) throw std::runtime_error("cannot create a writer on " + topic);
     return w;
@@ -136,8 +138,9 @@ struct Player::Impl {
     std::optional<Timestamp> first;
     for (auto& r : readers) {
       try {
-        r->for_each_message({}, ReadOrder::kLogTime,
-                            [](const Channel&, const Message& m) { throw FirstMessage{m.log_time}; });
+        r->for_each_message({}, ReadOrder::kLogTime, [](const Channel&, const Message& m) {
+          throw FirstMessage{m.log_time};
+        });
       } catch (const FirstMessage& f) {
         if (!first || f.log_time < *first) first = f.log_time;
       }
@@ -157,7 +160,8 @@ struct Player::Impl {
       }
       if (origin) {
         const double elapsed = std::chrono::duration<double>(Clock::now() - origin->first).count();
-        const auto t = static_cast<Timestamp>(static_cast<double>(origin->second) + elapsed * options.rate * 1e9);
+        const auto t = static_cast<Timestamp>(static_cast<double>(origin->second) +
+                                              elapsed * options.rate * 1e9);
         SerializedSample s;
         s.bytes = {0x00, 0x01, 0x00, 0x00};
         const std::int32_t sec = static_cast<std::int32_t>(t / 1000000000ull);
@@ -207,20 +211,23 @@ struct Player::Impl {
       filter.start_time = std::max(offset_time, i > 0 ? previous_end + 1 : offset_time);
       Timestamp file_end = previous_end;
       try {
-        readers[i]->for_each_message(filter, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
-          file_end = std::max(file_end, m.log_time);
-          if (outs.find(c.topic) == outs.end()) return;
-          const auto target = wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                                          static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
-          if (!wait_until(target)) throw Stop{};
-          publish(c.topic, m.data);
-          const double error = std::abs(std::chrono::duration<double>(Clock::now() - target).count());
-          std::lock_guard<std::mutex> lock(mutex);
-          error_sum += error;
-          ++timed;
-          stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
-          stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
-        });
+        readers[i]->for_each_message(
+            filter, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
+              file_end = std::max(file_end, m.log_time);
+              if (outs.find(c.topic) == outs.end()) return;
+              const auto target =
+                  wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                              static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
+              if (!wait_until(target)) throw Stop{};
+              publish(c.topic, m.data);
+              const double error =
+                  std::abs(std::chrono::duration<double>(Clock::now() - target).count());
+              std::lock_guard<std::mutex> lock(mutex);
+              error_sum += error;
+              ++timed;
+              stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
+              stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
+            });
       } catch (const Stop&) {
         stopped = true;
       }
@@ -243,7 +250,8 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(
       m.options.domain_id, dds::PARTICIPANT_QOS_DEFAULT);
   if (!m.participant) {
-    throw std::runtime_error("cannot create a participant on domain " + std::to_string(m.options.domain_id));
+    throw std::runtime_error("cannot create a participant on domain " +
+                             std::to_string(m.options.domain_id));
   }
   m.publisher = m.participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   if (!m.publisher) throw std::runtime_error("cannot create a publisher");
@@ -253,7 +261,8 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
       if (m.outs.count(c.topic) || !m.selected(c.topic)) continue;
       if (m.options.clock && c.topic == kClockTopic) continue;
       std::string type_name;
-      if (auto it = c.metadata.find(kDdsTypeNameKey); it != c.metadata.end()) type_name = it->second;
+      if (auto it = c.metadata.find(kDdsTypeNameKey); it != c.metadata.end())
+        type_name = it->second;
       if (type_name.empty() && c.schema_id != 0) {
         auto s = r->schemas().find(c.schema_id);
         if (s != r->schemas().end()) type_name = dds_type_from_schema_name(s->second.name);
@@ -312,7 +321,8 @@ bool Player::run() {
   while (!m.stopping) {
     if (!m.play_once() || !m.options.loop) break;
   }
-  for (auto& [topic, out] : m.outs) out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  for (auto& [topic, out] : m.outs)
+    out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
   stop();
   if (clock_thread.joinable()) clock_thread.join();
   return true;

@@ -1,29 +1,29 @@
 #include "usv/bag/recorder.hpp"
 
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/builtin/data/WriterProxyData.h>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
-#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
-#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
-
-#include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <chrono>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -113,13 +113,22 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
   static ChannelQos channel_qos(const Qos& q) {
     ChannelQos c;
     switch (q.m_durability.kind) {
-      case dds::VOLATILE_DURABILITY_QOS: c.durability = Durability::kVolatile; break;
-      case dds::TRANSIENT_LOCAL_DURABILITY_QOS: c.durability = Durability::kTransientLocal; break;
-      case dds::TRANSIENT_DURABILITY_QOS: c.durability = Durability::kTransient; break;
-      case dds::PERSISTENT_DURABILITY_QOS: c.durability = Durability::kPersistent; break;
+      case dds::VOLATILE_DURABILITY_QOS:
+        c.durability = Durability::kVolatile;
+        break;
+      case dds::TRANSIENT_LOCAL_DURABILITY_QOS:
+        c.durability = Durability::kTransientLocal;
+        break;
+      case dds::TRANSIENT_DURABILITY_QOS:
+        c.durability = Durability::kTransient;
+        break;
+      case dds::PERSISTENT_DURABILITY_QOS:
+        c.durability = Durability::kPersistent;
+        break;
     }
-    c.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::kReliable
-                                                                           : Reliability::kBestEffort;
+    c.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS
+                        ? Reliability::kReliable
+                        : Reliability::kBestEffort;
     // Discovery does not carry the writer's history: latched topics are replayed with their
     // last sample (depth 1, what a late joiner of a ROS 2 latched topic expects), others with
     // every sample kept.
@@ -179,13 +188,15 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
   }
 
   std::string file_path(std::size_t index) const {
-    return (fs::path(options.output) / (base_name + "_" + std::to_string(index) + ".mcap")).string();
+    return (fs::path(options.output) / (base_name + "_" + std::to_string(index) + ".mcap"))
+        .string();
   }
 
   void add_channel(TopicEntry& e) {
     std::uint16_t schema_id = 0;
     if (e.schema_text) {
-      schema_id = writer->add_schema(ros_name_to_idl_scoped(e.ros_type_name), "omgidl", *e.schema_text);
+      schema_id =
+          writer->add_schema(ros_name_to_idl_scoped(e.ros_type_name), "omgidl", *e.schema_text);
     }
     KeyValueMap metadata;
     write_qos(e.stats.qos, metadata);
@@ -240,8 +251,8 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     for (const auto& [name, e] : entries) {
       if (!e.reader) continue;
       out << "  - name: " << name << "\n    type: " << e.stats.dds_type_name
-          << "\n    message_count: " << e.stats.messages << "\n    lost: "
-          << e.stats.lost + e.stats.rejected + e.stats.sequence_gaps << "\n";
+          << "\n    message_count: " << e.stats.messages
+          << "\n    lost: " << e.stats.lost + e.stats.rejected + e.stats.sequence_gaps << "\n";
     }
     out.close();
     fs::rename(path.string() + ".tmp", path);
@@ -261,10 +272,15 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
         if (!d.from_reader) {
           ++it->second.stats.writers;
           const ChannelQos& have = it->second.stats.qos;
-          if ((have.reliability == Reliability::kReliable && d.qos.reliability == Reliability::kBestEffort) ||
-              (have.durability == Durability::kVolatile && d.qos.durability != Durability::kVolatile)) {
-            std::fprintf(stderr, "usv bag record: %s: a writer offers other QoS than the topic was subscribed "
-                                 "with; its samples may be missed or not latched\n", d.topic.c_str());
+          if ((have.reliability == Reliability::kReliable &&
+               d.qos.reliability == Reliability::kBestEffort) ||
+              (have.durability == Durability::kVolatile &&
+               d.qos.durability != Durability::kVolatile)) {
+            std::fprintf(
+                stderr,
+                "usv bag record: %s: a writer offers other QoS than the topic was subscribed "
+                "with; its samples may be missed or not latched\n",
+                d.topic.c_str());
           }
           // Subscribed on a reader's announcement: the first writer's QoS is what to replay with.
           if (it->second.stats.writers == 1) it->second.stats.qos = d.qos;
@@ -315,7 +331,8 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     qos.resource_limits().max_instances = 1;
     qos.resource_limits().max_samples_per_instance = 100000;
     qos.resource_limits().allocated_samples = 256;
-    qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    qos.endpoint().history_memory_policy =
+        eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
     e.reader = subscriber->create_datareader(e.topic, qos);
     if (!e.reader) throw std::runtime_error("cannot create a reader on " + d.topic);
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
@@ -337,11 +354,13 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
         if (!info.valid_data) continue;
         const SerializedSample& sample = data[i];
         const Timestamp publish_time = static_cast<Timestamp>(info.source_timestamp.to_ns());
-        writer->write(e.channel_id, log_time, publish_time, sample.bytes.data(), sample.bytes.size());
+        writer->write(e.channel_id, log_time, publish_time, sample.bytes.data(),
+                      sample.bytes.size());
         const std::int64_t seq = info.sample_identity.sequence_number().to64long();
         auto [it, first] = e.last_sequence.emplace(info.sample_identity.writer_guid(), seq);
         if (!first) {
-          if (seq > it->second + 1) e.stats.sequence_gaps += static_cast<std::uint64_t>(seq - it->second - 1);
+          if (seq > it->second + 1)
+            e.stats.sequence_gaps += static_cast<std::uint64_t>(seq - it->second - 1);
           it->second = std::max(it->second, seq);
         }
         ++e.stats.messages;
@@ -373,8 +392,8 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     bool split = false;
     if (options.max_bag_size > 0 && writer->bytes_written() >= options.max_bag_size) split = true;
     if (options.max_bag_duration_s > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - file_started_steady).count() >=
-            options.max_bag_duration_s) {
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - file_started_steady)
+                .count() >= options.max_bag_duration_s) {
       split = true;
     }
     if (!split) return;
@@ -394,8 +413,10 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
   fs::path out(m.options.output);
   while (!out.empty() && out.filename().empty()) out = out.parent_path();
   m.base_name = out.filename().string();
-  if (!m.options.include_regex.empty()) m.include.emplace(m.options.include_regex, std::regex::ECMAScript);
-  if (!m.options.exclude_regex.empty()) m.exclude.emplace(m.options.exclude_regex, std::regex::ECMAScript);
+  if (!m.options.include_regex.empty())
+    m.include.emplace(m.options.include_regex, std::regex::ECMAScript);
+  if (!m.options.exclude_regex.empty())
+    m.exclude.emplace(m.options.exclude_regex, std::regex::ECMAScript);
   for (const auto& t : m.options.topics) m.explicit_topics.insert(dds_topic_name(t));
   if (!m.options.all_topics && m.explicit_topics.empty() && !m.include) {
     throw std::runtime_error("nothing to record: give -a, topics or -e REGEX");
@@ -437,10 +458,12 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
   fqos.entity_factory().autoenable_created_entities = autoenable;
   dds::DomainParticipantFactory::get_instance()->set_qos(fqos);
   if (!m.participant) {
-    throw std::runtime_error("cannot create a participant on domain " + std::to_string(m.options.domain_id));
+    throw std::runtime_error("cannot create a participant on domain " +
+                             std::to_string(m.options.domain_id));
   }
   m.participant_prefix = m.participant->guid().guidPrefix;
-  if (m.participant->enable() != ReturnCode_t::RETCODE_OK) throw std::runtime_error("cannot enable the participant");
+  if (m.participant->enable() != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("cannot enable the participant");
   m.subscriber = m.participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!m.subscriber) throw std::runtime_error("cannot create a subscriber");
   m.waitset.attach_condition(m.wake);

@@ -13,11 +13,11 @@ struct PlayerOptions {
   std::vector<std::string> files;  // played in order (a split recording's files)
   double rate = 1.0;               // > 0
   bool loop = false;
-  std::set<std::string> topics;    // DDS or ROS names; empty: every topic
-  double start_offset_s = 0;       // skip this much of the recording
-  bool clock = false;              // publish rosgraph_msgs/Clock on rt/clock
+  std::set<std::string> topics;  // DDS or ROS names; empty: every topic
+  double start_offset_s = 0;     // skip this much of the recording
+  bool clock = false;            // publish rosgraph_msgs/Clock on rt/clock
   double clock_hz = 40;
-  double delay_s = 0;              // wait this long after creating the writers
+  double delay_s = 0;  // wait this long after creating the writers
   // Before playing, wait until each of these topics' writer has a matched reader.
   std::vector<std::string> wait_for_match;
   double wait_timeout_s = 10;
@@ -26,8 +26,8 @@ struct PlayerOptions {
 
 struct PlayStats {
   std::uint64_t published = 0;
-  std::uint64_t failed = 0;          // DataWriter::write() refused the sample
-  std::uint64_t latched_primed = 0;  // latched samples from before the start offset
+  std::uint64_t failed = 0;            // DataWriter::write() refused the sample
+  std::uint64_t latched_primed = 0;    // latched samples from before the start offset
   double mean_abs_timing_error_s = 0;  // |actual - scheduled| publish time, over timed messages
   double max_abs_timing_error_s = 0;
 };

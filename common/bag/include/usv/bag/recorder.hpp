@@ -16,12 +16,12 @@ struct RecorderOptions {
   // A folder, created by the recorder (it must not exist): OUT/<name>_0.mcap, <name>_1.mcap, ...
   // and OUT/metadata.yaml, where <name> is the folder's last path component.
   std::string output;
-  bool all_topics = false;           // -a
-  std::vector<std::string> topics;   // DDS ("rt/usv/chart") or ROS ("/usv/chart") names
-  std::string include_regex;         // -e, matched against both names; "" = none
-  std::string exclude_regex;         // -x, applied after the others; "" = none
-  std::uint64_t max_bag_size = 0;    // bytes per file; 0 = no split by size
-  double max_bag_duration_s = 0;     // seconds per file; 0 = no split by time
+  bool all_topics = false;          // -a
+  std::vector<std::string> topics;  // DDS ("rt/usv/chart") or ROS ("/usv/chart") names
+  std::string include_regex;        // -e, matched against both names; "" = none
+  std::string exclude_regex;        // -x, applied after the others; "" = none
+  std::uint64_t max_bag_size = 0;   // bytes per file; 0 = no split by size
+  double max_bag_duration_s = 0;    // seconds per file; 0 = no split by time
   Compression compression = Compression::kZstd;
   std::uint64_t chunk_size = 1024 * 1024;
   int domain_id = 0;
@@ -31,13 +31,13 @@ struct RecorderOptions {
 struct TopicRecordStats {
   std::string topic;
   std::string dds_type_name;
-  bool has_schema = false;       // an omgidl schema from idl/ was written
+  bool has_schema = false;  // an omgidl schema from idl/ was written
   ChannelQos qos;
-  std::uint64_t writers = 0;     // writers discovered
+  std::uint64_t writers = 0;  // writers discovered
   std::uint64_t messages = 0;
   std::uint64_t bytes = 0;
-  std::uint64_t lost = 0;        // SAMPLE_LOST status of the reader
-  std::uint64_t rejected = 0;    // SAMPLE_REJECTED status of the reader
+  std::uint64_t lost = 0;           // SAMPLE_LOST status of the reader
+  std::uint64_t rejected = 0;       // SAMPLE_REJECTED status of the reader
   std::uint64_t sequence_gaps = 0;  // samples missing between two received from one writer
 };
 
