@@ -74,6 +74,40 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
   }
 }
 
+// A trained policy is a planner like any other: deterministic, it gives the same
+// episodes over DDS as in process, cell for cell.
+TEST(Graph, RunsTheShippedPolicyAsInProcessEvaluationDoes) {
+  usv::testing::TempDir dir;
+  const int episodes = 8;
+  const int seed = 4;
+  const std::string planner = kShare + "/config/planners/cnn_ppo.yaml";
+  std::string out;
+  const int rc = run("timeout 120 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --domain " +
+                         std::to_string(test_domain(3)) + " --out " + (dir.path() / "live").string() +
+                         " episodes:=" + std::to_string(episodes) + " seed:=" + std::to_string(seed) +
+                         " planner:=" + planner,
+                     &out);
+  ASSERT_EQ(rc, 0) << out;
+  ASSERT_EQ(run(kBin + "/usv eval --planner-config " + planner + " --quiet --episodes " + std::to_string(episodes) +
+                " --seed " + std::to_string(seed) + " --json " + (dir.path() / "eval.json").string()),
+            0);
+  const auto live = read_json(dir.path() / "live" / "episodes.json");
+  const auto eval = read_json(dir.path() / "eval.json");
+  ASSERT_EQ(live["episodes"].size(), static_cast<std::size_t>(episodes)) << out;
+  int goals = 0;
+  for (int i = 0; i < episodes; ++i) {
+    const auto a = usv::eval::episode_from_json(live["episodes"][i]);
+    const auto b = usv::eval::episode_from_json(eval["episodes"][i]);
+    EXPECT_EQ(a.outcome, b.outcome) << "episode " << i;
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.path, b.path) << "episode " << i;
+    EXPECT_DOUBLE_EQ(a.episode_return, b.episode_return);
+    goals += a.outcome == usv::core::Outcome::kGoal;
+  }
+  // Trained on one start/goal, the egocentric policy still finds most random goals.
+  EXPECT_GE(goals, episodes / 2);
+}
+
 TEST(Graph, StopsWithAnErrorWhenThePlannerCannotStart) {
   usv::testing::TempDir dir;
   const auto bad = dir.write("p.yaml", "plugin: teleport\n");
