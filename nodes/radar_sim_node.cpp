@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
     args.option("--seed", "S", "seed (default: the scenario's)");
     args.flag("--wait-for-logger", "hold the first step until /usv/episode has a reader");
     args.option("--step-timeout-ms", "MS", "fail if no command answers a step within this", "10000");
+    args.option("--wait-for-readers", "N",
+                "readers each lockstep topic (and /usv/episode with --wait-for-logger) needs before the first step", "1");
     args.flag("--stats", "print the loop rate and per-step latency at the end");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);
@@ -23,6 +25,7 @@ int main(int argc, char** argv) {
     if (args.has("--seed")) config.seed = args.get_int("--seed", 0);
     config.wait_for_logger = args.flag_set("--wait-for-logger");
     config.print_stats = args.flag_set("--stats");
+    config.wait_for_readers = static_cast<int>(args.get_int("--wait-for-readers", 1));
     config.step_timeout = std::chrono::milliseconds(args.get_int("--step-timeout-ms", 1));
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     usv::graph::SimulatorApp app(config);

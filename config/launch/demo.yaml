@@ -18,6 +18,9 @@ arguments:
   seed:
     default: "1"
     description: seed of the start/goal sampling
+  readers:
+    default: "1"
+    description: "readers each simulator topic needs before the first step (2 with usv bag record running)"
 nodes:
   - name: chart
     executable: usv_chart_node
@@ -30,4 +33,4 @@ nodes:
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)"]
   - name: simulator
     executable: usv_radar_sim_node
-    args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger]
+    args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger, --wait-for-readers, "$(arg readers)"]

@@ -60,8 +60,9 @@ int SimulatorApp::run() {
 
   // Lockstep needs a planner on both sides of the loop before the first step.
   bool announced = false;
-  while (cmd_reader.matched() == 0 || state_writer.matched() == 0 || radar_writer.matched() == 0 ||
-         (config_.wait_for_logger && event_writer.matched() == 0)) {
+  const int readers = std::max(1, config_.wait_for_readers);
+  while (cmd_reader.matched() == 0 || state_writer.matched() < readers || radar_writer.matched() < readers ||
+         (config_.wait_for_logger && event_writer.matched() < readers)) {
     if (node_.stopping()) return 0;
     if (!announced) {
       log.info(config_.wait_for_logger ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"

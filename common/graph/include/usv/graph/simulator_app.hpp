@@ -16,6 +16,10 @@ struct SimulatorAppConfig {
   long long seed = -1;  // -1: the scenario's
   int domain_id = 0;
   bool wait_for_logger = false;  // hold the first step until /usv/episode has a reader
+  // Readers each of /usv/state, /usv/radar (and, waiting for a logger, /usv/episode)
+  // must have before the first step: 2 when a recorder listens beside the planner
+  // and logger, so it misses nothing of a volatile topic.
+  int wait_for_readers = 1;
   std::chrono::milliseconds step_timeout{10000};  // a planner silent this long is an error
   bool print_stats = false;  // loop rate and per-step latency (state out -> command in)
 };
