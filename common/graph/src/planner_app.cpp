@@ -1,5 +1,8 @@
 #include "usv/graph/planner_app.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "nav_msgs/msg/PathPubSubTypes.h"
 #include "usv/dds/conversions.hpp"
@@ -39,6 +42,7 @@ int PlannerApp::run() {
   long long current_episode = -1;
   core::Observation obs;
   usv_msgs::msg::MoveCommand cmd;
+  std::vector<double> decision_us;
 
   while (!node_.stopping()) {
     node_.wait({&chart_reader.data_condition(), &state_reader.data_condition(),
@@ -73,7 +77,11 @@ int PlannerApp::run() {
       if (!planner_->global_plan().empty()) plan_writer.write(dds::to_path(*grid, planner_->global_plan()));
     }
     dds::to_observation(state, radar, grid->resolution(), obs);
+    const auto t0 = std::chrono::steady_clock::now();
     const core::Action action = planner_->next_action(obs);
+    if (config_.print_stats) {
+      decision_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    }
     cmd.header().stamp(dds::now_msg());
     cmd.header().frame_id("map");
     cmd.episode(state.episode());
@@ -81,6 +89,13 @@ int PlannerApp::run() {
     cmd.action(static_cast<std::uint8_t>(action));
     cmd_writer.write(cmd);
     have_state = have_radar = false;
+  }
+  if (config_.print_stats && !decision_us.empty()) {
+    std::sort(decision_us.begin(), decision_us.end());
+    const std::size_t n = decision_us.size();
+    std::printf("decision_stats planner=%s decisions=%zu p50_us=%.2f p99_us=%.2f\n", planner_->type().c_str(), n,
+                decision_us[n / 2], decision_us[std::min(n - 1, n * 99 / 100)]);
+    std::fflush(stdout);
   }
   return 0;
 }

@@ -14,6 +14,7 @@ namespace usv::graph {
 struct PlannerAppConfig {
   core::EpisodeConfig episode;  // the rules the simulator plays by (corner cutting, radar)
   int domain_id = 0;
+  bool print_stats = false;  // decision latency (p50, p99) of next_action at exit
 };
 
 class PlannerApp {
