@@ -6,7 +6,8 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-domain=$(( 20 + $$ % 60 ))
+# Domains 220..231: the graph tests use 100..219 and the recording tests 1..98.
+domain=$(( 220 + $$ % 12 ))
 "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
   planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
 launcher=$!
