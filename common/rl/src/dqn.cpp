@@ -9,6 +9,7 @@
 #include "nn/network.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo.hpp"
+#include "usv/rl/replay.hpp"
 
 namespace usv::rl {
 
@@ -54,12 +55,7 @@ class DqnLearner : public Learner {
     target_->copy_from(*q_);
     opt_ = std::make_unique<nn::Adam>(q_->parameters(),
                                       nn::AdamOptions{c_.learning_rate, 0.9, 0.999, 1e-8});
-    const int dim = spec_.input_dim();
-    obs_.resize(dim, c_.buffer_size);
-    next_obs_.resize(dim, c_.buffer_size);
-    actions_.assign(static_cast<std::size_t>(c_.buffer_size), 0);
-    rewards_.assign(static_cast<std::size_t>(c_.buffer_size), 0.0f);
-    dones_.assign(static_cast<std::size_t>(c_.buffer_size), 0.0f);
+    replay_ = std::make_unique<ReplayBuffer>(spec_.input_dim(), c_.buffer_size);
     steps_ = (config_.total_steps + c_.n_envs - 1) / c_.n_envs * c_.n_envs;
   }
 
@@ -91,15 +87,9 @@ class DqnLearner : public Learner {
       }
       envs_->step(actions);
       for (int e = 0; e < n; ++e) {
-        const auto slot = static_cast<Eigen::Index>(cursor_);
-        obs_.col(slot) = before.col(e);
-        next_obs_.col(slot) = envs_->observations().col(e);
-        actions_[cursor_] = actions[static_cast<std::size_t>(e)];
-        rewards_[cursor_] =
-            static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale);
-        dones_[cursor_] = envs_->dones()[static_cast<std::size_t>(e)];
-        cursor_ = (cursor_ + 1) % static_cast<std::size_t>(c_.buffer_size);
-        size_ = std::min(size_ + 1, static_cast<std::size_t>(c_.buffer_size));
+        replay_->add(before.col(e), envs_->observations().col(e), actions[static_cast<std::size_t>(e)],
+                     static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale),
+                     envs_->dones()[static_cast<std::size_t>(e)]);
       }
       if (on_episode) {
         for (const auto& s : envs_->finished()) on_episode(s);
@@ -134,7 +124,7 @@ class DqnLearner : public Learner {
                         {"td_loss", grad_steps ? loss_sum / grad_steps : 0.0},
                         {"q_mean", grad_steps ? q_sum / grad_steps : 0.0},
                         {"gradient_steps", static_cast<double>(grad_steps)},
-                        {"buffer_size", static_cast<double>(size_)}};
+                        {"buffer_size", static_cast<double>(replay_->size())}};
           row.rollout_seconds = act_seconds;
           row.update_seconds = learn_seconds;
           row.steps_per_second = (now - last_log) / std::max(1e-9, seconds_since(row_start));
@@ -160,19 +150,12 @@ class DqnLearner : public Learner {
   // One Huber TD step on a uniform minibatch; returns (loss, mean Q of the taken actions).
   std::pair<double, double> gradient_step() {
     const int b = c_.batch_size;
-    batch_obs_.resize(obs_.rows(), b);
-    batch_next_.resize(obs_.rows(), b);
-    batch_index_.resize(static_cast<std::size_t>(b));
-    for (int j = 0; j < b; ++j) {
-      const auto i = static_cast<std::size_t>(replay_rng_.uniform_int(size_));
-      batch_index_[static_cast<std::size_t>(j)] = i;
-      batch_obs_.col(j) = obs_.col(static_cast<Eigen::Index>(i));
-      batch_next_.col(j) = next_obs_.col(static_cast<Eigen::Index>(i));
-    }
-    const nn::Matrix q_next_target = target_->forward(batch_next_);
+    replay_->sample(b, replay_rng_);
+    const auto& r = *replay_;
+    const nn::Matrix q_next_target = target_->forward(r.batch_next);
     std::vector<int> next_action(static_cast<std::size_t>(b));
     if (c_.double_dqn) {
-      const nn::Matrix& q_next_online = q_->forward(batch_next_);
+      const nn::Matrix& q_next_online = q_->forward(r.batch_next);
       for (int j = 0; j < b; ++j)
         next_action[static_cast<std::size_t>(j)] = argmax_column(q_next_online, j);
     } else {
@@ -181,22 +164,21 @@ class DqnLearner : public Learner {
     }
     target_y_.resize(1, b);
     for (int j = 0; j < b; ++j) {
-      const std::size_t i = batch_index_[static_cast<std::size_t>(j)];
-      target_y_(0, j) = static_cast<float>(
-          rewards_[i] + c_.gamma * (1.0 - dones_[i]) *
-                            q_next_target(next_action[static_cast<std::size_t>(j)], j));
+      const auto k = static_cast<std::size_t>(j);
+      target_y_(0, j) = static_cast<float>(r.batch_rewards[k] + c_.gamma * (1.0 - r.batch_dones[k]) *
+                                                                     q_next_target(next_action[k], j));
     }
     // The online forward for the loss comes last: backward uses its cached activations.
-    const nn::Matrix& q_all = q_->forward(batch_obs_);
+    const nn::Matrix& q_all = q_->forward(r.batch_obs);
     taken_.resize(1, b);
     for (int j = 0; j < b; ++j)
-      taken_(0, j) = q_all(actions_[batch_index_[static_cast<std::size_t>(j)]], j);
+      taken_(0, j) = q_all(r.batch_actions[static_cast<std::size_t>(j)], j);
     nn::Matrix grad_taken;
     const double loss =
         nn::huber_loss<float>(taken_, target_y_, static_cast<float>(c_.huber_delta), &grad_taken);
     grad_q_ = nn::Matrix::Zero(core::kActionCount, b);
     for (int j = 0; j < b; ++j)
-      grad_q_(actions_[batch_index_[static_cast<std::size_t>(j)]], j) = grad_taken(0, j);
+      grad_q_(r.batch_actions[static_cast<std::size_t>(j)], j) = grad_taken(0, j);
     q_->zero_grad();
     q_->backward(grad_q_);
     nn::clip_grad_norm(q_->parameters(), c_.max_grad_norm);
@@ -213,14 +195,9 @@ class DqnLearner : public Learner {
   core::Rng explore_;
   core::Rng replay_rng_;
   long long steps_ = 0;
-  // Replay ring buffer, one column / entry per transition.
-  nn::Matrix obs_, next_obs_;
-  std::vector<int> actions_;
-  std::vector<float> rewards_, dones_;
-  std::size_t cursor_ = 0, size_ = 0;
+  std::unique_ptr<ReplayBuffer> replay_;
   // Minibatch scratch.
-  nn::Matrix batch_obs_, batch_next_, target_y_, taken_, grad_q_;
-  std::vector<std::size_t> batch_index_;
+  nn::Matrix target_y_, taken_, grad_q_;
 };
 
 }  // namespace
