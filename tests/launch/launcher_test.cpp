@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "../support/temp_dir.hpp"
 #include "usv/launch/launcher.hpp"
 
 using namespace usv;
@@ -62,10 +63,24 @@ TEST(Launcher, FailsWhenANodeDiesEvenIfNotRequired) {
 }
 
 TEST(Launcher, EscalatesToSigkillForANodeThatIgnoresInterrupts) {
+  // The simulator ends only once the stubborn node has set its traps, so the stop
+  // request cannot arrive before them.
+  const usv::testing::TempDir dir;
+  const std::string ready = (dir.path() / "traps_set").string();
   const auto start = std::chrono::steady_clock::now();
-  const auto r = run({shell("stubborn", "trap '' INT TERM; while true; do sleep 0.05; done", false),
-                      shell("sim", "true", true)});
+  const auto r = run({shell("stubborn", "trap '' INT TERM; touch " + ready + "; while true; do sleep 0.05; done", false),
+                      shell("sim", "while [ ! -e " + ready + " ]; do sleep 0.01; done", true)});
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.output.find("sending Killed"), std::string::npos) << r.output;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
+TEST(Launcher, StopsPromptlyWhenANodesChildHoldsItsOutputOpen) {
+  // `sleep 30` inherits the node's output pipe; the launcher must neither wait for it
+  // to close nor leave it running.
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run({shell("server", "sleep 30 & wait", false), shell("sim", "exit 3", true)});
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.output.find("sim exited with status 3"), std::string::npos) << r.output;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << r.output;
 }

@@ -26,8 +26,19 @@ struct Child {
   int out_fd = -1;
   std::string pending;  // output after the last newline
   bool running = false;
+  std::chrono::steady_clock::time_point ended;  // when it was reaped
   NodeExit exit;
 };
+
+// Each node leads its own process group; signalling the group reaches the helpers
+// a node started too (a shell's `sleep`, say), which would otherwise outlive it.
+void signal_node(const Child& c, int sig) {
+  if (kill(-c.pid, sig) != 0) kill(c.pid, sig);
+}
+
+// After a node ends, its output pipe may still be held open by an orphaned
+// grandchild; read what it wrote for this long, then stop waiting on it.
+constexpr std::chrono::milliseconds kDrainAfterExit{1000};
 
 void emit_lines(Child& c, std::FILE* out, bool flush_partial) {
   std::size_t start = 0;
@@ -118,7 +129,7 @@ int Launcher::run() {
     for (auto& c : children) {
       if (c.running) {
         c.exit.stopped_by_us = true;
-        kill(c.pid, SIGINT);
+        signal_node(c, SIGINT);
       }
     }
   };
@@ -163,6 +174,7 @@ int Launcher::run() {
       int status = 0;
       if (waitpid(c.pid, &status, WNOHANG) != c.pid) continue;
       c.running = false;
+      c.ended = clock::now();
       if (WIFEXITED(status)) c.exit.exit_code = WEXITSTATUS(status);
       if (WIFSIGNALED(status)) c.exit.signal = WTERMSIG(status);
       const std::string how = c.exit.signal ? std::string("killed by ") + strsignal(c.exit.signal)
@@ -174,6 +186,14 @@ int Launcher::run() {
         std::fprintf(options_.out, "[launch] warning: node %s failed; the graph goes on\n", c.spec.name.c_str());
       }
     }
+    for (auto& c : children) {
+      if (!c.running && c.out_fd >= 0 && clock::now() - c.ended > kDrainAfterExit) {
+        emit_lines(c, options_.out, true);
+        close(c.out_fd);
+        c.out_fd = -1;
+        signal_node(c, SIGKILL);  // the leftovers of a node that has ended
+      }
+    }
     if (stopping && clock::now() - stage_time > options_.grace && stop_stage < 3) {
       ++stop_stage;
       stage_time = clock::now();
@@ -181,7 +201,7 @@ int Launcher::run() {
       for (auto& c : children) {
         if (!c.running) continue;
         std::fprintf(options_.out, "[launch] %s did not stop, sending %s\n", c.spec.name.c_str(), strsignal(sig));
-        kill(c.pid, sig);
+        signal_node(c, sig);
       }
       std::fflush(options_.out);
     }
