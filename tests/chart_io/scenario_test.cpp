@@ -62,6 +62,31 @@ TEST(Scenario, RejectsNonPositiveStepLimitsAndEpisodes) {
   EXPECT_NE(error_of([&] { load(dir, "episodes: -1\n"); }).find("episodes"), std::string::npos);
 }
 
+TEST(Scenario, ReadsAListOfChartsRelativeToTheFile) {
+  usv::testing::TempDir dir;
+  const auto s = scenario::load_scenario(
+      dir.write("s.yaml", "charts: [a.yaml, " + kChart + "]\n"));
+  ASSERT_EQ(s.chart_paths.size(), 2u);
+  EXPECT_EQ(s.chart_paths[0], dir.path() / "a.yaml");
+  EXPECT_EQ(s.chart_paths[1], std::filesystem::path(kChart));
+  EXPECT_EQ(s.chart_path, s.chart_paths[0]);
+  const auto one = load(dir, "");
+  ASSERT_EQ(one.chart_paths.size(), 1u);
+  EXPECT_EQ(one.chart_paths[0], std::filesystem::path(kChart));
+}
+
+TEST(Scenario, WantsExactlyOneOfChartAndCharts) {
+  usv::testing::TempDir dir;
+  const auto both = error_of([&] { load(dir, "charts: [" + kChart + "]\n"); });
+  EXPECT_NE(both.find("s.yaml: charts: give exactly one of chart"), std::string::npos) << both;
+  const auto neither = error_of([&] { scenario::load_scenario(dir.write("n.yaml", "episodes: 2\n")); });
+  EXPECT_NE(neither.find("n.yaml: chart: give exactly one of chart"), std::string::npos) << neither;
+  const auto empty = error_of([&] { scenario::load_scenario(dir.write("e.yaml", "charts: []\n")); });
+  EXPECT_NE(empty.find("e.yaml: charts: expected a non-empty list"), std::string::npos) << empty;
+  const auto scalar = error_of([&] { scenario::load_scenario(dir.write("t.yaml", "charts: a.yaml\n")); });
+  EXPECT_NE(scalar.find("t.yaml: charts: expected"), std::string::npos) << scalar;
+}
+
 TEST(EpisodeSource, RejectsAFixedStartOnLand) {
   usv::testing::TempDir dir;
   const auto chart = chart_io::load_chart(kChart);

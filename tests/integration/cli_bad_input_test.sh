@@ -37,6 +37,7 @@ expect_error "start on land" 'start (0, 81) is on land' "$bin/usv" eval --planne
 expect_error "goal off the chart" 'goal (999, 5) is off the chart' "$bin/usv" eval --planner astar --scenario "$tmp/off.yaml"
 expect_error "missing chart image" 'does not exist' "$bin/usv" eval --planner astar --chart "$tmp/chart.yaml"
 expect_error "missing scenario file" 'nothere.yaml: cannot open' "$bin/usv" eval --planner astar --scenario "$tmp/nothere.yaml"
+expect_error "several charts for one eval" 'lists 3 charts (for training); usv eval runs one: choose it with --chart' "$bin/usv" eval --planner astar --scenario "$share/config/scenarios/three_charts_random.yaml"
 expect_error "bad episode count" '--episodes: must be at least 1' "$bin/usv" eval --planner astar --episodes 0
 expect_error "missing node binary" 'node sim: executable "usv_no_such_node" not found' "$bin/usv" launch "$tmp/launch.yaml"
 expect_error "malformed launch file" 'broken.yaml: not valid YAML' "$bin/usv" launch "$tmp/broken.yaml"

@@ -2,6 +2,8 @@
 // and the same seed and thread count must give the same bytes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
@@ -41,6 +43,39 @@ TEST_F(SmallRun, PpoLearnsToReachTheGoalRoundAWall) {
   const auto report = eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid),
                                            chart.name, scenario, planner, options);
   EXPECT_EQ(report.episodes[0].outcome, core::Outcome::kGoal);
+}
+
+TEST_F(SmallRun, TrainsOnSeveralChartsAndReportsEachOne) {
+  // A second chart with the wall elsewhere; the scenario lists both.
+  test::write_chart(dir_, "mirrored",
+                    {"........", "........", "......#.", "......#.", "......#.", "........",
+                     "........", "........"});
+  dir_.write("scenario.yaml",
+             "charts: [small.yaml, mirrored.yaml]\nstep_limit: 40\nradar: {range_m: 150}\n"
+             "start_goal: {mode: random, min_separation_m: 300}\n");
+  const auto result = run_training(config(2048), {dir_.path() / "out", nullptr});
+  const auto& charts = result.summary["charts"];
+  ASSERT_EQ(charts.size(), 2u) << result.summary.dump(2);
+  EXPECT_NE(charts[0]["chart"].get<std::string>().find("small.yaml"), std::string::npos);
+  EXPECT_NE(charts[1]["chart"].get<std::string>().find("mirrored.yaml"), std::string::npos);
+  const long long a = charts[0]["episodes"], b = charts[1]["episodes"];
+  EXPECT_GT(a, 10);
+  EXPECT_LE(std::llabs(a - b), 4) << "episodes are dealt to the charts in turn";
+  const auto csv = test::read_bytes(dir_.path() / "out" / "episodes.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "end_step,env,return,length,outcome,chart");
+  EXPECT_NE(csv.find(",1\n"), std::string::npos);
+}
+
+TEST_F(SmallRun, RefusesChartsOfAnotherSizeForThePaperObservation) {
+  test::write_chart(dir_, "wide", {"..........", "..........", "..........", ".........."});
+  dir_.write("scenario.yaml", "charts: [small.yaml, wide.yaml]\nstep_limit: 40\nradar: {range_m: 150}\n");
+  try {
+    run_training(config(600, 2, "paper"), {dir_.path() / "out", nullptr});
+    FAIL() << "no error";
+  } catch (const ObservationSpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("wide.yaml: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("egocentric"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(SmallRun, WritesEveryOutputFile) {

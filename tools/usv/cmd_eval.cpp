@@ -29,7 +29,12 @@ int run_eval(const Args& argv) {
   if (!args.has("--planner") && !args.has("--planner-config")) args.fail("give --planner TYPE or --planner-config FILE");
 
   auto scenario = scenario::load_scenario(args.get("--scenario"));
-  if (auto chart = args.get_optional("--chart")) scenario.chart_path = *chart;
+  if (auto chart = args.get_optional("--chart")) {
+    scenario.chart_path = *chart;
+  } else if (scenario.chart_paths.size() > 1) {
+    args.fail("scenario " + scenario.file + " lists " + std::to_string(scenario.chart_paths.size()) +
+              " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
+  }
   const auto chart = chart_io::load_chart(scenario.chart_path);
   auto planner = planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
 

@@ -37,14 +37,14 @@ int argmax_column(const nn::Matrix& m, Eigen::Index col) {
 
 class DqnLearner : public Learner {
  public:
-  DqnLearner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
+  DqnLearner(const TrainConfig& config, const TrainingCharts& charts)
       : config_(config),
         c_(config.dqn),
-        spec_(make_observation_spec(config.observation_mode, config.sensing, *grid,
+        spec_(make_observation_spec(config.observation_mode, config.sensing, *charts.front().grid,
                                     config.scenario.episode)),
         explore_(core::mix_seed(config.seed, kExploreStream)),
         replay_rng_(core::mix_seed(config.seed, kReplayStream)) {
-    envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal,
+    envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                      spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto arch = critic_architecture(config_.network, spec_);
@@ -203,8 +203,8 @@ class DqnLearner : public Learner {
 }  // namespace
 
 std::unique_ptr<Learner> make_dqn_learner(const TrainConfig& config,
-                                          std::shared_ptr<const core::Grid> grid) {
-  return std::make_unique<DqnLearner>(config, std::move(grid));
+                                          const TrainingCharts& charts) {
+  return std::make_unique<DqnLearner>(config, charts);
 }
 
 }  // namespace usv::rl

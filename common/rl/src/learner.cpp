@@ -12,8 +12,8 @@ namespace {
 
 class PpoLearner : public Learner {
  public:
-  PpoLearner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
-      : trainer_(config, std::move(grid)),
+  PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
+      : trainer_(config, charts),
         steps_((config.total_steps + config.ppo.batch() - 1) / config.ppo.batch() *
                config.ppo.batch()) {}
 
@@ -57,10 +57,10 @@ class PpoLearner : public Learner {
 }  // namespace
 
 std::unique_ptr<Learner> make_learner(const TrainConfig& config,
-                                      std::shared_ptr<const core::Grid> grid) {
-  if (config.algorithm == "ppo") return std::make_unique<PpoLearner>(config, std::move(grid));
-  if (config.algorithm == "dqn") return make_dqn_learner(config, std::move(grid));
-  if (config.algorithm == "sac") return make_sac_learner(config, std::move(grid));
+                                      const TrainingCharts& charts) {
+  if (config.algorithm == "ppo") return std::make_unique<PpoLearner>(config, charts);
+  if (config.algorithm == "dqn") return make_dqn_learner(config, charts);
+  if (config.algorithm == "sac") return make_sac_learner(config, charts);
   throw std::invalid_argument("no learner for algorithm \"" + config.algorithm + "\"");
 }
 

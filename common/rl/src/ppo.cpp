@@ -66,14 +66,14 @@ struct PpoTrainer::Half {
   int clipped = 0;
 };
 
-PpoTrainer::PpoTrainer(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
+PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
     : config_(config),
-      spec_(make_observation_spec(config.observation_mode, config.sensing, *grid,
+      spec_(make_observation_spec(config.observation_mode, config.sensing, *charts.front().grid,
                                   config.scenario.episode)),
       sample_rng_(core::mix_seed(config.seed, kSampleStream)),
       shuffle_seed_(core::mix_seed(config.seed, kShuffleStream)) {
   const auto& p = config_.ppo;
-  envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal,
+  envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                    spec_, p.n_envs, core::mix_seed(config_.seed, kEnvStream));
   nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
   const auto actor_arch = actor_architecture(config_.network, spec_);

@@ -29,16 +29,16 @@ enum Stream : std::uint64_t {
 
 class SacLearner : public Learner {
  public:
-  SacLearner(const TrainConfig& config, std::shared_ptr<const core::Grid> grid)
+  SacLearner(const TrainConfig& config, const TrainingCharts& charts)
       : config_(config),
         c_(config.sac),
-        spec_(make_observation_spec(config.observation_mode, config.sensing, *grid,
+        spec_(make_observation_spec(config.observation_mode, config.sensing, *charts.front().grid,
                                     config.scenario.episode)),
         explore_(core::mix_seed(config.seed, kExploreStream)),
         replay_rng_(core::mix_seed(config.seed, kReplayStream)),
         sample_rng_(core::mix_seed(config.seed, kExploreStream + 16)),
         replay_(spec_.input_dim(), c_.buffer_size) {
-    envs_ = std::make_unique<VecEnv>(grid, config_.scenario.episode, config_.scenario.start_goal,
+    envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                      spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto actor_arch = actor_architecture(config_.network, spec_);
@@ -244,8 +244,8 @@ class SacLearner : public Learner {
 }  // namespace
 
 std::unique_ptr<Learner> make_sac_learner(const TrainConfig& config,
-                                          std::shared_ptr<const core::Grid> grid) {
-  return std::make_unique<SacLearner>(config, std::move(grid));
+                                          const TrainingCharts& charts) {
+  return std::make_unique<SacLearner>(config, charts);
 }
 
 }  // namespace usv::rl

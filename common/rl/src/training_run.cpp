@@ -49,13 +49,16 @@ std::ofstream open_out(const std::filesystem::path& p) {
 
 RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   check_writable_dir(options.out_dir);
-  const auto chart = chart_io::load_chart(config.scenario.chart_path);
-  const auto grid = std::make_shared<const core::Grid>(chart.grid);
-  const std::unique_ptr<Learner> learner = make_learner(config, grid);
+  TrainingCharts charts;
+  for (const auto& path : config.scenario.chart_paths) {
+    charts.push_back({path.lexically_normal().string(),
+                      std::make_shared<const core::Grid>(chart_io::load_chart(path).grid)});
+  }
+  const std::unique_ptr<Learner> learner = make_learner(config, charts);
 
   auto metrics = open_out(options.out_dir / "metrics.csv");
   auto episodes_csv = open_out(options.out_dir / "episodes.csv");
-  episodes_csv << "end_step,env,return,length,outcome\n";
+  episodes_csv << "end_step,env,return,length,outcome,chart\n";
 
   std::vector<EpisodeStats> episodes;
   const auto t0 = std::chrono::steady_clock::now();
@@ -92,7 +95,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
       [&](const EpisodeStats& e) {
         episodes.push_back(e);
         episodes_csv << e.end_step << ',' << e.env << ',' << e.episode_return << ',' << e.length
-                     << ',' << core::outcome_name(e.outcome) << "\n";
+                     << ',' << core::outcome_name(e.outcome) << ',' << e.chart << "\n";
       });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   metrics.close();
@@ -137,6 +140,27 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["final_mean_return"] = n ? ret / n : 0.0;
   s["final_mean_length"] = n ? len / n : 0.0;
   s["final_success_rate"] = n ? static_cast<double>(goals) / n : 0.0;
+  // Per chart (the `chart` column of episodes.csv indexes this list): the same figures
+  // over each chart's last `window` episodes, so a multi-chart run shows which chart lags.
+  nlohmann::json per_chart = nlohmann::json::array();
+  for (std::size_t c = 0; c < charts.size(); ++c) {
+    std::vector<const EpisodeStats*> mine;
+    for (const auto& e : episodes) {
+      if (e.chart == static_cast<int>(c)) mine.push_back(&e);
+    }
+    const std::size_t m = std::min<std::size_t>(mine.size(), static_cast<std::size_t>(config.convergence.window));
+    double chart_return = 0.0;
+    int chart_goals = 0;
+    for (std::size_t i = mine.size() - m; i < mine.size(); ++i) {
+      chart_return += mine[i]->episode_return;
+      chart_goals += mine[i]->outcome == core::Outcome::kGoal;
+    }
+    per_chart.push_back({{"chart", charts[c].name},
+                         {"episodes", mine.size()},
+                         {"final_mean_return", m ? chart_return / m : 0.0},
+                         {"final_success_rate", m ? static_cast<double>(chart_goals) / m : 0.0}});
+  }
+  s["charts"] = per_chart;
   s["wall_seconds"] = wall;
   s["steps_per_second"] = steps / std::max(1e-9, wall);
   s["rollout_steps_per_second"] = steps / std::max(1e-9, rollout_seconds);

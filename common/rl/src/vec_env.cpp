@@ -9,21 +9,46 @@ namespace usv::rl {
 VecEnv::VecEnv(std::shared_ptr<const core::Grid> grid, const core::EpisodeConfig& episode,
                const scenario::StartGoalConfig& start_goal, const ObservationSpec& spec, int n_envs,
                std::uint64_t seed)
-    : spec_(spec) {
+    : VecEnv(TrainingCharts{{"chart", std::move(grid)}}, episode, start_goal, spec, n_envs, seed) {}
+
+VecEnv::VecEnv(const TrainingCharts& charts, const core::EpisodeConfig& episode,
+               const scenario::StartGoalConfig& start_goal, const ObservationSpec& spec, int n_envs,
+               std::uint64_t seed)
+    : spec_(spec), n_charts_(static_cast<int>(charts.size())) {
   if (n_envs <= 0)
     throw std::invalid_argument("n_envs must be positive, got " + std::to_string(n_envs));
+  if (charts.empty()) throw std::invalid_argument("VecEnv needs at least one chart");
   if (start_goal.mode == scenario::StartGoalMode::kFixed && start_goal.pairs.empty()) {
     throw core::EpisodeSetupError("start_goal: mode fixed needs at least one pair");
   }
-  check_compatible(spec_, *grid, episode);
-  envs_.reserve(static_cast<std::size_t>(n_envs));
-  sources_.reserve(static_cast<std::size_t>(n_envs));
-  for (int i = 0; i < n_envs; ++i) {
-    envs_.emplace_back(grid, episode);
-    sources_.emplace_back(*grid, episode, start_goal,
-                          core::mix_seed(seed, static_cast<std::uint64_t>(i)));
+  for (const auto& chart : charts) {
+    try {
+      check_compatible(spec_, *chart.grid, episode);
+    } catch (const ObservationSpecError& e) {
+      if (charts.size() == 1) throw;
+      throw ObservationSpecError("chart " + chart.name + ": " + e.what());
+    }
   }
-  episode_index_.assign(static_cast<std::size_t>(n_envs), 0);
+  const auto slots = static_cast<std::size_t>(n_envs) * charts.size();
+  envs_.reserve(slots);
+  sources_.reserve(slots);
+  for (int i = 0; i < n_envs; ++i) {
+    const std::uint64_t env_seed = core::mix_seed(seed, static_cast<std::uint64_t>(i));
+    for (std::size_t c = 0; c < charts.size(); ++c) {
+      const auto& chart = charts[c];
+      envs_.emplace_back(chart.grid, episode);
+      try {
+        sources_.emplace_back(*chart.grid, episode, start_goal,
+                              c == 0 ? env_seed : core::mix_seed(env_seed, c));
+      } catch (const core::EpisodeSetupError& e) {
+        if (charts.size() == 1) throw;
+        throw core::EpisodeSetupError("chart " + chart.name + ": " + e.what());
+      }
+    }
+  }
+  source_index_.assign(slots, 0);
+  episodes_started_.assign(static_cast<std::size_t>(n_envs), 0);
+  chart_.assign(static_cast<std::size_t>(n_envs), 0);
   obs_.resize(spec_.input_dim(), n_envs);
   rewards_.assign(static_cast<std::size_t>(n_envs), 0.0f);
   dones_.assign(static_cast<std::size_t>(n_envs), 0.0f);
@@ -32,13 +57,16 @@ VecEnv::VecEnv(std::shared_ptr<const core::Grid> grid, const core::EpisodeConfig
 
 void VecEnv::reset_env(int i) {
   const auto k = static_cast<std::size_t>(i);
-  const core::StartGoal pair = sources_[k].episode(episode_index_[k]++);
-  envs_[k].reset(pair.start, pair.goal);
+  const int chart = (i + episodes_started_[k]++) % n_charts_;
+  chart_[k] = chart;
+  const auto s = slot(i, chart);
+  const core::StartGoal pair = sources_[s].episode(source_index_[s]++);
+  envs_[s].reset(pair.start, pair.goal);
   encode(i);
 }
 
 void VecEnv::encode(int i) {
-  encode_observation(spec_, envs_[static_cast<std::size_t>(i)].observation(), obs_.col(i).data());
+  encode_observation(spec_, current(i).observation(), obs_.col(i).data());
 }
 
 void VecEnv::step(const std::vector<int>& actions) {
@@ -47,14 +75,14 @@ void VecEnv::step(const std::vector<int>& actions) {
                                 " actions for " + std::to_string(size()) + " envs");
   }
   for (int i = 0; i < size(); ++i) {
-    auto& env = envs_[static_cast<std::size_t>(i)];
+    auto& env = current(i);
     const core::StepResult r =
         env.step(core::action_from_int(actions[static_cast<std::size_t>(i)]));
     ++total_steps_;
     rewards_[static_cast<std::size_t>(i)] = static_cast<float>(r.reward);
     dones_[static_cast<std::size_t>(i)] = r.done() ? 1.0f : 0.0f;
     if (r.done()) {
-      finished_.push_back({i, total_steps_, env.episode_return(), env.steps(), r.outcome});
+      finished_.push_back({i, total_steps_, env.episode_return(), env.steps(), r.outcome, chart_of(i)});
       reset_env(i);
     } else {
       encode(i);

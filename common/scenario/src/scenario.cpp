@@ -40,7 +40,7 @@ core::RewardConfig read_reward(const config::ConfigNode& node) {
 }  // namespace
 
 std::vector<std::string> scenario_keys() {
-  return {"chart", "episodes", "seed", "step_limit", "edge_policy", "allow_corner_cutting",
+  return {"chart", "charts", "episodes", "seed", "step_limit", "edge_policy", "allow_corner_cutting",
           "radar", "reward", "start_goal"};
 }
 
@@ -89,7 +89,19 @@ StartGoalConfig read_start_goal(const config::ConfigNode& node) {
 Scenario read_scenario(const config::ConfigNode& node) {
   Scenario s;
   s.file = node.file();
-  s.chart_path = node.resolve_path(node.required<std::string>("chart"));
+  if (node.has("chart") == node.has("charts")) {
+    node.fail(node.has("chart") ? "charts" : "chart",
+              "give exactly one of chart (one map_server YAML) and charts (a list of them)");
+  }
+  if (node.has("chart")) {
+    s.chart_paths.push_back(node.resolve_path(node.required<std::string>("chart")));
+  } else {
+    for (const auto& name : node.required<std::vector<std::string>>("charts")) {
+      s.chart_paths.push_back(node.resolve_path(name));
+    }
+    if (s.chart_paths.empty()) node.fail("charts", "expected a non-empty list of chart YAML files");
+  }
+  s.chart_path = s.chart_paths.front();
   s.episodes = node.optional<int>("episodes", s.episodes);
   if (s.episodes <= 0) node.fail("episodes", "must be a positive number, got " + std::to_string(s.episodes));
   const auto seed = node.optional<long long>("seed", 1);
@@ -102,7 +114,7 @@ Scenario read_scenario(const config::ConfigNode& node) {
 
 Scenario load_scenario(const std::filesystem::path& path) {
   const auto node = config::ConfigNode::load_file(path);
-  if (!node.is_map()) node.fail("", "a scenario must be a mapping with at least a chart key");
+  if (!node.is_map()) node.fail("", "a scenario must be a mapping with at least a chart (or charts) key");
   node.allow_only(scenario_keys());
   return read_scenario(node);
 }

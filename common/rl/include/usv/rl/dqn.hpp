@@ -14,6 +14,6 @@
 namespace usv::rl {
 
 std::unique_ptr<Learner> make_dqn_learner(const TrainConfig& config,
-                                          std::shared_ptr<const core::Grid> grid);
+                                          const TrainingCharts& charts);
 
 }  // namespace usv::rl

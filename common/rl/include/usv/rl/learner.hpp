@@ -38,6 +38,6 @@ class Learner {
 
 // Throws std::invalid_argument for an algorithm without a learner.
 std::unique_ptr<Learner> make_learner(const TrainConfig& config,
-                                      std::shared_ptr<const core::Grid> grid);
+                                      const TrainingCharts& charts);
 
 }  // namespace usv::rl

@@ -44,7 +44,7 @@ nn::Architecture critic_architecture(const NetworkConfig& net, const Observation
 
 class PpoTrainer {
  public:
-  PpoTrainer(const TrainConfig& config, std::shared_ptr<const core::Grid> grid);
+  PpoTrainer(const TrainConfig& config, const TrainingCharts& charts);
   ~PpoTrainer();
 
   // Runs until total_steps env steps (rounded up to whole batches).

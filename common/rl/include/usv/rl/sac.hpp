@@ -16,6 +16,6 @@
 namespace usv::rl {
 
 std::unique_ptr<Learner> make_sac_learner(const TrainConfig& config,
-                                          std::shared_ptr<const core::Grid> grid);
+                                          const TrainingCharts& charts);
 
 }  // namespace usv::rl

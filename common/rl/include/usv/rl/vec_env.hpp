@@ -1,8 +1,13 @@
 #pragma once
-// N copies of the one core::Episode, stepped together, for on-policy training. Each
-// env has its own start/goal stream (EpisodeSource seeded with mix_seed(seed, env)),
-// and resets itself when an episode ends, so observations are always of a running
-// episode.
+// N copies of the one core::Episode, stepped together, for training. Each env has
+// its own start/goal stream per chart (EpisodeSource seeded with mix_seed(seed, env)
+// on the first chart, mix_seed(mix_seed(seed, env), chart) on the others), and resets
+// itself when an episode ends, so observations are always of a running episode.
+//
+// With several charts, episode j of env i runs on chart (i + j) mod N: every chart
+// gets the same share of episodes and every env sees every chart, with no randomness
+// to seed. All charts must give the same observation (same radar image size; the
+// paper's observation also needs the same chart size), which is checked up front.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -21,17 +26,30 @@ struct EpisodeStats {
   double episode_return = 0.0;
   int length = 0;
   core::Outcome outcome = core::Outcome::kTimeout;
+  int chart = 0;  // index into the charts the VecEnv was built with
 };
+
+// A chart to train on, with the name errors use (its file).
+struct TrainingChart {
+  std::string name;
+  std::shared_ptr<const core::Grid> grid;
+};
+using TrainingCharts = std::vector<TrainingChart>;
 
 class VecEnv {
  public:
-  // Throws core::EpisodeSetupError for fixed pairs off the chart, on land, or not
-  // connected (checked once, before any episode).
+  // Throws core::EpisodeSetupError for fixed pairs off a chart, on land, or not
+  // connected, and ObservationSpecError for a chart that does not fit `spec` (both
+  // checked once, before any episode, and naming the chart).
+  VecEnv(const TrainingCharts& charts, const core::EpisodeConfig& episode,
+         const scenario::StartGoalConfig& start_goal, const ObservationSpec& spec, int n_envs,
+         std::uint64_t seed);
+  // One chart.
   VecEnv(std::shared_ptr<const core::Grid> grid, const core::EpisodeConfig& episode,
          const scenario::StartGoalConfig& start_goal, const ObservationSpec& spec, int n_envs,
          std::uint64_t seed);
 
-  int size() const { return static_cast<int>(envs_.size()); }
+  int size() const { return static_cast<int>(chart_.size()); }
   const ObservationSpec& spec() const { return spec_; }
 
   // Observations of the running episodes: input_dim x n_envs.
@@ -46,16 +64,29 @@ class VecEnv {
   const std::vector<float>& dones() const { return dones_; }
   std::vector<EpisodeStats>& finished() { return finished_; }
   long long total_steps() const { return total_steps_; }
-  const core::Episode& env(int i) const { return envs_[static_cast<std::size_t>(i)]; }
+  const core::Episode& env(int i) const { return current(i); }
+  int chart_of(int i) const { return chart_[static_cast<std::size_t>(i)]; }
+  int charts() const { return n_charts_; }
 
  private:
   void reset_env(int i);
   void encode(int i);
+  core::Episode& current(int i) { return envs_[slot(i, chart_of(i))]; }
+  const core::Episode& current(int i) const { return envs_[slot(i, chart_of(i))]; }
+  std::size_t slot(int env, int chart) const {
+    return static_cast<std::size_t>(env) * static_cast<std::size_t>(n_charts_) +
+           static_cast<std::size_t>(chart);
+  }
 
   ObservationSpec spec_;
+  int n_charts_ = 1;
+  // Per env and chart (slot()): the episode, its start/goal stream and how many
+  // episodes that stream has given.
   std::vector<core::Episode> envs_;
   std::vector<scenario::EpisodeSource> sources_;
-  std::vector<int> episode_index_;
+  std::vector<int> source_index_;
+  std::vector<int> episodes_started_;  // per env, over all charts
+  std::vector<int> chart_;             // per env: the chart of its running episode
   nn::Matrix obs_;
   std::vector<float> rewards_;
   std::vector<float> dones_;

@@ -4,6 +4,8 @@
 // everywhere. Keys (all optional but `chart`):
 //
 //   chart: ../charts/zhoushan.yaml   # map_server YAML, relative to this file
+//   charts: [a.yaml, b.yaml]         # or several (training only): episode j of training env
+//                                    # i runs on chart (i + j) mod N; start_goal applies to each
 //   episodes: 5                      # how many episodes a run has
 //   seed: 1                          # seeds start/goal sampling (episode i: own stream)
 //   step_limit: 400                  # an episode times out after this many steps
@@ -40,7 +42,8 @@ struct StartGoalConfig {
 
 struct Scenario {
   std::string file;                  // where it was read from ("" if built in code)
-  std::filesystem::path chart_path;  // resolved against the file's folder
+  std::filesystem::path chart_path;  // the first (often the only) chart, resolved against the file's folder
+  std::vector<std::filesystem::path> chart_paths;  // every chart, chart_path first
   core::EpisodeConfig episode;
   StartGoalConfig start_goal;
   int episodes = 5;
