@@ -54,6 +54,17 @@ TEST_F(TrainConfigFile, ShippedConfigsLoad) {
   }
 }
 
+TEST_F(TrainConfigFile, ShippedThreeChartConfigTrainsOnEveryChart) {
+  // The charts must agree on the radar image size; a short run proves they do.
+  auto c = load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/cnn_ppo_three_charts.yaml");
+  ASSERT_EQ(c.scenario.chart_paths.size(), 3u);
+  c.total_steps = 1500;
+  const auto result = run_training(c, {dir_.path() / "out", nullptr});
+  ASSERT_EQ(result.summary["charts"].size(), 3u);
+  for (const auto& chart : result.summary["charts"]) EXPECT_GT(chart["episodes"].get<int>(), 0) << chart;
+  EXPECT_EQ(result.summary["observation_spec"]["radar_half_size"], 2);
+}
+
 TEST_F(TrainConfigFile, ShippedDqnAndModelConfigsLoad) {
   const std::string train = std::string(USV_SOURCE_DIR) + "/config/train/";
   EXPECT_EQ(load_train_config(train + "dqn_zhoushan.yaml").algorithm, "dqn");
