@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "usv/launch/launcher.hpp"
 
 using namespace usv;

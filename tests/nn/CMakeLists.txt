@@ -17,3 +17,4 @@ target_compile_definitions(usv_nn_tests PRIVATE
   USV_NN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # The "nn." prefix lets `ctest -R nn` select this library's tests.
 gtest_discover_tests(usv_nn_tests TEST_PREFIX "nn." PROPERTIES LABELS unit)
+target_include_directories(usv_nn_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

@@ -1,10 +1,8 @@
 #pragma once
 
-// Temporary directories and hand-built (possibly corrupt) safetensors files for the
-// model-file tests.
+// Hand-built (possibly corrupt) safetensors files for the model-file tests.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -12,29 +10,11 @@
 #include <string>
 
 #include "nn/safetensors.hpp"
+#include "support/temp_dir.hpp"
 
 namespace usv::nn::test {
 
-// A fresh directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("usv_nn_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using TempDir = usv::testing::TempDir;
 
 inline std::string float_bytes(std::initializer_list<float> values) {
   std::string bytes;

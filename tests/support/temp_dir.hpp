@@ -1,5 +1,6 @@
 #pragma once
-// A fresh folder per test, removed afterwards, for the files bad-input tests write.
+// A fresh folder per test, removed afterwards, for the files tests write. Every test
+// folder uses this one (mkdtemp: unique even when ctest runs tests in parallel).
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,6 +20,7 @@ class TempDir {
     std::filesystem::remove_all(path_, ec);
   }
   const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
   std::filesystem::path write(const std::string& name, const std::string& text) const {
     const auto p = path_ / name;
     std::ofstream(p) << text;
