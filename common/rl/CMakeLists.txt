@@ -12,7 +12,8 @@ add_library(usv_rl STATIC
   src/policy_planner.cpp
   src/learner.cpp
   src/dqn.cpp
-  src/sac.cpp)
+  src/sac.cpp
+  src/off_policy_loop.cpp)
 target_include_directories(usv_rl PUBLIC include)
 target_link_libraries(usv_rl
   PUBLIC usv_core usv_config usv_scenario usv_planning usv_nn nlohmann_json::nlohmann_json

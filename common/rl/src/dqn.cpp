@@ -1,6 +1,6 @@
 #include "usv/rl/dqn.hpp"
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "nn/adam.hpp"
@@ -9,16 +9,12 @@
 #include "nn/network.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo.hpp"
+#include "usv/rl/off_policy_loop.hpp"
 #include "usv/rl/replay.hpp"
 
 namespace usv::rl {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 enum Stream : std::uint64_t {
   kEnvStream = 1,
@@ -35,7 +31,7 @@ int argmax_column(const nn::Matrix& m, Eigen::Index col) {
   return static_cast<int>(best);
 }
 
-class DqnLearner : public Learner {
+class DqnLearner : public Learner, private OffPolicyAlgorithm {
  public:
   DqnLearner(const TrainConfig& config, const TrainingCharts& charts)
       : config_(config),
@@ -61,82 +57,14 @@ class DqnLearner : public Learner {
 
   void train(const std::function<void(const MetricsRow&)>& on_update,
              const std::function<void(const EpisodeStats&)>& on_episode) override {
-    const int n = envs_->size();
-    const long long vec_steps = steps_ / n;
-    const double decay_steps = std::max(1.0, c_.exploration_fraction * static_cast<double>(steps_));
-    nn::Matrix before;
-    std::vector<int> actions(static_cast<std::size_t>(n));
-    long long last_target = 0, last_log = 0;
-    int row_index = 0;
-    double loss_sum = 0.0, q_sum = 0.0, act_seconds = 0.0, learn_seconds = 0.0;
-    long long grad_steps = 0;
-    auto row_start = Clock::now();
-    for (long long t = 0; t < vec_steps; ++t) {
-      const auto t_act = Clock::now();
-      const long long global = envs_->total_steps();
-      const double epsilon =
-          c_.epsilon_start + (c_.epsilon_end - c_.epsilon_start) *
-                                 std::min(1.0, static_cast<double>(global) / decay_steps);
-      before = envs_->observations();
-      const nn::Matrix& q = q_->forward(before);
-      for (int e = 0; e < n; ++e) {
-        actions[static_cast<std::size_t>(e)] =
-            explore_.uniform01() < epsilon
-                ? static_cast<int>(explore_.uniform_int(core::kActionCount))
-                : argmax_column(q, e);
-      }
-      envs_->step(actions);
-      for (int e = 0; e < n; ++e) {
-        replay_->add(before.col(e), envs_->observations().col(e), actions[static_cast<std::size_t>(e)],
-                     static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale),
-                     envs_->dones()[static_cast<std::size_t>(e)]);
-      }
-      if (on_episode) {
-        for (const auto& s : envs_->finished()) on_episode(s);
-      }
-      envs_->finished().clear();
-      act_seconds += seconds_since(t_act);
-
-      const long long now = envs_->total_steps();
-      if (now > c_.learning_starts && t % c_.train_frequency == 0) {
-        const auto t_learn = Clock::now();
-        const auto [loss, q_mean] = gradient_step();
-        loss_sum += loss;
-        q_sum += q_mean;
-        ++grad_steps;
-        if (now - last_target >= c_.target_update_interval) {
-          if (c_.tau >= 1.0) {
-            target_->copy_from(*q_);
-          } else {
-            target_->polyak_update(*q_, c_.tau);
-          }
-          last_target = now;
-        }
-        learn_seconds += seconds_since(t_learn);
-      }
-      if (now - last_log >= c_.log_interval || t + 1 == vec_steps) {
-        if (on_update) {
-          MetricsRow row;
-          row.update = row_index;
-          row.global_step = now;
-          row.values = {{"learning_rate", c_.learning_rate},
-                        {"epsilon", epsilon},
-                        {"td_loss", grad_steps ? loss_sum / grad_steps : 0.0},
-                        {"q_mean", grad_steps ? q_sum / grad_steps : 0.0},
-                        {"gradient_steps", static_cast<double>(grad_steps)},
-                        {"buffer_size", static_cast<double>(replay_->size())}};
-          row.rollout_seconds = act_seconds;
-          row.update_seconds = learn_seconds;
-          row.steps_per_second = (now - last_log) / std::max(1e-9, seconds_since(row_start));
-          on_update(row);
-        }
-        ++row_index;
-        last_log = now;
-        loss_sum = q_sum = act_seconds = learn_seconds = 0.0;
-        grad_steps = 0;
-        row_start = Clock::now();
-      }
-    }
+    OffPolicySchedule schedule;
+    schedule.vec_steps = steps_ / envs_->size();
+    schedule.train_frequency = c_.train_frequency;
+    schedule.learning_starts = c_.learning_starts;
+    schedule.target_update_interval = c_.target_update_interval;
+    schedule.log_interval = c_.log_interval;
+    schedule.reward_scale = c_.reward_scale;
+    run_off_policy(*envs_, *replay_, schedule, *this, on_update, on_episode);
   }
 
   std::vector<nn::NamedNetwork> networks() const override {
@@ -147,8 +75,53 @@ class DqnLearner : public Learner {
   long long planned_steps() const override { return steps_; }
 
  private:
+  // Epsilon-greedy on the online network; epsilon decays linearly over
+  // exploration_fraction of the run.
+  void act(const nn::Matrix& observations, long long global_step,
+           std::vector<int>& actions) override {
+    const double decay_steps =
+        std::max(1.0, c_.exploration_fraction * static_cast<double>(steps_));
+    epsilon_ = c_.epsilon_start + (c_.epsilon_end - c_.epsilon_start) *
+                                      std::min(1.0, static_cast<double>(global_step) / decay_steps);
+    const nn::Matrix& q = q_->forward(observations);
+    for (int e = 0; e < static_cast<int>(actions.size()); ++e) {
+      actions[static_cast<std::size_t>(e)] =
+          explore_.uniform01() < epsilon_ ? static_cast<int>(explore_.uniform_int(core::kActionCount))
+                                          : argmax_column(q, e);
+    }
+  }
+
+  void gradient_step() override {
+    const auto [loss, q_mean] = td_step();
+    loss_sum_ += loss;
+    q_sum_ += q_mean;
+    ++grad_steps_;
+  }
+
+  void update_targets() override {
+    if (c_.tau >= 1.0) {
+      target_->copy_from(*q_);
+    } else {
+      target_->polyak_update(*q_, c_.tau);
+    }
+  }
+
+  std::vector<std::pair<std::string, double>> take_metrics() override {
+    const double g = static_cast<double>(grad_steps_);
+    std::vector<std::pair<std::string, double>> values = {
+        {"learning_rate", c_.learning_rate},
+        {"epsilon", epsilon_},
+        {"td_loss", grad_steps_ ? loss_sum_ / g : 0.0},
+        {"q_mean", grad_steps_ ? q_sum_ / g : 0.0},
+        {"gradient_steps", g},
+        {"buffer_size", static_cast<double>(replay_->size())}};
+    loss_sum_ = q_sum_ = 0.0;
+    grad_steps_ = 0;
+    return values;
+  }
+
   // One Huber TD step on a uniform minibatch; returns (loss, mean Q of the taken actions).
-  std::pair<double, double> gradient_step() {
+  std::pair<double, double> td_step() {
     const int b = c_.batch_size;
     replay_->sample(b, replay_rng_);
     const auto& r = *replay_;
@@ -198,6 +171,9 @@ class DqnLearner : public Learner {
   std::unique_ptr<ReplayBuffer> replay_;
   // Minibatch scratch.
   nn::Matrix target_y_, taken_, grad_q_;
+  // Since the last metrics row.
+  double epsilon_ = 1.0, loss_sum_ = 0.0, q_sum_ = 0.0;
+  long long grad_steps_ = 0;
 };
 
 }  // namespace

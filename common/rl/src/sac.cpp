@@ -1,6 +1,5 @@
 #include "usv/rl/sac.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "nn/adam.hpp"
@@ -9,16 +8,12 @@
 #include "nn/network.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo.hpp"
+#include "usv/rl/off_policy_loop.hpp"
 #include "usv/rl/replay.hpp"
 
 namespace usv::rl {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 enum Stream : std::uint64_t {
   kEnvStream = 1,
@@ -27,7 +22,7 @@ enum Stream : std::uint64_t {
   kReplayStream = 4
 };
 
-class SacLearner : public Learner {
+class SacLearner : public Learner, private OffPolicyAlgorithm {
  public:
   SacLearner(const TrainConfig& config, const TrainingCharts& charts)
       : config_(config),
@@ -68,78 +63,14 @@ class SacLearner : public Learner {
 
   void train(const std::function<void(const MetricsRow&)>& on_update,
              const std::function<void(const EpisodeStats&)>& on_episode) override {
-    const int n = envs_->size();
-    const long long vec_steps = steps_ / n;
-    nn::Matrix before;
-    nn::Categorical dist;
-    std::vector<int> actions(static_cast<std::size_t>(n));
-    long long last_target = 0, last_log = 0;
-    int row_index = 0;
-    double q_loss_sum = 0, actor_loss_sum = 0, entropy_sum = 0, act_seconds = 0, learn_seconds = 0;
-    long long grad_steps = 0;
-    auto row_start = Clock::now();
-    for (long long t = 0; t < vec_steps; ++t) {
-      const auto t_act = Clock::now();
-      before = envs_->observations();
-      if (envs_->total_steps() < c_.learning_starts) {
-        for (int e = 0; e < n; ++e)
-          actions[static_cast<std::size_t>(e)] =
-              static_cast<int>(explore_.uniform_int(core::kActionCount));
-      } else {
-        dist.set_logits(actor_->forward(before));
-        actions = dist.sample(sample_rng_);
-      }
-      envs_->step(actions);
-      for (int e = 0; e < n; ++e) {
-        replay_.add(
-            before.col(e), envs_->observations().col(e), actions[static_cast<std::size_t>(e)],
-            static_cast<float>(envs_->rewards()[static_cast<std::size_t>(e)] * c_.reward_scale),
-            envs_->dones()[static_cast<std::size_t>(e)]);
-      }
-      if (on_episode) {
-        for (const auto& s : envs_->finished()) on_episode(s);
-      }
-      envs_->finished().clear();
-      act_seconds += seconds_since(t_act);
-
-      const long long now = envs_->total_steps();
-      if (now > c_.learning_starts && t % c_.train_frequency == 0) {
-        const auto t_learn = Clock::now();
-        const Losses l = gradient_step();
-        q_loss_sum += l.q;
-        actor_loss_sum += l.actor;
-        entropy_sum += l.entropy;
-        ++grad_steps;
-        if (now - last_target >= c_.target_update_interval) {
-          for (int k = 0; k < 2; ++k) q_target_[k]->polyak_update(*q_[k], c_.tau);
-          last_target = now;
-        }
-        learn_seconds += seconds_since(t_learn);
-      }
-      if (now - last_log >= c_.log_interval || t + 1 == vec_steps) {
-        if (on_update) {
-          MetricsRow row;
-          row.update = row_index;
-          row.global_step = now;
-          const double g = grad_steps ? static_cast<double>(grad_steps) : 1.0;
-          row.values = {{"alpha", std::exp(static_cast<double>(log_alpha_(0, 0)))},
-                        {"q_loss", q_loss_sum / g},
-                        {"actor_loss", actor_loss_sum / g},
-                        {"entropy", entropy_sum / g},
-                        {"gradient_steps", static_cast<double>(grad_steps)},
-                        {"buffer_size", static_cast<double>(replay_.size())}};
-          row.rollout_seconds = act_seconds;
-          row.update_seconds = learn_seconds;
-          row.steps_per_second = (now - last_log) / std::max(1e-9, seconds_since(row_start));
-          on_update(row);
-        }
-        ++row_index;
-        last_log = now;
-        q_loss_sum = actor_loss_sum = entropy_sum = act_seconds = learn_seconds = 0.0;
-        grad_steps = 0;
-        row_start = Clock::now();
-      }
-    }
+    OffPolicySchedule schedule;
+    schedule.vec_steps = steps_ / envs_->size();
+    schedule.train_frequency = c_.train_frequency;
+    schedule.learning_starts = c_.learning_starts;
+    schedule.target_update_interval = c_.target_update_interval;
+    schedule.log_interval = c_.log_interval;
+    schedule.reward_scale = c_.reward_scale;
+    run_off_policy(*envs_, replay_, schedule, *this, on_update, on_episode);
   }
 
   std::vector<nn::NamedNetwork> networks() const override {
@@ -154,7 +85,45 @@ class SacLearner : public Learner {
     double q = 0, actor = 0, entropy = 0;
   };
 
-  Losses gradient_step() {
+  // Uniform random actions until learning starts, then samples of the actor.
+  void act(const nn::Matrix& observations, long long global_step,
+           std::vector<int>& actions) override {
+    if (global_step < c_.learning_starts) {
+      for (auto& a : actions) a = static_cast<int>(explore_.uniform_int(core::kActionCount));
+    } else {
+      dist_.set_logits(actor_->forward(observations));
+      actions = dist_.sample(sample_rng_);
+    }
+  }
+
+  void gradient_step() override {
+    const Losses l = sac_step();
+    sums_.q += l.q;
+    sums_.actor += l.actor;
+    sums_.entropy += l.entropy;
+    ++grad_steps_;
+  }
+
+  void update_targets() override {
+    for (int k = 0; k < 2; ++k) q_target_[k]->polyak_update(*q_[k], c_.tau);
+  }
+
+  std::vector<std::pair<std::string, double>> take_metrics() override {
+    const double g = grad_steps_ ? static_cast<double>(grad_steps_) : 1.0;
+    std::vector<std::pair<std::string, double>> values = {
+        {"alpha", std::exp(static_cast<double>(log_alpha_(0, 0)))},
+        {"q_loss", sums_.q / g},
+        {"actor_loss", sums_.actor / g},
+        {"entropy", sums_.entropy / g},
+        {"gradient_steps", static_cast<double>(grad_steps_)},
+        {"buffer_size", static_cast<double>(replay_.size())}};
+    sums_ = {};
+    grad_steps_ = 0;
+    return values;
+  }
+
+  // Critic, actor and (autotune) temperature on one uniform minibatch.
+  Losses sac_step() {
     const int b = c_.batch_size;
     replay_.sample(b, replay_rng_);
     const double alpha = std::exp(static_cast<double>(log_alpha_(0, 0)));
@@ -239,6 +208,10 @@ class SacLearner : public Learner {
   double target_entropy_ = 0.0;
   long long steps_ = 0;
   nn::Matrix target_, grad_;
+  nn::Categorical dist_;  // acting scratch
+  // Since the last metrics row.
+  Losses sums_;
+  long long grad_steps_ = 0;
 };
 
 }  // namespace
