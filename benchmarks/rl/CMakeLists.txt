@@ -1,0 +1,2 @@
+add_executable(bench_ppo_phases bench_ppo_phases.cpp)
+target_link_libraries(bench_ppo_phases PRIVATE usv_rl usv_chart_io)
