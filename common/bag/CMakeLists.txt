@@ -43,6 +43,7 @@ add_library(usv_bag STATIC
   src/passthrough_type.cpp
   src/idl_schemas.cpp
   src/recorder.cpp
+  src/recorder_qos.cpp
   src/player.cpp
   "${usv_bag_idl_cpp}")
 target_include_directories(usv_bag PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

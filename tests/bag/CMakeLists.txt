@@ -8,6 +8,10 @@ add_executable(bag_mcap_mutation_test mcap_mutation_test.cpp)
 target_link_libraries(bag_mcap_mutation_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_mcap_mutation_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
+add_executable(bag_recorder_stats_test recorder_stats_test.cpp)
+target_link_libraries(bag_recorder_stats_test PRIVATE usv_bag_mcap GTest::gtest_main)
+gtest_discover_tests(bag_recorder_stats_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
 # Third-party check: the official Node.js MCAP and OMG IDL packages read our files.
 find_program(USV_NODE node)
 find_program(USV_NPM npm)

@@ -3,8 +3,6 @@
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
 #include <algorithm>
@@ -30,10 +28,12 @@
 #include <optional>
 #include <regex>
 #include <stdexcept>
+#include <thread>
 
 #include "usv/bag/idl_schemas.hpp"
 #include "usv/bag/mcap_writer.hpp"
 #include "usv/bag/passthrough_type.hpp"
+#include "usv/bag/recorder_qos.hpp"
 
 namespace usv::bag {
 
@@ -251,8 +251,8 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     for (const auto& [name, e] : entries) {
       if (!e.reader) continue;
       out << "  - name: " << name << "\n    type: " << e.stats.dds_type_name
-          << "\n    message_count: " << e.stats.messages
-          << "\n    lost: " << e.stats.lost + e.stats.rejected + e.stats.sequence_gaps << "\n";
+          << "\n    message_count: " << e.stats.messages << "\n    lost: " << e.stats.missing()
+          << "\n";
     }
     out.close();
     fs::rename(path.string() + ".tmp", path);
@@ -317,22 +317,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
       ignored_topics.insert(d.topic);
       return;
     }
-    dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-    qos.reliability().kind = d.qos.reliability == Reliability::kReliable
-                                 ? dds::RELIABLE_RELIABILITY_QOS
-                                 : dds::BEST_EFFORT_RELIABILITY_QOS;
-    qos.durability().kind = d.qos.durability == Durability::kVolatile
-                                ? dds::VOLATILE_DURABILITY_QOS
-                                : dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-    // Keep everything until the recorder thread takes it: a full reader stops acknowledging, so
-    // a reliable writer slows down instead of anything being dropped.
-    qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-    qos.resource_limits().max_samples = 100000;
-    qos.resource_limits().max_instances = 1;
-    qos.resource_limits().max_samples_per_instance = 100000;
-    qos.resource_limits().allocated_samples = 256;
-    qos.endpoint().history_memory_policy =
-        eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+    const dds::DataReaderQos qos = recorder_reader_qos(d.qos);
     e.reader = subscriber->create_datareader(e.topic, qos);
     if (!e.reader) throw std::runtime_error("cannot create a reader on " + d.topic);
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
@@ -341,12 +326,14 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     waitset.attach_condition(it->second.reader->get_statuscondition());
   }
 
-  void take_all(TopicEntry& e) {
+  std::size_t take_all(TopicEntry& e) {
+    std::size_t taken = 0;
     // Batches under one lock of the reader: taking one sample at a time hands the reader's
     // mutex back and forth with the receiving thread, a futex wake per sample.
     SampleSeq data;
     dds::SampleInfoSeq infos;
     while (e.reader->take(data, infos, 1024) == ReturnCode_t::RETCODE_OK) {
+      taken += infos.length();
       const Timestamp log_time = now_ns();
       std::lock_guard<std::mutex> lock(state_mutex);
       for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
@@ -386,6 +373,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
       std::lock_guard<std::mutex> lock(state_mutex);
       e.stats.rejected = static_cast<std::uint64_t>(rejected.total_count);
     }
+    return taken;
   }
 
   void maybe_split() {
@@ -434,19 +422,7 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
     m.write_metadata_file();
   }
 
-  dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
-  pqos.name("usv_bag_recorder");
-  // A recorder takes samples in bursts from many writers: a deep shared-memory port queue keeps
-  // a burst from overflowing it (a dropped datagram costs a NACK/repair round trip), and UDP
-  // stays for other hosts.
-  auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
-  shm->segment_size(16 * 1024 * 1024);
-  shm->port_queue_capacity(16384);
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->receiveBufferSize = 8 * 1024 * 1024;
-  pqos.transport().use_builtin_transports = false;
-  pqos.transport().user_transports.push_back(shm);
-  pqos.transport().user_transports.push_back(udp);
+  const dds::DomainParticipantQos pqos = recorder_participant_qos("usv_bag_recorder");
   // Created disabled so that no discovery callback is missed between creation and listener.
   dds::DomainParticipantFactoryQos fqos;
   dds::DomainParticipantFactory::get_instance()->get_qos(fqos);
@@ -494,10 +470,14 @@ void Recorder::run() {
     m.waitset.wait(active, eprosima::fastrtps::Duration_t(0, 100000000));
     m.wake.set_trigger_value(false);
     m.handle_discoveries();
+    std::size_t taken = 0;
     for (auto& [name, e] : m.entries) {
-      if (e.reader) m.take_all(e);
+      if (e.reader) taken += m.take_all(e);
     }
     m.maybe_split();
+    // Let the next batch gather instead of waking for every sample (RecorderOptions::batch_wait).
+    if (taken > 0 && m.options.batch_wait.count() > 0 && !m.stopping)
+      std::this_thread::sleep_for(m.options.batch_wait);
   }
   for (auto& [name, e] : m.entries) {
     if (e.reader) m.take_all(e);
@@ -521,7 +501,7 @@ RecordSummary Recorder::summary() const {
     if (!e.reader) continue;
     s.topics.push_back(e.stats);
     s.messages += e.stats.messages;
-    s.lost += e.stats.lost + e.stats.rejected + e.stats.sequence_gaps;
+    s.lost += e.stats.missing();
   }
   return s;
 }

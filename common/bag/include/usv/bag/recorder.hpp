@@ -1,6 +1,8 @@
 #pragma once
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -25,6 +27,12 @@ struct RecorderOptions {
   Compression compression = Compression::kZstd;
   std::uint64_t chunk_size = 1024 * 1024;
   int domain_id = 0;
+  // After a pass that took samples, wait this long before looking again, so that samples are
+  // taken in batches: each wake-up of a thread blocked on the WaitSet costs Fast DDS's receiving
+  // thread a futex wake and a reader-mutex hand-off. Waking per sample or two cost the recorder
+  // ~23 us of CPU per 200-byte message, 1 ms batches ~15-19 us (bench_record). Adds at most this
+  // much delay between receipt and file, nothing to log times; 0 = look again at once.
+  std::chrono::microseconds batch_wait{1000};
 };
 
 // What the recorder saw on one topic.
@@ -39,13 +47,20 @@ struct TopicRecordStats {
   std::uint64_t lost = 0;           // SAMPLE_LOST status of the reader
   std::uint64_t rejected = 0;       // SAMPLE_REJECTED status of the reader
   std::uint64_t sequence_gaps = 0;  // samples missing between two received from one writer
+
+  // Samples the recording is missing, as far as it can tell. The counters overlap: Fast DDS
+  // raises SAMPLE_LOST for the very sequence gaps counted here (a best-effort run at 50k/s
+  // counted each lost sample twice when they were added), and a rejected sample leaves a gap
+  // too. Either may also see losses the other cannot (gaps: samples a writer skipped with a
+  // GAP; SAMPLE_LOST: losses after the last received sample), so the larger is reported.
+  std::uint64_t missing() const { return std::max(lost + rejected, sequence_gaps); }
 };
 
 struct RecordSummary {
   std::vector<std::string> files;
   std::vector<TopicRecordStats> topics;  // by topic name
   std::uint64_t messages = 0;
-  std::uint64_t lost = 0;  // lost + rejected + sequence gaps over all topics
+  std::uint64_t lost = 0;  // TopicRecordStats::missing() over all topics
 };
 
 // Records DDS topics into split MCAP files, like `ros2 bag record`.
