@@ -1,16 +1,26 @@
 // Recording over DDS and playback timing, end to end through the `usv` binary. Prints figures;
 // asserts nothing.
-//   record: this process publishes N messages as fast as a reliable KEEP_ALL writer allows to a
-//           `usv bag record` process; throughput = N / (first write .. all acknowledged); loss =
-//           N - messages in the closed file (and the recorder's own loss count).
+//   record: this process publishes N messages (KEEP_ALL writer, settings in `Case`) to a
+//           `usv bag record` child. Throughput = messages in the closed file / (first write ..
+//           the later of "all acknowledged" and the last message's log time, which the
+//           recorder stamps when it takes the batch it then writes). Loss = sent - messages in
+//           the file; the recorder's own count (metadata.yaml) is printed beside it.
+//   plain:  the same writer to a plain reader child with the recorder's participant and reader
+//           QoS (recorder_qos.hpp) and its batched takes, which drops what it takes: what
+//           Fast DDS itself manages here. Same formula, with its last take as the end.
+//   cpu/msg: CPU time of the reading process (whole life) and of this process (while
+//           publishing) per message sent; steadier than the rate on a shared machine.
 //   play:   `usv bag play --rate 1` of a 100 Hz, 3 s file into a subscriber here; timing error =
 //           |arrival - first arrival - (log time - first log time)| per message.
 //
-//   bench_record [USV_BINARY [--small]]   (default: the `usv` next to this benchmark)
+//   bench_record [USV_BINARY] [--quick] [--repeat N] [--case KEY=VALUE,...]...
+//     (default: the `usv` next to this benchmark and the cases of default_cases(); --case
+//     "stock,..." starts from the writer as the project's nodes create it)
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +28,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -29,7 +41,9 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,6 +51,8 @@
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/mcap_writer.hpp"
 #include "usv/bag/passthrough_type.hpp"
+#include "usv/bag/recorder.hpp"
+#include "usv/bag/recorder_qos.hpp"
 
 namespace {
 
@@ -60,25 +76,137 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
   return pid;
 }
 
-int wait_exit(pid_t pid) {
+// `cpu_s`, when given, receives the child's user + system CPU time.
+int wait_exit(pid_t pid, double* cpu_s = nullptr) {
   int status = 0;
-  waitpid(pid, &status, 0);
+  struct rusage ru {};
+  wait4(pid, &status, 0, &ru);
+  if (cpu_s) {
+    *cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+             static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// This process's user + system CPU time (the publishing side).
+double self_cpu_s() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
+}
+
+// One measured configuration. The defaults are the writer a high-rate Fast DDS 2.9 user would
+// set up (each field says why); `stock()` is the writer as this project's nodes create it.
+struct Case {
+  bool plain = false;  // a plain reader (recorder_qos.hpp settings) in a child, not the recorder
+  std::size_t size = 200;
+  int count = 200000;
+  bool reliable = true;
+  int rate = 0;  // offered msgs/s, written in 1 ms bursts; 0 = as fast as write() returns
+  // KEEP_ALL resource limit: a full history blocks write() until the reader acknowledges.
+  int history = 1000;
+  // ASYNCHRONOUS_PUBLISH_MODE: write() queues and Fast DDS's sending thread packs many samples
+  // into one datagram (~30 of 200 B), so the reader wakes per datagram rather than per sample.
+  bool async = true;
+  // disable_heartbeat_piggyback: with piggybacking, a writer whose history is full appends a
+  // heartbeat to every sample, and the reader processes a heartbeat per sample. Without it the
+  // periodic heartbeat below is what asks for acknowledgements.
+  bool piggyback = false;
+  int heartbeat_ms = 5;  // heartbeat period (Fast DDS default 3 s; usv_qos.xml 50 ms)
+  // Shared-memory segment (0 = Fast DDS default, 512 KiB) and port_queue_capacity. In Fast DDS
+  // 2.9 the queue capacity also caps the number of buffers the writer's segment hands out
+  // (SharedMemTransport::init: create_segment(segment_size, port_queue_capacity)): with the
+  // default 512, more than 512 datagrams not yet consumed by the reader make sends fail, and
+  // each lost datagram is repaired by NACK (10-40% of samples resent at history 1000-5000).
+  int segment_mib = 16;
+  int port_queue = 16384;
+
+  // The writer as the project's nodes create it (usv_qos.xml + default transports).
+  static Case stock() {
+    Case c;
+    c.async = false;
+    c.piggyback = true;
+    c.heartbeat_ms = 50;
+    c.segment_mib = 0;
+    c.port_queue = 512;
+    return c;
+  }
+
+  std::string describe() const {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%-6s %-11s %6zu B  writer %-5s hist %4d hb %2d ms%s shm %2d%s/q%-5d",
+                  plain ? "plain" : "record", reliable ? "reliable" : "best_effort", size,
+                  async ? "async" : "sync", history, heartbeat_ms, piggyback ? " piggyback" : "",
+                  segment_mib ? segment_mib : 512, segment_mib ? "M" : "K", port_queue);
+    if (rate > 0)
+      std::snprintf(buf + std::strlen(buf), sizeof buf - std::strlen(buf), " offered %d/s", rate);
+    return buf;
+  }
+};
+
+Case parse_case(const std::string& spec) {
+  Case c = spec.rfind("stock", 0) == 0 ? Case::stock() : Case();
+  std::size_t pos = spec.rfind("stock", 0) == 0 ? std::min(spec.size(), std::size_t{6}) : 0;
+  while (pos < spec.size()) {
+    const std::size_t comma = std::min(spec.find(',', pos), spec.size());
+    const std::string kv = spec.substr(pos, comma - pos);
+    pos = comma + 1;
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("--case: expected k=v, got " + kv);
+    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+    if (k == "reader")
+      c.plain = v == "plain";
+    else if (k == "size")
+      c.size = std::stoul(v);
+    else if (k == "count")
+      c.count = std::stoi(v);
+    else if (k == "reliable")
+      c.reliable = v == "1";
+    else if (k == "history")
+      c.history = std::stoi(v);
+    else if (k == "mode")
+      c.async = v == "async";
+    else if (k == "hb")
+      c.heartbeat_ms = std::stoi(v);
+    else if (k == "seg")
+      c.segment_mib = std::stoi(v);
+    else if (k == "piggyback")
+      c.piggyback = v == "1";
+    else if (k == "queue")
+      c.port_queue = std::stoi(v);
+    else if (k == "rate")
+      c.rate = std::stoi(v);
+    else
+      throw std::runtime_error("--case: unknown key " + k);
+  }
+  return c;
+}
+
+std::int64_t system_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 struct Participant {
-  // big_segment: a 16 MiB shared-memory segment instead of Fast DDS's 512 KiB, so a burst of
-  // writes does not run out of buffers before the reader has taken them.
-  explicit Participant(int domain, bool big_segment = false) {
+  // segment_mib > 0: a shared-memory segment of that size instead of Fast DDS's 512 KiB, so a
+  // burst of writes does not run out of buffers before the reader has taken them.
+  Participant(int domain, int segment_mib, int port_queue = 512) {
     dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
-    if (big_segment) {
+    if (segment_mib > 0) {
       auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
-      shm->segment_size(16 * 1024 * 1024);
+      shm->segment_size(static_cast<std::uint32_t>(segment_mib) * 1024 * 1024);
+      shm->port_queue_capacity(static_cast<std::uint32_t>(port_queue));
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports.push_back(shm);
       qos.transport().user_transports.push_back(
           std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
     }
+    p = dds::DomainParticipantFactory::get_instance()->create_participant(domain, qos);
+  }
+  explicit Participant(int domain, const dds::DomainParticipantQos& qos) {
     p = dds::DomainParticipantFactory::get_instance()->create_participant(domain, qos);
   }
   ~Participant() {
@@ -107,129 +235,186 @@ std::vector<SerializedSample> payloads(std::size_t size, int variants) {
   return out;
 }
 
-void bench_record(const std::string& usv, int domain, std::size_t size, int count, bool reliable,
-                  int history, bool big_segment) {
+// Publishes c.count samples as fast as the writer accepts them; returns the system time of the
+// first write and of the end of wait_for_acknowledgments (0 for best effort).
+std::pair<std::int64_t, std::int64_t> publish(int domain, const Case& c, int* sent) {
+  Participant part(domain, c.segment_mib, c.port_queue);
+  auto* pub = part.p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  q.reliability().kind =
+      c.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(10, 0);
+  // KEEP_ALL: a full history blocks write() until the reader has acknowledged, so nothing is
+  // overwritten before it was delivered.
+  q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+  q.resource_limits().max_samples = c.history;
+  q.resource_limits().max_samples_per_instance = c.history;
+  q.reliable_writer_qos().times.heartbeatPeriod =
+      eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(c.heartbeat_ms) * 1000000u);
+  q.reliable_writer_qos().disable_heartbeat_piggyback = !c.piggyback;
+  if (c.async) q.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  q.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  auto* w = pub->create_datawriter(part.topic("rt/bench/blob", "bench::msg::dds_::Blob_"), q);
+  dds::PublicationMatchedStatus m;
+  for (int i = 0; i < 1000; ++i) {
+    w->get_publication_matched_status(m);
+    if (m.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  auto samples = payloads(c.size, 64);
+  const std::int64_t t0 = system_ns();
+  *sent = 0;
+  const auto start = Clock::now();
+  while (*sent < c.count) {
+    if (c.rate > 0) {
+      // Offered rate: the samples due by now, then sleep to the next millisecond.
+      const double due_s = static_cast<double>(*sent) / c.rate;
+      const auto due =
+          start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(due_s));
+      if (Clock::now() < due) std::this_thread::sleep_until(due);
+    }
+    if (!w->write(&samples[static_cast<std::size_t>(*sent) % samples.size()])) break;
+    ++*sent;
+  }
+  if (*sent < c.count) std::printf("  write failed after %d samples\n", *sent);
+  std::int64_t acked = 0;
+  if (c.reliable) {
+    w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(60, 0));
+    acked = system_ns();
+  } else if (c.async) {
+    // Best effort in asynchronous mode: let the sending thread drain before the writer goes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  return {t0, acked};
+}
+
+// CPU per message: the reading process (recorder or plain reader, whole life including start-up)
+// and the publishing process (during the run), in microseconds; on a shared machine these vary
+// less than the wall-clock rate.
+void report(const Case& c, int sent, std::int64_t t0, std::int64_t end, std::uint64_t got,
+            double reader_cpu_s, double writer_cpu_s, const std::string& extra) {
+  const double seconds = static_cast<double>(end - t0) / 1e9;
+  std::printf(
+      "%s  %7d sent  %8.0f msgs/s  %6.1f MB/s  %s %7llu  lost %lld  cpu/msg reader %.1f us "
+      "writer %.1f us%s\n",
+      c.describe().c_str(), sent, got / seconds, got * c.size / seconds / 1e6,
+      c.plain ? "received" : "in file", static_cast<unsigned long long>(got),
+      static_cast<long long>(sent) - static_cast<long long>(got), reader_cpu_s / sent * 1e6,
+      writer_cpu_s / sent * 1e6, extra.c_str());
+}
+
+// Throughput = messages in the closed file / (first write .. max(last message's log time, all
+// acknowledged)); the log time is stamped by the recorder when it takes the batch that it then
+// writes. Loss = sent - messages in the file, and the recorder's own count (metadata.yaml).
+void bench_record(const std::string& usv, int domain, const Case& c) {
   const fs::path dir =
       fs::temp_directory_path() / ("usv_bench_record_" + std::to_string(getpid()) + "_" +
-                                   std::to_string(size) + (reliable ? "_r" : "_be"));
+                                   std::to_string(c.size) + (c.reliable ? "_r" : "_be"));
   fs::remove_all(dir);
   const pid_t recorder =
       spawn({usv, "bag", "record", "-a", "-o", dir.string(), "--domain", std::to_string(domain)},
             dir.string() + ".log");
-  while (!fs::exists(dir / (dir.filename().string() + "_0.mcap")))
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-
-  double seconds = 0;
-  {
-    Participant part(domain, big_segment);
-    auto* pub = part.p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-    dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-    q.reliability().kind =
-        reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
-    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(10, 0);
-    q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-    q.resource_limits().max_samples = history;
-    q.resource_limits().max_samples_per_instance = history;
-    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20000000);
-    q.endpoint().history_memory_policy =
-        eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-    auto* w = pub->create_datawriter(part.topic("rt/bench/blob", "bench::msg::dds_::Blob_"), q);
-    dds::PublicationMatchedStatus m;
-    for (int i = 0; i < 1000; ++i) {
-      w->get_publication_matched_status(m);
-      if (m.current_count > 0) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    auto samples = payloads(size, 64);
-    const auto t0 = Clock::now();
-    for (int i = 0; i < count; ++i) {
-      if (!w->write(&samples[static_cast<std::size_t>(i) % samples.size()])) {
-        std::printf("write failed after %d samples\n", i);
-        break;
-      }
-    }
-    if (reliable) w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(60, 0));
-    seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  }
+  const fs::path file = dir / (dir.filename().string() + "_0.mcap");
+  while (!fs::exists(file)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  int sent = 0;
+  const double cpu0 = self_cpu_s();
+  const auto [t0, acked] = publish(domain, c, &sent);
+  const double writer_cpu = self_cpu_s() - cpu0;
   kill(recorder, SIGINT);
-  wait_exit(recorder);
-  usv::bag::McapReader reader((dir / (dir.filename().string() + "_0.mcap")).string());
+  double reader_cpu = 0;
+  wait_exit(recorder, &reader_cpu);
+  usv::bag::McapReader reader(file.string());
   std::uint64_t recorded = 0;
-  if (reader.statistics()) recorded = reader.statistics()->message_count;
-  std::printf(
-      "record  %-11s hist %5d seg %-4s %6zu B  %7d msgs  %8.0f msgs/s  %7.1f MB/s  recorded %7llu  "
-      "lost %lld  file %.1f MB\n",
-      reliable ? "reliable" : "best_effort", history, big_segment ? "16M" : "512K", size, count,
-      count / seconds, count * size / seconds / 1e6, static_cast<unsigned long long>(recorded),
-      static_cast<long long>(count) - static_cast<long long>(recorded),
-      static_cast<double>(fs::file_size(dir / (dir.filename().string() + "_0.mcap"))) / 1e6);
+  std::int64_t last_written = 0;
+  if (const auto& st = reader.statistics()) {
+    recorded = st->message_count;
+    last_written = static_cast<std::int64_t>(st->message_end_time);
+  }
+  std::string own_lost = "?";
+  std::ifstream md((dir / "metadata.yaml").string());
+  for (std::string line; std::getline(md, line);) {
+    const std::size_t k = line.find("lost: ");
+    if (k != std::string::npos) own_lost = line.substr(k + 6);
+  }
+  report(c, sent, t0, std::max(acked, last_written), recorded, reader_cpu, writer_cpu,
+         "  (recorder counts lost " + own_lost + ")");
   fs::remove_all(dir);
   fs::remove(dir.string() + ".log");
 }
 
-// Baseline: a plain reader that takes and drops, in a child process, to tell the recorder's cost
-// from what DDS itself manages on this machine.
-int run_sink(int domain, int count) {
-  Participant part(domain);
+// Baseline: the recorder's participant and reader QoS (recorder_qos.hpp) on a plain reader that
+// takes in batches on a WaitSet and drops, in a child process, to tell the recorder's own cost
+// from what Fast DDS manages on this machine. It writes "received last_take_ns" to `out`.
+int run_sink(int domain, int count, bool reliable, const std::string& out) {
+  Participant part(domain, usv::bag::recorder_participant_qos("bench_sink"));
   auto* sub = part.p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
-  q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-  q.resource_limits().max_samples = 100000;
-  q.resource_limits().max_samples_per_instance = 100000;
-  auto* r = sub->create_datareader(part.topic("rt/bench/blob", "bench::msg::dds_::Blob_"), q);
+  usv::bag::ChannelQos cq;
+  cq.reliability = reliable ? usv::bag::Reliability::kReliable : usv::bag::Reliability::kBestEffort;
+  auto* r = sub->create_datareader(part.topic("rt/bench/blob", "bench::msg::dds_::Blob_"),
+                                   usv::bag::recorder_reader_qos(cq));
+  r->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
+  dds::WaitSet ws;
+  ws.attach_condition(r->get_statuscondition());
   FASTDDS_SEQUENCE(Seq, SerializedSample);
   Seq data;
   dds::SampleInfoSeq infos;
-  int got = 0;
+  long long got = 0;
+  std::int64_t last = 0;
   const auto deadline = Clock::now() + std::chrono::seconds(60);
+  auto quiet_since = Clock::now();
   while (got < count && Clock::now() < deadline) {
-    if (r->take(data, infos, 1024) == ReturnCode_t::RETCODE_OK) {
+    dds::ConditionSeq active;
+    ws.wait(active, eprosima::fastrtps::Duration_t(0, 100000000));
+    bool any = false;
+    while (r->take(data, infos, 1024) == ReturnCode_t::RETCODE_OK) {
+      last = system_ns();
       got += infos.length();
       r->return_loan(data, infos);
-    } else {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      any = true;
     }
+    if (any) {
+      quiet_since = Clock::now();
+      // As the recorder does (RecorderOptions::batch_wait).
+      std::this_thread::sleep_for(usv::bag::RecorderOptions().batch_wait);
+    }
+    // Best effort: stop once nothing has come for 2 s after the first sample.
+    if (!reliable && got > 0 && Clock::now() - quiet_since > std::chrono::seconds(2)) break;
   }
+  std::ofstream(out) << got << " " << last << "\n";
+  ws.detach_condition(r->get_statuscondition());
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  return got == count ? 0 : 1;
+  return 0;
 }
 
-void bench_sink(const std::string& self, int domain, int count, int history) {
-  const pid_t sink =
-      spawn({self, "--sink", std::to_string(domain), std::to_string(count)}, "/dev/null");
-  double seconds = 0;
-  {
-    Participant part(domain);
-    auto* pub = part.p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-    dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
-    q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(10, 0);
-    q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-    q.resource_limits().max_samples = history;
-    q.resource_limits().max_samples_per_instance = history;
-    q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 20000000);
-    auto* w = pub->create_datawriter(part.topic("rt/bench/blob", "bench::msg::dds_::Blob_"), q);
-    dds::PublicationMatchedStatus m;
-    for (int i = 0; i < 1000; ++i) {
-      w->get_publication_matched_status(m);
-      if (m.current_count > 0) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    auto samples = payloads(200, 64);
-    const auto t0 = Clock::now();
-    int sent = 0;
-    while (sent < count && w->write(&samples[static_cast<std::size_t>(sent) % samples.size()]))
-      ++sent;
-    if (sent < count) std::printf("baseline: write failed after %d samples\n", sent);
-    w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(60, 0));
-    seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  const int rc = wait_exit(sink);
-  std::printf(
-      "baseline plain DDS reader (no recorder) hist %5d  200 B  %7d msgs  %8.0f msgs/s  %s\n",
-      history, count, count / seconds, rc == 0 ? "all received" : "LOST SOME");
+void bench_sink(const std::string& self, int domain, const Case& c) {
+  const std::string out =
+      (fs::temp_directory_path() / ("usv_bench_sink_" + std::to_string(getpid()) + ".txt"))
+          .string();
+  fs::remove(out);
+  const pid_t sink = spawn({self, "--sink", std::to_string(domain), std::to_string(c.count),
+                            c.reliable ? "1" : "0", out},
+                           "/dev/null");
+  int sent = 0;
+  const double cpu0 = self_cpu_s();
+  const auto [t0, acked] = publish(domain, c, &sent);
+  const double writer_cpu = self_cpu_s() - cpu0;
+  double reader_cpu = 0;
+  wait_exit(sink, &reader_cpu);
+  long long got = 0;
+  std::int64_t last = 0;
+  std::ifstream(out) >> got >> last;
+  fs::remove(out);
+  report(c, sent, t0, std::max(acked, last), static_cast<std::uint64_t>(got), reader_cpu,
+         writer_cpu, "");
+}
+
+void run_case(const std::string& self, const std::string& usv, int domain, const Case& c) {
+  if (c.plain)
+    bench_sink(self, domain, c);
+  else
+    bench_record(usv, domain, c);
 }
 
 void bench_play(const std::string& usv, int domain) {
@@ -253,7 +438,7 @@ void bench_play(const std::string& usv, int domain) {
     }
     w.close();
   }
-  Participant part(domain);
+  Participant part(domain, 0);
   auto* sub = part.p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   q.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
@@ -296,22 +481,66 @@ void bench_play(const std::string& usv, int domain) {
 
 }  // namespace
 
+std::vector<Case> default_cases(bool quick) {
+  std::vector<Case> out;
+  for (bool plain : {true, false}) {
+    Case c;
+    c.plain = plain;
+    out.push_back(c);
+  }
+  if (quick) return out;
+  Case stock = Case::stock();
+  out.push_back(stock);
+  Case chart;
+  chart.size = 14000;
+  chart.count = 10000;
+  for (bool plain : {true, false}) {
+    chart.plain = plain;
+    out.push_back(chart);
+  }
+  Case be;
+  be.reliable = false;
+  be.rate = 50000;
+  for (bool plain : {true, false}) {
+    be.plain = plain;
+    out.push_back(be);
+  }
+  return out;
+}
+
 int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);
-  if (argc == 4 && std::string(argv[1]) == "--sink")
-    return run_sink(std::stoi(argv[2]), std::stoi(argv[3]));
-  const std::string usv = argc > 1 ? argv[1] : (fs::path(argv[0]).parent_path() / "usv").string();
+  if (argc == 6 && std::string(argv[1]) == "--sink")
+    return run_sink(std::stoi(argv[2]), std::stoi(argv[3]), std::string(argv[4]) == "1", argv[5]);
+  std::string usv = (fs::path(argv[0]).parent_path() / "usv").string();
+  std::vector<Case> cases;
+  bool quick = false;
+  int repeat = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick")
+      quick = true;
+    else if (a == "--case" && i + 1 < argc)
+      cases.push_back(parse_case(argv[++i]));
+    else if (a == "--repeat" && i + 1 < argc)
+      repeat = std::stoi(argv[++i]);
+    else if (a.rfind("--", 0) != 0)
+      usv = a;
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_record [USV] [--quick] [--repeat N] [--case [stock,]k=v,...]...\n"
+                   "  keys: reader=record|plain size=B count=N reliable=0|1 rate=MSGS_PER_S "
+                   "history=N mode=sync|async piggyback=0|1 hb=MS seg=MIB queue=N\n");
+      return 2;
+    }
+  }
   const int domain = 150 + static_cast<int>(getpid() % 40);
   std::printf("bench_record: %s, domain %d\n", usv.c_str(), domain);
-  const bool only_small = argc > 2 && std::string(argv[2]) == "--small";
-  for (int history : {1000, 5000}) bench_sink(argv[0], domain, 200000, history);
-  for (int history : {1000, 5000}) {
-    for (bool big : {false, true}) bench_record(usv, domain, 200, 200000, true, history, big);
+  const bool defaults = cases.empty();
+  if (defaults) cases = default_cases(quick);
+  for (int r = 0; r < repeat; ++r) {
+    for (const Case& c : cases) run_case(argv[0], usv, domain, c);
   }
-  if (only_small) return 0;
-  bench_record(usv, domain, 14000, 10000, true, 1000, false);
-  bench_record(usv, domain, 14000, 10000, true, 1000, true);
-  bench_record(usv, domain, 200, 200000, false, 1000, false);
-  bench_play(usv, domain);
+  if (defaults && !quick) bench_play(usv, domain);
   return 0;
 }
