@@ -17,8 +17,10 @@
 // `usv train` calls) of iterations + 1 updates, read from its metrics.csv.
 //
 // Usage: bench_ppo_phases [CONFIG] [--iterations N] [--threads T] [--dump DIR]
-//   --dump DIR writes DIR/observations.f32 (batch x input_dim float32, one observation
-//   after another) and DIR/settings.json (shapes and PPO settings) for the PyTorch side.
+//   --dump DIR writes, for the PyTorch side, DIR/observations.f32 (batch x input_dim
+//   float32, one observation after another), DIR/settings.json (shapes and PPO
+//   settings), DIR/networks.safetensors (the actor and critic timed here) and their
+//   outputs on those observations, DIR/actor_logits.f32 and DIR/critic_values.f32.
 
 #include <unistd.h>
 
@@ -36,6 +38,7 @@
 #include <vector>
 
 #include "nn/distributions.hpp"
+#include "nn/model_file.hpp"
 #include "nn/network.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/rl/ppo.hpp"
@@ -127,6 +130,14 @@ void read_trainer_times(const std::filesystem::path& csv, std::vector<double>& r
   if (rollout_ms.empty()) throw std::runtime_error(csv.string() + ": no updates after the first");
 }
 
+// A matrix's floats in Eigen's column-major order (for observations: one after another).
+void write_floats(const std::filesystem::path& path, const nn::Matrix& m) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(m.data()),
+            static_cast<std::streamsize>(m.size() * sizeof(float)));
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
 nlohmann::json settings_json(const rl::TrainConfig& c, const rl::ObservationSpec& spec) {
   const auto& p = c.ppo;
   nlohmann::json j;
@@ -199,12 +210,14 @@ int run(int argc, char** argv) {
   }
   if (!opt.dump_dir.empty()) {
     std::filesystem::create_directories(opt.dump_dir);
-    std::ofstream obs(opt.dump_dir / "observations.f32", std::ios::binary);
-    obs.write(reinterpret_cast<const char*>(recorded.data()),
-              static_cast<std::streamsize>(recorded.size() * sizeof(float)));
+    write_floats(opt.dump_dir / "observations.f32", recorded);
     std::ofstream(opt.dump_dir / "settings.json") << settings_json(config, spec).dump(2) << '\n';
-    if (!obs)
-      throw std::runtime_error("cannot write " + (opt.dump_dir / "observations.f32").string());
+    // The networks and their outputs on those observations, so the PyTorch side can
+    // check that it computes the same functions.
+    nn::save_networks((opt.dump_dir / "networks.safetensors").string(),
+                      {{"actor", &actor}, {"critic", &critic}});
+    write_floats(opt.dump_dir / "actor_logits.f32", actor.forward(recorded));
+    write_floats(opt.dump_dir / "critic_values.f32", critic.forward(recorded));
   }
 
   std::vector<double> forward_ms, env_ms;

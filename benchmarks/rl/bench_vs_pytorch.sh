@@ -42,8 +42,8 @@ done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# field NAME FILE: the median_ms column of the row NAME.
-field() { awk -v n="$1" '$1 == n { print $2 }' "$2"; }
+# field NAME FILE [COLUMN]: the median_ms (2, default) or min_ms (3) column of the row NAME.
+field() { awk -v n="$1" -v c="${3:-2}" '$1 == n { print $c }' "$2"; }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 for r in $(seq "$repeats"); do
@@ -53,7 +53,7 @@ for r in $(seq "$repeats"); do
   for t in 2 1; do
     LD_LIBRARY_PATH="$openblas" "$python" "$root/benchmarks/rl/pytorch_ppo_baseline.py" \
       --settings "$work/dump/settings.json" --observations "$work/dump/observations.f32" \
-      --iterations "$iterations" --threads "$t" > "$work/torch$t.$r"
+      --check "$work/dump" --iterations "$iterations" --threads "$t" > "$work/torch$t.$r"
   done
   "$bin/usv" train --config "$config" --out "$work/exp1" > /dev/null 2>&1
   "$python" -c 'import json, sys; print(json.load(open(sys.argv[1]))["wall_seconds"])' \
@@ -61,7 +61,8 @@ for r in $(seq "$repeats"); do
   rm -rf "$work/exp1"
 done
 
-# The two sides must have built the same networks.
+# The two sides must have built the same networks (pytorch_ppo_baseline.py --check also
+# loads our weights and fails unless it reproduces our outputs).
 cpp_params="$(grep '^params' "$work/cpp2.1")"
 torch_params="$(grep '^params' "$work/torch2.1")"
 if [ "$cpp_params" != "$torch_params" ]; then
@@ -72,12 +73,16 @@ fi
 med() {  # med NAME PREFIX: median over the rounds of row NAME in PREFIX.<round>
   for r in $(seq "$repeats"); do field "$1" "$work/$2.$r"; done | median
 }
+low() {  # low NAME PREFIX: the fastest iteration of row NAME over all rounds
+  for r in $(seq "$repeats"); do field "$1" "$work/$2.$r" 3; done | sort -g | head -1
+}
 wall=$(for r in $(seq "$repeats"); do cat "$work/wall.$r"; done | median)
 total_steps=$("$python" -c 'import json, sys; print(json.load(open(sys.argv[1]))["total_steps"])' "$work/dump/settings.json")
 batch=$(sed -n 's/.* batch=\([0-9]*\).*/\1/p' "$work/cpp2.1")
 
 grep -E '^(shapes|params)' "$work/cpp2.1"
-head -1 "$work/torch2.1"
+grep '^check' "$work/torch2.1"
+grep '^torch' "$work/torch2.1"
 echo "medians of $repeats rounds x $iterations PPO iterations; ms per PPO iteration ($batch env steps)"
 echo "t = threads; ratio = PyTorch time / ours, at 2 threads each and at each side's faster count"
 awk -v c2f="$(med rollout_forward cpp2)" -v c2u="$(med trainer_update cpp2)" \
@@ -111,4 +116,21 @@ BEGIN {
     n * (t2f + t2u + env) / 1000, n * (t1f + t1u + env) / 1000
   printf "  ratio PyTorch / ours (implied)                     %7.1fx (2t each) %5.1fx (best/best)\n",
     (t2f + t2u + env) / (c2r + c2u), (min(t2f + t2u, t1f + t1u) + env) / min(c2r + c2u, c1r + c1u)
+}'
+echo
+echo "fastest single iteration over all rounds (least disturbed by other load), ms"
+awk -v c2f="$(low rollout_forward cpp2)" -v c2u="$(low trainer_update cpp2)" \
+    -v c1f="$(low rollout_forward cpp1)" -v c1u="$(low trainer_update cpp1)" \
+    -v t2f="$(low rollout_forward torch2)" -v t2u="$(low update torch2)" \
+    -v t1f="$(low rollout_forward torch1)" -v t1u="$(low update torch1)" '
+function min(a, b) { return a < b ? a : b }
+function row(name, c2, c1, t2, t1) {
+  printf "%-36s %8.1f %8.1f %11.1f %11.1f %9.1fx %9.1fx\n", name, c2, c1, t2, t1, t2 / c2,
+    min(t2, t1) / min(c2, c1)
+}
+BEGIN {
+  printf "%-36s %8s %8s %11s %11s %10s %10s\n", "phase (ms per iteration)", "C++ 2t", "C++ 1t",
+    "PyTorch 2t", "PyTorch 1t", "ratio 2t", "best/best"
+  row("rollout network forward", c2f, c1f, t2f, t1f)
+  row("update (epochs x minibatches, Adam)", c2u, c1u, t2u, t1u)
 }'

@@ -21,8 +21,11 @@ Times, per PPO iteration (n_envs x n_steps env steps):
   update           epochs x minibatches of forward, losses, backward, the two
                    grad-norm clips and the two Adam steps, as ppo.py's update
 
+With --check DIR (a `bench_ppo_phases --dump DIR`), it first loads our actor and critic
+weights and checks that its networks give our outputs on the recorded observations.
+
 Usage: /usr/bin/python3 pytorch_ppo_baseline.py [--settings settings.json]
-           [--observations observations.f32] [--iterations N] [--threads T]
+           [--observations observations.f32] [--check DIR] [--iterations N] [--threads T]
 """
 import argparse
 import json
@@ -84,6 +87,41 @@ class Net(nn.Module):
         return self.head(self.mlp(x))
 
 
+def load_safetensors(path):
+    """{name: float32 array} of a safetensors file (8-byte header size, JSON header, data)."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    size = int.from_bytes(raw[:8], "little")
+    header = json.loads(raw[8:8 + size])
+    data = raw[8 + size:]
+    tensors = {}
+    for name, t in header.items():
+        if name == "__metadata__":
+            continue
+        if t["dtype"] != "F32":
+            raise ValueError(f"{path}: {name} is {t['dtype']}, expected F32")
+        begin, end = t["data_offsets"]
+        tensors[name] = np.frombuffer(data[begin:end], dtype=np.float32).reshape(t["shape"])
+    return tensors
+
+
+def load_into(net, tensors, prefix):
+    """Our parameter names (common/nn/network.hpp) onto the torch modules, in layer order."""
+    convs = [m for m in net.conv if isinstance(m, nn.Conv2d)] if net.conv is not None else []
+    linears = [m for m in net.mlp if isinstance(m, nn.Linear)]
+    modules = {f"conv.{i}": m for i, m in enumerate(convs)}
+    modules.update({f"mlp.{j}": m for j, m in enumerate(linears)})
+    modules["head"] = net.head
+    names = {n[len(prefix):] for n in tensors if n.startswith(prefix)}
+    expected = {f"{k}.{p}" for k in modules for p in ("weight", "bias")}
+    if names != expected:
+        raise ValueError(f"{prefix}: parameters {sorted(names)}, expected {sorted(expected)}")
+    with torch.no_grad():
+        for key, module in modules.items():
+            for p in ("weight", "bias"):
+                getattr(module, p).copy_(torch.from_numpy(tensors[f"{prefix}{key}.{p}"].copy()))
+
+
 def median_and_min(values):
     return statistics.median(values), min(values)
 
@@ -92,6 +130,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--settings", help="settings.json from bench_ppo_phases --dump")
     parser.add_argument("--observations", help="observations.f32 from bench_ppo_phases --dump")
+    parser.add_argument("--check", metavar="DIR",
+                        help="a bench_ppo_phases --dump directory: load its networks.safetensors "
+                             "and compare outputs with its actor_logits.f32 and critic_values.f32")
     parser.add_argument("--iterations", type=int, default=20)
     parser.add_argument("--threads", type=int, default=0, help="0: the settings' (2)")
     args = parser.parse_args()
@@ -117,6 +158,19 @@ def main():
 
     actor = Net(s, s["actions"], 0.01)
     critic = Net(s, 1, 1.0)
+    if args.check:
+        tensors = load_safetensors(f"{args.check}/networks.safetensors")
+        load_into(actor, tensors, "actor.")
+        load_into(critic, tensors, "critic.")
+        flat = torch.from_numpy(recorded.reshape(batch, s["input_dim"]))
+        with torch.no_grad():
+            for name, net, rows in (("actor_logits", actor, s["actions"]), ("critic_values", critic, 1)):
+                ours = np.fromfile(f"{args.check}/{name}.f32", dtype=np.float32).reshape(batch, rows)
+                diff = float(np.abs(net(flat).numpy() - ours).max())
+                scale = float(np.abs(ours).max())
+                print(f"check {name} max_abs_diff={diff:.2e} (max |value| {scale:.2e})")
+                if not diff <= 1e-5 + 1e-4 * scale:
+                    raise SystemExit(f"{name}: PyTorch and C++ networks disagree by {diff}")
     actor_opt = torch.optim.Adam(actor.parameters(), lr=s["actor_lr"], eps=s["adam_eps"],
                                  foreach=True)
     critic_opt = torch.optim.Adam(critic.parameters(), lr=s["critic_lr"], eps=s["adam_eps"],
