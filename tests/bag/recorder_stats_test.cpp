@@ -5,8 +5,12 @@
 
 using usv::bag::TopicRecordStats;
 
-TopicRecordStats stats(std::uint64_t lost, std::uint64_t rejected, std::uint64_t gaps) {
+using usv::bag::Reliability;
+
+TopicRecordStats stats(std::uint64_t lost, std::uint64_t rejected, std::uint64_t gaps,
+                       Reliability reliability = Reliability::kBestEffort) {
   TopicRecordStats s;
+  s.qos.reliability = reliability;
   s.lost = lost;
   s.rejected = rejected;
   s.sequence_gaps = gaps;
@@ -23,4 +27,10 @@ TEST(RecorderStats, ReportsTheLargerCounterWhenOneSeesMore) {
   EXPECT_EQ(stats(9, 0, 4).missing(), 9u);  // losses after the last received sample
   EXPECT_EQ(stats(2, 3, 4).missing(), 5u);  // rejected samples add to SAMPLE_LOST
   EXPECT_EQ(stats(0, 0, 0).missing(), 0u);
+}
+
+TEST(RecorderStats, RejectedSamplesOfAReliableTopicAreSentAgainSoNotMissing) {
+  // bench_record with a 500-sample reader history: 8 449 rejected, all 10 000 in the file.
+  EXPECT_EQ(stats(0, 8449, 0, Reliability::kReliable).missing(), 0u);
+  EXPECT_EQ(stats(2, 8449, 3, Reliability::kReliable).missing(), 3u);
 }

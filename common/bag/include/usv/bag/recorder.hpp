@@ -48,12 +48,18 @@ struct TopicRecordStats {
   std::uint64_t rejected = 0;       // SAMPLE_REJECTED status of the reader
   std::uint64_t sequence_gaps = 0;  // samples missing between two received from one writer
 
-  // Samples the recording is missing, as far as it can tell. The counters overlap: Fast DDS
-  // raises SAMPLE_LOST for the very sequence gaps counted here (a best-effort run at 50k/s
-  // counted each lost sample twice when they were added), and a rejected sample leaves a gap
-  // too. Either may also see losses the other cannot (gaps: samples a writer skipped with a
-  // GAP; SAMPLE_LOST: losses after the last received sample), so the larger is reported.
-  std::uint64_t missing() const { return std::max(lost + rejected, sequence_gaps); }
+  // Samples the recording is missing, as far as it can tell (a lower bound: nothing shows a
+  // loss before a writer's first or after its last received sample). The counters overlap:
+  // Fast DDS raises SAMPLE_LOST for the very sequence gaps counted here (a best-effort run at
+  // 50k/s counted each lost sample twice when they were added), and a rejected sample leaves a
+  // gap too. Either may see losses the other cannot (gaps: samples a writer skipped with a GAP;
+  // SAMPLE_LOST: losses after the last received sample), so the larger is reported. On a
+  // reliable topic a rejected sample (reader history full) is not acknowledged and is sent
+  // again, so it is not missing unless it also leaves a gap or a SAMPLE_LOST.
+  std::uint64_t missing() const {
+    const bool reliable = qos.reliability == Reliability::kReliable;
+    return std::max(lost + (reliable ? 0 : rejected), sequence_gaps);
+  }
 };
 
 struct RecordSummary {
