@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -262,6 +263,10 @@ std::pair<std::int64_t, std::int64_t> publish(int domain, const Case& c, int* se
     if (m.current_count > 0) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  // The writer matches the reader before the reader has matched the writer: best-effort samples
+  // written in between are dropped by the reader (hundreds at 50k/s), a discovery artifact that
+  // no sequence gap can show, since they precede the first sample received.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   auto samples = payloads(c.size, 64);
   const std::int64_t t0 = system_ns();
   *sent = 0;
@@ -535,7 +540,9 @@ int main(int argc, char** argv) {
     }
   }
   const int domain = 150 + static_cast<int>(getpid() % 40);
-  std::printf("bench_record: %s, domain %d\n", usv.c_str(), domain);
+  const char* preload = std::getenv("LD_PRELOAD");
+  std::printf("bench_record: %s, domain %d%s%s\n", usv.c_str(), domain,
+              preload ? ", LD_PRELOAD=" : "", preload ? preload : "");
   const bool defaults = cases.empty();
   if (defaults) cases = default_cases(quick);
   for (int r = 0; r < repeat; ++r) {
