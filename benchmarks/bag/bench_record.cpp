@@ -8,8 +8,8 @@
 //   plain:  the same writer to a plain reader child with the recorder's participant and reader
 //           QoS (recorder_qos.hpp) and its batched takes, which drops what it takes: what
 //           Fast DDS itself manages here. Same formula, with its last take as the end.
-//   cpu/msg: CPU time of the reading process (whole life) and of this process (while
-//           publishing) per message sent; steadier than the rate on a shared machine.
+//   cpu/msg: CPU time of the reading process and of this process while publishing, per
+//           message sent; steadier than the rate on a shared machine.
 //   play:   `usv bag play --rate 1` of a 100 Hz, 3 s file into a subscriber here; timing error =
 //           |arrival - first arrival - (log time - first log time)| per message.
 //
@@ -43,7 +43,9 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -77,16 +79,26 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
   return pid;
 }
 
-// `cpu_s`, when given, receives the child's user + system CPU time.
-int wait_exit(pid_t pid, double* cpu_s = nullptr) {
+int wait_exit(pid_t pid) {
   int status = 0;
-  struct rusage ru {};
-  wait4(pid, &status, 0, &ru);
-  if (cpu_s) {
-    *cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-             static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
-  }
+  waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// User + system CPU time of another process so far, from /proc/PID/stat; -1 if it has gone.
+double proc_cpu_s(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t paren = text.rfind(')');
+  if (paren == std::string::npos) return -1;
+  std::istringstream fields(text.substr(paren + 2));
+  std::string f;
+  unsigned long long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && fields >> f; ++i) {  // field 3 is the state; 14 utime, 15 stime
+    if (i == 14) utime = std::stoull(f);
+    if (i == 15) stime = std::stoull(f);
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 // This process's user + system CPU time (the publishing side).
@@ -238,7 +250,12 @@ std::vector<SerializedSample> payloads(std::size_t size, int variants) {
 
 // Publishes c.count samples as fast as the writer accepts them; returns the system time of the
 // first write and of the end of wait_for_acknowledgments (0 for best effort).
-std::pair<std::int64_t, std::int64_t> publish(int domain, const Case& c, int* sent) {
+// `*reader_cpu` and `*writer_cpu` receive the reading process's and this process's CPU time from
+// the first write until 300 ms after the last acknowledgement (start-up, ~0.3 s for `usv`, would
+// dominate a 10 000-message run).
+std::pair<std::int64_t, std::int64_t> publish(int domain, const Case& c, int* sent,
+                                              pid_t reader_pid, double* reader_cpu,
+                                              double* writer_cpu) {
   Participant part(domain, c.segment_mib, c.port_queue);
   auto* pub = part.p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
@@ -268,6 +285,8 @@ std::pair<std::int64_t, std::int64_t> publish(int domain, const Case& c, int* se
   // no sequence gap can show, since they precede the first sample received.
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   auto samples = payloads(c.size, 64);
+  const double reader_cpu0 = proc_cpu_s(reader_pid);
+  const double writer_cpu0 = self_cpu_s();
   const std::int64_t t0 = system_ns();
   *sent = 0;
   const auto start = Clock::now();
@@ -292,12 +311,14 @@ std::pair<std::int64_t, std::int64_t> publish(int domain, const Case& c, int* se
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  *reader_cpu = proc_cpu_s(reader_pid) - reader_cpu0;
+  *writer_cpu = self_cpu_s() - writer_cpu0;
   return {t0, acked};
 }
 
-// CPU per message: the reading process (recorder or plain reader, whole life including start-up)
-// and the publishing process (during the run), in microseconds; on a shared machine these vary
-// less than the wall-clock rate.
+// CPU per message sent: the reading process (recorder or plain reader) and the publishing
+// process, both from the first write to 300 ms after the last acknowledgement, in microseconds;
+// on a shared machine these vary less than the wall-clock rate.
 void report(const Case& c, int sent, std::int64_t t0, std::int64_t end, std::uint64_t got,
             double reader_cpu_s, double writer_cpu_s, const std::string& extra) {
   const double seconds = static_cast<double>(end - t0) / 1e9;
@@ -324,12 +345,10 @@ void bench_record(const std::string& usv, int domain, const Case& c) {
   const fs::path file = dir / (dir.filename().string() + "_0.mcap");
   while (!fs::exists(file)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   int sent = 0;
-  const double cpu0 = self_cpu_s();
-  const auto [t0, acked] = publish(domain, c, &sent);
-  const double writer_cpu = self_cpu_s() - cpu0;
+  double reader_cpu = 0, writer_cpu = 0;
+  const auto [t0, acked] = publish(domain, c, &sent, recorder, &reader_cpu, &writer_cpu);
   kill(recorder, SIGINT);
-  double reader_cpu = 0;
-  wait_exit(recorder, &reader_cpu);
+  wait_exit(recorder);
   usv::bag::McapReader reader(file.string());
   std::uint64_t recorded = 0;
   std::int64_t last_written = 0;
@@ -389,7 +408,8 @@ int run_sink(int domain, int count, bool reliable, const std::string& out) {
   }
   std::ofstream(out) << got << " " << last << "\n";
   ws.detach_condition(r->get_statuscondition());
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Alive until the publisher has read its CPU time (300 ms after the last acknowledgement).
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   return 0;
 }
 
@@ -402,11 +422,9 @@ void bench_sink(const std::string& self, int domain, const Case& c) {
                             c.reliable ? "1" : "0", out},
                            "/dev/null");
   int sent = 0;
-  const double cpu0 = self_cpu_s();
-  const auto [t0, acked] = publish(domain, c, &sent);
-  const double writer_cpu = self_cpu_s() - cpu0;
-  double reader_cpu = 0;
-  wait_exit(sink, &reader_cpu);
+  double reader_cpu = 0, writer_cpu = 0;
+  const auto [t0, acked] = publish(domain, c, &sent, sink, &reader_cpu, &writer_cpu);
+  wait_exit(sink);
   long long got = 0;
   std::int64_t last = 0;
   std::ifstream(out) >> got >> last;
