@@ -16,21 +16,6 @@ Eigen::Index output_extent(Eigen::Index in, const Conv2dOptions& options) {
   return (in + 2 * options.padding - options.kernel_size) / options.stride + 1;
 }
 
-// Output positions [begin, end) along one axis whose input index o * stride + offset
-// lies inside [0, in_extent).
-struct ValidRange {
-  Eigen::Index begin;
-  Eigen::Index end;
-};
-
-ValidRange valid_range(Eigen::Index offset, Eigen::Index stride, Eigen::Index in_extent,
-                       Eigen::Index out_extent) {
-  const Eigen::Index begin = offset >= 0 ? 0 : (-offset + stride - 1) / stride;
-  const Eigen::Index last = in_extent - 1 - offset;  // largest allowed o * stride
-  const Eigen::Index end = last < 0 ? 0 : std::min(out_extent, last / stride + 1);
-  return {std::min(begin, out_extent), std::max(std::min(begin, out_extent), end)};
-}
-
 }  // namespace
 
 template <typename Scalar>
@@ -57,38 +42,26 @@ Conv2dT<Scalar>::Conv2dT(ImageShape input_shape, Eigen::Index out_channels, Conv
   bias_.setZero(out_channels, 1);
   weight_grad_.setZero(out_channels, patch);
   bias_grad_.setZero(out_channels, 1);
+  build_taps();
 }
 
 template <typename Scalar>
-void Conv2dT<Scalar>::im2col(const Input& input) {
-  const Eigen::Index batch = input.cols();
+void Conv2dT<Scalar>::build_taps() {
   const Eigen::Index in_h = input_shape_.height, in_w = input_shape_.width;
   const Eigen::Index out_h = output_shape_.height, out_w = output_shape_.width;
   const Eigen::Index k = options_.kernel_size, s = options_.stride, p = options_.padding;
-  columns_.resize(batch * out_h * out_w, weight_.cols());
+  const Eigen::Index pixels = out_h * out_w;
+  taps_.assign(static_cast<std::size_t>(weight_.cols() * pixels), -1);
   for (Eigen::Index c = 0; c < input_shape_.channels; ++c) {
     for (Eigen::Index ky = 0; ky < k; ++ky) {
-      const ValidRange rows = valid_range(ky - p, s, in_h, out_h);
       for (Eigen::Index kx = 0; kx < k; ++kx) {
-        // Output pixels whose tap falls inside the image form one interval per row, so
-        // each row is zeros, a (strided) copy, zeros: no per-pixel bounds test.
-        const ValidRange cols = valid_range(kx - p, s, in_w, out_w);
-        Scalar* dst = columns_.col((c * k + ky) * k + kx).data();
-        for (Eigen::Index b = 0; b < batch; ++b) {
-          const Scalar* image = input.col(b).data() + c * in_h * in_w;
-          for (Eigen::Index oy = 0; oy < out_h; ++oy, dst += out_w) {
-            if (oy < rows.begin || oy >= rows.end) {
-              std::fill(dst, dst + out_w, Scalar(0));
-              continue;
+        Eigen::Index* tap = taps_.data() + ((c * k + ky) * k + kx) * pixels;
+        for (Eigen::Index oy = 0; oy < out_h; ++oy) {
+          for (Eigen::Index ox = 0; ox < out_w; ++ox) {
+            const Eigen::Index iy = oy * s + ky - p, ix = ox * s + kx - p;
+            if (iy >= 0 && iy < in_h && ix >= 0 && ix < in_w) {
+              tap[oy * out_w + ox] = (c * in_h + iy) * in_w + ix;
             }
-            const Scalar* src = image + (oy * s + ky - p) * in_w + (cols.begin * s + kx - p);
-            std::fill(dst, dst + cols.begin, Scalar(0));
-            if (s == 1) {
-              std::copy(src, src + (cols.end - cols.begin), dst + cols.begin);
-            } else {
-              for (Eigen::Index ox = cols.begin; ox < cols.end; ++ox, src += s) dst[ox] = *src;
-            }
-            std::fill(dst + cols.end, dst + out_w, Scalar(0));
           }
         }
       }
@@ -97,25 +70,33 @@ void Conv2dT<Scalar>::im2col(const Input& input) {
 }
 
 template <typename Scalar>
+void Conv2dT<Scalar>::im2col(const Input& input) {
+  const Eigen::Index batch = input.cols();
+  const Eigen::Index pixels = output_shape_.height * output_shape_.width;
+  columns_.resize(batch * pixels, weight_.cols());
+  for (Eigen::Index col = 0; col < weight_.cols(); ++col) {
+    const Eigen::Index* tap = taps_.data() + col * pixels;
+    Scalar* dst = columns_.col(col).data();
+    for (Eigen::Index b = 0; b < batch; ++b, dst += pixels) {
+      const Scalar* image = input.col(b).data();
+      for (Eigen::Index i = 0; i < pixels; ++i) dst[i] = tap[i] >= 0 ? image[tap[i]] : Scalar(0);
+    }
+  }
+}
+
+template <typename Scalar>
 void Conv2dT<Scalar>::col2im(Eigen::Index batch) {
-  const Eigen::Index in_h = input_shape_.height, in_w = input_shape_.width;
-  const Eigen::Index out_h = output_shape_.height, out_w = output_shape_.width;
-  const Eigen::Index k = options_.kernel_size, s = options_.stride, p = options_.padding;
+  const Eigen::Index pixels = output_shape_.height * output_shape_.width;
   grad_input_.setZero(input_shape_.size(), batch);
-  for (Eigen::Index c = 0; c < input_shape_.channels; ++c) {
-    for (Eigen::Index ky = 0; ky < k; ++ky) {
-      const ValidRange rows = valid_range(ky - p, s, in_h, out_h);
-      for (Eigen::Index kx = 0; kx < k; ++kx) {
-        const ValidRange cols = valid_range(kx - p, s, in_w, out_w);
-        const Scalar* src = grad_columns_.col((c * k + ky) * k + kx).data();
-        for (Eigen::Index b = 0; b < batch; ++b) {
-          Scalar* image = grad_input_.col(b).data() + c * in_h * in_w;
-          for (Eigen::Index oy = 0; oy < out_h; ++oy, src += out_w) {
-            if (oy < rows.begin || oy >= rows.end) continue;
-            Scalar* dst = image + (oy * s + ky - p) * in_w + (cols.begin * s + kx - p);
-            for (Eigen::Index ox = cols.begin; ox < cols.end; ++ox, dst += s) *dst += src[ox];
-          }
-        }
+  // Same summation order as a loop over (channel, ky, kx), sample, output pixel, so the
+  // sums do not depend on how the taps are stored.
+  for (Eigen::Index col = 0; col < weight_.cols(); ++col) {
+    const Eigen::Index* tap = taps_.data() + col * pixels;
+    const Scalar* src = grad_columns_.col(col).data();
+    for (Eigen::Index b = 0; b < batch; ++b, src += pixels) {
+      Scalar* image = grad_input_.col(b).data();
+      for (Eigen::Index i = 0; i < pixels; ++i) {
+        if (tap[i] >= 0) image[tap[i]] += src[i];
       }
     }
   }

@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 
 #include "nn/layer.hpp"
 
@@ -53,6 +54,11 @@ class Conv2dT final : public LayerT<Scalar> {
   TensorT<Scalar>& bias_grad() { return bias_grad_; }
 
  private:
+  // taps_[k * out_pixels + pixel]: the input row (within one sample's column) that
+  // column k = (channel, ky, kx) reads for that output pixel, or -1 in the padding.
+  // A table instead of per-row bounds logic: for the small radar images here (3x3 to
+  // 11x11) the rows are so short that the per-row copy calls cost more than the data.
+  void build_taps();
   // Fills columns_ (row n = (sample, output pixel), column k = (channel, ky, kx)).
   void im2col(const Input& input);
   // Scatters grad_columns_ back onto the input pixels, summing overlaps.
@@ -66,6 +72,7 @@ class Conv2dT final : public LayerT<Scalar> {
   TensorT<Scalar> bias_;
   TensorT<Scalar> weight_grad_;
   TensorT<Scalar> bias_grad_;
+  std::vector<Eigen::Index> taps_;
   Matrix columns_;       // (batch*out_pixels) × (in*kh*kw)
   Matrix product_;       // (batch*out_pixels) × out, reused for the output gradient
   Matrix grad_columns_;  // same shape as columns_
