@@ -1,5 +1,8 @@
 # Tests of common/bag. Unit tests are fast; the Node.js check (integration) needs node and npm
 # and installs its pinned packages into the build tree once.
+# Every test here may use the shared helpers in tests/support.
+include_directories(${PROJECT_SOURCE_DIR}/tests)
+
 add_executable(bag_mcap_test mcap_test.cpp)
 target_link_libraries(bag_mcap_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_mcap_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
