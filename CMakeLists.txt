@@ -15,6 +15,7 @@ option(USV_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(FastDdsIdl)
+include(UsvSimd)
 
 find_package(Threads REQUIRED)
 find_package(fastcdr REQUIRED)

@@ -167,6 +167,9 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["rollout_seconds"] = rollout_seconds;
   s["update_seconds"] = update_seconds;
   s["threads"] = config.threads;
+  // Same seed and threads give the same bytes only within one instruction set
+  // (cmake/UsvSimd.cmake), so the summary says which one trained the model.
+  s["build"] = {{"simd", USV_SIMD_NAME}};
   s["observation_spec"] = to_json(learner->spec());
   s["config"] = cfg_json;
   {
