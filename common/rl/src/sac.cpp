@@ -63,14 +63,8 @@ class SacLearner : public Learner, private OffPolicyAlgorithm {
 
   void train(const std::function<void(const MetricsRow&)>& on_update,
              const std::function<void(const EpisodeStats&)>& on_episode) override {
-    OffPolicySchedule schedule;
-    schedule.vec_steps = steps_ / envs_->size();
-    schedule.train_frequency = c_.train_frequency;
-    schedule.learning_starts = c_.learning_starts;
-    schedule.target_update_interval = c_.target_update_interval;
-    schedule.log_interval = c_.log_interval;
-    schedule.reward_scale = c_.reward_scale;
-    run_off_policy(*envs_, replay_, schedule, *this, on_update, on_episode);
+    run_off_policy(*envs_, replay_, schedule_of(c_, steps_, envs_->size()), *this, on_update,
+                   on_episode);
   }
 
   std::vector<nn::NamedNetwork> networks() const override {

@@ -27,6 +27,20 @@ struct OffPolicySchedule {
   double reward_scale = 1.0;
 };
 
+// The schedule from a DqnConfig or SacConfig (same key names), for a run of `steps`
+// env steps over `n_envs` envs.
+template <class OffPolicyConfig>
+OffPolicySchedule schedule_of(const OffPolicyConfig& c, long long steps, int n_envs) {
+  OffPolicySchedule s;
+  s.vec_steps = steps / n_envs;
+  s.train_frequency = c.train_frequency;
+  s.learning_starts = c.learning_starts;
+  s.target_update_interval = c.target_update_interval;
+  s.log_interval = c.log_interval;
+  s.reward_scale = c.reward_scale;
+  return s;
+}
+
 // What an off-policy algorithm adds to the loop.
 class OffPolicyAlgorithm {
  public:
