@@ -1,6 +1,7 @@
 #include "usv/dds/rosout.hpp"
 
 #include <cstdio>
+#include <thread>
 
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
@@ -22,6 +23,18 @@ RosoutLogger::RosoutLogger(DdsNode& node)
     : name_(node.name()),
       writer_(node.make_writer<rcl_interfaces::msg::LogPubSubType>(topics::kRosout,
                                                                    profiles::kRosoutWriter)) {}
+
+RosoutLogger::~RosoutLogger() { flush(); }
+
+void RosoutLogger::flush(std::chrono::milliseconds max_wait) {
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + max_wait;
+  while (writer_.matched() == 0 && clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now());
+  if (writer_.matched() > 0 && left.count() > 0) writer_.wait_for_acknowledgments(left);
+}
 
 void RosoutLogger::log(LogLevel level, const std::string& message, const char* file,
                        const char* function, unsigned line) {

@@ -1,9 +1,12 @@
 #include "usv/graph/logger_app.hpp"
 
+#include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "rcl_interfaces/msg/LogPubSubTypes.h"
@@ -86,6 +89,24 @@ int LoggerApp::run() {
     }
   };
 
+  std::vector<eval::EpisodeRecord> pending;  // ended before the chart arrived
+  bool final_pass = false;
+  auto record = [&](eval::EpisodeRecord done) {
+    if (grid) done.optimal_length_m = eval::optimal_length_m(*grid, rules, done.start, done.goal);
+    report.episodes.push_back(done);
+    const auto& r = report.episodes.back();
+    csv << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y << ","
+        << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m << ","
+        << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path) << "\n";
+    csv.flush();
+    if (!header_printed) {
+      std::cout << eval::format_table_header() << "\n";
+      header_printed = true;
+    }
+    std::cout << eval::format_table_row(r) << std::endl;
+    write_outputs();
+  };
+
   // Drain everything received, even after a stop request, so nothing is lost.
   auto drain = [&] {
     while (chart_reader.take(chart_msg)) {
@@ -99,32 +120,35 @@ int LoggerApp::run() {
     }
     while (event_reader.take(ev)) {
       last_seen = last_seen || ev.last_episode();
-      auto done = assembler.add(ev);
-      if (!done) continue;
-      if (grid) done->optimal_length_m = eval::optimal_length_m(*grid, rules, done->start, done->goal);
-      report.episodes.push_back(*done);
-      const auto& r = report.episodes.back();
-      csv << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y << ","
-          << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m << ","
-          << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path) << "\n";
-      csv.flush();
-      if (!header_printed) {
-        std::cout << eval::format_table_header() << "\n";
-        header_printed = true;
-      }
-      std::cout << eval::format_table_row(r) << std::endl;
-      write_outputs();
+      if (auto done = assembler.add(ev)) pending.push_back(*done);
+    }
+    // An episode's optimal length needs the chart, which can reach a logger that started
+    // late after the first episodes: hold them until it is here (or until the end).
+    if (grid || final_pass) {
+      for (auto& done : pending) record(done);
+      pending.clear();
     }
   };
 
+  // After the last episode, wait this long at most for a chart still missing.
+  constexpr auto kChartGrace = std::chrono::seconds(2);
+  std::optional<std::chrono::steady_clock::time_point> last_seen_at;
   while (!node_.stopping()) {
     node_.wait({&rosout_reader.data_condition(), &event_reader.data_condition(),
                 &chart_reader.data_condition()},
-               500ms);
+               pending.empty() ? 500ms : 50ms);
     drain();
-    if (last_seen && config_.exit_after_last_episode) break;
+    if (last_seen && !last_seen_at) last_seen_at = std::chrono::steady_clock::now();
+    if (last_seen && config_.exit_after_last_episode &&
+        (pending.empty() || std::chrono::steady_clock::now() - *last_seen_at > kChartGrace)) {
+      break;
+    }
   }
+  final_pass = true;
   drain();
+  if (!grid && !report.episodes.empty()) {
+    std::cerr << "[WARN] [logger]: no chart on /usv/chart: optimal_length_m is 0 in episodes.csv\n";
+  }
   write_outputs();
   if (!report.episodes.empty()) std::cout << eval::format_summary(eval::summarise(report.episodes)) << std::endl;
   if (assembler.gaps() > 0) {
