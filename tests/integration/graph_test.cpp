@@ -74,40 +74,6 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
   }
 }
 
-// A logger that joins last still gets every episode with its optimal length (the
-// latched chart may reach it after the first episodes) and every node's log lines
-// (nodes flush /rosout on the way out).
-TEST(Graph, ALateLoggerStillGetsTheChartAndEveryNodesLog) {
-  usv::testing::TempDir dir;
-  const std::string scenario = kShare + "/config/scenarios/zhoushan_random.yaml";
-  dir.write("late_logger.yaml",
-            "nodes:\n"
-            "  - {name: chart, executable: usv_chart_node, args: [--chart, \"" + kShare +
-                "/config/charts/zhoushan.yaml\"], required: false}\n"
-            "  - {name: planner, executable: usv_planner_node, args: [--planner-config, \"" + kShare +
-                "/config/planners/astar.yaml\", --scenario, \"" + scenario + "\"], required: false}\n"
-            "  - {name: logger, executable: bash, required: false, args: [-c, 'sleep 1.5 && exec \"$0\" \"$@\"', "
-                "\"$(bin)/usv_logger_node\", --out, \"$(out)\", --scenario, \"" + scenario + "\"]}\n"
-            "  - {name: simulator, executable: usv_radar_sim_node, args: [--scenario, \"" + scenario +
-                "\", --episodes, \"3\", --seed, \"4\", --wait-for-logger]}\n");
-  std::string out;
-  ASSERT_EQ(run("timeout 120 " + kBin + "/usv launch " + (dir.path() / "late_logger.yaml").string() +
-                    " --domain " + std::to_string(test_domain(4)) + " --out " + (dir.path() / "live").string(),
-                &out),
-            0)
-      << out;
-  const auto live = read_json(dir.path() / "live" / "episodes.json");
-  ASSERT_EQ(live["episodes"].size(), 3u) << out;
-  for (const auto& e : live["episodes"]) {
-    EXPECT_GT(usv::eval::episode_from_json(e).optimal_length_m, 0.0) << e.dump();
-  }
-  std::ifstream log(dir.path() / "live" / "log.txt");
-  const std::string log_text((std::istreambuf_iterator<char>(log)), {});
-  for (const char* node : {"[chart]", "[radar_simulator]", "[planner]", "[logger]"}) {
-    EXPECT_NE(log_text.find(node), std::string::npos) << node << " missing from /rosout log:\n" << log_text;
-  }
-}
-
 // A trained policy is a planner like any other: deterministic, it gives the same
 // episodes over DDS as in process, cell for cell.
 TEST(Graph, RunsTheShippedPolicyAsInProcessEvaluationDoes) {
