@@ -1,4 +1,3 @@
-#include "usv/dds/qos.hpp"
 #include "usv/bag/player.hpp"
 
 #include <chrono>
@@ -248,10 +247,8 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   ro.verify_data_crc = false;  // chunks are CRC-checked as they are read
   for (const auto& f : m.options.files) m.readers.push_back(std::make_unique<McapReader>(f, ro));
 
-  dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
-  usv::dds::use_fast_discovery(pqos);  // its subscribers may join while it plays
-  m.participant =
-      dds::DomainParticipantFactory::get_instance()->create_participant(m.options.domain_id, pqos);
+  m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(
+      m.options.domain_id, dds::PARTICIPANT_QOS_DEFAULT);
   if (!m.participant) {
     throw std::runtime_error("cannot create a participant on domain " +
                              std::to_string(m.options.domain_id));

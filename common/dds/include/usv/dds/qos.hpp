@@ -4,10 +4,6 @@
 #include <optional>
 #include <string>
 
-namespace eprosima::fastdds::dds {
-class DomainParticipantQos;
-}
-
 namespace usv::dds {
 
 // DDS topic names carry ROS 2's "rt/" prefix, so a ROS 2 tool on the same domain
@@ -37,13 +33,5 @@ constexpr const char* kRosoutReader = "usv_rosout_reader";
 // Loads the profiles once per process: the embedded ones, or `xml_file` instead.
 // Throws std::runtime_error naming the file when Fast DDS rejects it.
 void load_qos_profiles(const std::optional<std::string>& xml_file = std::nullopt);
-
-// Participant discovery for a graph of processes that join at different times (a
-// logger or recorder started late, a planner restarted). Fast DDS announces a new
-// participant 5 times 100 ms apart, then every 3 s; when those first announcements
-// are missed (seen on a loaded machine) a late joiner stays unknown for up to 3 s,
-// long enough to miss a whole short run. Here: 10 announcements 50 ms apart, then one
-// every 500 ms (lease 10 s), for a little more discovery traffic.
-void use_fast_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace usv::dds
