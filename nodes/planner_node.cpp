@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
     args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus its parameters");
     args.option("--planner", "TYPE", "planner type, overriding the config's plugin");
     args.option("--scenario", "FILE.yaml", "the simulator's scenario, for its rules (corner cutting, radar)");
+    args.option("--wait-for-readers", "N",
+                "answer no step before N readers match /usv/cmd (2 with usv bag record running)", "1");
     args.flag("--stats", "print the decision latency (p50, p99) of the planner at exit");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
     if (auto s = args.get_optional("--scenario")) config.episode = usv::scenario::load_scenario(*s).episode;
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     config.print_stats = args.flag_set("--stats");
+    config.wait_for_readers = static_cast<int>(args.get_int("--wait-for-readers", 1));
     auto planner = usv::planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
     usv::graph::PlannerApp app(config, std::move(planner));
     usv::dds::on_shutdown([&app] { app.stop(); });

@@ -20,7 +20,7 @@ arguments:
     description: seed of the start/goal sampling
   readers:
     default: "1"
-    description: "readers each simulator topic needs before the first step (2 with usv bag record running)"
+    description: "readers each simulator topic and /usv/cmd need before the first step (2 with usv bag record running)"
 nodes:
   - name: chart
     executable: usv_chart_node
@@ -30,7 +30,7 @@ nodes:
     args: [--out, "$(out)", --scenario, "$(arg scenario)"]
   - name: planner
     executable: usv_planner_node
-    args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)"]
+    args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger, --wait-for-readers, "$(arg readers)"]

@@ -11,9 +11,11 @@ domain=$(( 220 + $$ % 12 ))
 "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
   planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
 launcher=$!
-for _ in $(seq 1 100); do
-  grep -q "episode 0:" "$tmp/out.txt" && break
-  sleep 0.1
+# Interrupt once the logger has written an episode (the simulator's "episode 0:" line can
+# come before the logger has the episode), so "kept the finished episodes" has one to keep.
+for _ in $(seq 1 200); do
+  [ "$(wc -l < "$tmp/run/episodes.csv" 2>/dev/null || echo 0)" -ge 2 ] && break
+  sleep 0.05
 done
 kill -INT "$launcher"
 start=$(date +%s)

@@ -126,7 +126,7 @@ fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s) 
       << "    args: [-c, 'sleep " << planner_delay_s
       << " && exec \"$0\" \"$@\"', \"$(bin)/usv_planner_node\", "
       << "--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \""
-      << scenario << "\"]\n    required: false\n"
+      << scenario << "\", --wait-for-readers, \"2\"]\n    required: false\n"
       << "  - name: simulator\n    executable: usv_radar_sim_node\n"
       << "    args: [--scenario, \"" << scenario
       << "\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "

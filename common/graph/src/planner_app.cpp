@@ -1,5 +1,7 @@
 #include "usv/graph/planner_app.hpp"
 
+#include <thread>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -43,6 +45,7 @@ int PlannerApp::run() {
   core::Observation obs;
   usv_msgs::msg::MoveCommand cmd;
   std::vector<double> decision_us;
+  bool told_waiting = false;
 
   while (!node_.stopping()) {
     node_.wait({&chart_reader.data_condition(), &state_reader.data_condition(),
@@ -65,6 +68,14 @@ int PlannerApp::run() {
     }
     if (!grid || !have_state || !have_radar) continue;
     if (state.episode() != radar.episode() || state.step() != radar.step()) continue;
+    if (cmd_writer.matched() < config_.wait_for_readers) {
+      if (!told_waiting) {
+        log.info("waiting for " + std::to_string(config_.wait_for_readers) + " readers on /usv/cmd");
+        told_waiting = true;
+      }
+      std::this_thread::sleep_for(10ms);  // the step stays pending; nothing else to wait on
+      continue;
+    }
 
     if (static_cast<long long>(state.episode()) != current_episode) {
       current_episode = state.episode();

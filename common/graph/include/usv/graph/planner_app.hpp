@@ -15,6 +15,9 @@ struct PlannerAppConfig {
   core::EpisodeConfig episode;  // the rules the simulator plays by (corner cutting, radar)
   int domain_id = 0;
   bool print_stats = false;  // decision latency (p50, p99) of next_action at exit
+  // Answer no step before this many readers (the simulator, and a recorder that must
+  // not miss the first commands) have matched /usv/cmd.
+  int wait_for_readers = 1;
 };
 
 class PlannerApp {
