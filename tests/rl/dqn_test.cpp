@@ -24,15 +24,7 @@ std::string dqn_yaml(long long steps, bool double_dqn = true) {
 
 class DqnRun : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto chart = test::write_small_chart(dir_);
-    // r1 = +1 / -1.5 instead of the paper's +5 / -7, whose zigzags and loops pay more
-    // than the goal within 40 steps (common/rl/README.md); DQN finds them here.
-    test::write_scenario(
-        dir_, chart.filename().string(),
-        "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
-        "    - {start: [1, 3], goal: [6, 4]}\n");
-  }
+  void SetUp() override { test::write_soft_r1_scenario(dir_); }
   TempDir dir_;
 };
 

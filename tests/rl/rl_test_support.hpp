@@ -46,6 +46,16 @@ inline std::filesystem::path write_scenario(const TempDir& dir, const std::strin
                                         "\nstep_limit: 40\nradar: {range_m: 150}\n" + start_goal);
 }
 
+// The small chart and its fixed pair with the soft r1 (+1 / -1.5 instead of the paper's
+// +5 / -7, whose zigzags and loops pay more than the goal within 40 steps, see
+// common/rl/README.md); the off-policy learners find those exploits here.
+inline void write_soft_r1_scenario(const TempDir& dir) {
+  const auto chart = write_small_chart(dir);
+  write_scenario(dir, chart.filename().string(),
+                 "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
+                 "    - {start: [1, 3], goal: [6, 4]}\n");
+}
+
 // A complete training config for the small chart; `extra` is appended (top-level keys).
 inline std::string small_train_yaml(long long steps, const std::string& mode = "egocentric",
                                     const std::string& sensing = "true", int threads = 2) {

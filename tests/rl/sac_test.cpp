@@ -25,13 +25,7 @@ std::string sac_yaml(long long steps, bool autotune = true) {
 
 class SacRun : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto chart = test::write_small_chart(dir_);
-    test::write_scenario(
-        dir_, chart.filename().string(),
-        "reward: {closer: 1, not_closer: -1.5}\nstart_goal:\n  mode: fixed\n  pairs:\n"
-        "    - {start: [1, 3], goal: [6, 4]}\n");
-  }
+  void SetUp() override { test::write_soft_r1_scenario(dir_); }
   TempDir dir_;
 };
 
