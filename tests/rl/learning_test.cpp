@@ -1,9 +1,10 @@
 // Seeded training runs on an 8x8 chart: PPO must learn to reach the goal round a wall,
-// and the same seed and thread count must give the same bytes.
+// and the same seed must give the same bytes, with one thread or two.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
+#include "nn/safetensors.hpp"
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
@@ -90,26 +91,38 @@ TEST_F(SmallRun, WritesEveryOutputFile) {
             1 + 3);  // 600 steps: 3 batches of 256
 }
 
-TEST_F(SmallRun, SameSeedAndThreadsGiveIdenticalModelAndMetrics) {
-  for (int threads : {1, 2}) {
-    run_training(config(1024, threads), {dir_.path() / "a", nullptr});
-    run_training(config(1024, threads), {dir_.path() / "b", nullptr});
-    for (const char* f : {"model.safetensors", "episodes.csv"}) {
-      EXPECT_EQ(test::read_bytes(dir_.path() / "a" / f), test::read_bytes(dir_.path() / "b" / f))
-          << f << " with " << threads << " threads";
+TEST_F(SmallRun, SameSeedGivesIdenticalModelAndMetricsWithOneThreadOrTwo) {
+  // metrics.csv holds timings in its last three columns; every other column must agree.
+  auto strip_times = [](const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) {
+      for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
+      out += line + "\n";
     }
-    // metrics.csv holds timings; every other column must agree.
-    auto strip_times = [](const std::string& csv) {
-      std::string out;
-      std::istringstream in(csv);
-      for (std::string line; std::getline(in, line);) {
-        for (int k = 0; k < 3; ++k) line = line.substr(0, line.rfind(','));
-        out += line + "\n";
-      }
-      return out;
-    };
-    EXPECT_EQ(strip_times(test::read_bytes(dir_.path() / "a" / "metrics.csv")),
-              strip_times(test::read_bytes(dir_.path() / "b" / "metrics.csv")));
+    return out;
+  };
+  run_training(config(1024, 2), {dir_.path() / "two_a", nullptr});
+  run_training(config(1024, 2), {dir_.path() / "two_b", nullptr});
+  run_training(config(1024, 1), {dir_.path() / "one", nullptr});
+  const auto two_a = dir_.path() / "two_a";
+  for (const auto& other : {dir_.path() / "two_b", dir_.path() / "one"}) {
+    EXPECT_EQ(test::read_bytes(two_a / "episodes.csv"), test::read_bytes(other / "episodes.csv"))
+        << other;
+    EXPECT_EQ(strip_times(test::read_bytes(two_a / "metrics.csv")),
+              strip_times(test::read_bytes(other / "metrics.csv")))
+        << other;
+  }
+  EXPECT_EQ(test::read_bytes(two_a / "model.safetensors"),
+            test::read_bytes(dir_.path() / "two_b" / "model.safetensors"));
+  // The 1-thread model's header records threads: 1; its tensors must match bit for bit.
+  const auto a = nn::load_safetensors((two_a / "model.safetensors").string());
+  const auto one = nn::load_safetensors((dir_.path() / "one" / "model.safetensors").string());
+  ASSERT_EQ(a.tensors.size(), one.tensors.size());
+  for (const auto& [name, tensor] : a.tensors) {
+    ASSERT_TRUE(one.tensors.count(name)) << name;
+    EXPECT_EQ(tensor.shape, one.tensors.at(name).shape) << name;
+    EXPECT_TRUE(tensor.values == one.tensors.at(name).values) << name << " differs";
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <thread>
 
 #include "nn/clip.hpp"
@@ -52,18 +53,12 @@ nn::Architecture critic_architecture(const NetworkConfig& net, const Observation
   return a;
 }
 
-// What one thread holds for its share of a minibatch.
-struct PpoTrainer::Half {
-  nn::Matrix obs;
-  std::vector<int> actions;
-  nn::Vector old_logp;
-  std::vector<float> advantages;
-  nn::Matrix returns;
-  nn::Categorical dist;
-  nn::Matrix grad_logits, grad_value;
-  // Sums over the half's samples.
-  double policy_loss = 0, value_loss_sum = 0, entropy_sum = 0, kl_sum = 0;
-  int clipped = 0;
+// What the actor's and the critic's passes over one update add up (sums over minibatches).
+struct PpoTrainer::ActorTotals {
+  double policy_loss = 0, entropy = 0, approx_kl = 0, clip_frac = 0, last_grad_norm = 0;
+};
+struct PpoTrainer::CriticTotals {
+  double value_loss = 0, last_grad_norm = 0;
 };
 
 PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
@@ -79,19 +74,13 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
   const auto actor_arch = actor_architecture(config_.network, spec_);
   const auto critic_arch = critic_architecture(config_.network, spec_);
   // CleanRL's layer_init: sqrt(2) hidden gain, 0.01 for the logits, 1 for the value.
-  actor_.push_back(
-      std::make_unique<nn::Network>(actor_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 0.01}));
-  critic_.push_back(
-      std::make_unique<nn::Network>(critic_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 1.0}));
-  for (int t = 1; t < config_.threads; ++t) {
-    actor_.push_back(std::make_unique<nn::Network>(actor_arch));
-    critic_.push_back(std::make_unique<nn::Network>(critic_arch));
-    actor_.back()->copy_from(*actor_[0]);
-    critic_.back()->copy_from(*critic_[0]);
-  }
-  actor_opt_ = std::make_unique<nn::Adam>(actor_[0]->parameters(),
+  actor_ =
+      std::make_unique<nn::Network>(actor_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 0.01});
+  critic_ =
+      std::make_unique<nn::Network>(critic_arch, init_rng, nn::InitOptions{std::sqrt(2.0), 1.0});
+  actor_opt_ = std::make_unique<nn::Adam>(actor_->parameters(),
                                           nn::AdamOptions{p.actor_lr, 0.9, 0.999, 1e-5});
-  critic_opt_ = std::make_unique<nn::Adam>(critic_[0]->parameters(),
+  critic_opt_ = std::make_unique<nn::Adam>(critic_->parameters(),
                                            nn::AdamOptions{p.critic_lr, 0.9, 0.999, 1e-5});
   const int batch = p.batch();
   obs_.resize(spec_.input_dim(), batch);
@@ -105,8 +94,8 @@ PpoTrainer::~PpoTrainer() = default;
 void PpoTrainer::rollout() {
   const auto t0 = Clock::now();
   const int n = envs_->size();
-  nn::Network& actor = *actor_[0];
-  nn::Network& critic = *critic_[0];
+  nn::Network& actor = *actor_;
+  nn::Network& critic = *critic_;
   nn::Categorical dist;
   for (int t = 0; t < config_.ppo.n_steps; ++t) {
     const auto base = static_cast<std::size_t>(t) * n;
@@ -139,12 +128,80 @@ void PpoTrainer::rollout() {
   rollout_seconds_ = seconds_since(t0);
 }
 
+namespace {
+
+// Copies the minibatch's observation columns out of the rollout buffer.
+void gather_columns(const nn::Matrix& all, const int* idx, int count, nn::Matrix& out) {
+  out.resize(all.rows(), count);
+  for (int j = 0; j < count; ++j) out.col(j) = all.col(idx[j]);
+}
+
+}  // namespace
+
+void PpoTrainer::update_actor(const std::vector<int>& orders, ActorTotals& totals) {
+  const auto& p = config_.ppo;
+  const int batch = p.batch();
+  const int mb_size = p.minibatch_size();
+  nn::Matrix obs;
+  std::vector<int> actions(static_cast<std::size_t>(mb_size));
+  nn::Vector old_logp(mb_size);
+  std::vector<float> adv(static_cast<std::size_t>(mb_size));
+  nn::Categorical dist;
+  // Minimising -entropy_coef * mean(H): weight -entropy_coef / M per sample.
+  const nn::Vector ent_weight =
+      nn::Vector::Constant(mb_size, static_cast<float>(-p.entropy_coef / mb_size));
+  for (int epoch = 0; epoch < p.epochs; ++epoch) {
+    for (int start = 0; start + mb_size <= batch; start += mb_size) {
+      const int* idx = orders.data() + static_cast<std::size_t>(epoch) * batch + start;
+      gather_columns(obs_, idx, mb_size, obs);
+      for (int j = 0; j < mb_size; ++j) {
+        const auto i = static_cast<std::size_t>(idx[j]);
+        actions[static_cast<std::size_t>(j)] = actions_[i];
+        old_logp[j] = logp_[i];
+        adv[static_cast<std::size_t>(j)] = advantages_[i];
+      }
+      if (p.normalize_advantages) normalize_advantages(adv);
+      actor_->zero_grad();
+      dist.set_logits(actor_->forward(obs));
+      const nn::Vector new_logp = dist.log_prob(actions);
+      const ClippedLoss cl = clipped_policy_loss(new_logp, old_logp, adv, p.clip, mb_size);
+      actor_->backward(dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight));
+      totals.last_grad_norm = nn::clip_grad_norm(actor_->parameters(), p.max_grad_norm);
+      actor_opt_->step();
+      totals.policy_loss += cl.loss;
+      totals.entropy += static_cast<double>(dist.entropy().sum()) / mb_size;
+      totals.approx_kl += cl.approx_kl_sum / mb_size;
+      totals.clip_frac += static_cast<double>(cl.clipped) / mb_size;
+    }
+  }
+}
+
+void PpoTrainer::update_critic(const std::vector<int>& orders, CriticTotals& totals) {
+  const auto& p = config_.ppo;
+  const int batch = p.batch();
+  const int mb_size = p.minibatch_size();
+  nn::Matrix obs, returns(1, mb_size), grad_value;
+  for (int epoch = 0; epoch < p.epochs; ++epoch) {
+    for (int start = 0; start + mb_size <= batch; start += mb_size) {
+      const int* idx = orders.data() + static_cast<std::size_t>(epoch) * batch + start;
+      gather_columns(obs_, idx, mb_size, obs);
+      for (int j = 0; j < mb_size; ++j) returns(0, j) = returns_[static_cast<std::size_t>(idx[j])];
+      critic_->zero_grad();
+      const nn::Matrix& v = critic_->forward(obs);
+      // value_coef * 0.5 * mean((v - R)^2), as CleanRL's unclipped value loss.
+      grad_value = (v - returns) * static_cast<float>(p.value_coef / mb_size);
+      totals.value_loss += 0.5 * static_cast<double>((v - returns).squaredNorm()) / mb_size;
+      critic_->backward(grad_value);
+      totals.last_grad_norm = nn::clip_grad_norm(critic_->parameters(), p.max_grad_norm);
+      critic_opt_->step();
+    }
+  }
+}
+
 UpdateMetrics PpoTrainer::update() {
   const auto t0 = Clock::now();
   const auto& p = config_.ppo;
   const int batch = p.batch();
-  const int mb_size = p.minibatch_size();
-  const int threads = config_.threads;
   const long long num_updates = (config_.total_steps + batch - 1) / batch;
 
   UpdateMetrics m;
@@ -155,111 +212,50 @@ UpdateMetrics PpoTrainer::update() {
   actor_opt_->set_learning_rate(m.actor_lr);
   critic_opt_->set_learning_rate(m.critic_lr);
 
-  std::vector<int> order(static_cast<std::size_t>(batch));
+  // Every epoch's shuffled order up front: the two passes read it, neither draws from it.
+  std::vector<int> orders(static_cast<std::size_t>(p.epochs) * batch);
   core::Rng shuffle(core::mix_seed(shuffle_seed_, static_cast<std::uint64_t>(update_index_)));
-  std::vector<Half> halves(static_cast<std::size_t>(threads));
-  std::vector<float> mb_adv;
-  int minibatch_count = 0;
-  double kl_total = 0, clip_total = 0, policy_total = 0, value_total = 0, entropy_total = 0;
-
-  auto run_half = [&](int w, const int* idx, int count, double normaliser, const float* adv) {
-    Half& h = halves[static_cast<std::size_t>(w)];
-    nn::Network& actor = *actor_[static_cast<std::size_t>(w)];
-    nn::Network& critic = *critic_[static_cast<std::size_t>(w)];
-    h.obs.resize(obs_.rows(), count);
-    h.actions.resize(static_cast<std::size_t>(count));
-    h.old_logp.resize(count);
-    h.advantages.assign(adv, adv + count);
-    h.returns.resize(1, count);
-    for (int j = 0; j < count; ++j) {
-      const auto i = static_cast<std::size_t>(idx[j]);
-      h.obs.col(j) = obs_.col(idx[j]);
-      h.actions[static_cast<std::size_t>(j)] = actions_[i];
-      h.old_logp[j] = logp_[i];
-      h.returns(0, j) = returns_[i];
-    }
-    h.dist.set_logits(actor.forward(h.obs));
-    const nn::Vector new_logp = h.dist.log_prob(h.actions);
-    const nn::Vector entropy = h.dist.entropy();
-    const ClippedLoss cl =
-        clipped_policy_loss(new_logp, h.old_logp, h.advantages, p.clip, normaliser);
-    // Minimising -entropy_coef * mean(H): weight -entropy_coef / M per sample.
-    const nn::Vector ent_weight =
-        nn::Vector::Constant(count, static_cast<float>(-p.entropy_coef / normaliser));
-    h.grad_logits = h.dist.log_prob_grad(h.actions, cl.grad) + h.dist.entropy_grad(ent_weight);
-    actor.backward(h.grad_logits);
-    const nn::Matrix& v = critic.forward(h.obs);
-    // value_coef * 0.5 * mean((v - R)^2), as CleanRL's unclipped value loss.
-    h.grad_value = (v - h.returns) * static_cast<float>(p.value_coef / normaliser);
-    critic.backward(h.grad_value);
-    h.policy_loss = cl.loss;
-    h.value_loss_sum = 0.5 * static_cast<double>((v - h.returns).squaredNorm());
-    h.entropy_sum = static_cast<double>(entropy.sum());
-    h.kl_sum = cl.approx_kl_sum;
-    h.clipped = cl.clipped;
-  };
-
   for (int epoch = 0; epoch < p.epochs; ++epoch) {
-    for (int i = 0; i < batch; ++i) order[static_cast<std::size_t>(i)] = i;
+    int* order = orders.data() + static_cast<std::size_t>(epoch) * batch;
+    for (int i = 0; i < batch; ++i) order[i] = i;
     for (int i = batch - 1; i > 0; --i) {
       const auto j = static_cast<int>(shuffle.uniform_int(static_cast<std::uint64_t>(i) + 1));
-      std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(j)]);
-    }
-    for (int start = 0; start + mb_size <= batch; start += mb_size) {
-      const int* idx = order.data() + start;
-      mb_adv.resize(static_cast<std::size_t>(mb_size));
-      for (int j = 0; j < mb_size; ++j)
-        mb_adv[static_cast<std::size_t>(j)] = advantages_[static_cast<std::size_t>(idx[j])];
-      if (p.normalize_advantages) normalize_advantages(mb_adv);
-      for (int w = 0; w < threads; ++w) {
-        actor_[static_cast<std::size_t>(w)]->zero_grad();
-        critic_[static_cast<std::size_t>(w)]->zero_grad();
-      }
-      const int split = threads == 2 ? mb_size / 2 : mb_size;
-      if (threads == 2) {
-        std::thread worker(run_half, 1, idx + split, mb_size - split, mb_size,
-                           mb_adv.data() + split);
-        run_half(0, idx, split, mb_size, mb_adv.data());
-        worker.join();
-        // Fixed reduction order: half 0 + half 1.
-        for (auto* nets : {&actor_, &critic_}) {
-          const auto& dst = (*nets)[0]->parameters();
-          const auto& src = (*nets)[1]->parameters();
-          for (std::size_t k = 0; k < dst.size(); ++k) *dst[k].grad += *src[k].grad;
-        }
-      } else {
-        run_half(0, idx, split, mb_size, mb_adv.data());
-      }
-      m.actor_grad_norm = nn::clip_grad_norm(actor_[0]->parameters(), p.max_grad_norm);
-      m.critic_grad_norm = nn::clip_grad_norm(critic_[0]->parameters(), p.max_grad_norm);
-      actor_opt_->step();
-      critic_opt_->step();
-      for (int w = 1; w < threads; ++w) {
-        actor_[static_cast<std::size_t>(w)]->copy_from(*actor_[0]);
-        critic_[static_cast<std::size_t>(w)]->copy_from(*critic_[0]);
-      }
-      ++minibatch_count;
-      double kl = 0, ent = 0, vl = 0, pl = 0;
-      int clipped = 0;
-      for (const Half& h : halves) {
-        kl += h.kl_sum;
-        ent += h.entropy_sum;
-        vl += h.value_loss_sum;
-        pl += h.policy_loss;
-        clipped += h.clipped;
-      }
-      kl_total += kl / mb_size;
-      clip_total += static_cast<double>(clipped) / mb_size;
-      entropy_total += ent / mb_size;
-      value_total += vl / mb_size;
-      policy_total += pl;
+      std::swap(order[i], order[j]);
     }
   }
-  m.policy_loss = policy_total / minibatch_count;
-  m.value_loss = value_total / minibatch_count;
-  m.entropy = entropy_total / minibatch_count;
-  m.approx_kl = kl_total / minibatch_count;
-  m.clip_frac = clip_total / minibatch_count;
+
+  ActorTotals actor_totals;
+  CriticTotals critic_totals;
+  if (config_.threads >= 2) {
+    std::exception_ptr critic_error;
+    std::thread critic_thread([&] {
+      try {
+        update_critic(orders, critic_totals);
+      } catch (...) {
+        critic_error = std::current_exception();
+      }
+    });
+    try {
+      update_actor(orders, actor_totals);
+    } catch (...) {
+      critic_thread.join();
+      throw;
+    }
+    critic_thread.join();
+    if (critic_error) std::rethrow_exception(critic_error);
+  } else {
+    update_actor(orders, actor_totals);
+    update_critic(orders, critic_totals);
+  }
+
+  const int minibatch_count = p.epochs * (batch / p.minibatch_size());
+  m.policy_loss = actor_totals.policy_loss / minibatch_count;
+  m.entropy = actor_totals.entropy / minibatch_count;
+  m.approx_kl = actor_totals.approx_kl / minibatch_count;
+  m.clip_frac = actor_totals.clip_frac / minibatch_count;
+  m.actor_grad_norm = actor_totals.last_grad_norm;
+  m.value_loss = critic_totals.value_loss / minibatch_count;
+  m.critic_grad_norm = critic_totals.last_grad_norm;
   m.explained_var = explained_variance(values_, returns_);
   m.rollout_seconds = rollout_seconds_;
   m.update_seconds = seconds_since(t0);

@@ -5,9 +5,10 @@
 // and critic are separate networks with separate Adam optimisers (the paper's Table 2
 // learning rates), so each gets its own global-norm gradient clip.
 //
-// Threads: with threads = 2 each minibatch is split into two halves whose gradients are
-// computed on two network copies and summed in a fixed order (half 0 + half 1), so a
-// seed and a thread count give the same bytes every time.
+// Threads: the actor and the critic share nothing in an update but the rollout and the
+// minibatch order, so with threads = 2 each takes one thread for all its epochs, with no
+// barrier between minibatches. Each network's arithmetic is the same either way, so a
+// seed gives the same bytes with 1 thread and with 2.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -51,20 +52,24 @@ class PpoTrainer {
   void train(const std::function<void(const UpdateMetrics&)>& on_update,
              const std::function<void(const EpisodeStats&)>& on_episode);
 
-  const nn::Network& actor() const { return *actor_[0]; }
-  const nn::Network& critic() const { return *critic_[0]; }
+  const nn::Network& actor() const { return *actor_; }
+  const nn::Network& critic() const { return *critic_; }
   const ObservationSpec& spec() const { return spec_; }
 
  private:
-  struct Half;
+  struct ActorTotals;
+  struct CriticTotals;
   void rollout();
   UpdateMetrics update();
+  // One network's epochs x minibatches; `orders` holds each epoch's shuffled batch indices.
+  void update_actor(const std::vector<int>& orders, ActorTotals& totals);
+  void update_critic(const std::vector<int>& orders, CriticTotals& totals);
 
   TrainConfig config_;
   ObservationSpec spec_;
   std::unique_ptr<VecEnv> envs_;
-  std::vector<std::unique_ptr<nn::Network>> actor_;  // [0] is the trained one; others copies
-  std::vector<std::unique_ptr<nn::Network>> critic_;
+  std::unique_ptr<nn::Network> actor_;
+  std::unique_ptr<nn::Network> critic_;
   std::unique_ptr<nn::Adam> actor_opt_;
   std::unique_ptr<nn::Adam> critic_opt_;
   nn::Rng sample_rng_;

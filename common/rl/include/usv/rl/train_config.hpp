@@ -5,8 +5,8 @@
 //   scenario: ../scenarios/x.yaml   # chart, rules, rewards, start/goal (relative to this file)
 //   seed: 1                         # the one seeding point (networks, envs, sampling)
 //   total_steps: 300000             # env steps over all envs (> 0)
-//   threads: 2                      # 1 or 2: workers for the gradient (same seed and
-//                                   # thread count -> same bytes)
+//   threads: 2                      # 1 or 2: PPO's update runs the actor and the critic
+//                                   # on a thread each (same bytes with 1 or 2)
 //   observation: {mode: paper, sensing: true}   # paper | egocentric; sensing false: no image
 //   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh}
 //   ppo: {...}                      # see PpoConfig (algorithm ppo)
