@@ -1,34 +1,44 @@
 # Vector instructions for the network code. Eigen's matrix products are most of the
-# training time, and with AVX2 + FMA the PPO update runs about 1.1-1.3x faster than with
-# the x86-64 baseline (SSE2). USV_SIMD picks the instruction set for every target:
-#   sse2  (default) the x86-64 baseline: binaries run on any x86-64 CPU, and every
-#         trained model and figure in the READMEs comes out byte for byte as shipped
+# training time, and with AVX2 + FMA the PPO update runs about 1.7x faster than with the
+# x86-64 baseline (SSE2). USV_SIMD picks the instruction set for every target:
+#   auto  (default) avx2 when the building machine has AVX2 and FMA, else sse2
 #   avx2  AVX2 + FMA (the binaries need a CPU that has them)
-#   auto  avx2 when the building machine has AVX2 and FMA, else sse2
+#   sse2  the x86-64 baseline: binaries run on any x86-64 CPU
+# On other processors (aarch64, ...) every choice means the compiler's default ("default").
 # Model bytes depend on it: FMA rounds a*b+c once, so an avx2 build and an sse2 build
-# train different (equally valid) bytes from the same seed. Within one build the same
-# seed and thread count still give the same bytes. The choice is printed at configure
-# time and written into summary.json by `usv train` (build.simd).
-set(USV_SIMD "sse2" CACHE STRING "Vector instructions: sse2, avx2 or auto")
-set_property(CACHE USV_SIMD PROPERTY STRINGS sse2 avx2 auto)
+# train different (equally valid) bytes from the same seed. The shipped model and the
+# READMEs' tables were made by an avx2 build. Within one build the same seed gives the
+# same bytes. The choice is printed at configure time and written into summary.json by
+# `usv train` (build.simd). An avx2 binary started on a CPU without AVX2 or FMA stops
+# with a message naming USV_SIMD (cmake/cpu_check.cpp) instead of dying of SIGILL.
+set(USV_SIMD "auto" CACHE STRING "Vector instructions: auto, avx2 or sse2")
+set_property(CACHE USV_SIMD PROPERTY STRINGS auto avx2 sse2)
 
-set(USV_SIMD_FLAGS "")
-set(usv_simd_chosen "sse2")
-if(USV_SIMD STREQUAL "avx2")
-  set(usv_simd_chosen "avx2")
+if(NOT USV_SIMD MATCHES "^(auto|avx2|sse2)$")
+  message(FATAL_ERROR "USV_SIMD must be auto, avx2 or sse2, got '${USV_SIMD}'")
+endif()
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(usv_simd_chosen "default")
 elseif(USV_SIMD STREQUAL "auto")
-  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
+  set(usv_simd_chosen "sse2")
+  if(NOT CMAKE_CROSSCOMPILING)
     try_run(usv_avx2_run usv_avx2_compiled "${CMAKE_BINARY_DIR}/usv_simd_probe"
             SOURCES "${CMAKE_CURRENT_LIST_DIR}/simd_probe.cpp")
     if(usv_avx2_compiled AND usv_avx2_run EQUAL 0)
       set(usv_simd_chosen "avx2")
     endif()
   endif()
-elseif(NOT USV_SIMD STREQUAL "sse2")
-  message(FATAL_ERROR "USV_SIMD must be sse2, avx2 or auto, got '${USV_SIMD}'")
+else()
+  set(usv_simd_chosen "${USV_SIMD}")
 endif()
+
 if(usv_simd_chosen STREQUAL "avx2")
   add_compile_options(-mavx2 -mfma)
+  # Linked into every target defined after this point; its check runs before any code
+  # that might use the new instructions, so it is itself compiled for the baseline.
+  add_library(usv_cpu_check OBJECT "${CMAKE_CURRENT_LIST_DIR}/cpu_check.cpp")
+  target_compile_options(usv_cpu_check PRIVATE -mno-avx -mno-avx2 -mno-fma)
+  link_libraries(usv_cpu_check)
 endif()
 add_compile_definitions(USV_SIMD_NAME="${usv_simd_chosen}")
 message(STATUS "usv: vector instructions ${usv_simd_chosen} (USV_SIMD=${USV_SIMD})")
