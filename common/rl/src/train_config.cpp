@@ -60,12 +60,13 @@ PpoConfig read_ppo(const config::ConfigNode& n) {
   return c;
 }
 
-DqnConfig read_dqn(const config::ConfigNode& n) {
-  n.allow_only({"n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
-                "target_update_interval", "tau", "learning_rate", "gamma", "epsilon_start",
-                "epsilon_end", "exploration_fraction", "double_dqn", "huber_delta", "max_grad_norm",
-                "log_interval", "reward_scale"});
-  DqnConfig c;
+// The replay, target and logging keys DQN and SAC share: same names, same checks.
+const std::vector<std::string> kOffPolicyKeys{
+    "n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
+    "target_update_interval", "tau", "gamma", "max_grad_norm", "log_interval", "reward_scale"};
+
+template <class OffPolicyConfig>
+void read_off_policy_keys(const config::ConfigNode& n, OffPolicyConfig& c) {
   c.n_envs = positive<int>(n, "n_envs", c.n_envs);
   c.buffer_size = positive<int>(n, "buffer_size", c.buffer_size);
   c.learning_starts = n.optional<long long>("learning_starts", c.learning_starts);
@@ -76,45 +77,43 @@ DqnConfig read_dqn(const config::ConfigNode& n) {
       positive<long long>(n, "target_update_interval", c.target_update_interval);
   c.tau = in_unit(n, "tau", c.tau);
   if (c.tau <= 0) n.fail("tau", "must be positive");
-  c.learning_rate = positive<double>(n, "learning_rate", c.learning_rate);
   c.gamma = in_unit(n, "gamma", c.gamma);
+  c.max_grad_norm = positive<double>(n, "max_grad_norm", c.max_grad_norm);
+  c.log_interval = positive<long long>(n, "log_interval", c.log_interval);
+  c.reward_scale = positive<double>(n, "reward_scale", c.reward_scale);
+}
+
+std::vector<std::string> with_off_policy_keys(const std::vector<std::string>& own) {
+  std::vector<std::string> keys = kOffPolicyKeys;
+  keys.insert(keys.end(), own.begin(), own.end());
+  return keys;
+}
+
+DqnConfig read_dqn(const config::ConfigNode& n) {
+  n.allow_only(with_off_policy_keys({"learning_rate", "epsilon_start", "epsilon_end",
+                                     "exploration_fraction", "double_dqn", "huber_delta"}));
+  DqnConfig c;
+  read_off_policy_keys(n, c);
+  c.learning_rate = positive<double>(n, "learning_rate", c.learning_rate);
   c.epsilon_start = in_unit(n, "epsilon_start", c.epsilon_start);
   c.epsilon_end = in_unit(n, "epsilon_end", c.epsilon_end);
   c.exploration_fraction = in_unit(n, "exploration_fraction", c.exploration_fraction);
   c.double_dqn = n.optional<bool>("double_dqn", c.double_dqn);
   c.huber_delta = positive<double>(n, "huber_delta", c.huber_delta);
-  c.max_grad_norm = positive<double>(n, "max_grad_norm", c.max_grad_norm);
-  c.log_interval = positive<long long>(n, "log_interval", c.log_interval);
-  c.reward_scale = positive<double>(n, "reward_scale", c.reward_scale);
   return c;
 }
 
 SacConfig read_sac(const config::ConfigNode& n) {
-  n.allow_only({"n_envs", "buffer_size", "learning_starts", "batch_size", "train_frequency",
-                "target_update_interval", "tau", "actor_lr", "critic_lr", "alpha_lr", "gamma",
-                "alpha", "autotune", "target_entropy_scale", "max_grad_norm", "log_interval",
-                "reward_scale"});
+  n.allow_only(with_off_policy_keys(
+      {"actor_lr", "critic_lr", "alpha_lr", "alpha", "autotune", "target_entropy_scale"}));
   SacConfig c;
-  c.n_envs = positive<int>(n, "n_envs", c.n_envs);
-  c.buffer_size = positive<int>(n, "buffer_size", c.buffer_size);
-  c.learning_starts = n.optional<long long>("learning_starts", c.learning_starts);
-  if (c.learning_starts < 0) n.fail("learning_starts", "must not be negative");
-  c.batch_size = positive<int>(n, "batch_size", c.batch_size);
-  c.train_frequency = positive<int>(n, "train_frequency", c.train_frequency);
-  c.target_update_interval =
-      positive<long long>(n, "target_update_interval", c.target_update_interval);
-  c.tau = in_unit(n, "tau", c.tau);
-  if (c.tau <= 0) n.fail("tau", "must be positive");
+  read_off_policy_keys(n, c);
   c.actor_lr = positive<double>(n, "actor_lr", c.actor_lr);
   c.critic_lr = positive<double>(n, "critic_lr", c.critic_lr);
   c.alpha_lr = positive<double>(n, "alpha_lr", c.alpha_lr);
-  c.gamma = in_unit(n, "gamma", c.gamma);
   c.alpha = positive<double>(n, "alpha", c.alpha);
   c.autotune = n.optional<bool>("autotune", c.autotune);
   c.target_entropy_scale = in_unit(n, "target_entropy_scale", c.target_entropy_scale);
-  c.max_grad_norm = positive<double>(n, "max_grad_norm", c.max_grad_norm);
-  c.log_interval = positive<long long>(n, "log_interval", c.log_interval);
-  c.reward_scale = positive<double>(n, "reward_scale", c.reward_scale);
   return c;
 }
 
