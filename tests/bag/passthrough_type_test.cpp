@@ -20,6 +20,7 @@
 
 #include "bag_test_msgs/msg/Sample.h"
 #include "bag_test_msgs/msg/SamplePubSubTypes.h"
+#include "support/test_domain.hpp"
 
 namespace usv::bag {
 namespace {
@@ -80,7 +81,7 @@ class Side {
 };
 
 // A domain of its own per process, so parallel test runs do not see each other.
-int test_domain() { return 100 + static_cast<int>(::getpid() % 100); }
+int test_domain() { return usv::testing::claim_domain(); }
 
 bool wait_matched(dds::DataWriter* writer) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);

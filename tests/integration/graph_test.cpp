@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/temp_dir.hpp"
+#include "support/test_domain.hpp"
 #include "usv/eval/episode_record.hpp"
 
 namespace {
@@ -16,7 +17,7 @@ const std::string kBin = USV_BIN_DIR;
 const std::string kShare = USV_SOURCE_DIR;
 
 // A domain per test process, so parallel test runs never hear each other.
-int test_domain(int offset) { return 100 + (static_cast<int>(getpid()) * 7 + offset) % 120; }
+int test_domain(int offset) { return usv::testing::claim_domain(offset); }
 
 int run(const std::string& cmd, std::string* output = nullptr) {
   std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");

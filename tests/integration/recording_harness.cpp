@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "support/test_domain.hpp"
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/recorder.hpp"
 #include "usv/graph/episode_assembler.hpp"
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 std::string bin_dir() { return USV_BIN_DIR; }
 
-int unique_domain(int offset) { return 1 + (static_cast<int>(getpid()) * 11 + offset) % 98; }
+int unique_domain(int offset) { return claim_domain(offset); }
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const fs::path& log_file) {
   std::vector<char*> args;

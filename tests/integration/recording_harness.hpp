@@ -23,8 +23,8 @@ namespace usv::testing {
 // The folder holding `usv` and the node binaries.
 std::string bin_dir();
 
-// A DDS domain for this test process: 1..98, derived from the pid and `offset`, away from the
-// 100..219 range the graph tests use.
+// A DDS domain no other test process holds (support/test_domain.hpp); `offset` names which
+// of this process's domains.
 int unique_domain(int offset);
 
 class ChildProcess {
