@@ -21,12 +21,21 @@
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
-  <!-- Lockstep topics (state, radar, cmd): one step in flight at a time. -->
+  <!-- Lockstep topics (state, radar, cmd): one step in flight at a time.
+       Transient local: the simulator sends a step once its writer has matched the
+       planner's reader, but the reader side may match a moment later, and a volatile
+       reader drops whatever was written before it matched, so under load the planner
+       never saw step 0 and the run stalled (recording harness, 3 of ~25 full test runs).
+       A transient-local reader gets the step it missed. The writers keep the last 1000
+       samples: a reliable KEEP_LAST writer drops its oldest sample when the history is
+       full, acknowledged or not, so a second reader that falls behind (a recorder on a
+       busy machine) lost what it had not yet got; with depth 16 a recording lost 29 of
+       206 steps on each lockstep topic (the KEEP_ALL episode topic lost none). -->
   <data_writer profile_name="usv_lockstep_writer">
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
     <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
   </data_writer>
@@ -34,7 +43,7 @@
     <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
   <!-- Episode events: every one must reach the logger, so nothing is overwritten. -->
