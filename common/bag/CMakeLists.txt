@@ -48,3 +48,5 @@ add_library(usv_bag STATIC
   "${usv_bag_idl_cpp}")
 target_include_directories(usv_bag PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr Threads::Threads)
+# use_fast_discovery(): the same participant discovery settings as the graph nodes.
+target_link_libraries(usv_bag PRIVATE usv_dds)

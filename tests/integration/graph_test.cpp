@@ -75,6 +75,38 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
   }
 }
 
+// A logger that joins last still gets every episode with its optimal length: it must
+// discover the chart node, which has been up for 1.5 s, and get its latched chart.
+// The logger ends the run (--exit-after-last-episode) and waits up to 2 s after the last
+// episode for a chart still missing; with Fast DDS's default 3 s announcement period a
+// loaded machine often missed that (usv::dds::use_fast_discovery).
+TEST(Graph, ALateLoggerStillGetsTheChart) {
+  usv::testing::TempDir dir;
+  const std::string scenario = kShare + "/config/scenarios/zhoushan_random.yaml";
+  dir.write("late_logger.yaml",
+            "nodes:\n"
+            "  - {name: chart, executable: usv_chart_node, args: [--chart, \"" + kShare +
+                "/config/charts/zhoushan.yaml\"], required: false}\n"
+            "  - {name: planner, executable: usv_planner_node, args: [--planner-config, \"" + kShare +
+                "/config/planners/astar.yaml\", --scenario, \"" + scenario + "\"], required: false}\n"
+            "  - {name: logger, executable: bash, args: [-c, 'sleep 1.5 && exec \"$0\" \"$@\"', "
+                "\"$(bin)/usv_logger_node\", --out, \"$(out)\", --scenario, \"" + scenario +
+                "\", --exit-after-last-episode]}\n"
+            "  - {name: simulator, executable: usv_radar_sim_node, required: false, args: [--scenario, \"" +
+                scenario + "\", --episodes, \"3\", --seed, \"4\", --wait-for-logger]}\n");
+  std::string out;
+  ASSERT_EQ(run("timeout 120 " + kBin + "/usv launch " + (dir.path() / "late_logger.yaml").string() +
+                    " --domain " + std::to_string(test_domain(4)) + " --out " + (dir.path() / "live").string(),
+                &out),
+            0)
+      << out;
+  const auto live = read_json(dir.path() / "live" / "episodes.json");
+  ASSERT_EQ(live["episodes"].size(), 3u) << out;
+  for (const auto& e : live["episodes"]) {
+    EXPECT_GT(usv::eval::episode_from_json(e).optimal_length_m, 0.0) << e.dump() << "\n" << out;
+  }
+}
+
 // A trained policy is a planner like any other: deterministic, it gives the same
 // episodes over DDS as in process, cell for cell.
 TEST(Graph, RunsTheShippedPolicyAsInProcessEvaluationDoes) {

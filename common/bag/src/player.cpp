@@ -21,6 +21,7 @@
 #include "usv/bag/channel_qos.hpp"
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/passthrough_type.hpp"
+#include "usv/dds/qos.hpp"
 
 namespace usv::bag {
 
@@ -247,8 +248,12 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   ro.verify_data_crc = false;  // chunks are CRC-checked as they are read
   for (const auto& f : m.options.files) m.readers.push_back(std::make_unique<McapReader>(f, ro));
 
-  m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(
-      m.options.domain_id, dds::PARTICIPANT_QOS_DEFAULT);
+  // The factory default, so a Fast DDS XML default profile still applies; its subscribers
+  // may join while it plays, hence the quicker announcements.
+  dds::DomainParticipantQos pqos = dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
+  usv::dds::use_fast_discovery(pqos);
+  m.participant =
+      dds::DomainParticipantFactory::get_instance()->create_participant(m.options.domain_id, pqos);
   if (!m.participant) {
     throw std::runtime_error("cannot create a participant on domain " +
                              std::to_string(m.options.domain_id));

@@ -5,6 +5,8 @@
 
 #include <memory>
 
+#include "usv/dds/qos.hpp"
+
 namespace usv::bag {
 
 namespace dds = eprosima::fastdds::dds;
@@ -12,6 +14,9 @@ namespace dds = eprosima::fastdds::dds;
 dds::DomainParticipantQos recorder_participant_qos(const std::string& name) {
   dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
   pqos.name(name);
+  // A recorder usually joins a running graph: it must find every participant within a short
+  // run, and they it.
+  usv::dds::use_fast_discovery(pqos);
   // A recorder takes samples in bursts from many writers: a deep shared-memory port queue keeps
   // a burst from overflowing it (a dropped datagram costs a NACK/repair round trip), and UDP
   // stays for other hosts.

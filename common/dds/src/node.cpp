@@ -16,6 +16,7 @@ DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std
   load_qos_profiles(qos_file);
   DomainParticipantQos pqos = PARTICIPANT_QOS_DEFAULT;
   pqos.name(name);
+  use_fast_discovery(pqos);
   participant_ = DomainParticipantFactory::get_instance()->create_participant(domain_id, pqos);
   if (!participant_) throw DdsError(name + ": cannot create a participant on domain " + std::to_string(domain_id));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);

@@ -1,5 +1,7 @@
 #include "usv/dds/qos.hpp"
 
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fstream>
 #include <mutex>
@@ -28,6 +30,14 @@ void load_qos_profiles(const std::optional<std::string>& xml_file) {
       throw std::runtime_error("the embedded QoS profiles (config/qos/usv_qos.xml) did not load");
     }
   });
+}
+
+void use_fast_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.initial_announcements.count = 10;
+  discovery.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 50000000);
+  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(0, 500000000);
+  discovery.leaseDuration = eprosima::fastrtps::Duration_t(10, 0);
 }
 
 }  // namespace usv::dds

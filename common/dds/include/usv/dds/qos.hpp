@@ -4,6 +4,10 @@
 #include <optional>
 #include <string>
 
+namespace eprosima::fastdds::dds {
+class DomainParticipantQos;
+}
+
 namespace usv::dds {
 
 // DDS topic names carry ROS 2's "rt/" prefix, so a ROS 2 tool on the same domain
@@ -33,5 +37,15 @@ constexpr const char* kRosoutReader = "usv_rosout_reader";
 // Loads the profiles once per process: the embedded ones, or `xml_file` instead.
 // Throws std::runtime_error naming the file when Fast DDS rejects it.
 void load_qos_profiles(const std::optional<std::string>& xml_file = std::nullopt);
+
+// Participant discovery for a graph of processes that join at different times (a
+// logger or recorder started late, a planner restarted). Fast DDS announces a new
+// participant 5 times 100 ms apart, then every 3 s. On a loaded machine a late joiner
+// often found a running participant only at that participant's next periodic
+// announcement: a logger started 1.5 s after a chart node, both cores busy, logged the
+// chart after ~3.0 s in 4 runs of 6 (0.8 s in the others), long enough to miss a whole
+// short run. Here: 10 announcements 50 ms apart, then one every 500 ms (lease 10 s);
+// the same test: 0.4-0.9 s in 6 of 6. The cost is a little more discovery traffic.
+void use_fast_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace usv::dds
