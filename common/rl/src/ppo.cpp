@@ -136,11 +136,23 @@ void gather_columns(const nn::Matrix& all, const int* idx, int count, nn::Matrix
   for (int j = 0; j < count; ++j) out.col(j) = all.col(idx[j]);
 }
 
+// Calls fn(indices of one minibatch) for every minibatch of every epoch, in order; `orders`
+// holds each epoch's shuffled batch indices. The actor's and the critic's passes share it.
+void for_each_minibatch(const PpoConfig& p, const std::vector<int>& orders,
+                        const std::function<void(const int*)>& fn) {
+  const int batch = p.batch();
+  const int mb_size = p.minibatch_size();
+  for (int epoch = 0; epoch < p.epochs; ++epoch) {
+    for (int start = 0; start + mb_size <= batch; start += mb_size) {
+      fn(orders.data() + static_cast<std::size_t>(epoch) * batch + start);
+    }
+  }
+}
+
 }  // namespace
 
 void PpoTrainer::update_actor(const std::vector<int>& orders, ActorTotals& totals) {
   const auto& p = config_.ppo;
-  const int batch = p.batch();
   const int mb_size = p.minibatch_size();
   nn::Matrix obs;
   std::vector<int> actions(static_cast<std::size_t>(mb_size));
@@ -150,52 +162,45 @@ void PpoTrainer::update_actor(const std::vector<int>& orders, ActorTotals& total
   // Minimising -entropy_coef * mean(H): weight -entropy_coef / M per sample.
   const nn::Vector ent_weight =
       nn::Vector::Constant(mb_size, static_cast<float>(-p.entropy_coef / mb_size));
-  for (int epoch = 0; epoch < p.epochs; ++epoch) {
-    for (int start = 0; start + mb_size <= batch; start += mb_size) {
-      const int* idx = orders.data() + static_cast<std::size_t>(epoch) * batch + start;
-      gather_columns(obs_, idx, mb_size, obs);
-      for (int j = 0; j < mb_size; ++j) {
-        const auto i = static_cast<std::size_t>(idx[j]);
-        actions[static_cast<std::size_t>(j)] = actions_[i];
-        old_logp[j] = logp_[i];
-        adv[static_cast<std::size_t>(j)] = advantages_[i];
-      }
-      if (p.normalize_advantages) normalize_advantages(adv);
-      actor_->zero_grad();
-      dist.set_logits(actor_->forward(obs));
-      const nn::Vector new_logp = dist.log_prob(actions);
-      const ClippedLoss cl = clipped_policy_loss(new_logp, old_logp, adv, p.clip, mb_size);
-      actor_->backward(dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight));
-      totals.last_grad_norm = nn::clip_grad_norm(actor_->parameters(), p.max_grad_norm);
-      actor_opt_->step();
-      totals.policy_loss += cl.loss;
-      totals.entropy += static_cast<double>(dist.entropy().sum()) / mb_size;
-      totals.approx_kl += cl.approx_kl_sum / mb_size;
-      totals.clip_frac += static_cast<double>(cl.clipped) / mb_size;
+  for_each_minibatch(p, orders, [&](const int* idx) {
+    gather_columns(obs_, idx, mb_size, obs);
+    for (int j = 0; j < mb_size; ++j) {
+      const auto i = static_cast<std::size_t>(idx[j]);
+      actions[static_cast<std::size_t>(j)] = actions_[i];
+      old_logp[j] = logp_[i];
+      adv[static_cast<std::size_t>(j)] = advantages_[i];
     }
-  }
+    if (p.normalize_advantages) normalize_advantages(adv);
+    actor_->zero_grad();
+    dist.set_logits(actor_->forward(obs));
+    const nn::Vector new_logp = dist.log_prob(actions);
+    const ClippedLoss cl = clipped_policy_loss(new_logp, old_logp, adv, p.clip, mb_size);
+    actor_->backward(dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight));
+    totals.last_grad_norm = nn::clip_grad_norm(actor_->parameters(), p.max_grad_norm);
+    actor_opt_->step();
+    totals.policy_loss += cl.loss;
+    totals.entropy += static_cast<double>(dist.entropy().sum()) / mb_size;
+    totals.approx_kl += cl.approx_kl_sum / mb_size;
+    totals.clip_frac += static_cast<double>(cl.clipped) / mb_size;
+  });
 }
 
 void PpoTrainer::update_critic(const std::vector<int>& orders, CriticTotals& totals) {
   const auto& p = config_.ppo;
-  const int batch = p.batch();
   const int mb_size = p.minibatch_size();
   nn::Matrix obs, returns(1, mb_size), grad_value;
-  for (int epoch = 0; epoch < p.epochs; ++epoch) {
-    for (int start = 0; start + mb_size <= batch; start += mb_size) {
-      const int* idx = orders.data() + static_cast<std::size_t>(epoch) * batch + start;
-      gather_columns(obs_, idx, mb_size, obs);
-      for (int j = 0; j < mb_size; ++j) returns(0, j) = returns_[static_cast<std::size_t>(idx[j])];
-      critic_->zero_grad();
-      const nn::Matrix& v = critic_->forward(obs);
-      // value_coef * 0.5 * mean((v - R)^2), as CleanRL's unclipped value loss.
-      grad_value = (v - returns) * static_cast<float>(p.value_coef / mb_size);
-      totals.value_loss += 0.5 * static_cast<double>((v - returns).squaredNorm()) / mb_size;
-      critic_->backward(grad_value);
-      totals.last_grad_norm = nn::clip_grad_norm(critic_->parameters(), p.max_grad_norm);
-      critic_opt_->step();
-    }
-  }
+  for_each_minibatch(p, orders, [&](const int* idx) {
+    gather_columns(obs_, idx, mb_size, obs);
+    for (int j = 0; j < mb_size; ++j) returns(0, j) = returns_[static_cast<std::size_t>(idx[j])];
+    critic_->zero_grad();
+    const nn::Matrix& v = critic_->forward(obs);
+    // value_coef * 0.5 * mean((v - R)^2), as CleanRL's unclipped value loss.
+    grad_value = (v - returns) * static_cast<float>(p.value_coef / mb_size);
+    totals.value_loss += 0.5 * static_cast<double>((v - returns).squaredNorm()) / mb_size;
+    critic_->backward(grad_value);
+    totals.last_grad_norm = nn::clip_grad_norm(critic_->parameters(), p.max_grad_norm);
+    critic_opt_->step();
+  });
 }
 
 UpdateMetrics PpoTrainer::update() {
