@@ -9,7 +9,7 @@ packages=(
   fastddsgen libfastrtps-dev libfastcdr-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev
-  libzstd-dev liblz4-dev
+  libzstd-dev liblz4-dev zlib1g-dev
   libgtest-dev libgmock-dev
 )
 

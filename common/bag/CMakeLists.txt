@@ -2,6 +2,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(USV_ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(USV_LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)  # CRC-32 only
 
 add_library(usv_bag_mcap STATIC
   src/crc32.cpp
@@ -13,7 +14,7 @@ add_library(usv_bag_mcap STATIC
   src/channel_qos.cpp)
 target_include_directories(usv_bag_mcap PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                         PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(usv_bag_mcap PRIVATE PkgConfig::USV_ZSTD PkgConfig::USV_LZ4)
+target_link_libraries(usv_bag_mcap PRIVATE PkgConfig::USV_ZSTD PkgConfig::USV_LZ4 ZLIB::ZLIB)
 target_compile_features(usv_bag_mcap PUBLIC cxx_std_17)
 set_target_properties(usv_bag_mcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -7,6 +7,11 @@ add_executable(bag_mcap_test mcap_test.cpp)
 target_link_libraries(bag_mcap_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_mcap_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
+add_executable(bag_crc32_test crc32_test.cpp)
+target_include_directories(bag_crc32_test PRIVATE ${PROJECT_SOURCE_DIR}/common/bag/src)
+target_link_libraries(bag_crc32_test PRIVATE usv_bag_mcap GTest::gtest_main)
+gtest_discover_tests(bag_crc32_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
 add_executable(bag_mcap_mutation_test mcap_mutation_test.cpp)
 target_link_libraries(bag_mcap_mutation_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_mcap_mutation_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
