@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <exception>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -105,9 +107,34 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
   std::vector<std::pair<Timestamp, Timestamp>> file_times;
   std::vector<std::uint64_t> file_messages;
 
+  // The file side. Lock order: state_mutex before writer_mutex, never the other way round.
+  std::mutex writer_mutex;  // guards `writer`, channel ids and last_latched
   std::unique_ptr<McapWriter> writer;
   Timestamp file_started = 0;
-  std::chrono::steady_clock::time_point file_started_steady;
+  std::chrono::steady_clock::time_point file_started_steady;  // the file thread's alone
+
+  // Samples taken but not yet written. The recorder thread moves each sample it takes in
+  // here; the file thread swaps the queue out and writes it (chunking, compression, CRCs, file
+  // I/O). So writing never delays taking, and the DDS readers' histories stay short (Fast DDS
+  // searches them linearly per received sample).
+  struct Pending {
+    TopicEntry* entry;
+    Timestamp log_time, publish_time;
+    std::vector<std::uint8_t> bytes;
+    bool latched;
+  };
+  // Taking waits while this much is queued: a recorder that cannot keep up slows reliable
+  // writers down (their samples wait in the reader history) instead of growing without bound.
+  static constexpr std::size_t kMaxPendingBytes = 256u << 20;
+  // How often the file thread writes what is queued (and checks for a duration split).
+  static constexpr std::chrono::milliseconds kFileThreadPeriod{10};
+  std::mutex pending_mutex;
+  std::condition_variable pending_ready, pending_room;
+  std::vector<Pending> pending;
+  std::size_t pending_bytes = 0;  // what `pending` holds, payloads and entries
+  bool no_more_samples = false;
+  std::exception_ptr file_error;  // what stopped the file thread (a full disk, say)
+  std::thread file_thread;
 
   template <class Qos>
   static ChannelQos channel_qos(const Qos& q) {
@@ -192,6 +219,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
         .string();
   }
 
+  // Called with writer_mutex held.
   void add_channel(TopicEntry& e) {
     std::uint16_t schema_id = 0;
     if (e.schema_text) {
@@ -205,6 +233,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     e.channel_id = writer->add_channel(schema_id, e.stats.topic, "cdr", metadata);
   }
 
+  // open_file and close_file: called with state_mutex and writer_mutex held.
   void open_file() {
     WriterOptions wo;
     wo.compression = options.compression;
@@ -322,46 +351,52 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     if (!e.reader) throw std::runtime_error("cannot create a reader on " + d.topic);
     e.reader->get_statuscondition().set_enabled_statuses(dds::StatusMask::data_available());
     auto [it, inserted] = entries.emplace(d.topic, std::move(e));
-    add_channel(it->second);
+    {
+      std::lock_guard<std::mutex> lock(writer_mutex);
+      add_channel(it->second);
+    }
     waitset.attach_condition(it->second.reader->get_statuscondition());
   }
+
+  // The recorder thread's take buffers: our own (not loaned) samples. Fast DDS deserializes
+  // into them, and enqueue() moves each sample's bytes into the queue: one copy per sample in
+  // all, where a loan would need a second.
+  static constexpr int kTakeBatch = 1024;
+  SampleSeq take_data{kTakeBatch};
+  dds::SampleInfoSeq take_infos{kTakeBatch};
 
   std::size_t take_all(TopicEntry& e) {
     std::size_t taken = 0;
     // Batches under one lock of the reader: taking one sample at a time hands the reader's
     // mutex back and forth with the receiving thread, a futex wake per sample.
-    SampleSeq data;
-    dds::SampleInfoSeq infos;
-    while (e.reader->take(data, infos, 1024) == ReturnCode_t::RETCODE_OK) {
+    SampleSeq& data = take_data;
+    dds::SampleInfoSeq& infos = take_infos;
+    for (;;) {
+      // take() appends after a sequence's current length.
+      data.length(0);
+      infos.length(0);
+      if (e.reader->take(data, infos, kTakeBatch) != ReturnCode_t::RETCODE_OK) break;
       taken += infos.length();
       const Timestamp log_time = now_ns();
-      std::lock_guard<std::mutex> lock(state_mutex);
-      for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
-        const dds::SampleInfo& info = infos[i];
-        if (!info.valid_data) continue;
-        const SerializedSample& sample = data[i];
-        const Timestamp publish_time = static_cast<Timestamp>(info.source_timestamp.to_ns());
-        writer->write(e.channel_id, log_time, publish_time, sample.bytes.data(),
-                      sample.bytes.size());
-        const std::int64_t seq = info.sample_identity.sequence_number().to64long();
-        auto [it, first] = e.last_sequence.emplace(info.sample_identity.writer_guid(), seq);
-        if (!first) {
-          if (seq > it->second + 1)
-            e.stats.sequence_gaps += static_cast<std::uint64_t>(seq - it->second - 1);
-          it->second = std::max(it->second, seq);
-        }
-        ++e.stats.messages;
-        e.stats.bytes += sample.bytes.size();
-        ++file_messages.back();
-        if (e.stats.qos.durability != Durability::kVolatile) {
-          Message m;
-          m.log_time = log_time;
-          m.publish_time = publish_time;
-          m.data = sample.bytes;
-          e.last_latched = std::move(m);
+      bool latched = false;
+      {
+        std::lock_guard<std::mutex> lock(state_mutex);
+        latched = e.stats.qos.durability != Durability::kVolatile;
+        for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+          const dds::SampleInfo& info = infos[i];
+          if (!info.valid_data) continue;
+          const std::int64_t seq = info.sample_identity.sequence_number().to64long();
+          auto [it, first] = e.last_sequence.emplace(info.sample_identity.writer_guid(), seq);
+          if (!first) {
+            if (seq > it->second + 1)
+              e.stats.sequence_gaps += static_cast<std::uint64_t>(seq - it->second - 1);
+            it->second = std::max(it->second, seq);
+          }
+          ++e.stats.messages;
+          e.stats.bytes += data[i].bytes.size();
         }
       }
-      e.reader->return_loan(data, infos);
+      enqueue(e, log_time, latched, data, infos);
     }
     dds::SampleLostStatus lost;
     if (e.reader->get_sample_lost_status(lost) == ReturnCode_t::RETCODE_OK) {
@@ -376,9 +411,101 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     return taken;
   }
 
+  // Leaves the taken samples' byte vectors empty (moved into the queue).
+  void enqueue(TopicEntry& e, Timestamp log_time, bool latched, SampleSeq& data,
+               const dds::SampleInfoSeq& infos) {
+    std::unique_lock<std::mutex> lock(pending_mutex);
+    pending_room.wait(lock, [&] { return pending_bytes < kMaxPendingBytes || file_error; });
+    if (file_error) return;  // run() reports it
+    for (dds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      if (!infos[i].valid_data) continue;
+      pending_bytes += data[i].bytes.size() + sizeof(Pending);
+      pending.push_back({&e, log_time, static_cast<Timestamp>(infos[i].source_timestamp.to_ns()),
+                         std::move(data[i].bytes), latched});
+    }
+    // Waking the file thread per batch cost more (thread hand-offs on a busy machine) than
+    // writing saved; it wakes on its own every kFileThreadPeriod, or for a full chunk.
+    const bool chunk_ready = pending_bytes >= options.chunk_size;
+    lock.unlock();
+    if (chunk_ready) pending_ready.notify_one();
+  }
+
+  // The file thread: writes what the recorder thread queued, splits files, and ends once
+  // run() has said no more samples will come and the queue is empty.
+  void write_queued_samples() {
+    std::vector<Pending> batch;
+    for (;;) {
+      bool last = false;
+      {
+        std::unique_lock<std::mutex> lock(pending_mutex);
+        pending_ready.wait_for(lock, kFileThreadPeriod, [&] {
+          return pending_bytes >= options.chunk_size || no_more_samples;
+        });
+        batch.swap(pending);
+        pending_bytes = 0;
+        last = no_more_samples && batch.empty();
+      }
+      pending_room.notify_all();
+      if (!batch.empty()) write_batch(batch);
+      batch.clear();
+      maybe_split();
+      if (last) return;
+    }
+  }
+
+  void write_batch(std::vector<Pending>& batch) {
+    {
+      std::lock_guard<std::mutex> lock(writer_mutex);
+      for (Pending& p : batch) {
+        TopicEntry& e = *p.entry;
+        writer->write(e.channel_id, p.log_time, p.publish_time, p.bytes.data(), p.bytes.size());
+        if (p.latched) {
+          Message m;
+          m.log_time = p.log_time;
+          m.publish_time = p.publish_time;
+          m.data = std::move(p.bytes);
+          e.last_latched = std::move(m);
+        }
+      }
+    }
+    std::lock_guard<std::mutex> lock(state_mutex);
+    file_messages.back() += batch.size();
+  }
+
+  void start_file_thread() {
+    file_thread = std::thread([this] {
+      try {
+        write_queued_samples();
+      } catch (...) {
+        {
+          std::lock_guard<std::mutex> lock(pending_mutex);
+          file_error = std::current_exception();
+        }
+        pending_room.notify_all();
+        stopping = true;
+        wake.set_trigger_value(true);
+      }
+    });
+  }
+
+  // Idempotent; after it the file thread has written everything queued.
+  void stop_file_thread() {
+    if (!file_thread.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(pending_mutex);
+      no_more_samples = true;
+    }
+    pending_ready.notify_one();
+    file_thread.join();
+  }
+
   void maybe_split() {
     bool split = false;
-    if (options.max_bag_size > 0 && writer->bytes_written() >= options.max_bag_size) split = true;
+    {
+      std::lock_guard<std::mutex> lock(writer_mutex);
+      if (options.max_bag_size > 0 && writer->bytes_written() >= options.max_bag_size)
+        split = true;
+    }
     if (options.max_bag_duration_s > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - file_started_steady)
                 .count() >= options.max_bag_duration_s) {
@@ -386,6 +513,7 @@ struct Recorder::Impl : public dds::DomainParticipantListener {
     }
     if (!split) return;
     std::lock_guard<std::mutex> lock(state_mutex);
+    std::lock_guard<std::mutex> file_lock(writer_mutex);
     close_file();
     open_file();
     write_metadata_file();
@@ -418,6 +546,7 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
   }
   {
     std::lock_guard<std::mutex> lock(m.state_mutex);
+    std::lock_guard<std::mutex> file_lock(m.writer_mutex);
     m.open_file();
     m.write_metadata_file();
   }
@@ -447,6 +576,7 @@ Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>()) {
 
 Recorder::~Recorder() {
   Impl& m = *impl_;
+  m.stop_file_thread();
   if (m.participant) {
     m.participant->set_listener(nullptr);
     for (auto& [name, e] : m.entries) {
@@ -457,6 +587,8 @@ Recorder::~Recorder() {
   }
   if (m.writer) {
     try {
+      std::lock_guard<std::mutex> lock(m.state_mutex);
+      std::lock_guard<std::mutex> file_lock(m.writer_mutex);
       m.close_file();
     } catch (...) {
     }
@@ -465,6 +597,12 @@ Recorder::~Recorder() {
 
 void Recorder::run() {
   Impl& m = *impl_;
+  m.start_file_thread();
+  // However run() ends, the file thread writes what was queued and stops.
+  struct StopFileThread {
+    Impl& m;
+    ~StopFileThread() { m.stop_file_thread(); }
+  } stop_file_thread{m};
   while (!m.stopping) {
     dds::ConditionSeq active;
     m.waitset.wait(active, eprosima::fastrtps::Duration_t(0, 100000000));
@@ -474,7 +612,6 @@ void Recorder::run() {
     for (auto& [name, e] : m.entries) {
       if (e.reader) taken += m.take_all(e);
     }
-    m.maybe_split();
     // Let the next batch gather instead of waking for every sample (RecorderOptions::batch_wait).
     if (taken > 0 && m.options.batch_wait.count() > 0 && !m.stopping)
       std::this_thread::sleep_for(m.options.batch_wait);
@@ -482,7 +619,10 @@ void Recorder::run() {
   for (auto& [name, e] : m.entries) {
     if (e.reader) m.take_all(e);
   }
+  m.stop_file_thread();
+  if (m.file_error) std::rethrow_exception(m.file_error);
   std::lock_guard<std::mutex> lock(m.state_mutex);
+  std::lock_guard<std::mutex> file_lock(m.writer_mutex);
   m.close_file();
   m.write_metadata_file();
 }
