@@ -18,3 +18,22 @@ add_library(usv_dds STATIC
   "${qos_cpp}")
 target_include_directories(usv_dds PUBLIC include)
 target_link_libraries(usv_dds PUBLIC usv_idl usv_core fastrtps fastcdr Threads::Threads)
+
+# Debian's Fast DDS is built without NDEBUG, and its reliable readers then make ~9 gettid
+# system calls per received sample; src/fastdds_thread_id_cache.cpp says why and how this
+# answers them from a per-thread cache instead. Only for the shared Fast DDS 2.9 whose
+# function it matches. The object (not a static library member, which nothing would pull in)
+# goes into every executable linked with usv_dds.
+option(USV_FASTDDS_THREAD_ID_CACHE "Answer Fast DDS 2.9's debug-build thread-id calls from a cache" ON)
+get_target_property(usv_fastrtps_type fastrtps TYPE)
+if(USV_FASTDDS_THREAD_ID_CACHE AND fastrtps_VERSION VERSION_GREATER_EQUAL 2.9
+   AND fastrtps_VERSION VERSION_LESS 2.10 AND usv_fastrtps_type STREQUAL "SHARED_LIBRARY")
+  add_library(usv_fastdds_thread_id_cache OBJECT src/fastdds_thread_id_cache.cpp)
+  target_include_directories(usv_fastdds_thread_id_cache PUBLIC include)
+  target_link_libraries(usv_dds INTERFACE "$<TARGET_OBJECTS:usv_fastdds_thread_id_cache>")
+  add_dependencies(usv_dds usv_fastdds_thread_id_cache)  # a link item does not order the build
+  target_compile_definitions(usv_dds PUBLIC USV_HAS_FASTDDS_THREAD_ID_CACHE)
+  message(STATUS "usv: Fast DDS ${fastrtps_VERSION}: thread-id cache on (USV_FASTDDS_THREAD_ID_CACHE)")
+else()
+  message(STATUS "usv: Fast DDS ${fastrtps_VERSION} (${usv_fastrtps_type}): thread-id cache off")
+endif()

@@ -1,0 +1,6 @@
+# Tests of common/dds that need no running graph.
+if(TARGET usv_fastdds_thread_id_cache)
+  add_executable(dds_thread_id_cache_test thread_id_cache_test.cpp)
+  target_link_libraries(dds_thread_id_cache_test PRIVATE usv_dds GTest::gtest_main ${CMAKE_DL_LIBS})
+  gtest_discover_tests(dds_thread_id_cache_test TEST_PREFIX "dds." PROPERTIES LABELS unit)
+endif()
