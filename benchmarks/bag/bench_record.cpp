@@ -56,6 +56,7 @@
 #include "usv/bag/passthrough_type.hpp"
 #include "usv/bag/recorder.hpp"
 #include "usv/bag/recorder_qos.hpp"
+#include "usv/dds/thread_id_cache.hpp"
 
 namespace {
 
@@ -516,7 +517,7 @@ std::vector<Case> default_cases(bool quick) {
   out.push_back(stock);
   Case chart;
   chart.size = 14000;
-  chart.count = 10000;
+  chart.count = 30000;
   for (bool plain : {true, false}) {
     chart.plain = plain;
     out.push_back(chart);
@@ -558,9 +559,17 @@ int main(int argc, char** argv) {
     }
   }
   const int domain = 150 + static_cast<int>(getpid() % 40);
-  const char* preload = std::getenv("LD_PRELOAD");
-  std::printf("bench_record: %s, domain %d%s%s\n", usv.c_str(), domain,
-              preload ? ", LD_PRELOAD=" : "", preload ? preload : "");
+  // The children (recorder, plain reader) inherit USV_FASTDDS_THREAD_ID_CACHE with the rest of
+  // the environment, so this says what all of them run with.
+#ifdef USV_HAS_FASTDDS_THREAD_ID_CACHE
+  const char* cache = usv::dds::thread_id_cache_enabled()
+                          ? "on"
+                          : "off (USV_FASTDDS_THREAD_ID_CACHE=0)";
+#else
+  const char* cache = "not built";
+#endif
+  std::printf("bench_record: %s, domain %d, Fast DDS thread-id cache %s\n", usv.c_str(), domain,
+              cache);
   const bool defaults = cases.empty();
   if (defaults) cases = default_cases(quick);
   for (int r = 0; r < repeat; ++r) {
