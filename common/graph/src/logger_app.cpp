@@ -1,5 +1,6 @@
 #include "usv/graph/logger_app.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -90,6 +91,7 @@ int LoggerApp::run() {
   };
 
   std::vector<eval::EpisodeRecord> pending;  // ended before the chart arrived
+  std::chrono::steady_clock::time_point last_rosout_at{};
   bool final_pass = false;
   auto record = [&](eval::EpisodeRecord done) {
     if (grid) done.optimal_length_m = eval::optimal_length_m(*grid, rules, done.start, done.goal);
@@ -114,6 +116,7 @@ int LoggerApp::run() {
       report.chart = "chart " + std::to_string(grid->width()) + "x" + std::to_string(grid->height());
     }
     while (rosout_reader.take(line)) {
+      last_rosout_at = std::chrono::steady_clock::now();
       log_file << format_stamp(line.stamp()) << " [" << dds::level_name(static_cast<dds::LogLevel>(line.level()))
                << "] [" << line.name() << "]: " << line.msg() << "\n";
       log_file.flush();
@@ -132,16 +135,22 @@ int LoggerApp::run() {
 
   // After the last episode, wait this long at most for a chart still missing.
   constexpr auto kChartGrace = std::chrono::seconds(2);
+  // ... and until /rosout has been quiet this long: a node of a short run may be discovered
+  // only now, and its transient-local log lines then arrive (seen under load: a planner's
+  // lines missing from a run that ended 0.5 s after the logger started).
+  constexpr auto kRosoutQuiet = 300ms;
   std::optional<std::chrono::steady_clock::time_point> last_seen_at;
   while (!node_.stopping()) {
     node_.wait({&rosout_reader.data_condition(), &event_reader.data_condition(),
                 &chart_reader.data_condition()},
-               pending.empty() ? 500ms : 50ms);
+               pending.empty() && !last_seen ? 500ms : 50ms);
     drain();
-    if (last_seen && !last_seen_at) last_seen_at = std::chrono::steady_clock::now();
-    if (last_seen && config_.exit_after_last_episode &&
-        (pending.empty() || std::chrono::steady_clock::now() - *last_seen_at > kChartGrace)) {
-      break;
+    const auto now = std::chrono::steady_clock::now();
+    if (last_seen && !last_seen_at) last_seen_at = now;
+    if (last_seen && config_.exit_after_last_episode) {
+      const bool waited_enough = now - *last_seen_at > kChartGrace;
+      const bool rosout_quiet = now - std::max(last_rosout_at, *last_seen_at) > kRosoutQuiet;
+      if (waited_enough || (pending.empty() && rosout_quiet)) break;
     }
   }
   final_pass = true;
