@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "usv/core/episode.hpp"
@@ -9,7 +10,8 @@ using namespace usv::core;
 namespace {
 std::shared_ptr<const Grid> strip(int w) {
   // One row of water with land at x = w - 1.
-  std::vector<std::int8_t> occ(static_cast<std::size_t>(w), 0);
+  // (At least one cell: GCC warns of a write past an empty vector otherwise.)
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(std::max(w, 1)), 0);
   occ.back() = 100;
   return std::make_shared<const Grid>(w, 1, 100.0, occ);
 }
