@@ -10,6 +10,7 @@ add_library(usv_core STATIC
   src/episode.cpp
   src/components.cpp
   src/sampling.cpp
-  src/rng.cpp)
+  src/rng.cpp
+  src/belief_map.cpp)
 target_include_directories(usv_core PUBLIC include)
 set_target_properties(usv_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

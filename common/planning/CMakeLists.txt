@@ -5,6 +5,7 @@ add_library(usv_planning STATIC
   src/grid_search.cpp
   src/route_planners.cpp
   src/greedy_planner.cpp
+  src/dstar_lite.cpp
   src/registry.cpp)
 target_include_directories(usv_planning PUBLIC include)
 target_link_libraries(usv_planning PUBLIC usv_core usv_config)

@@ -64,3 +64,40 @@ std::optional<SearchResult> shortest_path(const core::Grid& grid, const core::Mo
 }
 
 }  // namespace usv::planning
+
+namespace usv::planning {
+
+std::vector<double> distance_field_cells(const core::Grid& grid, const core::MotionRules& rules,
+                                         core::Cell goal) {
+  const auto n = static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height());
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  if (!grid.is_water(goal)) return d;
+  struct Entry {
+    double d;
+    int index;
+    bool operator>(const Entry& o) const { return d > o.d || (d == o.d && index > o.index); }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  d[static_cast<std::size_t>(grid.index(goal))] = 0.0;
+  open.push({0.0, grid.index(goal)});
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    if (e.d > d[static_cast<std::size_t>(e.index)]) continue;
+    const core::Cell c = grid.cell_at(e.index);
+    // Moves are symmetric under the corner rule, so "can move from c to nb" is "from nb to c".
+    for (int a = 0; a < core::kActionCount; ++a) {
+      const auto action = static_cast<core::Action>(a);
+      if (!core::can_move(grid, c, action, rules)) continue;
+      const auto j = static_cast<std::size_t>(grid.index(core::apply(c, action)));
+      const double cand = e.d + core::step_length_m(action, 1.0);
+      if (cand < d[j]) {
+        d[j] = cand;
+        open.push({cand, static_cast<int>(j)});
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace usv::planning

@@ -2,6 +2,7 @@
 
 #include <mutex>
 
+#include "usv/planning/dstar_lite.hpp"
 #include "usv/planning/greedy_planner.hpp"
 #include "usv/planning/route_planners.hpp"
 
@@ -43,6 +44,13 @@ void register_builtin_planners(PlannerRegistry& registry) {
                [](const config::ConfigNode& p) {
                  p.allow_only({"plugin"});
                  return std::make_unique<RoutePlanner>("dijkstra", 0.0);
+               });
+  registry.add("dstar_lite",
+               "D* Lite on a belief map: the believed chart, corrected by every radar scan "
+               "(unknown cells assumed free), repaired and followed each step",
+               [](const config::ConfigNode& p) {
+                 p.allow_only({"plugin"});
+                 return std::make_unique<DStarLitePlanner>();
                });
   registry.add("greedy", "reactive: the radar-free move closest to the goal, avoiding revisits",
                [](const config::ConfigNode& p) {

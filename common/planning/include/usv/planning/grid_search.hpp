@@ -23,6 +23,11 @@ std::optional<SearchResult> shortest_path(const core::Grid& grid, const core::Mo
                                           core::Cell start, core::Cell goal,
                                           double heuristic_weight);
 
+// Dijkstra from `goal` over the whole grid: the shortest-path length in CELLS (1
+// straight, sqrt(2) diagonal) from every cell to the goal, infinity where none is.
+std::vector<double> distance_field_cells(const core::Grid& grid, const core::MotionRules& rules,
+                                         core::Cell goal);
+
 // Octile distance in metres: the length of the shortest 8-connected path on an
 // empty grid.
 double octile_distance_m(core::Cell a, core::Cell b, double resolution_m);

@@ -1,0 +1,120 @@
+#pragma once
+// D* Lite (Koenig & Likhachev, "D* Lite", AAAI 2002; the optimised version, their
+// Figure 4): shortest routes on a belief map that changes as the radar sees more,
+// repaired incrementally instead of searched again. It searches from the goal, so
+// g(s) is the cost from s to the goal and the USV's moves only shift the heuristic
+// (the km offset).
+//
+// Costs are in cells: 1 straight, sqrt(2) diagonal, with the corner rule of
+// core::MotionRules. A cell may be crossed when the belief says water or unknown
+// ("unknown is free": the optimistic assumption of the paper), and the goal is
+// always crossable (it is water by the episode's definition).
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <vector>
+
+#include "usv/core/belief_map.hpp"
+#include "usv/core/motion.hpp"
+#include "usv/planning/planner.hpp"
+
+namespace usv::planning {
+
+class DStarLite {
+ public:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+  // Starts a search on `belief` (which must outlive the search and be the map that
+  // cells_changed() reports on). Call compute() next.
+  void reset(const core::BeliefMap& belief, const core::MotionRules& rules, core::Cell start,
+             core::Cell goal);
+  // The USV is now at `start` (no search work until the map changes).
+  void move_to(core::Cell start);
+  // The belief of these cells changed: repairs the costs around them.
+  void cells_changed(const std::vector<core::Cell>& cells);
+  // Repairs g until the start's cost is exact (ComputeShortestPath).
+  void compute();
+
+  // Cost in cells from `c` to the goal on the current belief; kInfinity if none. Exact
+  // for the start after compute(); an upper bound elsewhere.
+  double cost_to_goal(core::Cell c) const;
+  // The neighbour of the start on a shortest route, or nullopt when there is none.
+  std::optional<core::Cell> next_cell() const { return best_successor(start_); }
+  // The route from the start, up to max_cells cells after it (start included first).
+  std::vector<core::Cell> route(int max_cells) const;
+  core::Cell start() const { return start_; }
+  core::Cell goal() const { return goal_; }
+  long expanded() const { return expanded_; }  // cells popped and processed, all calls
+
+ private:
+  struct Key {
+    double k1 = 0.0;
+    double k2 = 0.0;
+    bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
+    bool operator==(const Key& o) const { return k1 == o.k1 && k2 == o.k2; }
+  };
+  struct Entry {
+    Key key;
+    int index;
+    // std::priority_queue is a max-heap: "greater" is the smaller key, ties by index.
+    bool operator<(const Entry& o) const {
+      if (o.key < key) return true;
+      if (key < o.key) return false;
+      return index > o.index;
+    }
+  };
+
+  bool passable(core::Cell c) const;
+  double edge_cost(core::Cell from, int action) const;
+  double heuristic(core::Cell a, core::Cell b) const;
+  Key key_of(int index) const;
+  void update_vertex(core::Cell c);
+  std::optional<core::Cell> best_successor(core::Cell c) const;
+  int index_of(core::Cell c) const { return c.y * width_ + c.x; }
+  core::Cell cell_of(int index) const { return {index % width_, index / width_}; }
+
+  const core::BeliefMap* belief_ = nullptr;
+  core::MotionRules rules_;
+  int width_ = 0;
+  int height_ = 0;
+  core::Cell start_;
+  core::Cell last_;  // the start when the costs last changed (for km)
+  core::Cell goal_;
+  double km_ = 0.0;
+  std::vector<double> g_;
+  std::vector<double> rhs_;
+  std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
+  long expanded_ = 0;
+};
+
+// The replanning planner (`plugin: dstar_lite`): starts from the believed chart it is
+// given, writes every radar scan into a belief map, repairs its D* Lite route and
+// takes the route's next move. When the belief leaves no route, it distrusts the chart
+// once (BeliefMap::forget_unseen) and searches again; if there is still none, it takes
+// the move towards the goal that the belief shows free.
+class DStarLitePlanner : public Planner {
+ public:
+  std::string type() const override { return "dstar_lite"; }
+  void set_environment(std::shared_ptr<const core::Grid> chart,
+                       const core::EpisodeConfig& episode) override;
+  PlanStatus begin_episode(core::Cell start, core::Cell goal) override;
+  core::Action next_action(const core::Observation& observation) override;
+  const std::vector<core::Cell>& global_plan() const override { return route_; }
+
+  const core::BeliefMap& belief() const { return belief_; }
+  const DStarLite& search() const { return search_; }
+
+ private:
+  std::shared_ptr<const core::Grid> chart_;
+  core::MotionRules rules_;
+  core::BeliefMap belief_;
+  DStarLite search_;
+  core::Cell goal_;
+  bool started_ = false;  // a search exists for this episode
+  bool distrusted_ = false;  // the chart was forgotten this episode
+  std::vector<core::Cell> changed_;
+  std::vector<core::Cell> route_;
+};
+
+}  // namespace usv::planning

@@ -1,0 +1,238 @@
+#include "usv/planning/dstar_lite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace usv::planning {
+
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+}
+
+bool DStarLite::passable(core::Cell c) const { return c == goal_ || belief_->passable(c); }
+
+double DStarLite::edge_cost(core::Cell from, int action) const {
+  const auto d = core::kActionDeltas[static_cast<std::size_t>(action)];
+  const core::Cell to{from.x + d.dx, from.y + d.dy};
+  if (!passable(from) || !passable(to)) return kInfinity;
+  const bool diagonal = action % 2 == 1;
+  if (!diagonal) return 1.0;
+  if (!rules_.allow_corner_cutting &&
+      (!passable({from.x + d.dx, from.y}) || !passable({from.x, from.y + d.dy}))) {
+    return kInfinity;
+  }
+  return kSqrt2;
+}
+
+// Octile distance in cells: admissible (and consistent) with or without the corner rule.
+double DStarLite::heuristic(core::Cell a, core::Cell b) const {
+  const int dx = std::abs(a.x - b.x);
+  const int dy = std::abs(a.y - b.y);
+  return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+}
+
+DStarLite::Key DStarLite::key_of(int index) const {
+  const auto i = static_cast<std::size_t>(index);
+  const double m = std::min(g_[i], rhs_[i]);
+  return {m + heuristic(start_, cell_of(index)) + km_, m};
+}
+
+void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& rules,
+                      core::Cell start, core::Cell goal) {
+  if (!belief.in_bounds(start) || !belief.in_bounds(goal)) {
+    throw std::invalid_argument("DStarLite: start or goal off the belief map");
+  }
+  belief_ = &belief;
+  rules_ = rules;
+  width_ = belief.width();
+  height_ = belief.height();
+  start_ = last_ = start;
+  goal_ = goal;
+  km_ = 0.0;
+  const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  g_.assign(n, kInfinity);
+  rhs_.assign(n, kInfinity);
+  open_ = {};
+  const int gi = index_of(goal);
+  rhs_[static_cast<std::size_t>(gi)] = 0.0;
+  open_.push({key_of(gi), gi});
+}
+
+void DStarLite::move_to(core::Cell start) {
+  if (!belief_->in_bounds(start)) throw std::invalid_argument("DStarLite: start off the map");
+  start_ = start;
+}
+
+void DStarLite::update_vertex(core::Cell c) {
+  const int i = index_of(c);
+  const auto k = static_cast<std::size_t>(i);
+  if (c != goal_) {
+    double best = kInfinity;
+    for (int a = 0; a < core::kActionCount; ++a) {
+      const double cost = edge_cost(c, a);
+      if (cost == kInfinity) continue;
+      const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+      best = std::min(best, cost + g_[static_cast<std::size_t>(index_of({c.x + d.dx, c.y + d.dy}))]);
+    }
+    rhs_[k] = best;
+  }
+  if (g_[k] != rhs_[k]) open_.push({key_of(i), i});
+}
+
+void DStarLite::cells_changed(const std::vector<core::Cell>& cells) {
+  if (cells.empty()) return;
+  km_ += heuristic(last_, start_);
+  last_ = start_;
+  // A changed cell alters the edges it ends and the diagonals it is a corner of; the
+  // ends of all of them are the cell and its 8 neighbours.
+  for (const core::Cell& c : cells) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const core::Cell u{c.x + dx, c.y + dy};
+        if (belief_->in_bounds(u)) update_vertex(u);
+      }
+    }
+  }
+}
+
+void DStarLite::compute() {
+  const int si = index_of(start_);
+  const auto s = static_cast<std::size_t>(si);
+  while (!open_.empty()) {
+    const Entry top = open_.top();
+    const auto u = static_cast<std::size_t>(top.index);
+    if (g_[u] == rhs_[u]) {  // consistent: a stale entry
+      open_.pop();
+      continue;
+    }
+    // Keys go stale as km grows and the start moves: only a cell queued at its
+    // current key is expanded, any other entry is queued again at that key.
+    const Key now = key_of(top.index);
+    if (!(top.key == now)) {
+      open_.pop();
+      open_.push({now, top.index});
+      continue;
+    }
+    if (!(top.key < key_of(si)) && rhs_[s] == g_[s]) break;
+    open_.pop();
+    ++expanded_;
+    const core::Cell c = cell_of(top.index);
+    if (g_[u] > rhs_[u]) {
+      g_[u] = rhs_[u];
+    } else {
+      g_[u] = kInfinity;
+      update_vertex(c);
+    }
+    for (int a = 0; a < core::kActionCount; ++a) {
+      const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+      const core::Cell p{c.x + d.dx, c.y + d.dy};
+      if (belief_->in_bounds(p)) update_vertex(p);
+    }
+  }
+}
+
+double DStarLite::cost_to_goal(core::Cell c) const {
+  if (!belief_ || !belief_->in_bounds(c)) return kInfinity;
+  return g_[static_cast<std::size_t>(index_of(c))];
+}
+
+std::optional<core::Cell> DStarLite::best_successor(core::Cell c) const {
+  if (!belief_ || c == goal_) return std::nullopt;
+  double best = kInfinity;
+  std::optional<core::Cell> out;
+  for (int a = 0; a < core::kActionCount; ++a) {
+    const double cost = edge_cost(c, a);
+    if (cost == kInfinity) continue;
+    const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+    const core::Cell n{c.x + d.dx, c.y + d.dy};
+    const double total = cost + g_[static_cast<std::size_t>(index_of(n))];
+    if (total < best) {  // ties: the lower action index, so the choice is deterministic
+      best = total;
+      out = n;
+    }
+  }
+  return out;
+}
+
+std::vector<core::Cell> DStarLite::route(int max_cells) const {
+  std::vector<core::Cell> out{start_};
+  if (cost_to_goal(start_) == kInfinity) return out;
+  core::Cell c = start_;
+  for (int i = 0; i < max_cells && c != goal_; ++i) {
+    const auto n = best_successor(c);
+    if (!n) break;
+    c = *n;
+    out.push_back(c);
+  }
+  return out;
+}
+
+// --- the planner -------------------------------------------------------------------
+
+void DStarLitePlanner::set_environment(std::shared_ptr<const core::Grid> chart,
+                                       const core::EpisodeConfig& episode) {
+  chart_ = std::move(chart);
+  rules_ = episode.motion;
+  started_ = false;
+  route_.clear();
+}
+
+PlanStatus DStarLitePlanner::begin_episode(core::Cell start, core::Cell goal) {
+  if (!chart_) throw std::logic_error("dstar_lite: begin_episode before set_environment");
+  started_ = false;
+  distrusted_ = false;
+  route_.clear();
+  goal_ = goal;
+  if (!chart_->in_bounds(start)) return PlanStatus::kStartOutsideMap;
+  if (!chart_->in_bounds(goal)) return PlanStatus::kGoalOutsideMap;
+  belief_.reset(*chart_);
+  search_.reset(belief_, rules_, start, goal);
+  search_.compute();
+  started_ = true;
+  route_ = search_.route(chart_->width() * chart_->height());
+  // A believed chart without a route is no failure here: the radar may still find one.
+  return PlanStatus::kOk;
+}
+
+core::Action DStarLitePlanner::next_action(const core::Observation& observation) {
+  if (!started_) throw std::logic_error("dstar_lite: next_action before begin_episode");
+  changed_.clear();
+  belief_.observe(observation.radar, observation.position, &changed_);
+  belief_.visit(observation.position);
+  search_.move_to(observation.position);
+  search_.cells_changed(changed_);
+  search_.compute();
+  if (search_.cost_to_goal(observation.position) == DStarLite::kInfinity && !distrusted_) {
+    distrusted_ = true;
+    belief_.forget_unseen();
+    search_.reset(belief_, rules_, observation.position, goal_);
+    search_.compute();
+  }
+  if (const auto next = search_.next_cell()) {
+    if (const auto a = core::action_between(observation.position, *next)) return *a;
+  }
+  // Nothing known leads to the goal: the free-looking move nearest to it; the episode
+  // ends as the simulator decides.
+  core::Action best = core::Action::kEast;
+  double best_distance = DStarLite::kInfinity;
+  for (int i = 0; i < core::kActionCount; ++i) {
+    const auto a = static_cast<core::Action>(i);
+    const auto d = core::delta(a);
+    const core::Cell p = observation.position;
+    const core::Cell n = core::apply(p, a);
+    if (!observation.allowed[static_cast<std::size_t>(i)] || !belief_.passable(n)) continue;
+    if (core::is_diagonal(a) && !rules_.allow_corner_cutting &&
+        (!belief_.passable({p.x + d.dx, p.y}) || !belief_.passable({p.x, p.y + d.dy}))) {
+      continue;
+    }
+    const double dist = core::cell_distance(n, observation.goal);
+    if (dist < best_distance) {
+      best_distance = dist;
+      best = a;
+    }
+  }
+  return best;
+}
+
+}  // namespace usv::planning

@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "usv/core/belief_map.hpp"
+#include "usv/core/components.hpp"
+#include "usv/core/episode.hpp"
+#include "usv/core/rng.hpp"
+#include "usv/planning/dstar_lite.hpp"
+#include "usv/planning/grid_search.hpp"
+
+using namespace usv;
+using core::Cell;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+core::Grid random_grid(core::Rng& rng, int w, int h, double land) {
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h));
+  for (auto& v : occ) v = rng.uniform01() < land ? core::kOccupied : core::kFree;
+  return core::Grid(w, h, 10.0, occ);
+}
+
+// A believed chart made from the truth: some cells flipped, some unknown.
+core::Grid outdated(const core::Grid& truth, core::Rng& rng) {
+  auto occ = truth.occupancy();
+  for (auto& v : occ) {
+    const double u = rng.uniform01();
+    if (u < 0.15) v = v == core::kFree ? core::kOccupied : core::kFree;
+    else if (u < 0.30) v = core::kUnknown;
+  }
+  return core::Grid(truth.width(), truth.height(), truth.resolution(), occ);
+}
+
+// Bellman-Ford towards the goal on the belief (unknown = free, the goal always free):
+// slow, obviously right, and independent of D* Lite. Distances in cells.
+double brute_force_cost(const core::BeliefMap& belief, const core::MotionRules& rules, Cell from,
+                        Cell goal) {
+  core::Grid g = belief.optimistic_grid();
+  auto occ = g.occupancy();
+  occ[static_cast<std::size_t>(g.index(goal))] = core::kFree;
+  g = core::Grid(g.width(), g.height(), 1.0, occ);
+  const int n = g.width() * g.height();
+  std::vector<double> d(static_cast<std::size_t>(n), kInf);
+  d[static_cast<std::size_t>(g.index(goal))] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(d[i])) continue;
+      for (int a = 0; a < core::kActionCount; ++a) {
+        const auto act = static_cast<core::Action>(a);
+        if (!core::can_move(g, g.cell_at(i), act, rules)) continue;
+        const int j = g.index(core::apply(g.cell_at(i), act));
+        const double c = d[i] + core::step_length_m(act, 1.0);
+        if (c < d[j] - 1e-12) {
+          d[j] = c;
+          changed = true;
+        }
+      }
+    }
+  }
+  return d[static_cast<std::size_t>(g.index(from))];
+}
+
+// A connected start/goal pair on the truth, or nothing.
+bool pick_pair(const core::Grid& truth, const core::MotionRules& rules, core::Rng& rng, Cell& s,
+               Cell& g) {
+  const core::WaterComponents comps(truth, rules);
+  for (int tries = 0; tries < 200; ++tries) {
+    s = {static_cast<int>(rng.uniform01() * truth.width()),
+         static_cast<int>(rng.uniform01() * truth.height())};
+    g = {static_cast<int>(rng.uniform01() * truth.width()),
+         static_cast<int>(rng.uniform01() * truth.height())};
+    if (s != g && comps.connected(s, g)) return true;
+  }
+  return false;
+}
+}  // namespace
+
+// Every step of real episodes on outdated charts: after the repair, D* Lite's cost from
+// the USV equals a brute-force search on the same belief, and its move lies on such a
+// shortest route.
+TEST(DStarLite, RepairedCostsMatchBruteForceAtEveryStepOfOutdatedChartEpisodes) {
+  int episodes = 0, steps = 0, goals = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    core::Rng rng(seed);
+    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
+    const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
+    for (bool corner : {false, true}) {
+      core::EpisodeConfig cfg;
+      cfg.motion.allow_corner_cutting = corner;
+      cfg.radar.range_m = 15.0;  // 1 cell on 10 m cells: 3x3
+      cfg.step_limit = 200;
+      Cell s, g;
+      if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+      core::Episode ep(truth, cfg);
+      ep.reset(s, g);
+      planning::DStarLitePlanner planner;
+      planner.set_environment(believed, cfg);
+      ASSERT_EQ(planner.begin_episode(s, g), planning::PlanStatus::kOk);
+      ++episodes;
+      while (!ep.done()) {
+        const auto action = planner.next_action(ep.observation());
+        const Cell here = ep.position();
+        const double expect = brute_force_cost(planner.belief(), cfg.motion, here, g);
+        const double got = planner.search().cost_to_goal(here);
+        if (std::isinf(expect)) {
+          ASSERT_TRUE(std::isinf(got)) << "seed " << seed << " step " << ep.steps();
+        } else {
+          ASSERT_NEAR(got, expect, 1e-9) << "seed " << seed << " step " << ep.steps();
+          const Cell next = core::apply(here, action);
+          const double via = brute_force_cost(planner.belief(), cfg.motion, next, g);
+          ASSERT_NEAR(core::step_length_m(action, 1.0) + via, expect, 1e-9)
+              << "seed " << seed << " step " << ep.steps();
+        }
+        ep.step(action);
+        ++steps;
+      }
+      // Unknown is free and the truth is connected: an optimist always gets there.
+      EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
+      goals += ep.outcome() == core::Outcome::kGoal;
+    }
+  }
+  EXPECT_GT(episodes, 40);
+  EXPECT_GT(steps, 300);
+  EXPECT_EQ(goals, episodes);
+}
+
+TEST(DStarLite, OnAKnownChartTheFirstRouteIsAsShortAsAStar) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    core::Rng rng(seed + 100);
+    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 20, 15, 0.3));
+    core::EpisodeConfig cfg;
+    Cell s, g;
+    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+    planning::DStarLitePlanner planner;
+    planner.set_environment(truth, cfg);
+    ASSERT_EQ(planner.begin_episode(s, g), planning::PlanStatus::kOk);
+    const auto astar = planning::shortest_path(*truth, cfg.motion, s, g, 1.0);
+    ASSERT_TRUE(astar.has_value());
+    EXPECT_NEAR(planner.search().cost_to_goal(s) * truth->resolution(), astar->length_m, 1e-9);
+    EXPECT_EQ(planner.global_plan().front(), s);
+    EXPECT_EQ(planner.global_plan().back(), g);
+  }
+}
+
+TEST(DStarLite, WithEverythingUnknownItStillReachesTheGoalByScanning) {
+  core::Rng rng(7);
+  const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 30, 20, 0.2));
+  const auto unknown = std::make_shared<const core::Grid>(
+      truth->width(), truth->height(), truth->resolution(),
+      std::vector<std::int8_t>(truth->occupancy().size(), core::kUnknown));
+  core::EpisodeConfig cfg;
+  cfg.radar.range_m = 25.0;
+  cfg.step_limit = 600;
+  Cell s, g;
+  ASSERT_TRUE(pick_pair(*truth, cfg.motion, rng, s, g));
+  core::Episode ep(truth, cfg);
+  ep.reset(s, g);
+  planning::DStarLitePlanner planner;
+  planner.set_environment(unknown, cfg);
+  planner.begin_episode(s, g);
+  while (!ep.done()) ep.step(planner.next_action(ep.observation()));
+  // A blocked move would have ended the episode as a collision.
+  EXPECT_EQ(ep.outcome(), core::Outcome::kGoal);
+  EXPECT_GT(planner.search().expanded(), 0);
+}
