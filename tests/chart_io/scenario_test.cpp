@@ -129,3 +129,28 @@ TEST(EpisodeSource, GivesEachEpisodeItsOwnReproduciblePair) {
   }
   EXPECT_FALSE(a.episode(0).start == a.episode(1).start && a.episode(0).goal == a.episode(1).goal);
 }
+
+TEST(Scenario, ReadsTheKnowledgeBlockAndDefaultsToKnown) {
+  usv::testing::TempDir dir;
+  EXPECT_EQ(load(dir, "").knowledge.mode, knowledge::KnowledgeMode::kKnown);
+  const auto s = load(dir, "knowledge: {mode: partial, seed: 7, uncharted_rocks: 10, coastline_shift_cells: -1}\n");
+  EXPECT_EQ(s.knowledge.mode, knowledge::KnowledgeMode::kPartial);
+  EXPECT_EQ(s.knowledge.seed, 7u);
+  EXPECT_EQ(s.knowledge.perturbations.uncharted_rocks, 10);
+  EXPECT_EQ(s.knowledge.perturbations.coastline_shift_cells, -1);
+}
+
+TEST(Scenario, NamesABadKnowledgeKeyAndValue) {
+  usv::testing::TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"knowledge: {mode: oracle}\n", "s.yaml: knowledge.mode: expected known, partial or unknown, got \"oracle\""},
+      {"knowledge: {mode: partial, rocks: 3}\n", "s.yaml: knowledge.rocks: unknown key (known keys: mode, seed,"},
+      {"knowledge: {mode: partial, phantom_land: -2}\n", "s.yaml: knowledge.phantom_land: expected an integer >= 0, got -2"},
+      {"knowledge: {unknown_regions: 2}\n", "s.yaml: knowledge.unknown_regions: is a perturbation setting, used only with mode: partial"},
+      {"knowledge: partial\n", "s.yaml: knowledge: expected a mapping"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const auto err = error_of([&] { load(dir, text); });
+    EXPECT_NE(err.find(expected), std::string::npos) << text << " -> " << err;
+  }
+}

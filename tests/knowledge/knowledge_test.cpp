@@ -9,6 +9,7 @@
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/core/components.hpp"
 #include "usv/knowledge/knowledge_config.hpp"
+#include "usv/scenario/scenario.hpp"
 
 using namespace usv;
 using knowledge::KnowledgeConfig;
@@ -521,4 +522,21 @@ TEST(KnowledgeConfigReader, BadInputNamesFileKeyAndValue) {
     const auto err = error_of([&] { read(yaml); });
     EXPECT_NE(err.find(expected), std::string::npos) << yaml << " -> " << err;
   }
+}
+
+TEST(KnowledgeScenarios, ExampleScenariosBuildTheirWorlds) {
+  const std::string dir = std::string(USV_SOURCE_DIR) + "/config/scenarios/";
+  const auto p = scenario::load_scenario(dir + "kornati_partial.yaml");
+  ASSERT_EQ(p.knowledge.mode, KnowledgeMode::kPartial);
+  const auto chart = std::make_shared<const core::Grid>(chart_io::load_chart(p.chart_path).grid);
+  const auto w = knowledge::make_world(chart, p.knowledge);
+  const auto n = knowledge::count_cells(*w.truth, *w.believed);
+  EXPECT_GT(n.phantom_land, 0);
+  EXPECT_GT(n.uncharted_land, 0);
+  EXPECT_GT(n.unknown, 0);
+  expect_connectivity_kept(*chart, *w.truth, false);
+  const auto u = scenario::load_scenario(dir + "kornati_unknown.yaml");
+  EXPECT_EQ(u.knowledge.mode, KnowledgeMode::kUnknown);
+  EXPECT_EQ(scenario::load_scenario(dir + "kornati_random.yaml").knowledge.mode,
+            KnowledgeMode::kKnown);
 }

@@ -1,5 +1,7 @@
 #include "usv/scenario/scenario.hpp"
 
+#include "usv/knowledge/knowledge_config.hpp"
+
 namespace usv::scenario {
 
 namespace {
@@ -41,7 +43,7 @@ core::RewardConfig read_reward(const config::ConfigNode& node) {
 
 std::vector<std::string> scenario_keys() {
   return {"chart", "charts", "episodes", "seed", "step_limit", "edge_policy", "allow_corner_cutting",
-          "radar", "reward", "start_goal"};
+          "radar", "reward", "start_goal", "knowledge"};
 }
 
 core::EpisodeConfig read_episode_config(const config::ConfigNode& node) {
@@ -109,6 +111,7 @@ Scenario read_scenario(const config::ConfigNode& node) {
   s.seed = static_cast<std::uint64_t>(seed);
   s.episode = read_episode_config(node);
   if (auto sg = node.optional_child("start_goal")) s.start_goal = read_start_goal(*sg);
+  if (auto k = node.optional_child("knowledge")) s.knowledge = knowledge::read_knowledge_config(*k);
   return s;
 }
 

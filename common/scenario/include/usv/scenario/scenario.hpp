@@ -20,6 +20,10 @@
 //     max_separation_m: 0            # 0: no upper bound
 //     pairs:                         # fixed: cycled through by episode index
 //       - {start: [20, 10], goal: [150, 70]}
+//   knowledge:                       # what the planners' chart shows (default: mode known)
+//     mode: partial                  # known | partial | unknown
+//     seed: 7                        # seeds the perturbations
+//     uncharted_rocks: 10            # partial: perturbations, see usv/knowledge/knowledge.hpp
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -29,6 +33,7 @@
 #include "usv/config/config_node.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/core/sampling.hpp"
+#include "usv/knowledge/knowledge.hpp"
 
 namespace usv::scenario {
 
@@ -48,6 +53,7 @@ struct Scenario {
   StartGoalConfig start_goal;
   int episodes = 5;
   std::uint64_t seed = 1;
+  knowledge::KnowledgeConfig knowledge;  // true and believed charts (knowledge::make_world)
 };
 
 Scenario load_scenario(const std::filesystem::path& path);
@@ -55,7 +61,7 @@ Scenario load_scenario(const std::filesystem::path& path);
 // The blocks, for files that embed them (trainer configs, node configs).
 core::EpisodeConfig read_episode_config(const config::ConfigNode& node);
 StartGoalConfig read_start_goal(const config::ConfigNode& node);
-// The keys read_episode_config() and read_start_goal() understand.
+// The top-level keys of a scenario file (read_scenario() reads them all).
 std::vector<std::string> scenario_keys();
 Scenario read_scenario(const config::ConfigNode& node);
 
