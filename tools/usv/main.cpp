@@ -21,6 +21,7 @@ const std::map<std::string, Verb>& verbs() {
       {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
       {"bag", {usv::tools::run_bag, "record, inspect, recover and play MCAP recordings of topics"}},
       {"train", {usv::tools::run_train, "train a learner (PPO, CNN-PPO): model, metrics, curve, summary"}},
+      {"chart-generate", {usv::tools::run_chart_generate, "write a procedural archipelago chart (map_server YAML + PNG) from a seed"}},
       {"knowledge", {usv::tools::run_knowledge, "draw a scenario's believed chart against the true one (PNG)"}},
   };
   return table;
