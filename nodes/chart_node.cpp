@@ -1,4 +1,5 @@
-// usv_chart_node: publishes a map_server chart, latched, on /usv/chart.
+// usv_chart_node: publishes a map_server chart, latched, on /usv/chart; with --scenario,
+// the believed chart of the scenario's knowledge block.
 #include "usv/cli/guarded_main.hpp"
 #include "usv/dds/domain.hpp"
 #include "usv/dds/shutdown.hpp"
@@ -8,10 +9,18 @@ int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
   return usv::cli::guarded_main("usv_chart_node", [&] {
     usv::cli::ArgParser args("usv_chart_node", "Publishes a chart on /usv/chart (reliable, transient local).");
-    args.option("--chart", "FILE.yaml", "map_server chart YAML", std::nullopt, true);
+    args.option("--chart", "FILE.yaml",
+                "map_server chart YAML (default with --scenario: the scenario's chart)");
+    args.option("--scenario", "FILE.yaml",
+                "publish the believed chart of this scenario's knowledge: block");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);
-    usv::graph::ChartAppConfig config{args.get("--chart"), usv::dds::resolve_domain_id(args.get_optional("--domain"))};
+    if (!args.has("--chart") && !args.has("--scenario"))
+      args.fail("give --chart FILE.yaml, --scenario FILE.yaml or both");
+    usv::graph::ChartAppConfig config;
+    config.chart_yaml = args.get_optional("--chart").value_or("");
+    config.scenario_yaml = args.get_optional("--scenario").value_or("");
+    config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     usv::graph::ChartApp app(config);
     usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();

@@ -11,14 +11,17 @@ int main(int argc, char** argv) {
     usv::cli::ArgParser args("usv_logger_node",
                              "Aggregates /rosout and records episodes (log.txt, episodes.csv/json, paths.png).");
     args.option("--out", "DIR", "output folder", "runs/latest");
-    args.option("--scenario", "FILE.yaml", "the simulator's scenario, for the optimal lengths' rules");
+    args.option("--scenario", "FILE.yaml",
+                "the simulator's scenario: the optimal lengths' rules, and the true chart when its "
+                "knowledge mode is partial or unknown");
     args.flag("--exit-after-last-episode", "exit once the simulator reports its last episode");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);
     usv::graph::LoggerAppConfig config;
     config.out_dir = args.get("--out");
     config.exit_after_last_episode = args.flag_set("--exit-after-last-episode");
-    if (auto s = args.get_optional("--scenario")) config.rules = usv::scenario::load_scenario(*s).episode.motion;
+    if (auto s = args.get_optional("--scenario"))
+      config.scenario = usv::scenario::load_scenario(*s);
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     usv::graph::LoggerApp app(config);
     usv::dds::on_shutdown([&app] { app.stop(); });

@@ -6,6 +6,7 @@ add_library(usv_graph STATIC
   src/simulator_app.cpp
   src/planner_app.cpp
   src/logger_app.cpp
-  src/episode_assembler.cpp)
+  src/episode_assembler.cpp
+  src/world_from_scenario.cpp)
 target_include_directories(usv_graph PUBLIC include)
-target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io)
+target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge)

@@ -2,13 +2,14 @@
 # the paper's Zhoushan chart, planning with the shipped CNN-PPO model
 # (models/cnn_ppo_zhoushan.safetensors). Swap the planner without rebuilding:
 #   usv launch config/launch/demo.yaml planner:=$PWD/config/planners/astar.yaml
+# The chart node publishes the scenario's chart, as the planners believe it (the
+# scenario's knowledge: block); the simulator moves the USV on the true chart:
+#   usv launch config/launch/demo.yaml scenario:=$PWD/config/scenarios/kornati_partial.yaml \
+#     planner:=$PWD/config/planners/dstar_lite.yaml
 arguments:
   scenario:
     default: "$(share)/config/scenarios/zhoushan_random.yaml"
-    description: scenario the simulator runs (chart, rules, start/goal choice)
-  chart:
-    default: "$(share)/config/charts/zhoushan.yaml"
-    description: chart the chart node publishes
+    description: scenario the graph runs (chart, knowledge, rules, start/goal choice)
   planner:
     default: "$(share)/config/planners/cnn_ppo.yaml"
     description: planner config (plugin + parameters)
@@ -24,7 +25,7 @@ arguments:
 nodes:
   - name: chart
     executable: usv_chart_node
-    args: [--chart, "$(arg chart)"]
+    args: [--scenario, "$(arg scenario)"]
   - name: logger
     executable: usv_logger_node
     args: [--out, "$(out)", --scenario, "$(arg scenario)"]

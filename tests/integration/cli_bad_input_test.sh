@@ -30,6 +30,8 @@ printf 'chart: %s/config/charts/zhoushan.yaml\nstart_goal: {mode: fixed, pairs: 
 printf 'image: none.png\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n' > "$tmp/chart.yaml"
 printf 'nodes:\n  - {name: sim, executable: usv_no_such_node}\n' > "$tmp/launch.yaml"
 printf 'nodes: [oops\n' > "$tmp/broken.yaml"
+printf 'chart: %s/config/charts/kornati.yaml\nknowledge: {mode: known, phantom_land: 2}\n' "$share" > "$tmp/knowledge_key.yaml"
+printf 'chart: %s/config/charts/kornati.yaml\nknowledge: {mode: partial, uncharted_islands: 999}\n' "$share" > "$tmp/knowledge_fit.yaml"
 
 expect_error "unknown planner type" 'unknown planner type "teleport"' "$bin/usv" eval --planner teleport
 expect_error "unknown plugin in a planner file" 'planner.yaml: plugin: unknown planner type' "$bin/usv" eval --planner-config "$tmp/planner.yaml"
@@ -44,6 +46,11 @@ expect_error "malformed launch file" 'broken.yaml: not valid YAML' "$bin/usv" la
 expect_error "unknown verb" 'unknown verb "fly"' "$bin/usv" fly
 expect_error "chart node with a bad chart" 'does not exist' "$bin/usv_chart_node" --chart "$tmp/chart.yaml" --domain 231
 expect_error "bad domain id" 'expected a DDS domain id 0..232' "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" --domain 999
+expect_error "chart node with a perturbation outside partial mode" 'knowledge_key.yaml: knowledge.phantom_land:' "$bin/usv_chart_node" --scenario "$tmp/knowledge_key.yaml" --domain 231
+expect_error "chart node with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999' "$bin/usv_chart_node" --scenario "$tmp/knowledge_fit.yaml" --domain 231
+expect_error "simulator with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999' "$bin/usv_radar_sim_node" --scenario "$tmp/knowledge_fit.yaml" --domain 231
+expect_error "logger with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999' "$bin/usv_logger_node" --scenario "$tmp/knowledge_fit.yaml" --out "$tmp/logger" --domain 231
+expect_error "chart node with neither chart nor scenario" 'give --chart FILE.yaml, --scenario FILE.yaml or both' "$bin/usv_chart_node" --domain 231
 expect_error "simulator with an unknown scenario key" 'unknown key' "$bin/usv_radar_sim_node" --scenario <(printf 'chart: x.yaml\nspeed: 9\n')
 
 echo "cli bad input: $pass passed, $fails failed"

@@ -154,3 +154,66 @@ TEST(Graph, StopsWithAnErrorWhenThePlannerCannotStart) {
   EXPECT_NE(rc, 0) << out;
   EXPECT_NE(out.find("unknown planner type \"teleport\""), std::string::npos) << out;
 }
+
+// Partial knowledge: the chart node publishes the believed chart of the scenario's
+// knowledge block, the simulator moves on the truth it builds from the same scenario, and
+// the logger measures optimal lengths on the truth: the same episodes as `usv eval`.
+TEST(Graph, PartialKnowledgeMatchesInProcessEvaluationCellForCell) {
+  usv::testing::TempDir dir;
+  const int episodes = 3;
+  const int seed = 1;
+  const std::string scenario = kShare + "/config/scenarios/kornati_partial.yaml";
+  std::string out;
+  const int rc = run("timeout 120 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --domain " +
+                         std::to_string(test_domain(5)) + " --out " + (dir.path() / "live").string() +
+                         " episodes:=" + std::to_string(episodes) + " seed:=" + std::to_string(seed) +
+                         " scenario:=" + scenario + " planner:=" + kShare + "/config/planners/dstar_lite.yaml",
+                     &out);
+  ASSERT_EQ(rc, 0) << out;
+  ASSERT_EQ(run(kBin + "/usv eval --scenario " + scenario + " --planner dstar_lite --quiet --episodes " +
+                std::to_string(episodes) + " --seed " + std::to_string(seed) + " --json " +
+                (dir.path() / "eval.json").string()),
+            0);
+  const auto live = read_json(dir.path() / "live" / "episodes.json");
+  const auto eval = read_json(dir.path() / "eval.json");
+  EXPECT_EQ(live["knowledge"], "partial");
+  EXPECT_EQ(eval["knowledge"], "partial");
+  ASSERT_EQ(live["episodes"].size(), static_cast<std::size_t>(episodes)) << out;
+  ASSERT_EQ(eval["episodes"].size(), static_cast<std::size_t>(episodes));
+  for (int i = 0; i < episodes; ++i) {
+    const auto a = usv::eval::episode_from_json(live["episodes"][i]);
+    const auto b = usv::eval::episode_from_json(eval["episodes"][i]);
+    EXPECT_EQ(a.start, b.start) << "episode " << i;
+    EXPECT_EQ(a.goal, b.goal) << "episode " << i;
+    EXPECT_EQ(a.outcome, b.outcome) << "episode " << i;
+    EXPECT_EQ(a.steps, b.steps) << "episode " << i;
+    EXPECT_EQ(a.path, b.path) << "episode " << i;
+    EXPECT_DOUBLE_EQ(a.episode_return, b.episode_return) << "episode " << i;
+    EXPECT_DOUBLE_EQ(a.path_length_m, b.path_length_m) << "episode " << i;
+    EXPECT_DOUBLE_EQ(a.optimal_length_m, b.optimal_length_m) << "episode " << i;
+  }
+  EXPECT_NE(out.find("published on /usv/chart: partial chart of"), std::string::npos) << out;
+  EXPECT_NE(out.find("the USV moves on the true chart"), std::string::npos) << out;
+}
+
+// A believed chart that cannot be of the simulator's scenario (another chart's size) is
+// an error, not episodes on the wrong chart.
+TEST(Graph, SimulatorRefusesABeliefOfAnotherChart) {
+  usv::testing::TempDir dir;
+  const std::string scenario = kShare + "/config/scenarios/kornati_partial.yaml";
+  dir.write("mismatch.yaml",
+            "nodes:\n"
+            "  - {name: chart, executable: usv_chart_node, required: false, args: [--chart, \"" + kShare +
+                "/config/charts/zhoushan.yaml\", --scenario, \"" + kShare +
+                "/config/scenarios/zhoushan_random.yaml\"]}\n"
+            "  - {name: simulator, executable: usv_radar_sim_node, args: [--scenario, \"" + scenario +
+                "\", --episodes, \"1\"]}\n");
+  std::string out;
+  const int rc = run("timeout 60 " + kBin + "/usv launch " + (dir.path() / "mismatch.yaml").string() +
+                         " --grace-ms 500 --domain " + std::to_string(test_domain(6)) + " --out " +
+                         (dir.path() / "live").string(),
+                     &out);
+  EXPECT_NE(rc, 0) << out;
+  EXPECT_NE(out.find("is not a belief of the scenario's chart"), std::string::npos) << out;
+  EXPECT_NE(out.find("170x82 cells"), std::string::npos) << out;
+}

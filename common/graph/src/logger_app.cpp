@@ -17,6 +17,7 @@
 #include "usv/dds/rosout.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/graph/episode_assembler.hpp"
+#include "usv/graph/world_from_scenario.hpp"
 #include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
 
 namespace usv::graph {
@@ -48,6 +49,12 @@ LoggerApp::LoggerApp(const LoggerAppConfig& config) : config_(config), node_("lo
   if (ec || !std::filesystem::is_directory(config_.out_dir)) {
     throw std::runtime_error("--out " + config_.out_dir + ": cannot create the output folder (" + ec.message() + ")");
   }
+  if (config_.scenario) {
+    rules_ = config_.scenario->episode.motion;
+    mode_ = config_.scenario->knowledge.mode;
+    if (mode_ != knowledge::KnowledgeMode::kKnown)
+      truth_ = world_from_scenario(*config_.scenario).world.truth;
+  }
 }
 
 int LoggerApp::run() {
@@ -67,11 +74,17 @@ int LoggerApp::run() {
   dds::RosoutLogger log(node_);
   log.info("logging to " + config_.out_dir);
 
-  std::shared_ptr<const core::Grid> grid;
-  const core::MotionRules rules = config_.rules;
+  // The truth: built from the scenario, or (known mode) the chart when it arrives.
+  std::shared_ptr<const core::Grid> grid = truth_;
+  const core::MotionRules rules = rules_;
   EpisodeAssembler assembler;
   eval::EvalReport report;
   report.planner = "dds";
+  report.knowledge = knowledge::to_string(mode_);
+  auto name_chart = [&] {
+    report.chart = "chart " + std::to_string(grid->width()) + "x" + std::to_string(grid->height());
+  };
+  if (grid) name_chart();
   bool last_seen = false;
   bool header_printed = false;
   rcl_interfaces::msg::Log line;
@@ -85,8 +98,10 @@ int LoggerApp::run() {
       for (const auto& e : report.episodes) {
         paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
       }
-      chart_io::render_chart_png(*grid, paths, out / "paths.png",
-                                 {6, report.chart + ": " + std::to_string(report.episodes.size()) + " episodes"});
+      chart_io::render_chart_png(
+          *grid, paths, out / "paths.png",
+          {6, report.chart + ": " + std::to_string(report.episodes.size()) + " episodes" +
+                  (truth_ ? " (" + report.knowledge + ", true chart)" : std::string())});
     }
   };
 
@@ -112,8 +127,16 @@ int LoggerApp::run() {
   // Drain everything received, even after a stop request, so nothing is lost.
   auto drain = [&] {
     while (chart_reader.take(chart_msg)) {
-      grid = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
-      report.chart = "chart " + std::to_string(grid->width()) + "x" + std::to_string(grid->height());
+      auto received = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+      if (!truth_) {
+        grid = received;
+        name_chart();
+      } else if (received->width() != truth_->width() || received->height() != truth_->height()) {
+        log.warn("the chart on /usv/chart (" + std::to_string(received->width()) + "x" +
+                 std::to_string(received->height()) +
+                 ") is not a belief of the scenario's chart (" + std::to_string(truth_->width()) +
+                 "x" + std::to_string(truth_->height()) + ")");
+      }
     }
     while (rosout_reader.take(line)) {
       last_rosout_at = std::chrono::steady_clock::now();

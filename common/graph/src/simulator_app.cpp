@@ -1,6 +1,7 @@
 #include "usv/graph/simulator_app.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
@@ -10,6 +11,7 @@
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
 #include "usv/dds/rosout.hpp"
+#include "usv/graph/world_from_scenario.hpp"
 #include "usv/scenario/episode_source.hpp"
 #include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
 #include "usv_msgs/msg/MoveCommandPubSubTypes.h"
@@ -20,8 +22,29 @@ namespace usv::graph {
 
 using namespace std::chrono_literals;
 
+namespace {
+
+// Empty when `received` has the truth's geometry, else what differs.
+std::string geometry_mismatch(const core::Grid& received, const core::Grid& truth) {
+  // OccupancyGrid carries the resolution as a float32.
+  const bool same_resolution =
+      std::abs(received.resolution() - truth.resolution()) <= 1e-6 * truth.resolution();
+  if (received.width() == truth.width() && received.height() == truth.height() && same_resolution)
+    return {};
+  return std::to_string(received.width()) + "x" + std::to_string(received.height()) + " cells of " +
+         std::to_string(received.resolution()) + " m against the truth's " +
+         std::to_string(truth.width()) + "x" + std::to_string(truth.height()) + " of " +
+         std::to_string(truth.resolution()) + " m";
+}
+
+}  // namespace
+
 SimulatorApp::SimulatorApp(const SimulatorAppConfig& config)
-    : config_(config), node_("radar_simulator", config.domain_id) {}
+    : config_(config), node_("radar_simulator", config.domain_id) {
+  if (config_.scenario.knowledge.mode != knowledge::KnowledgeMode::kKnown) {
+    truth_ = world_from_scenario(config_.scenario).world.truth;
+  }
+}
 
 int SimulatorApp::run() {
   dds::RosoutLogger log(node_);
@@ -47,6 +70,18 @@ int SimulatorApp::run() {
   }
   auto grid = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
   const auto& sc = config_.scenario;
+  if (truth_) {
+    const std::string mismatch = geometry_mismatch(*grid, *truth_);
+    if (!mismatch.empty()) {
+      log.error(sc.file + ": the chart on /usv/chart is not a belief of the scenario's chart " +
+                sc.chart_path.string() + ": " + mismatch);
+      return 1;
+    }
+    log.info(std::string("knowledge ") + knowledge::to_string(sc.knowledge.mode) +
+             ": /usv/chart is the planners' belief; the USV moves on the true chart of " +
+             sc.chart_path.string());
+    grid = truth_;
+  }
   const int episodes = config_.episodes > 0 ? config_.episodes : sc.episodes;
   const std::uint64_t seed = config_.seed >= 0 ? static_cast<std::uint64_t>(config_.seed) : sc.seed;
   std::unique_ptr<scenario::EpisodeSource> source;

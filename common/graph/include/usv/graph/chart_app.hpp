@@ -1,25 +1,35 @@
 #pragma once
 // The chart node: loads a map_server chart and publishes it latched on /usv/chart
-// (reliable, transient local), so nodes that start later still receive it.
+// (reliable, transient local), so nodes that start later still receive it. Given a
+// scenario, it publishes the BELIEVED chart of the scenario's knowledge block (known:
+// the chart itself; partial: the perturbed chart; unknown: every cell -1), applied to
+// the chart file or, without one, to the scenario's own chart. The simulator moves the
+// USV on the truth, which it builds from the same scenario (world_from_scenario.hpp).
 #include <string>
 
+#include "nav_msgs/msg/OccupancyGrid.h"
 #include "usv/dds/node.hpp"
 
 namespace usv::graph {
 
 struct ChartAppConfig {
-  std::string chart_yaml;
+  std::string chart_yaml;     // "": the scenario's chart (then scenario_yaml is required)
+  std::string scenario_yaml;  // "": publish the chart as it is
   int domain_id = 0;
 };
 
 class ChartApp {
  public:
-  explicit ChartApp(const ChartAppConfig& config);  // throws on a bad chart
+  // Loads the chart (and scenario) and builds the grid to publish; throws on a bad chart,
+  // scenario or knowledge block, naming the file and key.
+  explicit ChartApp(const ChartAppConfig& config);
   int run();  // publishes, then serves late joiners until stop()
   void stop() { node_.stop(); }
 
  private:
   ChartAppConfig config_;
+  nav_msgs::msg::OccupancyGrid message_;
+  std::string description_;  // what is published, for the log
   dds::DdsNode node_;
 };
 

@@ -2,7 +2,13 @@
 // The radar simulator node. It owns time: for each step k of each episode it
 // publishes /usv/state and /usv/radar for step k, waits for the /usv/cmd that
 // answers step k, applies it through core::Episode, and publishes /usv/episode.
+//
+// The USV moves on the TRUE chart. With the scenario's knowledge mode known, that is the
+// chart on /usv/chart. Otherwise /usv/chart carries only the planners' belief: the
+// simulator builds the truth from its scenario (world_from_scenario.hpp), as the chart
+// node built the belief, and checks that the chart it receives has the truth's size.
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include "usv/dds/node.hpp"
@@ -26,6 +32,7 @@ struct SimulatorAppConfig {
 
 class SimulatorApp {
  public:
+  // Throws when the truth cannot be built (knowledge mode partial or unknown).
   explicit SimulatorApp(const SimulatorAppConfig& config);
   // 0 when every episode ran; 1 on a timeout or a bad chart.
   int run();
@@ -33,6 +40,7 @@ class SimulatorApp {
 
  private:
   SimulatorAppConfig config_;
+  std::shared_ptr<const core::Grid> truth_;  // null: the chart on /usv/chart is the truth
   dds::DdsNode node_;
 };
 
