@@ -8,6 +8,7 @@
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
+#include "usv/knowledge/knowledge.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -20,6 +21,7 @@ int run_eval(const Args& argv) {
   args.option("--chart", "FILE.yaml", "chart, replacing the scenario's");
   args.option("--planner", "TYPE", "planner type (astar, dijkstra, greedy, ...)");
   args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus parameters");
+  args.option("--knowledge", "MODE", "known | partial | unknown: what the planner's chart shows, replacing the scenario's knowledge mode (partial takes the scenario's perturbations)");
   args.option("--episodes", "N", "episodes (default: the scenario's)");
   args.option("--seed", "S", "seed (default: the scenario's)");
   args.option("--json", "OUT.json", "where to write the episodes and summary");
@@ -36,6 +38,16 @@ int run_eval(const Args& argv) {
               " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
   }
   const auto chart = chart_io::load_chart(scenario.chart_path);
+  if (auto mode = args.get_optional("--knowledge")) {
+    try {
+      scenario.knowledge.mode = knowledge::parse_knowledge_mode(*mode);
+      // The scenario's perturbations belong to its outdated chart: no other mode has any.
+      if (scenario.knowledge.mode != knowledge::KnowledgeMode::kPartial)
+        scenario.knowledge.perturbations = {};
+    } catch (const std::invalid_argument& e) {
+      args.fail(std::string("--knowledge: ") + e.what());
+    }
+  }
   auto planner = planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
 
   eval::EvaluationOptions options;
@@ -49,8 +61,10 @@ int run_eval(const Args& argv) {
     if (!quiet) std::cout << eval::format_table_row(r) << std::endl;
     if (quiet) progress.update(++done);
   };
-  const auto grid = std::make_shared<const core::Grid>(chart.grid);
-  auto report = eval::run_evaluation(grid, chart.name, scenario, *planner, options);
+  const auto world =
+      knowledge::make_world(std::make_shared<const core::Grid>(chart.grid), scenario.knowledge);
+  auto report = eval::run_evaluation(world, scenario.knowledge.mode, chart.name, scenario,
+                                     *planner, options);
   if (quiet) progress.finish();
   const auto summary = eval::summarise(report.episodes);
   std::cout << eval::format_summary(summary) << "\n";
@@ -63,7 +77,8 @@ int run_eval(const Args& argv) {
     for (const auto& e : report.episodes) {
       paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
     }
-    chart_io::render_chart_png(chart.grid, paths, *png, {6, chart.name + " - " + report.planner});
+    chart_io::render_chart_png(*world.truth, paths, *png,
+                               {6, chart.name + " - " + report.planner + " (" + report.knowledge + ")"});
     std::cout << "wrote " << *png << "\n";
   }
   return 0;

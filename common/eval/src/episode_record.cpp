@@ -85,6 +85,8 @@ nlohmann::json to_json(const EvalReport& report) {
   return {{"chart", report.chart},
           {"planner", report.planner},
           {"seed", report.seed},
+          {"knowledge", report.knowledge},
+          {"decision_us", {{"mean", report.decision_us_mean}, {"p99", report.decision_us_p99}}},
           {"episodes", episodes},
           {"summary",
            {{"episodes", s.episodes},

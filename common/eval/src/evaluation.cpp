@@ -1,5 +1,8 @@
 #include "usv/eval/evaluation.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 #include "usv/planning/grid_search.hpp"
 #include "usv/scenario/episode_source.hpp"
 
@@ -12,10 +15,19 @@ double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, 
 }
 
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
-                          int index) {
+                          int index, std::vector<double>* decision_us) {
   env.reset(pair.start, pair.goal);
   planner.begin_episode(pair.start, pair.goal);
-  while (!env.done()) env.step(planner.next_action(env.observation()));
+  using Clock = std::chrono::steady_clock;
+  while (!env.done()) {
+    const auto t0 = Clock::now();
+    const core::Action a = planner.next_action(env.observation());
+    if (decision_us) {
+      decision_us->push_back(
+          std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    }
+    env.step(a);
+  }
   EpisodeRecord r;
   r.index = index;
   r.start = pair.start;
@@ -32,16 +44,34 @@ EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::
 EvalReport run_evaluation(std::shared_ptr<const core::Grid> chart, const std::string& chart_name,
                           const scenario::Scenario& scenario, planning::Planner& planner,
                           const EvaluationOptions& options) {
-  const scenario::EpisodeSource source(*chart, scenario.episode, scenario.start_goal, options.seed);
-  core::Episode env(chart, scenario.episode);
-  planner.set_environment(chart, scenario.episode);
+  return run_evaluation(knowledge::World{chart, chart}, knowledge::KnowledgeMode::kKnown,
+                        chart_name, scenario, planner, options);
+}
+
+EvalReport run_evaluation(const knowledge::World& world, knowledge::KnowledgeMode mode,
+                          const std::string& chart_name, const scenario::Scenario& scenario,
+                          planning::Planner& planner, const EvaluationOptions& options) {
+  const scenario::EpisodeSource source(*world.truth, scenario.episode, scenario.start_goal,
+                                       options.seed);
+  core::Episode env(world.truth, scenario.episode);
+  planner.set_environment(world.believed, scenario.episode);
   EvalReport report;
   report.chart = chart_name;
   report.planner = planner.type();
   report.seed = options.seed;
+  report.knowledge = knowledge::to_string(mode);
+  std::vector<double> times;
   for (int i = 0; i < options.episodes; ++i) {
-    report.episodes.push_back(run_episode(env, planner, source.episode(i), i));
+    report.episodes.push_back(run_episode(env, planner, source.episode(i), i, &times));
     if (options.on_episode) options.on_episode(report.episodes.back());
+  }
+  if (!times.empty()) {
+    double sum = 0.0;
+    for (double t : times) sum += t;
+    report.decision_us_mean = sum / static_cast<double>(times.size());
+    const auto k = static_cast<std::size_t>(0.99 * static_cast<double>(times.size() - 1));
+    std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(k), times.end());
+    report.decision_us_p99 = times[k];
   }
   return report;
 }

@@ -36,12 +36,12 @@ class DqnLearner : public Learner, private OffPolicyAlgorithm {
   DqnLearner(const TrainConfig& config, const TrainingCharts& charts)
       : config_(config),
         c_(config.dqn),
-        spec_(make_observation_spec(config.observation_mode, config.sensing, *charts.front().grid,
-                                    config.scenario.episode)),
+        spec_(observation_spec_for(config, *charts.front().grid)),
         explore_(core::mix_seed(config.seed, kExploreStream)),
         replay_rng_(core::mix_seed(config.seed, kReplayStream)) {
     envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                      spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
+    envs_->set_geodesic_shaping(config_.geodesic_shaping);
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto arch = critic_architecture(config_.network, spec_);
     auto q_arch = arch;

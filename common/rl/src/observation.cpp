@@ -4,24 +4,36 @@
 #include <cmath>
 
 #include "usv/core/radar.hpp"
+#include "usv/planning/dstar_lite.hpp"
 
 namespace usv::rl {
 
+namespace {
+constexpr double kBeliefDistanceScaleCells = 100.0;
+}
+
 const char* to_string(ObservationMode mode) {
-  return mode == ObservationMode::kPaper ? "paper" : "egocentric";
+  switch (mode) {
+    case ObservationMode::kPaper: return "paper";
+    case ObservationMode::kEgocentric: return "egocentric";
+    case ObservationMode::kBelief: return "belief";
+  }
+  return "?";
 }
 
 ObservationMode observation_mode_from_string(const std::string& name) {
   if (name == "paper") return ObservationMode::kPaper;
   if (name == "egocentric") return ObservationMode::kEgocentric;
+  if (name == "belief") return ObservationMode::kBelief;
   throw std::invalid_argument("unknown observation mode \"" + name +
-                              "\" (known: paper, egocentric)");
+                              "\" (known: paper, egocentric, belief)");
 }
 
 bool ObservationSpec::operator==(const ObservationSpec& o) const {
   return mode == o.mode && sensing == o.sensing && radar_half_size == o.radar_half_size &&
          chart_width == o.chart_width && chart_height == o.chart_height &&
-         distance_scale_cells == o.distance_scale_cells;
+         distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
+         guided == o.guided && route_lookahead == o.route_lookahead;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -37,16 +49,47 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   return spec;
 }
 
+ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
+                                      const core::EpisodeConfig& episode,
+                                      const MemoryConfig& memory) {
+  ObservationSpec spec = make_observation_spec(mode, sensing, grid, episode);
+  if (mode != ObservationMode::kBelief) return spec;
+  if (!sensing) throw std::invalid_argument("observation mode belief needs sensing: true (the belief map is built from radar scans)");
+  if (memory.crop_radius < 1 || memory.crop_radius > 32) {
+    throw std::invalid_argument("observation crop_radius must be 1..32 cells, got " +
+                                std::to_string(memory.crop_radius));
+  }
+  if (memory.route_lookahead < 1) {
+    throw std::invalid_argument("observation route_lookahead must be positive, got " +
+                                std::to_string(memory.route_lookahead));
+  }
+  spec.crop_radius = memory.crop_radius;
+  spec.guided = memory.guided;
+  spec.route_lookahead = memory.route_lookahead;
+  // One scale for every chart: the goal distance means the same cells everywhere.
+  spec.distance_scale_cells = kBeliefDistanceScaleCells;
+  return spec;
+}
+
 nlohmann::json to_json(const ObservationSpec& spec) {
-  return {{"mode", to_string(spec.mode)},
-          {"sensing", spec.sensing},
-          {"radar_half_size", spec.radar_half_size},
-          {"image", spec.sensing ? nlohmann::json::array({1, spec.image_side(), spec.image_side()})
-                                 : nlohmann::json(nullptr)},
-          {"scalar_dim", spec.scalar_dim()},
-          {"chart_width", spec.chart_width},
-          {"chart_height", spec.chart_height},
-          {"distance_scale_cells", spec.distance_scale_cells}};
+  nlohmann::json j = {
+      {"mode", to_string(spec.mode)},
+      {"sensing", spec.sensing},
+      {"radar_half_size", spec.radar_half_size},
+      {"image", spec.sensing ? nlohmann::json::array(
+                                   {spec.image_channels(), spec.image_side(), spec.image_side()})
+                             : nlohmann::json(nullptr)},
+      {"scalar_dim", spec.scalar_dim()},
+      {"chart_width", spec.chart_width},
+      {"chart_height", spec.chart_height},
+      {"distance_scale_cells", spec.distance_scale_cells}};
+  // Only memory models carry these, so the older models' bytes stay as they were.
+  if (spec.memory()) {
+    j["crop_radius"] = spec.crop_radius;
+    j["guided"] = spec.guided;
+    j["route_lookahead"] = spec.route_lookahead;
+  }
+  return j;
 }
 
 namespace {
@@ -72,6 +115,15 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
   spec.chart_width = get<int>(json, "chart_width");
   spec.chart_height = get<int>(json, "chart_height");
   spec.distance_scale_cells = get<double>(json, "distance_scale_cells");
+  if (spec.memory()) {
+    spec.crop_radius = get<int>(json, "crop_radius");
+    spec.guided = get<bool>(json, "guided");
+    spec.route_lookahead = get<int>(json, "route_lookahead");
+    if (spec.crop_radius < 1 || spec.crop_radius > 32 || spec.route_lookahead < 1 || !spec.sensing) {
+      throw std::invalid_argument("observation spec: out-of-range belief settings in " +
+                                  json.dump());
+    }
+  }
   if (spec.radar_half_size < 0 || spec.chart_width < 1 || spec.chart_height < 1 ||
       !(spec.distance_scale_cells > 0)) {
     throw std::invalid_argument("observation spec: out-of-range values in " + json.dump());
@@ -81,7 +133,7 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
 
 void check_compatible(const ObservationSpec& spec, const core::Grid& grid,
                       const core::EpisodeConfig& episode) {
-  if (spec.sensing) {
+  if (spec.sensing && !spec.memory()) {  // a belief crop takes any radar
     const int h = core::radar_half_size(episode.radar, grid.resolution());
     if (h != spec.radar_half_size) {
       throw ObservationSpecError(
@@ -103,6 +155,9 @@ void check_compatible(const ObservationSpec& spec, const core::Grid& grid,
 }
 
 void encode_observation(const ObservationSpec& spec, const core::Observation& obs, float* out) {
+  if (spec.memory()) {
+    throw std::logic_error("encode_observation: mode belief needs an ObservationEncoder");
+  }
   if (spec.sensing) {
     if (obs.radar.half_size != spec.radar_half_size) {
       throw ObservationSpecError("radar image half size " + std::to_string(obs.radar.half_size) +
@@ -125,6 +180,109 @@ void encode_observation(const ObservationSpec& spec, const core::Observation& ob
     out[0] = static_cast<float>(std::cos(obs.goal_direction_rad));
     out[1] = static_cast<float>(std::sin(obs.goal_direction_rad));
     out[2] = static_cast<float>(d);
+  }
+}
+
+
+// --- memory ------------------------------------------------------------------------
+
+struct ObservationEncoder::Memory {
+  core::BeliefMap belief;
+  planning::DStarLite search;
+  std::vector<core::Cell> changed;
+  std::vector<core::Cell> route;
+  core::Cell goal;
+  bool started = false;
+};
+
+ObservationEncoder::ObservationEncoder(const ObservationSpec& spec) : spec_(spec) {
+  if (spec_.memory()) memory_ = std::make_unique<Memory>();
+}
+ObservationEncoder::ObservationEncoder(const ObservationEncoder& o) : spec_(o.spec_) {
+  // A copy starts without an episode: the search points into its own belief map.
+  if (spec_.memory()) memory_ = std::make_unique<Memory>();
+}
+ObservationEncoder::ObservationEncoder(ObservationEncoder&&) noexcept = default;
+ObservationEncoder::~ObservationEncoder() = default;
+
+const core::BeliefMap* ObservationEncoder::belief() const {
+  return memory_ ? &memory_->belief : nullptr;
+}
+
+void ObservationEncoder::begin_episode(const core::Grid& believed, const core::MotionRules& rules,
+                                       core::Cell start, core::Cell goal) {
+  if (!memory_) return;
+  Memory& m = *memory_;
+  m.belief.reset(believed);
+  m.goal = goal;
+  if (spec_.guided) {
+    m.search.reset(m.belief, rules, start, goal);
+    m.search.compute();
+  }
+  m.started = true;
+}
+
+void ObservationEncoder::encode(const core::Observation& obs, float* out) {
+  if (!memory_) {
+    encode_observation(spec_, obs, out);
+    return;
+  }
+  Memory& m = *memory_;
+  if (!m.started) throw std::logic_error("ObservationEncoder: encode before begin_episode");
+  m.changed.clear();
+  m.belief.observe(obs.radar, obs.position, &m.changed);
+  m.belief.visit(obs.position);
+
+  const int r = spec_.crop_radius;
+  const int side = 2 * r + 1;
+  const std::size_t plane = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
+  float* obstacle = out;
+  float* unknown = out + plane;
+  float* visited = out + 2 * plane;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const std::size_t k = static_cast<std::size_t>((dy + r) * side + (dx + r));
+      const core::Cell c{obs.position.x + dx, obs.position.y + dy};
+      if (!m.belief.in_bounds(c)) {
+        obstacle[k] = 1.0f;
+        unknown[k] = 0.0f;
+        visited[k] = 0.0f;
+        continue;
+      }
+      const std::int8_t v = m.belief.value(c);
+      obstacle[k] = v >= core::kWaterBelow ? 1.0f : 0.0f;
+      unknown[k] = v < 0 ? 1.0f : 0.0f;
+      visited[k] = static_cast<float>(std::min<int>(m.belief.visits(c), 4)) / 4.0f;
+    }
+  }
+  float* scalars = out + 3 * plane;
+  core::Cell waypoint = obs.goal;
+  if (spec_.guided) {
+    float* route = out + 3 * plane;
+    std::fill(route, route + plane, 0.0f);
+    m.search.move_to(obs.position);
+    m.search.cells_changed(m.changed);
+    m.search.compute();
+    // Past 3r cells a route cannot come back into the crop's corners often enough to matter.
+    m.route = m.search.route(std::max(3 * r, spec_.route_lookahead));
+    for (const core::Cell& c : m.route) {
+      const int dx = c.x - obs.position.x, dy = c.y - obs.position.y;
+      if (std::abs(dx) <= r && std::abs(dy) <= r)
+        route[static_cast<std::size_t>((dy + r) * side + (dx + r))] = 1.0f;
+    }
+    if (m.route.size() > static_cast<std::size_t>(spec_.route_lookahead))
+      waypoint = m.route[static_cast<std::size_t>(spec_.route_lookahead)];
+    scalars = out + 4 * plane;
+  }
+  const double d = obs.goal_distance_cells / spec_.distance_scale_cells;
+  scalars[0] = static_cast<float>(std::cos(obs.goal_direction_rad));
+  scalars[1] = static_cast<float>(std::sin(obs.goal_direction_rad));
+  scalars[2] = static_cast<float>(std::min(d, 4.0));
+  if (spec_.guided) {
+    const double bearing = std::atan2(static_cast<double>(waypoint.y - obs.position.y),
+                                      static_cast<double>(waypoint.x - obs.position.x));
+    scalars[3] = static_cast<float>(std::cos(bearing));
+    scalars[4] = static_cast<float>(std::sin(bearing));
   }
 }
 

@@ -1,13 +1,31 @@
 #include "usv/rl/policy_planner.hpp"
 
+#include <array>
+#include <cstdlib>
+
 #include "nn/model_file.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/planning/registry.hpp"
 
 namespace usv::rl {
 
-PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed)
-    : path_(model_path), deterministic_(deterministic), seed_(seed), rng_(seed) {
+namespace {
+// Whether the radar image shows the move free, with the simulator's corner rule.
+bool radar_shows_free(const core::RadarImage& radar, core::Action a, const core::MotionRules& rules) {
+  const auto d = core::delta(a);
+  auto free_at = [&](int dx, int dy) {
+    if (std::abs(dx) > radar.half_size || std::abs(dy) > radar.half_size) return true;
+    return radar.at(dx, dy) != core::kOccupied;
+  };
+  if (!free_at(d.dx, d.dy)) return false;
+  if (core::is_diagonal(a) && !rules.allow_corner_cutting) return free_at(d.dx, 0) && free_at(0, d.dy);
+  return true;
+}
+}  // namespace
+
+PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
+                             bool shield)
+    : path_(model_path), deterministic_(deterministic), seed_(seed), shield_(shield), rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   const auto it = file.metadata.find("observation_spec");
   if (it == file.metadata.end())
@@ -32,6 +50,7 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
                         std::to_string(spec_.input_dim()) + " inputs and 8 actions");
   }
   input_.resize(spec_.input_dim(), 1);
+  encoder_ = std::make_unique<ObservationEncoder>(spec_);
 }
 
 void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart,
@@ -41,19 +60,44 @@ void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart,
   } catch (const ObservationSpecError& e) {
     throw ObservationSpecError("model '" + path_ + "': " + e.what());
   }
+  chart_ = std::move(chart);
+  rules_ = episode.motion;
   environment_set_ = true;
 }
 
-planning::PlanStatus PolicyPlanner::begin_episode(core::Cell, core::Cell) {
+planning::PlanStatus PolicyPlanner::begin_episode(core::Cell start, core::Cell goal) {
+  if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
   // Each episode its own sampling stream, so episode k does not depend on earlier ones.
   rng_.seed(core::mix_seed(seed_, episode_count_++));
+  if (!chart_->in_bounds(start)) return planning::PlanStatus::kStartOutsideMap;
+  if (!chart_->in_bounds(goal)) return planning::PlanStatus::kGoalOutsideMap;
+  encoder_->begin_episode(*chart_, rules_, start, goal);
   return planning::PlanStatus::kOk;
 }
 
 core::Action PolicyPlanner::next_action(const core::Observation& observation) {
   if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
-  encode_observation(spec_, observation, input_.data());
-  dist_.set_logits(actor_->forward(input_));
+  encoder_->encode(observation, input_.data());
+  if (!shield_) {
+    dist_.set_logits(actor_->forward(input_));
+    const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
+    return core::action_from_int(a);
+  }
+  nn::Matrix logits = actor_->forward(input_);
+  bool any_safe = false;
+  std::array<bool, core::kActionCount> safe{};
+  for (int i = 0; i < core::kActionCount; ++i) {
+    safe[static_cast<std::size_t>(i)] =
+        observation.allowed[static_cast<std::size_t>(i)] &&
+        radar_shows_free(observation.radar, static_cast<core::Action>(i), rules_);
+    any_safe = any_safe || safe[static_cast<std::size_t>(i)];
+  }
+  // With no safe move left the shield steps aside: the policy's own choice stands.
+  if (any_safe) {
+    for (int i = 0; i < core::kActionCount; ++i)
+      if (!safe[static_cast<std::size_t>(i)]) logits(i, 0) = -1e9f;
+  }
+  dist_.set_logits(logits);
   const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
   return core::action_from_int(a);
 }
@@ -66,11 +110,12 @@ void register_policy_planner() {
     registry.add("policy",
                  "a trained network (PPO, ...) from a model file: argmax or sampled moves",
                  [](const config::ConfigNode& p) -> std::unique_ptr<planning::Planner> {
-                   p.allow_only({"plugin", "model", "deterministic", "seed"});
+                   p.allow_only({"plugin", "model", "deterministic", "seed", "shield"});
                    const auto model = p.resolve_path(p.required<std::string>("model"));
                    return std::make_unique<PolicyPlanner>(
                        model.string(), p.optional<bool>("deterministic", true),
-                       p.optional<unsigned long long>("seed", 1));
+                       p.optional<unsigned long long>("seed", 1),
+                       p.optional<bool>("shield", false));
                  });
   });
 }

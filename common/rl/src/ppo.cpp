@@ -22,8 +22,9 @@ double seconds_since(Clock::time_point t0) {
 nn::Architecture base_architecture(const NetworkConfig& net, const ObservationSpec& spec) {
   nn::Architecture a;
   if (spec.sensing) {
-    a.image = nn::ImageShape{1, spec.image_side(), spec.image_side()};
+    a.image = nn::ImageShape{spec.image_channels(), spec.image_side(), spec.image_side()};
     for (int c : net.conv_channels) a.conv_channels.push_back(c);
+    a.conv.stride = net.conv_stride;
   }
   a.scalar_dim = spec.scalar_dim();
   for (int h : net.hidden) a.hidden.push_back(h);
@@ -63,13 +64,13 @@ struct PpoTrainer::CriticTotals {
 
 PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
     : config_(config),
-      spec_(make_observation_spec(config.observation_mode, config.sensing, *charts.front().grid,
-                                  config.scenario.episode)),
+      spec_(observation_spec_for(config, *charts.front().grid)),
       sample_rng_(core::mix_seed(config.seed, kSampleStream)),
       shuffle_seed_(core::mix_seed(config.seed, kShuffleStream)) {
   const auto& p = config_.ppo;
   envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                    spec_, p.n_envs, core::mix_seed(config_.seed, kEnvStream));
+  envs_->set_geodesic_shaping(config_.geodesic_shaping);
   nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
   const auto actor_arch = actor_architecture(config_.network, spec_);
   const auto critic_arch = critic_architecture(config_.network, spec_);

@@ -126,7 +126,8 @@ TrainConfig load_train_config(const std::filesystem::path& path) {
 TrainConfig read_train_config(const config::ConfigNode& node) {
   if (!node.is_map()) node.fail("", "a training config must be a mapping");
   node.allow_only({"algorithm", "scenario", "seed", "total_steps", "threads", "observation",
-                   "network", "ppo", "dqn", "sac", "convergence"});
+                   "network", "shaping", "knowledge", "generated", "ppo", "dqn", "sac",
+                   "convergence"});
   TrainConfig c;
   c.file = node.file();
   c.algorithm = node.required<std::string>("algorithm");
@@ -144,7 +145,7 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
     node.fail("threads", "must be 1 or 2, got " + std::to_string(c.threads));
 
   if (auto obs = node.optional_child("observation")) {
-    obs->allow_only({"mode", "sensing"});
+    obs->allow_only({"mode", "sensing", "crop_radius", "guided", "route_lookahead"});
     const auto mode = obs->optional<std::string>("mode", "paper");
     try {
       c.observation_mode = observation_mode_from_string(mode);
@@ -152,9 +153,45 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
       obs->fail("mode", e.what());
     }
     c.sensing = obs->optional<bool>("sensing", c.sensing);
+    const bool belief = c.observation_mode == ObservationMode::kBelief;
+    for (const char* key : {"crop_radius", "guided", "route_lookahead"}) {
+      if (!belief && obs->has(key)) obs->fail(key, "is a setting of mode belief only");
+    }
+    if (belief) {
+      if (!c.sensing) obs->fail("sensing", "mode belief builds its map from the radar: sensing must be true");
+      c.memory.crop_radius = obs->optional<int>("crop_radius", c.memory.crop_radius);
+      if (c.memory.crop_radius < 1 || c.memory.crop_radius > 32)
+        obs->fail("crop_radius", "must be 1..32 cells, got " + std::to_string(c.memory.crop_radius));
+      c.memory.guided = obs->optional<bool>("guided", c.memory.guided);
+      c.memory.route_lookahead = positive<int>(*obs, "route_lookahead", c.memory.route_lookahead);
+    }
+  }
+  if (node.has("knowledge")) {
+    for (const auto& k : node.elements("knowledge"))
+      c.knowledge.push_back(knowledge::read_knowledge_config(k));
+    if (c.knowledge.empty())
+      node.fail("knowledge", "must list at least one knowledge block ({mode: known}, ...)");
+  }
+  if (auto gen = node.optional_child("generated")) {
+    gen->allow_only({"count", "seed", "chart"});
+    c.generated.count = gen->optional<int>("count", 0);
+    if (c.generated.count < 0 || c.generated.count > 1000)
+      gen->fail("count", "must be 0..1000, got " + std::to_string(c.generated.count));
+    c.generated.seed = gen->optional<unsigned long long>("seed", c.generated.seed);
+    if (auto chart = gen->optional_child("chart"))
+      c.generated.chart = archipelago::read_archipelago_config(*chart);
+  }
+  if (auto sh = node.optional_child("shaping")) {
+    sh->allow_only({"geodesic_per_cell"});
+    c.geodesic_shaping = sh->optional<double>("geodesic_per_cell", 0.0);
+    if (!(c.geodesic_shaping >= 0.0) || c.geodesic_shaping > 100.0)
+      sh->fail("geodesic_per_cell", "must be 0..100, got " + std::to_string(c.geodesic_shaping));
   }
   if (auto net = node.optional_child("network")) {
-    net->allow_only({"conv_channels", "hidden", "activation"});
+    net->allow_only({"conv_channels", "hidden", "activation", "conv_stride"});
+    c.network.conv_stride = net->optional<int>("conv_stride", c.network.conv_stride);
+    if (c.network.conv_stride < 1 || c.network.conv_stride > 2)
+      net->fail("conv_stride", "must be 1 or 2, got " + std::to_string(c.network.conv_stride));
     c.network.conv_channels = widths(*net, "conv_channels", c.network.conv_channels);
     c.network.hidden = widths(*net, "hidden", c.network.hidden);
     const auto act = net->optional<std::string>("activation", "tanh");
@@ -173,9 +210,32 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
   return c;
 }
 
+namespace {
+nlohmann::json knowledge_json(const knowledge::KnowledgeConfig& k) {
+  const auto& p = k.perturbations;
+  return {{"mode", knowledge::to_string(k.mode)},
+          {"seed", k.seed},
+          {"phantom_land", p.phantom_land},
+          {"phantom_radius_cells", p.phantom_radius_cells},
+          {"uncharted_islands", p.uncharted_islands},
+          {"max_island_cells", p.max_island_cells},
+          {"uncharted_rocks", p.uncharted_rocks},
+          {"rock_max_cells", p.rock_max_cells},
+          {"coastline_shift_cells", p.coastline_shift_cells},
+          {"unknown_regions", p.unknown_regions},
+          {"unknown_radius_cells", p.unknown_radius_cells}};
+}
+nlohmann::json archipelago_json(const archipelago::ArchipelagoConfig& a) {
+  return {{"width", a.width},         {"height", a.height},   {"resolution_m", a.resolution_m},
+          {"land_share", a.land_share}, {"feature_cells", a.feature_cells},
+          {"channels", a.channels},   {"bays", a.bays},       {"rocks", a.rocks},
+          {"land_border", a.land_border}};
+}
+}  // namespace
+
 nlohmann::json to_json(const TrainConfig& c) {
   const auto& p = c.ppo;
-  return {{"file", c.file},
+  nlohmann::json j = {{"file", c.file},
           {"algorithm", c.algorithm},
           {"scenario", c.scenario_path.string()},
           {"seed", c.seed},
@@ -239,6 +299,29 @@ nlohmann::json to_json(const TrainConfig& c) {
             {"log_interval", c.sac.log_interval},
             {"reward_scale", c.sac.reward_scale}}},
           {"convergence", {{"window", c.convergence.window}, {"band", c.convergence.band}}}};
+  // Keys newer than the shipped models are written only when they are set, so a config
+  // without them gives the same model bytes as before they existed.
+  if (c.observation_mode == ObservationMode::kBelief) {
+    j["observation"]["crop_radius"] = c.memory.crop_radius;
+    j["observation"]["guided"] = c.memory.guided;
+    j["observation"]["route_lookahead"] = c.memory.route_lookahead;
+  }
+  if (c.network.conv_stride != 1) j["network"]["conv_stride"] = c.network.conv_stride;
+  if (c.geodesic_shaping != 0.0) j["shaping"] = {{"geodesic_per_cell", c.geodesic_shaping}};
+  if (!c.knowledge.empty()) {
+    j["knowledge"] = nlohmann::json::array();
+    for (const auto& k : c.knowledge) j["knowledge"].push_back(knowledge_json(k));
+  }
+  if (c.generated.count > 0) {
+    j["generated"] = {{"count", c.generated.count}, {"seed", c.generated.seed},
+                      {"chart", archipelago_json(c.generated.chart)}};
+  }
+  return j;
+}
+
+ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid) {
+  return make_observation_spec(config.observation_mode, config.sensing, grid,
+                               config.scenario.episode, config.memory);
 }
 
 }  // namespace usv::rl

@@ -47,13 +47,38 @@ std::ofstream open_out(const std::filesystem::path& p) {
 
 }  // namespace
 
+TrainingCharts training_charts(const TrainConfig& config) {
+  std::vector<std::pair<std::string, std::shared_ptr<const core::Grid>>> sources;
+  for (const auto& path : config.scenario.chart_paths) {
+    sources.emplace_back(path.lexically_normal().string(),
+                         std::make_shared<const core::Grid>(chart_io::load_chart(path).grid));
+  }
+  for (int i = 0; i < config.generated.count; ++i) {
+    const std::uint64_t seed = config.generated.seed + static_cast<std::uint64_t>(i);
+    sources.emplace_back("archipelago seed " + std::to_string(seed),
+                         std::make_shared<const core::Grid>(
+                             archipelago::make_archipelago(config.generated.chart, seed)));
+  }
+  const std::vector<knowledge::KnowledgeConfig> modes =
+      config.knowledge.empty() ? std::vector<knowledge::KnowledgeConfig>{config.scenario.knowledge}
+                               : config.knowledge;
+  TrainingCharts charts;
+  for (const auto& [name, grid] : sources) {
+    for (const auto& k : modes) {
+      const knowledge::World world = knowledge::make_world(grid, k);
+      const bool known = k.mode == knowledge::KnowledgeMode::kKnown;
+      // One mode keeps the plain file name, as before the knowledge setting existed.
+      charts.push_back({modes.size() == 1 && known ? name
+                                                   : name + " [" + knowledge::to_string(k.mode) + "]",
+                        world.truth, known ? nullptr : world.believed});
+    }
+  }
+  return charts;
+}
+
 RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   check_writable_dir(options.out_dir);
-  TrainingCharts charts;
-  for (const auto& path : config.scenario.chart_paths) {
-    charts.push_back({path.lexically_normal().string(),
-                      std::make_shared<const core::Grid>(chart_io::load_chart(path).grid)});
-  }
+  const TrainingCharts charts = training_charts(config);
   const std::unique_ptr<Learner> learner = make_learner(config, charts);
 
   auto metrics = open_out(options.out_dir / "metrics.csv");

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "usv/core/rng.hpp"
+#include "usv/planning/grid_search.hpp"
 
 namespace usv::rl {
 
@@ -46,6 +47,17 @@ VecEnv::VecEnv(const TrainingCharts& charts, const core::EpisodeConfig& episode,
       }
     }
   }
+  for (const auto& chart : charts) {
+    believed_.push_back(chart.believed ? chart.believed : chart.grid);
+    const auto& b = *believed_.back();
+    if (b.width() != chart.grid->width() || b.height() != chart.grid->height()) {
+      throw std::invalid_argument("chart " + chart.name +
+                                  ": the believed chart has another size than the truth");
+    }
+  }
+  encoders_.reserve(static_cast<std::size_t>(n_envs));
+  for (int i = 0; i < n_envs; ++i) encoders_.emplace_back(spec_);
+  distance_fields_.resize(static_cast<std::size_t>(n_envs));
   source_index_.assign(slots, 0);
   episodes_started_.assign(static_cast<std::size_t>(n_envs), 0);
   chart_.assign(static_cast<std::size_t>(n_envs), 0);
@@ -62,11 +74,26 @@ void VecEnv::reset_env(int i) {
   const auto s = slot(i, chart);
   const core::StartGoal pair = sources_[s].episode(source_index_[s]++);
   envs_[s].reset(pair.start, pair.goal);
+  encoders_[k].begin_episode(*believed_[static_cast<std::size_t>(chart)],
+                             envs_[s].config().motion, pair.start, pair.goal);
+  if (shaping_per_cell_ != 0.0) compute_distance_field(i);
   encode(i);
 }
 
+void VecEnv::compute_distance_field(int i) {
+  const auto& env = current(i);
+  distance_fields_[static_cast<std::size_t>(i)] =
+      planning::distance_field_cells(env.grid(), env.config().motion, env.goal());
+}
+
+void VecEnv::set_geodesic_shaping(double per_cell) {
+  shaping_per_cell_ = per_cell;
+  if (per_cell != 0.0)
+    for (int i = 0; i < size(); ++i) compute_distance_field(i);
+}
+
 void VecEnv::encode(int i) {
-  encode_observation(spec_, current(i).observation(), obs_.col(i).data());
+  encoders_[static_cast<std::size_t>(i)].encode(current(i).observation(), obs_.col(i).data());
 }
 
 void VecEnv::step(const std::vector<int>& actions) {
@@ -76,10 +103,19 @@ void VecEnv::step(const std::vector<int>& actions) {
   }
   for (int i = 0; i < size(); ++i) {
     auto& env = current(i);
+    const core::Cell before = env.position();
     const core::StepResult r =
         env.step(core::action_from_int(actions[static_cast<std::size_t>(i)]));
     ++total_steps_;
-    rewards_[static_cast<std::size_t>(i)] = static_cast<float>(r.reward);
+    double reward = r.reward;
+    if (shaping_per_cell_ != 0.0) {
+      const auto& field = distance_fields_[static_cast<std::size_t>(i)];
+      const auto& g = env.grid();
+      // Both cells are water of the goal's component: the field is finite there.
+      reward += shaping_per_cell_ * (field[static_cast<std::size_t>(g.index(before))] -
+                                     field[static_cast<std::size_t>(g.index(r.cell))]);
+    }
+    rewards_[static_cast<std::size_t>(i)] = static_cast<float>(reward);
     dones_[static_cast<std::size_t>(i)] = r.done() ? 1.0f : 0.0f;
     if (r.done()) {
       finished_.push_back({i, total_steps_, env.episode_return(), env.steps(), r.outcome, chart_of(i)});

@@ -49,7 +49,11 @@ struct EvalReport {
   std::string chart;
   std::string planner;
   std::uint64_t seed = 0;
+  std::string knowledge = "known";  // what the planner's chart showed (knowledge::KnowledgeMode)
   std::vector<EpisodeRecord> episodes;
+  // Wall time of next_action over every step of the run, microseconds (0: not measured).
+  double decision_us_mean = 0.0;
+  double decision_us_p99 = 0.0;
 };
 
 Summary summarise(const std::vector<EpisodeRecord>& episodes);

@@ -3,9 +3,11 @@
 // same per-episode seeds as the simulator node, so the two agree cell for cell.
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "usv/core/grid.hpp"
 #include "usv/eval/episode_record.hpp"
+#include "usv/knowledge/knowledge.hpp"
 #include "usv/planning/planner.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -15,9 +17,10 @@ namespace usv::eval {
 double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, core::Cell start,
                         core::Cell goal);
 
-// Runs one episode to its end. The planner has had set_environment() already.
+// Runs one episode to its end. The planner has had set_environment() already. With
+// `decision_us`, the wall time of each next_action call is appended to it.
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
-                          int index);
+                          int index, std::vector<double>* decision_us = nullptr);
 
 struct EvaluationOptions {
   int episodes = 5;
@@ -28,5 +31,12 @@ struct EvaluationOptions {
 EvalReport run_evaluation(std::shared_ptr<const core::Grid> chart, const std::string& chart_name,
                           const scenario::Scenario& scenario, planning::Planner& planner,
                           const EvaluationOptions& options);
+
+// The same on a world whose planner knows only the believed chart: start/goal pairs,
+// the episodes and optimal_length_m are of the truth, the planner is given `believed`.
+// The report's knowledge names `mode`.
+EvalReport run_evaluation(const knowledge::World& world, knowledge::KnowledgeMode mode,
+                          const std::string& chart_name, const scenario::Scenario& scenario,
+                          planning::Planner& planner, const EvaluationOptions& options);
 
 }  // namespace usv::eval

@@ -14,18 +14,36 @@
 //   scalars, mode `egocentric`: cos(theta), sin(theta), d / distance_scale_cells,
 //          theta = the goal direction (0 = east, counter-clockwise). Moves are in the
 //          grid frame (there is no heading), so the USV frame is the grid frame.
+//
+// Mode `belief` (memory) replaces the radar image by an egocentric crop of the
+// episode's belief map (core::BeliefMap: the believed chart corrected by every radar
+// scan so far), (2r+1) x (2r+1) CELLS centred on the USV, r = crop_radius. In cells, not
+// metres: the moves and the corner rule are per cell, so one model serves charts of
+// any cell size (a 250 m chart simply shows it more sea). Channels, each 0 or 1 unless
+// said otherwise:
+//   0 obstacle: believed land, and cells off the chart;
+//   1 unknown: not yet seen and not on the believed chart;
+//   2 visited: min(visits, 4) / 4;
+//   3 route (guided only): the D* Lite route on the belief map (unknown = free) from
+//     the USV onwards, as far as it stays in the crop.
+// Scalars: cos(theta), sin(theta), min(d / distance_scale_cells, 4) with a fixed
+// distance_scale_cells (100 cells), then, guided, cos and sin of the bearing to the
+// route's cell route_lookahead cells ahead (the goal's when the route is shorter or
+// none is known). The radar image's size does not enter, so any radar range fits.
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "usv/core/belief_map.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/core/grid.hpp"
 
 namespace usv::rl {
 
-enum class ObservationMode { kPaper, kEgocentric };
+enum class ObservationMode { kPaper, kEgocentric, kBelief };
 
-// "paper" / "egocentric"; parse throws std::invalid_argument listing the known modes.
+// "paper" / "egocentric" / "belief"; parse throws std::invalid_argument listing the known modes.
 const char* to_string(ObservationMode mode);
 ObservationMode observation_mode_from_string(const std::string& name);
 
@@ -42,10 +60,19 @@ struct ObservationSpec {
   int chart_width = 1;      // paper mode: position normalisation
   int chart_height = 1;
   double distance_scale_cells = 1.0;  // d is divided by this
+  // Mode belief only:
+  int crop_radius = 7;      // crop side 2r+1 cells
+  bool guided = false;      // route channel and waypoint bearing
+  int route_lookahead = 6;  // cells ahead on the route for the waypoint bearing
 
-  int image_side() const { return sensing ? 2 * radar_half_size + 1 : 0; }
-  int image_size() const { return image_side() * image_side(); }
-  int scalar_dim() const { return 3; }  // both modes: three scalars
+  bool memory() const { return mode == ObservationMode::kBelief; }
+  int image_channels() const { return memory() ? (guided ? 4 : 3) : 1; }
+  int image_side() const {
+    if (memory()) return 2 * crop_radius + 1;
+    return sensing ? 2 * radar_half_size + 1 : 0;
+  }
+  int image_size() const { return image_channels() * image_side() * image_side(); }
+  int scalar_dim() const { return memory() && guided ? 5 : 3; }
   int input_dim() const { return image_size() + scalar_dim(); }
 
   bool operator==(const ObservationSpec& o) const;
@@ -57,6 +84,16 @@ struct ObservationSpec {
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode);
 
+// The belief-map settings of mode `belief` (ignored by the other modes).
+struct MemoryConfig {
+  int crop_radius = 7;
+  bool guided = false;
+  int route_lookahead = 6;
+};
+ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
+                                      const core::EpisodeConfig& episode,
+                                      const MemoryConfig& memory);
+
 nlohmann::json to_json(const ObservationSpec& spec);
 // Throws std::invalid_argument naming the key for a missing or bad value.
 ObservationSpec observation_spec_from_json(const nlohmann::json& json);
@@ -67,7 +104,37 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json);
 void check_compatible(const ObservationSpec& spec, const core::Grid& grid,
                       const core::EpisodeConfig& episode);
 
-// Writes spec.input_dim() floats to out.
+// Writes spec.input_dim() floats to out. Stateless modes only (paper, egocentric):
+// mode belief needs an ObservationEncoder.
 void encode_observation(const ObservationSpec& spec, const core::Observation& obs, float* out);
+
+// The encoder of one running episode: stateless modes pass through to
+// encode_observation(); mode belief keeps the episode's belief map (and, guided, its
+// D* Lite route) and updates it from every observation it encodes, so training and
+// the planner build memory the same way.
+class ObservationEncoder {
+ public:
+  explicit ObservationEncoder(const ObservationSpec& spec);
+  ObservationEncoder(const ObservationEncoder&);
+  ObservationEncoder& operator=(const ObservationEncoder&) = delete;
+  ObservationEncoder(ObservationEncoder&&) noexcept;
+  ~ObservationEncoder();
+
+  // A new episode: `believed` is what is known before the first scan (it must outlive
+  // the episode).
+  void begin_episode(const core::Grid& believed, const core::MotionRules& rules,
+                     core::Cell start, core::Cell goal);
+  // Writes spec.input_dim() floats; in mode belief, first adds obs to the memory.
+  void encode(const core::Observation& obs, float* out);
+
+  const ObservationSpec& spec() const { return spec_; }
+  // Mode belief: the memory (for pictures and tests); null otherwise.
+  const core::BeliefMap* belief() const;
+
+ private:
+  struct Memory;
+  ObservationSpec spec_;
+  std::unique_ptr<Memory> memory_;
+};
 
 }  // namespace usv::rl

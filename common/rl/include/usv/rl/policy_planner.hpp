@@ -8,6 +8,10 @@
 // The network run is the one the metadata key "policy_network" names ("actor" for PPO,
 // "q" for DQN), "actor" if absent.
 //   seed: 1                # sampling stream (deterministic: false); reset per episode
+//   shield: false          # true: never take a move into what the radar shows as an
+//                          # obstacle (with the corner rule); the most likely safe move
+//                          # is taken instead (a safety shield over the learner, as
+//                          # invalid-action masking at run time). Off: the bare policy.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,7 +27,8 @@ class PolicyPlanner : public planning::Planner {
  public:
   // Throws nn::ModelFileError for a missing, truncated or corrupt file, or one without
   // an actor and an observation spec.
-  PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed);
+  PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
+                bool shield = false);
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
@@ -39,11 +44,15 @@ class PolicyPlanner : public planning::Planner {
   std::string path_;
   bool deterministic_;
   std::uint64_t seed_;
+  bool shield_ = false;
   std::uint64_t episode_count_ = 0;
   std::unique_ptr<nn::Network> actor_;
   ObservationSpec spec_;
   std::string algorithm_;
   bool environment_set_ = false;
+  std::shared_ptr<const core::Grid> chart_;  // the believed chart the memory starts from
+  core::MotionRules rules_;
+  std::unique_ptr<ObservationEncoder> encoder_;
   nn::Matrix input_;
   nn::Categorical dist_;
   nn::Rng rng_;

@@ -7,8 +7,20 @@
 //   total_steps: 300000             # env steps over all envs (> 0)
 //   threads: 2                      # 1 or 2: PPO's update runs the actor and the critic
 //                                   # on a thread each (same bytes with 1 or 2)
-//   observation: {mode: paper, sensing: true}   # paper | egocentric; sensing false: no image
-//   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh}
+//   observation: {mode: paper, sensing: true}   # paper | egocentric | belief; sensing false: no image
+//                                   # belief (memory, observation.hpp) also takes
+//                                   # crop_radius: 7, guided: false, route_lookahead: 6
+//   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh, conv_stride: 1}
+//   knowledge:                      # training worlds: every chart once per entry (default:
+//     - {mode: known}               # the scenario's knowledge block), see usv/knowledge
+//     - {mode: partial, seed: 3, phantom_land: 4, uncharted_rocks: 10}
+//     - {mode: unknown}
+//   generated:                      # procedural archipelagos added to the scenario's charts
+//     count: 16                     # charts, seeds seed, seed+1, ... (usv/archipelago)
+//     seed: 100
+//     chart: {width: 140, height: 110, resolution_m: 250, land_share: 0.3, ...}
+//   shaping: {geodesic_per_cell: 0}  # potential-based shaping on the true geodesic
+//                                   # distance (VecEnv::set_geodesic_shaping); 0: off
 //   ppo: {...}                      # see PpoConfig (algorithm ppo)
 //   dqn: {...}                      # see DqnConfig (algorithm dqn)
 //   sac: {...}                      # see SacConfig (algorithm sac: discrete SAC)
@@ -20,6 +32,9 @@
 #include <vector>
 
 #include "nn/activations.hpp"
+#include "usv/archipelago/archipelago.hpp"
+#include "usv/knowledge/knowledge.hpp"
+#include "usv/knowledge/knowledge_config.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/rl/observation.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -95,11 +110,18 @@ struct NetworkConfig {
   std::vector<int> conv_channels{8, 8};  // 3x3 convs on the radar image (no-op without sensing)
   std::vector<int> hidden{64, 64};
   nn::Activation activation = nn::Activation::tanh;
+  int conv_stride = 1;  // every conv layer (3x3, padding 1); 2 halves the image per layer
 };
 
 struct ConvergenceConfig {
   int window = 50;    // episodes in the moving average of return
   double band = 0.1;  // half-width, as a fraction of the moving average's range
+};
+
+struct GeneratedCharts {
+  int count = 0;
+  std::uint64_t seed = 1;
+  archipelago::ArchipelagoConfig chart;
 };
 
 struct TrainConfig {
@@ -112,6 +134,10 @@ struct TrainConfig {
   int threads = 2;
   ObservationMode observation_mode = ObservationMode::kPaper;
   bool sensing = true;
+  MemoryConfig memory;             // observation mode belief
+  double geodesic_shaping = 0.0;   // shaping.geodesic_per_cell
+  std::vector<knowledge::KnowledgeConfig> knowledge;  // empty: {scenario.knowledge}
+  GeneratedCharts generated;
   NetworkConfig network;
   PpoConfig ppo;
   DqnConfig dqn;
@@ -125,6 +151,9 @@ std::vector<std::string> known_algorithms();
 // Throws config::ConfigError naming file, key and value for anything wrong.
 TrainConfig load_train_config(const std::filesystem::path& path);
 TrainConfig read_train_config(const config::ConfigNode& node);
+
+// The observation spec of a run on `grid` (the first training chart).
+ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid);
 
 // Everything that shaped the run, for the model file and summary.json.
 nlohmann::json to_json(const TrainConfig& config);

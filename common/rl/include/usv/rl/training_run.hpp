@@ -17,6 +17,7 @@
 
 #include "usv/rl/curve.hpp"
 #include "usv/rl/train_config.hpp"
+#include "usv/rl/vec_env.hpp"
 
 namespace usv::rl {
 
@@ -38,6 +39,10 @@ struct RunResult {
 
 // Throws std::runtime_error naming the directory if it cannot be created or written
 // (checked before training starts), config/setup errors as they come.
+// The run's training worlds: every scenario chart and generated archipelago, once per
+// knowledge entry (truth for the episodes, believed chart for the memory).
+TrainingCharts training_charts(const TrainConfig& config);
+
 RunResult run_training(const TrainConfig& config, const RunOptions& options);
 
 // An experiment file runs several training configs over several seeds:

@@ -29,10 +29,14 @@ struct EpisodeStats {
   int chart = 0;  // index into the charts the VecEnv was built with
 };
 
-// A chart to train on, with the name errors use (its file).
+// A chart to train on, with the name errors use (its file). `grid` is the truth the
+// episodes run on; `believed` what the learner's memory starts from (null: the truth,
+// the "known" knowledge mode).
 struct TrainingChart {
   std::string name;
   std::shared_ptr<const core::Grid> grid;
+  std::shared_ptr<const core::Grid> believed = nullptr;
+  const core::Grid& belief_start() const { return believed ? *believed : *grid; }
 };
 using TrainingCharts = std::vector<TrainingChart>;
 
@@ -60,6 +64,13 @@ class VecEnv {
   // Episodes that ended are appended to finished() (cleared by the caller).
   void step(const std::vector<int>& actions);
 
+  // Potential-based shaping (Ng, Harada & Russell 1999) on top of the scenario's reward:
+  // each step adds per_cell * (D(s) - D(s')), D the geodesic distance to the goal in
+  // cells on the true chart (one Dijkstra per episode). Along any loop it sums to zero,
+  // so no detour pays, and unlike the straight-line r1 it points round islands. The
+  // learner sees it; episode returns in the logs stay the scenario's. 0: off.
+  void set_geodesic_shaping(double per_cell);
+
   const std::vector<float>& rewards() const { return rewards_; }
   const std::vector<float>& dones() const { return dones_; }
   std::vector<EpisodeStats>& finished() { return finished_; }
@@ -78,8 +89,14 @@ class VecEnv {
            static_cast<std::size_t>(chart);
   }
 
+  void compute_distance_field(int i);
+
   ObservationSpec spec_;
   int n_charts_ = 1;
+  std::vector<std::shared_ptr<const core::Grid>> believed_;  // per chart
+  std::vector<ObservationEncoder> encoders_;                  // per env
+  double shaping_per_cell_ = 0.0;
+  std::vector<std::vector<double>> distance_fields_;          // per env, when shaping
   // Per env and chart (slot()): the episode, its start/goal stream and how many
   // episodes that stream has given.
   std::vector<core::Episode> envs_;
