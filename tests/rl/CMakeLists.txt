@@ -1,4 +1,5 @@
 add_executable(usv_rl_tests
+  belief_observation_test.cpp
   learning_test.cpp
   observation_test.cpp
   policy_planner_test.cpp

@@ -14,5 +14,6 @@ int run_bag(const Args& args);
 int run_train(const Args& args);
 int run_chart_generate(const Args& args);
 int run_knowledge(const Args& args);
+int run_suite(const Args& args);
 
 }  // namespace usv::tools

@@ -20,8 +20,9 @@ const std::map<std::string, Verb>& verbs() {
       {"launch", {usv::tools::run_launch, "start a graph of nodes from a launch file"}},
       {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
       {"bag", {usv::tools::run_bag, "record, inspect, recover and play MCAP recordings of topics"}},
-      {"train", {usv::tools::run_train, "train a learner (PPO, CNN-PPO): model, metrics, curve, summary"}},
+      {"train", {usv::tools::run_train, "train a learner (CNN-PPO, PPO, DQN, SAC): model, metrics, curve, summary"}},
       {"chart-generate", {usv::tools::run_chart_generate, "write a procedural archipelago chart (map_server YAML + PNG) from a seed"}},
+      {"suite", {usv::tools::run_suite, "planners x charts x knowledge modes on the same pairs: Markdown, JSON, PNGs"}},
       {"knowledge", {usv::tools::run_knowledge, "draw a scenario's believed chart against the true one (PNG)"}},
   };
   return table;

@@ -168,6 +168,33 @@ std::vector<core::Cell> DStarLite::route(int max_cells) const {
   return out;
 }
 
+// --- memory and route ----------------------------------------------------------------
+
+void BeliefRoute::begin(const core::Grid& believed, const core::MotionRules& rules,
+                        core::Cell start, core::Cell goal) {
+  rules_ = rules;
+  goal_ = goal;
+  distrusted_ = false;
+  belief_.reset(believed);
+  search_.reset(belief_, rules_, start, goal);
+  search_.compute();
+}
+
+void BeliefRoute::observe(const core::Observation& observation) {
+  changed_.clear();
+  belief_.observe(observation.radar, observation.position, &changed_);
+  belief_.visit(observation.position);
+  search_.move_to(observation.position);
+  search_.cells_changed(changed_);
+  search_.compute();
+  if (!has_route() && !distrusted_) {
+    distrusted_ = true;
+    belief_.forget_unseen();
+    search_.reset(belief_, rules_, observation.position, goal_);
+    search_.compute();
+  }
+}
+
 // --- the planner -------------------------------------------------------------------
 
 void DStarLitePlanner::set_environment(std::shared_ptr<const core::Grid> chart,
@@ -181,39 +208,25 @@ void DStarLitePlanner::set_environment(std::shared_ptr<const core::Grid> chart,
 PlanStatus DStarLitePlanner::begin_episode(core::Cell start, core::Cell goal) {
   if (!chart_) throw std::logic_error("dstar_lite: begin_episode before set_environment");
   started_ = false;
-  distrusted_ = false;
   route_.clear();
-  goal_ = goal;
   if (!chart_->in_bounds(start)) return PlanStatus::kStartOutsideMap;
   if (!chart_->in_bounds(goal)) return PlanStatus::kGoalOutsideMap;
-  belief_.reset(*chart_);
-  search_.reset(belief_, rules_, start, goal);
-  search_.compute();
+  memory_.begin(*chart_, rules_, start, goal);
   started_ = true;
-  route_ = search_.route(chart_->width() * chart_->height());
+  route_ = memory_.route(chart_->width() * chart_->height());
   // A believed chart without a route is no failure here: the radar may still find one.
   return PlanStatus::kOk;
 }
 
 core::Action DStarLitePlanner::next_action(const core::Observation& observation) {
   if (!started_) throw std::logic_error("dstar_lite: next_action before begin_episode");
-  changed_.clear();
-  belief_.observe(observation.radar, observation.position, &changed_);
-  belief_.visit(observation.position);
-  search_.move_to(observation.position);
-  search_.cells_changed(changed_);
-  search_.compute();
-  if (search_.cost_to_goal(observation.position) == DStarLite::kInfinity && !distrusted_) {
-    distrusted_ = true;
-    belief_.forget_unseen();
-    search_.reset(belief_, rules_, observation.position, goal_);
-    search_.compute();
-  }
-  if (const auto next = search_.next_cell()) {
+  memory_.observe(observation);
+  if (const auto next = memory_.next_cell()) {
     if (const auto a = core::action_between(observation.position, *next)) return *a;
   }
   // Nothing known leads to the goal: the free-looking move nearest to it; the episode
   // ends as the simulator decides.
+  const core::BeliefMap& belief = memory_.belief();
   core::Action best = core::Action::kEast;
   double best_distance = DStarLite::kInfinity;
   for (int i = 0; i < core::kActionCount; ++i) {
@@ -221,9 +234,9 @@ core::Action DStarLitePlanner::next_action(const core::Observation& observation)
     const auto d = core::delta(a);
     const core::Cell p = observation.position;
     const core::Cell n = core::apply(p, a);
-    if (!observation.allowed[static_cast<std::size_t>(i)] || !belief_.passable(n)) continue;
+    if (!observation.allowed[static_cast<std::size_t>(i)] || !belief.passable(n)) continue;
     if (core::is_diagonal(a) && !rules_.allow_corner_cutting &&
-        (!belief_.passable({p.x + d.dx, p.y}) || !belief_.passable({p.x, p.y + d.dy}))) {
+        (!belief.passable({p.x + d.dx, p.y}) || !belief.passable({p.x, p.y + d.dy}))) {
       continue;
     }
     const double dist = core::cell_distance(n, observation.goal);

@@ -33,7 +33,8 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
   return mode == o.mode && sensing == o.sensing && radar_half_size == o.radar_half_size &&
          chart_width == o.chart_width && chart_height == o.chart_height &&
          distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
-         guided == o.guided && route_lookahead == o.route_lookahead;
+         guided == o.guided && route_lookahead == o.route_lookahead &&
+         coarse_scale == o.coarse_scale;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -66,6 +67,11 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   spec.crop_radius = memory.crop_radius;
   spec.guided = memory.guided;
   spec.route_lookahead = memory.route_lookahead;
+  if (memory.coarse_scale != 0 && (memory.coarse_scale < 2 || memory.coarse_scale > 16)) {
+    throw std::invalid_argument("observation coarse_scale must be 0 (off) or 2..16, got " +
+                                std::to_string(memory.coarse_scale));
+  }
+  spec.coarse_scale = memory.coarse_scale;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -88,6 +94,7 @@ nlohmann::json to_json(const ObservationSpec& spec) {
     j["crop_radius"] = spec.crop_radius;
     j["guided"] = spec.guided;
     j["route_lookahead"] = spec.route_lookahead;
+    j["coarse_scale"] = spec.coarse_scale;
   }
   return j;
 }
@@ -119,6 +126,9 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     spec.crop_radius = get<int>(json, "crop_radius");
     spec.guided = get<bool>(json, "guided");
     spec.route_lookahead = get<int>(json, "route_lookahead");
+    spec.coarse_scale = get<int>(json, "coarse_scale");
+    if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
+      throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " + json.dump());
     if (spec.crop_radius < 1 || spec.crop_radius > 32 || spec.route_lookahead < 1 || !spec.sensing) {
       throw std::invalid_argument("observation spec: out-of-range belief settings in " +
                                   json.dump());
@@ -187,12 +197,11 @@ void encode_observation(const ObservationSpec& spec, const core::Observation& ob
 // --- memory ------------------------------------------------------------------------
 
 struct ObservationEncoder::Memory {
-  core::BeliefMap belief;
-  planning::DStarLite search;
-  std::vector<core::Cell> changed;
-  std::vector<core::Cell> route;
-  core::Cell goal;
+  core::BeliefMap belief;      // unguided: the memory itself
+  planning::BeliefRoute route;  // guided: the memory with its route
   bool started = false;
+  const core::BeliefMap& map() const { return guided ? route.belief() : belief; }
+  bool guided = false;
 };
 
 ObservationEncoder::ObservationEncoder(const ObservationSpec& spec) : spec_(spec) {
@@ -206,21 +215,56 @@ ObservationEncoder::ObservationEncoder(ObservationEncoder&&) noexcept = default;
 ObservationEncoder::~ObservationEncoder() = default;
 
 const core::BeliefMap* ObservationEncoder::belief() const {
-  return memory_ ? &memory_->belief : nullptr;
+  return memory_ && memory_->started ? &memory_->map() : nullptr;
 }
 
 void ObservationEncoder::begin_episode(const core::Grid& believed, const core::MotionRules& rules,
                                        core::Cell start, core::Cell goal) {
   if (!memory_) return;
   Memory& m = *memory_;
-  m.belief.reset(believed);
-  m.goal = goal;
   if (spec_.guided) {
-    m.search.reset(m.belief, rules, start, goal);
-    m.search.compute();
+    m.route.begin(believed, rules, start, goal);
+  } else {
+    m.belief.reset(believed);
   }
+  m.guided = spec_.guided;
   m.started = true;
 }
+
+namespace {
+// One crop plane set: obstacle, unknown, visited at `scale` cells per crop cell (the
+// crop cell's value is the share of its cells that are obstacle / unknown, and the
+// most-visited cell's count), centred on the USV's cell.
+void write_crop(const core::BeliefMap& belief, core::Cell centre, int r, int scale, float* obstacle,
+                float* unknown, float* visited) {
+  const int side = 2 * r + 1;
+  const float per_cell = 1.0f / static_cast<float>(scale * scale);
+  const int lo = -(scale / 2);
+  for (int cy = -r; cy <= r; ++cy) {
+    for (int cx = -r; cx <= r; ++cx) {
+      const std::size_t k = static_cast<std::size_t>((cy + r) * side + (cx + r));
+      float obs = 0.0f, unk = 0.0f;
+      int visits = 0;
+      for (int fy = 0; fy < scale; ++fy) {
+        for (int fx = 0; fx < scale; ++fx) {
+          const core::Cell c{centre.x + cx * scale + lo + fx, centre.y + cy * scale + lo + fy};
+          if (!belief.in_bounds(c)) {  // off the chart reads as land, as the radar has it
+            obs += per_cell;
+            continue;
+          }
+          const std::int8_t v = belief.value(c);
+          if (v >= core::kWaterBelow) obs += per_cell;
+          else if (v < 0) unk += per_cell;
+          visits = std::max<int>(visits, belief.visits(c));
+        }
+      }
+      obstacle[k] = obs;
+      unknown[k] = unk;
+      visited[k] = static_cast<float>(std::min(visits, 4)) / 4.0f;
+    }
+  }
+}
+}  // namespace
 
 void ObservationEncoder::encode(const core::Observation& obs, float* out) {
   if (!memory_) {
@@ -229,51 +273,39 @@ void ObservationEncoder::encode(const core::Observation& obs, float* out) {
   }
   Memory& m = *memory_;
   if (!m.started) throw std::logic_error("ObservationEncoder: encode before begin_episode");
-  m.changed.clear();
-  m.belief.observe(obs.radar, obs.position, &m.changed);
-  m.belief.visit(obs.position);
+  if (spec_.guided) {
+    m.route.observe(obs);
+  } else {
+    m.belief.observe(obs.radar, obs.position);
+    m.belief.visit(obs.position);
+  }
+  const core::BeliefMap& belief = m.map();
 
   const int r = spec_.crop_radius;
   const int side = 2 * r + 1;
   const std::size_t plane = static_cast<std::size_t>(side) * static_cast<std::size_t>(side);
-  float* obstacle = out;
-  float* unknown = out + plane;
-  float* visited = out + 2 * plane;
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const std::size_t k = static_cast<std::size_t>((dy + r) * side + (dx + r));
-      const core::Cell c{obs.position.x + dx, obs.position.y + dy};
-      if (!m.belief.in_bounds(c)) {
-        obstacle[k] = 1.0f;
-        unknown[k] = 0.0f;
-        visited[k] = 0.0f;
-        continue;
-      }
-      const std::int8_t v = m.belief.value(c);
-      obstacle[k] = v >= core::kWaterBelow ? 1.0f : 0.0f;
-      unknown[k] = v < 0 ? 1.0f : 0.0f;
-      visited[k] = static_cast<float>(std::min<int>(m.belief.visits(c), 4)) / 4.0f;
-    }
-  }
-  float* scalars = out + 3 * plane;
+  write_crop(belief, obs.position, r, 1, out, out + plane, out + 2 * plane);
+  float* next = out + 3 * plane;
   core::Cell waypoint = obs.goal;
   if (spec_.guided) {
-    float* route = out + 3 * plane;
+    float* route = next;
     std::fill(route, route + plane, 0.0f);
-    m.search.move_to(obs.position);
-    m.search.cells_changed(m.changed);
-    m.search.compute();
-    // Past 3r cells a route cannot come back into the crop's corners often enough to matter.
-    m.route = m.search.route(std::max(3 * r, spec_.route_lookahead));
-    for (const core::Cell& c : m.route) {
+    // Past 3r cells a route rarely comes back into the crop.
+    const auto cells = m.route.route(std::max(3 * r, spec_.route_lookahead));
+    for (const core::Cell& c : cells) {
       const int dx = c.x - obs.position.x, dy = c.y - obs.position.y;
       if (std::abs(dx) <= r && std::abs(dy) <= r)
         route[static_cast<std::size_t>((dy + r) * side + (dx + r))] = 1.0f;
     }
-    if (m.route.size() > static_cast<std::size_t>(spec_.route_lookahead))
-      waypoint = m.route[static_cast<std::size_t>(spec_.route_lookahead)];
-    scalars = out + 4 * plane;
+    if (cells.size() > static_cast<std::size_t>(spec_.route_lookahead))
+      waypoint = cells[static_cast<std::size_t>(spec_.route_lookahead)];
+    next += plane;
   }
+  if (spec_.coarse_scale > 1) {
+    write_crop(belief, obs.position, r, spec_.coarse_scale, next, next + plane, next + 2 * plane);
+    next += 3 * plane;
+  }
+  float* scalars = next;
   const double d = obs.goal_distance_cells / spec_.distance_scale_cells;
   scalars[0] = static_cast<float>(std::cos(obs.goal_direction_rad));
   scalars[1] = static_cast<float>(std::sin(obs.goal_direction_rad));

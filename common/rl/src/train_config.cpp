@@ -145,7 +145,7 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
     node.fail("threads", "must be 1 or 2, got " + std::to_string(c.threads));
 
   if (auto obs = node.optional_child("observation")) {
-    obs->allow_only({"mode", "sensing", "crop_radius", "guided", "route_lookahead"});
+    obs->allow_only({"mode", "sensing", "crop_radius", "guided", "route_lookahead", "coarse_scale"});
     const auto mode = obs->optional<std::string>("mode", "paper");
     try {
       c.observation_mode = observation_mode_from_string(mode);
@@ -154,7 +154,7 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
     }
     c.sensing = obs->optional<bool>("sensing", c.sensing);
     const bool belief = c.observation_mode == ObservationMode::kBelief;
-    for (const char* key : {"crop_radius", "guided", "route_lookahead"}) {
+    for (const char* key : {"crop_radius", "guided", "route_lookahead", "coarse_scale"}) {
       if (!belief && obs->has(key)) obs->fail(key, "is a setting of mode belief only");
     }
     if (belief) {
@@ -164,6 +164,10 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
         obs->fail("crop_radius", "must be 1..32 cells, got " + std::to_string(c.memory.crop_radius));
       c.memory.guided = obs->optional<bool>("guided", c.memory.guided);
       c.memory.route_lookahead = positive<int>(*obs, "route_lookahead", c.memory.route_lookahead);
+      c.memory.coarse_scale = obs->optional<int>("coarse_scale", 0);
+      if (c.memory.coarse_scale != 0 && (c.memory.coarse_scale < 2 || c.memory.coarse_scale > 16))
+        obs->fail("coarse_scale", "must be 0 (off) or 2..16 cells per block, got " +
+                                      std::to_string(c.memory.coarse_scale));
     }
   }
   if (node.has("knowledge")) {
@@ -305,6 +309,7 @@ nlohmann::json to_json(const TrainConfig& c) {
     j["observation"]["crop_radius"] = c.memory.crop_radius;
     j["observation"]["guided"] = c.memory.guided;
     j["observation"]["route_lookahead"] = c.memory.route_lookahead;
+    j["observation"]["coarse_scale"] = c.memory.coarse_scale;
   }
   if (c.network.conv_stride != 1) j["network"]["conv_stride"] = c.network.conv_stride;
   if (c.geodesic_shaping != 0.0) j["shaping"] = {{"geodesic_per_cell", c.geodesic_shaping}};

@@ -88,11 +88,36 @@ class DStarLite {
   long expanded_ = 0;
 };
 
-// The replanning planner (`plugin: dstar_lite`): starts from the believed chart it is
-// given, writes every radar scan into a belief map, repairs its D* Lite route and
-// takes the route's next move. When the belief leaves no route, it distrusts the chart
-// once (BeliefMap::forget_unseen) and searches again; if there is still none, it takes
-// the move towards the goal that the belief shows free.
+// A navigator's memory and route for one episode: the belief map, fed every radar scan,
+// and its D* Lite route, repaired after each. When the belief leaves no route it
+// distrusts the chart once (BeliefMap::forget_unseen) and searches again: an outdated
+// chart can close a channel that is open. The replanning planner and the learners'
+// guided observation both use this, so they see the same route.
+class BeliefRoute {
+ public:
+  void begin(const core::Grid& believed, const core::MotionRules& rules, core::Cell start,
+             core::Cell goal);
+  // Writes the scan into the belief, counts the visit and repairs the route.
+  void observe(const core::Observation& observation);
+
+  const core::BeliefMap& belief() const { return belief_; }
+  const DStarLite& search() const { return search_; }
+  bool has_route() const { return search_.cost_to_goal(search_.start()) != DStarLite::kInfinity; }
+  std::optional<core::Cell> next_cell() const { return search_.next_cell(); }
+  std::vector<core::Cell> route(int max_cells) const { return search_.route(max_cells); }
+
+ private:
+  core::MotionRules rules_;
+  core::BeliefMap belief_;
+  DStarLite search_;
+  core::Cell goal_;
+  bool distrusted_ = false;
+  std::vector<core::Cell> changed_;
+};
+
+// The replanning planner (`plugin: dstar_lite`): a BeliefRoute from the believed chart
+// it is given; takes the route's next move, and where there is none the move towards
+// the goal that the belief shows free.
 class DStarLitePlanner : public Planner {
  public:
   std::string type() const override { return "dstar_lite"; }
@@ -102,18 +127,14 @@ class DStarLitePlanner : public Planner {
   core::Action next_action(const core::Observation& observation) override;
   const std::vector<core::Cell>& global_plan() const override { return route_; }
 
-  const core::BeliefMap& belief() const { return belief_; }
-  const DStarLite& search() const { return search_; }
+  const core::BeliefMap& belief() const { return memory_.belief(); }
+  const DStarLite& search() const { return memory_.search(); }
 
  private:
   std::shared_ptr<const core::Grid> chart_;
   core::MotionRules rules_;
-  core::BeliefMap belief_;
-  DStarLite search_;
-  core::Cell goal_;
+  BeliefRoute memory_;
   bool started_ = false;  // a search exists for this episode
-  bool distrusted_ = false;  // the chart was forgotten this episode
-  std::vector<core::Cell> changed_;
   std::vector<core::Cell> route_;
 };
 

@@ -25,7 +25,11 @@
 //   1 unknown: not yet seen and not on the believed chart;
 //   2 visited: min(visits, 4) / 4;
 //   3 route (guided only): the D* Lite route on the belief map (unknown = free) from
-//     the USV onwards, as far as it stays in the crop.
+//     the USV onwards, as far as it stays in the crop (planning::BeliefRoute, the same
+//     route the dstar_lite planner follows);
+//   then, with coarse_scale s > 1, the same three memory planes again over a crop of
+//     (2r+1) x (2r+1) blocks of s x s cells (obstacle and unknown as the block's share,
+//     visited as its most-visited cell): a wider, blurred view of where the bays are.
 // Scalars: cos(theta), sin(theta), min(d / distance_scale_cells, 4) with a fixed
 // distance_scale_cells (100 cells), then, guided, cos and sin of the bearing to the
 // route's cell route_lookahead cells ahead (the goal's when the route is shorter or
@@ -64,9 +68,13 @@ struct ObservationSpec {
   int crop_radius = 7;      // crop side 2r+1 cells
   bool guided = false;      // route channel and waypoint bearing
   int route_lookahead = 6;  // cells ahead on the route for the waypoint bearing
+  int coarse_scale = 0;     // 0: no coarse planes; s: blocks of s x s cells
 
   bool memory() const { return mode == ObservationMode::kBelief; }
-  int image_channels() const { return memory() ? (guided ? 4 : 3) : 1; }
+  int image_channels() const {
+    if (!memory()) return 1;
+    return 3 + (guided ? 1 : 0) + (coarse_scale > 1 ? 3 : 0);
+  }
   int image_side() const {
     if (memory()) return 2 * crop_radius + 1;
     return sensing ? 2 * radar_half_size + 1 : 0;
@@ -89,6 +97,7 @@ struct MemoryConfig {
   int crop_radius = 7;
   bool guided = false;
   int route_lookahead = 6;
+  int coarse_scale = 0;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,

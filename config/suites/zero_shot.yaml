@@ -1,0 +1,26 @@
+# The zero-shot suite: every planner on charts that no training config touches (kornati
+# and the held-out GSHHG coasts of config/charts/heldout/), in all three knowledge modes,
+# 100 seeded pairs 2-8 km apart per chart and mode, step limit 400.
+#   usv suite --config config/suites/zero_shot.yaml --out runs/zero_shot
+episodes: 100
+seed: 1
+scenarios:
+  - ../scenarios/kornati_random.yaml
+  - ../scenarios/heldout/turku_random.yaml
+  - ../scenarios/heldout/sibenik_random.yaml
+  - ../scenarios/heldout/firth_of_lorn_random.yaml
+  - ../scenarios/heldout/penobscot_random.yaml
+  - ../scenarios/heldout/bergen_random.yaml
+  - ../scenarios/heldout/chiloe_random.yaml
+knowledge:
+  - {mode: known}
+  - {mode: partial, seed: 7, phantom_land: 4, uncharted_islands: 3, uncharted_rocks: 10,
+     coastline_shift_cells: 1, unknown_regions: 2}
+  - {mode: unknown}
+planners:
+  astar: ../planners/astar.yaml
+  dstar_lite: ../planners/dstar_lite.yaml
+  greedy: ../planners/greedy.yaml
+  generalist: ../planners/generalist.yaml
+  generalist_guided: ../planners/generalist_guided.yaml
+picture: generalist_guided

@@ -1,0 +1,90 @@
+#include "usv/eval/suite.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "usv/config/config_node.hpp"
+
+namespace usv::eval {
+namespace {
+
+using usv::testing::TempDir;
+
+const std::string kGood =
+    "episodes: 10\nseed: 2\nscenarios: [a.yaml]\nknowledge: [{mode: known}, {mode: unknown}]\n"
+    "planners: {astar: astar.yaml, greedy: greedy.yaml}\npicture: greedy\n";
+
+TEST(SuiteConfig, ReadsPlannersInFileOrderAndResolvesPathsAgainstTheFile) {
+  TempDir dir;
+  const auto c = load_suite_config(dir.write("suite.yaml", kGood));
+  EXPECT_EQ(c.episodes, 10);
+  EXPECT_EQ(c.seed, 2u);
+  ASSERT_EQ(c.planners.size(), 2u);
+  EXPECT_EQ(c.planners[0].name, "astar");
+  EXPECT_EQ(c.planners[1].config, dir.path() / "greedy.yaml");
+  EXPECT_EQ(c.scenarios[0], dir.path() / "a.yaml");
+  EXPECT_EQ(c.knowledge.size(), 2u);
+  EXPECT_EQ(c.picture, "greedy");
+}
+
+TEST(SuiteConfig, NamesTheFileAndKeyOfEveryBadSetting) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"episodes: 0\nscenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\n", "episodes"},
+      {"scenarios: []\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\n", "scenarios"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: maybe}]\nplanners: {a: a.yaml}\n", "mode"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {}\n", "planners"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\npicture: b\n", "picture"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\nplaners: 1\n", "planers"},
+      {"- just a list\n", "mapping"},
+  };
+  for (const auto& [yaml, key] : cases) {
+    TempDir dir;
+    try {
+      load_suite_config(dir.write("suite.yaml", yaml));
+      ADD_FAILURE() << "no error for\n" << yaml;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("suite.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
+  auto row = [](const std::string& chart, const std::string& mode, const std::string& planner,
+                int episodes, int goals, double ratio) {
+    SuiteRow r;
+    r.chart = chart;
+    r.knowledge = mode;
+    r.planner = planner;
+    r.summary.episodes = episodes;
+    r.summary.goals = goals;
+    r.summary.success_rate = static_cast<double>(goals) / episodes;
+    r.summary.mean_path_length_ratio = ratio;
+    return r;
+  };
+  const std::vector<SuiteRow> rows = {row("a", "known", "x", 10, 10, 1.0),
+                                      row("b", "known", "x", 10, 5, 1.3)};
+  const auto md = suite_markdown(rows);
+  EXPECT_NE(md.find("### knowledge: known"), std::string::npos) << md;
+  EXPECT_NE(md.find("| x | 20 | 75.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1.100 |"), std::string::npos) << md;  // (10 x 1.0 + 5 x 1.3) / 15
+  EXPECT_NE(md.find("| x | 100 % | 50 % |"), std::string::npos) << md;
+  EXPECT_EQ(to_json(rows).size(), 2u);
+}
+
+TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChart) {
+  // The held-out promise: no chart of the suite is a chart the generalists train on.
+  const auto suite = load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/zero_shot.yaml");
+  const auto train = config::ConfigNode::load_file(std::string(USV_SOURCE_DIR) +
+                                                   "/config/scenarios/generalist_train.yaml");
+  for (const auto& sc : suite.scenarios) {
+    const auto node = config::ConfigNode::load_file(sc);
+    const auto chart = node.resolve_path(node.required<std::string>("chart")).lexically_normal();
+    for (const auto& t : train.elements("charts")) {
+      EXPECT_NE(train.resolve_path(t.as<std::string>()).lexically_normal(), chart) << sc;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace usv::eval

@@ -1,0 +1,93 @@
+// usv suite: planners x charts x knowledge modes on the same seeded pairs, into one
+// Markdown and JSON table and a picture per chart and mode (layout: eval/suite.hpp).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "usv/chart_io/chart_loader.hpp"
+#include "usv/chart_io/chart_render.hpp"
+#include "usv/cli/args.hpp"
+#include "usv/cli/progress.hpp"
+#include "usv/eval/evaluation.hpp"
+#include "usv/eval/suite.hpp"
+#include "usv/planning/registry.hpp"
+#include "usv/scenario/scenario.hpp"
+
+namespace usv::tools {
+
+int run_suite(const Args& argv) {
+  cli::ArgParser args("usv suite",
+                      "Runs every planner of a suite on every chart in every knowledge mode, on the "
+                      "same seeded pairs; writes results.md, results.json, per-run JSON and a PNG "
+                      "per chart and mode.");
+  args.option("--config", "FILE.yaml", "the suite (config/suites/*.yaml)");
+  args.option("--out", "DIR", "output folder", "runs/suite");
+  args.option("--episodes", "N", "episodes per chart and mode (default: the suite's)");
+  args.parse(argv);
+  if (!args.has("--config")) args.fail("give --config FILE.yaml (for example config/suites/zero_shot.yaml)");
+  auto suite = eval::load_suite_config(args.get("--config"));
+  if (args.has("--episodes")) suite.episodes = static_cast<int>(args.get_int("--episodes", 1));
+  const std::filesystem::path out = args.get("--out");
+  std::filesystem::create_directories(out / "runs");
+
+  // Load everything first, so a bad scenario or planner fails before any work.
+  struct Chart {
+    scenario::Scenario scenario;
+    chart_io::Chart chart;
+    std::shared_ptr<const core::Grid> grid;
+  };
+  std::vector<Chart> charts;
+  for (const auto& path : suite.scenarios) {
+    auto sc = scenario::load_scenario(path);
+    auto loaded = chart_io::load_chart(sc.chart_path);
+    auto grid = std::make_shared<const core::Grid>(loaded.grid);
+    charts.push_back({std::move(sc), std::move(loaded), std::move(grid)});
+  }
+  for (const auto& p : suite.planners) planning::make_planner(p.config.string(), std::nullopt);
+
+  const int total = static_cast<int>(charts.size() * suite.knowledge.size() * suite.planners.size());
+  cli::ProgressBar progress(total, "runs");
+  int done = 0;
+  std::vector<eval::SuiteRow> rows;
+  for (const auto& c : charts) {
+    for (const auto& k : suite.knowledge) {
+      const auto world = knowledge::make_world(c.grid, k);
+      const std::string mode = knowledge::to_string(k.mode);
+      for (const auto& p : suite.planners) {
+        auto planner = planning::make_planner(p.config.string(), std::nullopt);
+        eval::EvaluationOptions options;
+        options.episodes = suite.episodes;
+        options.seed = suite.seed;
+        const auto report = eval::run_evaluation(world, k.mode, c.chart.name, c.scenario, *planner, options);
+        rows.push_back(eval::make_suite_row(p.name, report));
+        eval::write_json_file(out / "runs" / (c.chart.name + "_" + mode + "_" + p.name + ".json"),
+                              eval::to_json(report));
+        if (p.name == suite.picture) {
+          std::vector<chart_io::DrawnPath> paths;
+          for (const auto& e : report.episodes)
+            paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
+          chart_io::render_chart_png(*world.truth, paths, out / (c.chart.name + "_" + mode + ".png"),
+                                     {4, c.chart.name + " - " + p.name + " (" + mode + ")"});
+        }
+        progress.update(++done);
+      }
+    }
+  }
+  progress.finish();
+  const std::string md = eval::suite_markdown(rows);
+  {
+    std::ofstream f(out / "results.md");
+    f << "# Zero-shot suite: " << suite.file << "\n\n" << suite.episodes << " episodes per chart and mode, seed "
+      << suite.seed << "; charts: ";
+    for (std::size_t i = 0; i < charts.size(); ++i) f << (i ? ", " : "") << charts[i].chart.name;
+    f << ".\n\n" << md;
+  }
+  eval::write_json_file(out / "results.json", eval::to_json(rows));
+  std::cout << md << "wrote " << (out / "results.md").string() << ", results.json, runs/*.json";
+  if (!suite.picture.empty()) std::cout << " and a PNG per chart and mode";
+  std::cout << "\n";
+  return 0;
+}
+
+}  // namespace usv::tools
