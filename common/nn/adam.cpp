@@ -1,6 +1,8 @@
 #include "nn/adam.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <stdexcept>
 
 namespace usv::nn {
@@ -47,6 +49,26 @@ void AdamT<Scalar>::step() {
 template <typename Scalar>
 void AdamT<Scalar>::zero_grad() {
   for (auto& p : parameters_) p.grad->setZero();
+}
+
+template <typename Scalar>
+void AdamT<Scalar>::restore(const std::vector<std::vector<Scalar>>& first,
+                            const std::vector<std::vector<Scalar>>& second, long long step_count) {
+  if (first.size() != parameters_.size() || second.size() != parameters_.size() || step_count < 0) {
+    throw std::invalid_argument("Adam: a state for " + std::to_string(first.size()) +
+                                " parameters, the optimiser has " +
+                                std::to_string(parameters_.size()));
+  }
+  for (std::size_t i = 0; i < parameters_.size(); ++i) {
+    const auto n = static_cast<std::size_t>(first_moment_[i].size());
+    if (first[i].size() != n || second[i].size() != n) {
+      throw std::invalid_argument("Adam: the state of parameter '" + parameters_[i].name +
+                                  "' has another size");
+    }
+    std::copy(first[i].begin(), first[i].end(), first_moment_[i].data());
+    std::copy(second[i].begin(), second[i].end(), second_moment_[i].data());
+  }
+  step_count_ = step_count;
 }
 
 template class AdamT<float>;

@@ -39,12 +39,25 @@ class AdamT {
   long long step_count() const { return step_count_; }
   const ParameterList<Scalar>& parameters() const { return parameters_; }
 
+  // For checkpoints: the moments, row-major, in parameter order, and the step count.
+  // restore() throws std::invalid_argument when the shapes do not fit.
+  std::vector<std::vector<Scalar>> first_moments() const { return flatten(first_moment_); }
+  std::vector<std::vector<Scalar>> second_moments() const { return flatten(second_moment_); }
+  void restore(const std::vector<std::vector<Scalar>>& first,
+               const std::vector<std::vector<Scalar>>& second, long long step_count);
+
  private:
   ParameterList<Scalar> parameters_;
   AdamOptions options_;
   std::vector<TensorT<Scalar>> first_moment_;
   std::vector<TensorT<Scalar>> second_moment_;
   long long step_count_ = 0;
+
+  static std::vector<std::vector<Scalar>> flatten(const std::vector<TensorT<Scalar>>& tensors) {
+    std::vector<std::vector<Scalar>> out;
+    for (const auto& t : tensors) out.emplace_back(t.data(), t.data() + t.size());
+    return out;
+  }
 };
 
 using Adam = AdamT<float>;

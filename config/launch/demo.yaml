@@ -1,6 +1,8 @@
 # The demo graph: chart, radar simulator, planner and logger as four processes on
-# the paper's Zhoushan chart, planning with the shipped CNN-PPO model
-# (models/cnn_ppo_zhoushan.safetensors). Swap the planner without rebuilding:
+# the paper's Zhoushan chart, planning with the shipped guided generalist
+# (models/generalist_guided.safetensors: CNN-PPO over a belief-map crop and the D* Lite
+# route; config/planners/cnn_ppo.yaml runs the paper-style model). Swap the planner
+# without rebuilding:
 #   usv launch config/launch/demo.yaml planner:=$PWD/config/planners/astar.yaml
 # The chart node publishes the scenario's chart, as the planners believe it (the
 # scenario's knowledge: block); the simulator moves the USV on the true chart:
@@ -11,7 +13,7 @@ arguments:
     default: "$(share)/config/scenarios/zhoushan_random.yaml"
     description: scenario the graph runs (chart, knowledge, rules, start/goal choice)
   planner:
-    default: "$(share)/config/planners/cnn_ppo.yaml"
+    default: "$(share)/config/planners/generalist_guided.yaml"
     description: planner config (plugin + parameters)
   episodes:
     default: "5"

@@ -6,7 +6,7 @@
 algorithm: ppo
 scenario: ../scenarios/generalist_train.yaml
 seed: 1
-total_steps: 2000000
+total_steps: 4000000
 threads: 1
 observation:
   mode: belief          # egocentric crop of the episode's belief map (common/rl/README.md)

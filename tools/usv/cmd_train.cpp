@@ -11,7 +11,8 @@ namespace usv::tools {
 
 int run_train(const Args& argv) {
   cli::ArgParser args(
-      "usv train", "Trains a learner (PPO, CNN-PPO) and writes model, metrics, curve and summary.");
+      "usv train",
+      "Trains a learner (CNN-PPO, PPO, DQN, SAC) and writes model, metrics, curve and summary.");
   args.option("--config", "FILE.yaml", "training config (config/train/*.yaml)");
   args.option("--experiment", "FILE.yaml",
               "instead: several configs over several seeds (config/experiments/exp*.yaml)");
@@ -19,6 +20,8 @@ int run_train(const Args& argv) {
   args.option("--steps", "N", "total env steps (default: the config's)");
   args.option("--threads", "T", "1 or 2 (default: the config's)");
   args.option("--out", "DIR", "output directory", "runs/train");
+  args.option("--checkpoint-every", "N", "PPO: write DIR/checkpoint.safetensors every N env steps and at the end");
+  args.option("--resume", "DIR", "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
   args.parse(argv);
   if (args.has("--config") == args.has("--experiment"))
     args.fail("give one of --config FILE or --experiment FILE");
@@ -51,11 +54,18 @@ int run_train(const Args& argv) {
             << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps
             << " steps, seed " << config.seed << ", "
             << (config.algorithm == "ppo" ? config.threads : 1) << " thread(s) -> "
-            << args.get("--out") << std::endl;
+            << args.get_optional("--resume").value_or(args.get("--out")) << std::endl;
 
   cli::ProgressBar progress(steps, "steps");
   rl::RunOptions options;
   options.out_dir = args.get("--out");
+  if (args.has("--checkpoint-every")) options.checkpoint_every = args.get_int("--checkpoint-every", 1);
+  if (auto dir = args.get_optional("--resume")) {
+    if (args.get("--out") != "runs/train" && args.get("--out") != *dir)
+      args.fail("--resume DIR continues the run in DIR: leave out --out or give the same folder");
+    options.out_dir = *dir;
+    options.resume = true;
+  }
   std::string last_status;
   options.on_progress = [&](long long done, const std::string& status) {
     last_status = status;

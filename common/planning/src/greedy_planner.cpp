@@ -7,20 +7,6 @@ namespace usv::planning {
 namespace {
 long long key(core::Cell c) { return (static_cast<long long>(c.y) << 32) ^ static_cast<unsigned>(c.x); }
 
-// Whether the radar image shows the move as free, with the same corner rule as
-// the simulator. Cells beyond the radar's reach count as free: that is a guess.
-bool looks_free(const core::RadarImage& radar, core::Action a, const core::MotionRules& rules) {
-  const auto d = core::delta(a);
-  auto free_at = [&](int dx, int dy) {
-    if (std::abs(dx) > radar.half_size || std::abs(dy) > radar.half_size) return true;
-    return radar.at(dx, dy) != core::kOccupied;
-  };
-  if (!free_at(d.dx, d.dy)) return false;
-  if (core::is_diagonal(a) && !rules.allow_corner_cutting) {
-    return free_at(d.dx, 0) && free_at(0, d.dy);
-  }
-  return true;
-}
 }  // namespace
 
 void GreedyPlanner::set_environment(std::shared_ptr<const core::Grid>,
@@ -39,7 +25,7 @@ core::Action GreedyPlanner::next_action(const core::Observation& obs) {
   double best_score = std::numeric_limits<double>::infinity();
   for (int i = 0; i < core::kActionCount; ++i) {
     const auto a = static_cast<core::Action>(i);
-    if (!obs.allowed[i] || !looks_free(obs.radar, a, rules_)) continue;
+    if (!obs.allowed[i] || !radar_shows_free(obs.radar, a, rules_)) continue;
     const core::Cell next = core::apply(obs.position, a);
     const auto it = visits_.find(key(next));
     const int seen = it == visits_.end() ? 0 : it->second;

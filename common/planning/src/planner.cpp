@@ -1,5 +1,7 @@
 #include "usv/planning/planner.hpp"
 
+#include <cstdlib>
+
 namespace usv::planning {
 
 const char* status_name(PlanStatus status) {
@@ -17,6 +19,17 @@ const char* status_name(PlanStatus status) {
 const std::vector<core::Cell>& Planner::global_plan() const {
   static const std::vector<core::Cell> kNone;
   return kNone;
+}
+
+bool radar_shows_free(const core::RadarImage& radar, core::Action a, const core::MotionRules& rules) {
+  const auto d = core::delta(a);
+  auto free_at = [&](int dx, int dy) {
+    if (std::abs(dx) > radar.half_size || std::abs(dy) > radar.half_size) return true;
+    return radar.at(dx, dy) != core::kOccupied;
+  };
+  if (!free_at(d.dx, d.dy)) return false;
+  if (core::is_diagonal(a) && !rules.allow_corner_cutting) return free_at(d.dx, 0) && free_at(0, d.dy);
+  return true;
 }
 
 }  // namespace usv::planning

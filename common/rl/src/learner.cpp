@@ -48,6 +48,11 @@ class PpoLearner : public Learner {
   std::string policy_network() const override { return "actor"; }
   const ObservationSpec& spec() const override { return trainer_.spec(); }
   long long planned_steps() const override { return steps_; }
+  bool can_checkpoint() const override { return true; }
+  void save_checkpoint(const std::string& path, const nn::Metadata& metadata) const override {
+    trainer_.save_checkpoint(path, metadata);
+  }
+  void resume(const std::string& path) override { trainer_.load_checkpoint(path); }
 
  private:
   PpoTrainer trainer_;
@@ -55,6 +60,15 @@ class PpoLearner : public Learner {
 };
 
 }  // namespace
+
+void Learner::save_checkpoint(const std::string&, const nn::Metadata&) const {
+  throw std::invalid_argument("this algorithm has no checkpoints (PPO has): run it without "
+                              "--checkpoint-every and --resume");
+}
+void Learner::resume(const std::string& path) {
+  throw std::invalid_argument("cannot resume from '" + path +
+                              "': this algorithm has no checkpoints (PPO has)");
+}
 
 std::unique_ptr<Learner> make_learner(const TrainConfig& config,
                                       const TrainingCharts& charts) {

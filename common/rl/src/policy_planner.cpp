@@ -9,19 +9,6 @@
 
 namespace usv::rl {
 
-namespace {
-// Whether the radar image shows the move free, with the simulator's corner rule.
-bool radar_shows_free(const core::RadarImage& radar, core::Action a, const core::MotionRules& rules) {
-  const auto d = core::delta(a);
-  auto free_at = [&](int dx, int dy) {
-    if (std::abs(dx) > radar.half_size || std::abs(dy) > radar.half_size) return true;
-    return radar.at(dx, dy) != core::kOccupied;
-  };
-  if (!free_at(d.dx, d.dy)) return false;
-  if (core::is_diagonal(a) && !rules.allow_corner_cutting) return free_at(d.dx, 0) && free_at(0, d.dy);
-  return true;
-}
-}  // namespace
 
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                              bool shield)
@@ -89,7 +76,7 @@ core::Action PolicyPlanner::next_action(const core::Observation& observation) {
   for (int i = 0; i < core::kActionCount; ++i) {
     safe[static_cast<std::size_t>(i)] =
         observation.allowed[static_cast<std::size_t>(i)] &&
-        radar_shows_free(observation.radar, static_cast<core::Action>(i), rules_);
+        planning::radar_shows_free(observation.radar, static_cast<core::Action>(i), rules_);
     any_safe = any_safe || safe[static_cast<std::size_t>(i)];
   }
   // With no safe move left the shield steps aside: the policy's own choice stands.

@@ -3,9 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "nn/clip.hpp"
+#include "nn/model_file.hpp"
 #include "nn/distributions.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo_math.hpp"
@@ -66,7 +69,8 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
     : config_(config),
       spec_(observation_spec_for(config, *charts.front().grid)),
       sample_rng_(core::mix_seed(config.seed, kSampleStream)),
-      shuffle_seed_(core::mix_seed(config.seed, kShuffleStream)) {
+      shuffle_seed_(core::mix_seed(config.seed, kShuffleStream)),
+      charts_(&charts) {
   const auto& p = config_.ppo;
   envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                    spec_, p.n_envs, core::mix_seed(config_.seed, kEnvStream));
@@ -274,12 +278,105 @@ void PpoTrainer::train(const std::function<void(const UpdateMetrics&)>& on_updat
   on_episode_ = on_episode;
   const long long batch = config_.ppo.batch();
   const long long num_updates = (config_.total_steps + batch - 1) / batch;
-  for (update_index_ = 0; update_index_ < num_updates; ++update_index_) {
+  for (update_index_ = completed_updates_; update_index_ < num_updates; ++update_index_) {
     rollout();
     UpdateMetrics m = update();
+    completed_updates_ = update_index_ + 1;
     m.global_step = envs_->total_steps();
     if (on_update) on_update(m);
   }
+}
+
+}  // namespace usv::rl
+
+namespace usv::rl {
+
+namespace {
+void put(nn::TensorMap& t, const std::string& key, const std::vector<float>& v) {
+  t[key] = {{static_cast<std::int64_t>(v.size())}, v};
+}
+void put_adam(nn::TensorMap& t, nn::Metadata& meta, const std::string& name, const nn::Adam& adam) {
+  const auto m = adam.first_moments();
+  const auto v = adam.second_moments();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    put(t, name + ".m." + std::to_string(i), m[i]);
+    put(t, name + ".v." + std::to_string(i), v[i]);
+  }
+  meta[name + ".steps"] = std::to_string(adam.step_count());
+  meta[name + ".count"] = std::to_string(m.size());
+}
+const std::string& meta_at(const nn::SafetensorsFile& f, const std::string& key) {
+  const auto it = f.metadata.find(key);
+  if (it == f.metadata.end()) throw nn::ModelFileError(f.path, "checkpoint has no '" + key + "'");
+  return it->second;
+}
+void load_adam(const nn::SafetensorsFile& f, const std::string& name, nn::Adam& adam) {
+  const auto count = std::stoul(meta_at(f, name + ".count"));
+  std::vector<std::vector<float>> m, v;
+  auto tensor = [&](const std::string& key) -> const std::vector<float>& {
+    const auto it = f.tensors.find(key);
+    if (it == f.tensors.end()) throw nn::ModelFileError(f.path, "checkpoint has no tensor '" + key + "'");
+    return it->second.values;
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    m.push_back(tensor(name + ".m." + std::to_string(i)));
+    v.push_back(tensor(name + ".v." + std::to_string(i)));
+  }
+  try {
+    adam.restore(m, v, std::stoll(meta_at(f, name + ".steps")));
+  } catch (const std::invalid_argument& e) {
+    throw nn::ModelFileError(f.path, std::string("optimiser ") + name + ": " + e.what());
+  }
+}
+}  // namespace
+
+void PpoTrainer::save_checkpoint(const std::string& path, const nn::Metadata& extra) const {
+  // The networks go through the model-file writer (architecture checked on load); the
+  // optimiser state and counters beside them in a second file, written first, so a
+  // kill between the two renames leaves a pair whose update counts disagree (refused).
+  nn::TensorMap t;
+  nn::Metadata meta = extra;
+  put_adam(t, meta, "adam_actor", *actor_opt_);
+  put_adam(t, meta, "adam_critic", *critic_opt_);
+  std::ostringstream rng;
+  rng << sample_rng_;
+  meta["sample_rng"] = rng.str();
+  meta["completed_updates"] = std::to_string(completed_updates_);
+  meta["global_step"] = std::to_string(envs_->total_steps());
+  nn::save_safetensors(path + ".optimizer.tmp", t, meta);
+  nn::Metadata net_meta = extra;
+  net_meta["completed_updates"] = meta["completed_updates"];
+  nn::save_networks(path + ".tmp", {{"actor", actor_.get()}, {"critic", critic_.get()}}, net_meta);
+  std::filesystem::rename(path + ".optimizer.tmp", path + ".optimizer");
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+void PpoTrainer::load_checkpoint(const std::string& path) {
+  const auto nets = nn::load_safetensors(path);
+  const auto opt = nn::load_safetensors(path + ".optimizer");
+  const std::string updates = meta_at(nets, "completed_updates");
+  if (meta_at(opt, "completed_updates") != updates) {
+    throw nn::ModelFileError(path, "the optimiser file '" + path + ".optimizer' is of update " +
+                                       meta_at(opt, "completed_updates") + ", the networks of update " +
+                                       updates + " (a checkpoint cut short)");
+  }
+  nn::load_parameters(nets, "actor", *actor_);
+  nn::load_parameters(nets, "critic", *critic_);
+  load_adam(opt, "adam_actor", *actor_opt_);
+  load_adam(opt, "adam_critic", *critic_opt_);
+  std::istringstream rng(meta_at(opt, "sample_rng"));
+  rng >> sample_rng_;
+  if (!rng) throw nn::ModelFileError(path + ".optimizer", "bad sample_rng state");
+  completed_updates_ = std::stoi(updates);
+  const long long steps = std::stoll(meta_at(opt, "global_step"));
+  // Fresh episodes from streams of their own, so the resumed part does not replay the
+  // first part's start/goal pairs.
+  const auto& p = config_.ppo;
+  envs_ = std::make_unique<VecEnv>(
+      *charts_, config_.scenario.episode, config_.scenario.start_goal, spec_, p.n_envs,
+      core::mix_seed(core::mix_seed(config_.seed, kEnvStream), static_cast<std::uint64_t>(completed_updates_)));
+  envs_->set_geodesic_shaping(config_.geodesic_shaping);
+  envs_->set_total_steps(steps);
 }
 
 }  // namespace usv::rl

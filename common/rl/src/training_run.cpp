@@ -38,11 +38,76 @@ void check_writable_dir(const std::filesystem::path& dir) {
   std::filesystem::remove(probe, ec);
 }
 
-std::ofstream open_out(const std::filesystem::path& p) {
-  std::ofstream f(p);
+std::ofstream open_out(const std::filesystem::path& p, bool append = false) {
+  std::ofstream f(p, append ? std::ios::app : std::ios::trunc);
   if (!f) throw std::runtime_error("cannot write '" + p.string() + "'");
   f << std::setprecision(9);
   return f;
+}
+
+// The settings that shape the bytes: all but the length of the run and the threads
+// (which give the same bytes), and where the file was.
+nlohmann::json resumable_part(nlohmann::json j) {
+  for (const char* key : {"total_steps", "threads", "file"}) j.erase(key);
+  return j;
+}
+
+void check_resumable(const std::string& checkpoint, const nlohmann::json& config) {
+  if (!std::filesystem::exists(checkpoint)) {
+    throw std::runtime_error("--resume: no checkpoint '" + checkpoint +
+                             "' (a run writes one with --checkpoint-every N)");
+  }
+  const auto file = nn::load_safetensors(checkpoint);
+  const auto it = file.metadata.find("training_config");
+  if (it == file.metadata.end()) throw nn::ModelFileError(checkpoint, "no training_config in the metadata");
+  const auto stored = resumable_part(nlohmann::json::parse(it->second));
+  const auto now = resumable_part(config);
+  if (stored == now) return;
+  // Name the first top-level key that differs.
+  std::string key = "?";
+  for (auto i = stored.begin(); i != stored.end(); ++i) {
+    if (!now.contains(i.key()) || now.at(i.key()) != i.value()) {
+      key = i.key();
+      break;
+    }
+  }
+  if (key == "?") {
+    for (auto i = now.begin(); i != now.end(); ++i)
+      if (!stored.contains(i.key())) key = i.key();
+  }
+  throw std::invalid_argument("--resume: the checkpoint '" + checkpoint +
+                              "' was trained with another config (key \"" + key + "\": " +
+                              (stored.contains(key) ? stored.at(key).dump() : "absent") + " there, " +
+                              (now.contains(key) ? now.at(key).dump() : "absent") + " here)");
+}
+
+std::vector<EpisodeStats> read_episodes_csv(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("--resume: cannot read '" + path.string() + "'");
+  std::vector<EpisodeStats> out;
+  std::string line;
+  std::getline(f, line);  // header
+  int row = 1;
+  while (std::getline(f, line)) {
+    ++row;
+    std::istringstream s(line);
+    EpisodeStats e;
+    std::string outcome;
+    char c1 = 0, c2 = 0, c3 = 0, c4 = 0;
+    s >> e.end_step >> c1 >> e.env >> c2 >> e.episode_return >> c3 >> e.length >> c4;
+    std::getline(s, outcome, ',');
+    s >> e.chart;
+    if (!s || c1 != ',' || c4 != ',') {
+      throw std::runtime_error("--resume: " + path.string() + " row " + std::to_string(row) +
+                               " is not end_step,env,return,length,outcome,chart");
+    }
+    e.outcome = outcome == "goal" ? core::Outcome::kGoal
+                : outcome == "collision" ? core::Outcome::kCollision
+                : outcome == "out_of_bounds" ? core::Outcome::kOutOfBounds
+                                             : core::Outcome::kTimeout;
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace
@@ -80,15 +145,28 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   check_writable_dir(options.out_dir);
   const TrainingCharts charts = training_charts(config);
   const std::unique_ptr<Learner> learner = make_learner(config, charts);
-
-  auto metrics = open_out(options.out_dir / "metrics.csv");
-  auto episodes_csv = open_out(options.out_dir / "episodes.csv");
-  episodes_csv << "end_step,env,return,length,outcome,chart\n";
-
+  const auto checkpoint = (options.out_dir / "checkpoint.safetensors").string();
+  if ((options.checkpoint_every > 0 || options.resume) && !learner->can_checkpoint()) {
+    throw std::invalid_argument("algorithm " + config.algorithm +
+                                " has no checkpoints (PPO has): drop --checkpoint-every/--resume");
+  }
+  const auto cfg_json = to_json(config);
   std::vector<EpisodeStats> episodes;
+  long long resumed_at = 0;  // env steps done before this process started
+  if (options.resume) {
+    check_resumable(checkpoint, cfg_json);
+    learner->resume(checkpoint);
+    const auto opt = nn::load_safetensors(checkpoint + ".optimizer");
+    resumed_at = std::stoll(opt.metadata.at("global_step"));
+    episodes = read_episodes_csv(options.out_dir / "episodes.csv");
+  }
+  auto metrics = open_out(options.out_dir / "metrics.csv", options.resume);
+  auto episodes_csv = open_out(options.out_dir / "episodes.csv", options.resume);
+  if (!options.resume) episodes_csv << "end_step,env,return,length,outcome,chart\n";
+  long long next_checkpoint = options.checkpoint_every;
   const auto t0 = std::chrono::steady_clock::now();
   double update_seconds = 0.0, rollout_seconds = 0.0;
-  bool header_written = false;
+  bool header_written = options.resume;
   learner->train(
       [&](const MetricsRow& m) {
         if (!header_written) {
@@ -103,6 +181,12 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
                 << "\n";
         update_seconds += m.update_seconds;
         rollout_seconds += m.rollout_seconds;
+        if (options.checkpoint_every > 0 && m.global_step >= next_checkpoint) {
+          metrics.flush();
+          episodes_csv.flush();
+          learner->save_checkpoint(checkpoint, {{"training_config", cfg_json.dump()}});
+          while (next_checkpoint <= m.global_step) next_checkpoint += options.checkpoint_every;
+        }
         if (options.on_progress) {
           const std::size_t n = std::min<std::size_t>(episodes.size(), 50);
           double ret = 0.0;
@@ -128,8 +212,9 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   if (!metrics || !episodes_csv)
     throw std::runtime_error("writing the CSV files in '" + options.out_dir.string() + "' failed");
 
+  if (options.checkpoint_every > 0 || options.resume)
+    learner->save_checkpoint(checkpoint, {{"training_config", cfg_json.dump()}});
   const long long steps = learner->planned_steps();
-  const auto cfg_json = to_json(config);
   RunResult result;
   result.model_path = options.out_dir / "model.safetensors";
   nn::save_networks(result.model_path.string(), learner->networks(),
@@ -187,8 +272,10 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   }
   s["charts"] = per_chart;
   s["wall_seconds"] = wall;
-  s["steps_per_second"] = steps / std::max(1e-9, wall);
-  s["rollout_steps_per_second"] = steps / std::max(1e-9, rollout_seconds);
+  // Speeds are of this process's part of the run (all of it unless resumed).
+  s["resumed_at_step"] = resumed_at;
+  s["steps_per_second"] = (steps - resumed_at) / std::max(1e-9, wall);
+  s["rollout_steps_per_second"] = (steps - resumed_at) / std::max(1e-9, rollout_seconds);
   s["rollout_seconds"] = rollout_seconds;
   s["update_seconds"] = update_seconds;
   s["threads"] = config.threads;

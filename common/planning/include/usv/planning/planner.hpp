@@ -22,6 +22,10 @@ enum class PlanStatus {
 };
 const char* status_name(PlanStatus status);
 
+// Whether the radar image shows move `a` free, with the simulator's corner rule. Cells
+// beyond the radar's reach count as free: a guess. (greedy, and the policy's shield)
+bool radar_shows_free(const core::RadarImage& radar, core::Action a, const core::MotionRules& rules);
+
 class Planner {
  public:
   virtual ~Planner() = default;

@@ -34,6 +34,12 @@ class Learner {
   virtual const ObservationSpec& spec() const = 0;
   // Env steps the run will take (total_steps rounded up to whole batches).
   virtual long long planned_steps() const = 0;
+
+  // Checkpoints: PPO has them; the others say so. save_checkpoint() is called between
+  // updates (from the on_update callback); resume() before train().
+  virtual bool can_checkpoint() const { return false; }
+  virtual void save_checkpoint(const std::string& path, const nn::Metadata& metadata) const;
+  virtual void resume(const std::string& path);
 };
 
 // Throws std::invalid_argument for an algorithm without a learner.

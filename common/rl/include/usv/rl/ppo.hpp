@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "nn/adam.hpp"
+#include "nn/safetensors.hpp"
 #include "nn/network.hpp"
 #include "usv/rl/train_config.hpp"
 #include "usv/rl/vec_env.hpp"
@@ -52,6 +53,15 @@ class PpoTrainer {
   void train(const std::function<void(const UpdateMetrics&)>& on_update,
              const std::function<void(const EpisodeStats&)>& on_episode);
 
+  // Checkpoints (usv train --checkpoint-every, --resume): networks, both Adams, the
+  // sampling stream and the updates done. Written between updates; a resumed run
+  // restarts its envs at fresh episodes (their streams re-seeded from the update
+  // index), so it is deterministic but not the bytes of an uninterrupted run.
+  void save_checkpoint(const std::string& path, const nn::Metadata& extra) const;
+  // Throws nn::ModelFileError naming the file for a missing, truncated or mismatched one.
+  void load_checkpoint(const std::string& path);
+  int completed_updates() const { return completed_updates_; }
+
   const nn::Network& actor() const { return *actor_; }
   const nn::Network& critic() const { return *critic_; }
   const ObservationSpec& spec() const { return spec_; }
@@ -75,6 +85,8 @@ class PpoTrainer {
   nn::Rng sample_rng_;
   std::uint64_t shuffle_seed_;
   int update_index_ = 0;
+  int completed_updates_ = 0;  // updates done, including those before a resume
+  const TrainingCharts* charts_ = nullptr;
 
   // Rollout buffers, index t * n_envs + e (observations: one column each).
   nn::Matrix obs_;

@@ -29,6 +29,13 @@ struct RunOptions {
   std::filesystem::path out_dir;
   // Called after every update with the env steps so far and a short status text.
   std::function<void(long long steps, const std::string& status)> on_progress;
+  // Every this many env steps (0: never), and at the end, write
+  // out_dir/checkpoint.safetensors (+ .optimizer): PPO only.
+  long long checkpoint_every = 0;
+  // Continue the run in out_dir from its checkpoint: the config must be the one it was
+  // started with (total_steps and threads may differ); metrics.csv and episodes.csv
+  // are appended to.
+  bool resume = false;
 };
 
 struct RunResult {

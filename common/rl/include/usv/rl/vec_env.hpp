@@ -75,6 +75,7 @@ class VecEnv {
   const std::vector<float>& dones() const { return dones_; }
   std::vector<EpisodeStats>& finished() { return finished_; }
   long long total_steps() const { return total_steps_; }
+  void set_total_steps(long long steps) { total_steps_ = steps; }  // a resumed run's count
   const core::Episode& env(int i) const { return current(i); }
   int chart_of(int i) const { return chart_[static_cast<std::size_t>(i)]; }
   int charts() const { return n_charts_; }

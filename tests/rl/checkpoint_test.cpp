@@ -1,0 +1,81 @@
+// usv train --checkpoint-every / --resume: PPO's networks, optimisers and sampling
+// stream survive a stop; another config or a cut-short checkpoint is refused by name.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "nn/safetensors.hpp"
+#include "rl_test_support.hpp"
+#include "usv/rl/training_run.hpp"
+
+namespace usv::rl {
+namespace {
+
+using test::TempDir;
+
+class Checkpoint : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto chart = test::write_small_chart(dir_);
+    test::write_scenario(dir_, chart.filename().string());
+  }
+  TrainConfig config(long long steps, const std::string& mode = "egocentric") {
+    return load_train_config(dir_.write("train.yaml", test::small_train_yaml(steps, mode)));
+  }
+  std::size_t lines(const std::filesystem::path& p) {
+    std::ifstream f(p);
+    return static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(f), {}, '\n'));
+  }
+  TempDir dir_;
+};
+
+TEST_F(Checkpoint, AResumedRunContinuesFromTheStepItStoppedAt) {
+  RunOptions options;
+  options.out_dir = dir_.path() / "run";
+  options.checkpoint_every = 256;
+  run_training(config(512), options);
+  const auto ckpt = options.out_dir / "checkpoint.safetensors";
+  ASSERT_TRUE(std::filesystem::exists(ckpt));
+  ASSERT_TRUE(std::filesystem::exists(ckpt.string() + ".optimizer"));
+  EXPECT_EQ(nn::load_safetensors(ckpt.string()).metadata.at("completed_updates"), "2");
+  const auto metrics_before = lines(options.out_dir / "metrics.csv");
+  const auto episodes_before = lines(options.out_dir / "episodes.csv");
+
+  options.resume = true;
+  const auto result = run_training(config(1024), options);
+  EXPECT_EQ(result.summary.at("resumed_at_step").get<long long>(), 512);
+  EXPECT_EQ(result.summary.at("total_steps").get<long long>(), 1024);
+  EXPECT_EQ(lines(options.out_dir / "metrics.csv"), metrics_before + 2);  // two more updates
+  EXPECT_GT(lines(options.out_dir / "episodes.csv"), episodes_before);
+  EXPECT_EQ(nn::load_safetensors(ckpt.string()).metadata.at("completed_updates"), "4");
+}
+
+TEST_F(Checkpoint, RefusesAnotherConfigNamingTheKeyAndACheckpointCutShort) {
+  RunOptions options;
+  options.out_dir = dir_.path() / "run";
+  options.checkpoint_every = 256;
+  run_training(config(256), options);
+  options.resume = true;
+  try {
+    run_training(config(512, "paper"), options);
+    FAIL() << "resumed from another config";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"observation\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("checkpoint.safetensors"), std::string::npos) << e.what();
+  }
+  // A truncated optimiser file: the model-file reader names it.
+  const auto opt = options.out_dir / "checkpoint.safetensors.optimizer";
+  std::filesystem::resize_file(opt, std::filesystem::file_size(opt) / 2);
+  EXPECT_THROW(run_training(config(512), options), nn::ModelFileError);
+  // No checkpoint at all.
+  RunOptions fresh;
+  fresh.out_dir = dir_.path() / "empty";
+  fresh.resume = true;
+  std::filesystem::create_directories(fresh.out_dir);
+  EXPECT_THROW(run_training(config(512), fresh), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace usv::rl
