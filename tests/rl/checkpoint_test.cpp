@@ -8,6 +8,7 @@
 
 #include "nn/safetensors.hpp"
 #include "rl_test_support.hpp"
+#include "usv/rl/policy_planner.hpp"
 #include "usv/rl/training_run.hpp"
 
 namespace usv::rl {
@@ -40,6 +41,8 @@ TEST_F(Checkpoint, AResumedRunContinuesFromTheStepItStoppedAt) {
   ASSERT_TRUE(std::filesystem::exists(ckpt));
   ASSERT_TRUE(std::filesystem::exists(ckpt.string() + ".optimizer"));
   EXPECT_EQ(nn::load_safetensors(ckpt.string()).metadata.at("completed_updates"), "2");
+  // A checkpoint is also a model the policy planner can run.
+  EXPECT_NO_THROW(PolicyPlanner(ckpt.string(), true, 1));
   const auto metrics_before = lines(options.out_dir / "metrics.csv");
   const auto episodes_before = lines(options.out_dir / "episodes.csv");
 

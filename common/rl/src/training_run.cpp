@@ -164,6 +164,13 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   auto episodes_csv = open_out(options.out_dir / "episodes.csv", options.resume);
   if (!options.resume) episodes_csv << "end_step,env,return,length,outcome,chart\n";
   long long next_checkpoint = options.checkpoint_every;
+  // A checkpoint's networks file carries the model file's metadata too, so the policy
+  // planner runs a checkpoint as it runs a finished model.
+  const nn::Metadata checkpoint_meta = {{"algorithm", config.algorithm},
+                                        {"policy_network", learner->policy_network()},
+                                        {"observation_spec", to_json(learner->spec()).dump()},
+                                        {"training_config", cfg_json.dump()},
+                                        {"seed", std::to_string(config.seed)}};
   const auto t0 = std::chrono::steady_clock::now();
   double update_seconds = 0.0, rollout_seconds = 0.0;
   bool header_written = options.resume;
@@ -184,7 +191,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
         if (options.checkpoint_every > 0 && m.global_step >= next_checkpoint) {
           metrics.flush();
           episodes_csv.flush();
-          learner->save_checkpoint(checkpoint, {{"training_config", cfg_json.dump()}});
+          learner->save_checkpoint(checkpoint, checkpoint_meta);
           while (next_checkpoint <= m.global_step) next_checkpoint += options.checkpoint_every;
         }
         if (options.on_progress) {
@@ -213,7 +220,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     throw std::runtime_error("writing the CSV files in '" + options.out_dir.string() + "' failed");
 
   if (options.checkpoint_every > 0 || options.resume)
-    learner->save_checkpoint(checkpoint, {{"training_config", cfg_json.dump()}});
+    learner->save_checkpoint(checkpoint, checkpoint_meta);
   const long long steps = learner->planned_steps();
   RunResult result;
   result.model_path = options.out_dir / "model.safetensors";
