@@ -196,12 +196,14 @@ void encode_observation(const ObservationSpec& spec, const core::Observation& ob
 
 // --- memory ------------------------------------------------------------------------
 
+// Unguided, the memory is a bare belief map; guided, the BeliefRoute's own map, so the
+// crop shows exactly what the route was planned on (after a distrust, too).
 struct ObservationEncoder::Memory {
-  core::BeliefMap belief;      // unguided: the memory itself
-  planning::BeliefRoute route;  // guided: the memory with its route
+  core::BeliefMap belief;       // unguided
+  planning::BeliefRoute route;  // guided
+  bool guided = false;
   bool started = false;
   const core::BeliefMap& map() const { return guided ? route.belief() : belief; }
-  bool guided = false;
 };
 
 ObservationEncoder::ObservationEncoder(const ObservationSpec& spec) : spec_(spec) {
