@@ -166,3 +166,41 @@ TEST(DStarLite, WithEverythingUnknownItStillReachesTheGoalByScanning) {
   EXPECT_EQ(ep.outcome(), core::Outcome::kGoal);
   EXPECT_GT(planner.search().expanded(), 0);
 }
+
+// Larger charts, a wider radar and nothing known at the start: long stretches of steps
+// in which the scan changes little, and repairs that reach far. Checked against Dijkstra
+// (planning::distance_field_cells on the same belief), which shares no code with D* Lite.
+TEST(DStarLite, RepairedCostsMatchDijkstraOnLargerUnknownCharts) {
+  int steps = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    core::Rng rng(seed + 500);
+    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 40, 30, 0.2));
+    const auto unknown = std::make_shared<const core::Grid>(
+        truth->width(), truth->height(), truth->resolution(),
+        std::vector<std::int8_t>(truth->occupancy().size(), core::kUnknown));
+    core::EpisodeConfig cfg;
+    cfg.radar.range_m = 25.0;  // 5x5
+    cfg.step_limit = 500;
+    Cell s, g;
+    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+    core::Episode ep(truth, cfg);
+    ep.reset(s, g);
+    planning::DStarLitePlanner planner;
+    planner.set_environment(unknown, cfg);
+    planner.begin_episode(s, g);
+    while (!ep.done()) {
+      const auto action = planner.next_action(ep.observation());
+      auto occ = planner.belief().optimistic_grid().occupancy();
+      occ[static_cast<std::size_t>(truth->index(g))] = core::kFree;
+      const core::Grid belief(truth->width(), truth->height(), 1.0, occ);
+      const auto field = planning::distance_field_cells(belief, cfg.motion, g);
+      const double expect = field[static_cast<std::size_t>(truth->index(ep.position()))];
+      ASSERT_NEAR(planner.search().cost_to_goal(ep.position()), expect, 1e-9)
+          << "seed " << seed << " step " << ep.steps();
+      ep.step(action);
+      ++steps;
+    }
+    EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
+  }
+  EXPECT_GT(steps, 150);
+}
