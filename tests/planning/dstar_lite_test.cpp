@@ -33,6 +33,13 @@ core::Grid outdated(const core::Grid& truth, core::Rng& rng) {
   return core::Grid(truth.width(), truth.height(), truth.resolution(), occ);
 }
 
+// A chart of the same geometry with nothing known.
+std::shared_ptr<const core::Grid> all_unknown(const core::Grid& truth) {
+  return std::make_shared<const core::Grid>(
+      truth.width(), truth.height(), truth.resolution(),
+      std::vector<std::int8_t>(truth.occupancy().size(), core::kUnknown));
+}
+
 // Bellman-Ford towards the goal on the belief (unknown = free, the goal always free):
 // slow, obviously right, and independent of D* Lite. Distances in cells.
 double brute_force_cost(const core::BeliefMap& belief, const core::MotionRules& rules, Cell from,
@@ -148,9 +155,7 @@ TEST(DStarLite, OnAKnownChartTheFirstRouteIsAsShortAsAStar) {
 TEST(DStarLite, WithEverythingUnknownItStillReachesTheGoalByScanning) {
   core::Rng rng(7);
   const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 30, 20, 0.2));
-  const auto unknown = std::make_shared<const core::Grid>(
-      truth->width(), truth->height(), truth->resolution(),
-      std::vector<std::int8_t>(truth->occupancy().size(), core::kUnknown));
+  const auto unknown = all_unknown(*truth);
   core::EpisodeConfig cfg;
   cfg.radar.range_m = 25.0;
   cfg.step_limit = 600;
@@ -175,9 +180,7 @@ TEST(DStarLite, RepairedCostsMatchDijkstraOnLargerUnknownCharts) {
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     core::Rng rng(seed + 500);
     const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 40, 30, 0.2));
-    const auto unknown = std::make_shared<const core::Grid>(
-        truth->width(), truth->height(), truth->resolution(),
-        std::vector<std::int8_t>(truth->occupancy().size(), core::kUnknown));
+    const auto unknown = all_unknown(*truth);
     core::EpisodeConfig cfg;
     cfg.radar.range_m = 25.0;  // 5x5
     cfg.step_limit = 500;

@@ -170,18 +170,8 @@ class BeliefTrainConfig : public ::testing::Test {
     const auto chart = test::write_small_chart(dir_);
     test::write_scenario(dir_, chart.filename().string());
   }
-  void expect_error(const std::string& extra, const std::string& key, const std::string& text,
-                    const std::string& mode = "belief") {
-    const auto file = dir_.write("train.yaml", test::small_train_yaml(5000, mode) + extra);
-    try {
-      load_train_config(file);
-      FAIL() << "no error for\n" << extra;
-    } catch (const config::ConfigError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(key), std::string::npos) << msg;
-      EXPECT_NE(msg.find(text), std::string::npos) << msg;
-      EXPECT_NE(msg.find("train.yaml"), std::string::npos) << msg;
-    }
+  void expect_error(const std::string& extra, const std::string& key, const std::string& text) {
+    test::expect_train_config_error(dir_, test::small_train_yaml(5000, "belief") + extra, key, text);
   }
   TempDir dir_;
 };
@@ -196,15 +186,7 @@ TEST_F(BeliefTrainConfig, NamesEveryBadKey) {
     return y.replace(a, b - a, "observation: " + obs);
   };
   auto expect = [&](const std::string& yaml, const std::string& key, const std::string& text) {
-    const auto file = dir_.write("train.yaml", yaml);
-    try {
-      load_train_config(file);
-      FAIL() << "no error for\n" << yaml;
-    } catch (const config::ConfigError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(key), std::string::npos) << msg;
-      EXPECT_NE(msg.find(text), std::string::npos) << msg;
-    }
+    test::expect_train_config_error(dir_, yaml, key, text);
   };
   expect(with_obs("{mode: egocentric, sensing: true, crop_radius: 5}"), "crop_radius",
          "mode belief only");

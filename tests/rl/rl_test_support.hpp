@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/temp_dir.hpp"
+#include "usv/config/config_node.hpp"
 #include "usv/rl/train_config.hpp"
 
 namespace usv::rl::test {
@@ -66,6 +67,22 @@ inline std::string small_train_yaml(long long steps, const std::string& mode = "
          "ppo: {n_envs: 4, n_steps: 64, epochs: 4, minibatches: 2, actor_lr: 0.001, critic_lr: "
          "0.001}\n"
          "convergence: {window: 20, band: 0.1}\n";
+}
+
+// Writes `yaml` as train.yaml and expects load_train_config to fail with a ConfigError
+// whose message names the file, `key` and `text`.
+inline void expect_train_config_error(const TempDir& dir, const std::string& yaml,
+                                      const std::string& key, const std::string& text) {
+  const auto file = dir.write("train.yaml", yaml);
+  try {
+    load_train_config(file);
+    ADD_FAILURE() << "no error for\n" << yaml;
+  } catch (const config::ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(key), std::string::npos) << msg;
+    EXPECT_NE(msg.find(text), std::string::npos) << msg;
+    EXPECT_NE(msg.find("train.yaml"), std::string::npos) << msg;
+  }
 }
 
 inline std::string read_bytes(const std::filesystem::path& p) {

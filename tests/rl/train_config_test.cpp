@@ -18,16 +18,7 @@ class TrainConfigFile : public ::testing::Test {
   }
   // Expects a ConfigError whose message names `key` and contains `text`.
   void expect_error(const std::string& yaml, const std::string& key, const std::string& text) {
-    const auto file = dir_.write("train.yaml", yaml);
-    try {
-      load_train_config(file);
-      FAIL() << "no error for\n" << yaml;
-    } catch (const config::ConfigError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(key), std::string::npos) << msg;
-      EXPECT_NE(msg.find(text), std::string::npos) << msg;
-      EXPECT_NE(msg.find("train.yaml"), std::string::npos) << msg;
-    }
+    test::expect_train_config_error(dir_, yaml, key, text);
   }
   TempDir dir_;
 };

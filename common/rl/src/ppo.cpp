@@ -346,6 +346,7 @@ void PpoTrainer::save_checkpoint(const std::string& path, const nn::Metadata& ex
   nn::save_safetensors(path + ".optimizer.tmp", t, meta);
   nn::Metadata net_meta = extra;
   net_meta["completed_updates"] = meta["completed_updates"];
+  net_meta["global_step"] = meta["global_step"];
   nn::save_networks(path + ".tmp", {{"actor", actor_.get()}, {"critic", critic_.get()}}, net_meta);
   std::filesystem::rename(path + ".optimizer.tmp", path + ".optimizer");
   std::filesystem::rename(path + ".tmp", path);

@@ -52,7 +52,8 @@ nlohmann::json resumable_part(nlohmann::json j) {
   return j;
 }
 
-void check_resumable(const std::string& checkpoint, const nlohmann::json& config) {
+// Returns the env steps the checkpoint had taken.
+long long check_resumable(const std::string& checkpoint, const nlohmann::json& config) {
   if (!std::filesystem::exists(checkpoint)) {
     throw std::runtime_error("--resume: no checkpoint '" + checkpoint +
                              "' (a run writes one with --checkpoint-every N)");
@@ -62,7 +63,11 @@ void check_resumable(const std::string& checkpoint, const nlohmann::json& config
   if (it == file.metadata.end()) throw nn::ModelFileError(checkpoint, "no training_config in the metadata");
   const auto stored = resumable_part(nlohmann::json::parse(it->second));
   const auto now = resumable_part(config);
-  if (stored == now) return;
+  if (stored == now) {
+    const auto steps = file.metadata.find("global_step");
+    if (steps == file.metadata.end()) throw nn::ModelFileError(checkpoint, "no global_step in the metadata");
+    return std::stoll(steps->second);
+  }
   // Name the first top-level key that differs.
   std::string key = "?";
   for (auto i = stored.begin(); i != stored.end(); ++i) {
@@ -154,10 +159,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   std::vector<EpisodeStats> episodes;
   long long resumed_at = 0;  // env steps done before this process started
   if (options.resume) {
-    check_resumable(checkpoint, cfg_json);
+    resumed_at = check_resumable(checkpoint, cfg_json);
     learner->resume(checkpoint);
-    const auto opt = nn::load_safetensors(checkpoint + ".optimizer");
-    resumed_at = std::stoll(opt.metadata.at("global_step"));
     episodes = read_episodes_csv(options.out_dir / "episodes.csv");
   }
   auto metrics = open_out(options.out_dir / "metrics.csv", options.resume);
