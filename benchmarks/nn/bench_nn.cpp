@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "nn/network.hpp"
+#include "usv/nn/network.hpp"
 
 namespace {
 

@@ -37,9 +37,9 @@
 #include <string>
 #include <vector>
 
-#include "nn/distributions.hpp"
-#include "nn/model_file.hpp"
-#include "nn/network.hpp"
+#include "usv/nn/distributions.hpp"
+#include "usv/nn/model_file.hpp"
+#include "usv/nn/network.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/rl/ppo.hpp"
 #include "usv/rl/train_config.hpp"

@@ -1,8 +1,8 @@
-#include "nn/activations.hpp"
+#include "usv/nn/activations.hpp"
 
 #include <gtest/gtest.h>
 
-#include "nn/reshape.hpp"
+#include "usv/nn/reshape.hpp"
 #include "test_support.hpp"
 
 namespace usv::nn {

@@ -1,8 +1,8 @@
-#include "nn/adam.hpp"
+#include "usv/nn/adam.hpp"
 
 #include <gtest/gtest.h>
 
-#include "nn/clip.hpp"
+#include "usv/nn/clip.hpp"
 
 namespace usv::nn {
 namespace {

@@ -1,4 +1,4 @@
-#include "nn/conv2d.hpp"
+#include "usv/nn/conv2d.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "nn/distributions.hpp"
+#include "usv/nn/distributions.hpp"
 
 #include <gtest/gtest.h>
 

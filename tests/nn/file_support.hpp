@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "nn/safetensors.hpp"
+#include "usv/nn/safetensors.hpp"
 #include "support/temp_dir.hpp"
 
 namespace usv::nn::test {

@@ -1,9 +1,9 @@
-#include "nn/gradient_check.hpp"
+#include "usv/nn/gradient_check.hpp"
 
 #include <gtest/gtest.h>
 
-#include "nn/conv2d.hpp"
-#include "nn/linear.hpp"
+#include "usv/nn/conv2d.hpp"
+#include "usv/nn/linear.hpp"
 #include "test_support.hpp"
 
 namespace usv::nn {

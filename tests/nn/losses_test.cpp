@@ -1,4 +1,4 @@
-#include "nn/losses.hpp"
+#include "usv/nn/losses.hpp"
 
 #include <gtest/gtest.h>
 

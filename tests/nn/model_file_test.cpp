@@ -1,4 +1,4 @@
-#include "nn/model_file.hpp"
+#include "usv/nn/model_file.hpp"
 
 #include <gtest/gtest.h>
 

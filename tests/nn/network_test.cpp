@@ -1,4 +1,4 @@
-#include "nn/network.hpp"
+#include "usv/nn/network.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "nn/gradient_check.hpp"
-#include "nn/init.hpp"
-#include "nn/layer.hpp"
+#include "usv/nn/gradient_check.hpp"
+#include "usv/nn/init.hpp"
+#include "usv/nn/layer.hpp"
 
 namespace usv::nn::test {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "nn/safetensors.hpp"
+#include "usv/nn/safetensors.hpp"
 #include "rl_test_support.hpp"
 #include "usv/rl/policy_planner.hpp"
 #include "usv/rl/training_run.hpp"

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "nn/safetensors.hpp"
+#include "usv/nn/safetensors.hpp"
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"

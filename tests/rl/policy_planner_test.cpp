@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "nn/model_file.hpp"
+#include "usv/nn/model_file.hpp"
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"

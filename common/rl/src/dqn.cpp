@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "nn/adam.hpp"
-#include "nn/clip.hpp"
-#include "nn/losses.hpp"
-#include "nn/network.hpp"
+#include "usv/nn/adam.hpp"
+#include "usv/nn/clip.hpp"
+#include "usv/nn/losses.hpp"
+#include "usv/nn/network.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo.hpp"
 #include "usv/rl/off_policy_loop.hpp"

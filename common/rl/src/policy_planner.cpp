@@ -3,7 +3,7 @@
 #include <array>
 #include <cstdlib>
 
-#include "nn/model_file.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/planning/registry.hpp"
 

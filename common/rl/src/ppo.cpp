@@ -7,9 +7,9 @@
 #include <sstream>
 #include <thread>
 
-#include "nn/clip.hpp"
-#include "nn/model_file.hpp"
-#include "nn/distributions.hpp"
+#include "usv/nn/clip.hpp"
+#include "usv/nn/model_file.hpp"
+#include "usv/nn/distributions.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo_math.hpp"
 

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "nn/adam.hpp"
-#include "nn/clip.hpp"
-#include "nn/distributions.hpp"
-#include "nn/network.hpp"
+#include "usv/nn/adam.hpp"
+#include "usv/nn/clip.hpp"
+#include "usv/nn/distributions.hpp"
+#include "usv/nn/network.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/rl/ppo.hpp"
 #include "usv/rl/off_policy_loop.hpp"

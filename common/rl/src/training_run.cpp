@@ -7,7 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "nn/model_file.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/rl/curve.hpp"
 #include "usv/rl/learner.hpp"

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "nn/model_file.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/rl/train_config.hpp"
 #include "usv/rl/vec_env.hpp"
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "nn/tensor.hpp"
+#include "usv/nn/tensor.hpp"
 #include "usv/rl/learner.hpp"
 #include "usv/rl/replay.hpp"
 #include "usv/rl/vec_env.hpp"

@@ -16,8 +16,8 @@
 #include <memory>
 #include <string>
 
-#include "nn/distributions.hpp"
-#include "nn/network.hpp"
+#include "usv/nn/distributions.hpp"
+#include "usv/nn/network.hpp"
 #include "usv/planning/planner.hpp"
 #include "usv/rl/observation.hpp"
 

@@ -13,9 +13,9 @@
 #include <memory>
 #include <vector>
 
-#include "nn/adam.hpp"
-#include "nn/safetensors.hpp"
-#include "nn/network.hpp"
+#include "usv/nn/adam.hpp"
+#include "usv/nn/safetensors.hpp"
+#include "usv/nn/network.hpp"
 #include "usv/rl/train_config.hpp"
 #include "usv/rl/vec_env.hpp"
 

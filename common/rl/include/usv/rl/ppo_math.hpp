@@ -3,7 +3,7 @@
 // against hand-computed numbers (STYLE.md: the `a - mean / std` precedence bug).
 #include <vector>
 
-#include "nn/tensor.hpp"
+#include "usv/nn/tensor.hpp"
 
 namespace usv::rl {
 

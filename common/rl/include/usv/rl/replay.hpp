@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "nn/tensor.hpp"
+#include "usv/nn/tensor.hpp"
 #include "usv/core/rng.hpp"
 
 namespace usv::rl {

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "nn/activations.hpp"
+#include "usv/nn/activations.hpp"
 #include "usv/archipelago/archipelago.hpp"
 #include "usv/knowledge/knowledge.hpp"
 #include "usv/knowledge/knowledge_config.hpp"

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "nn/tensor.hpp"
+#include "usv/nn/tensor.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/rl/observation.hpp"
 #include "usv/scenario/episode_source.hpp"

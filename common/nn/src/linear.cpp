@@ -1,4 +1,4 @@
-#include "nn/linear.hpp"
+#include "usv/nn/linear.hpp"
 
 #include <stdexcept>
 

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "nn/init.hpp"
-#include "nn/tensor.hpp"
+#include "usv/nn/init.hpp"
+#include "usv/nn/tensor.hpp"
 
 namespace usv::nn {
 

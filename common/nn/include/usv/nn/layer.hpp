@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "nn/tensor.hpp"
+#include "usv/nn/tensor.hpp"
 
 namespace usv::nn {
 

@@ -1,4 +1,4 @@
-#include "nn/safetensors.hpp"
+#include "usv/nn/safetensors.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "nn/layer.hpp"
+#include "usv/nn/layer.hpp"
 
 namespace usv::nn {
 

@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "nn/network.hpp"
-#include "nn/safetensors.hpp"
+#include "usv/nn/network.hpp"
+#include "usv/nn/safetensors.hpp"
 
 namespace usv::nn {
 

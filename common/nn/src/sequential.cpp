@@ -1,9 +1,9 @@
-#include "nn/sequential.hpp"
+#include "usv/nn/sequential.hpp"
 
 #include <stdexcept>
 
-#include "nn/linear.hpp"
-#include "nn/reshape.hpp"
+#include "usv/nn/linear.hpp"
+#include "usv/nn/reshape.hpp"
 
 namespace usv::nn {
 

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "nn/layer.hpp"
+#include "usv/nn/layer.hpp"
 
 namespace usv::nn {
 

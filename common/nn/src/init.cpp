@@ -1,4 +1,4 @@
-#include "nn/init.hpp"
+#include "usv/nn/init.hpp"
 
 #include <Eigen/QR>
 #include <cmath>

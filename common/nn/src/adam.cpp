@@ -1,4 +1,4 @@
-#include "nn/adam.hpp"
+#include "usv/nn/adam.hpp"
 
 #include <algorithm>
 #include <cmath>

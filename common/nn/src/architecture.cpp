@@ -1,4 +1,4 @@
-#include "nn/architecture.hpp"
+#include "usv/nn/architecture.hpp"
 
 #include <set>
 #include <stdexcept>

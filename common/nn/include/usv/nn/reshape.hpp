@@ -1,7 +1,7 @@
 #pragma once
 
-#include "nn/conv2d.hpp"
-#include "nn/layer.hpp"
+#include "usv/nn/conv2d.hpp"
+#include "usv/nn/layer.hpp"
 
 namespace usv::nn {
 

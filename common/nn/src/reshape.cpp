@@ -1,4 +1,4 @@
-#include "nn/reshape.hpp"
+#include "usv/nn/reshape.hpp"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "nn/tensor.hpp"
+#include "usv/nn/tensor.hpp"
 
 namespace usv::nn {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "nn/activations.hpp"
-#include "nn/conv2d.hpp"
-#include "nn/layer.hpp"
+#include "usv/nn/activations.hpp"
+#include "usv/nn/conv2d.hpp"
+#include "usv/nn/layer.hpp"
 
 namespace usv::nn {
 

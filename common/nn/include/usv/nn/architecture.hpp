@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "nn/activations.hpp"
-#include "nn/conv2d.hpp"
+#include "usv/nn/activations.hpp"
+#include "usv/nn/conv2d.hpp"
 
 namespace usv::nn {
 

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstddef>
 
-#include "nn/architecture.hpp"
-#include "nn/init.hpp"
-#include "nn/linear.hpp"
-#include "nn/reshape.hpp"
-#include "nn/sequential.hpp"
+#include "usv/nn/architecture.hpp"
+#include "usv/nn/init.hpp"
+#include "usv/nn/linear.hpp"
+#include "usv/nn/reshape.hpp"
+#include "usv/nn/sequential.hpp"
 
 namespace usv::nn {
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <vector>
 
-#include "nn/layer.hpp"
+#include "usv/nn/layer.hpp"
 
 namespace usv::nn {
 

@@ -1,4 +1,4 @@
-#include "nn/activations.hpp"
+#include "usv/nn/activations.hpp"
 
 #include <stdexcept>
 

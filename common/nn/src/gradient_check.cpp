@@ -1,4 +1,4 @@
-#include "nn/gradient_check.hpp"
+#include "usv/nn/gradient_check.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "nn/clip.hpp"
+#include "usv/nn/clip.hpp"
 
 #include <cmath>
 #include <stdexcept>
