@@ -17,7 +17,7 @@ Eigen::MatrixXd away_from_zero(Eigen::MatrixXd m) {
   return m;
 }
 
-TEST(Relu, zeroes_negative_inputs_and_passes_positive_ones) {
+TEST(Relu, ZeroesNegativeInputsAndPassesPositiveOnes) {
   Relu relu;
   Matrix input(4, 1);
   input << -2, 0, 0.5f, 3;
@@ -30,17 +30,17 @@ TEST(Relu, zeroes_negative_inputs_and_passes_positive_ones) {
   EXPECT_EQ(relu.backward(grad), expected_grad);
 }
 
-TEST(Relu, input_gradient_matches_finite_differences) {
+TEST(Relu, InputGradientMatchesFiniteDifferences) {
   ReluT<double> relu;
   test::expect_layer_gradients_match(relu, away_from_zero(test::random_matrix(6, 3, 1)), 2);
 }
 
-TEST(Tanh, input_gradient_matches_finite_differences) {
+TEST(Tanh, InputGradientMatchesFiniteDifferences) {
   TanhT<double> tanh_layer;
   test::expect_layer_gradients_match(tanh_layer, test::random_matrix(6, 3, 3), 4);
 }
 
-TEST(Tanh, has_derivative_one_minus_tanh_squared) {
+TEST(Tanh, HasDerivativeOneMinusTanhSquared) {
   Tanh tanh_layer;
   Matrix input(1, 1);
   input << 0.5f;
@@ -49,14 +49,14 @@ TEST(Tanh, has_derivative_one_minus_tanh_squared) {
   EXPECT_FLOAT_EQ(tanh_layer.backward(Matrix::Ones(1, 1))(0, 0), 1 - t * t);
 }
 
-TEST(Activation, parses_its_names_and_rejects_others) {
+TEST(Activation, ParsesItsNamesAndRejectsOthers) {
   EXPECT_EQ(activation_from_string("relu"), Activation::relu);
   EXPECT_EQ(activation_from_string("tanh"), Activation::tanh);
   EXPECT_EQ(to_string(Activation::tanh), "tanh");
   EXPECT_THROW(activation_from_string("sigmoid"), std::invalid_argument);
 }
 
-TEST(Flatten, passes_channel_major_images_through_unchanged) {
+TEST(Flatten, PassesChannelMajorImagesThroughUnchanged) {
   FlattenT<double> flatten({2, 3, 2});
   test::expect_layer_gradients_match(flatten, test::random_matrix(12, 2, 5), 6);
   const Eigen::MatrixXd input = test::random_matrix(12, 2, 7);
@@ -64,7 +64,7 @@ TEST(Flatten, passes_channel_major_images_through_unchanged) {
   EXPECT_THROW(flatten.forward(Eigen::MatrixXd::Zero(11, 1)), std::invalid_argument);
 }
 
-TEST(Concat, stacks_image_features_above_scalars_and_splits_the_gradient_back) {
+TEST(Concat, StacksImageFeaturesAboveScalarsAndSplitsTheGradientBack) {
   ConcatT<double> concat;
   const Eigen::MatrixXd image = test::random_matrix(4, 3, 8);
   const Eigen::MatrixXd scalars = test::random_matrix(2, 3, 9);
@@ -85,7 +85,7 @@ TEST(Concat, stacks_image_features_above_scalars_and_splits_the_gradient_back) {
   EXPECT_TRUE(check_gradient(loss, b.data(), b.size(), grad_scalars.data()).passed);
 }
 
-TEST(Concat, rejects_inputs_with_different_batch_sizes) {
+TEST(Concat, RejectsInputsWithDifferentBatchSizes) {
   Concat concat;
   EXPECT_THROW(concat.forward(Matrix::Zero(2, 3), Matrix::Zero(2, 4)), std::invalid_argument);
 }

@@ -17,7 +17,7 @@ struct OneParameter {
 // Step 1: m = 0.05, v = 0.00025, m̂ = 0.5, v̂ = 0.25, p = 1 - 0.1 · 0.5 / (0.5 + eps).
 // Step 2: m = -0.055, v = 0.00124975, m̂ = -0.289473684, v̂ = 0.625187594,
 //         p += 0.1 · 0.289473684 / (0.790688... + eps).
-TEST(Adam, first_two_steps_match_hand_computed_values) {
+TEST(Adam, FirstTwoStepsMatchHandComputedValues) {
   OneParameter p;
   AdamT<double> adam(p.list(), {0.1, 0.9, 0.999, 1e-8});
   p.grad(0, 0) = 0.5;
@@ -29,7 +29,7 @@ TEST(Adam, first_two_steps_match_hand_computed_values) {
   EXPECT_EQ(adam.step_count(), 2);
 }
 
-TEST(Adam, adds_eps_to_the_square_root_of_the_second_moment) {
+TEST(Adam, AddsEpsToTheSquareRootOfTheSecondMoment) {
   // With a large eps the two conventions differ visibly: sqrt(v̂) + eps gives
   // 1 - 0.1 · 0.5 / 0.6 = 0.91666..., sqrt(v̂ + eps) would give 0.91548...
   OneParameter p;
@@ -42,7 +42,7 @@ TEST(Adam, adds_eps_to_the_square_root_of_the_second_moment) {
   EXPECT_NEAR(p.value(0, 0), 0.9491666742648452, 1e-12);
 }
 
-TEST(Adam, float_instantiation_takes_the_same_first_step) {
+TEST(Adam, FloatInstantiationTakesTheSameFirstStep) {
   TensorT<float> value = TensorT<float>::Constant(2, 2, 1.0f);
   TensorT<float> grad = TensorT<float>::Constant(2, 2, 0.5f);
   Adam adam({{"w", {2, 2}, &value, &grad}}, {0.1, 0.9, 0.999, 1e-8});
@@ -52,7 +52,7 @@ TEST(Adam, float_instantiation_takes_the_same_first_step) {
   EXPECT_EQ(grad.sum(), 0.0f);
 }
 
-TEST(Adam, uses_the_new_learning_rate_after_it_is_set) {
+TEST(Adam, UsesTheNewLearningRateAfterItIsSet) {
   OneParameter p;
   AdamT<double> adam(p.list(), {0.1, 0.9, 0.999, 0.0});
   adam.set_learning_rate(0.01);
@@ -61,7 +61,7 @@ TEST(Adam, uses_the_new_learning_rate_after_it_is_set) {
   EXPECT_NEAR(p.value(0, 0), 0.99, 1e-12);  // first step moves by exactly lr · sign(g)
 }
 
-TEST(ClipGradNorm, scales_all_gradients_to_the_max_norm_when_above_it) {
+TEST(ClipGradNorm, ScalesAllGradientsToTheMaxNormWhenAboveIt) {
   TensorT<double> a_value(1, 2), a_grad(1, 2), b_value(1, 1), b_grad(1, 1);
   a_grad << 3, 4;
   b_grad << 12;
@@ -76,7 +76,7 @@ TEST(ClipGradNorm, scales_all_gradients_to_the_max_norm_when_above_it) {
   EXPECT_NEAR(global_grad_norm(list), 6.5, 1e-6);
 }
 
-TEST(ClipGradNorm, leaves_gradients_below_the_max_norm_unchanged) {
+TEST(ClipGradNorm, LeavesGradientsBelowTheMaxNormUnchanged) {
   TensorT<double> value(1, 2), grad(1, 2);
   grad << 3, 4;
   ParameterList<double> list = {{"a", {2}, &value, &grad}};

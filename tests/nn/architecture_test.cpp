@@ -16,7 +16,7 @@ Architecture cnn_actor() {
   return a;
 }
 
-TEST(Architecture, round_trips_through_json) {
+TEST(Architecture, RoundTripsThroughJson) {
   const Architecture a = cnn_actor();
   const nlohmann::json json = to_json(a);
   EXPECT_EQ(json.at("image"), nlohmann::json::parse("[3, 11, 11]"));
@@ -25,7 +25,7 @@ TEST(Architecture, round_trips_through_json) {
   EXPECT_EQ(architecture_from_json_string(json.dump()), a);
 }
 
-TEST(Architecture, reads_the_documented_example_with_defaults_for_omitted_keys) {
+TEST(Architecture, ReadsTheDocumentedExampleWithDefaultsForOmittedKeys) {
   const Architecture a = architecture_from_json_string(
       R"({"image": null, "scalar_dim": 3, "hidden": [64, 64], "activation": "tanh",
           "output_dim": 1})");
@@ -36,7 +36,7 @@ TEST(Architecture, reads_the_documented_example_with_defaults_for_omitted_keys) 
   EXPECT_EQ(a.observation_dim(), 3);
 }
 
-TEST(Architecture, observation_is_the_image_followed_by_the_scalars) {
+TEST(Architecture, ObservationIsTheImageFollowedByTheScalars) {
   EXPECT_EQ(cnn_actor().image_size(), 363);
   EXPECT_EQ(cnn_actor().observation_dim(), 366);
 }
@@ -50,7 +50,7 @@ void expect_rejected(const std::string& text, const std::string& key) {
   }
 }
 
-TEST(Architecture, rejects_bad_fields_naming_the_key) {
+TEST(Architecture, RejectsBadFieldsNamingTheKey) {
   expect_rejected(R"({"scalar_dim": 3})", "output_dim");
   expect_rejected(R"({"scalar_dim": 3, "output_dim": 0})", "output_dim");
   expect_rejected(R"({"scalar_dim": 3, "output_dim": 2, "activation": "gelu"})", "activation");

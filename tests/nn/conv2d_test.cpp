@@ -52,13 +52,13 @@ void PrintTo(const ConvCase& c, std::ostream* os) { *os << c.name; }
 
 class Conv2dCases : public ::testing::TestWithParam<ConvCase> {};
 
-TEST_P(Conv2dCases, output_shape_follows_the_torch_formula) {
+TEST_P(Conv2dCases, OutputShapeFollowsTheTorchFormula) {
   const ConvCase& c = GetParam();
   Conv2dT<double> conv(c.input, c.out_channels, c.options);
   EXPECT_EQ(conv.output_shape(), c.expected_output);
 }
 
-TEST_P(Conv2dCases, forward_matches_a_direct_nested_loop_convolution) {
+TEST_P(Conv2dCases, ForwardMatchesADirectNestedLoopConvolution) {
   const ConvCase& c = GetParam();
   Conv2dT<double> conv(c.input, c.out_channels, c.options);
   auto parameters = conv.parameters("");
@@ -69,7 +69,7 @@ TEST_P(Conv2dCases, forward_matches_a_direct_nested_loop_convolution) {
   EXPECT_TRUE(conv.forward(input).isApprox(expected, 1e-12));
 }
 
-TEST_P(Conv2dCases, input_and_parameter_gradients_match_finite_differences) {
+TEST_P(Conv2dCases, InputAndParameterGradientsMatchFiniteDifferences) {
   const ConvCase& c = GetParam();
   Conv2dT<double> conv(c.input, c.out_channels, c.options);
   auto parameters = conv.parameters("");
@@ -87,7 +87,7 @@ INSTANTIATE_TEST_SUITE_P(
                       ConvCase{"k1_s1_p0", {4, 3, 2}, 2, {1, 1, 0}, {2, 3, 2}}),
     [](const ::testing::TestParamInfo<ConvCase>& info) { return std::string(info.param.name); });
 
-TEST(Conv2d, sums_a_three_by_three_neighbourhood_with_zero_padding) {
+TEST(Conv2d, SumsAThreeByThreeNeighbourhoodWithZeroPadding) {
   // All-ones 3×3 kernel on a 1×3×3 image of 1..9: each output is the sum of the pixel's
   // in-bounds neighbours, e.g. the corner (0,0) sees 1+2+4+5 = 12.
   Conv2d conv({1, 3, 3}, 1);
@@ -99,7 +99,7 @@ TEST(Conv2d, sums_a_three_by_three_neighbourhood_with_zero_padding) {
   EXPECT_TRUE(conv.forward(image).isApprox(expected)) << conv.forward(image);
 }
 
-TEST(Conv2d, names_its_weight_with_the_torch_shape) {
+TEST(Conv2d, NamesItsWeightWithTheTorchShape) {
   Conv2d conv({3, 7, 7}, 16);
   const auto parameters = conv.parameters("conv.0.");
   EXPECT_EQ(parameters[0].name, "conv.0.weight");
@@ -108,7 +108,7 @@ TEST(Conv2d, names_its_weight_with_the_torch_shape) {
   EXPECT_EQ(parameters[1].shape, (std::vector<std::int64_t>{16}));
 }
 
-TEST(Conv2d, without_input_gradient_still_computes_the_same_parameter_gradients) {
+TEST(Conv2d, WithoutInputGradientStillComputesTheSameParameterGradients) {
   Conv2dT<double> with({2, 4, 4}, 3), without({2, 4, 4}, 3);
   auto p_with = with.parameters("");
   auto p_without = without.parameters("");
@@ -125,7 +125,7 @@ TEST(Conv2d, without_input_gradient_still_computes_the_same_parameter_gradients)
   EXPECT_EQ(with.bias_grad(), without.bias_grad());
 }
 
-TEST(Conv2d, rejects_a_kernel_larger_than_the_padded_image) {
+TEST(Conv2d, RejectsAKernelLargerThanThePaddedImage) {
   EXPECT_THROW(Conv2d({1, 2, 2}, 1, {5, 1, 1}), std::invalid_argument);
 }
 

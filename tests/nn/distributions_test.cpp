@@ -15,7 +15,7 @@ Eigen::MatrixXd one_two_three() {
   return logits;
 }
 
-TEST(Categorical, log_prob_and_entropy_match_hand_computed_values) {
+TEST(Categorical, LogProbAndEntropyMatchHandComputedValues) {
   CategoricalT<double> dist(one_two_three());
   EXPECT_NEAR(dist.log_prob({0})(0), -2.40760596444438, 1e-12);
   EXPECT_NEAR(dist.log_prob({2})(0), -0.40760596444438, 1e-12);
@@ -23,7 +23,7 @@ TEST(Categorical, log_prob_and_entropy_match_hand_computed_values) {
   EXPECT_NEAR(dist.entropy()(0), 0.8323955818399389, 1e-12);
 }
 
-TEST(Categorical, gradients_match_hand_computed_values) {
+TEST(Categorical, GradientsMatchHandComputedValues) {
   CategoricalT<double> dist(one_two_three());
   const Eigen::VectorXd one = Eigen::VectorXd::Ones(1);
   // d log p_0 / dz = onehot(0) - p
@@ -38,7 +38,7 @@ TEST(Categorical, gradients_match_hand_computed_values) {
   EXPECT_NEAR(h(2, 0), -0.28258745107944205, 1e-12);
 }
 
-TEST(Categorical, weighted_log_prob_gradient_matches_finite_differences) {
+TEST(Categorical, WeightedLogProbGradientMatchesFiniteDifferences) {
   Eigen::MatrixXd logits = test::random_matrix(5, 4, 1, 2.0);
   const std::vector<int> actions = {0, 4, 2, 2};
   const Eigen::VectorXd weights = test::random_matrix(4, 1, 2);
@@ -48,7 +48,7 @@ TEST(Categorical, weighted_log_prob_gradient_matches_finite_differences) {
   EXPECT_TRUE(result.passed) << result.message;
 }
 
-TEST(Categorical, weighted_entropy_gradient_matches_finite_differences) {
+TEST(Categorical, WeightedEntropyGradientMatchesFiniteDifferences) {
   Eigen::MatrixXd logits = test::random_matrix(8, 3, 3, 2.0);
   const Eigen::VectorXd weights = test::random_matrix(3, 1, 4);
   const Eigen::MatrixXd analytic = CategoricalT<double>(logits).entropy_grad(weights);
@@ -57,7 +57,7 @@ TEST(Categorical, weighted_entropy_gradient_matches_finite_differences) {
   EXPECT_TRUE(result.passed) << result.message;
 }
 
-TEST(Categorical, stays_finite_for_huge_logits) {
+TEST(Categorical, StaysFiniteForHugeLogits) {
   Matrix logits(3, 1);
   logits << 1000, 0, -1000;
   Categorical dist(logits);
@@ -66,7 +66,7 @@ TEST(Categorical, stays_finite_for_huge_logits) {
   EXPECT_TRUE(std::isfinite(dist.log_prob({2})(0)));
 }
 
-TEST(Categorical, samples_follow_the_probabilities) {
+TEST(Categorical, SamplesFollowTheProbabilities) {
   Matrix logits(3, 1);
   logits << std::log(0.2f), std::log(0.3f), std::log(0.5f);
   Categorical dist(logits);
@@ -80,13 +80,13 @@ TEST(Categorical, samples_follow_the_probabilities) {
   EXPECT_NEAR(counts[2] / double(draws), 0.5, 0.014);
 }
 
-TEST(Categorical, same_seed_gives_the_same_samples) {
+TEST(Categorical, SameSeedGivesTheSameSamples) {
   Categorical dist(test::random_matrix(8, 16, 5).cast<float>());
   Rng a(7), b(7);
   EXPECT_EQ(dist.sample(a), dist.sample(b));
 }
 
-TEST(Categorical, never_samples_an_impossible_action) {
+TEST(Categorical, NeverSamplesAnImpossibleAction) {
   Matrix logits(3, 1);
   logits << 0, 0, -std::numeric_limits<float>::infinity();
   Categorical dist(logits);
@@ -94,13 +94,13 @@ TEST(Categorical, never_samples_an_impossible_action) {
   for (int i = 0; i < 2000; ++i) EXPECT_NE(dist.sample(rng)[0], 2);
 }
 
-TEST(Categorical, argmax_picks_the_most_probable_action_and_the_first_of_ties) {
+TEST(Categorical, ArgmaxPicksTheMostProbableActionAndTheFirstOfTies) {
   Matrix logits(3, 2);
   logits << 0, 5, 2, 5, 1, 1;
   EXPECT_EQ(Categorical(logits).argmax(), (std::vector<int>{1, 0}));
 }
 
-TEST(Categorical, rejects_actions_outside_the_range) {
+TEST(Categorical, RejectsActionsOutsideTheRange) {
   Categorical dist(Matrix::Zero(3, 1));
   EXPECT_THROW(dist.log_prob({3}), std::out_of_range);
   EXPECT_THROW(dist.log_prob({-1}), std::out_of_range);

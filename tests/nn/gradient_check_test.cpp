@@ -25,7 +25,7 @@ struct LinearFixture {
   double loss() { return layer.forward(input).cwiseProduct(projection).sum(); }
 };
 
-TEST(GradientCheck, accepts_the_correct_gradient) {
+TEST(GradientCheck, AcceptsTheCorrectGradient) {
   LinearFixture f;
   const auto result = check_gradient([&] { return f.loss(); }, f.layer.weight().data(),
                                      f.layer.weight().size(), f.weight_grad.data());
@@ -33,7 +33,7 @@ TEST(GradientCheck, accepts_the_correct_gradient) {
   EXPECT_LT(result.worst_ratio, 0.1) << "the tolerance should have ample headroom";
 }
 
-TEST(GradientCheck, catches_one_entry_perturbed_by_one_part_in_ten_thousand) {
+TEST(GradientCheck, CatchesOneEntryPerturbedByOnePartInTenThousand) {
   LinearFixture f;
   f.weight_grad(1, 2) *= 1.0001;
   const auto result = check_gradient([&] { return f.loss(); }, f.layer.weight().data(),
@@ -42,7 +42,7 @@ TEST(GradientCheck, catches_one_entry_perturbed_by_one_part_in_ten_thousand) {
   EXPECT_EQ(result.worst_index, 1 * 4 + 2) << "row-major index of entry (1, 2)";
 }
 
-TEST(GradientCheck, catches_a_gradient_that_is_off_by_a_constant_factor) {
+TEST(GradientCheck, CatchesAGradientThatIsOffByAConstantFactor) {
   LinearFixture f;
   TensorT<double> doubled = 2.0 * f.weight_grad;
   const auto result = check_gradient([&] { return f.loss(); }, f.layer.weight().data(),
@@ -50,7 +50,7 @@ TEST(GradientCheck, catches_a_gradient_that_is_off_by_a_constant_factor) {
   EXPECT_FALSE(result.passed);
 }
 
-TEST(GradientCheck, catches_a_conv_gradient_with_a_transposed_kernel) {
+TEST(GradientCheck, CatchesAConvGradientWithATransposedKernel) {
   // A classic im2col mistake: indexing the kernel as (kx, ky) instead of (ky, kx).
   Conv2dT<double> conv({1, 4, 4}, 1);
   auto parameters = conv.parameters("");

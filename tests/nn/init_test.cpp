@@ -7,7 +7,7 @@
 namespace usv::nn {
 namespace {
 
-TEST(OrthogonalInit, gives_orthonormal_columns_times_gain_for_a_tall_matrix) {
+TEST(OrthogonalInit, GivesOrthonormalColumnsTimesGainForATallMatrix) {
   TensorT<double> w(64, 16);
   Rng rng(1);
   orthogonal_init(w, 2.0, rng);
@@ -15,7 +15,7 @@ TEST(OrthogonalInit, gives_orthonormal_columns_times_gain_for_a_tall_matrix) {
   EXPECT_TRUE(wtw.isApprox(4.0 * Eigen::MatrixXd::Identity(16, 16), 1e-12)) << wtw;
 }
 
-TEST(OrthogonalInit, gives_orthonormal_rows_times_gain_for_a_wide_matrix) {
+TEST(OrthogonalInit, GivesOrthonormalRowsTimesGainForAWideMatrix) {
   // A conv weight [16, 3, 3, 3] is viewed as 16 × 27.
   Tensor w(16, 27);
   Rng rng(2);
@@ -24,7 +24,7 @@ TEST(OrthogonalInit, gives_orthonormal_rows_times_gain_for_a_wide_matrix) {
   EXPECT_TRUE(wwt.isApprox(2.0f * Eigen::MatrixXf::Identity(16, 16), 1e-5f)) << wwt;
 }
 
-TEST(OrthogonalInit, gives_an_orthogonal_square_matrix) {
+TEST(OrthogonalInit, GivesAnOrthogonalSquareMatrix) {
   TensorT<double> w(8, 8);
   Rng rng(3);
   orthogonal_init(w, 1.0, rng);
@@ -32,7 +32,7 @@ TEST(OrthogonalInit, gives_an_orthogonal_square_matrix) {
   EXPECT_TRUE((w * w.transpose()).isApprox(Eigen::MatrixXd::Identity(8, 8), 1e-12));
 }
 
-TEST(OrthogonalInit, same_seed_gives_the_same_bytes_and_another_seed_does_not) {
+TEST(OrthogonalInit, SameSeedGivesTheSameBytesAndAnotherSeedDoesNot) {
   Tensor a(64, 144), b(64, 144), c(64, 144);
   Rng ra(99), rb(99), rc(100);
   orthogonal_init(a, 1.0, ra);
@@ -42,7 +42,7 @@ TEST(OrthogonalInit, same_seed_gives_the_same_bytes_and_another_seed_does_not) {
   EXPECT_NE(std::memcmp(a.data(), c.data(), sizeof(float) * a.size()), 0);
 }
 
-TEST(Random, uniform_draws_lie_in_the_unit_interval_with_the_right_mean) {
+TEST(Random, UniformDrawsLieInTheUnitIntervalWithTheRightMean) {
   Rng rng(5);
   double sum = 0;
   for (int i = 0; i < 100000; ++i) {
@@ -54,7 +54,7 @@ TEST(Random, uniform_draws_lie_in_the_unit_interval_with_the_right_mean) {
   EXPECT_NEAR(sum / 100000, 0.5, 0.005);
 }
 
-TEST(Random, normal_draws_have_zero_mean_and_unit_variance) {
+TEST(Random, NormalDrawsHaveZeroMeanAndUnitVariance) {
   Rng rng(6);
   double sum = 0, sum_sq = 0;
   const int n = 100000;
@@ -67,7 +67,7 @@ TEST(Random, normal_draws_have_zero_mean_and_unit_variance) {
   EXPECT_NEAR(sum_sq / n, 1.0, 0.02);
 }
 
-TEST(Random, the_engine_sequence_is_the_standard_one) {
+TEST(Random, TheEngineSequenceIsTheStandardOne) {
   // The C++ standard fixes the 10000th output of a default-seeded mt19937_64.
   Rng rng;
   rng.discard(9999);

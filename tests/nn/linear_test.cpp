@@ -7,7 +7,7 @@
 namespace usv::nn {
 namespace {
 
-TEST(Linear, computes_weight_times_input_plus_bias_for_each_column) {
+TEST(Linear, ComputesWeightTimesInputPlusBiasForEachColumn) {
   Linear layer(2, 3);
   layer.weight() << 1, 2, 3, 4, 5, 6;
   layer.bias() << 0.5f, -1, 2;
@@ -19,14 +19,14 @@ TEST(Linear, computes_weight_times_input_plus_bias_for_each_column) {
   EXPECT_TRUE(output.isApprox(expected)) << output;
 }
 
-TEST(Linear, input_and_parameter_gradients_match_finite_differences) {
+TEST(Linear, InputAndParameterGradientsMatchFiniteDifferences) {
   LinearT<double> layer(5, 4);
   auto parameters = layer.parameters("");
   test::randomise_parameters(parameters, 7);
   test::expect_layer_gradients_match(layer, test::random_matrix(5, 3, 11), 13);
 }
 
-TEST(Linear, accumulates_parameter_gradients_until_they_are_zeroed) {
+TEST(Linear, AccumulatesParameterGradientsUntilTheyAreZeroed) {
   LinearT<double> layer(3, 2);
   auto parameters = layer.parameters("");
   test::randomise_parameters(parameters, 1);
@@ -40,7 +40,7 @@ TEST(Linear, accumulates_parameter_gradients_until_they_are_zeroed) {
   EXPECT_TRUE(layer.weight_grad().isApprox(2.0 * once));
 }
 
-TEST(Linear, names_its_parameters_with_the_prefix_and_torch_shapes) {
+TEST(Linear, NamesItsParametersWithThePrefixAndTorchShapes) {
   Linear layer(5, 4);
   const auto parameters = layer.parameters("mlp.0.");
   ASSERT_EQ(parameters.size(), 2u);
@@ -50,7 +50,7 @@ TEST(Linear, names_its_parameters_with_the_prefix_and_torch_shapes) {
   EXPECT_EQ(parameters[1].shape, (std::vector<std::int64_t>{4}));
 }
 
-TEST(Linear, rejects_an_input_of_the_wrong_size) {
+TEST(Linear, RejectsAnInputOfTheWrongSize) {
   Linear layer(3, 2);
   EXPECT_THROW(layer.forward(Matrix::Zero(4, 1)), std::invalid_argument);
 }

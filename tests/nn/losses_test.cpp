@@ -7,7 +7,7 @@
 namespace usv::nn {
 namespace {
 
-TEST(MseLoss, matches_hand_computed_value_and_gradient) {
+TEST(MseLoss, MatchesHandComputedValueAndGradient) {
   Eigen::MatrixXd prediction(1, 3), target(1, 3);
   prediction << 1, 2, 3;
   target << 0, 2, 5;
@@ -19,7 +19,7 @@ TEST(MseLoss, matches_hand_computed_value_and_gradient) {
   EXPECT_DOUBLE_EQ(grad(2), -4.0 / 3.0);
 }
 
-TEST(HuberLoss, is_quadratic_inside_delta_and_linear_outside) {
+TEST(HuberLoss, IsQuadraticInsideDeltaAndLinearOutside) {
   Eigen::MatrixXd prediction(1, 3), target = Eigen::MatrixXd::Zero(1, 3);
   prediction << 0.5, -3, 2;
   Eigen::MatrixXd grad;
@@ -32,7 +32,7 @@ TEST(HuberLoss, is_quadratic_inside_delta_and_linear_outside) {
   EXPECT_DOUBLE_EQ(huber_loss(prediction, target, 2.0), 6.125 / 3.0);
 }
 
-TEST(Losses, gradients_match_finite_differences) {
+TEST(Losses, GradientsMatchFiniteDifferences) {
   Eigen::MatrixXd prediction = test::random_matrix(2, 5, 1, 2.0);
   const Eigen::MatrixXd target = test::random_matrix(2, 5, 2);
   Eigen::MatrixXd grad;
@@ -46,7 +46,7 @@ TEST(Losses, gradients_match_finite_differences) {
                   .passed);
 }
 
-TEST(Losses, reject_mismatched_shapes) {
+TEST(Losses, RejectMismatchedShapes) {
   EXPECT_THROW(mse_loss(Eigen::MatrixXd::Zero(1, 2).eval(), Eigen::MatrixXd::Zero(2, 1).eval()),
                std::invalid_argument);
 }

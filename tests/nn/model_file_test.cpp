@@ -52,7 +52,7 @@ void expect_network_error(const std::string& path, const std::string& name,
   }
 }
 
-TEST(ModelFile, actor_and_critic_round_trip_in_one_file_and_give_the_same_outputs) {
+TEST(ModelFile, ActorAndCriticRoundTripInOneFileAndGiveTheSameOutputs) {
   test::TempDir dir;
   const std::string path = dir.file("ppo.safetensors");
   Rng rng(3);
@@ -78,7 +78,7 @@ TEST(ModelFile, actor_and_critic_round_trip_in_one_file_and_give_the_same_output
   EXPECT_EQ(loaded_actor.forward(observation), expected);
 }
 
-TEST(ModelFile, loads_parameters_into_an_existing_network_of_the_same_architecture) {
+TEST(ModelFile, LoadsParametersIntoAnExistingNetworkOfTheSameArchitecture) {
   test::TempDir dir;
   const std::string path = dir.file("net.safetensors");
   Rng rng(4);
@@ -92,7 +92,7 @@ TEST(ModelFile, loads_parameters_into_an_existing_network_of_the_same_architectu
   EXPECT_THROW(load_parameters(load_safetensors(path), "critic", other), ModelFileError);
 }
 
-TEST(ModelFile, refuses_caller_metadata_that_collides_with_network_keys) {
+TEST(ModelFile, RefusesCallerMetadataThatCollidesWithNetworkKeys) {
   test::TempDir dir;
   Network net(critic_architecture());
   EXPECT_THROW(save_network(dir.file("x"), "critic", net, {{"critic.architecture", "{}"}}),
@@ -117,7 +117,7 @@ std::string write_modified(const test::TempDir& dir, const std::string& file_nam
   return path;
 }
 
-TEST(ModelFile, reports_a_missing_architecture) {
+TEST(ModelFile, ReportsAMissingArchitecture) {
   test::TempDir dir;
   const std::string path = write_modified(
       dir, "no_arch.safetensors", [](TensorMap&, Metadata& m) { m.erase("critic.architecture"); });
@@ -125,7 +125,7 @@ TEST(ModelFile, reports_a_missing_architecture) {
   expect_network_error(path, "actor", "no network named 'actor'");
 }
 
-TEST(ModelFile, reports_an_invalid_architecture) {
+TEST(ModelFile, ReportsAnInvalidArchitecture) {
   test::TempDir dir;
   const std::string path = write_modified(dir, "bad_arch.safetensors", [](TensorMap&, Metadata& m) {
     m["critic.architecture"] = R"({"scalar_dim": 3, "output_dim": 1, "activation": "gelu"})";
@@ -133,14 +133,14 @@ TEST(ModelFile, reports_an_invalid_architecture) {
   expect_network_error(path, "critic", "\"activation\"");
 }
 
-TEST(ModelFile, reports_a_missing_tensor) {
+TEST(ModelFile, ReportsAMissingTensor) {
   test::TempDir dir;
   const std::string path = write_modified(
       dir, "missing.safetensors", [](TensorMap& t, Metadata&) { t.erase("critic.mlp.1.bias"); });
   expect_network_error(path, "critic", "tensor 'critic.mlp.1.bias' is missing");
 }
 
-TEST(ModelFile, reports_a_tensor_of_the_wrong_shape) {
+TEST(ModelFile, ReportsATensorOfTheWrongShape) {
   test::TempDir dir;
   const std::string path = write_modified(dir, "shape.safetensors", [](TensorMap& t, Metadata&) {
     t["critic.head.weight"].shape = {8, 1};
@@ -150,7 +150,7 @@ TEST(ModelFile, reports_a_tensor_of_the_wrong_shape) {
       "tensor 'critic.head.weight' has shape [8, 1], the architecture needs [1, 8]");
 }
 
-TEST(ModelFile, reports_a_tensor_the_architecture_does_not_have) {
+TEST(ModelFile, ReportsATensorTheArchitectureDoesNotHave) {
   test::TempDir dir;
   const std::string path = write_modified(dir, "extra.safetensors", [](TensorMap& t, Metadata&) {
     t["critic.mlp.2.weight"] = {{1}, {0.0f}};

@@ -49,22 +49,22 @@ void expect_network_gradients_match(const Architecture& architecture, std::uint6
   }
 }
 
-TEST(Network, image_and_scalar_tanh_network_gradients_match_finite_differences) {
+TEST(Network, ImageAndScalarTanhNetworkGradientsMatchFiniteDifferences) {
   expect_network_gradients_match(image_and_scalars(Activation::tanh), 1);
 }
 
-TEST(Network, image_and_scalar_relu_network_gradients_match_finite_differences) {
+TEST(Network, ImageAndScalarReluNetworkGradientsMatchFiniteDifferences) {
   expect_network_gradients_match(image_and_scalars(Activation::relu), 2);
 }
 
-TEST(Network, strided_image_only_network_gradients_match_finite_differences) {
+TEST(Network, StridedImageOnlyNetworkGradientsMatchFiniteDifferences) {
   Architecture a = image_and_scalars(Activation::tanh);
   a.scalar_dim = 0;
   a.conv.stride = 2;
   expect_network_gradients_match(a, 3);
 }
 
-TEST(Network, scalar_only_mlp_gradients_match_finite_differences) {
+TEST(Network, ScalarOnlyMlpGradientsMatchFiniteDifferences) {
   Architecture a;
   a.scalar_dim = 5;
   a.hidden = {7, 6};
@@ -72,13 +72,13 @@ TEST(Network, scalar_only_mlp_gradients_match_finite_differences) {
   expect_network_gradients_match(a, 4);
 }
 
-TEST(Network, network_without_hidden_layers_is_a_linear_head_on_the_features) {
+TEST(Network, NetworkWithoutHiddenLayersIsALinearHeadOnTheFeatures) {
   Architecture a = image_and_scalars(Activation::tanh);
   a.hidden = {};
   expect_network_gradients_match(a, 5);
 }
 
-TEST(Network, names_parameters_in_order_with_torch_shapes) {
+TEST(Network, NamesParametersInOrderWithTorchShapes) {
   Architecture a = image_and_scalars(Activation::relu);
   Network net(a);
   std::vector<std::string> names;
@@ -94,7 +94,7 @@ TEST(Network, names_parameters_in_order_with_torch_shapes) {
   EXPECT_EQ(net.parameter_count(), 3 * 18 + 3 + 4 * 27 + 4 + 6 * 83 + 6 + 5 * 6 + 5 + 4 * 5 + 4u);
 }
 
-TEST(Network, applies_the_hidden_and_output_gains_and_zeroes_biases) {
+TEST(Network, AppliesTheHiddenAndOutputGainsAndZeroesBiases) {
   Architecture a;
   a.scalar_dim = 16;
   a.hidden = {8};
@@ -111,7 +111,7 @@ TEST(Network, applies_the_hidden_and_output_gains_and_zeroes_biases) {
   EXPECT_TRUE(p[3].value->isZero());
 }
 
-TEST(Network, same_seed_gives_the_same_weights_and_outputs_byte_for_byte) {
+TEST(Network, SameSeedGivesTheSameWeightsAndOutputsByteForByte) {
   const Architecture a = image_and_scalars(Activation::relu);
   Rng ra(11), rb(11);
   Network first(a, ra), second(a, rb);
@@ -126,7 +126,7 @@ TEST(Network, same_seed_gives_the_same_weights_and_outputs_byte_for_byte) {
   EXPECT_EQ(std::memcmp(out_first.data(), out_second.data(), sizeof(float) * out_first.size()), 0);
 }
 
-TEST(Network, float_network_agrees_with_the_double_one) {
+TEST(Network, FloatNetworkAgreesWithTheDoubleOne) {
   const Architecture a = image_and_scalars(Activation::tanh);
   Rng ra(3), rb(3);
   Network f(a, ra);
@@ -136,7 +136,7 @@ TEST(Network, float_network_agrees_with_the_double_one) {
   EXPECT_TRUE(out.cast<double>().isApprox(d.forward(observation), 1e-5));
 }
 
-TEST(Network, batched_forward_matches_one_sample_at_a_time) {
+TEST(Network, BatchedForwardMatchesOneSampleAtATime) {
   const Architecture a = image_and_scalars(Activation::relu);
   Rng rng(5);
   NetworkT<double> net(a, rng);
@@ -147,7 +147,7 @@ TEST(Network, batched_forward_matches_one_sample_at_a_time) {
   }
 }
 
-TEST(Network, separate_networks_on_separate_threads_give_the_serial_bytes) {
+TEST(Network, SeparateNetworksOnSeparateThreadsGiveTheSerialBytes) {
   const Architecture a = image_and_scalars(Activation::relu);
   const Matrix observation = test::random_matrix(a.observation_dim(), 8, 13).cast<float>();
   const Matrix grad_output = test::random_matrix(a.output_dim, 8, 14).cast<float>();
@@ -180,7 +180,7 @@ TEST(Network, separate_networks_on_separate_threads_give_the_serial_bytes) {
   }
 }
 
-TEST(Network, copy_from_makes_the_target_identical) {
+TEST(Network, CopyFromMakesTheTargetIdentical) {
   const Architecture a = image_and_scalars(Activation::relu);
   Rng ra(1), rb(2);
   Network online(a, ra), target(a, rb);
@@ -190,7 +190,7 @@ TEST(Network, copy_from_makes_the_target_identical) {
   }
 }
 
-TEST(Network, polyak_update_moves_the_target_by_tau) {
+TEST(Network, PolyakUpdateMovesTheTargetByTau) {
   Architecture a;
   a.scalar_dim = 2;
   a.output_dim = 1;
@@ -202,7 +202,7 @@ TEST(Network, polyak_update_moves_the_target_by_tau) {
   EXPECT_THROW(target.polyak_update(online, 1.5), std::invalid_argument);
 }
 
-TEST(Network, refuses_to_copy_from_a_different_architecture) {
+TEST(Network, RefusesToCopyFromADifferentArchitecture) {
   Architecture a;
   a.scalar_dim = 2;
   Architecture b = a;
@@ -211,12 +211,12 @@ TEST(Network, refuses_to_copy_from_a_different_architecture) {
   EXPECT_THROW(x.copy_from(y), std::invalid_argument);
 }
 
-TEST(Network, rejects_observations_of_the_wrong_size) {
+TEST(Network, RejectsObservationsOfTheWrongSize) {
   Network net(image_and_scalars(Activation::relu));
   EXPECT_THROW(net.forward(Matrix::Zero(5, 1)), std::invalid_argument);
 }
 
-TEST(Network, stays_usable_after_being_moved) {
+TEST(Network, StaysUsableAfterBeingMoved) {
   Architecture a;
   a.scalar_dim = 2;
   a.hidden = {3};

@@ -25,7 +25,7 @@ TensorMap sample_tensors() {
   return tensors;
 }
 
-TEST(Safetensors, round_trip_is_bit_exact_and_keeps_the_metadata) {
+TEST(Safetensors, RoundTripIsBitExactAndKeepsTheMetadata) {
   test::TempDir dir;
   const std::string path = dir.file("model.safetensors");
   const TensorMap tensors = sample_tensors();
@@ -47,7 +47,7 @@ TEST(Safetensors, round_trip_is_bit_exact_and_keeps_the_metadata) {
   EXPECT_EQ(file.metadata.at("format_version"), "1");
 }
 
-TEST(Safetensors, writes_the_documented_layout_with_an_aligned_data_section) {
+TEST(Safetensors, WritesTheDocumentedLayoutWithAnAlignedDataSection) {
   test::TempDir dir;
   const std::string path = dir.file("layout.safetensors");
   save_safetensors(path, {{"w", {{2}, {1.0f, 2.0f}}}}, {});
@@ -63,7 +63,7 @@ TEST(Safetensors, writes_the_documented_layout_with_an_aligned_data_section) {
   EXPECT_EQ(bytes.substr(8 + n), test::float_bytes({1.0f, 2.0f}));
 }
 
-TEST(Safetensors, replaces_an_existing_file_and_leaves_no_temporary_behind) {
+TEST(Safetensors, ReplacesAnExistingFileAndLeavesNoTemporaryBehind) {
   test::TempDir dir;
   const std::string path = dir.file("model.safetensors");
   save_safetensors(path, {{"w", {{1}, {1.0f}}}}, {});
@@ -72,7 +72,7 @@ TEST(Safetensors, replaces_an_existing_file_and_leaves_no_temporary_behind) {
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
 }
 
-TEST(Safetensors, a_python_reader_using_only_the_standard_library_parses_the_file) {
+TEST(Safetensors, APythonReaderUsingOnlyTheStandardLibraryParsesTheFile) {
   if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
   test::TempDir dir;
   const std::string path = dir.file("model.safetensors");
@@ -87,50 +87,50 @@ TEST(Safetensors, a_python_reader_using_only_the_standard_library_parses_the_fil
   EXPECT_NE(out.find("metadata seed 7"), std::string::npos) << out;
 }
 
-TEST(Safetensors, refuses_to_save_a_tensor_whose_values_do_not_fill_its_shape) {
+TEST(Safetensors, RefusesToSaveATensorWhoseValuesDoNotFillItsShape) {
   test::TempDir dir;
   EXPECT_THROW(save_safetensors(dir.file("x"), {{"w", {{2, 2}, {1, 2, 3}}}}, {}), ModelFileError);
 }
 
-TEST(Safetensors, refuses_to_let_the_caller_override_the_format_keys) {
+TEST(Safetensors, RefusesToLetTheCallerOverrideTheFormatKeys) {
   test::TempDir dir;
   EXPECT_THROW(save_safetensors(dir.file("x"), {}, {{"format_version", "2"}}), ModelFileError);
 }
 
-TEST(Safetensors, reports_a_missing_file) {
+TEST(Safetensors, ReportsAMissingFile) {
   test::TempDir dir;
   test::expect_load_error(dir.file("nowhere.safetensors"), "does not exist");
 }
 
-TEST(Safetensors, reports_a_file_shorter_than_the_length_field) {
+TEST(Safetensors, ReportsAFileShorterThanTheLengthField) {
   test::TempDir dir;
   const std::string path = dir.file("short.safetensors");
   std::ofstream(path, std::ios::binary) << "abc";
   test::expect_load_error(path, "truncated");
 }
 
-TEST(Safetensors, reports_a_header_length_larger_than_the_file) {
+TEST(Safetensors, ReportsAHeaderLengthLargerThanTheFile) {
   test::TempDir dir;
   const std::string path = dir.file("long_header.safetensors");
   test::write_raw(path, std::string("{") + test::kGoodMetadata + "}", "", 4096);
   test::expect_load_error(path, "truncated: header length 4096");
 }
 
-TEST(Safetensors, reports_a_header_that_is_not_json) {
+TEST(Safetensors, ReportsAHeaderThatIsNotJson) {
   test::TempDir dir;
   const std::string path = dir.file("garbage.safetensors");
   test::write_raw(path, "this is not json", "");
   test::expect_load_error(path, "not valid JSON");
 }
 
-TEST(Safetensors, reports_a_header_that_is_not_an_object) {
+TEST(Safetensors, ReportsAHeaderThatIsNotAnObject) {
   test::TempDir dir;
   const std::string path = dir.file("array.safetensors");
   test::write_raw(path, "[1, 2]", "");
   test::expect_load_error(path, "not a JSON object");
 }
 
-TEST(Safetensors, reports_a_dtype_other_than_f32) {
+TEST(Safetensors, ReportsADtypeOtherThanF32) {
   test::TempDir dir;
   const std::string path = dir.file("f16.safetensors");
   test::write_raw(path,
@@ -140,7 +140,7 @@ TEST(Safetensors, reports_a_dtype_other_than_f32) {
   test::expect_load_error(path, "dtype \"F16\"");
 }
 
-TEST(Safetensors, reports_a_shape_that_disagrees_with_the_byte_count) {
+TEST(Safetensors, ReportsAShapeThatDisagreesWithTheByteCount) {
   test::TempDir dir;
   const std::string path = dir.file("shape.safetensors");
   test::write_raw(path,
@@ -150,7 +150,7 @@ TEST(Safetensors, reports_a_shape_that_disagrees_with_the_byte_count) {
   test::expect_load_error(path, "has shape [3] but data_offsets [0,8] span 8 bytes");
 }
 
-TEST(Safetensors, reports_data_offsets_past_the_end_of_the_file) {
+TEST(Safetensors, ReportsDataOffsetsPastTheEndOfTheFile) {
   test::TempDir dir;
   const std::string path = dir.file("cut.safetensors");
   test::write_raw(path,
@@ -160,7 +160,7 @@ TEST(Safetensors, reports_data_offsets_past_the_end_of_the_file) {
   test::expect_load_error(path, "truncated: tensor 'w' data_offsets end at 16");
 }
 
-TEST(Safetensors, reports_overlapping_tensors) {
+TEST(Safetensors, ReportsOverlappingTensors) {
   test::TempDir dir;
   const std::string path = dir.file("overlap.safetensors");
   test::write_raw(path,
@@ -171,7 +171,7 @@ TEST(Safetensors, reports_overlapping_tensors) {
   test::expect_load_error(path, "tensor 'b' data overlaps tensor 'a'");
 }
 
-TEST(Safetensors, reports_offsets_whose_end_comes_before_their_begin) {
+TEST(Safetensors, ReportsOffsetsWhoseEndComesBeforeTheirBegin) {
   test::TempDir dir;
   const std::string path = dir.file("reversed.safetensors");
   test::write_raw(path,
@@ -181,7 +181,7 @@ TEST(Safetensors, reports_offsets_whose_end_comes_before_their_begin) {
   test::expect_load_error(path, "out of order");
 }
 
-TEST(Safetensors, reports_a_gap_between_tensors) {
+TEST(Safetensors, ReportsAGapBetweenTensors) {
   test::TempDir dir;
   const std::string path = dir.file("gap.safetensors");
   test::write_raw(path,
@@ -191,7 +191,7 @@ TEST(Safetensors, reports_a_gap_between_tensors) {
   test::expect_load_error(path, "gap in the data section before tensor 'w'");
 }
 
-TEST(Safetensors, reports_trailing_bytes_after_the_last_tensor) {
+TEST(Safetensors, ReportsTrailingBytesAfterTheLastTensor) {
   test::TempDir dir;
   const std::string path = dir.file("trailing.safetensors");
   test::write_raw(path,
@@ -201,7 +201,7 @@ TEST(Safetensors, reports_trailing_bytes_after_the_last_tensor) {
   test::expect_load_error(path, "4 trailing bytes");
 }
 
-TEST(Safetensors, reports_a_metadata_value_that_is_not_a_string) {
+TEST(Safetensors, ReportsAMetadataValueThatIsNotAString) {
   test::TempDir dir;
   const std::string path = dir.file("meta_number.safetensors");
   test::write_raw(path,
@@ -209,7 +209,7 @@ TEST(Safetensors, reports_a_metadata_value_that_is_not_a_string) {
   test::expect_load_error(path, "metadata value of 'format_version' is not a string");
 }
 
-TEST(Safetensors, reports_a_missing_metadata_section) {
+TEST(Safetensors, ReportsAMissingMetadataSection) {
   test::TempDir dir;
   const std::string path = dir.file("no_meta.safetensors");
   test::write_raw(path, R"({"w": {"dtype": "F32", "shape": [1], "data_offsets": [0, 4]}})",
@@ -217,21 +217,21 @@ TEST(Safetensors, reports_a_missing_metadata_section) {
   test::expect_load_error(path, "no \"__metadata__\"");
 }
 
-TEST(Safetensors, reports_a_missing_format_version_key) {
+TEST(Safetensors, ReportsAMissingFormatVersionKey) {
   test::TempDir dir;
   const std::string path = dir.file("no_version.safetensors");
   test::write_raw(path, R"({"__metadata__": {"format": "usv-planning-model"}})", "");
   test::expect_load_error(path, "metadata key 'format_version' is missing");
 }
 
-TEST(Safetensors, reports_a_file_of_another_format) {
+TEST(Safetensors, ReportsAFileOfAnotherFormat) {
   test::TempDir dir;
   const std::string path = dir.file("other.safetensors");
   test::write_raw(path, R"({"__metadata__": {"format": "pt", "format_version": "1"}})", "");
   test::expect_load_error(path, "metadata format is 'pt'");
 }
 
-TEST(Safetensors, reports_an_unsupported_format_version) {
+TEST(Safetensors, ReportsAnUnsupportedFormatVersion) {
   test::TempDir dir;
   const std::string path = dir.file("v2.safetensors");
   test::write_raw(
@@ -239,7 +239,7 @@ TEST(Safetensors, reports_an_unsupported_format_version) {
   test::expect_load_error(path, "unsupported format_version '2'");
 }
 
-TEST(Safetensors, reports_a_tensor_entry_without_its_fields) {
+TEST(Safetensors, ReportsATensorEntryWithoutItsFields) {
   test::TempDir dir;
   const std::string path = dir.file("fields.safetensors");
   test::write_raw(path, std::string("{") + test::kGoodMetadata + R"(, "w": {"dtype": "F32"}})", "");
