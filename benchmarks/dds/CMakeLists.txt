@@ -1,2 +1,2 @@
 add_executable(bench_dds_pingpong bench_dds_pingpong.cpp)
-target_link_libraries(bench_dds_pingpong PRIVATE usv_dds)
+target_link_libraries(bench_dds_pingpong PRIVATE usv_dds usv_core)

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "usv/core/percentile.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv_msgs/msg/RadarScanPubSubTypes.h"
@@ -65,8 +66,8 @@ int main(int argc, char** argv) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   msg.step(0xFFFFFFFFu);
   writer.write(msg);
-  std::sort(us.begin(), us.end());
+  const double p50 = usv::core::percentile(us, 0.5), p99 = usv::core::percentile(us, 0.99);
   std::printf("pingpong_stats round_trips=%d seconds=%.3f round_trips_per_s=%.1f p50_us=%.1f p99_us=%.1f\n", count,
-              secs, count / secs, us[us.size() / 2], us[us.size() * 99 / 100]);
+              secs, count / secs, p50, p99);
   return 0;
 }

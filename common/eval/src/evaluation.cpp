@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "usv/core/percentile.hpp"
 #include "usv/planning/grid_search.hpp"
 #include "usv/scenario/episode_source.hpp"
 
@@ -69,9 +70,7 @@ EvalReport run_evaluation(const knowledge::World& world, knowledge::KnowledgeMod
     double sum = 0.0;
     for (double t : times) sum += t;
     report.decision_us_mean = sum / static_cast<double>(times.size());
-    const auto k = static_cast<std::size_t>(0.99 * static_cast<double>(times.size() - 1));
-    std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(k), times.end());
-    report.decision_us_p99 = times[k];
+    report.decision_us_p99 = core::percentile(times, 0.99);
   }
   return report;
 }
