@@ -5,12 +5,12 @@
 //
 //   rollout_forward  the rollout's network work alone: n_steps x (actor forward on the
 //                    n_envs observations, categorical sample and log-prob, critic
-//                    forward) + the last critic forward, as PpoTrainer::rollout does
+//                    forward) + the last critic forward, as PpoLearner::rollout does
 //                    it, on observations recorded from the real envs
 //   env_step         VecEnv::step (episode step, auto-reset, observation encoding) for
 //                    the same n_steps, with the actions the fresh actor sampled
-//   trainer_rollout  PpoTrainer's whole rollout (env + network + buffers + GAE)
-//   trainer_update   PpoTrainer's whole update (epochs x minibatches of forward,
+//   trainer_rollout  PpoLearner's whole rollout (env + network + buffers + GAE)
+//   trainer_update   PpoLearner's whole update (epochs x minibatches of forward,
 //                    backward, clip, Adam; `threads` as in the config)
 //
 // The trainer figures are those of a real training run (rl::run_training, what
@@ -163,7 +163,7 @@ nlohmann::json settings_json(const rl::TrainConfig& c, const rl::ObservationSpec
   j["max_grad_norm"] = p.max_grad_norm;
   j["actor_lr"] = p.actor_lr;
   j["critic_lr"] = p.critic_lr;
-  j["adam_eps"] = 1e-5;  // PpoTrainer's (CleanRL's)
+  j["adam_eps"] = 1e-5;  // PpoLearner's (CleanRL's)
   j["normalize_advantages"] = p.normalize_advantages;
   j["reward_scale"] = p.reward_scale;
   return j;
@@ -275,8 +275,8 @@ int run(int argc, char** argv) {
               "median_ms", "min_ms", p.batch(), opt.iterations);
   print_row("rollout_forward", forward_ms, "network work of the rollout alone");
   print_row("env_step", env_ms, "VecEnv::step, encoding, auto-reset");
-  print_row("trainer_rollout", rollout_ms, "PpoTrainer rollout: env + network + GAE");
-  print_row("trainer_update", update_ms, "PpoTrainer update: epochs x minibatches, Adam");
+  print_row("trainer_rollout", rollout_ms, "PpoLearner rollout: env + network + GAE");
+  print_row("trainer_update", update_ms, "PpoLearner update: epochs x minibatches, Adam");
   const double iteration = median(rollout_ms) + median(update_ms);
   std::printf("trainer_steps_per_s %.0f  (rollout alone %.0f)\n", p.batch() / (iteration / 1e3),
               p.batch() / (median(rollout_ms) / 1e3));

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """PyTorch CPU baseline of our PPO trainer's two compute phases, for bench_vs_pytorch.sh.
 
-The same networks as PpoTrainer builds (common/rl/src/ppo.cpp, common/nn/network.cpp):
+The same networks as PpoLearner builds (common/rl/src/ppo.cpp, common/nn/network.cpp):
 separate actor (8 logits) and critic (1 value), each
     radar image 1 x S x S -> Conv2d(3x3, stride 1, pad 1) + act, per conv_channels
     -> flatten (channel-major, as nn::Flatten) -> concat the scalar features

@@ -86,7 +86,10 @@ TEST_F(SmallRun, WritesEveryOutputFile) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "out" / f)) << f;
   }
   const auto metrics = test::read_bytes(dir_.path() / "out" / "metrics.csv");
-  EXPECT_EQ(metrics.substr(0, metrics.find('\n')), kPpoMetricsColumns);
+  EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
+            "update,global_step,actor_lr,critic_lr,policy_loss,value_loss,entropy,approx_kl,"
+            "clip_frac,explained_var,actor_grad_norm,critic_grad_norm,rollout_s,update_s,"
+            "steps_per_s");
   EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'),
             1 + 3);  // 600 steps: 3 batches of 256
 }

@@ -58,14 +58,14 @@ nn::Architecture critic_architecture(const NetworkConfig& net, const Observation
 }
 
 // What the actor's and the critic's passes over one update add up (sums over minibatches).
-struct PpoTrainer::ActorTotals {
+struct PpoLearner::ActorTotals {
   double policy_loss = 0, entropy = 0, approx_kl = 0, clip_frac = 0, last_grad_norm = 0;
 };
-struct PpoTrainer::CriticTotals {
+struct PpoLearner::CriticTotals {
   double value_loss = 0, last_grad_norm = 0;
 };
 
-PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
+PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
     : config_(config),
       spec_(observation_spec_for(config, *charts.front().grid)),
       sample_rng_(core::mix_seed(config.seed, kSampleStream)),
@@ -94,9 +94,18 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, const TrainingCharts& charts)
   values_ = rewards_ = dones_ = logp_;
 }
 
-PpoTrainer::~PpoTrainer() = default;
+PpoLearner::~PpoLearner() = default;
 
-void PpoTrainer::rollout() {
+std::vector<nn::NamedNetwork> PpoLearner::networks() const {
+  return {{"actor", actor_.get()}, {"critic", critic_.get()}};
+}
+
+long long PpoLearner::planned_steps() const {
+  const long long batch = config_.ppo.batch();
+  return (config_.total_steps + batch - 1) / batch * batch;
+}
+
+void PpoLearner::rollout() {
   const auto t0 = Clock::now();
   const int n = envs_->size();
   nn::Network& actor = *actor_;
@@ -156,7 +165,7 @@ void for_each_minibatch(const PpoConfig& p, const std::vector<int>& orders,
 
 }  // namespace
 
-void PpoTrainer::update_actor(const std::vector<int>& orders, ActorTotals& totals) {
+void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& totals) {
   const auto& p = config_.ppo;
   const int mb_size = p.minibatch_size();
   nn::Matrix obs;
@@ -190,7 +199,7 @@ void PpoTrainer::update_actor(const std::vector<int>& orders, ActorTotals& total
   });
 }
 
-void PpoTrainer::update_critic(const std::vector<int>& orders, CriticTotals& totals) {
+void PpoLearner::update_critic(const std::vector<int>& orders, CriticTotals& totals) {
   const auto& p = config_.ppo;
   const int mb_size = p.minibatch_size();
   nn::Matrix obs, returns(1, mb_size), grad_value;
@@ -208,19 +217,17 @@ void PpoTrainer::update_critic(const std::vector<int>& orders, CriticTotals& tot
   });
 }
 
-UpdateMetrics PpoTrainer::update() {
+MetricsRow PpoLearner::update() {
   const auto t0 = Clock::now();
   const auto& p = config_.ppo;
   const int batch = p.batch();
   const long long num_updates = (config_.total_steps + batch - 1) / batch;
 
-  UpdateMetrics m;
-  m.update = update_index_;
   const double frac = p.anneal_lr ? 1.0 - static_cast<double>(update_index_) / num_updates : 1.0;
-  m.actor_lr = frac * p.actor_lr;
-  m.critic_lr = frac * p.critic_lr;
-  actor_opt_->set_learning_rate(m.actor_lr);
-  critic_opt_->set_learning_rate(m.critic_lr);
+  const double actor_lr = frac * p.actor_lr;
+  const double critic_lr = frac * p.critic_lr;
+  actor_opt_->set_learning_rate(actor_lr);
+  critic_opt_->set_learning_rate(critic_lr);
 
   // Every epoch's shuffled order up front: the two passes read it, neither draws from it.
   std::vector<int> orders(static_cast<std::size_t>(p.epochs) * batch);
@@ -259,28 +266,33 @@ UpdateMetrics PpoTrainer::update() {
   }
 
   const int minibatch_count = p.epochs * (batch / p.minibatch_size());
-  m.policy_loss = actor_totals.policy_loss / minibatch_count;
-  m.entropy = actor_totals.entropy / minibatch_count;
-  m.approx_kl = actor_totals.approx_kl / minibatch_count;
-  m.clip_frac = actor_totals.clip_frac / minibatch_count;
-  m.actor_grad_norm = actor_totals.last_grad_norm;
-  m.value_loss = critic_totals.value_loss / minibatch_count;
-  m.critic_grad_norm = critic_totals.last_grad_norm;
-  m.explained_var = explained_variance(values_, returns_);
+  MetricsRow m;
+  m.update = update_index_;
+  // Losses are means over every minibatch of the update; grad norms are the last one's.
+  m.values = {{"actor_lr", actor_lr},
+              {"critic_lr", critic_lr},
+              {"policy_loss", actor_totals.policy_loss / minibatch_count},
+              {"value_loss", critic_totals.value_loss / minibatch_count},
+              {"entropy", actor_totals.entropy / minibatch_count},
+              {"approx_kl", actor_totals.approx_kl / minibatch_count},
+              {"clip_frac", actor_totals.clip_frac / minibatch_count},
+              {"explained_var", explained_variance(values_, returns_)},
+              {"actor_grad_norm", actor_totals.last_grad_norm},
+              {"critic_grad_norm", critic_totals.last_grad_norm}};
   m.rollout_seconds = rollout_seconds_;
   m.update_seconds = seconds_since(t0);
   m.steps_per_second = batch / std::max(1e-9, m.rollout_seconds + m.update_seconds);
   return m;
 }
 
-void PpoTrainer::train(const std::function<void(const UpdateMetrics&)>& on_update,
+void PpoLearner::train(const std::function<void(const MetricsRow&)>& on_update,
                        const std::function<void(const EpisodeStats&)>& on_episode) {
   on_episode_ = on_episode;
   const long long batch = config_.ppo.batch();
   const long long num_updates = (config_.total_steps + batch - 1) / batch;
   for (update_index_ = completed_updates_; update_index_ < num_updates; ++update_index_) {
     rollout();
-    UpdateMetrics m = update();
+    MetricsRow m = update();
     completed_updates_ = update_index_ + 1;
     m.global_step = envs_->total_steps();
     if (on_update) on_update(m);
@@ -330,7 +342,7 @@ void load_adam(const nn::SafetensorsFile& f, const std::string& name, nn::Adam& 
 }
 }  // namespace
 
-void PpoTrainer::save_checkpoint(const std::string& path, const nn::Metadata& extra) const {
+void PpoLearner::save_checkpoint(const std::string& path, const nn::Metadata& extra) const {
   // The networks go through the model-file writer (architecture checked on load); the
   // optimiser state and counters beside them in a second file, written first, so a
   // kill between the two renames leaves a pair whose update counts disagree (refused).
@@ -352,7 +364,7 @@ void PpoTrainer::save_checkpoint(const std::string& path, const nn::Metadata& ex
   std::filesystem::rename(path + ".tmp", path);
 }
 
-void PpoTrainer::load_checkpoint(const std::string& path) {
+void PpoLearner::resume(const std::string& path) {
   const auto nets = nn::load_safetensors(path);
   const auto opt = nn::load_safetensors(path + ".optimizer");
   const std::string updates = meta_at(nets, "completed_updates");

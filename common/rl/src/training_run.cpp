@@ -15,10 +15,6 @@
 
 namespace usv::rl {
 
-const char* const kPpoMetricsColumns =
-    "update,global_step,actor_lr,critic_lr,policy_loss,value_loss,entropy,approx_kl,clip_frac,"
-    "explained_var,actor_grad_norm,critic_grad_norm,rollout_s,update_s,steps_per_s";
-
 namespace {
 
 void check_writable_dir(const std::filesystem::path& dir) {

@@ -16,61 +16,49 @@
 #include "usv/nn/adam.hpp"
 #include "usv/nn/safetensors.hpp"
 #include "usv/nn/network.hpp"
+#include "usv/rl/learner.hpp"
 #include "usv/rl/train_config.hpp"
 #include "usv/rl/vec_env.hpp"
 
 namespace usv::rl {
 
-// One row of metrics.csv.
-struct UpdateMetrics {
-  int update = 0;
-  long long global_step = 0;
-  double actor_lr = 0.0;
-  double critic_lr = 0.0;
-  double policy_loss = 0.0;  // means over every minibatch of the update
-  double value_loss = 0.0;
-  double entropy = 0.0;
-  double approx_kl = 0.0;
-  double clip_frac = 0.0;
-  double explained_var = 0.0;
-  double actor_grad_norm = 0.0;
-  double critic_grad_norm = 0.0;
-  double rollout_seconds = 0.0;
-  double update_seconds = 0.0;
-  double steps_per_second = 0.0;  // this update's batch / (rollout + update time)
-};
-
 // The two networks of the config (actor: 8 logits, head gain 0.01; critic: 1 value).
 nn::Architecture actor_architecture(const NetworkConfig& net, const ObservationSpec& spec);
 nn::Architecture critic_architecture(const NetworkConfig& net, const ObservationSpec& spec);
 
-class PpoTrainer {
+class PpoLearner : public Learner {
  public:
-  PpoTrainer(const TrainConfig& config, const TrainingCharts& charts);
-  ~PpoTrainer();
+  PpoLearner(const TrainConfig& config, const TrainingCharts& charts);
+  ~PpoLearner() override;
 
-  // Runs until total_steps env steps (rounded up to whole batches).
-  void train(const std::function<void(const UpdateMetrics&)>& on_update,
-             const std::function<void(const EpisodeStats&)>& on_episode);
+  // Runs until total_steps env steps (rounded up to whole batches). Each update's row
+  // holds actor_lr, critic_lr, policy_loss, value_loss, entropy, approx_kl, clip_frac,
+  // explained_var, actor_grad_norm and critic_grad_norm, named where update() makes it.
+  void train(const std::function<void(const MetricsRow&)>& on_update,
+             const std::function<void(const EpisodeStats&)>& on_episode) override;
+  std::vector<nn::NamedNetwork> networks() const override;
+  std::string policy_network() const override { return "actor"; }
+  const ObservationSpec& spec() const override { return spec_; }
+  long long planned_steps() const override;
 
   // Checkpoints (usv train --checkpoint-every, --resume): networks, both Adams, the
   // sampling stream and the updates done. Written between updates; a resumed run
   // restarts its envs at fresh episodes (their streams re-seeded from the update
   // index), so it is deterministic but not the bytes of an uninterrupted run.
-  void save_checkpoint(const std::string& path, const nn::Metadata& extra) const;
+  bool can_checkpoint() const override { return true; }
+  void save_checkpoint(const std::string& path, const nn::Metadata& extra) const override;
   // Throws nn::ModelFileError naming the file for a missing, truncated or mismatched one.
-  void load_checkpoint(const std::string& path);
+  void resume(const std::string& path) override;
   int completed_updates() const { return completed_updates_; }
 
   const nn::Network& actor() const { return *actor_; }
   const nn::Network& critic() const { return *critic_; }
-  const ObservationSpec& spec() const { return spec_; }
 
  private:
   struct ActorTotals;
   struct CriticTotals;
   void rollout();
-  UpdateMetrics update();
+  MetricsRow update();
   // One network's epochs x minibatches; `orders` holds each epoch's shuffled batch indices.
   void update_actor(const std::vector<int>& orders, ActorTotals& totals);
   void update_critic(const std::vector<int>& orders, CriticTotals& totals);

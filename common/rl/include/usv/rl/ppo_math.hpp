@@ -1,6 +1,7 @@
 #pragma once
 // The arithmetic of a PPO update, as free functions so that tests can check each one
-// against hand-computed numbers (STYLE.md: the `a - mean / std` precedence bug).
+// against hand-computed numbers: a slip such as `a - mean / std` for `(a - mean) / std`
+// trains, only worse, and nothing but a hand-computed number catches it.
 #include <vector>
 
 #include "usv/nn/tensor.hpp"

@@ -4,8 +4,10 @@
 //   model.safetensors  actor and critic (nn::save_networks); metadata keys
 //                      "algorithm", "observation_spec" (JSON), "training_config"
 //                      (JSON), "seed"
-//   metrics.csv        one row per update (PPO columns: kPpoMetricsColumns)
-//   episodes.csv       one row per finished episode: end_step, env, return, length, outcome
+//   metrics.csv        one row per update: update, global_step, the learner's values
+//                      (MetricsRow::values, in its order), rollout_s, update_s, steps_per_s
+//   episodes.csv       one row per finished episode: end_step, env, return, length, outcome,
+//                      chart (the training chart the env was on)
 //   curve.png          moving-average episode return against env steps
 //   summary.json       convergence step, final mean return, success rate, wall time,
 //                      steps/s (see summary.hpp for the convergence definition)
@@ -20,10 +22,6 @@
 #include "usv/rl/vec_env.hpp"
 
 namespace usv::rl {
-
-// The metrics.csv header of a PPO run (other algorithms: their own value columns
-// between global_step and rollout_s).
-extern const char* const kPpoMetricsColumns;
 
 struct RunOptions {
   std::filesystem::path out_dir;
