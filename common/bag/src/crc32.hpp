@@ -4,9 +4,9 @@
 #include <cstdint>
 
 // CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320) as MCAP uses it. Computed by zlib,
-// whose braided implementation ran 2.7x faster than the slice-by-8 table code this replaced
-// (5.5 against 2.0 GB/s here): the recorder checksums every byte twice (chunk and data
-// section), which at chart-sized messages was a tenth of its CPU time.
+// whose braided implementation is faster than a slice-by-8 table of our own (the figures
+// are in common/bag/README.md): the recorder checksums every byte twice (chunk and data
+// section), so at chart-sized messages the CRC is a visible share of its CPU time.
 namespace usv::bag::detail {
 
 inline constexpr std::uint32_t kCrc32Init = 0xFFFFFFFFu;
