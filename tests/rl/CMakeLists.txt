@@ -1,6 +1,7 @@
 add_executable(usv_rl_tests
   belief_observation_test.cpp
   checkpoint_test.cpp
+  curve_test.cpp
   learning_test.cpp
   observation_test.cpp
   policy_planner_test.cpp

@@ -24,18 +24,21 @@ double tick_step(double range, int target) {
   return 10 * p;
 }
 
+}  // namespace
+
 std::string tick_label(double v, double step) {
   if (std::abs(v) < 1e-9 * step) v = 0.0;  // no "-0" from accumulated rounding
   std::ostringstream s;
-  if (std::abs(v) >= 10000 && step >= 1000) {
-    s << std::setprecision(3) << v / 1000.0 << "k";
+  // Env steps run to millions: 2M, 1.5M, 250k, not 2e+03k.
+  if (std::abs(v) >= 1e6 && step >= 1e5) {
+    s << std::setprecision(6) << v / 1e6 << "M";
+  } else if (std::abs(v) >= 10000 && step >= 1000) {
+    s << std::setprecision(6) << v / 1000.0 << "k";
   } else {
     s << std::setprecision(step < 1 ? 3 : 6) << v;
   }
   return s.str();
 }
-
-}  // namespace
 
 void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesystem::path& out,
                     const std::string& y_label) {

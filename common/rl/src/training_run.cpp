@@ -1,6 +1,7 @@
 #include "usv/rl/training_run.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -295,7 +296,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     f << s.dump(2) << "\n";
   }
   std::vector<CurveSeries> series{
-      {config.algorithm + " seed " + std::to_string(config.seed), {}, {}}};
+      {learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed), {}, {}}};
   std::vector<double> returns;
   for (const auto& e : episodes) returns.push_back(e.episode_return);
   const auto ma = moving_average(returns, config.convergence.window);
@@ -309,6 +310,13 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   result.summary = s;
   result.curve = series[0];
   return result;
+}
+
+std::string learner_name(const TrainConfig& config, const ObservationSpec& spec) {
+  std::string name = config.algorithm;
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const bool convolutional = !config.network.conv_channels.empty() && spec.image_side() > 0;
+  return convolutional ? "CNN-" + name : name;
 }
 
 Experiment load_experiment(const std::filesystem::path& path) {

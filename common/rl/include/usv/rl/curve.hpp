@@ -17,4 +17,7 @@ struct CurveSeries {
 void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesystem::path& out,
                     const std::string& y_label);
 
+// An axis tick's text for value `v` on an axis ticked every `step`: "250k", "1.5M", "0.25".
+std::string tick_label(double v, double step);
+
 }  // namespace usv::rl

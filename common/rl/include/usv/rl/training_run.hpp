@@ -23,6 +23,10 @@
 
 namespace usv::rl {
 
+// The learner as the paper names it, for legends and tables: "CNN-PPO" where the network
+// convolves an image, "PPO", "DQN" or "SAC" otherwise.
+std::string learner_name(const TrainConfig& config, const ObservationSpec& spec);
+
 struct RunOptions {
   std::filesystem::path out_dir;
   // Called after every update with the env steps so far and a short status text.
