@@ -5,6 +5,7 @@ add_executable(usv
   usv/cmd_bag.cpp
   usv/cmd_launch.cpp
   usv/cmd_train.cpp
+  usv/cmd_chart.cpp
   usv/cmd_chart_generate.cpp
   usv/cmd_knowledge.cpp
   usv/cmd_suite.cpp)

@@ -12,6 +12,7 @@ int run_launch(const Args& args);
 int run_eval(const Args& args);
 int run_bag(const Args& args);
 int run_train(const Args& args);
+int run_chart(const Args& args);
 int run_chart_generate(const Args& args);
 int run_knowledge(const Args& args);
 int run_suite(const Args& args);

@@ -1,0 +1,58 @@
+#pragma once
+// What `usv chart info` prints about a chart: its size, the water it offers a planner
+// (share, connected areas under the motion rules), and, for a chart with a `geo` block,
+// where it lies and how far its cells are from the square `resolution` they declare.
+//
+// The geo block, as tools/make_gshhg_chart.sh writes it (map_server ignores it):
+//   geo: {crs: EPSG:4326, west: W, east: E, south: S, north: N, width: NX, height: NY}
+// Degrees, west and south negative; width and height must match the image.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "usv/chart_io/chart_loader.hpp"
+
+namespace usv::chart_io {
+
+struct GeoBounds {
+  std::string crs;  // only EPSG:4326 (lat/lon on WGS 84) so far
+  double west = 0.0, east = 0.0, south = 0.0, north = 0.0;
+  int width = 0, height = 0;  // cells, as the image
+};
+
+// Reads the YAML's `geo` block; nullopt when there is none. Throws config::ConfigError
+// naming the file and key for a bad one (unknown crs, W >= E, S >= N, latitudes beyond
+// ±90, a size that disagrees with `expected_width` x `expected_height`).
+std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
+                                         int expected_width, int expected_height);
+
+// A geo chart's true cell size on the WGS 84 ellipsoid, in metres.
+struct CellSizeOnEarth {
+  double east_west_south_m = 0.0;   // along the southern edge
+  double east_west_centre_m = 0.0;  // at the centre latitude
+  double east_west_north_m = 0.0;   // along the northern edge
+  double north_south_m = 0.0;       // at the centre latitude
+  double worst_deviation = 0.0;     // largest |size / resolution - 1| of the four
+};
+CellSizeOnEarth cell_size_on_earth(const GeoBounds& geo, double resolution_m);
+
+struct ChartInfo {
+  std::string name, yaml_path, image_path;
+  int width = 0, height = 0;
+  double resolution_m = 0.0;
+  long long water_cells = 0;
+  double water_share = 0.0;
+  std::vector<long long> water_areas;  // cells per connected water area, largest first
+  std::optional<GeoBounds> geo;
+  std::optional<CellSizeOnEarth> cell_size;
+};
+
+// Loads the chart and measures it; throws what load_chart and load_geo_bounds throw.
+ChartInfo describe_chart(const std::filesystem::path& yaml_path);
+
+std::string format_chart_info(const ChartInfo& info);  // the lines `usv chart info` prints
+nlohmann::json to_json(const ChartInfo& info);
+
+}  // namespace usv::chart_io
