@@ -11,6 +11,7 @@ packages=(
   libopencv-dev
   libzstd-dev liblz4-dev zlib1g-dev
   libgtest-dev libgmock-dev
+  gmt gmt-gshhg-full libgdal-dev
 )
 
 missing=()

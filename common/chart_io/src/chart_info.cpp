@@ -1,6 +1,7 @@
 #include "usv/chart_io/chart_info.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -46,11 +47,25 @@ std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
   const auto doc = config::ConfigNode::load_file(yaml_path);
   const auto block = doc.optional_child("geo");
   if (!block) return std::nullopt;
-  block->allow_only({"crs", "west", "east", "south", "north", "width", "height"});
+  block->allow_only({"crs", "west", "east", "south", "north", "width", "height", "x_min", "y_min"});
   GeoBounds g;
   g.crs = block->required<std::string>("crs");
-  if (g.crs != "EPSG:4326") {
-    block->fail("crs", "expected EPSG:4326 (degrees on WGS 84), got \"" + g.crs + "\"");
+  const bool utm = g.crs.size() == 10 && (g.crs.rfind("EPSG:326", 0) == 0 || g.crs.rfind("EPSG:327", 0) == 0) &&
+                   std::isdigit(static_cast<unsigned char>(g.crs[8])) && std::isdigit(static_cast<unsigned char>(g.crs[9]));
+  if (utm) {
+    g.utm_zone = std::stoi(g.crs.substr(8));
+    g.utm_north = g.crs[7] == '6';
+    if (g.utm_zone < 1 || g.utm_zone > 60) block->fail("crs", "no UTM zone " + std::to_string(g.utm_zone) + " (1 to 60)");
+    g.x_min_m = block->required<double>("x_min");
+    g.y_min_m = block->required<double>("y_min");
+  } else if (g.crs != "EPSG:4326") {
+    block->fail("crs", "expected EPSG:4326 (degrees on WGS 84) or a WGS 84 UTM zone EPSG:326zz / EPSG:327zz, got \"" +
+                           g.crs + "\"");
+  }
+  if (!utm) {
+    for (const char* key : {"x_min", "y_min"}) {
+      if (block->has(key)) block->fail(key, "only a UTM grid has x_min and y_min (crs is " + g.crs + ")");
+    }
   }
   g.west = block->required<double>("west");
   g.east = block->required<double>("east");
@@ -82,10 +97,30 @@ std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
 }
 
 CellSizeOnEarth cell_size_on_earth(const GeoBounds& geo, double resolution_m) {
+  CellSizeOnEarth c;
+  if (geo.utm()) {
+    // Grid cells are square; on the ground they are k times smaller, with the UTM scale
+    // factor k ~ 0.9996 (1 + d^2 / 2R^2) at a distance d from the central meridian
+    // (500 km easting), good to a few parts per million within a zone.
+    const double r = 6371000.0;
+    const auto ground = [&](double easting) {
+      const double d = easting - 500000.0;
+      return resolution_m / (0.9996 * (1.0 + d * d / (2.0 * r * r)));
+    };
+    const double x_max = geo.x_min_m + geo.width * resolution_m;
+    const double x_mid = 0.5 * (geo.x_min_m + x_max);
+    c.east_west_south_m = c.east_west_north_m = ground(std::abs(geo.x_min_m - 500000.0) > std::abs(x_max - 500000.0)
+                                                           ? geo.x_min_m : x_max);
+    c.east_west_centre_m = c.north_south_m = ground(x_mid);
+    const bool straddles = geo.x_min_m <= 500000.0 && x_max >= 500000.0;
+    for (double m : {c.east_west_south_m, c.east_west_centre_m, straddles ? ground(500000.0) : c.east_west_centre_m}) {
+      c.worst_deviation = std::max(c.worst_deviation, std::abs(m / resolution_m - 1.0));
+    }
+    return c;
+  }
   const double dlon = (geo.east - geo.west) / geo.width;
   const double dlat = (geo.north - geo.south) / geo.height;
   const double centre = 0.5 * (geo.south + geo.north);
-  CellSizeOnEarth c;
   c.east_west_south_m = dlon * metres_per_degree_longitude(geo.south);
   c.east_west_centre_m = dlon * metres_per_degree_longitude(centre);
   c.east_west_north_m = dlon * metres_per_degree_longitude(geo.north);
@@ -144,11 +179,20 @@ std::string format_chart_info(const ChartInfo& info) {
   out << "bounds       " << latitude_text(g.south) << " to " << latitude_text(g.north) << ", "
       << longitude_text(g.west) << " to " << longitude_text(g.east) << " (" << g.crs << ")\n";
   const auto& c = *info.cell_size;
-  out << "cell on earth east-west " << fmt("%.1f", c.east_west_south_m) << " m (south edge), "
-      << fmt("%.1f", c.east_west_centre_m) << " m (centre), " << fmt("%.1f", c.east_west_north_m)
-      << " m (north edge); north-south " << fmt("%.1f", c.north_south_m) << " m\n";
-  out << "             up to " << fmt("%.2f", 100.0 * c.worst_deviation) << " % off the declared "
-      << fmt("%g", info.resolution_m) << " m (a degree grid's cells are not square metres)\n";
+  if (g.utm()) {
+    out << "grid         UTM zone " << g.utm_zone << (g.utm_north ? "N" : "S") << ", western edge at easting "
+        << fmt("%.0f", g.x_min_m) << " m, southern edge at northing " << fmt("%.0f", g.y_min_m) << " m\n";
+    out << "cell on earth " << fmt("%.2f", c.east_west_centre_m) << " m at the centre, "
+        << fmt("%.2f", c.east_west_south_m) << " m at the edge furthest from the central meridian\n";
+    out << "             up to " << fmt("%.3f", 100.0 * c.worst_deviation)
+        << " % off the declared " << fmt("%g", info.resolution_m) << " m (UTM's scale factor)\n";
+  } else {
+    out << "cell on earth east-west " << fmt("%.1f", c.east_west_south_m) << " m (south edge), "
+        << fmt("%.1f", c.east_west_centre_m) << " m (centre), " << fmt("%.1f", c.east_west_north_m)
+        << " m (north edge); north-south " << fmt("%.1f", c.north_south_m) << " m\n";
+    out << "             up to " << fmt("%.2f", 100.0 * c.worst_deviation) << " % off the declared "
+        << fmt("%g", info.resolution_m) << " m (a degree grid's cells are not square metres)\n";
+  }
   return out.str();
 }
 
@@ -165,6 +209,11 @@ nlohmann::json to_json(const ChartInfo& info) {
   if (info.geo) {
     const auto& g = *info.geo;
     j["geo"] = {{"crs", g.crs}, {"west", g.west}, {"east", g.east}, {"south", g.south}, {"north", g.north}};
+    if (g.utm()) {
+      j["geo"]["utm_zone"] = std::to_string(g.utm_zone) + (g.utm_north ? "N" : "S");
+      j["geo"]["x_min"] = g.x_min_m;
+      j["geo"]["y_min"] = g.y_min_m;
+    }
     const auto& c = *info.cell_size;
     j["cell_size_on_earth_m"] = {{"east_west_south", c.east_west_south_m},
                                  {"east_west_centre", c.east_west_centre_m},

@@ -3,9 +3,15 @@
 // (share, connected areas under the motion rules), and, for a chart with a `geo` block,
 // where it lies and how far its cells are from the square `resolution` they declare.
 //
-// The geo block, as tools/make_gshhg_chart.sh writes it (map_server ignores it):
-//   geo: {crs: EPSG:4326, west: W, east: E, south: S, north: N, width: NX, height: NY}
-// Degrees, west and south negative; width and height must match the image.
+// The geo block (map_server ignores it) comes in two kinds:
+//   degrees, as tools/make_gshhg_chart.sh writes it:
+//     geo: {crs: EPSG:4326, west: W, east: E, south: S, north: N, width: NX, height: NY}
+//   UTM, as `usv chart make` writes it (cells `resolution` metres square on the grid):
+//     geo: {crs: EPSG:326zz | EPSG:327zz, x_min: E0, y_min: N0, width: NX, height: NY,
+//           west: W, east: E, south: S, north: N}
+//   x_min/y_min are the easting/northing of the grid's western/southern edge; W/E/S/N
+//   the region asked for. Degrees west and south negative; width and height must match
+//   the image.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,9 +23,13 @@
 namespace usv::chart_io {
 
 struct GeoBounds {
-  std::string crs;  // only EPSG:4326 (lat/lon on WGS 84) so far
+  std::string crs;  // EPSG:4326 (lat/lon on WGS 84) or EPSG:326zz / 327zz (UTM)
   double west = 0.0, east = 0.0, south = 0.0, north = 0.0;
   int width = 0, height = 0;  // cells, as the image
+  int utm_zone = 0;           // 1..60 on a UTM grid, 0 on a degree grid
+  bool utm_north = true;
+  double x_min_m = 0.0, y_min_m = 0.0;  // UTM only
+  bool utm() const { return utm_zone > 0; }
 };
 
 // Reads the YAML's `geo` block; nullopt when there is none. Throws config::ConfigError
@@ -28,7 +38,9 @@ struct GeoBounds {
 std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
                                          int expected_width, int expected_height);
 
-// A geo chart's true cell size on the WGS 84 ellipsoid, in metres.
+// A geo chart's true cell size on the WGS 84 ellipsoid, in metres. On a UTM grid the
+// cells are square on the grid and differ from the ground only by UTM's scale factor
+// (0.9996 on the central meridian, more away from it), which worst_deviation reports.
 struct CellSizeOnEarth {
   double east_west_south_m = 0.0;   // along the southern edge
   double east_west_centre_m = 0.0;  // at the centre latitude

@@ -1,0 +1,270 @@
+#include "usv/chart_make/gshhg_chart.hpp"
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+namespace usv::chart_make {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMetresPerDegreeLatitude = 111320.0;  // within 0.6 % anywhere; sizes the fine mask only
+constexpr int kOversampling = 4;                       // fine mask pixels per cell side
+constexpr long long kMaxFinePixels = 300'000'000;      // ~300 MB of mask
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string region_text(const Region& r) {
+  return num(r.west) + "/" + num(r.east) + "/" + num(r.south) + "/" + num(r.north);
+}
+
+// lon/lat <-> UTM through PROJ (GDAL's OGR), in (x = lon or easting, y = lat or northing) order.
+class UtmTransform {
+ public:
+  explicit UtmTransform(int epsg) {
+    wgs84_.importFromEPSG(4326);
+    wgs84_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    if (utm_.importFromEPSG(epsg) != OGRERR_NONE) {
+      throw ChartMakeError("PROJ does not know EPSG:" + std::to_string(epsg) + " (is proj-data installed?)");
+    }
+    utm_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    forward_.reset(OGRCreateCoordinateTransformation(&wgs84_, &utm_));
+    inverse_.reset(OGRCreateCoordinateTransformation(&utm_, &wgs84_));
+    if (!forward_ || !inverse_) throw ChartMakeError("PROJ cannot transform between EPSG:4326 and EPSG:" + std::to_string(epsg));
+  }
+  void to_utm(std::vector<double>& x, std::vector<double>& y) const { run(*forward_, x, y); }
+  void to_lonlat(std::vector<double>& x, std::vector<double>& y) const { run(*inverse_, x, y); }
+
+ private:
+  static void run(OGRCoordinateTransformation& t, std::vector<double>& x, std::vector<double>& y) {
+    if (!x.empty() && !t.Transform(static_cast<int>(x.size()), x.data(), y.data())) {
+      throw ChartMakeError("PROJ failed to transform a point of the grid");
+    }
+  }
+  OGRSpatialReference wgs84_, utm_;
+  std::unique_ptr<OGRCoordinateTransformation> forward_, inverse_;
+};
+
+// Points along the boundary of a box, `n` per edge, for projecting its extent.
+void box_boundary(double x0, double x1, double y0, double y1, int n, std::vector<double>& xs,
+                  std::vector<double>& ys) {
+  xs.clear();
+  ys.clear();
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    for (const auto& [x, y] : {std::pair{x0 + t * (x1 - x0), y0}, std::pair{x0 + t * (x1 - x0), y1},
+                               std::pair{x0, y0 + t * (y1 - y0)}, std::pair{x1, y0 + t * (y1 - y0)}}) {
+      xs.push_back(x);
+      ys.push_back(y);
+    }
+  }
+}
+
+struct TempDir {
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "usv_chart_make_XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw ChartMakeError("cannot create a temporary folder in " + tmpl);
+    path = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  std::filesystem::path path;
+};
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+Region parse_region(const std::string& text) {
+  Region r;
+  double* fields[] = {&r.west, &r.east, &r.south, &r.north};
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
+  if (parts.size() != 4 || (!text.empty() && text.back() == '/')) {
+    throw ChartMakeError("--region \"" + text + "\": expected four numbers W/E/S/N in degrees, west and south negative");
+  }
+  for (int n = 0; n < 4; ++n) {
+    const std::string& part = parts[static_cast<std::size_t>(n)];
+    char* end = nullptr;
+    const double v = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(v)) {
+      throw ChartMakeError("--region \"" + text + "\": \"" + part + "\" is not a number of degrees (expected W/E/S/N)");
+    }
+    *fields[n] = v;
+  }
+  if (r.west < -180 || r.east > 180 || r.west > 180 || r.east < -180) {
+    throw ChartMakeError("--region " + text + ": longitudes must be in [-180, 180]");
+  }
+  if (r.west >= r.east) {
+    throw ChartMakeError("--region " + text + ": west (" + num(r.west) + ") must be less than east (" + num(r.east) +
+                         "); a region across the antimeridian is not supported: make one chart each side of it");
+  }
+  if (r.south >= r.north) {
+    throw ChartMakeError("--region " + text + ": south (" + num(r.south) + ") must be less than north (" + num(r.north) + ")");
+  }
+  if (r.south < -80 || r.north > 84) {
+    throw ChartMakeError("--region " + text + ": UTM covers 80°S to 84°N; a region nearer a pole needs a polar "
+                         "stereographic grid, which is not supported");
+  }
+  return r;
+}
+
+UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_side) {
+  if (!(cell_m > 0) || !std::isfinite(cell_m)) throw ChartMakeError("--cell " + num(cell_m) + ": must be a positive number of metres");
+  const double lon_c = 0.5 * (region.west + region.east);
+  const double lat_c = 0.5 * (region.south + region.north);
+  UtmGrid g;
+  g.zone = std::clamp(static_cast<int>(std::floor((lon_c + 180.0) / 6.0)) + 1, 1, 60);
+  g.north = lat_c >= 0;
+  g.epsg = (g.north ? 32600 : 32700) + g.zone;
+  g.cell_m = cell_m;
+  const UtmTransform utm(g.epsg);
+  std::vector<double> xs, ys;
+  box_boundary(region.west, region.east, region.south, region.north, 64, xs, ys);
+  utm.to_utm(xs, ys);
+  const auto [xmin, xmax] = std::minmax_element(xs.begin(), xs.end());
+  const auto [ymin, ymax] = std::minmax_element(ys.begin(), ys.end());
+  g.x_min_m = std::floor(*xmin / cell_m) * cell_m;
+  g.y_min_m = std::floor(*ymin / cell_m) * cell_m;
+  const double w = std::ceil((*xmax - g.x_min_m) / cell_m);
+  const double h = std::ceil((*ymax - g.y_min_m) / cell_m);
+  if (w < 2 || h < 2 || w > max_cells_per_side || h > max_cells_per_side) {
+    throw ChartMakeError("--cell " + num(cell_m) + " over --region " + region_text(region) + " gives " + num(w) + " x " +
+                         num(h) + " cells; a chart must have 2 to " + std::to_string(max_cells_per_side) +
+                         " cells a side (choose a " + (w < 2 || h < 2 ? "smaller" : "larger") + " cell)");
+  }
+  g.width = static_cast<int>(w);
+  g.height = static_cast<int>(h);
+  return g;
+}
+
+double LandMask::land_share() const {
+  if (land.empty()) return 0.0;
+  return static_cast<double>(std::count(land.begin(), land.end(), 1)) / static_cast<double>(land.size());
+}
+
+LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
+  if (std::system("command -v gmt >/dev/null 2>&1") != 0) {
+    throw ChartMakeError("gmt not found on PATH (apt-get install gmt gmt-gshhg-full)");
+  }
+  const UtmTransform utm(grid.epsg);
+  // The lat/lon box that holds the whole UTM grid, one fine pixel wider each side.
+  std::vector<double> xs, ys;
+  box_boundary(grid.x_min_m, grid.x_min_m + grid.width * grid.cell_m, grid.y_min_m,
+               grid.y_min_m + grid.height * grid.cell_m, 64, xs, ys);
+  utm.to_lonlat(xs, ys);
+  double west = *std::min_element(xs.begin(), xs.end()), east = *std::max_element(xs.begin(), xs.end());
+  double south = *std::min_element(ys.begin(), ys.end()), north = *std::max_element(ys.begin(), ys.end());
+  const double dlat = grid.cell_m / kOversampling / kMetresPerDegreeLatitude;
+  const double widest_lat = (south <= 0 && north >= 0) ? 0.0 : std::min(std::abs(south), std::abs(north));
+  const double dlon = dlat / std::cos(widest_lat * kPi / 180.0);
+  west -= dlon, east += dlon, south -= dlat, north += dlat;
+  const double fine_pixels = (east - west) / dlon * ((north - south) / dlat);
+  if (fine_pixels > kMaxFinePixels) {
+    throw ChartMakeError("the shoreline mask for this grid would have " + num(fine_pixels) + " pixels (limit " +
+                         num(kMaxFinePixels) + "): choose a larger --cell or a smaller --region");
+  }
+
+  TempDir tmp;
+  const auto mask_path = tmp.path / "mask.nc";
+  const auto log_path = tmp.path / "gmt.log";
+  // GMT leaves gmt.history in its working folder, hence the cd.
+  const std::string cmd = "cd '" + tmp.path.string() + "' && gmt grdlandmask -R" + num(west) + "/" + num(east) + "/" +
+                          num(south) + "/" + num(north) + " -I" + num(dlon) + "/" + num(dlat) +
+                          " -r -Df -N0/1 -G'" + mask_path.string() + "' >'" + log_path.string() + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    throw ChartMakeError("gmt grdlandmask failed (is gmt-gshhg-full installed?): " + read_text(log_path));
+  }
+
+  GDALAllRegister();
+  std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpen(mask_path.c_str(), GA_ReadOnly)));
+  if (!ds || ds->GetRasterCount() < 1) throw ChartMakeError("GDAL cannot read the mask GMT wrote: " + mask_path.string());
+  double gt[6];
+  if (ds->GetGeoTransform(gt) != CE_None || gt[2] != 0.0 || gt[4] != 0.0) {
+    throw ChartMakeError("the mask GMT wrote has no north-up geotransform");
+  }
+  const int fw = ds->GetRasterXSize(), fh = ds->GetRasterYSize();
+  std::vector<std::uint8_t> fine(static_cast<std::size_t>(fw) * fh);
+  if (ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, fw, fh, fine.data(), fw, fh, GDT_Byte, 0, 0) != CE_None) {
+    throw ChartMakeError("GDAL failed to read the mask GMT wrote");
+  }
+
+  LandMask mask;
+  mask.grid = grid;
+  mask.region = region;
+  mask.land.assign(static_cast<std::size_t>(grid.width) * grid.height, 0);
+  std::vector<double> cx, cy;
+  for (int row = 0; row < grid.height; ++row) {
+    cx.clear();
+    cy.clear();
+    const double y = grid.y_min_m + (grid.height - row - 0.5) * grid.cell_m;  // row 0 is the north
+    for (int col = 0; col < grid.width; ++col) {
+      cx.push_back(grid.x_min_m + (col + 0.5) * grid.cell_m);
+      cy.push_back(y);
+    }
+    utm.to_lonlat(cx, cy);
+    for (int col = 0; col < grid.width; ++col) {
+      const int fx = static_cast<int>(std::floor((cx[col] - gt[0]) / gt[1]));
+      const int fy = static_cast<int>(std::floor((cy[col] - gt[3]) / gt[5]));
+      if (fx < 0 || fy < 0 || fx >= fw || fy >= fh) throw ChartMakeError("a cell centre fell outside the shoreline mask");
+      mask.land[static_cast<std::size_t>(row) * grid.width + col] = fine[static_cast<std::size_t>(fy) * fw + fx] ? 1 : 0;
+    }
+  }
+  return mask;
+}
+
+void write_chart(const LandMask& mask, const std::filesystem::path& yaml_path, const std::string& command_line) {
+  const auto& g = mask.grid;
+  if (yaml_path.extension() != ".yaml") throw ChartMakeError("-o " + yaml_path.string() + ": expected NAME.yaml");
+  const auto dir = yaml_path.has_parent_path() ? yaml_path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const auto png_path = dir / (yaml_path.stem().string() + ".png");
+  cv::Mat img(g.height, g.width, CV_8UC1);
+  for (int r = 0; r < g.height; ++r) {
+    for (int c = 0; c < g.width; ++c) img.at<std::uint8_t>(r, c) = mask.land[static_cast<std::size_t>(r) * g.width + c] ? 0 : 255;
+  }
+  if (!cv::imwrite(png_path.string(), img)) throw ChartMakeError("cannot write " + png_path.string());
+  std::ofstream out(yaml_path);
+  out << "# GSHHG 2.3.7 full-resolution shoreline (gmt grdlandmask) on a UTM grid, made by\n"
+      << "#   " << command_line << "\n"
+      << "image: " << png_path.filename().string() << "\n"
+      << "resolution: " << num(g.cell_m) << "        # metres per cell, square on the UTM grid\n"
+      << "origin: [0.0, 0.0, 0.0]\n"
+      << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n"
+      << "geo:\n"
+      << "  crs: EPSG:" << g.epsg << "   # WGS 84 / UTM zone " << g.zone << (g.north ? "N" : "S") << "\n"
+      << "  x_min: " << num(g.x_min_m) << "   # easting of the western edge, m\n"
+      << "  y_min: " << num(g.y_min_m) << "   # northing of the southern edge, m\n"
+      << "  width: " << g.width << "\n  height: " << g.height << "\n"
+      << "  west: " << num(mask.region.west) << "    # the region asked for, degrees\n"
+      << "  east: " << num(mask.region.east) << "\n"
+      << "  south: " << num(mask.region.south) << "\n"
+      << "  north: " << num(mask.region.north) << "\n";
+  if (!out.flush()) throw ChartMakeError("cannot write " + yaml_path.string());
+}
+
+}  // namespace usv::chart_make

@@ -1,0 +1,101 @@
+// usv chart make: regions, UTM grids, and a real chart of the paper's Zhoushan waters made
+// from GSHHG, checked against the degree chart made there by tools/make_gshhg_chart.sh.
+#include "usv/chart_make/gshhg_chart.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "usv/chart_io/chart_info.hpp"
+#include "usv/chart_io/chart_loader.hpp"
+
+using namespace usv;
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const chart_make::Region kZhoushan{122.106833, 122.286833, 29.817667, 29.893333};
+
+}  // namespace
+
+TEST(ParseRegion, ReadsWestEastSouthNorth) {
+  const auto r = chart_make::parse_region("-73.9/-73.3/-42.6/-42.2");
+  EXPECT_DOUBLE_EQ(r.west, -73.9);
+  EXPECT_DOUBLE_EQ(r.east, -73.3);
+  EXPECT_DOUBLE_EQ(r.south, -42.6);
+  EXPECT_DOUBLE_EQ(r.north, -42.2);
+}
+
+TEST(ParseRegion, RejectsWhatAUtmGridCannotHold) {
+  EXPECT_NE(error_of([] { chart_make::parse_region("179/-179/50/51"); }).find("antimeridian"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("10/20/80/86"); }).find("UTM covers 80°S to 84°N"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("10/20/-85/-81"); }).find("UTM covers"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("10/20/51/50"); }).find("south (51) must be less than north (50)"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("10/20/50"); }).find("expected four numbers W/E/S/N"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("10/20/50/51/52"); }).find("expected four numbers"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("10/2x/50/51"); }).find("\"2x\" is not a number"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("-190/20/50/51"); }).find("[-180, 180]"), std::string::npos);
+}
+
+TEST(PlanUtmGrid, TakesTheZoneOfTheCentreAndSquareWholeCells) {
+  const auto g = chart_make::plan_utm_grid(kZhoushan, 102);
+  EXPECT_EQ(g.zone, 51);
+  EXPECT_TRUE(g.north);
+  EXPECT_EQ(g.epsg, 32651);
+  // 0.18° of longitude at 29.85°N is 17.4 km, 0.0757° of latitude 8.4 km: ~171 x ~83 cells
+  // plus the snap to whole cells and the bounding box of the projected region.
+  EXPECT_NEAR(g.width, 171, 3);
+  EXPECT_NEAR(g.height, 83, 3);
+  EXPECT_DOUBLE_EQ(std::fmod(g.x_min_m, 102.0), 0.0);
+  const auto south = chart_make::plan_utm_grid(chart_make::parse_region("-73.9/-73.3/-42.6/-42.2"), 250);
+  EXPECT_EQ(south.zone, 18);
+  EXPECT_FALSE(south.north);
+  EXPECT_EQ(south.epsg, 32718);
+}
+
+TEST(PlanUtmGrid, RefusesAnEmptyOrHugeGridNamingItsSize) {
+  EXPECT_NE(error_of([] { chart_make::plan_utm_grid(kZhoushan, 0); }).find("--cell 0: must be a positive"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::plan_utm_grid(kZhoushan, 50000); }).find("choose a smaller cell"),
+            std::string::npos);
+  const auto huge = error_of([] { chart_make::plan_utm_grid(kZhoushan, 2, 4096); });
+  EXPECT_NE(huge.find("cells; a chart must have 2 to 4096 cells a side (choose a larger cell)"), std::string::npos) << huge;
+}
+
+TEST(MakeLandMask, ZhoushanOnUtmHasTheLandOfTheDegreeChart) {
+  usv::testing::TempDir dir;
+  const auto grid = chart_make::plan_utm_grid(kZhoushan, 102);
+  const auto mask = chart_make::make_land_mask(kZhoushan, grid);
+  const auto yaml = dir.path() / "zhoushan_utm.yaml";
+  chart_make::write_chart(mask, yaml, "usv chart make --region ... --cell 102 -o zhoushan_utm.yaml");
+
+  const auto made = chart_io::describe_chart(yaml);
+  const auto shipped = chart_io::describe_chart(std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml");
+  EXPECT_EQ(made.width, grid.width);
+  EXPECT_DOUBLE_EQ(made.resolution_m, 102.0);
+  // The same coast on two grids: water shares within a point, one water area each.
+  EXPECT_NEAR(made.water_share, shipped.water_share, 0.01);
+  EXPECT_EQ(made.water_areas.size(), shipped.water_areas.size());
+  ASSERT_TRUE(made.geo && made.geo->utm());
+  EXPECT_EQ(made.geo->crs, "EPSG:32651");
+  EXPECT_DOUBLE_EQ(made.geo->x_min_m, grid.x_min_m);
+  // UTM's scale factor near the central meridian of zone 51 (123°E): ~0.04 %.
+  EXPECT_LT(made.cell_size->worst_deviation, 0.001);
+  EXPECT_NEAR(mask.land_share(), 1.0 - made.water_share, 1e-12);
+}
+
+TEST(WriteChart, RefusesAnOutputThatIsNotYaml) {
+  chart_make::LandMask mask;
+  mask.grid.width = mask.grid.height = 2;
+  mask.land.assign(4, 0);
+  EXPECT_NE(error_of([&] { chart_make::write_chart(mask, "/tmp/chart.png", ""); }).find("expected NAME.yaml"),
+            std::string::npos);
+}
