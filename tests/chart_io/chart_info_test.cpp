@@ -94,7 +94,12 @@ TEST(ChartInfo, ABadGeoBlockIsAnErrorNamingTheKey) {
   };
   const std::string rest = "south: 60.0, north: 60.004, width: 6, height: 4";
   const std::string lon = "west: 21.6, east: 21.606, ";
-  EXPECT_NE(geo("crs: EPSG:32634, " + lon + rest).find("geo.crs: expected EPSG:4326"), std::string::npos);
+  EXPECT_NE(geo("crs: EPSG:3857, " + lon + rest).find("geo.crs: expected EPSG:4326"), std::string::npos);
+  EXPECT_NE(geo("crs: EPSG:32634, " + lon + rest).find("geo.x_min: missing required key"), std::string::npos);
+  EXPECT_NE(geo("crs: EPSG:32661, x_min: 0, y_min: 0, " + lon + rest).find("geo.crs: no UTM zone 61"),
+            std::string::npos);
+  EXPECT_NE(geo("crs: EPSG:4326, x_min: 5, " + lon + rest).find("geo.x_min: only a UTM grid has x_min"),
+            std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, west: 21.6, east: 21.5, " + rest).find("geo.east: must be east of west"),
             std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, " + lon + "south: 60.0, north: 59.0, width: 6, height: 4")

@@ -59,6 +59,9 @@ expect_error "chart make with a malformed region" '"x" is not a number of degree
 expect_error "chart make with a huge grid" 'a chart must have 2 to 4096 cells a side (choose a larger cell)' "$bin/usv" chart make --region 0/10/40/50 --cell 10 -o "$tmp/c.yaml"
 expect_error "chart make with a cell larger than the region" 'choose a smaller cell' "$bin/usv" chart make --region 10/10.01/50/50.01 --cell 5000 -o "$tmp/c.yaml"
 expect_error "chart make with a zero cell" '--cell 0: must be a positive number of metres' "$bin/usv" chart make --region 10/11/50/51 --cell 0 -o "$tmp/c.yaml"
+printf '{"episodes": [{"index": 0}]}' > "$tmp/bad_eval.json"
+expect_error "chart render of a file that is not an eval run" 'bad_eval.json: not a usv eval --json file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/bad_eval.json" -o "$tmp/r.png"
+expect_error "chart render of a missing eval file" 'none.json: not a usv eval --json file: cannot open file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/none.json" -o "$tmp/r.png"
 expect_error "chart info of a missing file" 'cannot open file' "$bin/usv" chart info "$tmp/none.yaml"
 
 echo "cli bad input: $pass passed, $fails failed"

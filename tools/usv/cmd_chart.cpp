@@ -2,12 +2,16 @@
 // onto a UTM grid; `info` prints a chart's size, water, connected water areas and, for a
 // geo chart, its bounds and true cell size.
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_info.hpp"
+#include "usv/chart_io/chart_render.hpp"
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
+#include "usv/config/config_node.hpp"
+#include "usv/eval/episode_record.hpp"
 
 namespace usv::tools {
 
@@ -52,6 +56,49 @@ int make(const Args& argv) {
   return 0;
 }
 
+int render(const Args& argv) {
+  cli::ArgParser args("usv chart render",
+                      "Draws a chart (PNG) with a scale bar, edge ticks on a geo chart and, with --eval, "
+                      "every episode's path coloured by its outcome, with a legend.");
+  args.positional("CHART.yaml", "a map_server chart YAML");
+  args.option("--eval", "RUN.json", "episodes to draw: a usv eval --json file");
+  args.option("-o", "OUT.png", "the picture to write", std::nullopt, true);
+  args.option("--pixels-per-cell", "N", "pixels per chart cell", "6");
+  args.parse(argv);
+  const auto chart = chart_io::load_chart(args.get("CHART.yaml"));
+  chart_io::RenderOptions options;
+  options.pixels_per_cell = static_cast<int>(args.get_int("--pixels-per-cell", 1));
+  options.geo = chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
+  options.title = chart.name;
+  std::vector<chart_io::DrawnPath> paths;
+  if (const auto eval_file = args.get_optional("--eval")) {
+    nlohmann::json run;
+    try {
+      std::ifstream in(*eval_file);
+      if (!in) throw std::runtime_error("cannot open file");
+      run = nlohmann::json::parse(in);
+      for (const auto& j : run.at("episodes")) {
+        const auto e = eval::episode_from_json(j);
+        for (const auto& c : e.path) {
+          if (!chart.grid.in_bounds(c)) {
+            throw std::runtime_error("episode " + std::to_string(e.index) + " has cell (" + std::to_string(c.x) + ", " +
+                                     std::to_string(c.y) + ") off this chart; is it the chart the run used?");
+          }
+        }
+        paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
+                         core::outcome_name(e.outcome)});
+      }
+    } catch (const std::exception& e) {
+      throw std::runtime_error(*eval_file + ": not a usv eval --json file: " + e.what());
+    }
+    options.title += " - " + run.value("planner", std::string("?")) + " (" + run.value("knowledge", std::string("known")) +
+                     "), " + std::to_string(paths.size()) + " episodes";
+  }
+  chart_io::render_chart_png(chart.grid, paths, args.get("-o"), options);
+  std::cout << "wrote " << args.get("-o") << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_chart(const Args& args) {
@@ -59,7 +106,8 @@ int run_chart(const Args& args) {
       "usage: usv chart SUBVERB [options]   (usv chart SUBVERB --help for each)\n\n"
       "subverbs:\n"
       "  make     a chart of any coast from GSHHG, on a UTM grid of square cells\n"
-      "  info     size, water, connected water areas, lat/lon bounds, true cell size\n";
+      "  info     size, water, connected water areas, lat/lon bounds, true cell size\n"
+      "  render   a picture of the chart, with the paths of a usv eval run\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << usage;
     return args.empty() ? 2 : 0;
@@ -67,6 +115,7 @@ int run_chart(const Args& args) {
   const Args rest(args.begin() + 1, args.end());
   if (args[0] == "make") return make(rest);
   if (args[0] == "info") return info(rest);
+  if (args[0] == "render") return render(rest);
   std::cerr << "usv chart: unknown subverb \"" << args[0] << "\"\n" << usage;
   return 2;
 }

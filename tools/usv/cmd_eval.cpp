@@ -75,7 +75,8 @@ int run_eval(const Args& argv) {
   if (auto png = args.get_optional("--png")) {
     std::vector<chart_io::DrawnPath> paths;
     for (const auto& e : report.episodes) {
-      paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
+      paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
+                       core::outcome_name(e.outcome)});
     }
     chart_io::render_chart_png(*world.truth, paths, *png,
                                {6, chart.name + " - " + report.planner + " (" + report.knowledge + ")"});

@@ -66,7 +66,8 @@ int run_suite(const Args& argv) {
         if (p.name == suite.picture) {
           std::vector<chart_io::DrawnPath> paths;
           for (const auto& e : report.episodes)
-            paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
+            paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
+                             core::outcome_name(e.outcome)});
           chart_io::render_chart_png(*world.truth, paths, out / (c.chart.name + "_" + mode + ".png"),
                                      {4, c.chart.name + " - " + p.name + " (" + mode + ")"});
         }

@@ -21,7 +21,7 @@ const std::map<std::string, Verb>& verbs() {
       {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
       {"bag", {usv::tools::run_bag, "record, inspect, recover and play MCAP recordings of topics"}},
       {"train", {usv::tools::run_train, "train a learner (CNN-PPO, PPO, DQN, SAC): model, metrics, curve, summary"}},
-      {"chart", {usv::tools::run_chart, "charts of real coasts: make one from GSHHG on a UTM grid (make), describe one (info)"}},
+      {"chart", {usv::tools::run_chart, "charts of real coasts: make one from GSHHG on a UTM grid (make), describe (info) or draw one (render)"}},
       {"chart-generate", {usv::tools::run_chart_generate, "write a procedural archipelago chart (map_server YAML + PNG) from a seed"}},
       {"suite", {usv::tools::run_suite, "planners x charts x knowledge modes on the same pairs: Markdown, JSON, PNGs"}},
       {"knowledge", {usv::tools::run_knowledge, "draw a scenario's believed chart against the true one (PNG)"}},

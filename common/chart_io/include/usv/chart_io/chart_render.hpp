@@ -1,9 +1,13 @@
 #pragma once
-// Draws a chart with paths on it, for a person to look at (PNG).
+// Draws a chart with paths on it, for a person to look at (PNG): water, land and unknown
+// cells, each path with its start (green dot), goal (red star) and, where it failed, its
+// end (red cross); a legend, a scale bar in metres and, on a geo chart, edge ticks.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/core/grid.hpp"
 
 namespace usv::chart_io {
@@ -13,11 +17,17 @@ struct DrawnPath {
   bool reached_goal = true;  // failed paths are drawn dashed-red at their end
   core::Cell goal;
   std::string label;
+  // "goal", "collision", "out_of_bounds", "timeout" (core::outcome_name): the path is
+  // drawn in its outcome's colour and the legend counts them. Empty: a colour per path.
+  std::string outcome;
 };
 
 struct RenderOptions {
   int pixels_per_cell = 6;
   std::string title;
+  // A geo chart's place on Earth: ticks in degrees along the left and bottom edges
+  // (UTM charts: easting and northing in km). Without it, only the scale bar.
+  std::optional<GeoBounds> geo;
 };
 
 // Writes a PNG; throws std::runtime_error naming the path if it cannot be written.
