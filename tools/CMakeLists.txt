@@ -10,4 +10,4 @@ add_executable(usv
   usv/cmd_knowledge.cpp
   usv/cmd_suite.cpp)
 target_link_libraries(usv PRIVATE usv_cli usv_eval usv_chart_io usv_planning usv_scenario usv_knowledge usv_launch usv_bag usv_dds usv_rl)
-target_link_libraries(usv PRIVATE usv_archipelago usv_chart_make opencv_core opencv_imgcodecs)
+target_link_libraries(usv PRIVATE usv_archipelago usv_chart_make usv_geo opencv_core opencv_imgcodecs)

@@ -62,6 +62,8 @@ expect_error "chart make with a zero cell" '--cell 0: must be a positive number 
 printf '{"episodes": [{"index": 0}]}' > "$tmp/bad_eval.json"
 expect_error "chart render of a file that is not an eval run" 'bad_eval.json: not a usv eval --json file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/bad_eval.json" -o "$tmp/r.png"
 expect_error "chart render of a missing eval file" 'none.json: not a usv eval --json file: cannot open file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/none.json" -o "$tmp/r.png"
+printf 'image: %s/config/charts/zhoushan.png\nresolution: 102\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' "$share" > "$tmp/nogeo.yaml"
+expect_error "eval --gpx on a chart without a geo block" 'nogeo.yaml: the chart has no geo block' "$bin/usv" eval --planner astar --chart "$tmp/nogeo.yaml" --episodes 1 --gpx "$tmp/p.gpx"
 expect_error "chart info of a missing file" 'cannot open file' "$bin/usv" chart info "$tmp/none.yaml"
 
 echo "cli bad input: $pass passed, $fails failed"

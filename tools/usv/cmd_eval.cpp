@@ -1,10 +1,12 @@
 // usv eval: runs a planner over a scenario's episodes in this process and writes
 // the episodes and a summary as JSON (layout: common/eval/episode_record.hpp).
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/chart_io/chart_render.hpp"
+#include "usv/geo/path_export.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
@@ -26,6 +28,8 @@ int run_eval(const Args& argv) {
   args.option("--seed", "S", "seed (default: the scenario's)");
   args.option("--json", "OUT.json", "where to write the episodes and summary");
   args.option("--png", "OUT.png", "also draw the chart with every path");
+  args.option("--geojson", "OUT.geojson", "every path as a GeoJSON LineString in lat/lon (geo charts)");
+  args.option("--gpx", "OUT.gpx", "every path as a GPX 1.1 route, as OpenCPN imports (geo charts)");
   args.flag("--quiet", "no table on stdout");
   args.parse(argv);
   if (!args.has("--planner") && !args.has("--planner-config")) args.fail("give --planner TYPE or --planner-config FILE");
@@ -38,6 +42,9 @@ int run_eval(const Args& argv) {
               " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
   }
   const auto chart = chart_io::load_chart(scenario.chart_path);
+  // Before the run, so a chart without a geo block fails at once.
+  std::optional<geo::GeoReference> georef;
+  if (args.has("--geojson") || args.has("--gpx")) georef.emplace(geo::load_geo_reference(chart.metadata.yaml_path, chart.grid));
   if (auto mode = args.get_optional("--knowledge")) {
     try {
       scenario.knowledge.mode = knowledge::parse_knowledge_mode(*mode);
@@ -70,6 +77,14 @@ int run_eval(const Args& argv) {
   std::cout << eval::format_summary(summary) << "\n";
   if (auto out = args.get_optional("--json")) {
     eval::write_json_file(*out, eval::to_json(report));
+    std::cout << "wrote " << *out << "\n";
+  }
+  if (auto out = args.get_optional("--geojson")) {
+    geo::write_geojson(report, *georef, *out);
+    std::cout << "wrote " << *out << "\n";
+  }
+  if (auto out = args.get_optional("--gpx")) {
+    geo::write_gpx(report, *georef, *out);
     std::cout << "wrote " << *out << "\n";
   }
   if (auto png = args.get_optional("--png")) {

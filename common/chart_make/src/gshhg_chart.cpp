@@ -1,7 +1,6 @@
 #include "usv/chart_make/gshhg_chart.hpp"
 
 #include <gdal_priv.h>
-#include <ogr_spatialref.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+
+#include "usv/geo/geo_reference.hpp"
 
 namespace usv::chart_make {
 
@@ -32,33 +33,6 @@ std::string num(double v) {
 std::string region_text(const Region& r) {
   return num(r.west) + "/" + num(r.east) + "/" + num(r.south) + "/" + num(r.north);
 }
-
-// lon/lat <-> UTM through PROJ (GDAL's OGR), in (x = lon or easting, y = lat or northing) order.
-class UtmTransform {
- public:
-  explicit UtmTransform(int epsg) {
-    wgs84_.importFromEPSG(4326);
-    wgs84_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    if (utm_.importFromEPSG(epsg) != OGRERR_NONE) {
-      throw ChartMakeError("PROJ does not know EPSG:" + std::to_string(epsg) + " (is proj-data installed?)");
-    }
-    utm_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    forward_.reset(OGRCreateCoordinateTransformation(&wgs84_, &utm_));
-    inverse_.reset(OGRCreateCoordinateTransformation(&utm_, &wgs84_));
-    if (!forward_ || !inverse_) throw ChartMakeError("PROJ cannot transform between EPSG:4326 and EPSG:" + std::to_string(epsg));
-  }
-  void to_utm(std::vector<double>& x, std::vector<double>& y) const { run(*forward_, x, y); }
-  void to_lonlat(std::vector<double>& x, std::vector<double>& y) const { run(*inverse_, x, y); }
-
- private:
-  static void run(OGRCoordinateTransformation& t, std::vector<double>& x, std::vector<double>& y) {
-    if (!x.empty() && !t.Transform(static_cast<int>(x.size()), x.data(), y.data())) {
-      throw ChartMakeError("PROJ failed to transform a point of the grid");
-    }
-  }
-  OGRSpatialReference wgs84_, utm_;
-  std::unique_ptr<OGRCoordinateTransformation> forward_, inverse_;
-};
 
 // Points along the boundary of a box, `n` per edge, for projecting its extent.
 void box_boundary(double x0, double x1, double y0, double y1, int n, std::vector<double>& xs,
@@ -141,7 +115,7 @@ UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_sid
   g.north = lat_c >= 0;
   g.epsg = (g.north ? 32600 : 32700) + g.zone;
   g.cell_m = cell_m;
-  const UtmTransform utm(g.epsg);
+  const geo::UtmProjection utm(g.epsg);
   std::vector<double> xs, ys;
   box_boundary(region.west, region.east, region.south, region.north, 64, xs, ys);
   utm.to_utm(xs, ys);
@@ -170,12 +144,12 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
   if (std::system("command -v gmt >/dev/null 2>&1") != 0) {
     throw ChartMakeError("gmt not found on PATH (apt-get install gmt gmt-gshhg-full)");
   }
-  const UtmTransform utm(grid.epsg);
+  const geo::UtmProjection utm(grid.epsg);
   // The lat/lon box that holds the whole UTM grid, one fine pixel wider each side.
   std::vector<double> xs, ys;
   box_boundary(grid.x_min_m, grid.x_min_m + grid.width * grid.cell_m, grid.y_min_m,
                grid.y_min_m + grid.height * grid.cell_m, 64, xs, ys);
-  utm.to_lonlat(xs, ys);
+  utm.to_lon_lat(xs, ys);
   double west = *std::min_element(xs.begin(), xs.end()), east = *std::max_element(xs.begin(), xs.end());
   double south = *std::min_element(ys.begin(), ys.end()), north = *std::max_element(ys.begin(), ys.end());
   const double dlat = grid.cell_m / kOversampling / kMetresPerDegreeLatitude;
@@ -225,7 +199,7 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
       cx.push_back(grid.x_min_m + (col + 0.5) * grid.cell_m);
       cy.push_back(y);
     }
-    utm.to_lonlat(cx, cy);
+    utm.to_lon_lat(cx, cy);
     for (int col = 0; col < grid.width; ++col) {
       const int fx = static_cast<int>(std::floor((cx[col] - gt[0]) / gt[1]));
       const int fy = static_cast<int>(std::floor((cy[col] - gt[3]) / gt[5]));

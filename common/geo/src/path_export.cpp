@@ -1,0 +1,128 @@
+#include "usv/geo/path_export.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace usv::geo {
+
+namespace {
+
+nlohmann::json position(const LatLon& p) {
+  // 7 decimals of a degree are ~1 cm: enough, and RFC 7946 advises against more.
+  const auto round7 = [](double v) { return std::round(v * 1e7) / 1e7; };
+  return nlohmann::json::array({round7(p.lon), round7(p.lat)});
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+void write_atomically(const std::filesystem::path& out, const std::string& text) {
+  std::error_code ec;
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), ec);
+  const auto tmp = out.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f || !(f << text) || (f.close(), !f)) throw std::runtime_error("cannot write " + out.string());
+  }
+  std::filesystem::rename(tmp, out, ec);
+  if (ec) throw std::runtime_error("cannot write " + out.string() + ": " + ec.message());
+}
+
+}  // namespace
+
+std::vector<core::Cell> turning_points(const std::vector<core::Cell>& path) {
+  std::vector<core::Cell> out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i == 0 || i + 1 == path.size()) {
+      if (out.empty() || out.back() != path[i]) out.push_back(path[i]);
+      continue;
+    }
+    const int dx0 = path[i].x - path[i - 1].x, dy0 = path[i].y - path[i - 1].y;
+    const int dx1 = path[i + 1].x - path[i].x, dy1 = path[i + 1].y - path[i].y;
+    if (dx0 != dx1 || dy0 != dy1) out.push_back(path[i]);
+  }
+  return out;
+}
+
+std::string geojson_text(const eval::EvalReport& report, const GeoReference& geo) {
+  nlohmann::json features = nlohmann::json::array();
+  for (const auto& e : report.episodes) {
+    const auto points = geo.cell_centres(e.path.empty() ? std::vector<core::Cell>{e.start} : e.path);
+    nlohmann::json geometry;
+    if (points.size() >= 2) {
+      nlohmann::json coords = nlohmann::json::array();
+      for (const auto& p : points) coords.push_back(position(p));
+      geometry = {{"type", "LineString"}, {"coordinates", coords}};
+    } else {
+      geometry = {{"type", "Point"}, {"coordinates", position(points.front())}};  // a path that never moved
+    }
+    features.push_back({{"type", "Feature"},
+                        {"properties",
+                         {{"episode", e.index},
+                          {"outcome", core::outcome_name(e.outcome)},
+                          {"steps", e.steps},
+                          {"path_length_m", e.path_length_m},
+                          {"optimal_length_m", e.optimal_length_m},
+                          {"start", position(geo.cell_centre(e.start))},
+                          {"goal", position(geo.cell_centre(e.goal))}}},
+                        {"geometry", geometry}});
+  }
+  const nlohmann::json doc = {{"type", "FeatureCollection"},
+                              {"name", report.chart + " " + report.planner},
+                              {"properties", {{"chart", report.chart}, {"planner", report.planner},
+                                              {"knowledge", report.knowledge}, {"seed", report.seed}}},
+                              {"features", features}};
+  return doc.dump(1) + "\n";
+}
+
+std::string gpx_text(const eval::EvalReport& report, const GeoReference& geo) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<gpx version=\"1.1\" creator=\"usv-planning\" xmlns=\"http://www.topografix.com/GPX/1/1\" "
+         "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+         "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 http://www.topografix.com/GPX/1/1/gpx.xsd\">\n"
+      << "  <metadata><name>" << xml_escape(report.chart + " " + report.planner) << "</name>"
+      << "<desc>" << xml_escape("usv eval: planner " + report.planner + ", chart " + report.chart + ", knowledge " +
+                                report.knowledge + ", seed " + std::to_string(report.seed))
+      << "</desc></metadata>\n";
+  char buf[96];
+  for (const auto& e : report.episodes) {
+    out << "  <rte>\n    <name>episode " << e.index << "</name>\n"
+        << "    <desc>" << core::outcome_name(e.outcome) << " after " << e.steps << " steps, ";
+    std::snprintf(buf, sizeof buf, "%.0f m", e.path_length_m);
+    out << buf << "</desc>\n    <number>" << e.index << "</number>\n";
+    const auto cells = turning_points(e.path.empty() ? std::vector<core::Cell>{e.start} : e.path);
+    const auto points = geo.cell_centres(cells);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "    <rtept lat=\"%.7f\" lon=\"%.7f\"><name>", points[i].lat, points[i].lon);
+      out << buf << "E" << e.index << "-" << i << "</name></rtept>\n";
+    }
+    out << "  </rte>\n";
+  }
+  out << "</gpx>\n";
+  return out.str();
+}
+
+void write_geojson(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out) {
+  write_atomically(out, geojson_text(report, geo));
+}
+
+void write_gpx(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out) {
+  write_atomically(out, gpx_text(report, geo));
+}
+
+}  // namespace usv::geo
