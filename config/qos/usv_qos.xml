@@ -3,6 +3,29 @@
      file is compiled into the binaries and can be replaced with a node's - -qos FILE.
      Topic -> profile: see README "Topics". -->
 <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <!-- Every participant of the graph (nodes, recorder, player): discovery for processes
+       that join at different times (a logger or recorder started late, a planner
+       restarted). Fast DDS announces a new participant 5 times 100 ms apart, then every
+       3 s. On a loaded machine a late joiner often found a running participant only at
+       that participant's next periodic announcement: a logger started 1.5 s after a chart
+       node, both cores busy, logged the chart after ~3.0 s in 4 runs of 6 (0.8 s in the
+       others), long enough to miss a whole short run. Here: 10 announcements 50 ms apart,
+       then one every 500 ms (lease 10 s); the same test: 0.4-0.9 s in 6 of 6. The cost is
+       a little more discovery traffic. -->
+  <participant profile_name="usv_participant">
+    <rtps>
+      <builtin>
+        <discovery_config>
+          <leaseDuration><sec>10</sec><nanosec>0</nanosec></leaseDuration>
+          <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          <initialAnnouncements>
+            <count>10</count>
+            <period><sec>0</sec><nanosec>50000000</nanosec></period>
+          </initialAnnouncements>
+        </discovery_config>
+      </builtin>
+    </rtps>
+  </participant>
   <!-- Every writer sends heartbeats every 50 ms (the default is 3 s), so readers
        acknowledge, and repair a lost sample, within tens of milliseconds. -->
   <!-- Latched topics (chart, goal, plan): late joiners get the last sample. -->

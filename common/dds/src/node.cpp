@@ -14,10 +14,8 @@ using namespace eprosima::fastdds::dds;
 DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std::string>& qos_file)
     : name_(name), domain_id_(domain_id) {
   load_qos_profiles(qos_file);
-  DomainParticipantQos pqos = PARTICIPANT_QOS_DEFAULT;
-  pqos.name(name);
-  use_fast_discovery(pqos);
-  participant_ = DomainParticipantFactory::get_instance()->create_participant(domain_id, pqos);
+  participant_ = DomainParticipantFactory::get_instance()->create_participant(
+      domain_id, participant_qos(name));
   if (!participant_) throw DdsError(name + ": cannot create a participant on domain " + std::to_string(domain_id));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   if (!publisher_) throw DdsError(name + ": cannot create a publisher");

@@ -1,22 +1,23 @@
 #include "usv/dds/qos.hpp"
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <cstring>
 #include <fstream>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
-#include <cstring>
 
 namespace usv::dds {
 
 extern const char* const kEmbeddedQosXml;
 
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastdds::dds::DomainParticipantQos;
+
 void load_qos_profiles(const std::optional<std::string>& xml_file) {
   static std::once_flag once;
   std::call_once(once, [&] {
-    using eprosima::fastdds::dds::DomainParticipantFactory;
     auto* factory = DomainParticipantFactory::get_instance();
     if (xml_file) {
       if (!std::ifstream(*xml_file)) throw std::runtime_error(*xml_file + ": cannot open QoS profile file");
@@ -32,12 +33,26 @@ void load_qos_profiles(const std::optional<std::string>& xml_file) {
   });
 }
 
-void use_fast_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos) {
-  auto& discovery = qos.wire_protocol().builtin.discovery_config;
-  discovery.initial_announcements.count = 10;
-  discovery.initial_announcements.period = eprosima::fastrtps::Duration_t(0, 50000000);
-  discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(0, 500000000);
-  discovery.leaseDuration = eprosima::fastrtps::Duration_t(10, 0);
+DomainParticipantQos participant_qos(const std::string& name) {
+  load_qos_profiles();
+  DomainParticipantQos qos;
+  if (DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+          profiles::kParticipant, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(std::string("no participant QoS profile named ") +
+                             profiles::kParticipant + " in the loaded QoS profiles");
+  }
+  qos.name(name);
+  return qos;
+}
+
+void use_fast_discovery(DomainParticipantQos& qos) {
+  const DomainParticipantQos profile = participant_qos("");
+  const auto& from = profile.wire_protocol().builtin.discovery_config;
+  // Only what the profile is about: the rest of `qos` (a user's default profile, say) stays.
+  auto& to = qos.wire_protocol().builtin.discovery_config;
+  to.initial_announcements = from.initial_announcements;
+  to.leaseDuration_announcementperiod = from.leaseDuration_announcementperiod;
+  to.leaseDuration = from.leaseDuration;
 }
 
 }  // namespace usv::dds

@@ -1,6 +1,6 @@
 #pragma once
-// Topic names and the QoS profile each uses. The profiles themselves are in
-// config/qos/usv_qos.xml, compiled into every binary.
+// Topic names and the QoS profile each uses. The profiles themselves, the participant's
+// among them, are in config/qos/usv_qos.xml, compiled into every binary.
 #include <optional>
 #include <string>
 
@@ -24,6 +24,7 @@ constexpr const char* kRosout = "rt/rosout";        // rcl_interfaces/Log
 }  // namespace topics
 
 namespace profiles {
+constexpr const char* kParticipant = "usv_participant";
 constexpr const char* kLatchedWriter = "usv_latched_writer";
 constexpr const char* kLatchedReader = "usv_latched_reader";
 constexpr const char* kLockstepWriter = "usv_lockstep_writer";
@@ -38,14 +39,14 @@ constexpr const char* kRosoutReader = "usv_rosout_reader";
 // Throws std::runtime_error naming the file when Fast DDS rejects it.
 void load_qos_profiles(const std::optional<std::string>& xml_file = std::nullopt);
 
-// Participant discovery for a graph of processes that join at different times (a
-// logger or recorder started late, a planner restarted). Fast DDS announces a new
-// participant 5 times 100 ms apart, then every 3 s. On a loaded machine a late joiner
-// often found a running participant only at that participant's next periodic
-// announcement: a logger started 1.5 s after a chart node, both cores busy, logged the
-// chart after ~3.0 s in 4 runs of 6 (0.8 s in the others), long enough to miss a whole
-// short run. Here: 10 announcements 50 ms apart, then one every 500 ms (lease 10 s);
-// the same test: 0.4-0.9 s in 6 of 6. The cost is a little more discovery traffic.
+// The usv_participant profile (discovery for a graph of processes that join at different
+// times: see the XML), named `name`. Loads the embedded profiles if none are loaded yet.
+// Throws std::runtime_error when the loaded profiles have no usv_participant.
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name);
+
+// Copies the usv_participant profile's discovery settings onto `qos`, for a participant
+// that starts from other settings of its own (the recorder's transports, the player's
+// factory default). Loads and throws as participant_qos().
 void use_fast_discovery(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace usv::dds
