@@ -59,7 +59,7 @@ gtest_discover_tests(bag_passthrough_type_test TEST_PREFIX "bag." PROPERTIES LAB
 # replayed into a fresh logger. Each uses DDS domains of its own (unique_domain()).
 add_library(usv_recording_harness STATIC "${PROJECT_SOURCE_DIR}/tests/integration/recording_harness.cpp")
 target_include_directories(usv_recording_harness PUBLIC "${PROJECT_SOURCE_DIR}/tests")
-target_link_libraries(usv_recording_harness PUBLIC usv_bag usv_graph usv_idl)
+target_link_libraries(usv_recording_harness PUBLIC usv_bag usv_graph usv_idl usv_process)
 target_compile_definitions(usv_recording_harness PUBLIC USV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
 add_executable(bag_cli_test bag_cli_test.cpp)

@@ -1,9 +1,7 @@
 #include "recording_harness.hpp"
 
 #include <fastdds/rtps/common/SerializedPayload.h>
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -28,66 +26,15 @@ std::string bin_dir() { return USV_BIN_DIR; }
 int unique_domain(int offset) { return claim_domain(offset); }
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const fs::path& log_file) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error("fork failed");
-  if (pid_ == 0) {
-    setpgid(0, 0);
-    const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-      close(fd);
-    }
-    // Signals blocked or ignored by the test runner must not leak into the child.
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    ::signal(SIGINT, SIG_DFL);
-    ::signal(SIGTERM, SIG_DFL);
-    execv(args[0], args.data());
-    std::fprintf(stderr, "exec %s: %s\n", args[0], std::strerror(errno));
-    _exit(127);
-  }
-  setpgid(pid_, pid_);
-}
-
-ChildProcess::~ChildProcess() {
-  if (pid_ > 0 && running()) {
-    kill_group();
-    wait(std::chrono::seconds(5));
-  }
-}
-
-void ChildProcess::signal(int sig) {
-  if (pid_ > 0 && !reaped_) ::kill(pid_, sig);
-}
-
-void ChildProcess::kill_group() {
-  if (pid_ > 0) ::kill(-pid_, SIGKILL);
-}
-
-bool ChildProcess::running() {
-  if (reaped_) return false;
-  int status = 0;
-  const pid_t r = waitpid(pid_, &status, WNOHANG);
-  if (r == pid_) {
-    reaped_ = true;
-    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return false;
-  }
-  return true;
+  process::SpawnOptions o;
+  o.output = process::SpawnOptions::Output::kAppendToFile;
+  o.output_file = log_file;
+  child_ = process::spawn(argv, o);
 }
 
 int ChildProcess::wait(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (running()) {
-    if (std::chrono::steady_clock::now() > deadline) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return status_;
+  const auto status = child_.wait_for(timeout);
+  return status ? status->shell_code() : -1;
 }
 
 int run_command(const std::vector<std::string>& argv, std::string* output,

@@ -5,6 +5,7 @@
 //
 // Every process is started in a process group of its own and killed (SIGKILL to the group)
 // when its handle goes out of scope still running, so a failing test leaves nothing behind.
+#include <signal.h>
 #include <sys/types.h>
 
 #include <chrono>
@@ -15,6 +16,7 @@
 
 #include "usv/bag/mcap_types.hpp"
 #include "usv/eval/episode_record.hpp"
+#include "usv/process/child.hpp"
 #include "usv_msgs/msg/EpisodeEvent.h"
 #include "usv_msgs/msg/UsvState.h"
 
@@ -27,25 +29,23 @@ std::string bin_dir();
 // of this process's domains.
 int unique_domain(int offset);
 
+// A test's child process (usv/process/child.hpp) with its output appended to a log file.
 class ChildProcess {
  public:
-  // Starts argv[0] (a path) with stdout and stderr appended to `log_file`.
+  // Starts argv[0] (a path) with stdout and stderr appended to `log_file`; throws
+  // process::SpawnError when it cannot be executed.
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
-  ~ChildProcess();  // SIGKILLs the group if still running
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
+  // SIGKILLs the group if still running (process::Child's destructor).
 
-  void signal(int sig);  // to the process only (it forwards to its own children)
-  void kill_group();     // SIGKILL to the whole group
+  void signal(int sig) { child_.signal(sig); }  // to the process only (it forwards to its own children)
+  void kill_group() { child_.signal_group(SIGKILL); }
   // The exit status (128 + signal for a signalled process), or -1 on timeout.
   int wait(std::chrono::milliseconds timeout);
-  bool running();
-  pid_t pid() const { return pid_; }
+  bool running() { return child_.running(); }
+  pid_t pid() const { return child_.pid(); }
 
  private:
-  pid_t pid_ = -1;
-  bool reaped_ = false;
-  int status_ = -1;
+  process::Child child_;
 };
 
 // Runs a command to completion; returns its exit status and appends its output to `output`.

@@ -84,3 +84,16 @@ TEST(Launcher, StopsPromptlyWhenANodesChildHoldsItsOutputOpen) {
   EXPECT_NE(r.output.find("sim exited with status 3"), std::string::npos) << r.output;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << r.output;
 }
+
+TEST(Launcher, StopsTheGraphWhenARequiredNodeCannotBeExecuted) {
+  const auto r = run({shell("server", "trap 'exit 0' INT; while true; do sleep 0.05; done", false),
+                      {"sim", "/no/such/usv_node", {}, true}});
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.output.find("[launch] cannot start sim: cannot execute /no/such/usv_node: No such "
+                          "file or directory"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("stopping the graph: required node sim could not start"),
+            std::string::npos)
+      << r.output;
+}

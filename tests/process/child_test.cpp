@@ -10,9 +10,9 @@
 #include "support/temp_dir.hpp"
 
 using usv::process::Child;
+using usv::process::spawn;
 using usv::process::SpawnError;
 using usv::process::SpawnOptions;
-using usv::process::spawn;
 using namespace std::chrono_literals;
 
 namespace {

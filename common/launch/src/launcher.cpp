@@ -1,15 +1,15 @@
 #include "usv/launch/launcher.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <string>
+
+#include "usv/process/child.hpp"
 
 namespace usv::launch {
 
@@ -22,8 +22,7 @@ namespace {
 
 struct Child {
   NodeSpec spec;
-  pid_t pid = -1;
-  int out_fd = -1;
+  process::Child process;
   std::string pending;  // output after the last newline
   bool running = false;
   std::chrono::steady_clock::time_point ended;  // when it was reaped
@@ -32,9 +31,7 @@ struct Child {
 
 // Each node leads its own process group; signalling the group reaches the helpers
 // a node started too (a shell's `sleep`, say), which would otherwise outlive it.
-void signal_node(const Child& c, int sig) {
-  if (kill(-c.pid, sig) != 0) kill(c.pid, sig);
-}
+void signal_node(Child& c, int sig) { c.process.signal_group(sig); }
 
 // After a node ends, its output pipe may still be held open by an orphaned
 // grandchild; read what it wrote for this long, then stop waiting on it.
@@ -56,35 +53,15 @@ void emit_lines(Child& c, std::FILE* out, bool flush_partial) {
   std::fflush(out);
 }
 
-pid_t spawn(const NodeSpec& spec, int domain_id, int& out_fd, const sigset_t& old_mask) {
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw LaunchError(std::string("pipe: ") + std::strerror(errno));
-  const pid_t pid = fork();
-  if (pid < 0) throw LaunchError(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    // Child: own process group, so a terminal's Ctrl-C reaches only the launcher,
-    // which forwards it; default signal handling; output into the pipe.
-    setpgid(0, 0);
-    sigprocmask(SIG_SETMASK, &old_mask, nullptr);
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    dup2(fds[1], STDOUT_FILENO);
-    dup2(fds[1], STDERR_FILENO);
-    setenv("ROS_DOMAIN_ID", std::to_string(domain_id).c_str(), 1);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(spec.executable.c_str()));
-    for (const auto& a : spec.args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(spec.executable.c_str(), argv.data());
-    const std::string msg = "cannot execute " + spec.executable + ": " + std::strerror(errno) + "\n";
-    (void)!write(STDERR_FILENO, msg.data(), msg.size());
-    _exit(127);
-  }
-  close(fds[1]);
-  // Non-blocking: one quiet node must never stall the others' output or the reaping.
-  fcntl(fds[0], F_SETFL, fcntl(fds[0], F_GETFL) | O_NONBLOCK);
-  out_fd = fds[0];
-  return pid;
+// A node in a process group of its own (a terminal's Ctrl-C reaches only the launcher, which
+// forwards it), its output into a pipe.
+process::Child spawn(const NodeSpec& spec, int domain_id) {
+  process::SpawnOptions o;
+  o.output = process::SpawnOptions::Output::kPipe;
+  o.environment = {{"ROS_DOMAIN_ID", std::to_string(domain_id)}};
+  std::vector<std::string> argv{spec.executable};
+  argv.insert(argv.end(), spec.args.begin(), spec.args.end());
+  return process::spawn(argv, o);
 }
 
 }  // namespace
@@ -102,20 +79,29 @@ int Launcher::run() {
   const int sfd = signalfd(-1, &mask, SFD_CLOEXEC | SFD_NONBLOCK);
   if (sfd < 0) throw LaunchError(std::string("signalfd: ") + std::strerror(errno));
 
+  using clock = std::chrono::steady_clock;
   std::vector<Child> children;
+  std::string failed_to_start;  // a required node that could not be started
   for (const auto& spec : description_.nodes) {
     Child c;
     c.spec = spec;
     c.exit.name = spec.name;
-    c.pid = spawn(spec, options_.domain_id, c.out_fd, old_mask);
-    c.running = true;
-    std::fprintf(options_.out, "[launch] started %s (pid %d): %s\n", spec.name.c_str(), c.pid,
-                 spec.executable.c_str());
+    try {
+      c.process = spawn(spec, options_.domain_id);
+      c.running = true;
+      std::fprintf(options_.out, "[launch] started %s (pid %d): %s\n", spec.name.c_str(),
+                   c.process.pid(), spec.executable.c_str());
+    } catch (const process::SpawnError& e) {
+      // As a shell reports a command it cannot run.
+      c.exit.exit_code = 127;
+      c.ended = clock::now();
+      std::fprintf(options_.out, "[launch] cannot start %s: %s\n", spec.name.c_str(), e.what());
+      if (spec.required && failed_to_start.empty()) failed_to_start = spec.name;
+    }
     children.push_back(std::move(c));
   }
   std::fflush(options_.out);
 
-  using clock = std::chrono::steady_clock;
   bool stopping = false;
   int stop_stage = 0;  // 0 none, 1 SIGINT sent, 2 SIGTERM sent, 3 SIGKILL sent
   clock::time_point stage_time;
@@ -133,10 +119,11 @@ int Launcher::run() {
       }
     }
   };
+  if (!failed_to_start.empty()) begin_stop("required node " + failed_to_start + " could not start");
 
   auto any_open = [&] {
     for (const auto& c : children) {
-      if (c.running || c.out_fd >= 0) return true;
+      if (c.running || c.process.output_fd() >= 0) return true;
     }
     return false;
   };
@@ -145,7 +132,7 @@ int Launcher::run() {
     std::vector<pollfd> fds;
     fds.push_back({sfd, POLLIN, 0});
     for (const auto& c : children) {
-      if (c.out_fd >= 0) fds.push_back({c.out_fd, POLLIN, 0});
+      if (c.process.output_fd() >= 0) fds.push_back({c.process.output_fd(), POLLIN, 0});
     }
     poll(fds.data(), fds.size(), 100);
 
@@ -156,27 +143,26 @@ int Launcher::run() {
       }
     }
     for (auto& c : children) {
-      if (c.out_fd < 0) continue;
+      if (c.process.output_fd() < 0) continue;
       char buf[4096];
-      const ssize_t n = read(c.out_fd, buf, sizeof buf);
+      const ssize_t n = read(c.process.output_fd(), buf, sizeof buf);
       if (n < 0 && (errno == EAGAIN || errno == EINTR)) continue;
       if (n > 0) {
         c.pending.append(buf, static_cast<std::size_t>(n));
         emit_lines(c, options_.out, false);
       } else {
         emit_lines(c, options_.out, true);
-        close(c.out_fd);
-        c.out_fd = -1;
+        c.process.close_output();
       }
     }
     for (auto& c : children) {
       if (!c.running) continue;
-      int status = 0;
-      if (waitpid(c.pid, &status, WNOHANG) != c.pid) continue;
+      const auto status = c.process.try_wait();
+      if (!status) continue;
       c.running = false;
       c.ended = clock::now();
-      if (WIFEXITED(status)) c.exit.exit_code = WEXITSTATUS(status);
-      if (WIFSIGNALED(status)) c.exit.signal = WTERMSIG(status);
+      c.exit.exit_code = status->exit_code;
+      c.exit.signal = status->signal;
       const std::string how = c.exit.signal ? std::string("killed by ") + strsignal(c.exit.signal)
                                             : "exited with status " + std::to_string(c.exit.exit_code);
       std::fprintf(options_.out, "[launch] %s %s\n", c.spec.name.c_str(), how.c_str());
@@ -187,10 +173,9 @@ int Launcher::run() {
       }
     }
     for (auto& c : children) {
-      if (!c.running && c.out_fd >= 0 && clock::now() - c.ended > kDrainAfterExit) {
+      if (!c.running && c.process.output_fd() >= 0 && clock::now() - c.ended > kDrainAfterExit) {
         emit_lines(c, options_.out, true);
-        close(c.out_fd);
-        c.out_fd = -1;
+        c.process.close_output();
         signal_node(c, SIGKILL);  // the leftovers of a node that has ended
       }
     }
