@@ -31,14 +31,14 @@ int main(int argc, char** argv) {
   const bool ping = role == "ping";
   auto writer = node.make_writer<Scan>(ping ? "bench/ping" : "bench/pong", usv::dds::profiles::kLockstepWriter);
   auto reader = node.make_reader<Scan>(ping ? "bench/pong" : "bench/ping", usv::dds::profiles::kLockstepReader);
-  while (writer.matched() == 0 || reader.matched() == 0) std::this_thread::sleep_for(10ms);
+  node.wait_for_matches([&] { return writer.matched() > 0 && reader.matched() > 0; }, 10min);
   Scan::type msg, in;
   msg.data(std::vector<std::int8_t>(static_cast<std::size_t>(cells), 0));
   if (!ping) {
     const auto idle_limit = 10s;
     auto last = std::chrono::steady_clock::now();
     while (std::chrono::steady_clock::now() - last < idle_limit) {
-      node.wait({&reader.data_condition()}, 200ms);
+      node.wait(200ms);
       while (reader.take(in)) {
         writer.write(in);
         last = std::chrono::steady_clock::now();
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     writer.write(msg);
     bool got = false;
     while (!got) {
-      node.wait({&reader.data_condition()}, 1000ms);
+      node.wait(1000ms);
       while (reader.take(in)) got = got || in.step() == static_cast<std::uint32_t>(i);
     }
     us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());

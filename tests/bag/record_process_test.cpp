@@ -164,7 +164,7 @@ TEST(BagRecordProcess, ALatchedTopicIsRecordedLateAndReplayedLatchedEvenWithASta
   std::vector<std::uint32_t> stream_steps;
   const auto deadline = std::chrono::steady_clock::now() + 15s;
   while (std::chrono::steady_clock::now() < deadline && player.running()) {
-    node.wait({&reader_latched.data_condition(), &reader_stream.data_condition()}, 100ms);
+    node.wait(100ms);
     while (reader_latched.take(got)) latched_seen = latched_seen || got.step() == 77;
     while (reader_stream.take(got)) stream_steps.push_back(got.step());
   }

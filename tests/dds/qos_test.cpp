@@ -2,13 +2,15 @@
 // discovery settings from.
 #include "usv/dds/qos.hpp"
 
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 // The profile holds what the code used to set by hand on the default QoS.
 TEST(ParticipantProfile, IsTheDefaultWithTheGraphsDiscoveryTimes) {
   using eprosima::fastrtps::Duration_t;
-  eprosima::fastdds::dds::DomainParticipantQos expected = eprosima::fastdds::dds::PARTICIPANT_QOS_DEFAULT;
+  eprosima::fastdds::dds::DomainParticipantQos expected =
+      eprosima::fastdds::dds::PARTICIPANT_QOS_DEFAULT;
   expected.name("planner");
   auto& d = expected.wire_protocol().builtin.discovery_config;
   d.initial_announcements.count = 10;
@@ -19,7 +21,8 @@ TEST(ParticipantProfile, IsTheDefaultWithTheGraphsDiscoveryTimes) {
 }
 
 TEST(ParticipantProfile, LendsOnlyItsDiscoveryTimesToAParticipantWithSettingsOfItsOwn) {
-  eprosima::fastdds::dds::DomainParticipantQos qos = eprosima::fastdds::dds::PARTICIPANT_QOS_DEFAULT;
+  eprosima::fastdds::dds::DomainParticipantQos qos =
+      eprosima::fastdds::dds::PARTICIPANT_QOS_DEFAULT;
   qos.name("recorder");
   qos.transport().use_builtin_transports = false;
   usv::dds::use_fast_discovery(qos);

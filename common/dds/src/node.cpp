@@ -11,6 +11,18 @@ namespace usv::dds {
 
 using namespace eprosima::fastdds::dds;
 
+namespace {
+
+eprosima::fastrtps::Duration_t to_duration(std::chrono::milliseconds ms) {
+  return eprosima::fastrtps::Duration_t(static_cast<double>(ms.count()) / 1000.0);
+}
+
+StatusMask data_mask(bool wakes_on_data) {
+  return wakes_on_data ? StatusMask::data_available() : StatusMask::none();
+}
+
+}  // namespace
+
 DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std::string>& qos_file)
     : name_(name), domain_id_(domain_id) {
   load_qos_profiles(qos_file);
@@ -21,9 +33,11 @@ DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std
   if (!publisher_) throw DdsError(name + ": cannot create a publisher");
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!subscriber_) throw DdsError(name + ": cannot create a subscriber");
+  waitset_.attach_condition(stop_condition_);
 }
 
 DdsNode::~DdsNode() {
+  for (const auto& e : endpoints_) waitset_.detach_condition(*e.condition);
   if (participant_) {
     participant_->delete_contained_entities();
     DomainParticipantFactory::get_instance()->delete_participant(participant_);
@@ -60,15 +74,79 @@ DataReader* DdsNode::create_reader(const std::string& topic, const std::string& 
   return r;
 }
 
-bool DdsNode::wait(std::initializer_list<Condition*> conditions, std::chrono::milliseconds timeout) {
+void DdsNode::attach(StatusCondition& condition, DataWriter* writer, DataReader* reader) {
+  const bool wakes_on_data = reader != nullptr;
+  condition.set_enabled_statuses(data_mask(wakes_on_data));
+  endpoints_.push_back({&condition, writer, reader, wakes_on_data});
+  waitset_.attach_condition(condition);
+}
+
+void DdsNode::stop_waking_on_data(DataReader* reader) {
+  for (auto& e : endpoints_) {
+    if (e.reader == reader) {
+      e.wakes_on_data = false;
+      e.condition->set_enabled_statuses(StatusMask::none());
+    }
+  }
+}
+
+bool DdsNode::wait(std::chrono::milliseconds timeout) {
   if (stopping_) return false;
-  WaitSet ws;
-  ws.attach_condition(stop_condition_);
-  for (auto* c : conditions) ws.attach_condition(*c);
-  ConditionSeq active;
-  const eprosima::fastrtps::Duration_t d(static_cast<double>(timeout.count()) / 1000.0);
-  const ReturnCode_t rc = ws.wait(active, d);
+  const ReturnCode_t rc = waitset_.wait(active_, to_duration(timeout));
   return rc == ReturnCode_t::RETCODE_OK && !stopping_;
+}
+
+// While it lives, the endpoints' conditions trigger on matches instead of data; reading a
+// matched status (reset()) lowers its trigger again.
+class DdsNode::WakeOnMatches {
+ public:
+  explicit WakeOnMatches(std::vector<Endpoint>& endpoints) : endpoints_(endpoints) {
+    for (auto& e : endpoints_) {
+      e.condition->set_enabled_statuses(e.writer ? StatusMask::publication_matched()
+                                                 : StatusMask::subscription_matched());
+    }
+  }
+  ~WakeOnMatches() {
+    for (auto& e : endpoints_) e.condition->set_enabled_statuses(data_mask(e.wakes_on_data));
+  }
+  // `ready()` may read only some of the counts; the others must not stay triggered.
+  void reset() {
+    for (auto& e : endpoints_) {
+      if (e.writer) {
+        PublicationMatchedStatus s;
+        e.writer->get_publication_matched_status(s);
+      } else {
+        SubscriptionMatchedStatus s;
+        e.reader->get_subscription_matched_status(s);
+      }
+    }
+  }
+
+ private:
+  std::vector<Endpoint>& endpoints_;
+};
+
+bool DdsNode::wait_for_matches(const std::function<bool()>& ready, std::chrono::milliseconds timeout,
+                               OnStop on_stop) {
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + timeout;
+  WakeOnMatches wake_on_matches(endpoints_);
+  bool result = false;
+  while (true) {
+    wake_on_matches.reset();
+    if (ready()) {
+      result = true;
+      break;
+    }
+    if (on_stop == OnStop::kReturn && stopping_) break;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now());
+    if (left.count() <= 0) break;
+    // stopping_ is what a stoppable wait checks; the guard only wakes one in progress.
+    if (on_stop == OnStop::kKeepWaiting) stop_condition_.set_trigger_value(false);
+    waitset_.wait(active_, to_duration(left));
+  }
+  if (stopping_) stop_condition_.set_trigger_value(true);
+  return result;
 }
 
 void DdsNode::stop() {

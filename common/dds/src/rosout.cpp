@@ -1,7 +1,6 @@
 #include "usv/dds/rosout.hpp"
 
 #include <cstdio>
-#include <thread>
 
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
@@ -20,7 +19,7 @@ const char* level_name(LogLevel level) {
 }
 
 RosoutLogger::RosoutLogger(DdsNode& node)
-    : name_(node.name()),
+    : node_(node),
       writer_(node.make_writer<rcl_interfaces::msg::LogPubSubType>(topics::kRosout,
                                                                    profiles::kRosoutWriter)) {}
 
@@ -29,21 +28,20 @@ RosoutLogger::~RosoutLogger() { flush(); }
 void RosoutLogger::flush(std::chrono::milliseconds max_wait) {
   using clock = std::chrono::steady_clock;
   const auto deadline = clock::now() + max_wait;
-  while (writer_.matched() == 0 && clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  node_.wait_for_matches([this] { return writer_.matched() > 0; }, max_wait,
+                         DdsNode::OnStop::kKeepWaiting);
   const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now());
   if (writer_.matched() > 0 && left.count() > 0) writer_.wait_for_acknowledgments(left);
 }
 
 void RosoutLogger::log(LogLevel level, const std::string& message, const char* file,
                        const char* function, unsigned line) {
-  std::fprintf(stderr, "[%s] [%s]: %s\n", level_name(level), name_.c_str(), message.c_str());
+  std::fprintf(stderr, "[%s] [%s]: %s\n", level_name(level), node_.name().c_str(), message.c_str());
   std::fflush(stderr);
   rcl_interfaces::msg::Log msg;
   msg.stamp(now_msg());
   msg.level(static_cast<std::uint8_t>(level));
-  msg.name(name_);
+  msg.name(node_.name());
   msg.msg(message);
   msg.file(file);
   msg.function(function);

@@ -52,7 +52,7 @@ int ChartApp::run() {
                                                                         dds::profiles::kLatchedWriter);
   writer.write(message_);
   log.info("published on /usv/chart: " + description_);
-  while (!node_.stopping()) node_.wait({}, std::chrono::milliseconds(1000));
+  while (!node_.stopping()) node_.wait(std::chrono::milliseconds(1000));
   return 0;
 }
 

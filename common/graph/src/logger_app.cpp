@@ -164,9 +164,7 @@ int LoggerApp::run() {
   constexpr auto kRosoutQuiet = 300ms;
   std::optional<std::chrono::steady_clock::time_point> last_seen_at;
   while (!node_.stopping()) {
-    node_.wait({&rosout_reader.data_condition(), &event_reader.data_condition(),
-                &chart_reader.data_condition()},
-               pending.empty() && !last_seen ? 500ms : 50ms);
+    node_.wait(pending.empty() && !last_seen ? 500ms : 50ms);
     drain();
     const auto now = std::chrono::steady_clock::now();
     if (last_seen && !last_seen_at) last_seen_at = now;

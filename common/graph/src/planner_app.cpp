@@ -1,7 +1,5 @@
 #include "usv/graph/planner_app.hpp"
 
-#include <thread>
-
 #include <algorithm>
 #include <cstdio>
 
@@ -48,9 +46,7 @@ int PlannerApp::run() {
   bool told_waiting = false;
 
   while (!node_.stopping()) {
-    node_.wait({&chart_reader.data_condition(), &state_reader.data_condition(),
-                &radar_reader.data_condition()},
-               500ms);
+    node_.wait(500ms);
     if (chart_reader.take(chart_msg)) {
       grid = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
       planner_->set_environment(grid, config_.episode);
@@ -73,7 +69,8 @@ int PlannerApp::run() {
         log.info("waiting for " + std::to_string(config_.wait_for_readers) + " readers on /usv/cmd");
         told_waiting = true;
       }
-      std::this_thread::sleep_for(10ms);  // the step stays pending; nothing else to wait on
+      // The step stays pending until the readers match.
+      node_.wait_for_matches([&] { return cmd_writer.matched() >= config_.wait_for_readers; }, 500ms);
       continue;
     }
 

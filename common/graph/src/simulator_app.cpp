@@ -66,8 +66,9 @@ int SimulatorApp::run() {
   log.info("waiting for the chart on /usv/chart");
   while (!chart_reader.take(chart_msg)) {
     if (node_.stopping()) return 0;
-    node_.wait({&chart_reader.data_condition()}, 500ms);
+    node_.wait(500ms);
   }
+  node_.stop_waking_on(chart_reader);  // read once; a later sample is not taken
   auto grid = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
   const auto& sc = config_.scenario;
   if (truth_) {
@@ -94,17 +95,18 @@ int SimulatorApp::run() {
   core::Episode env(grid, sc.episode);
 
   // Lockstep needs a planner on both sides of the loop before the first step.
-  bool announced = false;
   const int readers = std::max(1, config_.wait_for_readers);
-  while (cmd_reader.matched() == 0 || state_writer.matched() < readers || radar_writer.matched() < readers ||
-         (config_.wait_for_logger && event_writer.matched() < readers)) {
+  const auto ready = [&] {
+    return cmd_reader.matched() > 0 && state_writer.matched() >= readers && radar_writer.matched() >= readers &&
+           (!config_.wait_for_logger || event_writer.matched() >= readers);
+  };
+  if (!ready()) {
     if (node_.stopping()) return 0;
-    if (!announced) {
-      log.info(config_.wait_for_logger ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
-                                       : "waiting for a planner on /usv/cmd");
-      announced = true;
+    log.info(config_.wait_for_logger ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
+                                     : "waiting for a planner on /usv/cmd");
+    while (!node_.wait_for_matches(ready, 1000ms)) {
+      if (node_.stopping()) return 0;
     }
-    std::this_thread::sleep_for(20ms);
   }
   log.info("running " + std::to_string(episodes) + " episodes, seed " + std::to_string(seed));
 
@@ -138,7 +140,7 @@ int SimulatorApp::run() {
                     " within " + std::to_string(config_.step_timeout.count()) + " ms: is the planner alive?");
           return 1;
         }
-        node_.wait({&cmd_reader.data_condition()}, 100ms);
+        node_.wait(100ms);
       }
       if (config_.print_stats) {
         latency_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());

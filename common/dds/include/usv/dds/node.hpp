@@ -2,10 +2,16 @@
 // A DDS participant with one publisher and one subscriber, and typed writers and
 // readers on it, built in the order of Fast DDS's hello_world example: participant
 // -> type -> topic -> publisher/subscriber -> writer/reader, each step checked, and
-// torn down in reverse by the node's destructor. Readers are polled from the node's
-// own thread through a WaitSet (no listener threads doing work), which also wakes
-// on stop().
+// torn down in reverse by the node's destructor. The participant comes from the
+// usv_participant profile of config/qos/usv_qos.xml, each endpoint from its own profile.
+//
+// The node's thread waits on one WaitSet, to which every reader's and writer's status
+// condition and the stop condition are attached once, as they are created (as in Fast
+// DDS's WaitsetSubscriberApp). What wakes it: data on a reader (wait()), or a reader or
+// writer matching or losing a peer (wait_for_matches()); stop() wakes either. No listener
+// threads do work.
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -18,11 +24,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace usv::dds {
 
@@ -74,7 +82,6 @@ class Reader {
     reader_->get_subscription_matched_status(s);
     return s.current_count;
   }
-  eprosima::fastdds::dds::Condition& data_condition() { return reader_->get_statuscondition(); }
   eprosima::fastdds::dds::DataReader* entity() const { return reader_; }
 
  private:
@@ -83,7 +90,8 @@ class Reader {
 
 class DdsNode {
  public:
-  // Loads the QoS profiles (embedded, or qos_file) and creates the participant.
+  // Loads the QoS profiles (embedded, or qos_file) and creates the participant, named
+  // `name`, from the usv_participant profile, then its publisher and subscriber.
   DdsNode(const std::string& name, int domain_id,
           const std::optional<std::string>& qos_file = std::nullopt);
   ~DdsNode();
@@ -92,20 +100,36 @@ class DdsNode {
 
   template <class PubSubType>
   Writer<PubSubType> make_writer(const std::string& topic, const std::string& profile) {
-    return Writer<PubSubType>(create_writer(topic, register_type<PubSubType>(), profile));
+    auto* w = create_writer(topic, register_type<PubSubType>(), profile);
+    attach(w->get_statuscondition(), w, nullptr);
+    return Writer<PubSubType>(w);
   }
   template <class PubSubType>
   Reader<PubSubType> make_reader(const std::string& topic, const std::string& profile) {
     auto* r = create_reader(topic, register_type<PubSubType>(), profile);
-    r->get_statuscondition().set_enabled_statuses(
-        eprosima::fastdds::dds::StatusMask::data_available());
+    attach(r->get_statuscondition(), nullptr, r);
     return Reader<PubSubType>(r);
   }
+  // That reader's data no longer wakes wait() (a sample read once, like the chart): data
+  // left untaken would otherwise keep the WaitSet triggered. It stays matched.
+  template <class PubSubType>
+  void stop_waking_on(const Reader<PubSubType>& reader) {
+    stop_waking_on_data(reader.entity());
+  }
 
-  // Waits until one of the conditions triggers, stop() is called, or the timeout
-  // passes. Returns false on timeout or stop.
-  bool wait(std::initializer_list<eprosima::fastdds::dds::Condition*> conditions,
-            std::chrono::milliseconds timeout);
+  // Waits until a reader has data to take, stop() is called, or the timeout passes.
+  // Returns false on timeout or stop. The caller takes what arrived, from every reader
+  // it has not stopped waking on.
+  bool wait(std::chrono::milliseconds timeout);
+
+  enum class OnStop { kReturn, kKeepWaiting };
+  // Waits until `ready()` holds (it reads matched() counts), checking it again each time
+  // a reader or writer of this node matches or loses a peer. Data does not wake it.
+  // Returns false on timeout, and on stop() unless `on_stop` is kKeepWaiting (the last
+  // flush of a node on its way out).
+  bool wait_for_matches(const std::function<bool()>& ready, std::chrono::milliseconds timeout,
+                        OnStop on_stop = OnStop::kReturn);
+
   void stop();
   bool stopping() const { return stopping_.load(); }
 
@@ -114,6 +138,15 @@ class DdsNode {
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
 
  private:
+  // A reader's or writer's status condition, attached to waitset_ once.
+  struct Endpoint {
+    eprosima::fastdds::dds::StatusCondition* condition;
+    eprosima::fastdds::dds::DataWriter* writer;  // one of writer, reader is set
+    eprosima::fastdds::dds::DataReader* reader;
+    bool wakes_on_data;
+  };
+  class WakeOnMatches;
+
   template <class PubSubType>
   std::string register_type() {
     eprosima::fastdds::dds::TypeSupport type(new PubSubType());
@@ -131,6 +164,9 @@ class DdsNode {
   eprosima::fastdds::dds::DataReader* create_reader(const std::string& topic,
                                                     const std::string& type_name,
                                                     const std::string& profile);
+  void attach(eprosima::fastdds::dds::StatusCondition& condition,
+              eprosima::fastdds::dds::DataWriter* writer, eprosima::fastdds::dds::DataReader* reader);
+  void stop_waking_on_data(eprosima::fastdds::dds::DataReader* reader);
 
   std::string name_;
   int domain_id_;
@@ -138,7 +174,10 @@ class DdsNode {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<Endpoint> endpoints_;
   eprosima::fastdds::dds::GuardCondition stop_condition_;
+  eprosima::fastdds::dds::WaitSet waitset_;
+  eprosima::fastdds::dds::ConditionSeq active_;  // reused: no allocation per lockstep step
   std::atomic<bool> stopping_{false};
 };
 

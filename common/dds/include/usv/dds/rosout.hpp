@@ -15,7 +15,7 @@ const char* level_name(LogLevel level);
 class RosoutLogger {
  public:
   explicit RosoutLogger(DdsNode& node);
-  // Flushes (below) with the default wait.
+  // Flushes (below) with the default wait. Declare it after its node, so it goes first.
   ~RosoutLogger();
   RosoutLogger(const RosoutLogger&) = delete;
   RosoutLogger& operator=(const RosoutLogger&) = delete;
@@ -26,13 +26,14 @@ class RosoutLogger {
   void error(const std::string& m) { log(LogLevel::kError, m); }
 
   // Waits, at most `max_wait`, until a /rosout reader has matched and acknowledged every
-  // line. A node of a short run can end before the logger has even discovered it, and
-  // the transient-local history that would reach a late logger ends with the writer.
-  // With no reader anywhere it costs the whole wait, once, on the way out.
+  // line, even after the node's stop(). A node of a short run can end before the logger
+  // has even discovered it, and the transient-local history that would reach a late
+  // logger ends with the writer. With no reader anywhere it costs the whole wait, once,
+  // on the way out. On the node's own thread (it waits on the node's WaitSet).
   void flush(std::chrono::milliseconds max_wait = std::chrono::milliseconds(1000));
 
  private:
-  std::string name_;
+  DdsNode& node_;
   Writer<rcl_interfaces::msg::LogPubSubType> writer_;
 };
 
