@@ -2,11 +2,9 @@
 
 #include <stdexcept>
 
-#include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
-#include "usv/dds/rosout.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -29,29 +27,34 @@ std::string counts_summary(const knowledge::CellCounts& c) {
 }  // namespace
 
 ChartApp::ChartApp(const ChartAppConfig& config)
-    : config_(config), node_("chart", config.domain_id) {
-  if (config_.scenario_yaml.empty()) {
-    if (config_.chart_yaml.empty())
+    : chart_(load(config)),
+      node_("chart", config.domain_id),
+      log_(node_),
+      chart_writer_(node_.make_writer<nav_msgs::msg::OccupancyGridPubSubType>(
+          dds::topics::kChart, dds::profiles::kLatchedWriter)) {}
+
+ChartApp::Chart ChartApp::load(const ChartAppConfig& config) {
+  Chart out;
+  if (config.scenario_yaml.empty()) {
+    if (config.chart_yaml.empty())
       throw std::invalid_argument("chart node: give --chart FILE.yaml or --scenario FILE.yaml");
-    const auto chart = chart_io::load_chart(config_.chart_yaml);
-    message_ = dds::to_occupancy_grid(chart.grid, chart.metadata.origin_yaw);
-    description_ = "chart " + grid_summary(chart.name, chart.grid);
-    return;
+    const auto chart = chart_io::load_chart(config.chart_yaml);
+    out.message = dds::to_occupancy_grid(chart.grid, chart.metadata.origin_yaw);
+    out.description = "chart " + grid_summary(chart.name, chart.grid);
+    return out;
   }
-  const auto sc = scenario::load_scenario(config_.scenario_yaml);
-  const auto w = world_from_scenario(sc, config_.chart_yaml);
-  message_ = dds::to_occupancy_grid(*w.world.believed, w.origin_yaw);
-  description_ = std::string(knowledge::to_string(w.mode)) + " chart of " + sc.file + ": " +
-                 grid_summary(w.chart_name, *w.world.believed) + "; believed against true: " +
-                 counts_summary(knowledge::count_cells(*w.world.truth, *w.world.believed));
+  const auto sc = scenario::load_scenario(config.scenario_yaml);
+  const auto w = world_from_scenario(sc, config.chart_yaml);
+  out.message = dds::to_occupancy_grid(*w.world.believed, w.origin_yaw);
+  out.description = std::string(knowledge::to_string(w.mode)) + " chart of " + sc.file + ": " +
+                    grid_summary(w.chart_name, *w.world.believed) + "; believed against true: " +
+                    counts_summary(knowledge::count_cells(*w.world.truth, *w.world.believed));
+  return out;
 }
 
 int ChartApp::run() {
-  dds::RosoutLogger log(node_);
-  auto writer = node_.make_writer<nav_msgs::msg::OccupancyGridPubSubType>(dds::topics::kChart,
-                                                                        dds::profiles::kLatchedWriter);
-  writer.write(message_);
-  log.info("published on /usv/chart: " + description_);
+  chart_writer_.write(chart_.message);
+  log_.info("published on /usv/chart: " + chart_.description);
   while (!node_.stopping()) node_.wait(std::chrono::milliseconds(1000));
   return 0;
 }

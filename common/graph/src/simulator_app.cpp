@@ -4,19 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
-#include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
-#include "usv/core/episode.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
-#include "usv/dds/rosout.hpp"
 #include "usv/graph/world_from_scenario.hpp"
-#include "usv/scenario/episode_source.hpp"
-#include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
-#include "usv_msgs/msg/MoveCommandPubSubTypes.h"
-#include "usv_msgs/msg/RadarScanPubSubTypes.h"
-#include "usv_msgs/msg/UsvStatePubSubTypes.h"
 
 namespace usv::graph {
 
@@ -37,156 +28,186 @@ std::string geometry_mismatch(const core::Grid& received, const core::Grid& trut
          std::to_string(truth.resolution()) + " m";
 }
 
+std::shared_ptr<const core::Grid> truth_of(const scenario::Scenario& scenario) {
+  if (scenario.knowledge.mode == knowledge::KnowledgeMode::kKnown) return nullptr;
+  return world_from_scenario(scenario).world.truth;
+}
+
 }  // namespace
 
 SimulatorApp::SimulatorApp(const SimulatorAppConfig& config)
-    : config_(config), node_("radar_simulator", config.domain_id) {
-  if (config_.scenario.knowledge.mode != knowledge::KnowledgeMode::kKnown) {
-    truth_ = world_from_scenario(config_.scenario).world.truth;
-  }
-}
+    : config_(config),
+      truth_(truth_of(config_.scenario)),
+      node_("radar_simulator", config.domain_id),
+      log_(node_),
+      chart_reader_(node_.make_reader<nav_msgs::msg::OccupancyGridPubSubType>(
+          dds::topics::kChart, dds::profiles::kLatchedReader)),
+      state_writer_(node_.make_writer<usv_msgs::msg::UsvStatePubSubType>(
+          dds::topics::kState, dds::profiles::kLockstepWriter)),
+      radar_writer_(node_.make_writer<usv_msgs::msg::RadarScanPubSubType>(
+          dds::topics::kRadar, dds::profiles::kLockstepWriter)),
+      cmd_reader_(node_.make_reader<usv_msgs::msg::MoveCommandPubSubType>(
+          dds::topics::kCmd, dds::profiles::kLockstepReader)),
+      event_writer_(node_.make_writer<usv_msgs::msg::EpisodeEventPubSubType>(
+          dds::topics::kEpisode, dds::profiles::kEventsWriter)),
+      goal_writer_(node_.make_writer<geometry_msgs::msg::PoseStampedPubSubType>(
+          dds::topics::kGoal, dds::profiles::kLatchedWriter)) {}
 
 int SimulatorApp::run() {
-  dds::RosoutLogger log(node_);
-  auto chart_reader = node_.make_reader<nav_msgs::msg::OccupancyGridPubSubType>(
-      dds::topics::kChart, dds::profiles::kLatchedReader);
-  auto state_writer = node_.make_writer<usv_msgs::msg::UsvStatePubSubType>(
-      dds::topics::kState, dds::profiles::kLockstepWriter);
-  auto radar_writer = node_.make_writer<usv_msgs::msg::RadarScanPubSubType>(
-      dds::topics::kRadar, dds::profiles::kLockstepWriter);
-  auto cmd_reader = node_.make_reader<usv_msgs::msg::MoveCommandPubSubType>(
-      dds::topics::kCmd, dds::profiles::kLockstepReader);
-  auto event_writer = node_.make_writer<usv_msgs::msg::EpisodeEventPubSubType>(
-      dds::topics::kEpisode, dds::profiles::kEventsWriter);
-  auto goal_writer = node_.make_writer<geometry_msgs::msg::PoseStampedPubSubType>(
-      dds::topics::kGoal, dds::profiles::kLatchedWriter);
+  Next next = receive_chart();
+  if (next == Next::kGoOn) next = choose_episodes();
+  if (next == Next::kGoOn) next = wait_for_planner_and_logger();
+  const auto loop_start = std::chrono::steady_clock::now();
+  for (int ep = 0; ep < episodes_ && next == Next::kGoOn; ++ep) next = run_episode(ep);
+  if (next != Next::kGoOn) return next == Next::kFail ? 1 : 0;
+  print_loop_stats(loop_start);
+  // The logger must have every event before the graph is stopped.
+  if (!event_writer_.wait_for_acknowledgments(5000ms)) log_.warn("not every episode event was acknowledged");
+  log_.info("all episodes done");
+  return 0;
+}
 
+SimulatorApp::Next SimulatorApp::receive_chart() {
   // The chart comes from the chart node, latched.
   nav_msgs::msg::OccupancyGrid chart_msg;
-  log.info("waiting for the chart on /usv/chart");
-  while (!chart_reader.take(chart_msg)) {
-    if (node_.stopping()) return 0;
+  log_.info("waiting for the chart on /usv/chart");
+  while (!chart_reader_.take(chart_msg)) {
+    if (node_.stopping()) return Next::kStop;
     node_.wait(500ms);
   }
-  node_.stop_waking_on(chart_reader);  // read once; a later sample is not taken
-  auto grid = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+  node_.stop_waking_on(chart_reader_);  // read once; a later sample is not taken
+  grid_ = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+  if (!truth_) return Next::kGoOn;
   const auto& sc = config_.scenario;
-  if (truth_) {
-    const std::string mismatch = geometry_mismatch(*grid, *truth_);
-    if (!mismatch.empty()) {
-      log.error(sc.file + ": the chart on /usv/chart is not a belief of the scenario's chart " +
-                sc.chart_path.string() + ": " + mismatch);
-      return 1;
-    }
-    log.info(std::string("knowledge ") + knowledge::to_string(sc.knowledge.mode) +
-             ": /usv/chart is the planners' belief; the USV moves on the true chart of " +
-             sc.chart_path.string());
-    grid = truth_;
+  const std::string mismatch = geometry_mismatch(*grid_, *truth_);
+  if (!mismatch.empty()) {
+    log_.error(sc.file + ": the chart on /usv/chart is not a belief of the scenario's chart " +
+               sc.chart_path.string() + ": " + mismatch);
+    return Next::kFail;
   }
-  const int episodes = config_.episodes > 0 ? config_.episodes : sc.episodes;
-  const std::uint64_t seed = config_.seed >= 0 ? static_cast<std::uint64_t>(config_.seed) : sc.seed;
-  std::unique_ptr<scenario::EpisodeSource> source;
-  try {
-    source = std::make_unique<scenario::EpisodeSource>(*grid, sc.episode, sc.start_goal, seed);
-  } catch (const std::exception& e) {
-    log.error(sc.file + ": " + e.what());
-    return 1;
-  }
-  core::Episode env(grid, sc.episode);
+  log_.info(std::string("knowledge ") + knowledge::to_string(sc.knowledge.mode) +
+            ": /usv/chart is the planners' belief; the USV moves on the true chart of " +
+            sc.chart_path.string());
+  grid_ = truth_;
+  return Next::kGoOn;
+}
 
+SimulatorApp::Next SimulatorApp::choose_episodes() {
+  const auto& sc = config_.scenario;
+  episodes_ = config_.episodes > 0 ? config_.episodes : sc.episodes;
+  seed_ = config_.seed >= 0 ? static_cast<std::uint64_t>(config_.seed) : sc.seed;
+  try {
+    source_ = std::make_unique<scenario::EpisodeSource>(*grid_, sc.episode, sc.start_goal, seed_);
+  } catch (const std::exception& e) {
+    log_.error(sc.file + ": " + e.what());
+    return Next::kFail;
+  }
+  env_.emplace(grid_, sc.episode);
+  return Next::kGoOn;
+}
+
+SimulatorApp::Next SimulatorApp::wait_for_planner_and_logger() {
   // Lockstep needs a planner on both sides of the loop before the first step.
   const int readers = std::max(1, config_.wait_for_readers);
   const auto ready = [&] {
-    return cmd_reader.matched() > 0 && state_writer.matched() >= readers && radar_writer.matched() >= readers &&
-           (!config_.wait_for_logger || event_writer.matched() >= readers);
+    return cmd_reader_.matched() > 0 && state_writer_.matched() >= readers &&
+           radar_writer_.matched() >= readers &&
+           (!config_.wait_for_logger || event_writer_.matched() >= readers);
   };
   if (!ready()) {
-    if (node_.stopping()) return 0;
-    log.info(config_.wait_for_logger ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
-                                     : "waiting for a planner on /usv/cmd");
+    if (node_.stopping()) return Next::kStop;
+    log_.info(config_.wait_for_logger ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
+                                      : "waiting for a planner on /usv/cmd");
     while (!node_.wait_for_matches(ready, 1000ms)) {
-      if (node_.stopping()) return 0;
+      if (node_.stopping()) return Next::kStop;
     }
   }
-  log.info("running " + std::to_string(episodes) + " episodes, seed " + std::to_string(seed));
+  log_.info("running " + std::to_string(episodes_) + " episodes, seed " + std::to_string(seed_));
+  return Next::kGoOn;
+}
 
-  usv_msgs::msg::MoveCommand cmd;
-  std::vector<double> latency_us;
-  const auto loop_start = std::chrono::steady_clock::now();
-  for (int ep = 0; ep < episodes; ++ep) {
-    const auto pair = source->episode(ep);
-    env.reset(pair.start, pair.goal);
-    goal_writer.write(dds::cell_pose_stamped(*grid, pair.goal));
-    while (!env.done()) {
-      const auto& obs = env.observation();
-      const auto step = static_cast<std::uint32_t>(obs.step);
-      const auto sent = std::chrono::steady_clock::now();
-      state_writer.write(dds::to_state(*grid, obs, static_cast<std::uint32_t>(ep)));
-      radar_writer.write(dds::to_radar(*grid, obs, sc.episode.radar.range_m, static_cast<std::uint32_t>(ep)));
-      // Wait for the command that answers this step; older ones are stale.
-      const auto deadline = std::chrono::steady_clock::now() + config_.step_timeout;
-      bool answered = false;
-      while (!answered) {
-        while (cmd_reader.take(cmd)) {
-          if (cmd.episode() == static_cast<std::uint32_t>(ep) && cmd.step() == step) {
-            answered = true;
-            break;
-          }
-        }
-        if (answered) break;
-        if (node_.stopping()) return 0;
-        if (std::chrono::steady_clock::now() > deadline) {
-          log.error("no command for episode " + std::to_string(ep) + " step " + std::to_string(step) +
-                    " within " + std::to_string(config_.step_timeout.count()) + " ms: is the planner alive?");
-          return 1;
-        }
-        node_.wait(100ms);
-      }
-      if (config_.print_stats) {
-        latency_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
-      }
-      core::Action action;
-      try {
-        action = core::action_from_int(cmd.action());
-      } catch (const std::out_of_range& e) {
-        log.error(std::string("planner sent a bad command: ") + e.what());
-        return 1;
-      }
-      const auto result = env.step(action);
-      usv_msgs::msg::EpisodeEvent ev;
-      ev.header().stamp(dds::now_msg());
-      ev.header().frame_id("map");
-      ev.episode(static_cast<std::uint32_t>(ep));
-      ev.step(step);
-      ev.action(cmd.action());
-      ev.cell_x(result.cell.x);
-      ev.cell_y(result.cell.y);
-      ev.reward(result.reward);
-      ev.episode_return(env.episode_return());
-      ev.outcome(static_cast<std::uint8_t>(result.outcome));
-      ev.start_x(pair.start.x);
-      ev.start_y(pair.start.y);
-      ev.goal_x(pair.goal.x);
-      ev.goal_y(pair.goal.y);
-      ev.path_length_m(env.path_length_m());
-      ev.last_episode(result.done() && ep == episodes - 1);
-      event_writer.write(ev);
+SimulatorApp::Next SimulatorApp::run_episode(int ep) {
+  const auto pair = source_->episode(ep);
+  env_->reset(pair.start, pair.goal);
+  goal_writer_.write(dds::cell_pose_stamped(*grid_, pair.goal));
+  while (!env_->done()) {
+    const auto step = static_cast<std::uint32_t>(env_->observation().step);
+    const auto sent = std::chrono::steady_clock::now();
+    publish_step(ep, env_->observation());
+    if (const Next next = await_command(ep, step); next != Next::kGoOn) return next;
+    if (config_.print_stats) {
+      latency_us_.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
     }
-    log.info("episode " + std::to_string(ep) + ": " + core::outcome_name(env.outcome()) + " after " +
-             std::to_string(env.steps()) + " steps");
+    core::Action action;
+    try {
+      action = core::action_from_int(cmd_.action());
+    } catch (const std::out_of_range& e) {
+      log_.error(std::string("planner sent a bad command: ") + e.what());
+      return Next::kFail;
+    }
+    publish_event(ep, step, pair, env_->step(action));
   }
-  if (config_.print_stats && !latency_us.empty()) {
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-    const std::size_t n = latency_us.size();
-    std::sort(latency_us.begin(), latency_us.end());
-    std::printf("loop_stats steps=%zu seconds=%.3f steps_per_s=%.1f p50_us=%.1f p99_us=%.1f\n", n, secs, n / secs,
-                latency_us[n / 2], latency_us[std::min(n - 1, n * 99 / 100)]);
-    std::fflush(stdout);
+  log_.info("episode " + std::to_string(ep) + ": " + core::outcome_name(env_->outcome()) +
+            " after " + std::to_string(env_->steps()) + " steps");
+  return Next::kGoOn;
+}
+
+void SimulatorApp::publish_step(int ep, const core::Observation& obs) {
+  const auto episode = static_cast<std::uint32_t>(ep);
+  state_writer_.write(dds::to_state(*grid_, obs, episode));
+  radar_writer_.write(dds::to_radar(*grid_, obs, config_.scenario.episode.radar.range_m, episode));
+}
+
+SimulatorApp::Next SimulatorApp::await_command(int ep, std::uint32_t step) {
+  // Older commands are stale: only the one answering this step counts.
+  const auto deadline = std::chrono::steady_clock::now() + config_.step_timeout;
+  while (true) {
+    while (cmd_reader_.take(cmd_)) {
+      if (cmd_.episode() == static_cast<std::uint32_t>(ep) && cmd_.step() == step) return Next::kGoOn;
+    }
+    if (node_.stopping()) return Next::kStop;
+    if (std::chrono::steady_clock::now() > deadline) {
+      log_.error("no command for episode " + std::to_string(ep) + " step " + std::to_string(step) +
+                 " within " + std::to_string(config_.step_timeout.count()) +
+                 " ms: is the planner alive?");
+      return Next::kFail;
+    }
+    node_.wait(100ms);
   }
-  // The logger must have every event before the graph is stopped.
-  if (!event_writer.wait_for_acknowledgments(5000ms)) log.warn("not every episode event was acknowledged");
-  log.info("all episodes done");
-  return 0;
+}
+
+void SimulatorApp::publish_event(int ep, std::uint32_t step, const core::StartGoal& pair,
+                                 const core::StepResult& result) {
+  usv_msgs::msg::EpisodeEvent ev;
+  ev.header().stamp(dds::now_msg());
+  ev.header().frame_id("map");
+  ev.episode(static_cast<std::uint32_t>(ep));
+  ev.step(step);
+  ev.action(cmd_.action());
+  ev.cell_x(result.cell.x);
+  ev.cell_y(result.cell.y);
+  ev.reward(result.reward);
+  ev.episode_return(env_->episode_return());
+  ev.outcome(static_cast<std::uint8_t>(result.outcome));
+  ev.start_x(pair.start.x);
+  ev.start_y(pair.start.y);
+  ev.goal_x(pair.goal.x);
+  ev.goal_y(pair.goal.y);
+  ev.path_length_m(env_->path_length_m());
+  ev.last_episode(result.done() && ep == episodes_ - 1);
+  event_writer_.write(ev);
+}
+
+void SimulatorApp::print_loop_stats(std::chrono::steady_clock::time_point loop_start) {
+  if (!config_.print_stats || latency_us_.empty()) return;
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  const std::size_t n = latency_us_.size();
+  std::sort(latency_us_.begin(), latency_us_.end());
+  std::printf("loop_stats steps=%zu seconds=%.3f steps_per_s=%.1f p50_us=%.1f p99_us=%.1f\n", n,
+              secs, n / secs, latency_us_[n / 2], latency_us_[std::min(n - 1, n * 99 / 100)]);
+  std::fflush(stdout);
 }
 
 }  // namespace usv::graph

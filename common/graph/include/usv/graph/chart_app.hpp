@@ -7,8 +7,9 @@
 // USV on the truth, which it builds from the same scenario (world_from_scenario.hpp).
 #include <string>
 
-#include "nav_msgs/msg/OccupancyGrid.h"
+#include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "usv/dds/node.hpp"
+#include "usv/dds/rosout.hpp"
 
 namespace usv::graph {
 
@@ -20,17 +21,23 @@ struct ChartAppConfig {
 
 class ChartApp {
  public:
-  // Loads the chart (and scenario) and builds the grid to publish; throws on a bad chart,
-  // scenario or knowledge block, naming the file and key.
+  // Loads the chart (and scenario) and builds the grid to publish, then the node and its
+  // writer; throws on a bad chart, scenario or knowledge block, naming the file and key.
   explicit ChartApp(const ChartAppConfig& config);
   int run();  // publishes, then serves late joiners until stop()
   void stop() { node_.stop(); }
 
  private:
-  ChartAppConfig config_;
-  nav_msgs::msg::OccupancyGrid message_;
-  std::string description_;  // what is published, for the log
+  struct Chart {
+    nav_msgs::msg::OccupancyGrid message;
+    std::string description;  // what is published, for the log
+  };
+  static Chart load(const ChartAppConfig& config);
+
+  Chart chart_;
   dds::DdsNode node_;
+  dds::RosoutLogger log_;
+  dds::Writer<nav_msgs::msg::OccupancyGridPubSubType> chart_writer_;
 };
 
 }  // namespace usv::graph

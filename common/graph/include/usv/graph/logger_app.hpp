@@ -9,14 +9,24 @@
 // chart: the one on /usv/chart, unless the scenario's knowledge mode is partial or
 // unknown, when /usv/chart is only the planners' belief and the logger builds the truth
 // from the scenario (world_from_scenario.hpp), as the simulator does.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
+#include "rcl_interfaces/msg/LogPubSubTypes.h"
 #include "usv/core/grid.hpp"
 #include "usv/dds/node.hpp"
+#include "usv/dds/rosout.hpp"
+#include "usv/eval/evaluation.hpp"
+#include "usv/graph/episode_assembler.hpp"
 #include "usv/knowledge/knowledge.hpp"
 #include "usv/scenario/scenario.hpp"
+#include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
 
 namespace usv::graph {
 
@@ -31,17 +41,56 @@ struct LoggerAppConfig {
 
 class LoggerApp {
  public:
-  // Creates the folder and builds the truth (knowledge mode partial, unknown), or throws.
+  // Creates the folder, log.txt and episodes.csv, builds the truth (knowledge mode partial,
+  // unknown), then the node and its readers (/rosout, /usv/episode, /usv/chart); or throws.
   explicit LoggerApp(const LoggerAppConfig& config);
   int run();
   void stop() { node_.stop(); }
 
  private:
+  // The files written as the run goes; episodes.json and paths.png are rewritten whole.
+  struct Outputs {
+    std::filesystem::path dir;
+    std::ofstream log_file;  // log.txt
+    std::ofstream csv;       // episodes.csv
+  };
+  static Outputs open_outputs(const std::string& out_dir);
+
+  // Takes everything received, even after a stop request, so nothing is lost.
+  void drain();
+  void take_charts();
+  void take_log_lines();
+  void take_events();
+  // An episode's optimal length needs the chart, which can reach a logger that started
+  // late after the first episodes: they wait in pending_ until it is here (or the end).
+  void record_pending();
+  void record(eval::EpisodeRecord done);
+  void write_outputs();
+  void name_chart();
+  bool run_is_over(std::chrono::steady_clock::time_point now);
+  void finish();
+
   LoggerAppConfig config_;
   core::MotionRules rules_;
   knowledge::KnowledgeMode mode_ = knowledge::KnowledgeMode::kKnown;
   std::shared_ptr<const core::Grid> truth_;  // null: the chart on /usv/chart is the truth
+  Outputs out_;
   dds::DdsNode node_;
+  dds::Reader<rcl_interfaces::msg::LogPubSubType> rosout_reader_;
+  dds::Reader<usv_msgs::msg::EpisodeEventPubSubType> event_reader_;
+  dds::Reader<nav_msgs::msg::OccupancyGridPubSubType> chart_reader_;
+  dds::RosoutLogger log_;
+
+  // What has arrived so far.
+  std::shared_ptr<const core::Grid> grid_;  // the truth, or (known mode) the chart once here
+  EpisodeAssembler assembler_;
+  eval::EvalReport report_;
+  std::vector<eval::EpisodeRecord> pending_;  // ended before the chart arrived
+  bool last_seen_ = false;                    // the simulator's last episode has ended
+  std::optional<std::chrono::steady_clock::time_point> last_seen_at_;
+  std::chrono::steady_clock::time_point last_rosout_at_{};
+  bool header_printed_ = false;
+  bool final_pass_ = false;
 };
 
 }  // namespace usv::graph
