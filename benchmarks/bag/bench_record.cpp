@@ -18,10 +18,8 @@
 //     "stock,..." starts from the writer as the project's nodes create it)
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -57,6 +55,7 @@
 #include "usv/bag/recorder.hpp"
 #include "usv/bag/recorder_qos.hpp"
 #include "usv/dds/thread_id_cache.hpp"
+#include "usv/process/child.hpp"
 
 namespace {
 
@@ -65,25 +64,13 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using usv::bag::SerializedSample;
 
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// In the benchmark's own process group, so a Ctrl-C on it reaches the children too.
+usv::process::Child spawn_logged(const std::vector<std::string>& argv, const std::string& log) {
+  usv::process::SpawnOptions o;
+  o.output = usv::process::SpawnOptions::Output::kTruncateToFile;
+  o.output_file = log;
+  o.own_process_group = false;
+  return usv::process::spawn(argv, o);
 }
 
 // User + system CPU time of another process so far, from /proc/PID/stat; -1 if it has gone.
@@ -340,16 +327,16 @@ void bench_record(const std::string& usv, int domain, const Case& c) {
       fs::temp_directory_path() / ("usv_bench_record_" + std::to_string(getpid()) + "_" +
                                    std::to_string(c.size) + (c.reliable ? "_r" : "_be"));
   fs::remove_all(dir);
-  const pid_t recorder =
-      spawn({usv, "bag", "record", "-a", "-o", dir.string(), "--domain", std::to_string(domain)},
+  usv::process::Child recorder =
+      spawn_logged({usv, "bag", "record", "-a", "-o", dir.string(), "--domain", std::to_string(domain)},
             dir.string() + ".log");
   const fs::path file = dir / (dir.filename().string() + "_0.mcap");
   while (!fs::exists(file)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   int sent = 0;
   double reader_cpu = 0, writer_cpu = 0;
-  const auto [t0, acked] = publish(domain, c, &sent, recorder, &reader_cpu, &writer_cpu);
-  kill(recorder, SIGINT);
-  wait_exit(recorder);
+  const auto [t0, acked] = publish(domain, c, &sent, recorder.pid(), &reader_cpu, &writer_cpu);
+  recorder.signal(SIGINT);
+  recorder.wait();
   usv::bag::McapReader reader(file.string());
   std::uint64_t recorded = 0;
   std::int64_t last_written = 0;
@@ -419,13 +406,13 @@ void bench_sink(const std::string& self, int domain, const Case& c) {
       (fs::temp_directory_path() / ("usv_bench_sink_" + std::to_string(getpid()) + ".txt"))
           .string();
   fs::remove(out);
-  const pid_t sink = spawn({self, "--sink", std::to_string(domain), std::to_string(c.count),
+  usv::process::Child sink = spawn_logged({self, "--sink", std::to_string(domain), std::to_string(c.count),
                             c.reliable ? "1" : "0", out},
                            "/dev/null");
   int sent = 0;
   double reader_cpu = 0, writer_cpu = 0;
-  const auto [t0, acked] = publish(domain, c, &sent, sink, &reader_cpu, &writer_cpu);
-  wait_exit(sink);
+  const auto [t0, acked] = publish(domain, c, &sent, sink.pid(), &reader_cpu, &writer_cpu);
+  sink.wait();
   long long got = 0;
   std::int64_t last = 0;
   std::ifstream(out) >> got >> last;
@@ -469,7 +456,7 @@ void bench_play(const std::string& usv, int domain) {
   q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
   auto* r = sub->create_datareader(part.topic("rt/bench/tick", "bench::msg::dds_::Blob_"), q);
   const std::string log = file.string() + ".log";
-  const pid_t player = spawn({usv, "bag", "play", file.string(), "--rate", "1", "--domain",
+  usv::process::Child player = spawn_logged({usv, "bag", "play", file.string(), "--rate", "1", "--domain",
                               std::to_string(domain), "--wait-for-match", "rt/bench/tick"},
                              log);
   std::vector<Clock::time_point> arrivals;
@@ -483,7 +470,7 @@ void bench_play(const std::string& usv, int domain) {
       std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
   }
-  wait_exit(player);
+  player.wait();
   double sum = 0, worst = 0;
   for (std::size_t i = 0; i < arrivals.size(); ++i) {
     const double actual = std::chrono::duration<double>(arrivals[i] - arrivals[0]).count();
