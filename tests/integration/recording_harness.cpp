@@ -78,7 +78,7 @@ fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s) 
       << "  - name: simulator\n    executable: usv_radar_sim_node\n"
       << "    args: [--scenario, \"" << scenario
       << "\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "
-      << "--wait-for-logger]\n";
+      << "--wait-for-logger, --wait-for-readers, \"2\"]\n";
   return path;
 }
 

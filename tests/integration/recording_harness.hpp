@@ -52,11 +52,12 @@ class ChildProcess {
 int run_command(const std::vector<std::string>& argv, std::string* output = nullptr,
                 std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
-// A launch file like config/launch/demo.yaml, with absolute paths, whose planner starts
-// `planner_delay_s` after the others. The simulator cannot start an episode without a planner,
-// so by then the recorder has discovered the simulator's writers and its readers are matched:
-// a volatile topic's first samples go only to readers matched when they are written, and the
-// simulator waits for the planner and the logger, not for a recorder.
+// A launch file like config/launch/demo.yaml with readers:=2, with absolute paths, whose
+// planner starts `planner_delay_s` after the others. A volatile topic's first samples go only
+// to readers matched when they are written: the simulator (and the planner) wait for two
+// readers on each topic they write, the recorder beside the logger or planner. Starting on
+// the planner's arrival alone, once the recorder had had `planner_delay_s` to discover the
+// simulator, lost the first episode's events now and then on a loaded machine.
 std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder,
                                              double planner_delay_s = 1.0);
 
