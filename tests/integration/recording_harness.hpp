@@ -5,6 +5,7 @@
 //
 // Every process is started in a process group of its own and killed (SIGKILL to the group)
 // when its handle goes out of scope still running, so a failing test leaves nothing behind.
+#include <signal.h>
 #include <sys/types.h>
 
 #include <chrono>
@@ -15,6 +16,7 @@
 
 #include "usv/bag/mcap_types.hpp"
 #include "usv/eval/episode_record.hpp"
+#include "usv/process/child.hpp"
 #include "usv_msgs/msg/EpisodeEvent.h"
 #include "usv_msgs/msg/UsvState.h"
 
@@ -27,36 +29,35 @@ std::string bin_dir();
 // of this process's domains.
 int unique_domain(int offset);
 
+// A test's child process (usv/process/child.hpp) with its output appended to a log file.
 class ChildProcess {
  public:
-  // Starts argv[0] (a path) with stdout and stderr appended to `log_file`.
+  // Starts argv[0] (a path) with stdout and stderr appended to `log_file`; throws
+  // process::SpawnError when it cannot be executed.
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
-  ~ChildProcess();  // SIGKILLs the group if still running
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
+  // SIGKILLs the group if still running (process::Child's destructor).
 
-  void signal(int sig);  // to the process only (it forwards to its own children)
-  void kill_group();     // SIGKILL to the whole group
+  void signal(int sig) { child_.signal(sig); }  // to the process only (it forwards to its own children)
+  void kill_group() { child_.signal_group(SIGKILL); }
   // The exit status (128 + signal for a signalled process), or -1 on timeout.
   int wait(std::chrono::milliseconds timeout);
-  bool running();
-  pid_t pid() const { return pid_; }
+  bool running() { return child_.running(); }
+  pid_t pid() const { return child_.pid(); }
 
  private:
-  pid_t pid_ = -1;
-  bool reaped_ = false;
-  int status_ = -1;
+  process::Child child_;
 };
 
 // Runs a command to completion; returns its exit status and appends its output to `output`.
 int run_command(const std::vector<std::string>& argv, std::string* output = nullptr,
                 std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
-// A launch file like config/launch/demo.yaml, with absolute paths, whose planner starts
-// `planner_delay_s` after the others. The simulator cannot start an episode without a planner,
-// so by then the recorder has discovered the simulator's writers and its readers are matched:
-// a volatile topic's first samples go only to readers matched when they are written, and the
-// simulator waits for the planner and the logger, not for a recorder.
+// A launch file like config/launch/demo.yaml with readers:=2, with absolute paths, whose
+// planner starts `planner_delay_s` after the others. A volatile topic's first samples go only
+// to readers matched when they are written: the simulator (and the planner) wait for two
+// readers on each topic they write, the recorder beside the logger or planner. Starting on
+// the planner's arrival alone, once the recorder had had `planner_delay_s` to discover the
+// simulator, lost the first episode's events now and then on a loaded machine.
 std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder,
                                              double planner_delay_s = 1.0);
 
