@@ -3,4 +3,4 @@
 find_package(GDAL REQUIRED)
 add_library(usv_chart_make STATIC src/gshhg_chart.cpp)
 target_include_directories(usv_chart_make PUBLIC include)
-target_link_libraries(usv_chart_make PRIVATE usv_geo GDAL::GDAL opencv_core opencv_imgcodecs)
+target_link_libraries(usv_chart_make PRIVATE usv_geo usv_process GDAL::GDAL opencv_core opencv_imgcodecs)

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "usv/geo/geo_reference.hpp"
+#include "usv/process/child.hpp"
 
 namespace usv::chart_make {
 
@@ -61,6 +62,17 @@ struct TempDir {
   }
   std::filesystem::path path;
 };
+
+// The executable `name` in a PATH folder, or "" (process::spawn does not search PATH).
+std::filesystem::path find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const auto candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return {};
+}
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -141,9 +153,8 @@ double LandMask::land_share() const {
 }
 
 LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
-  if (std::system("command -v gmt >/dev/null 2>&1") != 0) {
-    throw ChartMakeError("gmt not found on PATH (apt-get install gmt gmt-gshhg-full)");
-  }
+  const auto gmt = find_on_path("gmt");
+  if (gmt.empty()) throw ChartMakeError("gmt not found on PATH (apt-get install gmt gmt-gshhg-full)");
   const geo::UtmProjection utm(grid.epsg);
   // The lat/lon box that holds the whole UTM grid, one fine pixel wider each side.
   std::vector<double> xs, ys;
@@ -165,11 +176,12 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
   TempDir tmp;
   const auto mask_path = tmp.path / "mask.nc";
   const auto log_path = tmp.path / "gmt.log";
-  // GMT leaves gmt.history in its working folder, hence the cd.
-  const std::string cmd = "cd '" + tmp.path.string() + "' && gmt grdlandmask -R" + num(west) + "/" + num(east) + "/" +
-                          num(south) + "/" + num(north) + " -I" + num(dlon) + "/" + num(dlat) +
-                          " -r -Df -N0/1 -G'" + mask_path.string() + "' >'" + log_path.string() + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
+  // No gmt.history left behind (GMT writes one in its working folder otherwise).
+  auto child = process::spawn({gmt.string(), "grdlandmask", "--GMT_HISTORY=false",
+                               "-R" + num(west) + "/" + num(east) + "/" + num(south) + "/" + num(north),
+                               "-I" + num(dlon) + "/" + num(dlat), "-r", "-Df", "-N0/1", "-G" + mask_path.string()},
+                              {process::SpawnOptions::Output::kTruncateToFile, log_path, {}, true});
+  if (child.wait().shell_code() != 0) {
     throw ChartMakeError("gmt grdlandmask failed (is gmt-gshhg-full installed?): " + read_text(log_path));
   }
 

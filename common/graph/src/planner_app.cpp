@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "usv/core/percentile.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
@@ -110,11 +111,10 @@ void PlannerApp::answer_step() {
 
 void PlannerApp::print_decision_stats() {
   if (!config_.print_stats || decision_us_.empty()) return;
-  std::sort(decision_us_.begin(), decision_us_.end());
   const std::size_t n = decision_us_.size();
+  const double p50 = core::percentile(decision_us_, 0.5), p99 = core::percentile(decision_us_, 0.99);
   std::printf("decision_stats planner=%s decisions=%zu p50_us=%.2f p99_us=%.2f\n",
-              planner_->type().c_str(), n, decision_us_[n / 2],
-              decision_us_[std::min(n - 1, n * 99 / 100)]);
+              planner_->type().c_str(), n, p50, p99);
   std::fflush(stdout);
 }
 

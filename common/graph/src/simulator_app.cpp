@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "usv/core/percentile.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
@@ -204,9 +205,9 @@ void SimulatorApp::print_loop_stats(std::chrono::steady_clock::time_point loop_s
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   const std::size_t n = latency_us_.size();
-  std::sort(latency_us_.begin(), latency_us_.end());
+  const double p50 = core::percentile(latency_us_, 0.5), p99 = core::percentile(latency_us_, 0.99);
   std::printf("loop_stats steps=%zu seconds=%.3f steps_per_s=%.1f p50_us=%.1f p99_us=%.1f\n", n,
-              secs, n / secs, latency_us_[n / 2], latency_us_[std::min(n - 1, n * 99 / 100)]);
+              secs, n / secs, p50, p99);
   std::fflush(stdout);
 }
 
