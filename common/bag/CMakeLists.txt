@@ -31,6 +31,15 @@ if(USV_BUILD_FUZZ)
   add_subdirectory("${PROJECT_SOURCE_DIR}/fuzz/bag" "${CMAKE_BINARY_DIR}/fuzz/bag")
 endif()
 
+# usv_bag_recording: the recorder's parts that need no DDS: the sample queue with its file thread,
+# and the split writer (split policy, latched samples re-seeded into each file, metadata.yaml),
+# which writes through an interface that tests fake. Internal headers in src/.
+add_library(usv_bag_recording STATIC
+  src/sample_queue.cpp
+  src/split_writer.cpp)
+target_include_directories(usv_bag_recording PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(usv_bag_recording PUBLIC usv_bag_mcap Threads::Threads)
+
 # usv_bag: the DDS side of recording: pass-through type, recorder, player, and the omgidl
 # schema texts of idl/ (embedded at build time, regenerated when an IDL file changes).
 file(GLOB_RECURSE usv_bag_idl_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/idl/*.idl")

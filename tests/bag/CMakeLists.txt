@@ -20,6 +20,14 @@ add_executable(bag_recorder_stats_test recorder_stats_test.cpp)
 target_link_libraries(bag_recorder_stats_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_recorder_stats_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
+# The recorder's DDS-free parts: the split writer with a fake file, the sample queue.
+foreach(t split_writer sample_queue)
+  add_executable(bag_${t}_test ${t}_test.cpp)
+  target_include_directories(bag_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/common/bag/src)
+  target_link_libraries(bag_${t}_test PRIVATE usv_bag_recording GTest::gtest_main)
+  gtest_discover_tests(bag_${t}_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+endforeach()
+
 # Third-party check: the official Node.js MCAP and OMG IDL packages read our files.
 find_program(USV_NODE node)
 find_program(USV_NPM npm)

@@ -1,0 +1,205 @@
+#include "split_writer.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include "usv/bag/channel_qos.hpp"
+
+namespace usv::bag {
+
+namespace fs = std::filesystem;
+
+McapFileWriter::McapFileWriter(const std::string& path, const WriterOptions& options)
+    : writer_(path, options) {}
+
+std::uint16_t McapFileWriter::add_schema(const std::string& name, const std::string& encoding,
+                                         const std::string& text) {
+  return writer_.add_schema(name, encoding, text);
+}
+
+std::uint16_t McapFileWriter::add_channel(std::uint16_t schema_id, const std::string& topic,
+                                          const std::string& message_encoding,
+                                          const KeyValueMap& metadata) {
+  return writer_.add_channel(schema_id, topic, message_encoding, metadata);
+}
+
+void McapFileWriter::write(std::uint16_t channel_id, Timestamp log_time, Timestamp publish_time,
+                           const std::uint8_t* data, std::size_t size) {
+  writer_.write(channel_id, log_time, publish_time, data, size);
+}
+
+void McapFileWriter::close() { writer_.close(); }
+
+std::uint64_t McapFileWriter::bytes_written() const { return writer_.bytes_written(); }
+
+const Statistics& McapFileWriter::statistics() const { return writer_.statistics(); }
+
+OpenBagFile mcap_files(WriterOptions options) {
+  return [options](const std::string& path) -> std::unique_ptr<BagFileWriter> {
+    return std::make_unique<McapFileWriter>(path, options);
+  };
+}
+
+SplitWriter::SplitWriter(SplitWriterOptions options, OpenBagFile open, TopicStats topic_stats,
+                         Clock clock)
+    : options_(std::move(options)),
+      open_(std::move(open)),
+      topic_stats_(std::move(topic_stats)),
+      clock_(std::move(clock)) {
+  if (options_.folder.empty()) throw std::runtime_error("no output path (-o)");
+  fs::path folder(options_.folder);
+  while (!folder.empty() && folder.filename().empty()) folder = folder.parent_path();
+  base_name_ = folder.filename().string();
+
+  std::error_code ec;
+  if (fs::exists(folder, ec)) {
+    throw std::runtime_error(folder.string() + ": output path already exists");
+  }
+  if (!fs::create_directories(folder, ec) || ec) {
+    throw std::runtime_error(folder.string() + ": cannot create the output folder: " +
+                             (ec ? ec.message() : std::string("unknown error")));
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_next_file();
+  }
+  rewrite_metadata();
+}
+
+SplitWriter::~SplitWriter() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  try {
+    close_file();
+  } catch (...) {
+  }
+}
+
+TopicId SplitWriter::add_topic(TopicChannel channel) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const TopicId id = topics_.size();
+  by_name_.emplace(channel.topic, id);
+  topics_.push_back({std::move(channel), 0, std::nullopt});
+  if (file_) declare(topics_.back());
+  return id;
+}
+
+void SplitWriter::update_topic_qos(TopicId topic, const ChannelQos& qos) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  topics_.at(topic).channel.qos = qos;
+}
+
+void SplitWriter::write(std::vector<RecordedSample>& samples) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!file_) throw std::logic_error("SplitWriter::write after close");
+  for (RecordedSample& s : samples) {
+    Topic& t = topics_[s.topic];
+    file_->write(t.channel_id, s.log_time, s.publish_time, s.bytes.data(), s.bytes.size());
+    if (s.latched) t.last_latched = std::move(s);
+  }
+  files_.back().messages += samples.size();
+}
+
+void SplitWriter::split_if_due() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!file_ || !split_due()) return;
+    close_file();
+    open_next_file();
+  }
+  rewrite_metadata();
+}
+
+void SplitWriter::close() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    close_file();
+  }
+  rewrite_metadata();
+}
+
+std::vector<std::string> SplitWriter::files() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> paths;
+  for (const File& f : files_) paths.push_back(f.path);
+  return paths;
+}
+
+// The limits, as rosbag2's should_split_bagfile: bytes so far, and the file's age.
+bool SplitWriter::split_due() const {
+  if (options_.max_bytes > 0 && file_->bytes_written() >= options_.max_bytes) return true;
+  return options_.max_duration_s > 0 &&
+         std::chrono::duration<double>(clock_() - file_opened_).count() >= options_.max_duration_s;
+}
+
+void SplitWriter::open_next_file() {
+  const std::string path =
+      (fs::path(options_.folder) / (base_name_ + "_" + std::to_string(files_.size()) + ".mcap"))
+          .string();
+  file_ = open_(path);
+  files_.push_back({path});
+  file_opened_ = clock_();
+  for (const auto& [name, id] : by_name_) {
+    Topic& t = topics_[id];
+    declare(t);
+    if (t.last_latched) {
+      const RecordedSample& s = *t.last_latched;
+      file_->write(t.channel_id, s.log_time, s.publish_time, s.bytes.data(), s.bytes.size());
+    }
+  }
+}
+
+void SplitWriter::close_file() {
+  if (!file_) return;
+  file_->close();
+  const Statistics& s = file_->statistics();
+  files_.back().start_time = s.message_start_time;
+  files_.back().end_time = s.message_end_time;
+  file_.reset();
+}
+
+void SplitWriter::declare(Topic& topic) {
+  const TopicChannel& c = topic.channel;
+  std::uint16_t schema_id = 0;  // "no schema"
+  if (c.schema_text) {
+    schema_id =
+        file_->add_schema(ros_name_to_idl_scoped(c.ros_type_name), "omgidl", *c.schema_text);
+  }
+  KeyValueMap metadata;
+  write_qos(c.qos, metadata);
+  metadata[kDdsTypeNameKey] = c.dds_type_name;
+  metadata[kRosTypeNameKey] = c.ros_type_name;
+  topic.channel_id = file_->add_channel(schema_id, c.topic, "cdr", metadata);
+}
+
+// The topics' figures come from the subscriber, whose lock must not be taken under ours.
+void SplitWriter::rewrite_metadata() {
+  const std::vector<TopicRecordStats> topics = topic_stats_();
+  std::lock_guard<std::mutex> lock(mutex_);
+  write_metadata(topics);
+}
+
+void SplitWriter::write_metadata(const std::vector<TopicRecordStats>& topics) const {
+  const fs::path path = fs::path(options_.folder) / "metadata.yaml";
+  std::ofstream out(path.string() + ".tmp");
+  out << "# usv bag record: the files of this recording, in order.\n";
+  out << "storage_identifier: mcap\ncompression: \"" << to_string(options_.compression) << "\"\n";
+  out << "files:\n";
+  for (const File& f : files_) {
+    out << "  - path: " << fs::path(f.path).filename().string() << "\n";
+    out << "    message_count: " << f.messages << "\n";
+    out << "    start_time_ns: " << f.start_time << "\n";
+    out << "    end_time_ns: " << f.end_time << "\n";
+  }
+  out << "topics:\n";
+  for (const TopicRecordStats& t : topics) {
+    out << "  - name: " << t.topic << "\n    type: " << t.dds_type_name
+        << "\n    message_count: " << t.messages << "\n    lost: " << t.missing() << "\n";
+  }
+  out.close();
+  fs::rename(path.string() + ".tmp", path);
+}
+
+}  // namespace usv::bag
