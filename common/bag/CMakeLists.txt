@@ -52,11 +52,13 @@ add_custom_command(
 add_library(usv_bag STATIC
   src/passthrough_type.cpp
   src/idl_schemas.cpp
+  src/topic_subscriber.cpp
   src/recorder.cpp
   src/recorder_qos.cpp
   src/player.cpp
   "${usv_bag_idl_cpp}")
 target_include_directories(usv_bag PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr Threads::Threads)
+target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr Threads::Threads
+                       PRIVATE usv_bag_recording)
 # use_fast_discovery(): the same participant discovery settings as the graph nodes.
 target_link_libraries(usv_bag PRIVATE usv_dds)

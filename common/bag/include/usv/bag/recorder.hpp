@@ -76,6 +76,10 @@ struct RecordSummary {
 // recorder thread); the recorder thread creates one pass-through reader per topic, with the
 // first writer's reliability and durability (so a latched topic's last sample reaches a late
 // recorder), KEEP_ALL history, and stores the serialized bytes as received.
+//
+// A facade over three parts (src/): TopicSubscriber (discovery, filter, readers, loss counts)
+// on the caller's thread, SampleQueue and its file thread, and SplitWriter (files, splits,
+// latched copies, metadata.yaml).
 class Recorder {
  public:
   // Creates the output folder, the first file and the participant. Throws std::runtime_error
