@@ -190,6 +190,20 @@ TEST_F(SplitWriter, RefusesAFolderThatExists) {
   EXPECT_TRUE(files.opened.empty());
 }
 
+TEST_F(SplitWriter, NamesFilesAfterTheFolderEvenWithATrailingSlash) {
+  SplitWriterOptions o = options();
+  o.folder += "/";
+  bag::SplitWriter w(o, files.opener(), stats_source(), clock.clock());
+  EXPECT_EQ(std::filesystem::path(files.opened.at(0)->path).filename(), "rec_0.mcap");
+}
+
+TEST_F(SplitWriter, RefusesTheRootFolder) {
+  SplitWriterOptions o = options();
+  o.folder = "/";
+  EXPECT_THROW(bag::SplitWriter(o, files.opener(), stats_source(), clock.clock()),
+               std::runtime_error);
+}
+
 TEST_F(SplitWriter, DeclaresATopicWithItsSchemaQosAndTypeNames) {
   bag::SplitWriter w(options(), files.opener(), stats_source(), clock.clock());
   w.add_topic(channel("rt/usv/chart", Durability::kTransientLocal));

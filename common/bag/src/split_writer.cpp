@@ -51,7 +51,8 @@ SplitWriter::SplitWriter(SplitWriterOptions options, OpenBagFile open, TopicStat
       clock_(std::move(clock)) {
   if (options_.folder.empty()) throw std::runtime_error("no output path (-o)");
   fs::path folder(options_.folder);
-  while (!folder.empty() && folder.filename().empty()) folder = folder.parent_path();
+  // "rec/" names the folder rec; "/" is its own parent, so stop there.
+  while (folder.has_relative_path() && folder.filename().empty()) folder = folder.parent_path();
   base_name_ = folder.filename().string();
 
   std::error_code ec;
