@@ -15,23 +15,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// How long the recorder thread waits for discovery or data before looking at
-// `stopping` again.
+// How long the recorder thread waits for discovery or data before looking at `stopping` again.
 constexpr std::chrono::milliseconds kWaitTimeout{100};
 
-} // namespace
+}  // namespace
 
-// Wires the three parts: the subscriber takes samples on the recorder thread
-// (run()'s caller) and pushes them into the queue, whose file thread hands them
-// to the split writer; topics go from the subscriber to the split writer
-// directly, so a channel is in the file as soon as its reader exists. Each part
-// has its own lock and none calls another while holding it.
+// Wires the three parts: the subscriber takes samples on the recorder thread (run()'s caller)
+// and pushes them into the queue, whose file thread hands them to the split writer; topics go
+// from the subscriber to the split writer directly, so a channel is in the file as soon as its
+// reader exists. Each part has its own lock and none calls another while holding it.
 struct Recorder::Impl final : SampleSink {
   explicit Impl(RecorderOptions o) : options(std::move(o)) {
-    // Checked before the folder is created, and the folder before any DDS
-    // entity.
-    TopicFilter filter(options.all_topics, options.topics,
-                       options.include_regex, options.exclude_regex);
+    // Checked before the folder is created, and the folder before any DDS entity.
+    TopicFilter filter(options.all_topics, options.topics, options.include_regex,
+                       options.exclude_regex);
     SplitWriterOptions so;
     so.folder = options.output;
     so.compression = options.compression;
@@ -40,39 +37,31 @@ struct Recorder::Impl final : SampleSink {
     WriterOptions wo;
     wo.compression = options.compression;
     wo.chunk_size = options.chunk_size;
-    writer = std::make_unique<SplitWriter>(so, mcap_files(wo),
-                                           [this] { return topic_stats(); });
+    writer = std::make_unique<SplitWriter>(so, mcap_files(wo), [this] { return topic_stats(); });
 
     SampleQueue::Options qo;
     qo.wake_bytes = options.chunk_size;
     queue = std::make_unique<SampleQueue>(
         qo,
-        [this](std::vector<RecordedSample> &batch) {
-          if (!batch.empty())
-            writer->write(batch);
+        [this](std::vector<RecordedSample>& batch) {
+          if (!batch.empty()) writer->write(batch);
           writer->split_if_due();
         },
         [this] { stop(); });
-    subscriber = std::make_unique<TopicSubscriber>(options.domain_id,
-                                                   std::move(filter), *this);
+    subscriber = std::make_unique<TopicSubscriber>(options.domain_id, std::move(filter), *this);
   }
 
-  // The file thread first, so that what it writes is all written; the
-  // participant; the file.
+  // The file thread first, so that what it writes is all written; the participant; the file.
   ~Impl() override {
     queue->stop();
     subscriber.reset();
   }
 
-  TopicId add_topic(const TopicChannel &channel) override {
-    return writer->add_topic(channel);
-  }
-  void update_topic_qos(TopicId topic, const ChannelQos &qos) override {
+  TopicId add_topic(const TopicChannel& channel) override { return writer->add_topic(channel); }
+  void update_topic_qos(TopicId topic, const ChannelQos& qos) override {
     writer->update_topic_qos(topic, qos);
   }
-  void push(std::vector<RecordedSample> &samples) override {
-    queue->push(samples);
-  }
+  void push(std::vector<RecordedSample>& samples) override { queue->push(samples); }
 
   std::vector<TopicRecordStats> topic_stats() const {
     return subscriber ? subscriber->topics() : std::vector<TopicRecordStats>{};
@@ -80,36 +69,32 @@ struct Recorder::Impl final : SampleSink {
 
   void stop() {
     stopping = true;
-    if (subscriber)
-      subscriber->wake();
+    if (subscriber) subscriber->wake();
   }
 
   const RecorderOptions options;
   std::atomic<bool> stopping{false};
-  // Built in this order by the constructor; each one's pointer is set before
-  // the next uses it.
+  // Built in this order by the constructor; each one's pointer is set before the next uses it.
   std::unique_ptr<SplitWriter> writer;
   std::unique_ptr<SampleQueue> queue;
   std::unique_ptr<TopicSubscriber> subscriber;
 };
 
-Recorder::Recorder(RecorderOptions options)
-    : impl_(std::make_unique<Impl>(std::move(options))) {}
+Recorder::Recorder(RecorderOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
 
 Recorder::~Recorder() = default;
 
 void Recorder::run() {
-  Impl &m = *impl_;
+  Impl& m = *impl_;
   m.queue->start();
   // However run() ends, the file thread writes what was queued and stops.
   struct StopQueue {
-    SampleQueue &queue;
+    SampleQueue& queue;
     ~StopQueue() { queue.stop(); }
   } stop_queue{*m.queue};
   while (!m.stopping) {
     const std::size_t taken = m.subscriber->wait_and_take(kWaitTimeout);
-    // Let the next batch gather instead of waking for every sample
-    // (RecorderOptions::batch_wait).
+    // Let the next batch gather instead of waking for every sample (RecorderOptions::batch_wait).
     if (taken > 0 && m.options.batch_wait.count() > 0 && !m.stopping)
       std::this_thread::sleep_for(m.options.batch_wait);
   }
@@ -125,23 +110,20 @@ RecordSummary Recorder::summary() const {
   RecordSummary s;
   s.files = impl_->writer->files();
   s.topics = impl_->subscriber->topics();
-  for (const TopicRecordStats &t : s.topics) {
+  for (const TopicRecordStats& t : s.topics) {
     s.messages += t.messages;
     s.lost += t.missing();
   }
   return s;
 }
 
-std::vector<std::string> bag_files(const std::string &path) {
+std::vector<std::string> bag_files(const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw std::runtime_error(path + ": no such file or folder");
-  if (!fs::is_directory(path, ec))
-    return {path};
+  if (!fs::exists(path, ec)) throw std::runtime_error(path + ": no such file or folder");
+  if (!fs::is_directory(path, ec)) return {path};
   std::vector<std::pair<long long, std::string>> found;
-  for (const auto &entry : fs::directory_iterator(path)) {
-    if (entry.path().extension() != ".mcap")
-      continue;
+  for (const auto& entry : fs::directory_iterator(path)) {
+    if (entry.path().extension() != ".mcap") continue;
     const std::string stem = entry.path().stem().string();
     const std::size_t underscore = stem.rfind('_');
     long long index = -1;
@@ -153,13 +135,11 @@ std::vector<std::string> bag_files(const std::string &path) {
     }
     found.emplace_back(index, entry.path().string());
   }
-  if (found.empty())
-    throw std::runtime_error(path + ": folder holds no .mcap file");
+  if (found.empty()) throw std::runtime_error(path + ": folder holds no .mcap file");
   std::sort(found.begin(), found.end());
   std::vector<std::string> out;
-  for (auto &f : found)
-    out.push_back(f.second);
+  for (auto& f : found) out.push_back(f.second);
   return out;
 }
 
-} // namespace usv::bag
+}  // namespace usv::bag
