@@ -1,0 +1,3 @@
+add_executable(config_param_table_tests param_table_test.cpp)
+target_link_libraries(config_param_table_tests PRIVATE usv_config GTest::gtest_main)
+gtest_discover_tests(config_param_table_tests TEST_PREFIX "config." PROPERTIES LABELS unit)
