@@ -106,6 +106,62 @@ TEST_F(TrainConfigFile, RejectsAMisspeltKey) {
                "actor_learning_rate", "");
 }
 
+TEST_F(TrainConfigFile, RejectsAnOutOfRangeValueNamingTheRange) {
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nppo: {gamma: 1.5}\n", "ppo.gamma",
+               "must be 0..1, got 1.5");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nthreads: 3\n", "threads",
+               "must be 1 or 2, got 3");
+  expect_error("algorithm: dqn\nscenario: scenario.yaml\ndqn: {tau: 0}\n", "dqn.tau",
+               "must be in (0, 1], got 0");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\nnetwork: {hidden: [32, 0]}\n",
+               "network.hidden", "every value must be positive, got 0");
+}
+
+TEST_F(TrainConfigFile, AModelRecordsTheSectionOfItsOwnLearnerOnly) {
+  std::string yaml = test::small_train_yaml(5000);
+  const auto ppo = to_json(load_train_config(dir_.write("train.yaml", yaml)));
+  EXPECT_EQ(ppo.at("ppo").at("n_envs"), 4);
+  EXPECT_FALSE(ppo.contains("dqn"));
+  EXPECT_FALSE(ppo.contains("sac"));
+  yaml.replace(yaml.find("algorithm: ppo"), 14, "algorithm: sac");
+  const auto sac = to_json(load_train_config(dir_.write("train.yaml", yaml)));
+  EXPECT_EQ(sac.at("sac").at("tau"), 0.005);
+  EXPECT_FALSE(sac.contains("ppo"));
+  EXPECT_FALSE(sac.contains("dqn"));
+}
+
+TEST_F(TrainConfigFile, TheRecordedConfigReadsBackAsTheSameConfig) {
+  const auto c = load_train_config(dir_.write(
+      "train.yaml", test::small_train_yaml(5000) + "shaping: {geodesic_per_cell: 0.5}
+"));
+  auto recorded = to_json(c);
+  recorded.erase("file");  // where it was read from, not a key
+  EXPECT_EQ(recorded.at("shaping").at("geodesic_per_cell"), 0.5);
+  auto again = to_json(load_train_config(dir_.write("again.yaml", recorded.dump())));
+  again.erase("file");
+  EXPECT_EQ(again, recorded);
+}
+
+TEST(TrainConfigKeys, ListsEveryKeyWithItsDefaultRangeAndDoc) {
+  const auto rows = train_config_params().list();
+  auto row = [&](const std::string& key) {
+    for (const auto& r : rows)
+      if (r.key == key) return r;
+    ADD_FAILURE() << "no row " << key;
+    return config::ParamInfo{};
+  };
+  EXPECT_EQ(row("algorithm").default_value, "(required)");
+  EXPECT_EQ(row("algorithm").range, "dqn | ppo | sac");
+  EXPECT_EQ(row("ppo.n_envs").default_value, "10");
+  EXPECT_EQ(row("ppo.n_envs").range, "positive");
+  EXPECT_EQ(row("dqn.tau").range, "in (0, 1]");
+  EXPECT_EQ(row("threads").range, "1 or 2");
+  EXPECT_EQ(row("network.hidden").default_value, "[64,64]");
+  EXPECT_EQ(row("observation.coarse_scale").range, "0 (off) or 2..16");
+  EXPECT_NE(row("observation.crop_radius").doc.find("mode belief only"), std::string::npos);
+  for (const auto& r : rows) EXPECT_FALSE(r.doc.empty()) << r.key;
+}
+
 TEST_F(TrainConfigFile, RejectsAStartOnLandBeforeTraining) {
   test::write_scenario(
       dir_, "small.yaml",

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
+#include "usv/config/param_table.hpp"
 #include "usv/rl/training_run.hpp"
 
 namespace usv::tools {
@@ -22,7 +23,13 @@ int run_train(const Args& argv) {
   args.option("--out", "DIR", "output directory", "runs/train");
   args.option("--checkpoint-every", "N", "PPO: write DIR/checkpoint.safetensors every N env steps and at the end");
   args.option("--resume", "DIR", "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
+  args.flag("--list-keys", "list every key of a training config (type, default, range, doc) and exit");
   args.parse(argv);
+  if (args.flag_set("--list-keys")) {
+    std::cout << "keys of a training config (--config FILE.yaml):\n"
+              << config::format_params(rl::train_config_params().list(), "  ");
+    return 0;
+  }
   if (args.has("--config") == args.has("--experiment"))
     args.fail("give one of --config FILE or --experiment FILE");
 

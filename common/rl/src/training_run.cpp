@@ -49,6 +49,11 @@ std::ofstream open_out(const std::filesystem::path& p, bool append = false) {
 // (which give the same bytes), and where the file was.
 nlohmann::json resumable_part(nlohmann::json j) {
   for (const char* key : {"total_steps", "threads", "file"}) j.erase(key);
+  // Checkpoints written before to_json kept only the training learner's section carry
+  // the other learners' sections too; they never shaped the run.
+  const std::string algorithm = j.value("algorithm", "");
+  for (const auto& other : known_algorithms())
+    if (other != algorithm) j.erase(other);
   return j;
 }
 

@@ -1,30 +1,13 @@
 #pragma once
-// A training run, read from one YAML file and validated in one place. Keys:
+// A training run, read from one YAML file and validated in one place:
 //
-//   algorithm: ppo                  # ppo (CNN-PPO with sensing, vanilla PPO without) | dqn | sac
-//   scenario: ../scenarios/x.yaml   # chart, rules, rewards, start/goal (relative to this file)
-//   seed: 1                         # the one seeding point (networks, envs, sampling)
-//   total_steps: 300000             # env steps over all envs (> 0)
-//   threads: 2                      # 1 or 2: PPO's update runs the actor and the critic
-//                                   # on a thread each (same bytes with 1 or 2)
-//   observation: {mode: paper, sensing: true}   # paper | egocentric | belief; sensing false: no image
-//                                   # belief (memory, observation.hpp) also takes
-//                                   # crop_radius: 7, guided: false, route_lookahead: 6
-//   network: {conv_channels: [8, 8], hidden: [64, 64], activation: tanh, conv_stride: 1}
-//   knowledge:                      # training worlds: every chart once per entry (default:
-//     - {mode: known}               # the scenario's knowledge block), see usv/knowledge
-//     - {mode: partial, seed: 3, phantom_land: 4, uncharted_rocks: 10}
-//     - {mode: unknown}
-//   generated:                      # procedural archipelagos added to the scenario's charts
-//     count: 16                     # charts, seeds seed, seed+1, ... (usv/archipelago)
-//     seed: 100
-//     chart: {width: 140, height: 110, resolution_m: 250, land_share: 0.3, ...}
-//   shaping: {geodesic_per_cell: 0}  # potential-based shaping on the true geodesic
-//                                   # distance (VecEnv::set_geodesic_shaping); 0: off
-//   ppo: {...}                      # see PpoConfig (algorithm ppo)
-//   dqn: {...}                      # see DqnConfig (algorithm dqn)
-//   sac: {...}                      # see SacConfig (algorithm sac: discrete SAC)
-//   convergence: {window: 50, band: 0.1}        # see summary.hpp
+//   algorithm: ppo
+//   scenario: ../scenarios/x.yaml
+//   observation: {mode: egocentric, sensing: true}
+//   ppo: {n_envs: 10, n_steps: 150}
+//
+// Every key is declared once, in train_config_params() (name, field, default, range,
+// doc); reading, checking, to_json and `usv train --list-keys` come from that table.
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -36,6 +19,7 @@
 #include "usv/knowledge/knowledge.hpp"
 #include "usv/knowledge/knowledge_config.hpp"
 #include "usv/config/config_node.hpp"
+#include "usv/config/param_table.hpp"
 #include "usv/rl/observation.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -148,6 +132,9 @@ struct TrainConfig {
 // Known algorithms (the `algorithm:` values).
 std::vector<std::string> known_algorithms();
 
+// Every key of a training config; list() gives the rows of `usv train --list-keys`.
+const config::ParamTable<TrainConfig>& train_config_params();
+
 // Throws config::ConfigError naming file, key and value for anything wrong.
 TrainConfig load_train_config(const std::filesystem::path& path);
 TrainConfig read_train_config(const config::ConfigNode& node);
@@ -155,7 +142,9 @@ TrainConfig read_train_config(const config::ConfigNode& node);
 // The observation spec of a run on `grid` (the first training chart).
 ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid);
 
-// Everything that shaped the run, for the model file and summary.json.
+// Everything that shaped the run, for the model file and summary.json: of the learner
+// sections only that of config.algorithm (model files written before this recorded all
+// three; readers ignore the others).
 nlohmann::json to_json(const TrainConfig& config);
 
 }  // namespace usv::rl
