@@ -7,6 +7,7 @@ add_executable(usv
   usv/cmd_train.cpp
   usv/cmd_chart_generate.cpp
   usv/cmd_knowledge.cpp
-  usv/cmd_suite.cpp)
+  usv/cmd_suite.cpp
+  usv/cmd_planners.cpp)
 target_link_libraries(usv PRIVATE usv_cli usv_eval usv_chart_io usv_planning usv_scenario usv_knowledge usv_launch usv_bag usv_dds usv_rl)
 target_link_libraries(usv PRIVATE usv_archipelago opencv_core opencv_imgcodecs)

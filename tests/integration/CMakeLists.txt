@@ -12,3 +12,6 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS integration)
 
 add_test(NAME launch.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_interrupt_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.interrupt PROPERTIES LABELS integration)
+
+add_test(NAME cli.listings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_listing_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.listings PROPERTIES LABELS integration)

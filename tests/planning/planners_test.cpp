@@ -58,6 +58,27 @@ TEST(Registry, RejectsParametersAPlannerDoesNotHave) {
   EXPECT_THROW(planning::make_planner(f.string(), std::nullopt), config::ConfigError);
 }
 
+TEST(Registry, ListsEveryPlannersParameters) {
+  const auto& registry = planning::builtin_registry();
+  for (const auto& type : {"astar", "dijkstra", "dstar_lite", "greedy"}) {
+    EXPECT_TRUE(registry.params(type).empty()) << type;
+    EXPECT_FALSE(registry.description(type).empty()) << type;
+  }
+}
+
+TEST(Registry, NamesTheFileAndTheKnownKeysForAParameterAPlannerDoesNotHave) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write("p.yaml", "plugin: greedy\nlookahead: 3\n");
+  try {
+    planning::make_planner(f.string(), std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml: lookahead: unknown key (known keys: plugin)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RoutePlanners, ReachTheGoalAroundAWallOnTheOptimalPath) {
   const auto g = bay();
   for (const auto& type : {"astar", "dijkstra"}) {

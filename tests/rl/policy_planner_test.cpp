@@ -87,6 +87,37 @@ TEST(PolicyPlanner, RejectsAnUnknownKeyInItsConfig) {
   EXPECT_THROW(planning::make_planner(cfg.string(), std::nullopt), config::ConfigError);
 }
 
+TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
+  TempDir dir;
+  const auto cfg =
+      dir.write("policy.yaml", "plugin: policy\nmodel: m.safetensors\nshield: sometimes\n");
+  register_policy_planner();
+  try {
+    planning::make_planner(cfg.string(), std::nullopt);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("policy.yaml: shield: expected a boolean"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
+  register_policy_planner();
+  const auto& params = planning::builtin_registry().params("policy");
+  ASSERT_EQ(params.size(), 4u);
+  EXPECT_EQ(params[0].key, "model");
+  EXPECT_EQ(params[0].type, "path");
+  EXPECT_EQ(params[0].default_value, "(required)");
+  EXPECT_EQ(params[1].key, "deterministic");
+  EXPECT_EQ(params[1].default_value, "true");
+  EXPECT_EQ(params[2].key, "seed");
+  EXPECT_EQ(params[2].default_value, "1");
+  EXPECT_EQ(params[3].key, "shield");
+  EXPECT_EQ(params[3].default_value, "false");
+  for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
+}
+
 TEST(PolicyPlanner, ReportsAMissingModelFile) {
   try {
     PolicyPlanner planner("/nonexistent/model.safetensors", true, 1);

@@ -15,5 +15,6 @@ int run_train(const Args& args);
 int run_chart_generate(const Args& args);
 int run_knowledge(const Args& args);
 int run_suite(const Args& args);
+int run_planners(const Args& args);
 
 }  // namespace usv::tools

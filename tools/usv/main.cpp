@@ -24,6 +24,7 @@ const std::map<std::string, Verb>& verbs() {
       {"chart-generate", {usv::tools::run_chart_generate, "write a procedural archipelago chart (map_server YAML + PNG) from a seed"}},
       {"suite", {usv::tools::run_suite, "planners x charts x knowledge modes on the same pairs: Markdown, JSON, PNGs"}},
       {"knowledge", {usv::tools::run_knowledge, "draw a scenario's believed chart against the true one (PNG)"}},
+      {"planners", {usv::tools::run_planners, "list every planner plugin with its parameters (defaults, ranges, docs)"}},
   };
   return table;
 }

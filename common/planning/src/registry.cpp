@@ -9,8 +9,10 @@
 namespace usv::planning {
 
 void PlannerRegistry::add(const std::string& type, std::string description,
-                          PlannerFactory factory) {
-  entries_[type] = Entry{std::move(description), std::move(factory)};
+                          std::function<std::unique_ptr<Planner>()> make) {
+  struct NoParams {};
+  add<NoParams>(type, std::move(description), config::ParamTable<NoParams>(),
+                [make](const NoParams&) { return make(); });
 }
 
 std::vector<std::string> PlannerRegistry::types() const {
@@ -21,6 +23,10 @@ std::vector<std::string> PlannerRegistry::types() const {
 
 const std::string& PlannerRegistry::description(const std::string& type) const {
   return entries_.at(type).description;
+}
+
+const std::vector<config::ParamInfo>& PlannerRegistry::params(const std::string& type) const {
+  return entries_.at(type).params;
 }
 
 std::unique_ptr<Planner> PlannerRegistry::create(const std::string& type,
@@ -36,27 +42,15 @@ std::unique_ptr<Planner> PlannerRegistry::create(const std::string& type,
 
 void register_builtin_planners(PlannerRegistry& registry) {
   registry.add("astar", "A* on the known chart (octile heuristic), then follows the route",
-               [](const config::ConfigNode& p) {
-                 p.allow_only({"plugin"});
-                 return std::make_unique<RoutePlanner>("astar", 1.0);
-               });
+               [] { return std::make_unique<RoutePlanner>("astar", 1.0); });
   registry.add("dijkstra", "Dijkstra on the known chart, then follows the route",
-               [](const config::ConfigNode& p) {
-                 p.allow_only({"plugin"});
-                 return std::make_unique<RoutePlanner>("dijkstra", 0.0);
-               });
+               [] { return std::make_unique<RoutePlanner>("dijkstra", 0.0); });
   registry.add("dstar_lite",
                "D* Lite on a belief map: the believed chart, corrected by every radar scan "
                "(unknown cells assumed free), repaired and followed each step",
-               [](const config::ConfigNode& p) {
-                 p.allow_only({"plugin"});
-                 return std::make_unique<DStarLitePlanner>();
-               });
+               [] { return std::make_unique<DStarLitePlanner>(); });
   registry.add("greedy", "reactive: the radar-free move closest to the goal, avoiding revisits",
-               [](const config::ConfigNode& p) {
-                 p.allow_only({"plugin"});
-                 return std::make_unique<GreedyPlanner>();
-               });
+               [] { return std::make_unique<GreedyPlanner>(); });
 }
 
 namespace {

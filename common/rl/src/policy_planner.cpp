@@ -2,9 +2,11 @@
 
 #include <array>
 #include <cstdlib>
+#include <filesystem>
 
-#include "usv/nn/model_file.hpp"
+#include "usv/config/param_table.hpp"
 #include "usv/core/rng.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/planning/registry.hpp"
 
 namespace usv::rl {
@@ -89,6 +91,27 @@ core::Action PolicyPlanner::next_action(const core::Observation& observation) {
   return core::action_from_int(a);
 }
 
+namespace {
+struct PolicyParams {
+  std::filesystem::path model;
+  bool deterministic = true;
+  std::uint64_t seed = 1;
+  bool shield = false;
+};
+
+config::ParamTable<PolicyParams> policy_params() {
+  config::ParamTable<PolicyParams> t;
+  t.add("model", &PolicyParams::model, "model file (.safetensors), relative to the planner config")
+      .required()
+      .add("deterministic", &PolicyParams::deterministic,
+           "argmax of the outputs; false: sample from their softmax")
+      .add("seed", &PolicyParams::seed, "sampling stream (deterministic: false), reset per episode")
+      .add("shield", &PolicyParams::shield,
+           "never move into what the radar shows as an obstacle (the likeliest safe move instead)");
+  return t;
+}
+}  // namespace
+
 void register_policy_planner() {
   static bool registered = false;
   if (registered) return;
@@ -96,13 +119,9 @@ void register_policy_planner() {
   planning::add_planner_registration([](planning::PlannerRegistry& registry) {
     registry.add("policy",
                  "a trained network (PPO, ...) from a model file: argmax or sampled moves",
-                 [](const config::ConfigNode& p) -> std::unique_ptr<planning::Planner> {
-                   p.allow_only({"plugin", "model", "deterministic", "seed", "shield"});
-                   const auto model = p.resolve_path(p.required<std::string>("model"));
-                   return std::make_unique<PolicyPlanner>(
-                       model.string(), p.optional<bool>("deterministic", true),
-                       p.optional<unsigned long long>("seed", 1),
-                       p.optional<bool>("shield", false));
+                 policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
+                   return std::make_unique<PolicyPlanner>(p.model.string(), p.deterministic, p.seed,
+                                                          p.shield);
                  });
   });
 }

@@ -8,7 +8,8 @@
 //   plugin: policy
 //   model: ../models/cnn_ppo.safetensors
 //
-// Adding a planner is one factory and one line in register_builtin_planners().
+// Adding a planner is a parameter table, a factory and one call in
+// register_builtin_planners(); `usv planners` lists them all.
 #include <functional>
 #include <map>
 #include <memory>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "usv/config/config_node.hpp"
+#include "usv/config/param_table.hpp"
 #include "usv/planning/planner.hpp"
 
 namespace usv::planning {
@@ -27,22 +29,47 @@ class UnknownPlannerError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-// A factory reads its own parameters from `params` (the whole planner mapping, the
-// `plugin` key included) and rejects unknown ones.
-using PlannerFactory = std::function<std::unique_ptr<Planner>(const config::ConfigNode& params)>;
+namespace detail {
+template <class T>
+struct not_deduced {
+  using type = T;
+};
+}  // namespace detail
 
 class PlannerRegistry {
  public:
-  void add(const std::string& type, std::string description, PlannerFactory factory);
-  // Throws UnknownPlannerError listing the known types.
+  // A planner whose parameters `params` declares: create() reads and checks them (unknown
+  // keys and out-of-range values are ConfigErrors naming the file) and hands them to `make`.
+  template <class Params>
+  void add(
+      const std::string& type, std::string description, config::ParamTable<Params> params,
+      std::function<std::unique_ptr<Planner>(const typename detail::not_deduced<Params>::type&)>
+          make) {
+    Entry e;
+    e.description = std::move(description);
+    e.params = params.list();
+    e.factory = [params, make](const config::ConfigNode& node) {
+      return make(params.read(node, {"plugin"}));
+    };
+    entries_[type] = std::move(e);
+  }
+  // A planner without parameters.
+  void add(const std::string& type, std::string description,
+           std::function<std::unique_ptr<Planner>()> make);
+
+  // Throws UnknownPlannerError listing the known types; config::ConfigError for bad
+  // parameters. `params` is the whole planner mapping, the `plugin` key included.
   std::unique_ptr<Planner> create(const std::string& type, const config::ConfigNode& params) const;
   std::vector<std::string> types() const;
   const std::string& description(const std::string& type) const;
+  // What `usv planners` lists: every parameter with its default, range and doc.
+  const std::vector<config::ParamInfo>& params(const std::string& type) const;
 
  private:
   struct Entry {
     std::string description;
-    PlannerFactory factory;
+    std::vector<config::ParamInfo> params;
+    std::function<std::unique_ptr<Planner>(const config::ConfigNode& params)> factory;
   };
   std::map<std::string, Entry> entries_;
 };

@@ -4,14 +4,11 @@
 //
 //   plugin: policy
 //   model: ../../models/cnn_ppo_zhoushan.safetensors   # relative to this file
-//   deterministic: true    # argmax of the outputs; false: sample from their softmax
+//
+// Its parameters (model, deterministic, seed, shield) are declared once in
+// policy_planner.cpp; `usv planners policy` lists them with defaults and docs.
 // The network run is the one the metadata key "policy_network" names ("actor" for PPO,
 // "q" for DQN), "actor" if absent.
-//   seed: 1                # sampling stream (deterministic: false); reset per episode
-//   shield: false          # true: never take a move into what the radar shows as an
-//                          # obstacle (with the corner rule); the most likely safe move
-//                          # is taken instead (a safety shield over the learner, as
-//                          # invalid-action masking at run time). Off: the bare policy.
 #include <cstdint>
 #include <memory>
 #include <string>
