@@ -132,8 +132,7 @@ TEST_F(TrainConfigFile, AModelRecordsTheSectionOfItsOwnLearnerOnly) {
 
 TEST_F(TrainConfigFile, TheRecordedConfigReadsBackAsTheSameConfig) {
   const auto c = load_train_config(dir_.write(
-      "train.yaml", test::small_train_yaml(5000) + "shaping: {geodesic_per_cell: 0.5}
-"));
+      "train.yaml", test::small_train_yaml(5000) + "shaping: {geodesic_per_cell: 0.5}\n"));
   auto recorded = to_json(c);
   recorded.erase("file");  // where it was read from, not a key
   EXPECT_EQ(recorded.at("shaping").at("geodesic_per_cell"), 0.5);
