@@ -196,6 +196,37 @@ TEST(Graph, PartialKnowledgeMatchesInProcessEvaluationCellForCell) {
   EXPECT_NE(out.find("the USV moves on the true chart"), std::string::npos) << out;
 }
 
+// A planner that cannot plan says why, and the logger records it as `usv eval` does: A*
+// on a chart where every cell is unknown finds the start unknown in every episode.
+TEST(Graph, RecordsWhyAPlanFailedAsInProcessEvaluationDoes) {
+  usv::testing::TempDir dir;
+  const int episodes = 2;
+  const std::string scenario = kShare + "/config/scenarios/kornati_unknown.yaml";
+  std::string out;
+  const int rc = run("timeout 120 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --domain " +
+                         std::to_string(test_domain(7)) + " --out " + (dir.path() / "live").string() +
+                         " episodes:=" + std::to_string(episodes) + " seed:=1 scenario:=" + scenario +
+                         " planner:=" + kShare + "/config/planners/astar.yaml",
+                     &out);
+  ASSERT_EQ(rc, 0) << out;
+  ASSERT_EQ(run(kBin + "/usv eval --scenario " + scenario + " --planner astar --quiet --episodes " +
+                std::to_string(episodes) + " --seed 1 --json " + (dir.path() / "eval.json").string()),
+            0);
+  const auto live = read_json(dir.path() / "live" / "episodes.json");
+  const auto eval = read_json(dir.path() / "eval.json");
+  ASSERT_EQ(live["episodes"].size(), static_cast<std::size_t>(episodes)) << out;
+  for (int i = 0; i < episodes; ++i) {
+    const auto a = usv::eval::episode_from_json(live["episodes"][i]);
+    const auto b = usv::eval::episode_from_json(eval["episodes"][i]);
+    EXPECT_EQ(a.plan_status.code, usv::planning::PlanCode::kStartOccupied) << "episode " << i;
+    EXPECT_NE(a.plan_status.message.find("start " + usv::core::to_string(a.start) + " is unknown"),
+              std::string::npos)
+        << a.plan_status.message;
+    EXPECT_EQ(a.plan_status, b.plan_status) << "episode " << i;
+    EXPECT_EQ(a.path, b.path) << "episode " << i;
+  }
+}
+
 // A believed chart that cannot be of the simulator's scenario (another chart's size) is
 // an error, not episodes on the wrong chart.
 TEST(Graph, SimulatorRefusesABeliefOfAnotherChart) {

@@ -105,7 +105,7 @@ TEST(DStarLite, RepairedCostsMatchBruteForceAtEveryStepOfOutdatedChartEpisodes) 
       ep.reset(s, g);
       planning::DStarLitePlanner planner;
       planner.set_environment(believed, cfg);
-      ASSERT_EQ(planner.begin_episode(s, g), planning::PlanStatus::kOk);
+      ASSERT_TRUE(planner.begin_episode(s, g).ok());
       ++episodes;
       while (!ep.done()) {
         const auto action = planner.next_action(ep.observation());
@@ -143,7 +143,7 @@ TEST(DStarLite, OnAKnownChartTheFirstRouteIsAsShortAsAStar) {
     if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
     planning::DStarLitePlanner planner;
     planner.set_environment(truth, cfg);
-    ASSERT_EQ(planner.begin_episode(s, g), planning::PlanStatus::kOk);
+    ASSERT_TRUE(planner.begin_episode(s, g).ok());
     const auto astar = planning::shortest_path(*truth, cfg.motion, s, g, 1.0);
     ASSERT_TRUE(astar.has_value());
     EXPECT_NEAR(planner.search().cost_to_goal(s) * truth->resolution(), astar->length_m, 1e-9);

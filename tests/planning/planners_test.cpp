@@ -93,14 +93,26 @@ TEST(RoutePlanners, ReachTheGoalAroundAWallOnTheOptimalPath) {
   }
 }
 
-TEST(RoutePlanners, ReportTypedStatusForBadEndpoints) {
+TEST(RoutePlanners, ReportTypedStatusNamingTheCellsForBadEndpoints) {
   const auto g = bay();
   auto p = planning::make_planner(std::nullopt, std::string("astar"));
   p->set_environment(g, {});
-  EXPECT_EQ(p->begin_episode({-1, 0}, {0, 4}), planning::PlanStatus::kStartOutsideMap);
-  EXPECT_EQ(p->begin_episode({0, 0}, {0, 9}), planning::PlanStatus::kGoalOutsideMap);
-  EXPECT_EQ(p->begin_episode({0, 2}, {0, 4}), planning::PlanStatus::kStartOccupied);
-  EXPECT_EQ(p->begin_episode({0, 0}, {1, 2}), planning::PlanStatus::kGoalOccupied);
+  using planning::PlanCode;
+  using planning::PlanStatus;
+  EXPECT_EQ(p->begin_episode({-1, 0}, {0, 4}),
+            (PlanStatus{PlanCode::kStartOutsideMap,
+                        "start (-1, 0) is outside the planner's 10x5 chart"}));
+  EXPECT_EQ(
+      p->begin_episode({0, 0}, {0, 9}),
+      (PlanStatus{PlanCode::kGoalOutsideMap, "goal (0, 9) is outside the planner's 10x5 chart"}));
+  EXPECT_EQ(p->begin_episode({0, 2}, {0, 4}),
+            (PlanStatus{PlanCode::kStartOccupied,
+                        "start (0, 2) is on land on the planner's 10x5 chart"}));
+  EXPECT_EQ(
+      p->begin_episode({0, 0}, {1, 2}),
+      (PlanStatus{PlanCode::kGoalOccupied, "goal (1, 2) is on land on the planner's 10x5 chart"}));
+  EXPECT_TRUE(p->begin_episode({0, 0}, {0, 4}).ok());
+  EXPECT_TRUE(p->begin_episode({0, 0}, {0, 4}).message.empty());
 }
 
 TEST(RoutePlanners, ReportNoPathBetweenSeparateBasins) {
@@ -109,7 +121,11 @@ TEST(RoutePlanners, ReportNoPathBetweenSeparateBasins) {
   const auto g = std::make_shared<const core::Grid>(5, 3, 1.0, occ);
   auto p = planning::make_planner(std::nullopt, std::string("astar"));
   p->set_environment(g, {});
-  EXPECT_EQ(p->begin_episode({0, 0}, {4, 0}), planning::PlanStatus::kNoPath);
+  const auto status = p->begin_episode({0, 0}, {4, 0});
+  EXPECT_EQ(status.code, planning::PlanCode::kNoPath);
+  EXPECT_EQ(status.message, "no water route from (0, 0) to (4, 0) on the planner's 5x3 chart");
+  EXPECT_EQ(planning::to_string(status),
+            "no_path: no water route from (0, 0) to (4, 0) on the planner's 5x3 chart");
 }
 
 TEST(GreedyPlanner, CrossesOpenWaterStraightToTheGoal) {

@@ -51,7 +51,7 @@ TEST(PolicyPlanner, ChoosesTheArgmaxOfTheActor) {
   planner.set_environment(grid, radar(100));
   core::Episode env(grid, radar(100));
   env.reset({2, 2}, {6, 6});
-  EXPECT_EQ(planner.begin_episode({2, 2}, {6, 6}), planning::PlanStatus::kOk);
+  EXPECT_TRUE(planner.begin_episode({2, 2}, {6, 6}).ok());
   EXPECT_EQ(planner.next_action(env.observation()), core::Action::kNorthWest);
   EXPECT_EQ(planner.algorithm(), "ppo");
 }

@@ -59,6 +59,9 @@ int run_eval(const Args& argv) {
   if (!quiet) std::cout << eval::format_table_header() << "\n";
   options.on_episode = [&](const eval::EpisodeRecord& r) {
     if (!quiet) std::cout << eval::format_table_row(r) << std::endl;
+    if (!r.plan_status.ok())
+      std::cerr << "[WARN] episode " << r.index << ": " << planning::to_string(r.plan_status)
+                << "\n";
     if (quiet) progress.update(++done);
   };
   const auto world =

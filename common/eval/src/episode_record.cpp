@@ -53,15 +53,21 @@ core::Cell cell_from(const nlohmann::json& j) { return {j.at(0).get<int>(), j.at
 nlohmann::json to_json(const EpisodeRecord& r) {
   nlohmann::json path = nlohmann::json::array();
   for (const auto& c : r.path) path.push_back(cell_json(c));
-  return {{"index", r.index},
-          {"start", cell_json(r.start)},
-          {"goal", cell_json(r.goal)},
-          {"outcome", core::outcome_name(r.outcome)},
-          {"steps", r.steps},
-          {"path_length_m", r.path_length_m},
-          {"optimal_length_m", r.optimal_length_m},
-          {"return", r.episode_return},
-          {"path", path}};
+  nlohmann::json j = {{"index", r.index},
+                      {"start", cell_json(r.start)},
+                      {"goal", cell_json(r.goal)},
+                      {"outcome", core::outcome_name(r.outcome)},
+                      {"steps", r.steps},
+                      {"path_length_m", r.path_length_m},
+                      {"optimal_length_m", r.optimal_length_m},
+                      {"return", r.episode_return},
+                      {"path", path}};
+  // Only failures: a run whose plans all succeeded keeps the layout it always had.
+  if (!r.plan_status.ok()) {
+    j["plan_status"] = {{"code", planning::status_name(r.plan_status.code)},
+                        {"message", r.plan_status.message}};
+  }
+  return j;
 }
 
 EpisodeRecord episode_from_json(const nlohmann::json& j) {
@@ -75,6 +81,11 @@ EpisodeRecord episode_from_json(const nlohmann::json& j) {
   r.optimal_length_m = j.at("optimal_length_m").get<double>();
   r.episode_return = j.at("return").get<double>();
   for (const auto& c : j.at("path")) r.path.push_back(cell_from(c));
+  if (j.contains("plan_status")) {
+    const auto& s = j.at("plan_status");
+    r.plan_status = {planning::plan_code_from_name(s.at("code").get<std::string>()),
+                     s.at("message").get<std::string>()};
+  }
   return r;
 }
 

@@ -17,7 +17,7 @@ double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, 
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
                           int index, std::vector<double>* decision_us) {
   env.reset(pair.start, pair.goal);
-  planner.begin_episode(pair.start, pair.goal);
+  planning::PlanStatus plan_status = planner.begin_episode(pair.start, pair.goal);
   using Clock = std::chrono::steady_clock;
   while (!env.done()) {
     const auto t0 = Clock::now();
@@ -38,6 +38,7 @@ EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::
   r.optimal_length_m = optimal_length_m(env.grid(), env.config().motion, pair.start, pair.goal);
   r.episode_return = env.episode_return();
   r.path = env.path();
+  r.plan_status = std::move(plan_status);
   return r;
 }
 

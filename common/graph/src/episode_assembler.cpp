@@ -21,6 +21,7 @@ std::optional<eval::EpisodeRecord> EpisodeAssembler::add(const usv_msgs::msg::Ep
   p.record.steps = static_cast<int>(ev.step()) + 1;
   p.record.episode_return = ev.episode_return();
   p.record.path_length_m = ev.path_length_m();
+  p.record.plan_status = {static_cast<planning::PlanCode>(ev.plan_status()), ev.plan_message()};
   if (outcome == core::Outcome::kRunning) return std::nullopt;
   p.record.outcome = outcome;
   eval::EpisodeRecord done = std::move(p.record);

@@ -121,6 +121,7 @@ int LoggerApp::run() {
       header_printed = true;
     }
     std::cout << eval::format_table_row(r) << std::endl;
+    if (!r.plan_status.ok()) std::cout << "      plan " << planning::to_string(r.plan_status) << std::endl;
     write_outputs();
   };
 

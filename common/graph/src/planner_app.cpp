@@ -17,6 +17,9 @@
 
 namespace usv::graph {
 
+static_assert(static_cast<int>(planning::PlanCode::kNoPath) == usv_msgs::msg::MoveCommand_Constants::PLAN_NO_PATH,
+              "planning::PlanCode and the PLAN_* values of MoveCommand.idl must agree");
+
 using namespace std::chrono_literals;
 
 PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning::Planner> planner)
@@ -81,10 +84,10 @@ int PlannerApp::run() {
       current_episode = state.episode();
       const core::Cell start{state.cell_x(), state.cell_y()};
       const core::Cell goal{state.goal_x(), state.goal_y()};
-      const auto status = planner_->begin_episode(start, goal);
-      if (status != planning::PlanStatus::kOk) {
-        log.warn("episode " + std::to_string(current_episode) + ": " + planning::status_name(status));
-      }
+      const planning::PlanStatus status = planner_->begin_episode(start, goal);
+      if (!status.ok()) log.warn("episode " + std::to_string(current_episode) + ": " + planning::to_string(status));
+      cmd.plan_status(static_cast<std::uint8_t>(status.code));
+      cmd.plan_message(status.message);
       if (!planner_->global_plan().empty()) plan_writer.write(dds::to_path(*grid, planner_->global_plan()));
     }
     dds::to_observation(state, radar, grid->resolution(), obs);

@@ -157,6 +157,8 @@ int SimulatorApp::run() {
       ev.episode(static_cast<std::uint32_t>(ep));
       ev.step(step);
       ev.action(cmd.action());
+      ev.plan_status(cmd.plan_status());
+      ev.plan_message(cmd.plan_message());
       ev.cell_x(result.cell.x);
       ev.cell_y(result.cell.y);
       ev.reward(result.reward);

@@ -209,13 +209,13 @@ PlanStatus DStarLitePlanner::begin_episode(core::Cell start, core::Cell goal) {
   if (!chart_) throw std::logic_error("dstar_lite: begin_episode before set_environment");
   started_ = false;
   route_.clear();
-  if (!chart_->in_bounds(start)) return PlanStatus::kStartOutsideMap;
-  if (!chart_->in_bounds(goal)) return PlanStatus::kGoalOutsideMap;
+  PlanStatus status = check_start_goal(*chart_, start, goal, /*need_water=*/false);
+  if (!status.ok()) return status;
   memory_.begin(*chart_, rules_, start, goal);
   started_ = true;
   route_ = memory_.route(chart_->width() * chart_->height());
   // A believed chart without a route is no failure here: the radar may still find one.
-  return PlanStatus::kOk;
+  return PlanStatus::success();
 }
 
 core::Action DStarLitePlanner::next_action(const core::Observation& observation) {

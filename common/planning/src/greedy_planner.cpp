@@ -17,7 +17,7 @@ void GreedyPlanner::set_environment(std::shared_ptr<const core::Grid>,
 PlanStatus GreedyPlanner::begin_episode(core::Cell start, core::Cell) {
   visits_.clear();
   visits_[key(start)] = 1;
-  return PlanStatus::kOk;
+  return PlanStatus::success();
 }
 
 core::Action GreedyPlanner::next_action(const core::Observation& obs) {

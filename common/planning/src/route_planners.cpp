@@ -21,26 +21,23 @@ PlanStatus RoutePlanner::begin_episode(core::Cell start, core::Cell goal) {
   route_.clear();
   next_ = 1;
   goal_ = goal;
-  if (!chart_->in_bounds(start)) return PlanStatus::kStartOutsideMap;
-  if (!chart_->in_bounds(goal)) return PlanStatus::kGoalOutsideMap;
-  if (!chart_->is_water(start)) return PlanStatus::kStartOccupied;
-  if (!chart_->is_water(goal)) return PlanStatus::kGoalOccupied;
+  PlanStatus status = check_start_goal(*chart_, start, goal, /*need_water=*/true);
+  if (!status.ok()) return status;
   return plan_from(start);
 }
 
 PlanStatus RoutePlanner::plan_from(core::Cell from) {
   auto found = shortest_path(*chart_, rules_, from, goal_, heuristic_weight_);
-  if (!found) return PlanStatus::kNoPath;
+  if (!found) return PlanStatus::no_path(from, goal_, *chart_);
   route_ = std::move(found->cells);
   next_ = 1;
-  return PlanStatus::kOk;
+  return PlanStatus::success();
 }
 
 core::Action RoutePlanner::next_action(const core::Observation& observation) {
   // Off the route (the simulator moved us elsewhere): search again from here.
   if (next_ >= route_.size() || route_[next_ - 1] != observation.position) {
-    if (chart_ && chart_->is_water(observation.position) &&
-        plan_from(observation.position) != PlanStatus::kOk) {
+    if (chart_ && chart_->is_water(observation.position) && !plan_from(observation.position).ok()) {
       route_.clear();
     }
   }

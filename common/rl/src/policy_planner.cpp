@@ -58,10 +58,11 @@ planning::PlanStatus PolicyPlanner::begin_episode(core::Cell start, core::Cell g
   if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
   // Each episode its own sampling stream, so episode k does not depend on earlier ones.
   rng_.seed(core::mix_seed(seed_, episode_count_++));
-  if (!chart_->in_bounds(start)) return planning::PlanStatus::kStartOutsideMap;
-  if (!chart_->in_bounds(goal)) return planning::PlanStatus::kGoalOutsideMap;
+  planning::PlanStatus status =
+      planning::check_start_goal(*chart_, start, goal, /*need_water=*/false);
+  if (!status.ok()) return status;
   encoder_->begin_episode(*chart_, rules_, start, goal);
-  return planning::PlanStatus::kOk;
+  return status;
 }
 
 core::Action PolicyPlanner::next_action(const core::Observation& observation) {

@@ -6,6 +6,8 @@
 //  "episodes": [{"index": 0, "start": [x, y], "goal": [x, y], "outcome": "goal",
 //                "steps": 57, "path_length_m": 6124.3, "optimal_length_m": 6124.3,
 //                "return": 212.9, "path": [[x, y], ...]}, ...],
+//   (and, when the planner's begin_episode failed: "plan_status": {"code": "no_path",
+//    "message": "no water route from (3, 4) to (9, 9) on the planner's 40x30 chart"})
 //  "summary": {"episodes": 5, "success_rate": 1.0, "mean_path_length_ratio": 1.0,
 //              "collisions": 0, "out_of_bounds": 0, "timeouts": 0, "mean_return": ...}}
 //
@@ -18,6 +20,7 @@
 
 #include "usv/core/grid.hpp"
 #include "usv/core/reward.hpp"
+#include "usv/planning/planner.hpp"
 
 namespace usv::eval {
 
@@ -31,6 +34,7 @@ struct EpisodeRecord {
   double optimal_length_m = 0.0;  // A* on the known chart; 0 if unreachable
   double episode_return = 0.0;
   std::vector<core::Cell> path;
+  planning::PlanStatus plan_status;  // what the planner's begin_episode said
 };
 
 struct Summary {

@@ -2,6 +2,7 @@
 // One interface for everything that chooses a move: classical planners compute a
 // route when an episode starts and then follow it; learned policies choose each
 // move from the observation. The simulator node and `usv eval` use only this.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,17 +11,41 @@
 
 namespace usv::planning {
 
-// Status values, as OMPL's solve() and Nav2's planner exceptions name them: the hot
-// path returns them instead of throwing.
-enum class PlanStatus {
-  kOk,
-  kStartOutsideMap,
-  kGoalOutsideMap,
-  kStartOccupied,
-  kGoalOccupied,
-  kNoPath,
+// What begin_episode found, as OMPL's solve() statuses and Nav2's planner exceptions
+// name it: a code for programs and a message for people that names the cells ("start
+// (3, 4) is on land on the planner's 10x8 chart"). The hot path returns it instead of
+// throwing. The codes are the PLAN_* values of usv_msgs/MoveCommand.
+enum class PlanCode : std::uint8_t {
+  kOk = 0,
+  kStartOutsideMap = 1,
+  kGoalOutsideMap = 2,
+  kStartOccupied = 3,
+  kGoalOccupied = 4,
+  kNoPath = 5,
 };
-const char* status_name(PlanStatus status);
+const char* status_name(PlanCode code);  // "ok", "start_outside_map", ...
+// Throws std::invalid_argument naming the value and the known names.
+PlanCode plan_code_from_name(const std::string& name);
+
+struct PlanStatus {
+  PlanCode code = PlanCode::kOk;
+  std::string message;  // empty when ok
+
+  bool ok() const { return code == PlanCode::kOk; }
+  bool operator==(const PlanStatus& o) const { return code == o.code && message == o.message; }
+  bool operator!=(const PlanStatus& o) const { return !(*this == o); }
+
+  static PlanStatus success() { return {}; }
+  static PlanStatus no_path(core::Cell start, core::Cell goal, const core::Grid& chart);
+};
+
+// "ok", or the code and the message: "no_path: no water route from ...".
+std::string to_string(const PlanStatus& status);
+
+// The first of: start or goal off `chart`, and (with `need_water`) start or goal on land
+// there; ok if none. `chart` is the planner's chart, which may be only believed.
+PlanStatus check_start_goal(const core::Grid& chart, core::Cell start, core::Cell goal,
+                            bool need_water);
 
 // Whether the radar image shows move `a` free, with the simulator's corner rule. Cells
 // beyond the radar's reach count as free: a guess. (greedy, and the policy's shield)
