@@ -55,6 +55,27 @@ TEST_F(Checkpoint, AResumedRunContinuesFromTheStepItStoppedAt) {
   EXPECT_EQ(nn::load_safetensors(ckpt.string()).metadata.at("completed_updates"), "4");
 }
 
+TEST_F(Checkpoint, ACheckpointRecordingEveryLearnersSectionStillResumes) {
+  RunOptions options;
+  options.out_dir = dir_.path() / "run";
+  options.checkpoint_every = 256;
+  run_training(config(512), options);
+  // Checkpoints written before to_json kept only the training learner's section carry
+  // the dqn and sac sections too.
+  const auto ckpt = (options.out_dir / "checkpoint.safetensors").string();
+  auto file = nn::load_safetensors(ckpt);
+  auto recorded = nlohmann::json::parse(file.metadata.at("training_config"));
+  ASSERT_FALSE(recorded.contains("dqn"));
+  recorded["dqn"] = {{"n_envs", 4}};
+  recorded["sac"] = {{"n_envs", 4}};
+  file.metadata["training_config"] = recorded.dump();
+  file.metadata.erase("format");
+  file.metadata.erase("format_version");
+  nn::save_safetensors(ckpt, file.tensors, file.metadata);
+  options.resume = true;
+  EXPECT_EQ(run_training(config(1024), options).summary.at("resumed_at_step").get<long long>(), 512);
+}
+
 TEST_F(Checkpoint, RefusesAnotherConfigNamingTheKeyAndACheckpointCutShort) {
   RunOptions options;
   options.out_dir = dir_.path() / "run";
