@@ -51,7 +51,7 @@ TEST(PolicyPlanner, ChoosesTheArgmaxOfTheActor) {
   planner.set_environment(grid, radar(100));
   core::Episode env(grid, radar(100));
   env.reset({2, 2}, {6, 6});
-  EXPECT_EQ(planner.begin_episode({2, 2}, {6, 6}), planning::PlanStatus::kOk);
+  EXPECT_TRUE(planner.begin_episode({2, 2}, {6, 6}).ok());
   EXPECT_EQ(planner.next_action(env.observation()), core::Action::kNorthWest);
   EXPECT_EQ(planner.algorithm(), "ppo");
 }
@@ -85,6 +85,37 @@ TEST(PolicyPlanner, RejectsAnUnknownKeyInItsConfig) {
   const auto cfg = dir.write("policy.yaml", "plugin: policy\nmodel: m.safetensors\nargmax: true\n");
   register_policy_planner();
   EXPECT_THROW(planning::make_planner(cfg.string(), std::nullopt), config::ConfigError);
+}
+
+TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
+  TempDir dir;
+  const auto cfg =
+      dir.write("policy.yaml", "plugin: policy\nmodel: m.safetensors\nshield: sometimes\n");
+  register_policy_planner();
+  try {
+    planning::make_planner(cfg.string(), std::nullopt);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("policy.yaml: shield: expected a boolean"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
+  register_policy_planner();
+  const auto& params = planning::builtin_registry().params("policy");
+  ASSERT_EQ(params.size(), 4u);
+  EXPECT_EQ(params[0].key, "model");
+  EXPECT_EQ(params[0].type, "path");
+  EXPECT_EQ(params[0].default_value, "(required)");
+  EXPECT_EQ(params[1].key, "deterministic");
+  EXPECT_EQ(params[1].default_value, "true");
+  EXPECT_EQ(params[2].key, "seed");
+  EXPECT_EQ(params[2].default_value, "1");
+  EXPECT_EQ(params[3].key, "shield");
+  EXPECT_EQ(params[3].default_value, "false");
+  for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
 TEST(PolicyPlanner, ReportsAMissingModelFile) {

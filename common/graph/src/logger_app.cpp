@@ -159,6 +159,7 @@ void LoggerApp::record(eval::EpisodeRecord done) {
     header_printed_ = true;
   }
   std::cout << eval::format_table_row(r) << std::endl;
+  if (!r.plan_status.ok()) std::cout << "      plan " << planning::to_string(r.plan_status) << std::endl;
   write_outputs();
 }
 
@@ -167,7 +168,8 @@ void LoggerApp::write_outputs() {
   if (!grid_) return;
   std::vector<chart_io::DrawnPath> paths;
   for (const auto& e : report_.episodes) {
-    paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index)});
+    paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
+                     core::outcome_name(e.outcome)});
   }
   chart_io::render_chart_png(
       *grid_, paths, out_.dir / "paths.png",

@@ -10,6 +10,9 @@
 
 namespace usv::graph {
 
+static_assert(static_cast<int>(planning::PlanCode::kNoPath) == usv_msgs::msg::MoveCommand_Constants::PLAN_NO_PATH,
+              "planning::PlanCode and the PLAN_* values of MoveCommand.idl must agree");
+
 using namespace std::chrono_literals;
 
 PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning::Planner> planner)
@@ -86,10 +89,11 @@ void PlannerApp::answer_step() {
     current_episode_ = state_.episode();
     const core::Cell start{state_.cell_x(), state_.cell_y()};
     const core::Cell goal{state_.goal_x(), state_.goal_y()};
-    const auto status = planner_->begin_episode(start, goal);
-    if (status != planning::PlanStatus::kOk) {
-      log_.warn("episode " + std::to_string(current_episode_) + ": " + planning::status_name(status));
-    }
+    const planning::PlanStatus status = planner_->begin_episode(start, goal);
+    if (!status.ok()) log_.warn("episode " + std::to_string(current_episode_) + ": " + planning::to_string(status));
+    // Every command of the episode carries why its plan failed, for the logger.
+    cmd_.plan_status(static_cast<std::uint8_t>(status.code));
+    cmd_.plan_message(status.message);
     if (!planner_->global_plan().empty())
       plan_writer_.write(dds::to_path(*grid_, planner_->global_plan()));
   }

@@ -186,6 +186,8 @@ void SimulatorApp::publish_event(int ep, std::uint32_t step, const core::StartGo
   ev.episode(static_cast<std::uint32_t>(ep));
   ev.step(step);
   ev.action(cmd_.action());
+  ev.plan_status(cmd_.plan_status());
+  ev.plan_message(cmd_.plan_message());
   ev.cell_x(result.cell.x);
   ev.cell_y(result.cell.y);
   ev.reward(result.reward);

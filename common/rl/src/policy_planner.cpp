@@ -2,9 +2,11 @@
 
 #include <array>
 #include <cstdlib>
+#include <filesystem>
 
-#include "usv/nn/model_file.hpp"
+#include "usv/config/param_table.hpp"
 #include "usv/core/rng.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/planning/registry.hpp"
 
 namespace usv::rl {
@@ -56,10 +58,11 @@ planning::PlanStatus PolicyPlanner::begin_episode(core::Cell start, core::Cell g
   if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
   // Each episode its own sampling stream, so episode k does not depend on earlier ones.
   rng_.seed(core::mix_seed(seed_, episode_count_++));
-  if (!chart_->in_bounds(start)) return planning::PlanStatus::kStartOutsideMap;
-  if (!chart_->in_bounds(goal)) return planning::PlanStatus::kGoalOutsideMap;
+  planning::PlanStatus status =
+      planning::check_start_goal(*chart_, start, goal, /*need_water=*/false);
+  if (!status.ok()) return status;
   encoder_->begin_episode(*chart_, rules_, start, goal);
-  return planning::PlanStatus::kOk;
+  return status;
 }
 
 core::Action PolicyPlanner::next_action(const core::Observation& observation) {
@@ -89,6 +92,27 @@ core::Action PolicyPlanner::next_action(const core::Observation& observation) {
   return core::action_from_int(a);
 }
 
+namespace {
+struct PolicyParams {
+  std::filesystem::path model;
+  bool deterministic = true;
+  std::uint64_t seed = 1;
+  bool shield = false;
+};
+
+config::ParamTable<PolicyParams> policy_params() {
+  config::ParamTable<PolicyParams> t;
+  t.add("model", &PolicyParams::model, "model file (.safetensors), relative to the planner config")
+      .required()
+      .add("deterministic", &PolicyParams::deterministic,
+           "argmax of the outputs; false: sample from their softmax")
+      .add("seed", &PolicyParams::seed, "sampling stream (deterministic: false), reset per episode")
+      .add("shield", &PolicyParams::shield,
+           "never move into what the radar shows as an obstacle (the likeliest safe move instead)");
+  return t;
+}
+}  // namespace
+
 void register_policy_planner() {
   static bool registered = false;
   if (registered) return;
@@ -96,13 +120,9 @@ void register_policy_planner() {
   planning::add_planner_registration([](planning::PlannerRegistry& registry) {
     registry.add("policy",
                  "a trained network (PPO, ...) from a model file: argmax or sampled moves",
-                 [](const config::ConfigNode& p) -> std::unique_ptr<planning::Planner> {
-                   p.allow_only({"plugin", "model", "deterministic", "seed", "shield"});
-                   const auto model = p.resolve_path(p.required<std::string>("model"));
-                   return std::make_unique<PolicyPlanner>(
-                       model.string(), p.optional<bool>("deterministic", true),
-                       p.optional<unsigned long long>("seed", 1),
-                       p.optional<bool>("shield", false));
+                 policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
+                   return std::make_unique<PolicyPlanner>(p.model.string(), p.deterministic, p.seed,
+                                                          p.shield);
                  });
   });
 }
