@@ -7,6 +7,7 @@ find_package(ZLIB REQUIRED)  # CRC-32 only
 add_library(usv_bag_mcap STATIC
   src/crc32.cpp
   src/compression.cpp
+  src/mcap_io.cpp
   src/records.cpp
   src/mcap_writer.cpp
   src/mcap_reader.cpp
