@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,15 @@ class ByteWriter {
     }
     end_length32(at);
   }
+  // Map<uint16, uint64>, as in ChunkIndex and Statistics.
+  void u16_u64_map(const std::map<std::uint16_t, std::uint64_t>& map) {
+    const std::size_t at = begin_length32();
+    for (const auto& [k, v] : map) {
+      u16(k);
+      u64(v);
+    }
+    end_length32(at);
+  }
   // Opens a record: returns the position of its length field, patched by end_record().
   std::size_t begin_record(Opcode op) {
     u8(static_cast<std::uint8_t>(op));
@@ -63,6 +73,10 @@ class ByteWriter {
   }
   std::vector<std::uint8_t>& out_;
 };
+
+inline void store_le(std::uint8_t* p, std::uint64_t v, int n) {
+  for (int i = 0; i < n; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
 
 inline std::uint64_t load_le(const std::uint8_t* p, int n) {
   std::uint64_t v = 0;
@@ -131,6 +145,10 @@ class ByteCursor {
   std::uint64_t remaining() const { return size_ - pos_; }
   std::uint64_t position() const { return pos_; }
   std::uint64_t file_offset() const { return base_ + pos_; }
+  // The content's first byte, and the file offset the cursor reports for it.
+  const std::uint8_t* begin() const { return data_; }
+  const std::string& file() const { return file_; }
+  std::uint64_t base_offset() const { return base_; }
 
  private:
   void need(const char* field, std::uint64_t n) const {
@@ -154,24 +172,5 @@ class ByteCursor {
   std::uint64_t base_;
   const char* record_;
 };
-
-// Serialisers shared by the writer and recovery.
-void encode_schema(ByteWriter& w, const Schema& s);
-void encode_channel(ByteWriter& w, const Channel& c);
-void encode_message(ByteWriter& w, const Message& m);
-void encode_message(ByteWriter& w, std::uint16_t channel_id, std::uint32_t sequence,
-                    Timestamp log_time, Timestamp publish_time, const std::uint8_t* data,
-                    std::size_t size);
-
-// Parsers of one record's content (the bytes after opcode and length).
-Schema decode_schema(ByteCursor& c);
-Channel decode_channel(ByteCursor& c);
-// Leaves `data` empty; the caller copies the payload from the cursor's remaining bytes.
-Message decode_message_header(ByteCursor& c);
-ChunkIndex decode_chunk_index(ByteCursor& c);
-Statistics decode_statistics(ByteCursor& c);
-MetadataIndex decode_metadata_index(ByteCursor& c);
-AttachmentIndex decode_attachment_index(ByteCursor& c);
-Metadata decode_metadata(ByteCursor& c);
 
 }  // namespace usv::bag::detail

@@ -9,9 +9,9 @@
 #include <cstring>
 #include <queue>
 
-#include "byte_io.hpp"
 #include "compression.hpp"
 #include "crc32.hpp"
+#include "records.hpp"
 #include "usv/bag/mcap_error.hpp"
 
 namespace usv::bag {
@@ -249,26 +249,26 @@ void McapReader::open_with_summary(std::uint64_t footer_offset, std::uint64_t su
     ByteCursor c(&s[pos + kRecordHeaderSize], len, path_, at + kRecordHeaderSize, "summary");
     switch (static_cast<Opcode>(op)) {
       case Opcode::kSchema: {
-        Schema schema = detail::decode_schema(c);
+        Schema schema = detail::parse_schema(c);
         if (schema.id != 0) schemas_[schema.id] = std::move(schema);
         break;
       }
       case Opcode::kChannel: {
-        Channel channel = detail::decode_channel(c);
+        Channel channel = detail::parse_channel(c);
         channels_[channel.id] = std::move(channel);
         break;
       }
       case Opcode::kChunkIndex:
-        chunk_indexes_.push_back(detail::decode_chunk_index(c));
+        chunk_indexes_.push_back(detail::parse_chunk_index(c));
         break;
       case Opcode::kStatistics:
-        statistics_ = detail::decode_statistics(c);
+        statistics_ = detail::parse_statistics(c);
         break;
       case Opcode::kMetadataIndex:
-        metadata_indexes_.push_back(detail::decode_metadata_index(c));
+        metadata_indexes_.push_back(detail::parse_metadata_index(c));
         break;
       case Opcode::kAttachmentIndex:
-        attachment_indexes_.push_back(detail::decode_attachment_index(c));
+        attachment_indexes_.push_back(detail::parse_attachment_index(c));
         break;
       default:
         break;  // SummaryOffset, and opcodes from newer writers: skipped as the spec asks
@@ -397,17 +397,17 @@ void McapReader::scan_linear() {
         }
         break;
       case Opcode::kSchema: {
-        Schema schema = detail::decode_schema(c);
+        Schema schema = detail::parse_schema(c);
         if (schema.id != 0) schemas_[schema.id] = std::move(schema);
         break;
       }
       case Opcode::kChannel: {
-        Channel channel = detail::decode_channel(c);
+        Channel channel = detail::parse_channel(c);
         channels_[channel.id] = std::move(channel);
         break;
       }
       case Opcode::kMessage: {
-        const Message m = detail::decode_message_header(c);
+        const detail::MessageRecord m = detail::parse_message(c);
         auto slot = std::make_unique<Slot>();
         slot->is_chunk = false;
         slot->offset = pos;
@@ -433,13 +433,13 @@ void McapReader::scan_linear() {
         slot->end = chunk.end;
         for_each_chunk_record(chunk, path_, [&](std::uint8_t rop, ByteCursor& rc, std::size_t) {
           if (rop == static_cast<std::uint8_t>(Opcode::kSchema)) {
-            Schema schema = detail::decode_schema(rc);
+            Schema schema = detail::parse_schema(rc);
             if (schema.id != 0) schemas_[schema.id] = std::move(schema);
           } else if (rop == static_cast<std::uint8_t>(Opcode::kChannel)) {
-            Channel channel = detail::decode_channel(rc);
+            Channel channel = detail::parse_channel(rc);
             channels_[channel.id] = std::move(channel);
           } else if (rop == static_cast<std::uint8_t>(Opcode::kMessage)) {
-            const Message m = detail::decode_message_header(rc);
+            const detail::MessageRecord m = detail::parse_message(rc);
             slot->channels.insert(m.channel_id);
             if (stats.message_count == 0 || m.log_time < stats.message_start_time) {
               stats.message_start_time = m.log_time;
@@ -463,7 +463,7 @@ void McapReader::scan_linear() {
         break;
       }
       case Opcode::kMetadata: {
-        Metadata m = detail::decode_metadata(c);
+        Metadata m = detail::parse_metadata(c);
         metadata_indexes_.push_back({pos, kRecordHeaderSize + len, m.name});
         ++stats.metadata_count;
         break;
@@ -531,15 +531,12 @@ std::vector<Message> McapReader::load_slot(const Slot& slot) {
   const std::uint64_t content_at = slot.offset + kRecordHeaderSize;
   std::vector<Message> out;
   auto take = [&](ByteCursor& c, std::uint64_t error_offset) {
-    Message m = detail::decode_message_header(c);
+    Message m = detail::to_message(detail::parse_message(c));
     if (channels_.count(m.channel_id) == 0) {
       throw McapError(Kind::kUnknownChannel, path_, error_offset,
                       "message names channel " + std::to_string(m.channel_id) +
                           ", defined nowhere in the file");
     }
-    const std::uint64_t n = c.remaining();
-    const std::uint8_t* p = c.skip("data", n);
-    m.data.assign(p, p + n);
     out.push_back(std::move(m));
   };
   if (!slot.is_chunk) {
@@ -555,13 +552,13 @@ std::vector<Message> McapReader::load_slot(const Slot& slot) {
         take(c, chunk.records_file_offset);
         break;
       case Opcode::kSchema: {
-        Schema schema = detail::decode_schema(c);
+        Schema schema = detail::parse_schema(c);
         if (schema.id != 0 && schemas_.count(schema.id) == 0)
           schemas_[schema.id] = std::move(schema);
         break;
       }
       case Opcode::kChannel: {
-        Channel channel = detail::decode_channel(c);
+        Channel channel = detail::parse_channel(c);
         if (channels_.count(channel.id) == 0) channels_[channel.id] = std::move(channel);
         break;
       }
@@ -670,7 +667,7 @@ std::vector<Metadata> McapReader::read_metadata() {
                       "metadata record length disagrees with its index");
     }
     ByteCursor c(&r[kRecordHeaderSize], len, path_, mi.offset + kRecordHeaderSize, "Metadata");
-    out.push_back(detail::decode_metadata(c));
+    out.push_back(detail::parse_metadata(c));
   }
   return out;
 }

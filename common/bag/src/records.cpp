@@ -1,6 +1,9 @@
 #include <stdexcept>
 
-#include "byte_io.hpp"
+#include "records.hpp"
+
+#include "compression.hpp"
+#include "crc32.hpp"
 
 namespace usv::bag {
 
@@ -58,45 +61,268 @@ Compression compression_from_string(std::string_view name) {
 }
 
 namespace detail {
+namespace {
 
-void encode_schema(ByteWriter& w, const Schema& s) {
-  const std::size_t at = w.begin_record(Opcode::kSchema);
-  w.u16(s.id);
-  w.string(s.name);
-  w.string(s.encoding);
-  w.u32(static_cast<std::uint32_t>(s.data.size()));
-  w.bytes(s.data.data(), s.data.size());
-  w.end_record(at);
+// A record's opcode, length and fields, built in memory and written in one call; a large
+// trailing field (payload, schema data, chunk records) is written from where it lies, uncopied.
+class RecordFields {
+ public:
+  explicit RecordFields(Opcode op) : w_(bytes_) { w_.begin_record(op); }
+  ByteWriter& w() { return w_; }
+  const std::vector<std::uint8_t>& bytes() const { return bytes_; }
+
+  // `trailer_size`: bytes the caller writes after the tail (the attachment's CRC).
+  void write(McapOutput& out, const std::uint8_t* tail = nullptr, std::uint64_t tail_size = 0,
+             std::uint64_t trailer_size = 0) {
+    store_le(&bytes_[1], bytes_.size() - kRecordHeaderSize + tail_size + trailer_size, 8);
+    out.write(bytes_.data(), bytes_.size());
+    if (tail_size > 0) out.write(tail, static_cast<std::size_t>(tail_size));
+  }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+  ByteWriter w_;
+};
+
+constexpr std::size_t kFooterPrefixSize = kRecordHeaderSize + 8 + 8;
+
+std::vector<std::uint8_t> footer_prefix(std::uint64_t summary_start,
+                                        std::uint64_t summary_offset_start) {
+  std::vector<std::uint8_t> bytes(kFooterPrefixSize);
+  bytes[0] = static_cast<std::uint8_t>(Opcode::kFooter);
+  // The length is part of what the summary CRC covers, so it is written as it will stay.
+  store_le(&bytes[1], 8 + 8 + 4, 8);
+  store_le(&bytes[9], summary_start, 8);
+  store_le(&bytes[17], summary_offset_start, 8);
+  return bytes;
 }
 
-void encode_channel(ByteWriter& w, const Channel& c) {
-  const std::size_t at = w.begin_record(Opcode::kChannel);
-  w.u16(c.id);
-  w.u16(c.schema_id);
-  w.string(c.topic);
-  w.string(c.message_encoding);
-  w.string_map(c.metadata);
-  w.end_record(at);
+void write_u32(McapOutput& out, std::uint32_t v) {
+  std::uint8_t bytes[4];
+  store_le(bytes, v, 4);
+  out.write(bytes, sizeof(bytes));
 }
 
-void encode_message(ByteWriter& w, std::uint16_t channel_id, std::uint32_t sequence,
-                    Timestamp log_time, Timestamp publish_time, const std::uint8_t* data,
-                    std::size_t size) {
-  w.u8(static_cast<std::uint8_t>(Opcode::kMessage));
-  w.u64(2 + 4 + 8 + 8 + size);
-  w.u16(channel_id);
-  w.u32(sequence);
-  w.u64(log_time);
-  w.u64(publish_time);
-  w.bytes(data, size);
+}  // namespace
+
+const char* record_name(std::uint8_t opcode) {
+  switch (static_cast<Opcode>(opcode)) {
+    case Opcode::kHeader:
+      return "Header";
+    case Opcode::kFooter:
+      return "Footer";
+    case Opcode::kSchema:
+      return "Schema";
+    case Opcode::kChannel:
+      return "Channel";
+    case Opcode::kMessage:
+      return "Message";
+    case Opcode::kChunk:
+      return "Chunk";
+    case Opcode::kMessageIndex:
+      return "MessageIndex";
+    case Opcode::kChunkIndex:
+      return "ChunkIndex";
+    case Opcode::kAttachment:
+      return "Attachment";
+    case Opcode::kAttachmentIndex:
+      return "AttachmentIndex";
+    case Opcode::kStatistics:
+      return "Statistics";
+    case Opcode::kMetadata:
+      return "Metadata";
+    case Opcode::kMetadataIndex:
+      return "MetadataIndex";
+    case Opcode::kSummaryOffset:
+      return "SummaryOffset";
+    case Opcode::kDataEnd:
+      return "DataEnd";
+  }
+  return "record of unknown opcode";
 }
 
-void encode_message(ByteWriter& w, const Message& m) {
-  encode_message(w, m.channel_id, m.sequence, m.log_time, m.publish_time, m.data.data(),
-                 m.data.size());
+void write_magic(McapOutput& out) { out.write(kMagic, sizeof(kMagic)); }
+
+void write(McapOutput& out, const Header& r) {
+  RecordFields f(Opcode::kHeader);
+  f.w().string(r.profile);
+  f.w().string(r.library);
+  f.write(out);
 }
 
-Schema decode_schema(ByteCursor& c) {
+void write(McapOutput& out, const Footer& r) {
+  const std::vector<std::uint8_t> prefix = footer_prefix(r.summary_start, r.summary_offset_start);
+  out.write(prefix.data(), prefix.size());
+  write_u32(out, r.summary_crc);
+}
+
+void write_footer_with_summary_crc(McapOutput& out, std::uint64_t summary_start,
+                                   std::uint64_t summary_offset_start) {
+  const std::vector<std::uint8_t> prefix = footer_prefix(summary_start, summary_offset_start);
+  out.write(prefix.data(), prefix.size());
+  write_u32(out, out.crc());
+}
+
+void write(McapOutput& out, const Schema& r) {
+  RecordFields f(Opcode::kSchema);
+  f.w().u16(r.id);
+  f.w().string(r.name);
+  f.w().string(r.encoding);
+  f.w().u32(static_cast<std::uint32_t>(r.data.size()));
+  f.write(out, r.data.data(), r.data.size());
+}
+
+void write(McapOutput& out, const Channel& r) {
+  RecordFields f(Opcode::kChannel);
+  f.w().u16(r.id);
+  f.w().u16(r.schema_id);
+  f.w().string(r.topic);
+  f.w().string(r.message_encoding);
+  f.w().string_map(r.metadata);
+  f.write(out);
+}
+
+void write(McapOutput& out, const MessageRecord& r) {
+  // The recorder's hot path: a fixed prefix on the stack, no allocation.
+  constexpr std::size_t kFields = 2 + 4 + 8 + 8;
+  std::uint8_t prefix[kRecordHeaderSize + kFields];
+  prefix[0] = static_cast<std::uint8_t>(Opcode::kMessage);
+  store_le(&prefix[1], kFields + r.data_size, 8);
+  store_le(&prefix[9], r.channel_id, 2);
+  store_le(&prefix[11], r.sequence, 4);
+  store_le(&prefix[15], r.log_time, 8);
+  store_le(&prefix[23], r.publish_time, 8);
+  out.write(prefix, sizeof(prefix));
+  out.write(r.data, static_cast<std::size_t>(r.data_size));
+}
+
+void write(McapOutput& out, const Message& r) {
+  write(out, MessageRecord{r.channel_id, r.sequence, r.log_time, r.publish_time, r.data.data(),
+                           r.data.size()});
+}
+
+void write(McapOutput& out, const ChunkRecord& r) {
+  RecordFields f(Opcode::kChunk);
+  f.w().u64(r.message_start_time);
+  f.w().u64(r.message_end_time);
+  f.w().u64(r.uncompressed_size);
+  f.w().u32(r.uncompressed_crc);
+  f.w().string(r.compression);
+  f.w().u64(r.records_size);
+  f.write(out, r.records, r.records_size);
+}
+
+void write(McapOutput& out, const MessageIndex& r) {
+  RecordFields f(Opcode::kMessageIndex);
+  f.w().u16(r.channel_id);
+  f.w().u32(static_cast<std::uint32_t>(r.records.size() * 16));
+  for (const auto& [log_time, offset] : r.records) {
+    f.w().u64(log_time);
+    f.w().u64(offset);
+  }
+  f.write(out);
+}
+
+void write(McapOutput& out, const ChunkIndex& r) {
+  RecordFields f(Opcode::kChunkIndex);
+  f.w().u64(r.message_start_time);
+  f.w().u64(r.message_end_time);
+  f.w().u64(r.chunk_start_offset);
+  f.w().u64(r.chunk_length);
+  f.w().u16_u64_map(r.message_index_offsets);
+  f.w().u64(r.message_index_length);
+  f.w().string(r.compression);
+  f.w().u64(r.compressed_size);
+  f.w().u64(r.uncompressed_size);
+  f.write(out);
+}
+
+void write(McapOutput& out, const Attachment& r) {
+  RecordFields f(Opcode::kAttachment);
+  f.w().u64(r.log_time);
+  f.w().u64(r.create_time);
+  f.w().string(r.name);
+  f.w().string(r.media_type);
+  f.w().u64(r.data.size());
+  // The CRC covers every field before it: the ones above and the data.
+  std::uint32_t crc = crc32_update(kCrc32Init, f.bytes().data() + kRecordHeaderSize,
+                                   f.bytes().size() - kRecordHeaderSize);
+  crc = crc32_final(crc32_update(crc, r.data.data(), r.data.size()));
+  f.write(out, r.data.data(), r.data.size(), 4);
+  write_u32(out, crc);
+}
+
+void write(McapOutput& out, const AttachmentIndex& r) {
+  RecordFields f(Opcode::kAttachmentIndex);
+  f.w().u64(r.offset);
+  f.w().u64(r.length);
+  f.w().u64(r.log_time);
+  f.w().u64(r.create_time);
+  f.w().u64(r.data_size);
+  f.w().string(r.name);
+  f.w().string(r.media_type);
+  f.write(out);
+}
+
+void write(McapOutput& out, const Statistics& r) {
+  RecordFields f(Opcode::kStatistics);
+  f.w().u64(r.message_count);
+  f.w().u16(r.schema_count);
+  f.w().u32(r.channel_count);
+  f.w().u32(r.attachment_count);
+  f.w().u32(r.metadata_count);
+  f.w().u32(r.chunk_count);
+  f.w().u64(r.message_start_time);
+  f.w().u64(r.message_end_time);
+  f.w().u16_u64_map(r.channel_message_counts);
+  f.write(out);
+}
+
+void write(McapOutput& out, const Metadata& r) {
+  RecordFields f(Opcode::kMetadata);
+  f.w().string(r.name);
+  f.w().string_map(r.metadata);
+  f.write(out);
+}
+
+void write(McapOutput& out, const MetadataIndex& r) {
+  RecordFields f(Opcode::kMetadataIndex);
+  f.w().u64(r.offset);
+  f.w().u64(r.length);
+  f.w().string(r.name);
+  f.write(out);
+}
+
+void write(McapOutput& out, const SummaryOffset& r) {
+  RecordFields f(Opcode::kSummaryOffset);
+  f.w().u8(static_cast<std::uint8_t>(r.group_opcode));
+  f.w().u64(r.group_start);
+  f.w().u64(r.group_length);
+  f.write(out);
+}
+
+void write(McapOutput& out, const DataEnd& r) {
+  RecordFields f(Opcode::kDataEnd);
+  f.w().u32(r.data_section_crc);
+  f.write(out);
+}
+
+Header parse_header(ByteCursor& c) {
+  Header h;
+  h.profile = c.string("profile");
+  h.library = c.string("library");
+  return h;
+}
+
+Footer parse_footer(ByteCursor& c) {
+  Footer f;
+  f.summary_start = c.u64("summary_start");
+  f.summary_offset_start = c.u64("summary_offset_start");
+  f.summary_crc = c.u32("summary_crc");
+  return f;
+}
+
+Schema parse_schema(ByteCursor& c) {
   Schema s;
   s.id = c.u16("id");
   s.name = c.string("name");
@@ -106,7 +332,7 @@ Schema decode_schema(ByteCursor& c) {
   return s;
 }
 
-Channel decode_channel(ByteCursor& c) {
+Channel parse_channel(ByteCursor& c) {
   Channel ch;
   ch.id = c.u16("id");
   ch.schema_id = c.u16("schema_id");
@@ -116,16 +342,44 @@ Channel decode_channel(ByteCursor& c) {
   return ch;
 }
 
-Message decode_message_header(ByteCursor& c) {
-  Message m;
+MessageRecord parse_message(ByteCursor& c) {
+  MessageRecord m;
   m.channel_id = c.u16("channel_id");
   m.sequence = c.u32("sequence");
   m.log_time = c.u64("log_time");
   m.publish_time = c.u64("publish_time");
+  m.data_size = c.remaining();
+  m.data = c.skip("data", m.data_size);
   return m;
 }
 
-ChunkIndex decode_chunk_index(ByteCursor& c) {
+ChunkRecord parse_chunk(ByteCursor& c) {
+  ChunkRecord r;
+  r.message_start_time = c.u64("message_start_time");
+  r.message_end_time = c.u64("message_end_time");
+  r.uncompressed_size = c.u64("uncompressed_size");
+  r.uncompressed_crc = c.u32("uncompressed_crc");
+  r.compression = c.string("compression");
+  r.records_size = c.u64("records");
+  r.records_file_offset = c.file_offset();
+  r.records = c.skip("records", r.records_size);
+  return r;
+}
+
+MessageIndex parse_message_index(ByteCursor& c) {
+  MessageIndex r;
+  r.channel_id = c.u16("channel_id");
+  const std::uint32_t n = c.u32("records");
+  const std::uint64_t at = c.file_offset();
+  ByteCursor entries(c.skip("records", n), n, c.file(), at, "MessageIndex");
+  while (entries.remaining() > 0) {
+    const Timestamp log_time = entries.u64("records");
+    r.records.emplace_back(log_time, entries.u64("records"));
+  }
+  return r;
+}
+
+ChunkIndex parse_chunk_index(ByteCursor& c) {
   ChunkIndex ci;
   ci.message_start_time = c.u64("message_start_time");
   ci.message_end_time = c.u64("message_end_time");
@@ -139,7 +393,40 @@ ChunkIndex decode_chunk_index(ByteCursor& c) {
   return ci;
 }
 
-Statistics decode_statistics(ByteCursor& c) {
+Attachment parse_attachment(ByteCursor& c, CheckCrc check) {
+  Attachment a;
+  a.log_time = c.u64("log_time");
+  a.create_time = c.u64("create_time");
+  a.name = c.string("name");
+  a.media_type = c.string("media_type");
+  const std::uint64_t n = c.u64("data");
+  a.data = c.bytes("data", n);
+  const std::uint64_t covered = c.position();
+  const std::uint32_t stored = c.u32("crc");
+  if (check == CheckCrc::kYes && stored != 0) {
+    const std::uint32_t actual = crc32(c.begin(), covered);
+    if (actual != stored) {
+      throw McapError(McapError::Kind::kBadCrc, c.file(), c.base_offset() - kRecordHeaderSize,
+                      "attachment '" + a.name + "' CRC mismatch: stored " +
+                          std::to_string(stored) + ", computed " + std::to_string(actual));
+    }
+  }
+  return a;
+}
+
+AttachmentIndex parse_attachment_index(ByteCursor& c) {
+  AttachmentIndex ai;
+  ai.offset = c.u64("offset");
+  ai.length = c.u64("length");
+  ai.log_time = c.u64("log_time");
+  ai.create_time = c.u64("create_time");
+  ai.data_size = c.u64("data_size");
+  ai.name = c.string("name");
+  ai.media_type = c.string("media_type");
+  return ai;
+}
+
+Statistics parse_statistics(ByteCursor& c) {
   Statistics s;
   s.message_count = c.u64("message_count");
   s.schema_count = c.u16("schema_count");
@@ -153,7 +440,14 @@ Statistics decode_statistics(ByteCursor& c) {
   return s;
 }
 
-MetadataIndex decode_metadata_index(ByteCursor& c) {
+Metadata parse_metadata(ByteCursor& c) {
+  Metadata m;
+  m.name = c.string("name");
+  m.metadata = c.string_map("metadata");
+  return m;
+}
+
+MetadataIndex parse_metadata_index(ByteCursor& c) {
   MetadataIndex mi;
   mi.offset = c.u64("offset");
   mi.length = c.u64("length");
@@ -161,23 +455,55 @@ MetadataIndex decode_metadata_index(ByteCursor& c) {
   return mi;
 }
 
-AttachmentIndex decode_attachment_index(ByteCursor& c) {
-  AttachmentIndex ai;
-  ai.offset = c.u64("offset");
-  ai.length = c.u64("length");
-  ai.log_time = c.u64("log_time");
-  ai.create_time = c.u64("create_time");
-  ai.data_size = c.u64("data_size");
-  ai.name = c.string("name");
-  ai.media_type = c.string("media_type");
-  return ai;
+SummaryOffset parse_summary_offset(ByteCursor& c) {
+  SummaryOffset r;
+  r.group_opcode = static_cast<Opcode>(c.u8("group_opcode"));
+  r.group_start = c.u64("group_start");
+  r.group_length = c.u64("group_length");
+  return r;
 }
 
-Metadata decode_metadata(ByteCursor& c) {
-  Metadata m;
-  m.name = c.string("name");
-  m.metadata = c.string_map("metadata");
+DataEnd parse_data_end(ByteCursor& c) { return DataEnd{c.u32("data_section_crc")}; }
+
+Message to_message(const MessageRecord& r) {
+  Message m;
+  m.channel_id = r.channel_id;
+  m.sequence = r.sequence;
+  m.log_time = r.log_time;
+  m.publish_time = r.publish_time;
+  m.data.assign(r.data, r.data + r.data_size);
   return m;
+}
+
+std::vector<std::uint8_t> decompress_records(const ChunkRecord& chunk,
+                                             std::uint64_t max_uncompressed,
+                                             const std::string& file,
+                                             std::uint64_t record_offset) {
+  const std::uint64_t content_offset = record_offset + kRecordHeaderSize;
+  if (chunk.compression != "" && chunk.compression != "zstd" && chunk.compression != "lz4") {
+    throw McapError(McapError::Kind::kUnknownCompression, file, content_offset,
+                    "unknown chunk compression '" + chunk.compression +
+                        "' (expected '', 'lz4' or 'zstd')");
+  }
+  if (chunk.uncompressed_size > max_uncompressed) {
+    throw McapError(McapError::Kind::kMalformed, file, content_offset,
+                    "chunk claims " + std::to_string(chunk.uncompressed_size) +
+                        " uncompressed bytes, over the reader's limit of " +
+                        std::to_string(max_uncompressed));
+  }
+  std::vector<std::uint8_t> records =
+      decompress(chunk.compression, chunk.records, chunk.records_size, chunk.uncompressed_size,
+                 file, chunk.records_file_offset);
+  if (chunk.uncompressed_crc != 0) {
+    const std::uint32_t actual = crc32(records.data(), records.size());
+    if (actual != chunk.uncompressed_crc) {
+      throw McapError(McapError::Kind::kBadCrc, file, record_offset,
+                      "chunk uncompressed CRC mismatch: stored " +
+                          std::to_string(chunk.uncompressed_crc) + ", computed " +
+                          std::to_string(actual));
+    }
+  }
+  return records;
 }
 
 }  // namespace detail

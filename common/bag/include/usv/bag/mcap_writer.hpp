@@ -1,11 +1,12 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "usv/bag/mcap_io.hpp"
 #include "usv/bag/mcap_types.hpp"
 
 namespace usv::bag {
@@ -38,6 +39,9 @@ class McapWriter {
  public:
   // Creates or truncates `path` and writes the magic and Header. Throws McapError (kIo).
   explicit McapWriter(const std::string& path, WriterOptions options = {});
+  // Writes into `output` (which must be empty and outlive the writer), e.g. a MemoryOutput in
+  // tests. Offsets in the file are `output.size()` values.
+  explicit McapWriter(McapOutput& output, WriterOptions options = {});
   // Closes the file if close() was not called; errors are swallowed there, so call close().
   ~McapWriter();
 
@@ -78,22 +82,19 @@ class McapWriter {
   // Writes the last chunk, DataEnd, summary, footer and magic. Idempotent.
   void close();
 
-  std::uint64_t bytes_written() const { return position_; }
+  std::uint64_t bytes_written() const { return out_->size(); }
   const Statistics& statistics() const { return statistics_; }
 
  private:
-  void write_raw(const std::uint8_t* data, std::size_t size, bool data_section);
-  void write_raw(const std::vector<std::uint8_t>& bytes, bool data_section);
-  void append_to_chunk(const std::vector<std::uint8_t>& record);
+  void write_magic_and_header();
+  void close_chunk_if_full();
   void close_chunk();
   void write_metadata_record(const Metadata& metadata);
   void write_summary_and_footer();
 
-  std::string path_;
   WriterOptions options_;
-  std::FILE* file_ = nullptr;
-  std::uint64_t position_ = 0;
-  std::uint32_t data_crc_state_;
+  std::unique_ptr<McapOutput> owned_output_;  // set when the writer opened the file itself
+  McapOutput* out_ = nullptr;                 // the file; its CRC is the data-section CRC
   bool closed_ = false;
 
   std::map<std::uint16_t, Schema> schemas_;
@@ -103,8 +104,9 @@ class McapWriter {
   std::uint16_t next_schema_id_ = 1;
   std::uint16_t next_channel_id_ = 0;
 
-  // The chunk being filled: uncompressed records, time range, per-channel (log_time, offset).
-  std::vector<std::uint8_t> chunk_records_;
+  // The chunk being filled: uncompressed records (with their CRC), time range, per-channel
+  // (log_time, offset).
+  MemoryOutput chunk_records_;
   Timestamp chunk_start_time_ = 0;
   Timestamp chunk_end_time_ = 0;
   bool chunk_has_messages_ = false;
@@ -114,7 +116,7 @@ class McapWriter {
   std::vector<ChunkIndex> chunk_indexes_;
   std::vector<MetadataIndex> metadata_indexes_;
   std::vector<AttachmentIndex> attachment_indexes_;
-  std::vector<std::uint8_t> scratch_;
+  std::vector<std::uint8_t> compressed_;  // the chunk being written, compressed
 };
 
 }  // namespace usv::bag
