@@ -10,6 +10,7 @@ add_library(usv_bag_mcap STATIC
   src/mcap_io.cpp
   src/records.cpp
   src/mcap_writer.cpp
+  src/record_reader.cpp
   src/mcap_reader.cpp
   src/bag_tools.cpp
   src/channel_qos.cpp)

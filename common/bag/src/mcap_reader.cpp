@@ -1,23 +1,22 @@
 #include "usv/bag/mcap_reader.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <queue>
 
-#include "compression.hpp"
 #include "crc32.hpp"
+#include "record_reader.hpp"
 #include "records.hpp"
 #include "usv/bag/mcap_error.hpp"
 
 namespace usv::bag {
 
 using detail::ByteCursor;
+using detail::hex;
 using detail::kRecordHeaderSize;
+using detail::Record;
+using detail::RecordReader;
+using detail::RecordSpan;
 using Kind = McapError::Kind;
 
 struct McapReader::Slot {
@@ -31,201 +30,122 @@ struct McapReader::Slot {
 
 namespace {
 
-std::string hex(unsigned v) {
-  static const char* digits = "0123456789abcdef";
-  std::string s = "0x";
-  s += digits[(v >> 4) & 0xF];
-  s += digits[v & 0xF];
-  return s;
+std::vector<std::uint8_t> read_vector(McapInput& input, std::uint64_t offset, std::size_t size) {
+  std::vector<std::uint8_t> buffer;
+  const std::uint8_t* p = input.read(offset, size, buffer);
+  if (p != buffer.data()) buffer.assign(p, p + size);
+  return buffer;
 }
 
-void read_exact(int fd, const std::string& path, std::uint64_t offset, std::uint8_t* out,
-                std::size_t size) {
-  std::size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::pread(fd, out + done, size - done, static_cast<off_t>(offset + done));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw McapError(Kind::kIo, path, offset + done,
-                      std::string("read failed: ") + std::strerror(errno));
-    }
-    if (n == 0) throw McapError(Kind::kIo, path, offset + done, "unexpected end of file");
-    done += static_cast<std::size_t>(n);
-  }
+McapError not_a_header(const std::string& path, std::uint8_t opcode) {
+  return McapError(Kind::kUnexpectedOpcode, path, 8,
+                   "first record has opcode " + hex(opcode) + ", expected Header (0x01)");
 }
 
-std::vector<std::uint8_t> read_vector(int fd, const std::string& path, std::uint64_t offset,
-                                      std::size_t size) {
-  std::vector<std::uint8_t> v(size);
-  read_exact(fd, path, offset, v.data(), size);
-  return v;
-}
-
-// A Chunk record's fields, with its records decompressed and CRC-checked.
-struct DecodedChunk {
-  Timestamp start = 0;
-  Timestamp end = 0;
-  std::string compression;
-  std::uint64_t compressed_size = 0;
-  std::vector<std::uint8_t> records;
-  std::uint64_t records_file_offset = 0;
-};
-
-DecodedChunk decode_chunk(const std::uint8_t* content, std::size_t size,
-                          std::uint64_t content_offset, const std::string& path,
-                          std::uint64_t max_uncompressed) {
-  ByteCursor c(content, size, path, content_offset, "Chunk");
-  DecodedChunk chunk;
-  chunk.start = c.u64("message_start_time");
-  chunk.end = c.u64("message_end_time");
-  const std::uint64_t uncompressed_size = c.u64("uncompressed_size");
-  const std::uint32_t crc = c.u32("uncompressed_crc");
-  chunk.compression = c.string("compression");
-  chunk.compressed_size = c.u64("records");
-  chunk.records_file_offset = c.file_offset();
-  const std::uint8_t* records = c.skip("records", chunk.compressed_size);
-  if (chunk.compression != "" && chunk.compression != "zstd" && chunk.compression != "lz4") {
-    throw McapError(Kind::kUnknownCompression, path, content_offset,
-                    "unknown chunk compression '" + chunk.compression + "'");
-  }
-  if (uncompressed_size > max_uncompressed) {
-    throw McapError(Kind::kMalformed, path, content_offset,
-                    "chunk claims " + std::to_string(uncompressed_size) +
-                        " uncompressed bytes, over the reader's limit of " +
-                        std::to_string(max_uncompressed));
-  }
-  chunk.records = detail::decompress(chunk.compression, records, chunk.compressed_size,
-                                     uncompressed_size, path, chunk.records_file_offset);
-  if (crc != 0) {
-    const std::uint32_t actual = detail::crc32(chunk.records.data(), chunk.records.size());
-    if (actual != crc) {
-      throw McapError(Kind::kBadCrc, path, content_offset - kRecordHeaderSize,
-                      "chunk uncompressed CRC mismatch: stored " + std::to_string(crc) +
-                          ", computed " + std::to_string(actual));
-    }
-  }
-  return chunk;
-}
-
-// Calls on_record(opcode, cursor over content, offset in the uncompressed records) for every
-// record of a decompressed chunk.
-template <typename F>
-void for_each_chunk_record(const DecodedChunk& chunk, const std::string& path, F&& on_record) {
-  const std::vector<std::uint8_t>& r = chunk.records;
-  std::size_t pos = 0;
-  while (pos < r.size()) {
-    if (r.size() - pos < kRecordHeaderSize) {
-      throw McapError(Kind::kLengthPastEnd, path, chunk.records_file_offset,
-                      "record header at uncompressed offset " + std::to_string(pos) +
-                          " runs past the chunk's end");
-    }
-    const std::uint8_t op = r[pos];
-    const std::uint64_t len = detail::load_le(&r[pos + 1], 8);
-    if (len > r.size() - pos - kRecordHeaderSize) {
-      throw McapError(Kind::kLengthPastEnd, path, chunk.records_file_offset,
-                      "record (opcode " + hex(op) + ") at uncompressed offset " +
-                          std::to_string(pos) + " claims " + std::to_string(len) +
-                          " bytes, past the chunk's end");
-    }
-    // Offsets inside a chunk are not file offsets; errors name the chunk's records field.
-    ByteCursor c(
-        &r[pos + kRecordHeaderSize], len, path, chunk.records_file_offset,
-        op == static_cast<std::uint8_t>(Opcode::kMessage) ? "Message in chunk" : "record in chunk");
-    on_record(op, c, pos);
-    pos += kRecordHeaderSize + len;
-  }
+// The records of a decompressed chunk, read by the same framing loop as the file.
+RecordReader chunk_records(detail::SpanInput& input, const detail::ChunkRecord& chunk,
+                           std::uint64_t chunk_offset) {
+  return RecordReader(input, 0, input.size(),
+                      RecordSpan{"chunk at byte " + std::to_string(chunk_offset), false,
+                                 chunk.records_file_offset});
 }
 
 }  // namespace
 
 McapReader::McapReader(const std::string& path, ReaderOptions options)
-    : path_(path), options_(options) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd_ < 0) {
-    throw McapError(Kind::kIo, path, 0, std::string("cannot open: ") + std::strerror(errno));
-  }
-  try {
-    struct stat st {};
-    if (::fstat(fd_, &st) != 0) {
-      throw McapError(Kind::kIo, path, 0, std::string("cannot stat: ") + std::strerror(errno));
-    }
-    const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
-    report_.file_size = size;
+    : McapReader(std::make_unique<FileInput>(path), options) {}
 
-    std::uint8_t head[8] = {};
-    const std::size_t head_n = static_cast<std::size_t>(std::min<std::uint64_t>(size, 8));
-    read_exact(fd_, path, 0, head, head_n);
-    if (std::memcmp(head, detail::kMagic, head_n) != 0) {
-      throw McapError(Kind::kBadMagic, path, 0, "not an MCAP file (wrong leading magic)");
-    }
-    if (size < 8 + kRecordHeaderSize) {
-      throw McapError(Kind::kTooShort, path, size,
-                      "file holds " + std::to_string(size) + " bytes, too short for a Header");
-    }
-
-    const std::uint64_t tail_size = detail::kFooterRecordSize + 8;
-    if (size >= 8 + tail_size) {
-      const std::uint64_t footer_offset = size - tail_size;
-      std::vector<std::uint8_t> tail = read_vector(fd_, path, footer_offset, tail_size);
-      const bool magic_ok = std::memcmp(&tail[detail::kFooterRecordSize], detail::kMagic, 8) == 0;
-      const bool footer_ok = tail[0] == static_cast<std::uint8_t>(Opcode::kFooter) &&
-                             detail::load_le(&tail[1], 8) == 20;
-      if (magic_ok && footer_ok) {
-        report_.complete = true;
-        const std::uint64_t summary_start = detail::load_le(&tail[9], 8);
-        const std::uint32_t summary_crc = static_cast<std::uint32_t>(detail::load_le(&tail[25], 4));
-        if (summary_start != 0 && !options_.force_linear_scan) {
-          if (summary_start < 8 + kRecordHeaderSize || summary_start > footer_offset) {
-            throw McapError(Kind::kLengthPastEnd, path, footer_offset + 9,
-                            "footer summary_start " + std::to_string(summary_start) +
-                                " lies outside the file's summary area");
-          }
-          std::vector<std::uint8_t> summary =
-              read_vector(fd_, path, summary_start, footer_offset - summary_start);
-          if (summary_crc != 0) {
-            std::uint32_t state =
-                detail::crc32_update(detail::kCrc32Init, summary.data(), summary.size());
-            state = detail::crc32_update(state, tail.data(), 1 + 8 + 8 + 8);
-            const std::uint32_t actual = detail::crc32_final(state);
-            if (actual != summary_crc) {
-              throw McapError(Kind::kBadCrc, path, summary_start,
-                              "summary CRC mismatch: stored " + std::to_string(summary_crc) +
-                                  ", computed " + std::to_string(actual));
-            }
-          }
-          open_with_summary(footer_offset, summary_start, summary);
-          return;
-        }
-      }
-    }
-    scan_linear();
-  } catch (...) {
-    ::close(fd_);
-    fd_ = -1;
-    throw;
-  }
+McapReader::McapReader(std::unique_ptr<McapInput> input, ReaderOptions options)
+    : path_(input->name()), options_(options), input_(std::move(input)) {
+  open();
 }
 
-McapReader::~McapReader() {
-  if (fd_ >= 0) ::close(fd_);
+McapReader::~McapReader() = default;
+
+void McapReader::open() {
+  const std::uint64_t size = input_->size();
+  report_.file_size = size;
+
+  const std::size_t head_n = static_cast<std::size_t>(std::min<std::uint64_t>(size, 8));
+  const std::vector<std::uint8_t> head = read_vector(*input_, 0, head_n);
+  if (std::memcmp(head.data(), detail::kMagic, head_n) != 0) {
+    throw McapError(Kind::kBadMagic, path_, 0, "not an MCAP file (wrong leading magic)");
+  }
+  if (size < 8 + kRecordHeaderSize) {
+    throw McapError(Kind::kTooShort, path_, size,
+                    "file holds " + std::to_string(size) + " bytes, too short for a Header");
+  }
+
+  const std::uint64_t tail_size = detail::kFooterRecordSize + 8;
+  if (size >= 8 + tail_size) {
+    const std::uint64_t footer_offset = size - tail_size;
+    const std::vector<std::uint8_t> tail = read_vector(*input_, footer_offset, tail_size);
+    const bool magic_ok = std::memcmp(&tail[detail::kFooterRecordSize], detail::kMagic, 8) == 0;
+    const bool footer_ok = tail[0] == static_cast<std::uint8_t>(Opcode::kFooter) &&
+                           detail::load_le(&tail[1], 8) == 20;
+    if (magic_ok && footer_ok) {
+      report_.complete = true;
+      ByteCursor c(&tail[kRecordHeaderSize], 20, path_, footer_offset + kRecordHeaderSize,
+                   "Footer");
+      const detail::Footer footer = detail::parse_footer(c);
+      if (footer.summary_start != 0 && !options_.force_linear_scan) {
+        if (footer.summary_start < 8 + kRecordHeaderSize || footer.summary_start > footer_offset) {
+          throw McapError(Kind::kLengthPastEnd, path_, footer_offset + 9,
+                          "footer summary_start " + std::to_string(footer.summary_start) +
+                              " lies outside the file's summary area");
+        }
+        const std::vector<std::uint8_t> summary = read_vector(
+            *input_, footer.summary_start, footer_offset - footer.summary_start);
+        if (footer.summary_crc != 0) {
+          // The summary CRC runs from the summary's start through the footer's offset fields.
+          std::uint32_t state =
+              detail::crc32_update(detail::kCrc32Init, summary.data(), summary.size());
+          state = detail::crc32_update(state, tail.data(), 1 + 8 + 8 + 8);
+          const std::uint32_t actual = detail::crc32_final(state);
+          if (actual != footer.summary_crc) {
+            throw McapError(Kind::kBadCrc, path_, footer.summary_start,
+                            "summary CRC mismatch: stored " + std::to_string(footer.summary_crc) +
+                                ", computed " + std::to_string(actual));
+          }
+        }
+        open_with_summary(footer_offset, footer.summary_start, summary);
+        return;
+      }
+    }
+  }
+  scan_linear();
 }
 
 void McapReader::read_header_record() {
-  std::uint8_t h[kRecordHeaderSize];
-  read_exact(fd_, path_, 8, h, kRecordHeaderSize);
-  if (h[0] != static_cast<std::uint8_t>(Opcode::kHeader)) {
-    throw McapError(Kind::kUnexpectedOpcode, path_, 8,
-                    "first record has opcode " + hex(h[0]) + ", expected Header (0x01)");
+  RecordReader file(*input_, 8, report_.file_size, RecordSpan{"file", true, 0});
+  const Record* r = file.next();
+  // The opcode is checked before the length: a file that does not start with a Header is not
+  // ours, whatever its first record claims.
+  const std::uint8_t opcode = r != nullptr ? r->opcode : file.problem()->opcode;
+  if (opcode != static_cast<std::uint8_t>(Opcode::kHeader)) throw not_a_header(path_, opcode);
+  if (r == nullptr) throw file.framing_error();
+  ByteCursor c = file.cursor("Header");
+  const detail::Header header = detail::parse_header(c);
+  profile_ = header.profile;
+  library_ = header.library;
+}
+
+bool McapReader::register_definition(std::uint8_t opcode, ByteCursor& content) {
+  switch (static_cast<Opcode>(opcode)) {
+    case Opcode::kSchema: {
+      Schema schema = detail::parse_schema(content);
+      // Id 0 means "no schema" and cannot be defined.
+      if (schema.id != 0) schemas_.emplace(schema.id, std::move(schema));
+      return true;
+    }
+    case Opcode::kChannel: {
+      Channel channel = detail::parse_channel(content);
+      channels_.emplace(channel.id, std::move(channel));
+      return true;
+    }
+    default:
+      return false;
   }
-  const std::uint64_t len = detail::load_le(&h[1], 8);
-  if (len > report_.file_size - 8 - kRecordHeaderSize) {
-    throw McapError(Kind::kLengthPastEnd, path_, 8,
-                    "Header record claims " + std::to_string(len) + " bytes, past end of file");
-  }
-  std::vector<std::uint8_t> content = read_vector(fd_, path_, 8 + kRecordHeaderSize, len);
-  ByteCursor c(content.data(), content.size(), path_, 8 + kRecordHeaderSize, "Header");
-  profile_ = c.string("profile");
-  library_ = c.string("library");
 }
 
 void McapReader::open_with_summary(std::uint64_t footer_offset, std::uint64_t summary_start,
@@ -233,31 +153,12 @@ void McapReader::open_with_summary(std::uint64_t footer_offset, std::uint64_t su
   report_.summary_present = true;
   read_header_record();
 
-  std::size_t pos = 0;
-  while (pos < s.size()) {
-    const std::uint64_t at = summary_start + pos;
-    if (s.size() - pos < kRecordHeaderSize) {
-      throw McapError(Kind::kLengthPastEnd, path_, at, "summary record header runs into footer");
-    }
-    const std::uint8_t op = s[pos];
-    const std::uint64_t len = detail::load_le(&s[pos + 1], 8);
-    if (len > s.size() - pos - kRecordHeaderSize) {
-      throw McapError(Kind::kLengthPastEnd, path_, at,
-                      "summary record (opcode " + hex(op) + ") claims " + std::to_string(len) +
-                          " bytes, past the footer");
-    }
-    ByteCursor c(&s[pos + kRecordHeaderSize], len, path_, at + kRecordHeaderSize, "summary");
-    switch (static_cast<Opcode>(op)) {
-      case Opcode::kSchema: {
-        Schema schema = detail::parse_schema(c);
-        if (schema.id != 0) schemas_[schema.id] = std::move(schema);
-        break;
-      }
-      case Opcode::kChannel: {
-        Channel channel = detail::parse_channel(c);
-        channels_[channel.id] = std::move(channel);
-        break;
-      }
+  detail::SpanInput summary_input(s.data(), s.size(), path_);
+  RecordReader records(summary_input, 0, s.size(), RecordSpan{"summary", true, summary_start});
+  while (const Record* r = records.next()) {
+    ByteCursor c = records.cursor(detail::record_name(r->opcode));
+    if (register_definition(r->opcode, c)) continue;
+    switch (static_cast<Opcode>(r->opcode)) {
       case Opcode::kChunkIndex:
         chunk_indexes_.push_back(detail::parse_chunk_index(c));
         break;
@@ -273,8 +174,8 @@ void McapReader::open_with_summary(std::uint64_t footer_offset, std::uint64_t su
       default:
         break;  // SummaryOffset, and opcodes from newer writers: skipped as the spec asks
     }
-    pos += kRecordHeaderSize + len;
   }
+  if (records.problem()) throw records.framing_error();
 
   // Messages written outside chunks are not indexed; only a linear scan finds them.
   if (chunk_indexes_.empty() && statistics_ && statistics_->message_count > 0) {
@@ -311,21 +212,21 @@ void McapReader::verify_data_section_crc(std::uint64_t summary_start) {
   constexpr std::uint64_t kDataEndSize = kRecordHeaderSize + 4;
   if (summary_start < 8 + kDataEndSize) return;
   const std::uint64_t data_end = summary_start - kDataEndSize;
-  std::uint8_t rec[kDataEndSize];
-  read_exact(fd_, path_, data_end, rec, kDataEndSize);
+  RecordReader record(*input_, data_end, summary_start, RecordSpan{"DataEnd", true, 0});
+  const Record* r = record.next();
   // A DataEnd extended by a newer writer is not where we look; its CRC then goes unchecked.
-  if (rec[0] != static_cast<std::uint8_t>(Opcode::kDataEnd) || detail::load_le(&rec[1], 8) != 4) {
+  if (r == nullptr || r->opcode != static_cast<std::uint8_t>(Opcode::kDataEnd) || r->length != 4) {
     return;
   }
-  const std::uint32_t stored = static_cast<std::uint32_t>(detail::load_le(&rec[9], 4));
+  ByteCursor c = record.cursor("DataEnd");
+  const std::uint32_t stored = detail::parse_data_end(c).data_section_crc;
   if (stored == 0) return;
-  std::vector<std::uint8_t> block(1 << 20);
+  std::vector<std::uint8_t> block;
   std::uint32_t state = detail::kCrc32Init;
   for (std::uint64_t at = 0; at < data_end;) {
     const std::size_t n =
-        static_cast<std::size_t>(std::min<std::uint64_t>(block.size(), data_end - at));
-    read_exact(fd_, path_, at, block.data(), n);
-    state = detail::crc32_update(state, block.data(), n);
+        static_cast<std::size_t>(std::min<std::uint64_t>(std::uint64_t{1} << 20, data_end - at));
+    state = detail::crc32_update(state, input_->read(at, n, block), n);
     at += n;
   }
   const std::uint32_t actual = detail::crc32_final(state);
@@ -339,172 +240,157 @@ void McapReader::verify_data_section_crc(std::uint64_t summary_start) {
 
 void McapReader::scan_linear() {
   const std::uint64_t size = report_.file_size;
-  std::uint64_t pos = 8;
   std::uint32_t crc_state = detail::crc32_update(detail::kCrc32Init, detail::kMagic, 8);
   bool seen_header = false;
   Statistics stats;
-  std::vector<std::uint8_t> content;
-
-  auto stop_truncated = [&](std::string reason) {
+  auto count_message = [&](const detail::MessageRecord& m) {
+    if (stats.message_count == 0 || m.log_time < stats.message_start_time) {
+      stats.message_start_time = m.log_time;
+    }
+    stats.message_end_time = std::max(stats.message_end_time, m.log_time);
+    ++stats.message_count;
+    ++stats.channel_message_counts[m.channel_id];
+  };
+  auto stop_truncated = [&](std::uint64_t pos, std::string reason) {
     report_.unreadable_bytes = size - pos;
     report_.stop_reason = std::move(reason);
   };
 
+  RecordReader file(*input_, 8, size, RecordSpan{"data section", true, 0});
   while (true) {
-    if (size - pos < kRecordHeaderSize) {
-      if (pos != size) {
-        stop_truncated("record header at byte " + std::to_string(pos) + " is cut off");
-      } else {
-        report_.stop_reason = "file ends after its last complete record, without a footer";
-      }
+    const Record* r = file.next();
+    if (r == nullptr && !file.problem()) {
+      report_.stop_reason = "file ends after its last complete record, without a footer";
       break;
     }
-    std::uint8_t h[kRecordHeaderSize];
-    read_exact(fd_, path_, pos, h, kRecordHeaderSize);
-    const std::uint8_t op = h[0];
-    const std::uint64_t len = detail::load_le(&h[1], 8);
     // A file extended by a crash but never written holds zeros; opcode 0 is not defined.
-    if (op == 0 && !report_.complete) {
-      stop_truncated("zero-filled tail from byte " + std::to_string(pos));
+    const std::uint8_t opcode = r != nullptr ? r->opcode : file.problem()->opcode;
+    const std::uint64_t pos = r != nullptr ? r->offset : file.problem()->offset;
+    if (r == nullptr && file.problem()->header_cut) {
+      stop_truncated(pos, "record header at byte " + std::to_string(pos) + " is cut off");
       break;
     }
-    if (len > size - pos - kRecordHeaderSize) {
-      if (report_.complete) {
-        throw McapError(Kind::kLengthPastEnd, path_, pos,
-                        "record (opcode " + hex(op) + ") claims " + std::to_string(len) +
-                            " bytes, past the end of the file");
-      }
-      stop_truncated("record (opcode " + hex(op) + ") at byte " + std::to_string(pos) + " needs " +
-                     std::to_string(len) + " bytes, only " +
-                     std::to_string(size - pos - kRecordHeaderSize) + " remain");
+    if (opcode == 0 && !report_.complete) {
+      stop_truncated(pos, "zero-filled tail from byte " + std::to_string(pos));
       break;
     }
-    if (!seen_header && op != static_cast<std::uint8_t>(Opcode::kHeader)) {
+    if (r == nullptr) {
+      // A complete file has no business ending in the middle of a record.
+      if (report_.complete) throw file.framing_error();
+      const detail::FramingProblem& p = *file.problem();
+      stop_truncated(pos, "record (opcode " + hex(opcode) + ") at byte " + std::to_string(pos) +
+                              " needs " + std::to_string(p.length) + " bytes, only " +
+                              std::to_string(p.available) + " remain");
+      break;
+    }
+    if (!seen_header && opcode != static_cast<std::uint8_t>(Opcode::kHeader)) {
       throw McapError(Kind::kUnexpectedOpcode, path_, pos,
-                      "first record has opcode " + hex(op) + ", expected Header (0x01)");
+                      "first record has opcode " + hex(opcode) + ", expected Header (0x01)");
     }
-    content.resize(len);
-    read_exact(fd_, path_, pos + kRecordHeaderSize, content.data(), len);
-    const std::uint64_t content_at = pos + kRecordHeaderSize;
-    ByteCursor c(content.data(), content.size(), path_, content_at, "record");
+    ByteCursor c = file.cursor(detail::record_name(opcode));
+    const std::uint64_t record_length = kRecordHeaderSize + r->length;
     bool stop = false;
-    switch (static_cast<Opcode>(op)) {
-      case Opcode::kHeader:
-        if (!seen_header) {
-          profile_ = c.string("profile");
-          library_ = c.string("library");
-          seen_header = true;
+    if (!register_definition(opcode, c)) {
+      switch (static_cast<Opcode>(opcode)) {
+        case Opcode::kHeader:
+          if (!seen_header) {
+            const detail::Header header = detail::parse_header(c);
+            profile_ = header.profile;
+            library_ = header.library;
+            seen_header = true;
+          }
+          break;
+        case Opcode::kMessage: {
+          const detail::MessageRecord m = detail::parse_message(c);
+          auto slot = std::make_unique<Slot>();
+          slot->is_chunk = false;
+          slot->offset = pos;
+          slot->length = record_length;
+          slot->start = slot->end = m.log_time;
+          slot->channels.insert(m.channel_id);
+          slots_.push_back(std::move(slot));
+          count_message(m);
+          break;
         }
-        break;
-      case Opcode::kSchema: {
-        Schema schema = detail::parse_schema(c);
-        if (schema.id != 0) schemas_[schema.id] = std::move(schema);
-        break;
-      }
-      case Opcode::kChannel: {
-        Channel channel = detail::parse_channel(c);
-        channels_[channel.id] = std::move(channel);
-        break;
-      }
-      case Opcode::kMessage: {
-        const detail::MessageRecord m = detail::parse_message(c);
-        auto slot = std::make_unique<Slot>();
-        slot->is_chunk = false;
-        slot->offset = pos;
-        slot->length = kRecordHeaderSize + len;
-        slot->start = slot->end = m.log_time;
-        slot->channels.insert(m.channel_id);
-        slots_.push_back(std::move(slot));
-        if (stats.message_count == 0 || m.log_time < stats.message_start_time) {
-          stats.message_start_time = m.log_time;
-        }
-        stats.message_end_time = std::max(stats.message_end_time, m.log_time);
-        ++stats.message_count;
-        ++stats.channel_message_counts[m.channel_id];
-        break;
-      }
-      case Opcode::kChunk: {
-        const DecodedChunk chunk = decode_chunk(content.data(), content.size(), content_at, path_,
-                                                options_.max_chunk_uncompressed_size);
-        auto slot = std::make_unique<Slot>();
-        slot->offset = pos;
-        slot->length = kRecordHeaderSize + len;
-        slot->start = chunk.start;
-        slot->end = chunk.end;
-        for_each_chunk_record(chunk, path_, [&](std::uint8_t rop, ByteCursor& rc, std::size_t) {
-          if (rop == static_cast<std::uint8_t>(Opcode::kSchema)) {
-            Schema schema = detail::parse_schema(rc);
-            if (schema.id != 0) schemas_[schema.id] = std::move(schema);
-          } else if (rop == static_cast<std::uint8_t>(Opcode::kChannel)) {
-            Channel channel = detail::parse_channel(rc);
-            channels_[channel.id] = std::move(channel);
-          } else if (rop == static_cast<std::uint8_t>(Opcode::kMessage)) {
-            const detail::MessageRecord m = detail::parse_message(rc);
-            slot->channels.insert(m.channel_id);
-            if (stats.message_count == 0 || m.log_time < stats.message_start_time) {
-              stats.message_start_time = m.log_time;
+        case Opcode::kChunk: {
+          const detail::ChunkRecord chunk = detail::parse_chunk(c);
+          const std::vector<std::uint8_t> records = detail::decompress_records(
+              chunk, options_.max_chunk_uncompressed_size, path_, pos);
+          auto slot = std::make_unique<Slot>();
+          slot->offset = pos;
+          slot->length = record_length;
+          slot->start = chunk.message_start_time;
+          slot->end = chunk.message_end_time;
+          detail::SpanInput records_input(records.data(), records.size(), path_);
+          RecordReader inner = chunk_records(records_input, chunk, pos);
+          while (const Record* ir = inner.next()) {
+            ByteCursor ic = inner.cursor(detail::record_name(ir->opcode));
+            if (register_definition(ir->opcode, ic)) continue;
+            if (ir->opcode == static_cast<std::uint8_t>(Opcode::kMessage)) {
+              const detail::MessageRecord m = detail::parse_message(ic);
+              slot->channels.insert(m.channel_id);
+              count_message(m);
             }
-            stats.message_end_time = std::max(stats.message_end_time, m.log_time);
-            ++stats.message_count;
-            ++stats.channel_message_counts[m.channel_id];
           }
-        });
-        ChunkIndex ci;
-        ci.message_start_time = chunk.start;
-        ci.message_end_time = chunk.end;
-        ci.chunk_start_offset = pos;
-        ci.chunk_length = kRecordHeaderSize + len;
-        ci.compression = chunk.compression;
-        ci.compressed_size = chunk.compressed_size;
-        ci.uncompressed_size = chunk.records.size();
-        chunk_indexes_.push_back(std::move(ci));
-        ++stats.chunk_count;
-        slots_.push_back(std::move(slot));
-        break;
-      }
-      case Opcode::kMetadata: {
-        Metadata m = detail::parse_metadata(c);
-        metadata_indexes_.push_back({pos, kRecordHeaderSize + len, m.name});
-        ++stats.metadata_count;
-        break;
-      }
-      case Opcode::kAttachment: {
-        AttachmentIndex ai;
-        ai.offset = pos;
-        ai.length = kRecordHeaderSize + len;
-        ai.log_time = c.u64("log_time");
-        ai.create_time = c.u64("create_time");
-        ai.name = c.string("name");
-        ai.media_type = c.string("media_type");
-        ai.data_size = c.u64("data");
-        attachment_indexes_.push_back(std::move(ai));
-        ++stats.attachment_count;
-        break;
-      }
-      case Opcode::kDataEnd: {
-        const std::uint32_t stored = c.u32("data_section_crc");
-        const std::uint32_t actual = detail::crc32_final(crc_state);
-        if (stored != 0) {
-          if (stored != actual) {
-            throw McapError(Kind::kBadCrc, path_, pos,
-                            "data section CRC mismatch: stored " + std::to_string(stored) +
-                                ", computed " + std::to_string(actual));
-          }
-          report_.data_crc_checked = 1;
+          if (inner.problem()) throw inner.framing_error();
+          ChunkIndex ci;
+          ci.message_start_time = chunk.message_start_time;
+          ci.message_end_time = chunk.message_end_time;
+          ci.chunk_start_offset = pos;
+          ci.chunk_length = record_length;
+          ci.compression = chunk.compression;
+          ci.compressed_size = chunk.records_size;
+          ci.uncompressed_size = records.size();
+          chunk_indexes_.push_back(std::move(ci));
+          ++stats.chunk_count;
+          slots_.push_back(std::move(slot));
+          break;
         }
-        stop = true;
-        break;
+        case Opcode::kMetadata: {
+          const Metadata m = detail::parse_metadata(c);
+          metadata_indexes_.push_back({pos, record_length, m.name});
+          ++stats.metadata_count;
+          break;
+        }
+        case Opcode::kAttachment: {
+          // The CRC is checked when read_attachments() reads the attachment.
+          const Attachment a = detail::parse_attachment(c, detail::CheckCrc::kNo);
+          AttachmentIndex ai;
+          ai.offset = pos;
+          ai.length = record_length;
+          ai.log_time = a.log_time;
+          ai.create_time = a.create_time;
+          ai.name = a.name;
+          ai.media_type = a.media_type;
+          ai.data_size = a.data.size();
+          attachment_indexes_.push_back(std::move(ai));
+          ++stats.attachment_count;
+          break;
+        }
+        case Opcode::kDataEnd: {
+          const std::uint32_t stored = detail::parse_data_end(c).data_section_crc;
+          const std::uint32_t actual = detail::crc32_final(crc_state);
+          if (stored != 0) {
+            if (stored != actual) {
+              throw McapError(Kind::kBadCrc, path_, pos,
+                              "data section CRC mismatch: stored " + std::to_string(stored) +
+                                  ", computed " + std::to_string(actual));
+            }
+            report_.data_crc_checked = 1;
+          }
+          stop = true;
+          break;
+        }
+        case Opcode::kFooter:
+          stop = true;
+          break;
+        default:
+          break;  // MessageIndex (not needed when scanning) and unknown opcodes are skipped
       }
-      case Opcode::kFooter:
-        stop = true;
-        break;
-      default:
-        break;  // MessageIndex (not needed when scanning) and unknown opcodes are skipped
     }
     if (stop) break;
-    crc_state = detail::crc32_update(crc_state, h, kRecordHeaderSize);
-    crc_state = detail::crc32_update(crc_state, content.data(), content.size());
-    pos += kRecordHeaderSize + len;
+    crc_state = detail::crc32_update(crc_state, r->header, kRecordHeaderSize);
+    crc_state = detail::crc32_update(crc_state, r->content, r->length);
   }
   if (!seen_header) {
     throw McapError(Kind::kTooShort, path_, 8, "file ends before its Header record is complete");
@@ -514,159 +400,214 @@ void McapReader::scan_linear() {
   statistics_ = stats;
 }
 
+RecordReader McapReader::record_at(std::uint64_t offset, std::uint64_t length, Opcode expected,
+                                   const char* index) {
+  const std::string name = detail::record_name(static_cast<std::uint8_t>(expected));
+  if (length < kRecordHeaderSize || offset > report_.file_size ||
+      length > report_.file_size - offset) {
+    throw McapError(Kind::kLengthPastEnd, path_, offset,
+                    std::string(index) + " points at " + std::to_string(length) + " bytes of a " +
+                        name + " record past the end of the file (" +
+                        std::to_string(report_.file_size) + " bytes)");
+  }
+  RecordReader reader(*input_, offset, offset + length,
+                      RecordSpan{name + " at byte " + std::to_string(offset), true, 0});
+  const Record* r = reader.next();
+  const std::uint8_t opcode = r != nullptr ? r->opcode : reader.problem()->opcode;
+  const std::uint64_t claimed = r != nullptr ? r->length : reader.problem()->length;
+  if (opcode != static_cast<std::uint8_t>(expected)) {
+    throw McapError(Kind::kUnexpectedOpcode, path_, offset,
+                    std::string(index) + " points at opcode " + hex(opcode) + ", expected " +
+                        name + " (" + hex(static_cast<unsigned>(expected)) + ")");
+  }
+  if (claimed != length - kRecordHeaderSize) {
+    throw McapError(Kind::kLengthPastEnd, path_, offset,
+                    name + " record claims " + std::to_string(claimed) + " bytes, its " + index +
+                        " says " + std::to_string(length - kRecordHeaderSize));
+  }
+  return reader;
+}
+
 std::vector<Message> McapReader::load_slot(const Slot& slot) {
-  std::vector<std::uint8_t> record = read_vector(fd_, path_, slot.offset, slot.length);
-  const std::uint8_t expected =
-      static_cast<std::uint8_t>(slot.is_chunk ? Opcode::kChunk : Opcode::kMessage);
-  if (record[0] != expected) {
-    throw McapError(Kind::kUnexpectedOpcode, path_, slot.offset,
-                    "expected opcode " + hex(expected) + " here, found " + hex(record[0]));
-  }
-  const std::uint64_t len = detail::load_le(&record[1], 8);
-  if (len != slot.length - kRecordHeaderSize) {
-    throw McapError(Kind::kLengthPastEnd, path_, slot.offset,
-                    "record claims " + std::to_string(len) + " bytes, its index says " +
-                        std::to_string(slot.length - kRecordHeaderSize));
-  }
-  const std::uint64_t content_at = slot.offset + kRecordHeaderSize;
   std::vector<Message> out;
-  auto take = [&](ByteCursor& c, std::uint64_t error_offset) {
-    Message m = detail::to_message(detail::parse_message(c));
+  auto take = [&](const detail::MessageRecord& m, std::uint64_t error_offset) {
     if (channels_.count(m.channel_id) == 0) {
       throw McapError(Kind::kUnknownChannel, path_, error_offset,
                       "message names channel " + std::to_string(m.channel_id) +
                           ", defined nowhere in the file");
     }
-    out.push_back(std::move(m));
+    out.push_back(detail::to_message(m));
   };
   if (!slot.is_chunk) {
-    ByteCursor c(&record[kRecordHeaderSize], len, path_, content_at, "Message");
-    take(c, slot.offset);
+    RecordReader record = record_at(slot.offset, slot.length, Opcode::kMessage, "message slot");
+    ByteCursor c = record.cursor("Message");
+    take(detail::parse_message(c), slot.offset);
     return out;
   }
-  const DecodedChunk chunk = decode_chunk(&record[kRecordHeaderSize], len, content_at, path_,
-                                          options_.max_chunk_uncompressed_size);
-  for_each_chunk_record(chunk, path_, [&](std::uint8_t op, ByteCursor& c, std::size_t) {
-    switch (static_cast<Opcode>(op)) {
-      case Opcode::kMessage:
-        take(c, chunk.records_file_offset);
-        break;
-      case Opcode::kSchema: {
-        Schema schema = detail::parse_schema(c);
-        if (schema.id != 0 && schemas_.count(schema.id) == 0)
-          schemas_[schema.id] = std::move(schema);
-        break;
-      }
-      case Opcode::kChannel: {
-        Channel channel = detail::parse_channel(c);
-        if (channels_.count(channel.id) == 0) channels_[channel.id] = std::move(channel);
-        break;
-      }
-      default:
-        break;
+  RecordReader record = record_at(slot.offset, slot.length, Opcode::kChunk, "chunk index");
+  ByteCursor c = record.cursor("Chunk");
+  const detail::ChunkRecord chunk = detail::parse_chunk(c);
+  const std::vector<std::uint8_t> records = detail::decompress_records(
+      chunk, options_.max_chunk_uncompressed_size, path_, slot.offset);
+  detail::SpanInput records_input(records.data(), records.size(), path_);
+  RecordReader inner = chunk_records(records_input, chunk, slot.offset);
+  while (const Record* r = inner.next()) {
+    ByteCursor ic = inner.cursor(detail::record_name(r->opcode));
+    if (register_definition(r->opcode, ic)) continue;
+    if (r->opcode == static_cast<std::uint8_t>(Opcode::kMessage)) {
+      take(detail::parse_message(ic), inner.error_offset());
     }
-  });
+  }
+  if (inner.problem()) throw inner.framing_error();
   return out;
 }
 
-void McapReader::for_each_message(
-    const MessageFilter& filter, ReadOrder order,
-    const std::function<void(const Channel&, const Message&)>& on_message) {
-  std::set<std::uint16_t> wanted;
-  if (!filter.topics.empty()) {
-    for (const auto& [id, channel] : channels_) {
-      if (filter.topics.count(channel.topic) != 0) wanted.insert(id);
-    }
-    if (wanted.empty()) return;
-  }
-  auto message_passes = [&](const Message& m) {
-    if (m.log_time < filter.start_time || m.log_time > filter.end_time) return false;
-    return wanted.empty() || wanted.count(m.channel_id) != 0;
-  };
-  std::vector<const Slot*> candidates;
-  for (const auto& slot : slots_) {
-    if (slot->end < filter.start_time || slot->start > filter.end_time) continue;
-    if (!wanted.empty() && !slot->channels.empty()) {
-      const bool overlap = std::any_of(slot->channels.begin(), slot->channels.end(),
-                                       [&](std::uint16_t id) { return wanted.count(id) != 0; });
-      if (!overlap) continue;
-    }
-    candidates.push_back(slot.get());
-  }
-  // The channel can be missing from channels_ only if load_slot threw already.
-  auto deliver = [&](const Message& m) { on_message(channels_.at(m.channel_id), m); };
-
-  if (order == ReadOrder::kFile) {
-    for (const Slot* slot : candidates) {
-      for (const Message& m : load_slot(*slot)) {
-        if (message_passes(m)) deliver(m);
-      }
-    }
-    return;
-  }
-
-  // Merge by log time, loading a chunk only once no loaded message can precede its start: memory
-  // stays at the chunks whose time ranges overlap.
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Slot* a, const Slot* b) {
-    return a->start != b->start ? a->start < b->start : a->offset < b->offset;
-  });
+// What a MessageView needs between messages: the slots still to read and, by order, the
+// messages of the slot being read (file order) or a heap merging the loaded slots (log time).
+struct MessageView::State {
   struct Entry {
     Timestamp time;
     std::uint64_t slot_offset;
     std::size_t index;
     Message message;
   };
-  auto later = [](const Entry& a, const Entry& b) {
-    if (a.time != b.time) return a.time > b.time;
-    if (a.slot_offset != b.slot_offset) return a.slot_offset > b.slot_offset;
-    return a.index > b.index;
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const {
+      if (a.time != b.time) return a.time > b.time;
+      if (a.slot_offset != b.slot_offset) return a.slot_offset > b.slot_offset;
+      return a.index > b.index;
+    }
   };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> heap(later);
-  std::size_t next = 0;
-  while (true) {
-    while (next < candidates.size() &&
-           (heap.empty() || candidates[next]->start <= heap.top().time)) {
-      const Slot* slot = candidates[next++];
-      std::vector<Message> messages = load_slot(*slot);
-      for (std::size_t i = 0; i < messages.size(); ++i) {
-        if (!message_passes(messages[i])) continue;
-        const Timestamp t = messages[i].log_time;
-        heap.push(Entry{t, slot->offset, i, std::move(messages[i])});
+
+  MessageFilter filter;
+  ReadOrder order = ReadOrder::kLogTime;
+  std::set<std::uint16_t> wanted;  // empty: every channel
+  std::vector<const McapReader::Slot*> candidates;
+  std::size_t next_candidate = 0;
+  bool started = false;
+  bool done = false;
+  std::vector<Message> batch;  // kFile: the messages of the slot being read
+  std::size_t batch_next = 0;
+  std::priority_queue<Entry, std::vector<Entry>, Later> heap;  // kLogTime
+  Message current;
+
+  bool passes(const Message& m) const {
+    if (m.log_time < filter.start_time || m.log_time > filter.end_time) return false;
+    return wanted.empty() || wanted.count(m.channel_id) != 0;
+  }
+};
+
+MessageView McapReader::messages(const MessageFilter& filter, ReadOrder order) {
+  auto state = std::make_unique<MessageView::State>();
+  state->filter = filter;
+  state->order = order;
+  if (!filter.topics.empty()) {
+    for (const auto& [id, channel] : channels_) {
+      if (filter.topics.count(channel.topic) != 0) state->wanted.insert(id);
+    }
+    if (state->wanted.empty()) state->done = true;
+  }
+  for (const auto& slot : slots_) {
+    if (state->done) break;
+    if (slot->end < filter.start_time || slot->start > filter.end_time) continue;
+    if (!state->wanted.empty() && !slot->channels.empty()) {
+      const bool overlap =
+          std::any_of(slot->channels.begin(), slot->channels.end(),
+                      [&](std::uint16_t id) { return state->wanted.count(id) != 0; });
+      if (!overlap) continue;
+    }
+    state->candidates.push_back(slot.get());
+  }
+  if (order == ReadOrder::kLogTime) {
+    // Merge by log time, loading a chunk only once no loaded message can precede its start:
+    // memory stays at the chunks whose time ranges overlap.
+    std::stable_sort(state->candidates.begin(), state->candidates.end(),
+                     [](const Slot* a, const Slot* b) {
+                       return a->start != b->start ? a->start < b->start : a->offset < b->offset;
+                     });
+  }
+  return MessageView(*this, std::move(state));
+}
+
+bool McapReader::advance(MessageView::State& s) {
+  if (s.done) return false;
+  if (s.order == ReadOrder::kFile) {
+    while (true) {
+      while (s.batch_next < s.batch.size()) {
+        Message& m = s.batch[s.batch_next++];
+        if (s.passes(m)) {
+          s.current = std::move(m);
+          return true;
+        }
+      }
+      if (s.next_candidate == s.candidates.size()) break;
+      s.batch = load_slot(*s.candidates[s.next_candidate++]);
+      s.batch_next = 0;
+    }
+  } else {
+    while (s.next_candidate < s.candidates.size() &&
+           (s.heap.empty() || s.candidates[s.next_candidate]->start <= s.heap.top().time)) {
+      const Slot* slot = s.candidates[s.next_candidate++];
+      std::vector<Message> loaded = load_slot(*slot);
+      for (std::size_t i = 0; i < loaded.size(); ++i) {
+        if (!s.passes(loaded[i])) continue;
+        const Timestamp t = loaded[i].log_time;
+        s.heap.push(MessageView::State::Entry{t, slot->offset, i, std::move(loaded[i])});
       }
     }
-    if (heap.empty()) break;
-    // priority_queue::top is const; the entry is popped right after, so moving out is safe.
-    Entry entry = std::move(const_cast<Entry&>(heap.top()));
-    heap.pop();
-    deliver(entry.message);
+    if (!s.heap.empty()) {
+      // priority_queue::top is const; the entry is popped right after, so moving out is safe.
+      s.current = std::move(const_cast<MessageView::State::Entry&>(s.heap.top()).message);
+      s.heap.pop();
+      return true;
+    }
   }
+  s.done = true;
+  return false;
+}
+
+MessageView::MessageView(McapReader& reader, std::unique_ptr<State> state)
+    : reader_(&reader), state_(std::move(state)) {}
+MessageView::MessageView(MessageView&&) noexcept = default;
+MessageView& MessageView::operator=(MessageView&&) noexcept = default;
+MessageView::~MessageView() = default;
+
+MessageView::Iterator MessageView::begin() {
+  if (!state_->started) {
+    state_->started = true;
+    reader_->advance(*state_);
+  }
+  return Iterator(state_->done ? nullptr : this);
+}
+
+ChannelMessage MessageView::Iterator::operator*() const {
+  const Message& m = view_->state_->current;
+  // The channel is known: load_slot rejects a message on an undefined one.
+  return ChannelMessage{view_->reader_->channels_.at(m.channel_id), m};
+}
+
+MessageView::Iterator& MessageView::Iterator::operator++() {
+  if (!view_->reader_->advance(*view_->state_)) view_ = nullptr;
+  return *this;
+}
+
+void McapReader::for_each_message(
+    const MessageFilter& filter, ReadOrder order,
+    const std::function<void(const Channel&, const Message&)>& on_message) {
+  for (const ChannelMessage& m : messages(filter, order)) on_message(m.channel, m.message);
 }
 
 std::vector<Message> McapReader::read_messages(const MessageFilter& filter, ReadOrder order) {
   std::vector<Message> out;
-  for_each_message(filter, order, [&](const Channel&, const Message& m) { out.push_back(m); });
+  for (const ChannelMessage& m : messages(filter, order)) out.push_back(m.message);
   return out;
 }
 
 std::vector<Metadata> McapReader::read_metadata() {
   std::vector<Metadata> out;
   for (const MetadataIndex& mi : metadata_indexes_) {
-    if (mi.length < kRecordHeaderSize || mi.offset > report_.file_size ||
-        mi.length > report_.file_size - mi.offset) {
-      throw McapError(Kind::kLengthPastEnd, path_, mi.offset,
-                      "metadata index points past the end of the file");
-    }
-    std::vector<std::uint8_t> r = read_vector(fd_, path_, mi.offset, mi.length);
-    if (r[0] != static_cast<std::uint8_t>(Opcode::kMetadata)) {
-      throw McapError(Kind::kUnexpectedOpcode, path_, mi.offset,
-                      "metadata index points at opcode " + hex(r[0]));
-    }
-    const std::uint64_t len = detail::load_le(&r[1], 8);
-    if (len != mi.length - kRecordHeaderSize) {
-      throw McapError(Kind::kLengthPastEnd, path_, mi.offset,
-                      "metadata record length disagrees with its index");
-    }
-    ByteCursor c(&r[kRecordHeaderSize], len, path_, mi.offset + kRecordHeaderSize, "Metadata");
+    RecordReader record = record_at(mi.offset, mi.length, Opcode::kMetadata, "metadata index");
+    ByteCursor c = record.cursor("Metadata");
     out.push_back(detail::parse_metadata(c));
   }
   return out;
@@ -675,40 +616,10 @@ std::vector<Metadata> McapReader::read_metadata() {
 std::vector<Attachment> McapReader::read_attachments() {
   std::vector<Attachment> out;
   for (const AttachmentIndex& ai : attachment_indexes_) {
-    if (ai.length < kRecordHeaderSize + 4 || ai.offset > report_.file_size ||
-        ai.length > report_.file_size - ai.offset) {
-      throw McapError(Kind::kLengthPastEnd, path_, ai.offset,
-                      "attachment index points past the end of the file");
-    }
-    std::vector<std::uint8_t> r = read_vector(fd_, path_, ai.offset, ai.length);
-    if (r[0] != static_cast<std::uint8_t>(Opcode::kAttachment)) {
-      throw McapError(Kind::kUnexpectedOpcode, path_, ai.offset,
-                      "attachment index points at opcode " + hex(r[0]));
-    }
-    const std::uint64_t len = detail::load_le(&r[1], 8);
-    if (len != ai.length - kRecordHeaderSize) {
-      throw McapError(Kind::kLengthPastEnd, path_, ai.offset,
-                      "attachment record length disagrees with its index");
-    }
-    ByteCursor c(&r[kRecordHeaderSize], len, path_, ai.offset + kRecordHeaderSize, "Attachment");
-    Attachment a;
-    a.log_time = c.u64("log_time");
-    a.create_time = c.u64("create_time");
-    a.name = c.string("name");
-    a.media_type = c.string("media_type");
-    const std::uint64_t n = c.u64("data");
-    a.data = c.bytes("data", n);
-    const std::uint64_t crc_at = c.position();
-    const std::uint32_t stored = c.u32("crc");
-    if (stored != 0) {
-      const std::uint32_t actual = detail::crc32(&r[kRecordHeaderSize], crc_at);
-      if (actual != stored) {
-        throw McapError(Kind::kBadCrc, path_, ai.offset,
-                        "attachment '" + a.name + "' CRC mismatch: stored " +
-                            std::to_string(stored) + ", computed " + std::to_string(actual));
-      }
-    }
-    out.push_back(std::move(a));
+    RecordReader record =
+        record_at(ai.offset, ai.length, Opcode::kAttachment, "attachment index");
+    ByteCursor c = record.cursor("Attachment");
+    out.push_back(detail::parse_attachment(c, detail::CheckCrc::kYes));
   }
   return out;
 }

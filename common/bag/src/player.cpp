@@ -42,10 +42,6 @@ std::string dds_type_from_schema_name(const std::string& name) {
   return name.substr(0, at) + "::dds_::" + name.substr(at + 2) + "_";
 }
 
-struct FirstMessage {
-  Timestamp log_time;
-};
-
 constexpr const char* kClockTopic = "rt/clock";
 constexpr const char* kClockType = "rosgraph_msgs::msg::dds_::Clock_";
 
@@ -138,13 +134,12 @@ struct Player::Impl {
   Timestamp first_log_time() {
     std::optional<Timestamp> first;
     for (auto& r : readers) {
-      try {
-        r->for_each_message({}, ReadOrder::kLogTime, [](const Channel&, const Message& m) {
-          throw FirstMessage{m.log_time};
-        });
-      } catch (const FirstMessage& f) {
-        if (!first || f.log_time < *first) first = f.log_time;
-      }
+      // Only the earliest message of each file is read.
+      MessageView view = r->messages({}, ReadOrder::kLogTime);
+      const MessageView::Iterator earliest = view.begin();
+      if (earliest == view.end()) continue;
+      const Timestamp t = (*earliest).message.log_time;
+      if (!first || t < *first) first = t;
     }
     return first.value_or(0);
   }
@@ -205,32 +200,31 @@ struct Player::Impl {
     }
     Timestamp previous_end = 0;
     bool stopped = false;
-    struct Stop {};
     for (std::size_t i = 0; i < readers.size() && !stopped; ++i) {
       MessageFilter filter;
       // A split file repeats the latched samples of the one before; they were played already.
       filter.start_time = std::max(offset_time, i > 0 ? previous_end + 1 : offset_time);
       Timestamp file_end = previous_end;
-      try {
-        readers[i]->for_each_message(
-            filter, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
-              file_end = std::max(file_end, m.log_time);
-              if (outs.find(c.topic) == outs.end()) return;
-              const auto target =
-                  wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                              static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
-              if (!wait_until(target)) throw Stop{};
-              publish(c.topic, m.data);
-              const double error =
-                  std::abs(std::chrono::duration<double>(Clock::now() - target).count());
-              std::lock_guard<std::mutex> lock(mutex);
-              error_sum += error;
-              ++timed;
-              stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
-              stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
-            });
-      } catch (const Stop&) {
-        stopped = true;
+      for (const ChannelMessage& cm : readers[i]->messages(filter, ReadOrder::kLogTime)) {
+        const Channel& c = cm.channel;
+        const Message& m = cm.message;
+        file_end = std::max(file_end, m.log_time);
+        if (outs.find(c.topic) == outs.end()) continue;
+        const auto target =
+            wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                        static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
+        if (!wait_until(target)) {
+          stopped = true;
+          break;
+        }
+        publish(c.topic, m.data);
+        const double error =
+            std::abs(std::chrono::duration<double>(Clock::now() - target).count());
+        std::lock_guard<std::mutex> lock(mutex);
+        error_sum += error;
+        ++timed;
+        stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
+        stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
       }
       previous_end = file_end;
     }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
@@ -9,9 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "usv/bag/mcap_io.hpp"
 #include "usv/bag/mcap_types.hpp"
 
 namespace usv::bag {
+
+namespace detail {
+class ByteCursor;
+class RecordReader;
+}  // namespace detail
 
 struct ReaderOptions {
   // Check the DataEnd CRC over the whole data section when the file is opened through its
@@ -47,6 +54,58 @@ struct ScanReport {
   std::uint64_t data_crc_checked = 0;  // 1 when a non-zero data-section CRC was verified
 };
 
+class McapReader;
+
+// One message and the channel it was written on, as a MessageView yields them.
+struct ChannelMessage {
+  const Channel& channel;
+  const Message& message;
+};
+
+// The messages of a reader that pass a filter, read lazily chunk by chunk, in one pass:
+//   for (const auto& [channel, message] : reader.messages(filter)) { ... break; ... }
+// Leaving the loop stops reading. The reader must outlive the view; a ChannelMessage is valid
+// until the iterator moves on. Advancing throws McapError as for_each_message does.
+class MessageView {
+ public:
+  class Iterator {
+   public:
+    using iterator_category = std::input_iterator_tag;
+    using value_type = ChannelMessage;
+    using difference_type = std::ptrdiff_t;
+    using pointer = void;
+    using reference = ChannelMessage;
+
+    ChannelMessage operator*() const;
+    Iterator& operator++();
+    bool operator==(const Iterator& other) const { return view_ == other.view_; }
+    bool operator!=(const Iterator& other) const { return view_ != other.view_; }
+
+   private:
+    friend class MessageView;
+    explicit Iterator(MessageView* view) : view_(view) {}
+    MessageView* view_;  // nullptr: the end
+  };
+
+  MessageView(MessageView&&) noexcept;
+  MessageView& operator=(MessageView&&) noexcept;
+  ~MessageView();
+
+  // Reads up to the first message on the first call; later calls continue where it stands.
+  Iterator begin();
+  Iterator end() { return Iterator(nullptr); }
+
+  // Opaque; public only so the implementation's helpers can name it.
+  struct State;
+
+ private:
+  friend class McapReader;
+  MessageView(McapReader& reader, std::unique_ptr<State> state);
+
+  McapReader* reader_;
+  std::unique_ptr<State> state_;
+};
+
 // Reads an MCAP file. With a summary (complete file) it seeks to the footer, reads the summary
 // and uses the chunk indexes; without one (a recorder killed mid-file) it scans records from the
 // start, keeps every complete chunk and stops cleanly at the first truncated record.
@@ -57,6 +116,8 @@ class McapReader {
  public:
   // Opens the file and reads its summary or scans it. Throws McapError.
   explicit McapReader(const std::string& path, ReaderOptions options = {});
+  // Reads from any input, e.g. a MemoryInput holding what a MemoryOutput received.
+  explicit McapReader(std::unique_ptr<McapInput> input, ReaderOptions options = {});
   ~McapReader();
   McapReader(const McapReader&) = delete;
   McapReader& operator=(const McapReader&) = delete;
@@ -73,9 +134,11 @@ class McapReader {
   const std::vector<MetadataIndex>& metadata_indexes() const { return metadata_indexes_; }
   const std::vector<AttachmentIndex>& attachment_indexes() const { return attachment_indexes_; }
 
-  // Calls `on_message` for every message passing `filter`, in `order`. Throws McapError for a
-  // corrupt chunk (bad CRC, failed decompression, record past the chunk's end) or a message on
-  // a channel defined nowhere.
+  // The messages passing `filter`, in `order`, as a view a loop can leave early. Throws
+  // McapError while iterating for a corrupt chunk (bad CRC, failed decompression, record past
+  // the chunk's end) or a message on a channel defined nowhere.
+  MessageView messages(const MessageFilter& filter = {}, ReadOrder order = ReadOrder::kLogTime);
+  // Calls `on_message` for every message of messages(filter, order).
   void for_each_message(const MessageFilter& filter, ReadOrder order,
                         const std::function<void(const Channel&, const Message&)>& on_message);
   std::vector<Message> read_messages(const MessageFilter& filter = {},
@@ -88,16 +151,27 @@ class McapReader {
   struct Slot;
 
  private:
+  friend class MessageView;
+
+  void open();
   void open_with_summary(std::uint64_t footer_offset, std::uint64_t summary_start,
                          const std::vector<std::uint8_t>& summary);
   void read_header_record();
   void scan_linear();
   void verify_data_section_crc(std::uint64_t summary_start);
+  // Adds a Schema or Channel record (the first definition of an id wins); false for any other.
+  bool register_definition(std::uint8_t opcode, detail::ByteCursor& content);
+  // The record an index entry points at, checked for bounds, opcode and length; the returned
+  // reader's current record is it. `index` names the entry in errors ("metadata index").
+  detail::RecordReader record_at(std::uint64_t offset, std::uint64_t length, Opcode expected,
+                                 const char* index);
   std::vector<Message> load_slot(const Slot& slot);
+  // Moves `state` to its next message; false at the end.
+  bool advance(MessageView::State& state);
 
   std::string path_;
   ReaderOptions options_;
-  int fd_ = -1;
+  std::unique_ptr<McapInput> input_;
   ScanReport report_;
   std::string profile_;
   std::string library_;
