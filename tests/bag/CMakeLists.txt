@@ -7,6 +7,14 @@ add_executable(bag_mcap_test mcap_test.cpp)
 target_link_libraries(bag_mcap_test PRIVATE usv_bag_mcap GTest::gtest_main)
 gtest_discover_tests(bag_mcap_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
+# The codec's internals (records, framing) are tested directly, hence the src include.
+add_executable(bag_mcap_records_test mcap_records_test.cpp)
+target_include_directories(bag_mcap_records_test PRIVATE ${PROJECT_SOURCE_DIR}/common/bag/src)
+target_compile_definitions(bag_mcap_records_test
+                           PRIVATE USV_BAG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(bag_mcap_records_test PRIVATE usv_bag_mcap GTest::gtest_main)
+gtest_discover_tests(bag_mcap_records_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
 add_executable(bag_crc32_test crc32_test.cpp)
 target_include_directories(bag_crc32_test PRIVATE ${PROJECT_SOURCE_DIR}/common/bag/src)
 target_link_libraries(bag_crc32_test PRIVATE usv_bag_mcap GTest::gtest_main)
