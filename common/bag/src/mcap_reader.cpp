@@ -37,17 +37,10 @@ std::vector<std::uint8_t> read_vector(McapInput& input, std::uint64_t offset, st
   return buffer;
 }
 
+// The first record starts right after the magic, at byte 8.
 McapError not_a_header(const std::string& path, std::uint8_t opcode) {
   return McapError(Kind::kUnexpectedOpcode, path, 8,
                    "first record has opcode " + hex(opcode) + ", expected Header (0x01)");
-}
-
-// The records of a decompressed chunk, read by the same framing loop as the file.
-RecordReader chunk_records(detail::SpanInput& input, const detail::ChunkRecord& chunk,
-                           std::uint64_t chunk_offset) {
-  return RecordReader(input, 0, input.size(),
-                      RecordSpan{"chunk at byte " + std::to_string(chunk_offset), false,
-                                 chunk.records_file_offset});
 }
 
 }  // namespace
@@ -66,9 +59,10 @@ void McapReader::open() {
   const std::uint64_t size = input_->size();
   report_.file_size = size;
 
+  std::uint8_t head[8] = {};
   const std::size_t head_n = static_cast<std::size_t>(std::min<std::uint64_t>(size, 8));
-  const std::vector<std::uint8_t> head = read_vector(*input_, 0, head_n);
-  if (std::memcmp(head.data(), detail::kMagic, head_n) != 0) {
+  if (head_n > 0) std::memcpy(head, read_vector(*input_, 0, head_n).data(), head_n);
+  if (std::memcmp(head, detail::kMagic, head_n) != 0) {
     throw McapError(Kind::kBadMagic, path_, 0, "not an MCAP file (wrong leading magic)");
   }
   if (size < 8 + kRecordHeaderSize) {
@@ -284,8 +278,7 @@ void McapReader::scan_linear() {
       break;
     }
     if (!seen_header && opcode != static_cast<std::uint8_t>(Opcode::kHeader)) {
-      throw McapError(Kind::kUnexpectedOpcode, path_, pos,
-                      "first record has opcode " + hex(opcode) + ", expected Header (0x01)");
+      throw not_a_header(path_, opcode);
     }
     ByteCursor c = file.cursor(detail::record_name(opcode));
     const std::uint64_t record_length = kRecordHeaderSize + r->length;
@@ -313,26 +306,16 @@ void McapReader::scan_linear() {
           break;
         }
         case Opcode::kChunk: {
-          const detail::ChunkRecord chunk = detail::parse_chunk(c);
-          const std::vector<std::uint8_t> records = detail::decompress_records(
-              chunk, options_.max_chunk_uncompressed_size, path_, pos);
           auto slot = std::make_unique<Slot>();
+          const detail::ChunkRecord chunk =
+              read_chunk(c, pos, [&](const detail::MessageRecord& m, std::uint64_t) {
+                slot->channels.insert(m.channel_id);
+                count_message(m);
+              });
           slot->offset = pos;
           slot->length = record_length;
           slot->start = chunk.message_start_time;
           slot->end = chunk.message_end_time;
-          detail::SpanInput records_input(records.data(), records.size(), path_);
-          RecordReader inner = chunk_records(records_input, chunk, pos);
-          while (const Record* ir = inner.next()) {
-            ByteCursor ic = inner.cursor(detail::record_name(ir->opcode));
-            if (register_definition(ir->opcode, ic)) continue;
-            if (ir->opcode == static_cast<std::uint8_t>(Opcode::kMessage)) {
-              const detail::MessageRecord m = detail::parse_message(ic);
-              slot->channels.insert(m.channel_id);
-              count_message(m);
-            }
-          }
-          if (inner.problem()) throw inner.framing_error();
           ChunkIndex ci;
           ci.message_start_time = chunk.message_start_time;
           ci.message_end_time = chunk.message_end_time;
@@ -340,7 +323,7 @@ void McapReader::scan_linear() {
           ci.chunk_length = record_length;
           ci.compression = chunk.compression;
           ci.compressed_size = chunk.records_size;
-          ci.uncompressed_size = records.size();
+          ci.uncompressed_size = chunk.uncompressed_size;
           chunk_indexes_.push_back(std::move(ci));
           ++stats.chunk_count;
           slots_.push_back(std::move(slot));
@@ -446,20 +429,29 @@ std::vector<Message> McapReader::load_slot(const Slot& slot) {
   }
   RecordReader record = record_at(slot.offset, slot.length, Opcode::kChunk, "chunk index");
   ByteCursor c = record.cursor("Chunk");
-  const detail::ChunkRecord chunk = detail::parse_chunk(c);
-  const std::vector<std::uint8_t> records = detail::decompress_records(
-      chunk, options_.max_chunk_uncompressed_size, path_, slot.offset);
+  read_chunk(c, slot.offset, take);
+  return out;
+}
+
+detail::ChunkRecord McapReader::read_chunk(
+    ByteCursor& content, std::uint64_t offset,
+    const std::function<void(const detail::MessageRecord&, std::uint64_t)>& on_message) {
+  const detail::ChunkRecord chunk = detail::parse_chunk(content);
+  const std::vector<std::uint8_t> records =
+      detail::decompress_records(chunk, options_.max_chunk_uncompressed_size, path_, offset);
   detail::SpanInput records_input(records.data(), records.size(), path_);
-  RecordReader inner = chunk_records(records_input, chunk, slot.offset);
+  RecordReader inner(records_input, 0, records.size(),
+                     RecordSpan{"chunk at byte " + std::to_string(offset), false,
+                                chunk.records_file_offset});
   while (const Record* r = inner.next()) {
-    ByteCursor ic = inner.cursor(detail::record_name(r->opcode));
-    if (register_definition(r->opcode, ic)) continue;
+    ByteCursor c = inner.cursor(detail::record_name(r->opcode));
+    if (register_definition(r->opcode, c)) continue;
     if (r->opcode == static_cast<std::uint8_t>(Opcode::kMessage)) {
-      take(detail::parse_message(ic), inner.error_offset());
+      on_message(detail::parse_message(c), inner.error_offset());
     }
   }
   if (inner.problem()) throw inner.framing_error();
-  return out;
+  return chunk;
 }
 
 // What a MessageView needs between messages: the slots still to read and, by order, the

@@ -1,5 +1,7 @@
 #include "record_reader.hpp"
 
+#include <algorithm>
+
 namespace usv::bag::detail {
 
 std::string hex(unsigned v) {

@@ -18,6 +18,8 @@ namespace usv::bag {
 namespace detail {
 class ByteCursor;
 class RecordReader;
+struct ChunkRecord;
+struct MessageRecord;
 }  // namespace detail
 
 struct ReaderOptions {
@@ -166,6 +168,12 @@ class McapReader {
   detail::RecordReader record_at(std::uint64_t offset, std::uint64_t length, Opcode expected,
                                  const char* index);
   std::vector<Message> load_slot(const Slot& slot);
+  // Parses, decompresses and checks the Chunk record at file offset `offset`, registers the
+  // schemas and channels in it and calls `on_message(message, offset for errors)` for each
+  // message. Returns the chunk's fields; its `records` point into `content`.
+  detail::ChunkRecord read_chunk(
+      detail::ByteCursor& content, std::uint64_t offset,
+      const std::function<void(const detail::MessageRecord&, std::uint64_t)>& on_message);
   // Moves `state` to its next message; false at the end.
   bool advance(MessageView::State& state);
 
