@@ -17,11 +17,11 @@ using Kind = McapError::Kind;
 void McapOutput::write(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return;
   handle_write(data, size);
-  crc_state_ = detail::crc32_update(crc_state_, data, size);
+  if (with_crc_) crc_state_ = detail::crc32_update(crc_state_, data, size);
   size_ += size;
 }
 
-std::uint32_t McapOutput::crc() const { return detail::crc32_final(crc_state_); }
+std::uint32_t McapOutput::crc() const { return with_crc_ ? detail::crc32_final(crc_state_) : 0; }
 
 void McapOutput::reset_crc() { crc_state_ = detail::kCrc32Init; }
 

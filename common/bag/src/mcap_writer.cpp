@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "compression.hpp"
+#include "crc32.hpp"
 #include "records.hpp"
 #include "usv/bag/mcap_error.hpp"
 
@@ -159,7 +160,7 @@ void McapWriter::close_chunk() {
   chunk.message_start_time = chunk_has_messages_ ? chunk_start_time_ : 0;
   chunk.message_end_time = chunk_has_messages_ ? chunk_end_time_ : 0;
   chunk.uncompressed_size = records.size();
-  chunk.uncompressed_crc = chunk_records_.crc();
+  chunk.uncompressed_crc = detail::crc32(records.data(), records.size());
   chunk.compression = std::string(to_string(options_.compression));
   if (options_.compression == Compression::kNone) {
     chunk.records = records.data();

@@ -21,7 +21,8 @@ class McapOutput {
   void write(const std::uint8_t* data, std::size_t size);
   // Bytes written so far: the offset of the next byte.
   std::uint64_t size() const { return size_; }
-  // The CRC-32 of the bytes written since construction or the last reset_crc().
+  // The CRC-32 of the bytes written since construction or the last reset_crc(); 0 when the
+  // output was made without one.
   std::uint32_t crc() const;
   void reset_crc();
 
@@ -33,10 +34,14 @@ class McapOutput {
   virtual const std::string& name() const = 0;
 
  protected:
+  // Without a CRC for a buffer whose CRC is taken once over the whole (the chunk being filled:
+  // one pass over a megabyte costs less than a CRC update per record).
+  explicit McapOutput(bool with_crc = true) : with_crc_(with_crc) {}
   virtual void handle_write(const std::uint8_t* data, std::size_t size) = 0;
   void reset_size() { size_ = 0; }
 
  private:
+  bool with_crc_;
   std::uint64_t size_ = 0;
   std::uint32_t crc_state_ = 0xFFFFFFFFu;
 };
@@ -64,7 +69,8 @@ class FileOutput : public McapOutput {
 // Keeps everything in memory; `bytes()` is the whole file written so far.
 class MemoryOutput : public McapOutput {
  public:
-  explicit MemoryOutput(std::string name = "memory") : name_(std::move(name)) {}
+  explicit MemoryOutput(std::string name = "memory", bool with_crc = true)
+      : McapOutput(with_crc), name_(std::move(name)) {}
 
   const std::vector<std::uint8_t>& bytes() const { return bytes_; }
   // Forgets the bytes, the size and the CRC, keeping the allocation (the writer's chunk buffer).

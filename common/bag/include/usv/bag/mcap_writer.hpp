@@ -104,9 +104,8 @@ class McapWriter {
   std::uint16_t next_schema_id_ = 1;
   std::uint16_t next_channel_id_ = 0;
 
-  // The chunk being filled: uncompressed records (with their CRC), time range, per-channel
-  // (log_time, offset).
-  MemoryOutput chunk_records_;
+  // The chunk being filled: uncompressed records, time range, per-channel (log_time, offset).
+  MemoryOutput chunk_records_{"chunk", false};
   Timestamp chunk_start_time_ = 0;
   Timestamp chunk_end_time_ = 0;
   bool chunk_has_messages_ = false;
