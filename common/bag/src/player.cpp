@@ -22,6 +22,7 @@
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/passthrough_type.hpp"
 #include "usv/dds/qos.hpp"
+#include "usv/dds/topic_names.hpp"
 
 namespace usv::bag {
 
@@ -30,9 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string dds_topic_name(const std::string& name) {
-  return !name.empty() && name[0] == '/' ? "rt" + name : name;
-}
+using usv::dds::dds_topic_name;
 
 // "a::b::C" (an omgidl schema name) -> "a::b::dds_::C_", the name fastddsgen -typeros2 and ROS 2
 // register, for files from recorders that did not store dds_type_name.

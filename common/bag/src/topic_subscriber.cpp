@@ -16,6 +16,7 @@
 
 #include "usv/bag/idl_schemas.hpp"
 #include "usv/bag/recorder_qos.hpp"
+#include "usv/dds/topic_names.hpp"
 
 namespace usv::bag {
 
@@ -30,13 +31,8 @@ Timestamp now_ns() {
                                     .count());
 }
 
-std::string ros_topic_name(const std::string& dds_name) {
-  return dds_name.rfind("rt/", 0) == 0 ? dds_name.substr(2) : dds_name;
-}
-
-std::string dds_topic_name(const std::string& name) {
-  return !name.empty() && name[0] == '/' ? "rt" + name : name;
-}
+using usv::dds::dds_topic_name;
+using usv::dds::ros_topic_name;
 
 template <class Qos>
 ChannelQos channel_qos(const Qos& q) {
