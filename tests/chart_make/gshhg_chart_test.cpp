@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/error_of.hpp"
 #include "support/temp_dir.hpp"
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
@@ -12,14 +13,7 @@ using namespace usv;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using usv::testing::error_of;
 
 const chart_make::Region kZhoushan{122.106833, 122.286833, 29.817667, 29.893333};
 

@@ -8,18 +8,15 @@
 #include <string>
 #include <unistd.h>
 
+#include "support/error_of.hpp"
+
 namespace usv::config {
 namespace {
 
 // The message of the ConfigError `f` throws ("" if none).
 template <class F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return usv::testing::error_of<ConfigError>(std::forward<F>(f));
 }
 
 const char* const kText = R"(

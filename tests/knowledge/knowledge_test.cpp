@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 
+#include "support/error_of.hpp"
 #include "support/temp_dir.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/core/components.hpp"
@@ -97,14 +98,7 @@ std::vector<std::vector<int>> groups(const core::Grid& g, const std::vector<int>
   return out;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using usv::testing::error_of;
 
 // Same water components, and any two cells connected on the chart still connected.
 void expect_connectivity_kept(const core::Grid& chart, const core::Grid& truth,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "support/error_of.hpp"
 #include "support/temp_dir.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/scenario/episode_source.hpp"
@@ -10,14 +11,7 @@ using namespace usv;
 namespace {
 const std::string kChart = std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using usv::testing::error_of;
 
 scenario::Scenario load(const usv::testing::TempDir& dir, const std::string& text) {
   return scenario::load_scenario(dir.write("s.yaml", "chart: " + kChart + "\n" + text));
