@@ -5,13 +5,10 @@
 <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <!-- Every participant of the graph (nodes, recorder, player): discovery for processes
        that join at different times (a logger or recorder started late, a planner
-       restarted). Fast DDS announces a new participant 5 times 100 ms apart, then every
-       3 s. On a loaded machine a late joiner often found a running participant only at
-       that participant's next periodic announcement: a logger started 1.5 s after a chart
-       node, both cores busy, logged the chart after ~3.0 s in 4 runs of 6 (0.8 s in the
-       others), long enough to miss a whole short run. Here: 10 announcements 50 ms apart,
-       then one every 500 ms (lease 10 s); the same test: 0.4-0.9 s in 6 of 6. The cost is
-       a little more discovery traffic. -->
+       restarted). Fast DDS's default announces a new participant 5 times 100 ms apart,
+       then every 3 s, so on a loaded machine a late joiner can wait for the next periodic
+       announcement and miss a whole short run. More and closer announcements cost a little
+       discovery traffic; README "Topics" has the measurement behind these values. -->
   <participant profile_name="usv_participant">
     <rtps>
       <builtin>
