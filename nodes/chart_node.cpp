@@ -8,7 +8,8 @@
 int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
   return usv::cli::guarded_main("usv_chart_node", [&] {
-    usv::cli::ArgParser args("usv_chart_node", "Publishes a chart on /usv/chart (reliable, transient local).");
+    usv::cli::ArgParser args("usv_chart_node",
+                             "Publishes a chart on /usv/chart (reliable, transient local).");
     args.option("--chart", "FILE.yaml",
                 "map_server chart YAML (default with --scenario: the scenario's chart)");
     args.option("--scenario", "FILE.yaml",

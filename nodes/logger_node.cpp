@@ -8,8 +8,9 @@
 int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
   return usv::cli::guarded_main("usv_logger_node", [&] {
-    usv::cli::ArgParser args("usv_logger_node",
-                             "Aggregates /rosout and records episodes (log.txt, episodes.csv/json, paths.png).");
+    usv::cli::ArgParser args(
+        "usv_logger_node",
+        "Aggregates /rosout and records episodes (log.txt, episodes.csv/json, paths.png).");
     args.option("--out", "DIR", "output folder", "runs/latest");
     args.option("--scenario", "FILE.yaml",
                 "the simulator's scenario: the optimal lengths' rules, and the true chart when its "

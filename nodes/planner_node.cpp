@@ -10,21 +10,27 @@ int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
   usv::rl::register_policy_planner();  // trained models plug in as `plugin: policy`
   return usv::cli::guarded_main("usv_planner_node", [&] {
-    usv::cli::ArgParser args("usv_planner_node", "Plans moves for the USV; the planner is chosen by configuration.");
-    args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus its parameters");
+    usv::cli::ArgParser args("usv_planner_node",
+                             "Plans moves for the USV; the planner is chosen by configuration.");
+    args.option("--planner-config", "FILE.yaml",
+                "planner config: plugin: TYPE plus its parameters");
     args.option("--planner", "TYPE", "planner type, overriding the config's plugin");
-    args.option("--scenario", "FILE.yaml", "the simulator's scenario, for its rules (corner cutting, radar)");
+    args.option("--scenario", "FILE.yaml",
+                "the simulator's scenario, for its rules (corner cutting, radar)");
     args.option("--wait-for-readers", "N",
-                "answer no step before N readers match /usv/cmd (2 with usv bag record running)", "1");
+                "answer no step before N readers match /usv/cmd (2 with usv bag record running)",
+                "1");
     args.flag("--stats", "print the decision latency (p50, p99) of the planner at exit");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);
     usv::graph::PlannerAppConfig config;
-    if (auto s = args.get_optional("--scenario")) config.episode = usv::scenario::load_scenario(*s).episode;
+    if (auto s = args.get_optional("--scenario"))
+      config.episode = usv::scenario::load_scenario(*s).episode;
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     config.print_stats = args.flag_set("--stats");
     config.wait_for_readers = static_cast<int>(args.get_int("--wait-for-readers", 1));
-    auto planner = usv::planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
+    auto planner = usv::planning::make_planner(args.get_optional("--planner-config"),
+                                               args.get_optional("--planner"));
     usv::graph::PlannerApp app(config, std::move(planner));
     usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();

@@ -7,15 +7,20 @@
 int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
   return usv::cli::guarded_main("usv_radar_sim_node", [&] {
-    usv::cli::ArgParser args("usv_radar_sim_node",
-                             "Runs episodes in lockstep: state and radar for step k, then the command answering k.");
-    args.option("--scenario", "FILE.yaml", "scenario (episode rules, rewards, start/goal)", std::nullopt, true);
+    usv::cli::ArgParser args(
+        "usv_radar_sim_node",
+        "Runs episodes in lockstep: state and radar for step k, then the command answering k.");
+    args.option("--scenario", "FILE.yaml", "scenario (episode rules, rewards, start/goal)",
+                std::nullopt, true);
     args.option("--episodes", "N", "episodes to run (default: the scenario's)");
     args.option("--seed", "S", "seed (default: the scenario's)");
     args.flag("--wait-for-logger", "hold the first step until /usv/episode has a reader");
-    args.option("--step-timeout-ms", "MS", "fail if no command answers a step within this", "10000");
+    args.option("--step-timeout-ms", "MS", "fail if no command answers a step within this",
+                "10000");
     args.option("--wait-for-readers", "N",
-                "readers each lockstep topic (and /usv/episode with --wait-for-logger) needs before the first step", "1");
+                "readers each lockstep topic (and /usv/episode with --wait-for-logger) needs "
+                "before the first step",
+                "1");
     args.flag("--stats", "print the loop rate and per-step latency at the end");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);

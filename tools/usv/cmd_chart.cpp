@@ -35,31 +35,38 @@ int info(const Args& argv) {
 }
 
 int make(const Args& argv) {
-  cli::ArgParser args("usv chart make",
-                      "Makes a chart of any coast from the GSHHG full-resolution shoreline (Debian gmt + "
-                      "gmt-gshhg-full), on the UTM grid of the region's centre with square cells.");
-  args.option("--region", "W/E/S/N", "degrees, west and south negative (GMT's -R order)", std::nullopt, true);
+  cli::ArgParser args(
+      "usv chart make",
+      "Makes a chart of any coast from the GSHHG full-resolution shoreline (Debian gmt + "
+      "gmt-gshhg-full), on the UTM grid of the region's centre with square cells.");
+  args.option("--region", "W/E/S/N", "degrees, west and south negative (GMT's -R order)",
+              std::nullopt, true);
   args.option("--cell", "M", "cell size in metres", std::nullopt, true);
-  args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt, true);
+  args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt,
+              true);
   args.option("--max-cells", "N", "largest grid side allowed", "4096");
   args.parse(argv);
   const auto region = chart_make::parse_region(args.get("--region"));
   const double cell = args.get_double("--cell");
-  const auto grid = chart_make::plan_utm_grid(region, cell, static_cast<int>(args.get_int("--max-cells", 2)));
+  const auto grid =
+      chart_make::plan_utm_grid(region, cell, static_cast<int>(args.get_int("--max-cells", 2)));
   const auto mask = chart_make::make_land_mask(region, grid);
-  std::string command = "usv chart make --region " + args.get("--region") + " --cell " + args.get("--cell") + " -o " +
+  std::string command = "usv chart make --region " + args.get("--region") + " --cell " +
+                        args.get("--cell") + " -o " +
                         std::filesystem::path(args.get("-o")).filename().string();
   chart_make::write_chart(mask, args.get("-o"), command);
-  std::cout << "wrote " << args.get("-o") << ": " << grid.width << " x " << grid.height << " cells of " << cell
-            << " m, UTM zone " << grid.zone << (grid.north ? "N" : "S") << " (EPSG:" << grid.epsg << "), "
-            << static_cast<int>(100.0 * mask.land_share() + 0.5) << " % land\n";
+  std::cout << "wrote " << args.get("-o") << ": " << grid.width << " x " << grid.height
+            << " cells of " << cell << " m, UTM zone " << grid.zone << (grid.north ? "N" : "S")
+            << " (EPSG:" << grid.epsg << "), " << static_cast<int>(100.0 * mask.land_share() + 0.5)
+            << " % land\n";
   return 0;
 }
 
 int render(const Args& argv) {
-  cli::ArgParser args("usv chart render",
-                      "Draws a chart (PNG) with a scale bar, edge ticks on a geo chart and, with --eval, "
-                      "every episode's path coloured by its outcome, with a legend.");
+  cli::ArgParser args(
+      "usv chart render",
+      "Draws a chart (PNG) with a scale bar, edge ticks on a geo chart and, with --eval, "
+      "every episode's path coloured by its outcome, with a legend.");
   args.positional("CHART.yaml", "a map_server chart YAML");
   args.option("--eval", "RUN.json", "episodes to draw: a usv eval --json file");
   args.option("-o", "OUT.png", "the picture to write", std::nullopt, true);
@@ -68,7 +75,8 @@ int render(const Args& argv) {
   const auto chart = chart_io::load_chart(args.get("CHART.yaml"));
   chart_io::RenderOptions options;
   options.pixels_per_cell = static_cast<int>(args.get_int("--pixels-per-cell", 1));
-  options.geo = chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
+  options.geo =
+      chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
   options.title = chart.name;
   std::vector<chart_io::DrawnPath> paths;
   if (const auto eval_file = args.get_optional("--eval")) {
@@ -81,8 +89,9 @@ int render(const Args& argv) {
         const auto e = eval::episode_from_json(j);
         for (const auto& c : e.path) {
           if (!chart.grid.in_bounds(c)) {
-            throw std::runtime_error("episode " + std::to_string(e.index) + " has cell (" + std::to_string(c.x) + ", " +
-                                     std::to_string(c.y) + ") off this chart; is it the chart the run used?");
+            throw std::runtime_error("episode " + std::to_string(e.index) + " has cell (" +
+                                     std::to_string(c.x) + ", " + std::to_string(c.y) +
+                                     ") off this chart; is it the chart the run used?");
           }
         }
         paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
@@ -91,8 +100,9 @@ int render(const Args& argv) {
     } catch (const std::exception& e) {
       throw std::runtime_error(*eval_file + ": not a usv eval --json file: " + e.what());
     }
-    options.title += " - " + run.value("planner", std::string("?")) + " (" + run.value("knowledge", std::string("known")) +
-                     "), " + std::to_string(paths.size()) + " episodes";
+    options.title += " - " + run.value("planner", std::string("?")) + " (" +
+                     run.value("knowledge", std::string("known")) + "), " +
+                     std::to_string(paths.size()) + " episodes";
   }
   chart_io::render_chart_png(chart.grid, paths, args.get("-o"), options);
   std::cout << "wrote " << args.get("-o") << "\n";

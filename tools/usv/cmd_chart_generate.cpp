@@ -42,7 +42,8 @@ void write_chart_yaml(const std::filesystem::path& path, const std::string& imag
   std::ostringstream out;
   out << std::boolalpha << std::setprecision(12);
   out << "# Procedural archipelago (common/archipelago) made by usv chart-generate:\n"
-         "# usv chart-generate --seed " << seed << " --config THIS.yaml -o NAME.yaml remakes it.\n"
+         "# usv chart-generate --seed "
+      << seed << " --config THIS.yaml -o NAME.yaml remakes it.\n"
       << "image: " << image << "\n"
       << "resolution: " << c.resolution_m << "\n"
       << "origin: [0.0, 0.0, 0.0]\n"
@@ -71,8 +72,11 @@ void write_chart_yaml(const std::filesystem::path& path, const std::string& imag
 int run_chart_generate(const Args& argv) {
   cli::ArgParser args("usv chart-generate",
                       "Writes a procedural archipelago chart (map_server YAML + PNG) from a seed.");
-  args.option("--seed", "S", "seed: the same seed and settings give the same chart", std::nullopt, true);
-  args.option("--config", "FILE.yaml", "generator settings: width, height, resolution_m, land_share, feature_cells, channels, bays, rocks, land_border (or a chart this verb wrote)");
+  args.option("--seed", "S", "seed: the same seed and settings give the same chart", std::nullopt,
+              true);
+  args.option("--config", "FILE.yaml",
+              "generator settings: width, height, resolution_m, land_share, feature_cells, "
+              "channels, bays, rocks, land_border (or a chart this verb wrote)");
   args.option("--width", "W", "cells west to east (default 140)");
   args.option("--height", "H", "cells south to north (default 110)");
   args.option("--cell", "M", "metres per cell (default 250)");
@@ -82,16 +86,19 @@ int run_chart_generate(const Args& argv) {
   args.option("--bays", "N", "U-shaped dead-end bays (default 4)");
   args.option("--rocks", "N", "single-cell rocks in open water (default 20)");
   args.flag("--land-border", "a mainland along one edge (which one: from the seed)");
-  args.option("-o", "NAME.yaml", "chart to write; the image goes beside it as NAME.png", std::nullopt, true);
+  args.option("-o", "NAME.yaml", "chart to write; the image goes beside it as NAME.png",
+              std::nullopt, true);
   args.option("--preview", "OUT.png", "also draw the chart in colour, 4 pixels per cell");
   args.parse(argv);
 
   archipelago::ArchipelagoConfig config;
   if (auto file = args.get_optional("--config")) {
     const auto node = config::ConfigNode::load_file(*file);
-    if (!node.is_map()) node.fail("", "expected a mapping of archipelago settings (width, height, ...)");
+    if (!node.is_map())
+      node.fail("", "expected a mapping of archipelago settings (width, height, ...)");
     // A chart this verb wrote keeps its settings in an archipelago block.
-    config = archipelago::read_archipelago_config(node.has("archipelago") ? node.child("archipelago") : node);
+    config = archipelago::read_archipelago_config(
+        node.has("archipelago") ? node.child("archipelago") : node);
   }
   if (args.has("--width")) config.width = static_cast<int>(args.get_int("--width", 1));
   if (args.has("--height")) config.height = static_cast<int>(args.get_int("--height", 1));
@@ -109,7 +116,8 @@ int run_chart_generate(const Args& argv) {
   }
   const auto seed = static_cast<std::uint64_t>(args.get_int("--seed", 0));
   const std::filesystem::path yaml_path = args.get("-o");
-  if (yaml_path.extension() != ".yaml") args.fail("-o must name a .yaml file, got " + yaml_path.string());
+  if (yaml_path.extension() != ".yaml")
+    args.fail("-o must name a .yaml file, got " + yaml_path.string());
 
   archipelago::ArchipelagoStats stats;
   const core::Grid grid = archipelago::make_archipelago(config, seed, &stats);
@@ -122,17 +130,20 @@ int run_chart_generate(const Args& argv) {
   // Read it back the way every user will: the file must hold exactly this grid.
   const auto chart = chart_io::load_chart(yaml_path);
   if (chart.grid.occupancy() != grid.occupancy() || chart.grid.width() != grid.width()) {
-    throw std::runtime_error("the chart read back from " + yaml_path.string() + " differs from the one generated");
+    throw std::runtime_error("the chart read back from " + yaml_path.string() +
+                             " differs from the one generated");
   }
   const core::WaterComponents components(grid, core::MotionRules{});
-  std::cout << "wrote " << yaml_path.string() << " (" << grid.width() << " x " << grid.height() << " cells of "
-            << config.resolution_m << " m, seed " << seed << "): land " << std::fixed << std::setprecision(3)
-            << stats.land_share << ", " << components.count() << " water component(s); " << stats.channels << "/"
-            << config.channels << " channels, " << stats.bays << "/" << config.bays << " bays, " << stats.rocks
-            << "/" << config.rocks << " rocks, " << stats.joined_pockets << " water bodies joined, "
+  std::cout << "wrote " << yaml_path.string() << " (" << grid.width() << " x " << grid.height()
+            << " cells of " << config.resolution_m << " m, seed " << seed << "): land "
+            << std::fixed << std::setprecision(3) << stats.land_share << ", " << components.count()
+            << " water component(s); " << stats.channels << "/" << config.channels << " channels, "
+            << stats.bays << "/" << config.bays << " bays, " << stats.rocks << "/" << config.rocks
+            << " rocks, " << stats.joined_pockets << " water bodies joined, "
             << stats.filled_pockets << " pockets filled\n";
   if (auto preview = args.get_optional("--preview")) {
-    chart_io::render_chart_png(grid, {}, *preview, {4, chart.name + " (seed " + std::to_string(seed) + ")"});
+    chart_io::render_chart_png(grid, {}, *preview,
+                               {4, chart.name + " (seed " + std::to_string(seed) + ")"});
     std::cout << "wrote " << *preview << "\n";
   }
   return 0;

@@ -6,10 +6,10 @@
 #include "commands.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/chart_io/chart_render.hpp"
-#include "usv/geo/path_export.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
+#include "usv/geo/path_export.hpp"
 #include "usv/knowledge/knowledge.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -17,34 +17,41 @@
 namespace usv::tools {
 
 int run_eval(const Args& argv) {
-  cli::ArgParser args("usv eval", "Runs a planner over episodes in process and writes the results as JSON.");
+  cli::ArgParser args("usv eval",
+                      "Runs a planner over episodes in process and writes the results as JSON.");
   args.option("--scenario", "FILE.yaml", "scenario: chart, rules, start/goal choice",
               std::string(USV_SOURCE_DIR) + "/config/scenarios/zhoushan_random.yaml");
   args.option("--chart", "FILE.yaml", "chart, replacing the scenario's");
   args.option("--planner", "TYPE", "planner type (astar, dijkstra, greedy, ...)");
   args.option("--planner-config", "FILE.yaml", "planner config: plugin: TYPE plus parameters");
-  args.option("--knowledge", "MODE", "known | partial | unknown: what the planner's chart shows, replacing the scenario's knowledge mode (partial takes the scenario's perturbations)");
+  args.option("--knowledge", "MODE",
+              "known | partial | unknown: what the planner's chart shows, replacing the scenario's "
+              "knowledge mode (partial takes the scenario's perturbations)");
   args.option("--episodes", "N", "episodes (default: the scenario's)");
   args.option("--seed", "S", "seed (default: the scenario's)");
   args.option("--json", "OUT.json", "where to write the episodes and summary");
   args.option("--png", "OUT.png", "also draw the chart with every path");
-  args.option("--geojson", "OUT.geojson", "every path as a GeoJSON LineString in lat/lon (geo charts)");
+  args.option("--geojson", "OUT.geojson",
+              "every path as a GeoJSON LineString in lat/lon (geo charts)");
   args.option("--gpx", "OUT.gpx", "every path as a GPX 1.1 route, as OpenCPN imports (geo charts)");
   args.flag("--quiet", "no table on stdout");
   args.parse(argv);
-  if (!args.has("--planner") && !args.has("--planner-config")) args.fail("give --planner TYPE or --planner-config FILE");
+  if (!args.has("--planner") && !args.has("--planner-config"))
+    args.fail("give --planner TYPE or --planner-config FILE");
 
   auto scenario = scenario::load_scenario(args.get("--scenario"));
   if (auto chart = args.get_optional("--chart")) {
     scenario.chart_path = *chart;
   } else if (scenario.chart_paths.size() > 1) {
-    args.fail("scenario " + scenario.file + " lists " + std::to_string(scenario.chart_paths.size()) +
+    args.fail("scenario " + scenario.file + " lists " +
+              std::to_string(scenario.chart_paths.size()) +
               " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
   }
   const auto chart = chart_io::load_chart(scenario.chart_path);
   // Before the run, so a chart without a geo block fails at once.
   std::optional<geo::GeoReference> georef;
-  if (args.has("--geojson") || args.has("--gpx")) georef.emplace(geo::load_geo_reference(chart.metadata.yaml_path, chart.grid));
+  if (args.has("--geojson") || args.has("--gpx"))
+    georef.emplace(geo::load_geo_reference(chart.metadata.yaml_path, chart.grid));
   if (auto mode = args.get_optional("--knowledge")) {
     try {
       scenario.knowledge.mode = knowledge::parse_knowledge_mode(*mode);
@@ -55,11 +62,14 @@ int run_eval(const Args& argv) {
       args.fail(std::string("--knowledge: ") + e.what());
     }
   }
-  auto planner = planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
+  auto planner =
+      planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
 
   eval::EvaluationOptions options;
-  options.episodes = args.has("--episodes") ? static_cast<int>(args.get_int("--episodes", 1)) : scenario.episodes;
-  options.seed = args.has("--seed") ? static_cast<std::uint64_t>(args.get_int("--seed", 0)) : scenario.seed;
+  options.episodes =
+      args.has("--episodes") ? static_cast<int>(args.get_int("--episodes", 1)) : scenario.episodes;
+  options.seed =
+      args.has("--seed") ? static_cast<std::uint64_t>(args.get_int("--seed", 0)) : scenario.seed;
   const bool quiet = args.flag_set("--quiet");
   cli::ProgressBar progress(options.episodes, "episodes");
   int done = 0;
@@ -73,8 +83,8 @@ int run_eval(const Args& argv) {
   };
   const auto world =
       knowledge::make_world(std::make_shared<const core::Grid>(chart.grid), scenario.knowledge);
-  auto report = eval::run_evaluation(world, scenario.knowledge.mode, chart.name, scenario,
-                                     *planner, options);
+  auto report =
+      eval::run_evaluation(world, scenario.knowledge.mode, chart.name, scenario, *planner, options);
   if (quiet) progress.finish();
   const auto summary = eval::summarise(report.episodes);
   std::cout << eval::format_summary(summary) << "\n";
@@ -96,8 +106,9 @@ int run_eval(const Args& argv) {
       paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
                        core::outcome_name(e.outcome)});
     }
-    chart_io::render_chart_png(*world.truth, paths, *png,
-                               {6, chart.name + " - " + report.planner + " (" + report.knowledge + ")"});
+    chart_io::render_chart_png(
+        *world.truth, paths, *png,
+        {6, chart.name + " - " + report.planner + " (" + report.knowledge + ")"});
     std::cout << "wrote " << *png << "\n";
   }
   return 0;

@@ -20,23 +20,28 @@ std::string own_bin_dir() {
 }
 
 int resolve_domain(const std::optional<std::string>& cli) {
-  std::string text = cli ? *cli : (std::getenv("ROS_DOMAIN_ID") ? std::getenv("ROS_DOMAIN_ID") : "0");
+  std::string text =
+      cli ? *cli : (std::getenv("ROS_DOMAIN_ID") ? std::getenv("ROS_DOMAIN_ID") : "0");
   char* end = nullptr;
   const long v = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end || v < 0 || v > 232) {
-    throw cli::UsageError(std::string(cli ? "--domain" : "ROS_DOMAIN_ID") + ": expected 0..232, got \"" + text + "\"");
+    throw cli::UsageError(std::string(cli ? "--domain" : "ROS_DOMAIN_ID") +
+                          ": expected 0..232, got \"" + text + "\"");
   }
   return static_cast<int>(v);
 }
 }  // namespace
 
 int run_launch(const Args& argv) {
-  cli::ArgParser args("usv launch", "Starts the nodes of a launch file as separate processes; stops them together.");
+  cli::ArgParser args(
+      "usv launch",
+      "Starts the nodes of a launch file as separate processes; stops them together.");
   args.positional("FILE.yaml", "launch file");
   args.rest("name:=value", "launch argument overrides");
   args.option("--domain", "ID", "DDS domain for every node (default: ROS_DOMAIN_ID, else 0)");
   args.option("--out", "DIR", "output folder for $(out)", "runs/latest");
-  args.option("--grace-ms", "MS", "how long nodes get to stop before SIGTERM, then SIGKILL", "5000");
+  args.option("--grace-ms", "MS", "how long nodes get to stop before SIGTERM, then SIGKILL",
+              "5000");
   args.parse(argv);
 
   launch::SubstitutionContext ctx;

@@ -17,15 +17,17 @@
 namespace usv::tools {
 
 int run_suite(const Args& argv) {
-  cli::ArgParser args("usv suite",
-                      "Runs every planner of a suite on every chart in every knowledge mode, on the "
-                      "same seeded pairs; writes results.md, results.json, per-run JSON and a PNG "
-                      "per chart and mode.");
+  cli::ArgParser args(
+      "usv suite",
+      "Runs every planner of a suite on every chart in every knowledge mode, on the "
+      "same seeded pairs; writes results.md, results.json, per-run JSON and a PNG "
+      "per chart and mode.");
   args.option("--config", "FILE.yaml", "the suite (config/suites/*.yaml)");
   args.option("--out", "DIR", "output folder", "runs/suite");
   args.option("--episodes", "N", "episodes per chart and mode (default: the suite's)");
   args.parse(argv);
-  if (!args.has("--config")) args.fail("give --config FILE.yaml (for example config/suites/zero_shot.yaml)");
+  if (!args.has("--config"))
+    args.fail("give --config FILE.yaml (for example config/suites/zero_shot.yaml)");
   auto suite = eval::load_suite_config(args.get("--config"));
   if (args.has("--episodes")) suite.episodes = static_cast<int>(args.get_int("--episodes", 1));
   const std::filesystem::path out = args.get("--out");
@@ -46,7 +48,8 @@ int run_suite(const Args& argv) {
   }
   for (const auto& p : suite.planners) planning::make_planner(p.config.string(), std::nullopt);
 
-  const int total = static_cast<int>(charts.size() * suite.knowledge.size() * suite.planners.size());
+  const int total =
+      static_cast<int>(charts.size() * suite.knowledge.size() * suite.planners.size());
   cli::ProgressBar progress(total, "runs");
   int done = 0;
   std::vector<eval::SuiteRow> rows;
@@ -59,16 +62,18 @@ int run_suite(const Args& argv) {
         eval::EvaluationOptions options;
         options.episodes = suite.episodes;
         options.seed = suite.seed;
-        const auto report = eval::run_evaluation(world, k.mode, c.chart.name, c.scenario, *planner, options);
+        const auto report =
+            eval::run_evaluation(world, k.mode, c.chart.name, c.scenario, *planner, options);
         rows.push_back(eval::make_suite_row(p.name, report));
         eval::write_json_file(out / "runs" / (c.chart.name + "_" + mode + "_" + p.name + ".json"),
                               eval::to_json(report));
         if (p.name == suite.picture) {
           std::vector<chart_io::DrawnPath> paths;
           for (const auto& e : report.episodes)
-            paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
-                             core::outcome_name(e.outcome)});
-          chart_io::render_chart_png(*world.truth, paths, out / (c.chart.name + "_" + mode + ".png"),
+            paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal,
+                             std::to_string(e.index), core::outcome_name(e.outcome)});
+          chart_io::render_chart_png(*world.truth, paths,
+                                     out / (c.chart.name + "_" + mode + ".png"),
                                      {4, c.chart.name + " - " + p.name + " (" + mode + ")"});
         }
         progress.update(++done);
@@ -79,8 +84,8 @@ int run_suite(const Args& argv) {
   const std::string md = eval::suite_markdown(rows);
   {
     std::ofstream f(out / "results.md");
-    f << "# Zero-shot suite: " << suite.file << "\n\n" << suite.episodes << " episodes per chart and mode, seed "
-      << suite.seed << "; charts: ";
+    f << "# Zero-shot suite: " << suite.file << "\n\n"
+      << suite.episodes << " episodes per chart and mode, seed " << suite.seed << "; charts: ";
     for (std::size_t i = 0; i < charts.size(); ++i) f << (i ? ", " : "") << charts[i].chart.name;
     f << ".\n\n" << md;
   }

@@ -21,9 +21,13 @@ int run_train(const Args& argv) {
   args.option("--steps", "N", "total env steps (default: the config's)");
   args.option("--threads", "T", "1 or 2 (default: the config's)");
   args.option("--out", "DIR", "output directory", "runs/train");
-  args.option("--checkpoint-every", "N", "PPO: write DIR/checkpoint.safetensors every N env steps and at the end");
-  args.option("--resume", "DIR", "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
-  args.flag("--list-keys", "list every key of a training config (type, default, range, doc) and exit");
+  args.option("--checkpoint-every", "N",
+              "PPO: write DIR/checkpoint.safetensors every N env steps and at the end");
+  args.option(
+      "--resume", "DIR",
+      "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
+  args.flag("--list-keys",
+            "list every key of a training config (type, default, range, doc) and exit");
   args.parse(argv);
   if (args.flag_set("--list-keys")) {
     std::cout << "keys of a training config (--config FILE.yaml):\n"
@@ -66,7 +70,8 @@ int run_train(const Args& argv) {
   cli::ProgressBar progress(steps, "steps");
   rl::RunOptions options;
   options.out_dir = args.get("--out");
-  if (args.has("--checkpoint-every")) options.checkpoint_every = args.get_int("--checkpoint-every", 1);
+  if (args.has("--checkpoint-every"))
+    options.checkpoint_every = args.get_int("--checkpoint-every", 1);
   if (auto dir = args.get_optional("--resume")) {
     if (args.get("--out") != "runs/train" && args.get("--out") != *dir)
       args.fail("--resume DIR continues the run in DIR: leave out --out or give the same folder");

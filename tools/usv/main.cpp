@@ -20,19 +20,32 @@ const std::map<std::string, Verb>& verbs() {
       {"launch", {usv::tools::run_launch, "start a graph of nodes from a launch file"}},
       {"eval", {usv::tools::run_eval, "run a planner over episodes in process, write JSON"}},
       {"bag", {usv::tools::run_bag, "record, inspect, recover and play MCAP recordings of topics"}},
-      {"train", {usv::tools::run_train, "train a learner (CNN-PPO, PPO, DQN, SAC): model, metrics, curve, summary"}},
-      {"chart", {usv::tools::run_chart, "charts of real coasts: make one from GSHHG on a UTM grid (make), describe (info) or draw one (render)"}},
-      {"chart-generate", {usv::tools::run_chart_generate, "write a procedural archipelago chart (map_server YAML + PNG) from a seed"}},
-      {"suite", {usv::tools::run_suite, "planners x charts x knowledge modes on the same pairs: Markdown, JSON, PNGs"}},
-      {"knowledge", {usv::tools::run_knowledge, "draw a scenario's believed chart against the true one (PNG)"}},
-      {"planners", {usv::tools::run_planners, "list every planner plugin with its parameters (defaults, ranges, docs)"}},
+      {"train",
+       {usv::tools::run_train,
+        "train a learner (CNN-PPO, PPO, DQN, SAC): model, metrics, curve, summary"}},
+      {"chart",
+       {usv::tools::run_chart,
+        "charts of real coasts: make one from GSHHG on a UTM grid (make), describe (info) or draw "
+        "one (render)"}},
+      {"chart-generate",
+       {usv::tools::run_chart_generate,
+        "write a procedural archipelago chart (map_server YAML + PNG) from a seed"}},
+      {"suite",
+       {usv::tools::run_suite,
+        "planners x charts x knowledge modes on the same pairs: Markdown, JSON, PNGs"}},
+      {"knowledge",
+       {usv::tools::run_knowledge, "draw a scenario's believed chart against the true one (PNG)"}},
+      {"planners",
+       {usv::tools::run_planners,
+        "list every planner plugin with its parameters (defaults, ranges, docs)"}},
   };
   return table;
 }
 
 void print_usage() {
   std::cout << "usage: usv VERB [options]   (usv VERB --help for each)\n\nverbs:\n";
-  for (const auto& [name, verb] : verbs()) std::cout << "  " << name << "\t" << verb.summary << "\n";
+  for (const auto& [name, verb] : verbs())
+    std::cout << "  " << name << "\t" << verb.summary << "\n";
 }
 
 }  // namespace
@@ -50,5 +63,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   const usv::tools::Args args(argv + 2, argv + argc);
-  return usv::cli::guarded_main((std::string("usv ") + argv[1]).c_str(), [&] { return it->second.run(args); });
+  return usv::cli::guarded_main((std::string("usv ") + argv[1]).c_str(),
+                                [&] { return it->second.run(args); });
 }

@@ -32,7 +32,8 @@ std::string format_stamp(const builtin_interfaces::msg::Time& t) {
 
 std::string csv_path(const std::vector<core::Cell>& cells) {
   std::string s;
-  for (const auto& c : cells) s += (s.empty() ? "" : ";") + std::to_string(c.x) + ":" + std::to_string(c.y);
+  for (const auto& c : cells)
+    s += (s.empty() ? "" : ";") + std::to_string(c.x) + ":" + std::to_string(c.y);
   return s;
 }
 
@@ -74,14 +75,17 @@ LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec || !std::filesystem::is_directory(out_dir)) {
-    throw std::runtime_error("--out " + out_dir + ": cannot create the output folder (" + ec.message() + ")");
+    throw std::runtime_error("--out " + out_dir + ": cannot create the output folder (" +
+                             ec.message() + ")");
   }
   Outputs out;
   out.dir = out_dir;
   out.log_file.open(out.dir / "log.txt", std::ios::trunc);
   out.csv.open(out.dir / "episodes.csv", std::ios::trunc);
-  if (!out.log_file || !out.csv) throw std::runtime_error(out_dir + ": cannot write log.txt / episodes.csv");
-  out.csv << "episode,start_x,start_y,goal_x,goal_y,outcome,steps,path_length_m,optimal_length_m,return,path\n";
+  if (!out.log_file || !out.csv)
+    throw std::runtime_error(out_dir + ": cannot write log.txt / episodes.csv");
+  out.csv << "episode,start_x,start_y,goal_x,goal_y,outcome,steps,path_length_m,optimal_length_m,"
+             "return,path\n";
   out.csv.flush();
   return out;
 }
@@ -115,9 +119,8 @@ void LoggerApp::take_charts() {
       name_chart();
     } else if (received->width() != truth_->width() || received->height() != truth_->height()) {
       log_.warn("the chart on /usv/chart (" + std::to_string(received->width()) + "x" +
-                std::to_string(received->height()) +
-                ") is not a belief of the scenario's chart (" + std::to_string(truth_->width()) +
-                "x" + std::to_string(truth_->height()) + ")");
+                std::to_string(received->height()) + ") is not a belief of the scenario's chart (" +
+                std::to_string(truth_->width()) + "x" + std::to_string(truth_->height()) + ")");
     }
   }
 }
@@ -126,8 +129,9 @@ void LoggerApp::take_log_lines() {
   rcl_interfaces::msg::Log line;
   while (rosout_reader_.take(line)) {
     last_rosout_at_ = std::chrono::steady_clock::now();
-    out_.log_file << format_stamp(line.stamp()) << " [" << dds::level_name(static_cast<dds::LogLevel>(line.level()))
-                  << "] [" << line.name() << "]: " << line.msg() << "\n";
+    out_.log_file << format_stamp(line.stamp()) << " ["
+                  << dds::level_name(static_cast<dds::LogLevel>(line.level())) << "] ["
+                  << line.name() << "]: " << line.msg() << "\n";
     out_.log_file.flush();
   }
 }
@@ -150,16 +154,18 @@ void LoggerApp::record(eval::EpisodeRecord done) {
   if (grid_) done.optimal_length_m = eval::optimal_length_m(*grid_, rules_, done.start, done.goal);
   report_.episodes.push_back(done);
   const auto& r = report_.episodes.back();
-  out_.csv << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y << ","
-           << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m << ","
-           << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path) << "\n";
+  out_.csv << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y
+           << "," << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m
+           << "," << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path)
+           << "\n";
   out_.csv.flush();
   if (!header_printed_) {
     std::cout << eval::format_table_header() << "\n";
     header_printed_ = true;
   }
   std::cout << eval::format_table_row(r) << std::endl;
-  if (!r.plan_status.ok()) std::cout << "      plan " << planning::to_string(r.plan_status) << std::endl;
+  if (!r.plan_status.ok())
+    std::cout << "      plan " << planning::to_string(r.plan_status) << std::endl;
   write_outputs();
 }
 
@@ -194,7 +200,8 @@ void LoggerApp::finish() {
     std::cerr << "[WARN] [logger]: no chart on /usv/chart: optimal_length_m is 0 in episodes.csv\n";
   }
   write_outputs();
-  if (!report_.episodes.empty()) std::cout << eval::format_summary(eval::summarise(report_.episodes)) << std::endl;
+  if (!report_.episodes.empty())
+    std::cout << eval::format_summary(eval::summarise(report_.episodes)) << std::endl;
   if (assembler_.gaps() > 0) {
     std::cerr << "[WARN] [logger]: " << assembler_.gaps() << " gaps in the lockstep step numbers\n";
   }

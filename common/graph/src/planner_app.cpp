@@ -10,7 +10,8 @@
 
 namespace usv::graph {
 
-static_assert(static_cast<int>(planning::PlanCode::kNoPath) == usv_msgs::msg::MoveCommand_Constants::PLAN_NO_PATH,
+static_assert(static_cast<int>(planning::PlanCode::kNoPath) ==
+                  usv_msgs::msg::MoveCommand_Constants::PLAN_NO_PATH,
               "planning::PlanCode and the PLAN_* values of MoveCommand.idl must agree");
 
 using namespace std::chrono_literals;
@@ -90,7 +91,8 @@ void PlannerApp::answer_step() {
     const core::Cell start{state_.cell_x(), state_.cell_y()};
     const core::Cell goal{state_.goal_x(), state_.goal_y()};
     const planning::PlanStatus status = planner_->begin_episode(start, goal);
-    if (!status.ok()) log_.warn("episode " + std::to_string(current_episode_) + ": " + planning::to_string(status));
+    if (!status.ok())
+      log_.warn("episode " + std::to_string(current_episode_) + ": " + planning::to_string(status));
     // Every command of the episode carries why its plan failed, for the logger.
     cmd_.plan_status(static_cast<std::uint8_t>(status.code));
     cmd_.plan_message(status.message);
@@ -116,7 +118,8 @@ void PlannerApp::answer_step() {
 void PlannerApp::print_decision_stats() {
   if (!config_.print_stats || decision_us_.empty()) return;
   const std::size_t n = decision_us_.size();
-  const double p50 = core::percentile(decision_us_, 0.5), p99 = core::percentile(decision_us_, 0.99);
+  const double p50 = core::percentile(decision_us_, 0.5),
+               p99 = core::percentile(decision_us_, 0.99);
   std::printf("decision_stats planner=%s decisions=%zu p50_us=%.2f p99_us=%.2f\n",
               planner_->type().c_str(), n, p50, p99);
   std::fflush(stdout);

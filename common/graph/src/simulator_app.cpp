@@ -63,7 +63,8 @@ int SimulatorApp::run() {
   if (next != Next::kGoOn) return next == Next::kFail ? 1 : 0;
   print_loop_stats(loop_start);
   // The logger must have every event before the graph is stopped.
-  if (!event_writer_.wait_for_acknowledgments(5000ms)) log_.warn("not every episode event was acknowledged");
+  if (!event_writer_.wait_for_acknowledgments(5000ms))
+    log_.warn("not every episode event was acknowledged");
   log_.info("all episodes done");
   return 0;
 }
@@ -117,8 +118,9 @@ SimulatorApp::Next SimulatorApp::wait_for_planner_and_logger() {
   };
   if (!ready()) {
     if (node_.stopping()) return Next::kStop;
-    log_.info(config_.wait_for_logger ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
-                                      : "waiting for a planner on /usv/cmd");
+    log_.info(config_.wait_for_logger
+                  ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
+                  : "waiting for a planner on /usv/cmd");
     while (!node_.wait_for_matches(ready, 1000ms)) {
       if (node_.stopping()) return Next::kStop;
     }
@@ -138,7 +140,8 @@ SimulatorApp::Next SimulatorApp::run_episode(int ep) {
     if (const Next next = await_command(ep, step); next != Next::kGoOn) return next;
     if (config_.print_stats) {
       latency_us_.push_back(
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent)
+              .count());
     }
     core::Action action;
     try {
@@ -165,7 +168,8 @@ SimulatorApp::Next SimulatorApp::await_command(int ep, std::uint32_t step) {
   const auto deadline = std::chrono::steady_clock::now() + config_.step_timeout;
   while (true) {
     while (cmd_reader_.take(cmd_)) {
-      if (cmd_.episode() == static_cast<std::uint32_t>(ep) && cmd_.step() == step) return Next::kGoOn;
+      if (cmd_.episode() == static_cast<std::uint32_t>(ep) && cmd_.step() == step)
+        return Next::kGoOn;
     }
     if (node_.stopping()) return Next::kStop;
     if (std::chrono::steady_clock::now() > deadline) {

@@ -36,9 +36,9 @@ class PlannerApp {
 
  private:
   void take_chart();
-  void take_step();           // keeps the newest state and radar
+  void take_step();            // keeps the newest state and radar
   bool step_complete() const;  // a chart, and state and radar of the same step
-  bool enough_cmd_readers();  // waits a while for them when there are too few
+  bool enough_cmd_readers();   // waits a while for them when there are too few
   void answer_step();
   void print_decision_stats();
 
