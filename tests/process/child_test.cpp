@@ -154,3 +154,22 @@ TEST(Spawn, KillsTheWholeGroupWhenTheHandleGoesOutOfScope) {
   }
   EXPECT_TRUE(gone);
 }
+
+TEST(Spawn, RunsTheChildInTheWorkingDirectoryGiven) {
+  usv::testing::TempDir dir;
+  SpawnOptions options;
+  options.working_directory = dir.path();
+  shell("pwd > here.txt", options).wait();
+  EXPECT_EQ(read_file((dir.path() / "here.txt").string()), dir.path().string() + "\n");
+}
+
+TEST(Spawn, RefusesAWorkingDirectoryThatDoesNotExist) {
+  SpawnOptions options;
+  options.working_directory = "/no/such/folder";
+  try {
+    shell("true", options);
+    FAIL() << "spawn did not throw";
+  } catch (const SpawnError& e) {
+    EXPECT_STREQ(e.what(), "cannot start /bin/sh in /no/such/folder: no such directory");
+  }
+}

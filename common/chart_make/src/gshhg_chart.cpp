@@ -176,11 +176,11 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
   TempDir tmp;
   const auto mask_path = tmp.path / "mask.nc";
   const auto log_path = tmp.path / "gmt.log";
-  // No gmt.history left behind (GMT writes one in its working folder otherwise).
-  auto child = process::spawn({gmt.string(), "grdlandmask", "--GMT_HISTORY=false",
+  // Run in the temporary folder: GMT writes a gmt.history into its working folder.
+  auto child = process::spawn({gmt.string(), "grdlandmask",
                                "-R" + num(west) + "/" + num(east) + "/" + num(south) + "/" + num(north),
                                "-I" + num(dlon) + "/" + num(dlat), "-r", "-Df", "-N0/1", "-G" + mask_path.string()},
-                              {process::SpawnOptions::Output::kTruncateToFile, log_path, {}, true});
+                              {process::SpawnOptions::Output::kTruncateToFile, log_path, {}, true, tmp.path});
   if (child.wait().shell_code() != 0) {
     throw ChartMakeError("gmt grdlandmask failed (is gmt-gshhg-full installed?): " + read_text(log_path));
   }

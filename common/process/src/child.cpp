@@ -67,6 +67,13 @@ Child spawn(const std::vector<std::string>& argv_in, const SpawnOptions& options
   std::vector<std::string> env_strings = child_environment(options.environment);
   std::vector<char*> argv = c_strings(argv_strings);
   std::vector<char*> envp = c_strings(env_strings);
+  const std::string working_directory_string = options.working_directory.string();
+  const char* working_directory =
+      working_directory_string.empty() ? nullptr : working_directory_string.c_str();
+  if (working_directory && !std::filesystem::is_directory(options.working_directory)) {
+    throw SpawnError("cannot start " + argv_in[0] + " in " + working_directory_string +
+                     ": no such directory");
+  }
 
   using Output = SpawnOptions::Output;
   int out_read = -1, out_write = -1;
@@ -110,6 +117,11 @@ Child spawn(const std::vector<std::string>& argv_in, const SpawnOptions& options
     if (out_write >= 0) {
       dup2(out_write, STDOUT_FILENO);
       dup2(out_write, STDERR_FILENO);
+    }
+    if (working_directory && chdir(working_directory) != 0) {
+      const int err = errno;
+      (void)!write(err_pipe[1], &err, sizeof err);
+      _exit(127);
     }
     execve(argv[0], argv.data(), envp.data());
     const int err = errno;

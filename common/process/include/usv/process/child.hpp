@@ -42,6 +42,9 @@ struct SpawnOptions {
   // Leader of a new process group, so signal_group() reaches whatever it starts in turn and a
   // terminal's Ctrl-C reaches only the parent.
   bool own_process_group = true;
+  // The child's working directory (empty: the parent's). A relative argv[0] is found from
+  // there. Tools that litter their working folder (GMT's gmt.history) get a temporary one.
+  std::filesystem::path working_directory;
 };
 
 class Child {
