@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       config.episode = usv::scenario::load_scenario(*s).episode;
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     config.print_stats = args.flag_set("--stats");
-    config.wait_for_readers = static_cast<int>(args.get_int("--wait-for-readers", 1));
+    config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
     auto planner = usv::planning::make_planner(args.get_optional("--planner-config"),
                                                args.get_optional("--planner"));
     usv::graph::PlannerApp app(config, std::move(planner));

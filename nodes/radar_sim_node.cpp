@@ -26,12 +26,13 @@ int main(int argc, char** argv) {
     args.parse(argc - 1, argv + 1);
     usv::graph::SimulatorAppConfig config;
     config.scenario = usv::scenario::load_scenario(args.get("--scenario"));
-    if (args.has("--episodes")) config.episodes = static_cast<int>(args.get_int("--episodes", 1));
-    if (args.has("--seed")) config.seed = args.get_int("--seed", 0);
+    if (args.has("--episodes"))
+      config.episodes = static_cast<int>(args.get_int_at_least("--episodes", 1));
+    if (args.has("--seed")) config.seed = args.get_int_at_least("--seed", 0);
     config.wait_for_logger = args.flag_set("--wait-for-logger");
     config.print_stats = args.flag_set("--stats");
-    config.wait_for_readers = static_cast<int>(args.get_int("--wait-for-readers", 1));
-    config.step_timeout = std::chrono::milliseconds(args.get_int("--step-timeout-ms", 1));
+    config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
+    config.step_timeout = std::chrono::milliseconds(args.get_int_at_least("--step-timeout-ms", 1));
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     usv::graph::SimulatorApp app(config);
     usv::dds::on_shutdown([&app] { app.stop(); });

@@ -24,7 +24,7 @@ std::string usage_error(const std::vector<std::string>& args, const char* read =
   ArgParser p = eval_like_parser();
   try {
     p.parse(args);
-    if (read) (void)p.get_int(read, 1);
+    if (read) (void)p.get_int_at_least(read, 1);
   } catch (const UsageError& e) {
     return e.what();
   }
@@ -35,7 +35,7 @@ TEST(ArgParser, ReadsGivenValuesAndFallsBackToDefaults) {
   ArgParser p = eval_like_parser();
   p.parse({"--planner", "astar", "--ratio=0.5", "--topic", "a", "--topic", "b", "--verbose"});
   EXPECT_EQ(p.get("--planner"), "astar");
-  EXPECT_EQ(p.get_int("--episodes", 1), 5);
+  EXPECT_EQ(p.get_int_at_least("--episodes", 1), 5);
   EXPECT_DOUBLE_EQ(p.get_double("--ratio"), 0.5);
   EXPECT_EQ(p.get_all("--topic"), (std::vector<std::string>{"a", "b"}));
   EXPECT_TRUE(p.flag_set("--verbose"));

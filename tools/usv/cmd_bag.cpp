@@ -135,13 +135,13 @@ int bag_record(const Args& argv) {
   args.parse(argv);
 
   bag::RecorderOptions o;
-  o.chunk_size = static_cast<std::uint64_t>(args.get_int("--chunk-size", 1));
+  o.chunk_size = static_cast<std::uint64_t>(args.get_int_at_least("--chunk-size", 1));
   o.output = args.get("-o");
   o.all_topics = args.flag_set("-a");
   o.topics = args.rest_values();
   o.include_regex = args.get_optional("-e").value_or("");
   o.exclude_regex = args.get_optional("-x").value_or("");
-  o.max_bag_size = static_cast<std::uint64_t>(args.get_int("--max-bag-size", 0));
+  o.max_bag_size = static_cast<std::uint64_t>(args.get_int_at_least("--max-bag-size", 0));
   o.max_bag_duration_s = args.get_double("--max-bag-duration");
   if (o.max_bag_duration_s < 0) args.fail("--max-bag-duration: expected >= 0");
   const std::string c = args.get("--compression");

@@ -48,8 +48,8 @@ int make(const Args& argv) {
   args.parse(argv);
   const auto region = chart_make::parse_region(args.get("--region"));
   const double cell = args.get_double("--cell");
-  const auto grid =
-      chart_make::plan_utm_grid(region, cell, static_cast<int>(args.get_int("--max-cells", 2)));
+  const auto grid = chart_make::plan_utm_grid(
+      region, cell, static_cast<int>(args.get_int_at_least("--max-cells", 2)));
   const auto mask = chart_make::make_land_mask(region, grid);
   std::string command = "usv chart make --region " + args.get("--region") + " --cell " +
                         args.get("--cell") + " -o " +
@@ -74,7 +74,7 @@ int render(const Args& argv) {
   args.parse(argv);
   const auto chart = chart_io::load_chart(args.get("CHART.yaml"));
   chart_io::RenderOptions options;
-  options.pixels_per_cell = static_cast<int>(args.get_int("--pixels-per-cell", 1));
+  options.pixels_per_cell = static_cast<int>(args.get_int_at_least("--pixels-per-cell", 1));
   options.geo =
       chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
   options.title = chart.name;

@@ -66,10 +66,11 @@ int run_eval(const Args& argv) {
       planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
 
   eval::EvaluationOptions options;
-  options.episodes =
-      args.has("--episodes") ? static_cast<int>(args.get_int("--episodes", 1)) : scenario.episodes;
-  options.seed =
-      args.has("--seed") ? static_cast<std::uint64_t>(args.get_int("--seed", 0)) : scenario.seed;
+  options.episodes = args.has("--episodes")
+                         ? static_cast<int>(args.get_int_at_least("--episodes", 1))
+                         : scenario.episodes;
+  options.seed = args.has("--seed") ? static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0))
+                                    : scenario.seed;
   const bool quiet = args.flag_set("--quiet");
   cli::ProgressBar progress(options.episodes, "episodes");
   int done = 0;

@@ -33,7 +33,8 @@ int run_knowledge(const Args& argv) {
               " charts; choose one with --chart FILE.yaml");
   }
   auto config = scenario.knowledge;
-  if (args.has("--seed")) config.seed = static_cast<std::uint64_t>(args.get_int("--seed", 0));
+  if (args.has("--seed"))
+    config.seed = static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0));
   const auto chart = chart_io::load_chart(chart_path);
   const auto world = knowledge::make_world(std::make_shared<const core::Grid>(chart.grid), config);
 

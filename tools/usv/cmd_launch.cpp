@@ -59,7 +59,7 @@ int run_launch(const Args& argv) {
 
   launch::LauncherOptions options;
   options.domain_id = ctx.domain_id;
-  options.grace = std::chrono::milliseconds(args.get_int("--grace-ms", 100));
+  options.grace = std::chrono::milliseconds(args.get_int_at_least("--grace-ms", 100));
   launch::Launcher launcher(std::move(description), options);
   const int rc = launcher.run();
   for (const auto& e : launcher.exits()) {

@@ -39,9 +39,9 @@ int run_train(const Args& argv) {
 
   if (args.has("--experiment")) {
     rl::Experiment experiment = rl::load_experiment(args.get("--experiment"));
-    if (args.has("--steps")) experiment.total_steps = args.get_int("--steps", 1);
+    if (args.has("--steps")) experiment.total_steps = args.get_int_at_least("--steps", 1);
     if (args.has("--seed"))
-      experiment.seeds = {static_cast<std::uint64_t>(args.get_int("--seed", 0))};
+      experiment.seeds = {static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0))};
     rl::RunOptions options;
     options.out_dir = args.get("--out");
     const std::string table = rl::run_experiment(experiment, options, [](const std::string& what) {
@@ -53,10 +53,11 @@ int run_train(const Args& argv) {
   }
 
   rl::TrainConfig config = rl::load_train_config(args.get("--config"));
-  if (args.has("--seed")) config.seed = static_cast<std::uint64_t>(args.get_int("--seed", 0));
-  if (args.has("--steps")) config.total_steps = args.get_int("--steps", 1);
+  if (args.has("--seed"))
+    config.seed = static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0));
+  if (args.has("--steps")) config.total_steps = args.get_int_at_least("--steps", 1);
   if (args.has("--threads")) {
-    config.threads = static_cast<int>(args.get_int("--threads", 1));
+    config.threads = static_cast<int>(args.get_int_at_least("--threads", 1));
     if (config.threads > 2) args.fail("--threads must be 1 or 2");
   }
   const long long batch = config.ppo.batch();
@@ -71,7 +72,7 @@ int run_train(const Args& argv) {
   rl::RunOptions options;
   options.out_dir = args.get("--out");
   if (args.has("--checkpoint-every"))
-    options.checkpoint_every = args.get_int("--checkpoint-every", 1);
+    options.checkpoint_every = args.get_int_at_least("--checkpoint-every", 1);
   if (auto dir = args.get_optional("--resume")) {
     if (args.get("--out") != "runs/train" && args.get("--out") != *dir)
       args.fail("--resume DIR continues the run in DIR: leave out --out or give the same folder");

@@ -123,7 +123,7 @@ std::vector<std::string> ArgParser::get_all(const std::string& name) const {
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
-long long ArgParser::get_int(const std::string& name, long long min_value) const {
+long long ArgParser::get_int_at_least(const std::string& name, long long min_value) const {
   const std::string v = get(name);
   char* end = nullptr;
   errno = 0;

@@ -4,7 +4,7 @@
 //   p.option("--episodes", "N", "how many episodes", "5");
 //   p.flag("--verbose", "print every step");
 //   p.parse(argc, argv);            // throws UsageError; handles --help
-//   int n = p.get_int("--episodes", 1);
+//   int n = p.get_int_at_least("--episodes", 1);  // an error below 1, not a default
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -43,7 +43,7 @@ class ArgParser {
   std::string get(const std::string& name) const;
   std::optional<std::string> get_optional(const std::string& name) const;
   std::vector<std::string> get_all(const std::string& name) const;
-  long long get_int(const std::string& name, long long min_value) const;
+  long long get_int_at_least(const std::string& name, long long min_value) const;
   double get_double(const std::string& name) const;
   const std::vector<std::string>& rest_values() const { return rest_; }
 
