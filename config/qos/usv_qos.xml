@@ -45,12 +45,11 @@
        Transient local: the simulator sends a step once its writer has matched the
        planner's reader, but the reader side may match a moment later, and a volatile
        reader drops whatever was written before it matched, so under load the planner
-       never saw step 0 and the run stalled (recording harness, 3 of ~25 full test runs).
+       never saw step 0 and the run stalled.
        A transient-local reader gets the step it missed. The writers keep the last 1000
        samples: a reliable KEEP_LAST writer drops its oldest sample when the history is
        full, acknowledged or not, so a second reader that falls behind (a recorder on a
-       busy machine) lost what it had not yet got; with depth 16 a recording lost 29 of
-       206 steps on each lockstep topic (the KEEP_ALL episode topic lost none). -->
+       busy machine) lost what it had not yet got (README "Topics" has the measurement). -->
   <data_writer profile_name="usv_lockstep_writer">
     <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     <qos>

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -302,12 +304,19 @@ bool Player::run() {
                                            std::chrono::duration<double>(m.options.wait_timeout_s));
   for (const auto& t : m.options.wait_for_match) {
     dds::DataWriter* w = m.outs.at(dds_topic_name(t)).writer;
+    // Woken by the writer's publication_matched status, not by polling; the 100 ms bound
+    // only lets a stop request and the deadline through.
+    dds::StatusCondition& matched = w->get_statuscondition();
+    matched.set_enabled_statuses(dds::StatusMask::publication_matched());
+    dds::WaitSet waitset;
+    waitset.attach_condition(matched);
+    dds::ConditionSeq active;
     while (!m.stopping) {
       dds::PublicationMatchedStatus s;
       w->get_publication_matched_status(s);
       if (s.current_count > 0) break;
       if (Clock::now() > deadline) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      waitset.wait(active, eprosima::fastrtps::Duration_t(0, 100'000'000));
     }
   }
   if (m.options.delay_s > 0) {
