@@ -15,3 +15,6 @@ set_tests_properties(launch.interrupt PROPERTIES LABELS integration)
 
 add_test(NAME cli.listings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_listing_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.listings PROPERTIES LABELS integration)
+# SIGKILL leaves a Fast DDS segment in /dev/shm; the next node's start removes it.
+add_test(NAME dds.stale_shared_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stale_shm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(dds.stale_shared_memory PROPERTIES LABELS integration TIMEOUT 60)

@@ -6,6 +6,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "usv/dds/qos.hpp"
+#include "usv/dds/stale_shared_memory.hpp"
 
 namespace usv::dds {
 
@@ -25,6 +26,8 @@ StatusMask data_mask(bool wakes_on_data) {
 
 DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std::string>& qos_file)
     : name_(name), domain_id_(domain_id) {
+  // Before this participant adds its own: what killed participants left in /dev/shm.
+  remove_stale_shared_memory();
   load_qos_profiles(qos_file);
   participant_ = DomainParticipantFactory::get_instance()->create_participant(
       domain_id, participant_qos(name));
