@@ -1,6 +1,4 @@
-find_package(GDAL REQUIRED)
-add_executable(geo_tests geo_reference_test.cpp path_export_test.cpp)
-# GDAL directly too: the export tests read the files back through GDAL's GPX and GeoJSON drivers.
-target_link_libraries(geo_tests PRIVATE usv_geo usv_chart_io GDAL::GDAL GTest::gtest_main)
+add_executable(geo_tests geo_reference_test.cpp)
+target_link_libraries(geo_tests PRIVATE usv_geo usv_chart_io GTest::gtest_main)
 target_include_directories(geo_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(geo_tests TEST_PREFIX "geo." PROPERTIES LABELS unit)

@@ -148,3 +148,43 @@ TEST(Scenario, NamesABadKnowledgeKeyAndValue) {
     EXPECT_NE(err.find(expected), std::string::npos) << text << " -> " << err;
   }
 }
+
+TEST(Scenario, TakesAFixedStartOrGoalInLatLonOnAGeoChart) {
+  usv::testing::TempDir dir;
+  // zhoushan spans 122.106833-122.286833 E, 29.817667-29.893333 N in 170 x 82 cells.
+  const auto s = load(dir,
+                      "start_goal: {mode: fixed, pairs: [{start: {lat: 29.8181, lon: 122.1072}, "
+                      "goal: [150, 70]}]}\n");
+  ASSERT_EQ(s.start_goal.pairs.size(), 1u);
+  EXPECT_EQ(s.start_goal.pairs[0].start, (core::Cell{0, 0}));  // the south-west cell
+  EXPECT_EQ(s.start_goal.pairs[0].goal, (core::Cell{150, 70}));
+  const auto ne = load(dir, "start_goal: {mode: fixed, pairs: [{start: [1, 1], goal: {lat: 29.8931, lon: 122.2866}}]}\n");
+  EXPECT_EQ(ne.start_goal.pairs[0].goal, (core::Cell{169, 81}));
+}
+
+TEST(Scenario, NamesALatLonPositionOffTheChartOrOnAChartWithoutGeo) {
+  usv::testing::TempDir dir;
+  const auto off = error_of([&] {
+    load(dir, "start_goal: {mode: fixed, pairs: [{start: {lat: 30.5, lon: 122.2}, goal: [150, 70]}]}\n");
+  });
+  EXPECT_NE(off.find("start_goal.pairs[0].start: position 30.500000, 122.200000 (lat, lon) is off the chart"),
+            std::string::npos)
+      << off;
+  EXPECT_NE(error_of([&] {
+              load(dir, "start_goal: {mode: fixed, pairs: [{start: {lat: 29.85}, goal: [150, 70]}]}\n");
+            }).find("start_goal.pairs[0].start.lon: missing required key"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              load(dir, "start_goal: {mode: fixed, pairs: [{start: \"here\", goal: [150, 70]}]}\n");
+            }).find("expected a cell [x, y] or a position {lat: .., lon: ..}"),
+            std::string::npos);
+  dir.write("nogeo.yaml", "image: " + std::string(USV_SOURCE_DIR) +
+                              "/config/charts/zhoushan.png\nresolution: 102\norigin: [0, 0, 0]\nnegate: 0\n"
+                              "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const auto nogeo = error_of([&] {
+    scenario::load_scenario(dir.write(
+        "g.yaml", "chart: nogeo.yaml\nstart_goal: {mode: fixed, pairs: [{start: {lat: 29.85, lon: 122.2}, goal: [1, 1]}]}\n"));
+  });
+  EXPECT_NE(nogeo.find("start_goal.pairs[0].start: "), std::string::npos) << nogeo;
+  EXPECT_NE(nogeo.find("has no geo block"), std::string::npos) << nogeo;
+}

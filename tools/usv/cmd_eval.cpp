@@ -9,7 +9,8 @@
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
-#include "usv/geo/path_export.hpp"
+#include "usv/geo/geo_reference.hpp"
+#include "usv/route_export/path_export.hpp"
 #include "usv/knowledge/knowledge.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -94,11 +95,11 @@ int run_eval(const Args& argv) {
     std::cout << "wrote " << *out << "\n";
   }
   if (auto out = args.get_optional("--geojson")) {
-    geo::write_geojson(report, *georef, *out);
+    route_export::write_geojson(report, *georef, *out);
     std::cout << "wrote " << *out << "\n";
   }
   if (auto out = args.get_optional("--gpx")) {
-    geo::write_gpx(report, *georef, *out);
+    route_export::write_gpx(report, *georef, *out);
     std::cout << "wrote " << *out << "\n";
   }
   if (auto png = args.get_optional("--png")) {

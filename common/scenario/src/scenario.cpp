@@ -1,12 +1,34 @@
 #include "usv/scenario/scenario.hpp"
 
+#include <functional>
+#include <optional>
+
+#include "usv/chart_io/chart_loader.hpp"
+#include "usv/geo/geo_reference.hpp"
 #include "usv/knowledge/knowledge_config.hpp"
 
 namespace usv::scenario {
 
 namespace {
 
-core::Cell read_cell(const config::ConfigNode& node, const std::string& key) {
+// A start or goal: a cell [x, y], or a position {lat: .., lon: ..} in degrees on a chart
+// with a geo block, found on the chart by `to_cell` once the chart is known.
+using ToCell = std::function<core::Cell(const config::ConfigNode& where, double lat, double lon)>;
+
+core::Cell read_cell(const config::ConfigNode& node, const std::string& key, const ToCell& to_cell) {
+  if (node.has(key) && node.yaml()[key].IsMap()) {
+    const auto position = node.child(key);
+    position.allow_only({"lat", "lon"});
+    const double lat = position.required<double>("lat");
+    const double lon = position.required<double>("lon");
+    if (!(lat >= -90 && lat <= 90)) position.fail("lat", "a latitude must be in [-90, 90]");
+    if (!(lon >= -180 && lon <= 360)) position.fail("lon", "a longitude must be in [-180, 360]");
+    return to_cell(position, lat, lon);
+  }
+  if (node.has(key) && !node.yaml()[key].IsSequence()) {
+    node.fail(key, "expected a cell [x, y] or a position {lat: .., lon: ..}, found " +
+                       config::describe_value(node.yaml()[key]));
+  }
   const auto v = node.required<std::vector<int>>(key);
   if (v.size() != 2) node.fail(key, "expected a cell [x, y], got " + std::to_string(v.size()) + " numbers");
   return {v[0], v[1]};
@@ -60,7 +82,7 @@ core::EpisodeConfig read_episode_config(const config::ConfigNode& node) {
   return e;
 }
 
-StartGoalConfig read_start_goal(const config::ConfigNode& node) {
+StartGoalConfig read_start_goal(const config::ConfigNode& node, const ToCell& to_cell) {
   node.allow_only({"mode", "min_separation_m", "max_separation_m", "pairs", "max_attempts"});
   StartGoalConfig sg;
   const auto mode = node.optional<std::string>("mode", "random");
@@ -79,7 +101,7 @@ StartGoalConfig read_start_goal(const config::ConfigNode& node) {
   if (sg.mode == StartGoalMode::kFixed) {
     for (const auto& pair : node.elements("pairs")) {
       pair.allow_only({"start", "goal"});
-      sg.pairs.push_back({read_cell(pair, "start"), read_cell(pair, "goal")});
+      sg.pairs.push_back({read_cell(pair, "start", to_cell), read_cell(pair, "goal", to_cell)});
     }
     if (sg.pairs.empty()) node.fail("pairs", "fixed mode needs at least one {start, goal} pair");
   } else if (node.has("pairs")) {
@@ -110,7 +132,26 @@ Scenario read_scenario(const config::ConfigNode& node) {
   if (seed < 0) node.fail("seed", "must be a non-negative integer, got " + std::to_string(seed));
   s.seed = static_cast<std::uint64_t>(seed);
   s.episode = read_episode_config(node);
-  if (auto sg = node.optional_child("start_goal")) s.start_goal = read_start_goal(*sg);
+  // Lat/lon starts and goals need the chart's geo reference: loaded once, on first use.
+  std::optional<chart_io::Chart> chart;
+  std::optional<geo::GeoReference> georef;
+  const ToCell to_cell = [&](const config::ConfigNode& where, double lat, double lon) {
+    if (s.chart_paths.size() > 1) where.fail("", "a position in lat/lon needs a scenario of one chart");
+    if (!georef) {
+      chart = chart_io::load_chart(s.chart_path);
+      try {
+        georef.emplace(geo::load_geo_reference(s.chart_path.string(), chart->grid));
+      } catch (const geo::GeoError& e) {
+        where.fail("", e.what());
+      }
+    }
+    try {
+      return georef->cell_at({lat, lon});
+    } catch (const geo::GeoError& e) {
+      where.fail("", e.what());
+    }
+  };
+  if (auto sg = node.optional_child("start_goal")) s.start_goal = read_start_goal(*sg, to_cell);
   if (auto k = node.optional_child("knowledge")) s.knowledge = knowledge::read_knowledge_config(*k);
   return s;
 }

@@ -20,6 +20,7 @@
 //     max_separation_m: 0            # 0: no upper bound
 //     pairs:                         # fixed: cycled through by episode index
 //       - {start: [20, 10], goal: [150, 70]}
+//       - {start: {lat: 29.85, lon: 122.15}, goal: [150, 70]}   # lat/lon: a geo chart's cell
 //   knowledge:                       # what the planners' chart shows (default: mode known)
 //     mode: partial                  # known | partial | unknown
 //     seed: 7                        # seeds the perturbations

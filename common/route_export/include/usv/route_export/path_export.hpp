@@ -12,7 +12,10 @@
 #include "usv/eval/episode_record.hpp"
 #include "usv/geo/geo_reference.hpp"
 
-namespace usv::geo {
+namespace usv::route_export {
+
+using geo::GeoReference;
+using geo::LatLon;
 
 // The path's start, end and every cell where its direction changes.
 std::vector<core::Cell> turning_points(const std::vector<core::Cell>& path);
@@ -24,4 +27,4 @@ std::string gpx_text(const eval::EvalReport& report, const GeoReference& geo);
 void write_geojson(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out);
 void write_gpx(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out);
 
-}  // namespace usv::geo
+}  // namespace usv::route_export

@@ -1,4 +1,4 @@
-#include "usv/geo/path_export.hpp"
+#include "usv/route_export/path_export.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-namespace usv::geo {
+namespace usv::route_export {
 
 namespace {
 
@@ -125,4 +125,4 @@ void write_gpx(const eval::EvalReport& report, const GeoReference& geo, const st
   write_atomically(out, gpx_text(report, geo));
 }
 
-}  // namespace usv::geo
+}  // namespace usv::route_export

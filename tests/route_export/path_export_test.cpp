@@ -1,5 +1,5 @@
 // GeoJSON and GPX paths, read back through GDAL's own drivers.
-#include "usv/geo/path_export.hpp"
+#include "usv/route_export/path_export.hpp"
 
 #include <gtest/gtest.h>
 #include <ogrsf_frmts.h>
@@ -50,10 +50,10 @@ struct OgrDataset {
 }  // namespace
 
 TEST(TurningPoints, KeepTheEndsAndEveryChangeOfDirection) {
-  EXPECT_EQ(geo::turning_points({{1, 1}, {2, 1}, {3, 1}, {4, 2}, {5, 3}, {6, 3}}),
+  EXPECT_EQ(route_export::turning_points({{1, 1}, {2, 1}, {3, 1}, {4, 2}, {5, 3}, {6, 3}}),
             (std::vector<core::Cell>{{1, 1}, {3, 1}, {5, 3}, {6, 3}}));
-  EXPECT_EQ(geo::turning_points({{4, 4}}), (std::vector<core::Cell>{{4, 4}}));
-  EXPECT_EQ(geo::turning_points({}), (std::vector<core::Cell>{}));
+  EXPECT_EQ(route_export::turning_points({{4, 4}}), (std::vector<core::Cell>{{4, 4}}));
+  EXPECT_EQ(route_export::turning_points({}), (std::vector<core::Cell>{}));
 }
 
 TEST(Gpx, RoundTripsThroughGdalsGpxDriverWithTheSameRoutePoints) {
@@ -61,12 +61,12 @@ TEST(Gpx, RoundTripsThroughGdalsGpxDriverWithTheSameRoutePoints) {
   const geo::GeoReference geo(degree_grid(), 250, "turku");
   const auto report = report_of_two_episodes();
   const auto out = dir.path() / "run.gpx";
-  geo::write_gpx(report, geo, out);
+  route_export::write_gpx(report, geo, out);
   OgrDataset gpx(out);
   ASSERT_TRUE(gpx.ds) << "GDAL cannot open " << out;
   OGRLayer* routes = gpx.ds->GetLayerByName("route_points");
   ASSERT_NE(routes, nullptr);
-  std::vector<geo::LatLon> expected = geo.cell_centres(geo::turning_points(report.episodes[0].path));
+  std::vector<geo::LatLon> expected = geo.cell_centres(route_export::turning_points(report.episodes[0].path));
   const auto single = geo.cell_centres({{9, 9}});
   expected.insert(expected.end(), single.begin(), single.end());
   std::vector<geo::LatLon> read;
@@ -89,7 +89,7 @@ TEST(GeoJson, GdalReadsOneLineStringPerEpisodeInLonLat) {
   const geo::GeoReference geo(degree_grid(), 250, "turku");
   const auto report = report_of_two_episodes();
   const auto out = dir.path() / "run.geojson";
-  geo::write_geojson(report, geo, out);
+  route_export::write_geojson(report, geo, out);
   OgrDataset json(out);
   ASSERT_TRUE(json.ds);
   OGRLayer* layer = json.ds->GetLayer(0);
