@@ -49,9 +49,11 @@ void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesyste
          y_max = -std::numeric_limits<double>::infinity();
   for (const auto& s : series) {
     for (double x : s.steps) x_max = std::max(x_max, x);
-    for (double y : s.values) {
-      y_min = std::min(y_min, y);
-      y_max = std::max(y_max, y);
+    for (const auto* ys : {&s.values, &s.band_low, &s.band_high}) {
+      for (double y : *ys) {
+        y_min = std::min(y_min, y);
+        y_max = std::max(y_max, y);
+      }
     }
   }
   if (!std::isfinite(y_min)) y_min = 0, y_max = 1;
@@ -92,6 +94,18 @@ void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesyste
 
   const std::vector<cv::Scalar> colours{{180, 80, 20},  {30, 30, 200},  {40, 150, 40},
                                         {160, 40, 160}, {20, 140, 200}, {100, 100, 100}};
+  // Bands first, blended, so every line stays on top of every band.
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const auto& s = series[k];
+    const std::size_t n = std::min({s.steps.size(), s.band_low.size(), s.band_high.size()});
+    if (n < 2) continue;
+    std::vector<cv::Point> polygon;
+    for (std::size_t i = 0; i < n; ++i) polygon.emplace_back(px(s.steps[i]), py(s.band_high[i]));
+    for (std::size_t i = n; i-- > 0;) polygon.emplace_back(px(s.steps[i]), py(s.band_low[i]));
+    cv::Mat layer = img.clone();
+    cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{polygon}, colours[k % colours.size()], cv::LINE_AA);
+    cv::addWeighted(layer, 0.18, img, 0.82, 0.0, img);
+  }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const auto& s = series[k];
     const auto c = colours[k % colours.size()];
@@ -99,7 +113,17 @@ void draw_curve_png(const std::vector<CurveSeries>& series, const std::filesyste
     for (std::size_t i = 0; i < s.steps.size() && i < s.values.size(); ++i)
       pts.emplace_back(px(s.steps[i]), py(s.values[i]));
     if (pts.size() >= 2) cv::polylines(img, pts, false, c, 2, cv::LINE_AA);
-    // Bottom right: learning curves rise, so that corner is usually empty.
+  }
+  // The legend bottom right (learning curves rise, so that corner is usually emptiest), on
+  // white so that no line runs through its labels.
+  if (!series.empty()) {
+    const int rows = static_cast<int>(series.size());
+    cv::rectangle(img, {left + pw - 238, top + ph - 12 - 20 * (rows - 1) - 16}, {left + pw - 4, top + ph - 4},
+                  cv::Scalar(255, 255, 255), cv::FILLED);
+  }
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const auto& s = series[k];
+    const auto c = colours[k % colours.size()];
     const int ly = top + ph - 12 - 20 * static_cast<int>(series.size() - 1 - k);
     cv::line(img, {left + pw - 230, ly - 4}, {left + pw - 200, ly - 4}, c, 2);
     cv::putText(img, s.label, {left + pw - 192, ly}, font, 0.45, axis, 1, cv::LINE_AA);

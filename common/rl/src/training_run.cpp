@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "usv/nn/model_file.hpp"
@@ -403,17 +404,22 @@ std::string run_experiment(const Experiment& experiment, const RunOptions& optio
     }
     for (int k = 1; k <= 200; ++k) {
       const double x = x_max * k / 200.0;
-      double sum = 0.0;
+      double sum = 0.0, low = std::numeric_limits<double>::infinity(), high = -low;
       int count = 0;
       for (const auto& c : seed_curves) {
         const auto it = std::upper_bound(c.steps.begin(), c.steps.end(), x);
         if (it == c.steps.begin()) continue;
-        sum += c.values[static_cast<std::size_t>(it - c.steps.begin() - 1)];
+        const double v = c.values[static_cast<std::size_t>(it - c.steps.begin() - 1)];
+        sum += v;
+        low = std::min(low, v);
+        high = std::max(high, v);
         ++count;
       }
       if (count > 0) {
         mean.steps.push_back(x);
         mean.values.push_back(sum / count);
+        mean.band_low.push_back(low);  // the spread over seeds: lowest and highest
+        mean.band_high.push_back(high);
       }
     }
     curves.push_back(mean);
@@ -422,7 +428,8 @@ std::string run_experiment(const Experiment& experiment, const RunOptions& optio
     auto f = open_out(options.out_dir / "results.md");
     f << table.str();
   }
-  draw_curve_png(curves, options.out_dir / "curves.png", "average reward (mean over seeds)");
+  draw_curve_png(curves, options.out_dir / "curves.png",
+                 "average reward (mean over seeds; band: lowest to highest seed)");
   return table.str();
 }
 

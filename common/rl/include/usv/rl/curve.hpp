@@ -11,6 +11,9 @@ struct CurveSeries {
   std::string label;
   std::vector<double> steps;   // x: env steps
   std::vector<double> values;  // y
+  // Optional spread at each step (e.g. the lowest and highest seed), drawn as a pale band
+  // behind the line; empty, or as long as `values`.
+  std::vector<double> band_low, band_high;
 };
 
 // Throws std::runtime_error naming the path if it cannot be written.
