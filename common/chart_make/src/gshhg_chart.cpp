@@ -63,17 +63,6 @@ struct TempDir {
   std::filesystem::path path;
 };
 
-// The executable `name` in a PATH folder, or "" (process::spawn does not search PATH).
-std::filesystem::path find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const auto candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return {};
-}
-
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;
@@ -153,7 +142,7 @@ double LandMask::land_share() const {
 }
 
 LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
-  const auto gmt = find_on_path("gmt");
+  const auto gmt = process::find_on_path("gmt");
   if (gmt.empty()) throw ChartMakeError("gmt not found on PATH (apt-get install gmt gmt-gshhg-full)");
   const geo::UtmProjection utm(grid.epsg);
   // The lat/lon box that holds the whole UTM grid, one fine pixel wider each side.

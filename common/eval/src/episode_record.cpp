@@ -112,13 +112,17 @@ nlohmann::json to_json(const EvalReport& report) {
 }
 
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& j) {
+  write_text_file(path, j.dump(2) + "\n");
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   const auto tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + path.string() + " (is the folder writable?)");
-    out << j.dump(2) << "\n";
+    out << text;
     if (!out) throw std::runtime_error("error writing " + path.string());
   }
   std::filesystem::rename(tmp, path, ec);

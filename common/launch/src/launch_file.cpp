@@ -6,6 +6,7 @@
 #include <set>
 
 #include "usv/config/config_node.hpp"
+#include "usv/process/child.hpp"
 
 namespace usv::launch {
 
@@ -105,30 +106,16 @@ LaunchDescription load_launch_file(const std::filesystem::path& path, const Subs
 
 void resolve_executables(LaunchDescription& description, const std::string& bin_dir) {
   for (auto& node : description.nodes) {
-    std::vector<std::string> candidates;
-    if (node.executable.find('/') != std::string::npos) {
-      candidates.push_back(node.executable);
-    } else {
-      candidates.push_back(bin_dir + "/" + node.executable);
-      if (const char* path = std::getenv("PATH")) {
-        std::string p(path);
-        std::size_t start = 0;
-        while (start <= p.size()) {
-          const auto end = p.find(':', start);
-          const auto dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
-          if (!dir.empty()) candidates.push_back(dir + "/" + node.executable);
-          if (end == std::string::npos) break;
-          start = end + 1;
-        }
-      }
-    }
     bool found = false;
-    for (const auto& c : candidates) {
-      if (std::filesystem::is_regular_file(c) && access(c.c_str(), X_OK) == 0) {
-        node.executable = c;
-        found = true;
-        break;
-      }
+    if (node.executable.find('/') != std::string::npos) {
+      found = std::filesystem::is_regular_file(node.executable) && access(node.executable.c_str(), X_OK) == 0;
+    } else if (const std::string local = bin_dir + "/" + node.executable;
+               std::filesystem::is_regular_file(local) && access(local.c_str(), X_OK) == 0) {
+      node.executable = local;  // the build's own nodes before any on PATH
+      found = true;
+    } else if (const auto on_path = process::find_on_path(node.executable); !on_path.empty()) {
+      node.executable = on_path.string();
+      found = true;
     }
     if (!found) {
       throw LaunchError(description.file + ": node " + node.name + ": executable \"" + node.executable +

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -28,18 +27,6 @@ std::string xml_escape(const std::string& s) {
     }
   }
   return out;
-}
-
-void write_atomically(const std::filesystem::path& out, const std::string& text) {
-  std::error_code ec;
-  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), ec);
-  const auto tmp = out.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f || !(f << text) || (f.close(), !f)) throw std::runtime_error("cannot write " + out.string());
-  }
-  std::filesystem::rename(tmp, out, ec);
-  if (ec) throw std::runtime_error("cannot write " + out.string() + ": " + ec.message());
 }
 
 }  // namespace
@@ -118,11 +105,11 @@ std::string gpx_text(const eval::EvalReport& report, const GeoReference& geo) {
 }
 
 void write_geojson(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out) {
-  write_atomically(out, geojson_text(report, geo));
+  eval::write_text_file(out, geojson_text(report, geo));
 }
 
 void write_gpx(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out) {
-  write_atomically(out, gpx_text(report, geo));
+  eval::write_text_file(out, gpx_text(report, geo));
 }
 
 }  // namespace usv::route_export

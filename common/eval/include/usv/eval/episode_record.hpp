@@ -65,8 +65,9 @@ Summary summarise(const std::vector<EpisodeRecord>& episodes);
 nlohmann::json to_json(const EpisodeRecord& record);
 nlohmann::json to_json(const EvalReport& report);  // includes the summary
 EpisodeRecord episode_from_json(const nlohmann::json& j);
-// Writes atomically (temp file, then rename): a reader never sees half a file.
+// Write atomically (temp file, then rename): a reader never sees half a file.
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& j);
+void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 // A plain-text table, one row per episode, and a summary line.
 std::string format_table_header();

@@ -85,6 +85,10 @@ class Child {
   std::optional<ExitStatus> status_;
 };
 
+// The executable file `name` in the first PATH folder that has one (empty entries
+// skipped), or an empty path: spawn() itself does not search PATH.
+std::filesystem::path find_on_path(const std::string& name);
+
 // Starts argv[0], a path (no PATH search), with argv. Throws SpawnError naming the file when
 // it cannot be executed, or the output file when it cannot be opened.
 Child spawn(const std::vector<std::string>& argv, const SpawnOptions& options = {});

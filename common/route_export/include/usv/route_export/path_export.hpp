@@ -23,7 +23,7 @@ std::vector<core::Cell> turning_points(const std::vector<core::Cell>& path);
 std::string geojson_text(const eval::EvalReport& report, const GeoReference& geo);
 std::string gpx_text(const eval::EvalReport& report, const GeoReference& geo);
 
-// Write atomically (temp file, then rename); throw std::runtime_error naming the path.
+// Write atomically (eval::write_text_file); throw std::runtime_error naming the path.
 void write_geojson(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out);
 void write_gpx(const eval::EvalReport& report, const GeoReference& geo, const std::filesystem::path& out);
 
