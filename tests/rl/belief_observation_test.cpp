@@ -146,7 +146,9 @@ TEST(GeodesicShaping, AddsTheDropInTrueGeodesicDistanceToEveryReward) {
   sg.pairs = {{{4, 2}, {9, 2}}};
   VecEnv plain(truth, cfg(150), sg, spec, 1, 5);
   VecEnv shaped(truth, cfg(150), sg, spec, 1, 5);
-  shaped.set_geodesic_shaping(2.0);
+  rl::RewardShaping shaping;
+  shaping.geodesic_per_cell = 2.0;
+  shaped.set_shaping(shaping);
   const auto field = planning::distance_field_cells(*truth, core::MotionRules{}, {9, 2});
   // North twice (round the wall's end is further), then back: a loop pays nothing.
   const std::vector<int> moves{2, 2, 6, 6};
@@ -162,6 +164,36 @@ TEST(GeodesicShaping, AddsTheDropInTrueGeodesicDistanceToEveryReward) {
   plain.step({2});
   EXPECT_NEAR(shaped.rewards()[0] - plain.rewards()[0],
               2.0 * (field[2 * 12 + 4] - field[3 * 12 + 4]), 1e-5);
+}
+
+TEST(PathLengthShaping, ChargesEveryMoveItsLengthSoAZigzagPaysLessThanTheStraightLine) {
+  const auto truth = walled_grid();
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *truth, cfg(150));
+  scenario::StartGoalConfig sg;
+  sg.mode = scenario::StartGoalMode::kFixed;
+  sg.pairs = {{{2, 1}, {2, 8}}};  // the goal due north, west of the wall
+  rl::RewardShaping shaping;
+  shaping.geodesic_per_cell = 1.0;
+  shaping.path_length_per_cell = 0.5;
+  auto shaped_return = [&](const std::vector<int>& moves) {
+    VecEnv plain(truth, cfg(150), sg, spec, 1, 5);
+    VecEnv shaped(truth, cfg(150), sg, spec, 1, 5);
+    shaped.set_shaping(shaping);
+    double extra = 0.0;
+    for (int a : moves) {
+      plain.step({a});
+      shaped.step({a});
+      extra += shaped.rewards()[0] - plain.rewards()[0];
+    }
+    return extra;
+  };
+  // Two cells north either way: the potential pays both 2 cells; the straight line
+  // sails 2 cells, the zigzag (NE, NW) 2 sqrt 2.
+  const double straight = shaped_return({2, 2});
+  const double zigzag = shaped_return({1, 3});
+  EXPECT_NEAR(straight, 2.0 - 0.5 * 2.0, 1e-5);
+  EXPECT_NEAR(zigzag, 2.0 - 0.5 * 2.0 * std::sqrt(2.0), 1e-5);
+  EXPECT_LT(zigzag, straight);
 }
 
 class BeliefTrainConfig : public ::testing::Test {

@@ -41,7 +41,7 @@ class DqnLearner : public Learner, private OffPolicyAlgorithm {
         replay_rng_(core::mix_seed(config.seed, kReplayStream)) {
     envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                      spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
-    envs_->set_geodesic_shaping(config_.geodesic_shaping);
+    envs_->set_shaping(config_.shaping);
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto arch = critic_architecture(config_.network, spec_);
     auto q_arch = arch;

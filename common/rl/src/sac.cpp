@@ -34,7 +34,7 @@ class SacLearner : public Learner, private OffPolicyAlgorithm {
         replay_(spec_.input_dim(), c_.buffer_size) {
     envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
                                      spec_, c_.n_envs, core::mix_seed(config_.seed, kEnvStream));
-    envs_->set_geodesic_shaping(config_.geodesic_shaping);
+    envs_->set_shaping(config_.shaping);
     nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
     const auto actor_arch = actor_architecture(config_.network, spec_);
     auto q_arch = critic_architecture(config_.network, spec_);

@@ -186,10 +186,14 @@ ParamTable<TrainConfig> make_train_params() {
            Range::positive())
       .add("band", &ConvergenceConfig::band,
            "half-width, as a fraction of the moving average's range", Range::positive());
-  ParamTable<TrainConfig> shaping;
-  shaping.add("geodesic_per_cell", &TrainConfig::geodesic_shaping,
-              "potential-based shaping on the true geodesic distance; 0: off",
-              Range::between(0, 100));
+  ParamTable<RewardShaping> shaping;
+  shaping
+      .add("geodesic_per_cell", &RewardShaping::geodesic_per_cell,
+           "potential-based shaping on the true geodesic distance; 0: off", Range::between(0, 100))
+      .add("path_length_per_cell", &RewardShaping::path_length_per_cell,
+           "cost per cell sailed (sqrt 2 for a diagonal move), so the shorter path in metres "
+           "pays more; 0: off",
+           Range::between(0, 100));
 
   ParamTable<TrainConfig> t;
   t.add_choice("algorithm", &TrainConfig::algorithm, algorithms,
@@ -200,13 +204,19 @@ ParamTable<TrainConfig> make_train_params() {
       .required()
       .add("seed", &TrainConfig::seed, "the one seeding point (networks, envs, sampling)")
       .add("total_steps", &TrainConfig::total_steps, "env steps over all envs", Range::positive())
+      .add("init_from", &TrainConfig::init_from,
+           "start from this model's networks (PPO: actor and critic, fresh optimisers; the "
+           "model's observation must be this config's), relative to this file")
+      .written_if([](const TrainConfig& c) { return !c.init_from.empty(); })
       .add("threads", &TrainConfig::threads,
            "PPO's update runs actor and critic on a thread each (same bytes with 1 or 2)",
            Range::between(1, 2))
       .group("observation", observation_params(), "what the network sees")
       .section("network", &TrainConfig::network, network_params(), "layer sizes")
-      .group("shaping", shaping, "reward shaping")
-      .written_if([](const TrainConfig& c) { return c.geodesic_shaping != 0.0; })
+      .section("shaping", &TrainConfig::shaping, shaping, "reward shaping")
+      .written_if([](const TrainConfig& c) {
+        return c.shaping.geodesic_per_cell != 0.0 || c.shaping.path_length_per_cell != 0.0;
+      })
       .custom(
           "knowledge", "list", "(the scenario's knowledge block)",
           [](const ConfigNode& n, const std::string& key, TrainConfig& c) {

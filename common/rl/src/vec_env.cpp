@@ -1,5 +1,6 @@
 #include "usv/rl/vec_env.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "usv/core/rng.hpp"
@@ -76,7 +77,7 @@ void VecEnv::reset_env(int i) {
   envs_[s].reset(pair.start, pair.goal);
   encoders_[k].begin_episode(*believed_[static_cast<std::size_t>(chart)],
                              envs_[s].config().motion, pair.start, pair.goal);
-  if (shaping_per_cell_ != 0.0) compute_distance_field(i);
+  if (shaping_.geodesic_per_cell != 0.0) compute_distance_field(i);
   encode(i);
 }
 
@@ -86,9 +87,9 @@ void VecEnv::compute_distance_field(int i) {
       planning::distance_field_cells(env.grid(), env.config().motion, env.goal());
 }
 
-void VecEnv::set_geodesic_shaping(double per_cell) {
-  shaping_per_cell_ = per_cell;
-  if (per_cell != 0.0)
+void VecEnv::set_shaping(const RewardShaping& shaping) {
+  shaping_ = shaping;
+  if (shaping_.geodesic_per_cell != 0.0)
     for (int i = 0; i < size(); ++i) compute_distance_field(i);
 }
 
@@ -108,12 +109,18 @@ void VecEnv::step(const std::vector<int>& actions) {
         env.step(core::action_from_int(actions[static_cast<std::size_t>(i)]));
     ++total_steps_;
     double reward = r.reward;
-    if (shaping_per_cell_ != 0.0) {
+    if (shaping_.geodesic_per_cell != 0.0) {
       const auto& field = distance_fields_[static_cast<std::size_t>(i)];
       const auto& g = env.grid();
       // Both cells are water of the goal's component: the field is finite there.
-      reward += shaping_per_cell_ * (field[static_cast<std::size_t>(g.index(before))] -
-                                     field[static_cast<std::size_t>(g.index(r.cell))]);
+      reward += shaping_.geodesic_per_cell * (field[static_cast<std::size_t>(g.index(before))] -
+                                              field[static_cast<std::size_t>(g.index(r.cell))]);
+    }
+    if (shaping_.path_length_per_cell != 0.0) {
+      // The metres sailed, in cells (1 or sqrt 2 per move, 0 when the USV did not move).
+      reward -= shaping_.path_length_per_cell *
+                std::hypot(static_cast<double>(r.cell.x - before.x),
+                           static_cast<double>(r.cell.y - before.y));
     }
     rewards_[static_cast<std::size_t>(i)] = static_cast<float>(reward);
     dones_[static_cast<std::size_t>(i)] = r.done() ? 1.0f : 0.0f;

@@ -21,6 +21,7 @@
 #include "usv/config/config_node.hpp"
 #include "usv/config/param_table.hpp"
 #include "usv/rl/observation.hpp"
+#include "usv/rl/reward_shaping.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv::rl {
@@ -119,7 +120,10 @@ struct TrainConfig {
   ObservationMode observation_mode = ObservationMode::kPaper;
   bool sensing = true;
   MemoryConfig memory;             // observation mode belief
-  double geodesic_shaping = 0.0;   // shaping.geodesic_per_cell
+  RewardShaping shaping;           // shaping.*
+  // Start from this model's networks instead of fresh ones (fine-tuning, the paper's
+  // continued training on a new scene); empty: fresh networks.
+  std::filesystem::path init_from;
   std::vector<knowledge::KnowledgeConfig> knowledge;  // empty: {scenario.knowledge}
   GeneratedCharts generated;
   NetworkConfig network;

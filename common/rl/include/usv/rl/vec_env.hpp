@@ -15,6 +15,7 @@
 #include "usv/nn/tensor.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/rl/observation.hpp"
+#include "usv/rl/reward_shaping.hpp"
 #include "usv/scenario/episode_source.hpp"
 
 namespace usv::rl {
@@ -64,12 +65,9 @@ class VecEnv {
   // Episodes that ended are appended to finished() (cleared by the caller).
   void step(const std::vector<int>& actions);
 
-  // Potential-based shaping (Ng, Harada & Russell 1999) on top of the scenario's reward:
-  // each step adds per_cell * (D(s) - D(s')), D the geodesic distance to the goal in
-  // cells on the true chart (one Dijkstra per episode). Along any loop it sums to zero,
-  // so no detour pays, and unlike the straight-line r1 it points round islands. The
-  // learner sees it; episode returns in the logs stay the scenario's. 0: off.
-  void set_geodesic_shaping(double per_cell);
+  // Reward shaping on top of the scenario's reward (RewardShaping). The learner sees
+  // it; episode returns in the logs stay the scenario's.
+  void set_shaping(const RewardShaping& shaping);
 
   const std::vector<float>& rewards() const { return rewards_; }
   const std::vector<float>& dones() const { return dones_; }
@@ -96,8 +94,8 @@ class VecEnv {
   int n_charts_ = 1;
   std::vector<std::shared_ptr<const core::Grid>> believed_;  // per chart
   std::vector<ObservationEncoder> encoders_;                  // per env
-  double shaping_per_cell_ = 0.0;
-  std::vector<std::vector<double>> distance_fields_;          // per env, when shaping
+  RewardShaping shaping_;
+  std::vector<std::vector<double>> distance_fields_;  // per env, when geodesic shaping
   // Per env and chart (slot()): the episode, its start/goal stream and how many
   // episodes that stream has given.
   std::vector<core::Episode> envs_;
