@@ -24,6 +24,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
+# Optional: data-parallel training (mpirun -np N usv train, common/parallel). Without it
+# every run is one process.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI found: data-parallel training (mpirun -np N usv train) enabled")
+else()
+  message(STATUS "MPI not found (Debian: libopenmpi-dev): usv train runs as one process")
+endif()
 
 # Warnings apply to our own code only (generated IDL code opts out).
 add_compile_options(-Wall -Wextra -Wpedantic)

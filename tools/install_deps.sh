@@ -12,6 +12,7 @@ packages=(
   libzstd-dev liblz4-dev zlib1g-dev
   libgtest-dev libgmock-dev
   gmt gmt-gshhg-full libgdal-dev
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -16,6 +16,6 @@ add_library(usv_rl STATIC
   src/off_policy_loop.cpp)
 target_include_directories(usv_rl PUBLIC include)
 target_link_libraries(usv_rl
-  PUBLIC usv_core usv_config usv_scenario usv_planning usv_knowledge usv_archipelago usv_nn
+  PUBLIC usv_core usv_config usv_scenario usv_planning usv_knowledge usv_archipelago usv_nn usv_parallel
          nlohmann_json::nlohmann_json
   PRIVATE usv_chart_io Threads::Threads opencv_core opencv_imgproc opencv_imgcodecs)

@@ -18,3 +18,8 @@ set_tests_properties(cli.listings PROPERTIES LABELS integration)
 # SIGKILL leaves a Fast DDS segment in /dev/shm; the next node's start removes it.
 add_test(NAME dds.stale_shared_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stale_shm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(dds.stale_shared_memory PROPERTIES LABELS integration TIMEOUT 60)
+# Data-parallel PPO: mpirun -np 2 usv train (skipped where the build has no MPI).
+if(MPI_CXX_FOUND)
+  add_test(NAME rl.data_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_parallel_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+  set_tests_properties(rl.data_parallel PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()

@@ -6,8 +6,10 @@
 #include <fstream>
 #include <iterator>
 
+#include "usv/nn/model_file.hpp"
 #include "usv/nn/safetensors.hpp"
 #include "rl_test_support.hpp"
+#include "usv/rl/learner.hpp"
 #include "usv/rl/policy_planner.hpp"
 #include "usv/rl/training_run.hpp"
 
@@ -99,6 +101,48 @@ TEST_F(Checkpoint, RefusesAnotherConfigNamingTheKeyAndACheckpointCutShort) {
   fresh.resume = true;
   std::filesystem::create_directories(fresh.out_dir);
   EXPECT_THROW(run_training(config(512), fresh), std::runtime_error);
+}
+
+TEST_F(Checkpoint, InitFromStartsFromTheModelsNetworksAndRefusesAnotherObservation) {
+  RunOptions first;
+  first.out_dir = dir_.path() / "first";
+  const auto model = run_training(config(256), first).model_path;
+
+  // The learner's networks before training are the model's, tensor for tensor.
+  TrainConfig fine = config(256);
+  fine.init_from = model;
+  const TrainingCharts charts = training_charts(fine);
+  auto learner = make_learner(fine, charts);
+  learner->init_from(model.string());
+  const auto stored = nn::load_safetensors(model.string());
+  for (const auto& [name, net] : learner->networks()) {
+    const nn::Network loaded = nn::load_network(stored, name);
+    const auto ours = net->parameters();
+    const auto theirs = loaded.parameters();
+    ASSERT_EQ(ours.size(), theirs.size());
+    for (std::size_t i = 0; i < ours.size(); ++i)
+      EXPECT_TRUE(*ours[i].value == *theirs[i].value) << name << " parameter " << i;
+  }
+  // A run from the model trains on and records where it started.
+  RunOptions second;
+  second.out_dir = dir_.path() / "second";
+  const auto result = run_training(fine, second);
+  const auto recorded = nlohmann::json::parse(
+      nn::load_safetensors(result.model_path.string()).metadata.at("training_config"));
+  EXPECT_EQ(recorded.at("init_from").get<std::string>(), model.string());
+
+  // A model of another observation is refused, naming the file.
+  TrainConfig other = config(256, "paper");
+  other.init_from = model;
+  RunOptions third;
+  third.out_dir = dir_.path() / "third";
+  try {
+    run_training(other, third);
+    ADD_FAILURE() << "no error for a model of another observation";
+  } catch (const nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(model.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("observation"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,14 +1,37 @@
 // usv train: trains a learner from a training config and writes the model, metrics,
 // curve and summary (layout: common/rl/include/usv/rl/training_run.hpp).
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/config/param_table.hpp"
+#include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/training_run.hpp"
 
 namespace usv::tools {
+
+namespace {
+// A data-parallel rank other than 0 trains beside rank 0 (its envs, the same averaged
+// steps) and keeps quiet: its files go to a scratch folder that is removed afterwards.
+int run_train_follower(const rl::TrainConfig& config, const parallel::World& world) {
+  rl::RunOptions options;
+  options.out_dir = std::filesystem::temp_directory_path() /
+                    ("usv-train-rank" + std::to_string(world.rank()) + "-" +
+                     std::to_string(static_cast<long long>(::getpid())));
+  try {
+    rl::run_training(config, options);
+  } catch (...) {
+    std::filesystem::remove_all(options.out_dir);
+    throw;
+  }
+  std::filesystem::remove_all(options.out_dir);
+  return 0;
+}
+}  // namespace
 
 int run_train(const Args& argv) {
   cli::ArgParser args(
@@ -26,6 +49,8 @@ int run_train(const Args& argv) {
   args.option(
       "--resume", "DIR",
       "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
+  args.option("--init-from", "MODEL",
+              "PPO: start from this model's networks (the config's init_from)");
   args.flag("--list-keys",
             "list every key of a training config (type, default, range, doc) and exit");
   args.parse(argv);
@@ -56,16 +81,25 @@ int run_train(const Args& argv) {
   if (args.has("--seed"))
     config.seed = static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0));
   if (args.has("--steps")) config.total_steps = args.get_int_at_least("--steps", 1);
+  if (auto model = args.get_optional("--init-from")) config.init_from = *model;
   if (args.has("--threads")) {
     config.threads = static_cast<int>(args.get_int_at_least("--threads", 1));
     if (config.threads > 2) args.fail("--threads must be 1 or 2");
   }
-  const long long batch = config.ppo.batch();
+  const parallel::World& world = parallel::World::get();
+  if (world.parallel() && config.algorithm != "ppo")
+    args.fail("mpirun -np N: only PPO trains data-parallel, not " + config.algorithm);
+  if (world.parallel() && args.has("--resume"))
+    args.fail("--resume: a data-parallel run cannot resume yet; resume it as one process");
+  // Rank 0 writes the run; the others train beside it and write into a scratch folder.
+  if (world.rank() > 0) return run_train_follower(config, world);
+  const long long batch = config.ppo.batch() * world.size();
   const long long steps = (config.total_steps + batch - 1) / batch * batch;
   std::cout << "training " << config.algorithm << " (" << rl::to_string(config.observation_mode)
             << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps
             << " steps, seed " << config.seed << ", "
-            << (config.algorithm == "ppo" ? config.threads : 1) << " thread(s) -> "
+            << (config.algorithm == "ppo" && !world.parallel() ? config.threads : 1) << " thread(s)"
+            << (world.parallel() ? ", " + std::to_string(world.size()) + " ranks" : "") << " -> "
             << args.get_optional("--resume").value_or(args.get("--out")) << std::endl;
 
   cli::ProgressBar progress(steps, "steps");

@@ -17,6 +17,11 @@ void Learner::resume(const std::string& path) {
                               "': this algorithm has no checkpoints (PPO has)");
 }
 
+void Learner::init_from(const std::string& path) {
+  throw std::invalid_argument("init_from '" + path +
+                              "': this algorithm cannot start from a model yet (PPO can)");
+}
+
 std::unique_ptr<Learner> make_learner(const TrainConfig& config,
                                       const TrainingCharts& charts) {
   if (config.algorithm == "ppo") return std::make_unique<PpoLearner>(config, charts);

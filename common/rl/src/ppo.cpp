@@ -11,6 +11,7 @@
 #include "usv/nn/model_file.hpp"
 #include "usv/nn/distributions.hpp"
 #include "usv/core/rng.hpp"
+#include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/ppo_math.hpp"
 
 namespace usv::rl {
@@ -65,16 +66,31 @@ struct PpoLearner::CriticTotals {
   double value_loss = 0, last_grad_norm = 0;
 };
 
+namespace {
+// The run's seed as this rank's envs, sampling and minibatch order see it (the seed
+// itself on rank 0 and without mpirun); the networks' initial weights use the seed as is.
+std::uint64_t this_rank_seed(std::uint64_t seed) {
+  return parallel::rank_seed(seed, parallel::World::get().rank());
+}
+}  // namespace
+
 PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
     : config_(config),
       spec_(observation_spec_for(config, *charts.front().grid)),
-      sample_rng_(core::mix_seed(config.seed, kSampleStream)),
-      shuffle_seed_(core::mix_seed(config.seed, kShuffleStream)),
+      sample_rng_(core::mix_seed(this_rank_seed(config.seed), kSampleStream)),
+      shuffle_seed_(core::mix_seed(this_rank_seed(config.seed), kShuffleStream)),
       charts_(&charts) {
   const auto& p = config_.ppo;
+  // Over N ranks each rank takes 1/N of the steps (whole batches): an update averages N
+  // batches' gradients.
+  ranks_ = parallel::World::get().size();
+  const long long batch = p.batch();
+  const long long per_rank_batches = (config_.total_steps + batch * ranks_ - 1) / (batch * ranks_);
+  config_.total_steps = per_rank_batches * batch;
   envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
-                                   spec_, p.n_envs, core::mix_seed(config_.seed, kEnvStream));
-  envs_->set_geodesic_shaping(config_.geodesic_shaping);
+                                   spec_, p.n_envs,
+                                   core::mix_seed(this_rank_seed(config_.seed), kEnvStream));
+  envs_->set_shaping(config_.shaping);
   nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
   const auto actor_arch = actor_architecture(config_.network, spec_);
   const auto critic_arch = critic_architecture(config_.network, spec_);
@@ -87,8 +103,11 @@ PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
                                           nn::AdamOptions{p.actor_lr, 0.9, 0.999, 1e-5});
   critic_opt_ = std::make_unique<nn::Adam>(critic_->parameters(),
                                            nn::AdamOptions{p.critic_lr, 0.9, 0.999, 1e-5});
-  const int batch = p.batch();
-  obs_.resize(spec_.input_dim(), batch);
+  // Same seed, same weights on every rank; the broadcast makes that a fact, not a hope.
+  parallel::World::get().broadcast_parameters(actor_->parameters());
+  parallel::World::get().broadcast_parameters(critic_->parameters());
+  const auto batch_size = static_cast<Eigen::Index>(batch);
+  obs_.resize(spec_.input_dim(), batch_size);
   actions_.assign(static_cast<std::size_t>(batch), 0);
   logp_.assign(static_cast<std::size_t>(batch), 0.0f);
   values_ = rewards_ = dones_ = logp_;
@@ -102,7 +121,7 @@ std::vector<nn::NamedNetwork> PpoLearner::networks() const {
 
 long long PpoLearner::planned_steps() const {
   const long long batch = config_.ppo.batch();
-  return (config_.total_steps + batch - 1) / batch * batch;
+  return (config_.total_steps + batch - 1) / batch * batch * ranks_;
 }
 
 void PpoLearner::rollout() {
@@ -190,6 +209,7 @@ void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& total
     const nn::Vector new_logp = dist.log_prob(actions);
     const ClippedLoss cl = clipped_policy_loss(new_logp, old_logp, adv, p.clip, mb_size);
     actor_->backward(dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight));
+    parallel::World::get().average_gradients(actor_->parameters());
     totals.last_grad_norm = nn::clip_grad_norm(actor_->parameters(), p.max_grad_norm);
     actor_opt_->step();
     totals.policy_loss += cl.loss;
@@ -212,6 +232,7 @@ void PpoLearner::update_critic(const std::vector<int>& orders, CriticTotals& tot
     grad_value = (v - returns) * static_cast<float>(p.value_coef / mb_size);
     totals.value_loss += 0.5 * static_cast<double>((v - returns).squaredNorm()) / mb_size;
     critic_->backward(grad_value);
+    parallel::World::get().average_gradients(critic_->parameters());
     totals.last_grad_norm = nn::clip_grad_norm(critic_->parameters(), p.max_grad_norm);
     critic_opt_->step();
   });
@@ -243,7 +264,8 @@ MetricsRow PpoLearner::update() {
 
   ActorTotals actor_totals;
   CriticTotals critic_totals;
-  if (config_.threads >= 2) {
+  // Over MPI both passes call collectives on one communicator, so they take turns.
+  if (config_.threads >= 2 && ranks_ == 1) {
     std::exception_ptr critic_error;
     std::thread critic_thread([&] {
       try {
@@ -294,7 +316,7 @@ void PpoLearner::train(const std::function<void(const MetricsRow&)>& on_update,
     rollout();
     MetricsRow m = update();
     completed_updates_ = update_index_ + 1;
-    m.global_step = envs_->total_steps();
+    m.global_step = envs_->total_steps() * ranks_;  // every rank steps as many
     if (on_update) on_update(m);
   }
 }
@@ -354,7 +376,7 @@ void PpoLearner::save_checkpoint(const std::string& path, const nn::Metadata& ex
   rng << sample_rng_;
   meta["sample_rng"] = rng.str();
   meta["completed_updates"] = std::to_string(completed_updates_);
-  meta["global_step"] = std::to_string(envs_->total_steps());
+  meta["global_step"] = std::to_string(envs_->total_steps() * ranks_);
   nn::save_safetensors(path + ".optimizer.tmp", t, meta);
   nn::Metadata net_meta = extra;
   net_meta["completed_updates"] = meta["completed_updates"];
@@ -385,11 +407,35 @@ void PpoLearner::resume(const std::string& path) {
   // Fresh episodes from streams of their own, so the resumed part does not replay the
   // first part's start/goal pairs.
   const auto& p = config_.ppo;
+  const std::uint64_t seed = this_rank_seed(config_.seed);
   envs_ = std::make_unique<VecEnv>(
       *charts_, config_.scenario.episode, config_.scenario.start_goal, spec_, p.n_envs,
-      core::mix_seed(core::mix_seed(config_.seed, kEnvStream), static_cast<std::uint64_t>(completed_updates_)));
-  envs_->set_geodesic_shaping(config_.geodesic_shaping);
-  envs_->set_total_steps(steps);
+      core::mix_seed(core::mix_seed(seed, kEnvStream), static_cast<std::uint64_t>(completed_updates_)));
+  envs_->set_shaping(config_.shaping);
+  envs_->set_total_steps(steps / ranks_);
+  // The checkpoint holds rank 0's sampling stream; the other ranks start fresh ones.
+  if (parallel::World::get().rank() > 0)
+    sample_rng_ = nn::Rng(core::mix_seed(core::mix_seed(seed, kSampleStream),
+                                         static_cast<std::uint64_t>(completed_updates_)));
+}
+
+void PpoLearner::init_from(const std::string& path) {
+  const auto model = nn::load_safetensors(path);
+  const auto spec = model.metadata.find("observation_spec");
+  if (spec == model.metadata.end())
+    throw nn::ModelFileError(path, "no observation_spec in the metadata");
+  ObservationSpec theirs;
+  try {
+    theirs = observation_spec_from_json(nlohmann::json::parse(spec->second));
+  } catch (const std::exception& e) {
+    throw nn::ModelFileError(path, std::string("bad observation_spec: ") + e.what());
+  }
+  if (!(theirs == spec_)) {
+    throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
+                                       ", this config's observation is " + to_json(spec_).dump());
+  }
+  nn::load_parameters(model, "actor", *actor_);
+  nn::load_parameters(model, "critic", *critic_);
 }
 
 }  // namespace usv::rl

@@ -1,3 +1,4 @@
+#include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/training_run.hpp"
 
 #include <algorithm>
@@ -165,6 +166,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     resumed_at = check_resumable(checkpoint, cfg_json);
     learner->resume(checkpoint);
     episodes = read_episodes_csv(options.out_dir / "episodes.csv");
+  } else if (!config.init_from.empty()) {
+    learner->init_from(config.init_from.string());
   }
   auto metrics = open_out(options.out_dir / "metrics.csv", options.resume);
   auto episodes_csv = open_out(options.out_dir / "episodes.csv", options.resume);
@@ -292,6 +295,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["rollout_seconds"] = rollout_seconds;
   s["update_seconds"] = update_seconds;
   s["threads"] = config.threads;
+  // A data-parallel run: steps are all ranks'; episodes and losses are rank 0's.
+  if (parallel::World::get().parallel()) s["ranks"] = parallel::World::get().size();
   // Same seed and threads give the same bytes only within one instruction set
   // (cmake/UsvSimd.cmake), so the summary says which one trained the model.
   s["build"] = {{"simd", USV_SIMD_NAME}};
@@ -397,7 +402,8 @@ std::string run_experiment(const Experiment& experiment, const RunOptions& optio
           << fmt(mean_std(wall), 1) << " | " << fmt(mean_std(rate), 0) << " |\n";
     // Seed-mean curve on a common grid of 200 step values (each seed's curve is a step
     // function of its episode end steps).
-    CurveSeries mean{run.name, {}, {}};
+    CurveSeries mean;
+    mean.label = run.name;
     double x_max = 0.0;
     for (const auto& c : seed_curves) {
       if (!c.steps.empty()) x_max = std::max(x_max, c.steps.back());

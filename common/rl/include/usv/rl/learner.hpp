@@ -40,6 +40,10 @@ class Learner {
   virtual bool can_checkpoint() const { return false; }
   virtual void save_checkpoint(const std::string& path, const nn::Metadata& metadata) const;
   virtual void resume(const std::string& path);
+  // Starts from the networks of the model file at `path` (fresh optimisers, step 0);
+  // before train(). Throws nn::ModelFileError naming the file when its observation or
+  // architectures differ from this learner's.
+  virtual void init_from(const std::string& path);
 };
 
 // Throws std::invalid_argument for an algorithm without a learner.

@@ -49,6 +49,7 @@ class PpoLearner : public Learner {
   void save_checkpoint(const std::string& path, const nn::Metadata& extra) const override;
   // Throws nn::ModelFileError naming the file for a missing, truncated or mismatched one.
   void resume(const std::string& path) override;
+  void init_from(const std::string& path) override;
   int completed_updates() const { return completed_updates_; }
 
   const nn::Network& actor() const { return *actor_; }
@@ -74,6 +75,7 @@ class PpoLearner : public Learner {
   std::uint64_t shuffle_seed_;
   int update_index_ = 0;
   int completed_updates_ = 0;  // updates done, including those before a resume
+  int ranks_ = 1;              // processes of a data-parallel run (usv/parallel)
   const TrainingCharts* charts_ = nullptr;
 
   // Rollout buffers, index t * n_envs + e (observations: one column each).

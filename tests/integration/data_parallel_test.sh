@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Data-parallel PPO over Open MPI (common/parallel): `mpirun -np 2 usv train` runs two
+# ranks whose averaged gradients keep one model; the same seed and rank count give the
+# same bytes; one rank under mpirun gives the bytes of a plain run; rank 1 leaves no
+# files behind; a learner without data-parallel training is refused by name.
+set -u
+bin="$1"
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+command -v mpirun >/dev/null || { echo "SKIP: no mpirun (Debian: openmpi-bin)"; exit 77; }
+# Root in CI containers: Open MPI refuses root unless told; more ranks than cores is fine.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+config="$share/config/train/cnn_ppo_zhoushan.yaml"
+train() {  # train OUT [mpirun -np N]: 6000 steps of the shipped model's config
+  local out="$1"; shift
+  TMPDIR="$tmp" "$@" "$bin/usv" train --config "$config" --steps 6000 --out "$out" > "$out.log" 2>&1 \
+    || { cat "$out.log"; fail "training into $out failed"; }
+}
+
+train "$tmp/np2_a" mpirun -np 2
+train "$tmp/np2_b" mpirun -np 2
+grep -q "2 ranks" "$tmp/np2_a.log" || { cat "$tmp/np2_a.log"; fail "rank 0 did not say it trains on 2 ranks"; }
+cmp -s "$tmp/np2_a/model.safetensors" "$tmp/np2_b/model.safetensors" \
+  || fail "two runs with the same seed on 2 ranks gave different models"
+python3 - "$tmp/np2_a/summary.json" <<'PY' || fail "summary of the 2-rank run"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["ranks"] == 2, s.get("ranks")
+assert s["total_steps"] == 6000, s["total_steps"]
+PY
+# Each rank ran 2 of the 4 batches: rank 0's metrics have 2 updates.
+rows=$(($(wc -l < "$tmp/np2_a/metrics.csv") - 1))
+[ "$rows" -eq 2 ] || fail "rank 0 wrote $rows updates, expected 2 (4 batches over 2 ranks)"
+leftover=$(ls "$tmp" | grep -c '^usv-train-rank' || true)
+[ "$leftover" -eq 0 ] || fail "rank 1 left its scratch folder behind"
+
+train "$tmp/plain"
+train "$tmp/np1" mpirun -np 1
+cmp -s "$tmp/plain/model.safetensors" "$tmp/np1/model.safetensors" \
+  || fail "one rank under mpirun gave another model than a plain run"
+cmp -s "$tmp/plain/model.safetensors" "$tmp/np2_a/model.safetensors" \
+  && fail "2 ranks gave the model of 1 rank: the second rank's batches were not used"
+
+TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --config "$share/config/train/dqn_zhoushan.yaml" --steps 2000 \
+  --out "$tmp/dqn" > "$tmp/dqn.log" 2>&1 && fail "DQN over 2 ranks was not refused"
+grep -q "only PPO trains data-parallel" "$tmp/dqn.log" || { cat "$tmp/dqn.log"; fail "no message naming the refusal"; }
+echo "PASS"
