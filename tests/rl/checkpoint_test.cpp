@@ -103,6 +103,26 @@ TEST_F(Checkpoint, RefusesAnotherConfigNamingTheKeyAndACheckpointCutShort) {
   EXPECT_THROW(run_training(config(512), fresh), std::runtime_error);
 }
 
+TEST_F(Checkpoint, InitFromOnAChartOfAnotherSizeKeepsTheModelsObservation) {
+  RunOptions first;
+  first.out_dir = dir_.path() / "first";
+  const auto model = run_training(config(256), first).model_path;
+  // The paper's Experiment 3: continued training on a new chart, here a wider one.
+  TempDir other;
+  const auto wide = test::write_chart(other, "wide",
+                                      {"............", "............", "....##......",
+                                       "....##......", "............", "............"});
+  test::write_scenario(other, wide.filename().string());
+  TrainConfig fine = load_train_config(other.write("train.yaml", test::small_train_yaml(256)));
+  fine.init_from = model;
+  RunOptions second;
+  second.out_dir = other.path() / "run";
+  const auto result = run_training(fine, second);
+  const auto theirs = model_observation_spec(model);
+  EXPECT_EQ(model_observation_spec(result.model_path), theirs);
+  EXPECT_EQ(theirs.chart_width, 8);  // the first chart's, not the wide one's 12
+}
+
 TEST_F(Checkpoint, InitFromStartsFromTheModelsNetworksAndRefusesAnotherObservation) {
   RunOptions first;
   first.out_dir = dir_.path() / "first";

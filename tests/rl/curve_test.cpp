@@ -51,7 +51,8 @@ namespace {
 TEST(DrawCurvePng, ShadesTheSpreadBandBehindTheLine) {
   const auto dir = std::filesystem::temp_directory_path() / ("usv_curve_band_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  CurveSeries s{"CNN-PPO (3 seeds)", {}, {}};
+  CurveSeries s;
+  s.label = "CNN-PPO (3 seeds)";
   for (int i = 0; i <= 100; ++i) {
     s.steps.push_back(i);
     s.values.push_back(0.0);

@@ -420,20 +420,14 @@ void PpoLearner::resume(const std::string& path) {
 }
 
 void PpoLearner::init_from(const std::string& path) {
-  const auto model = nn::load_safetensors(path);
-  const auto spec = model.metadata.find("observation_spec");
-  if (spec == model.metadata.end())
-    throw nn::ModelFileError(path, "no observation_spec in the metadata");
-  ObservationSpec theirs;
-  try {
-    theirs = observation_spec_from_json(nlohmann::json::parse(spec->second));
-  } catch (const std::exception& e) {
-    throw nn::ModelFileError(path, std::string("bad observation_spec: ") + e.what());
-  }
+  // observation_spec_for gave this learner the model's observation when the config
+  // names it; a model given here directly must see what this learner sees.
+  const ObservationSpec theirs = model_observation_spec(path);
   if (!(theirs == spec_)) {
     throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
                                        ", this config's observation is " + to_json(spec_).dump());
   }
+  const auto model = nn::load_safetensors(path);
   nn::load_parameters(model, "actor", *actor_);
   nn::load_parameters(model, "critic", *critic_);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "usv/config/param_table.hpp"
+#include "usv/nn/safetensors.hpp"
 
 namespace usv::rl {
 
@@ -275,9 +276,37 @@ nlohmann::json to_json(const TrainConfig& c) {
   return j;
 }
 
+ObservationSpec model_observation_spec(const std::filesystem::path& model) {
+  const auto file = nn::load_safetensors(model.string());
+  const auto it = file.metadata.find("observation_spec");
+  if (it == file.metadata.end())
+    throw nn::ModelFileError(model.string(), "no observation_spec in the metadata");
+  try {
+    return observation_spec_from_json(nlohmann::json::parse(it->second));
+  } catch (const std::exception& e) {
+    throw nn::ModelFileError(model.string(), std::string("bad observation_spec: ") + e.what());
+  }
+}
+
 ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid) {
-  return make_observation_spec(config.observation_mode, config.sensing, grid,
-                               config.scenario.episode, config.memory);
+  ObservationSpec spec = make_observation_spec(config.observation_mode, config.sensing, grid,
+                                               config.scenario.episode, config.memory);
+  if (config.init_from.empty()) return spec;
+  // Continued training keeps the inputs as the model learnt them: on another chart the
+  // paper observation's chart size and distance scale stay the model's, as they do when
+  // the policy planner runs it there. Everything else must match.
+  ObservationSpec model = model_observation_spec(config.init_from);
+  auto layout = [](const ObservationSpec& s) {
+    nlohmann::json j = to_json(s);
+    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells"}) j.erase(k);
+    return j;
+  };
+  if (layout(model) != layout(spec)) {
+    throw nn::ModelFileError(config.init_from.string(),
+                             "the model sees " + to_json(model).dump() +
+                                 ", this config's observation is " + to_json(spec).dump());
+  }
+  return model;
 }
 
 }  // namespace usv::rl

@@ -143,7 +143,11 @@ const config::ParamTable<TrainConfig>& train_config_params();
 TrainConfig load_train_config(const std::filesystem::path& path);
 TrainConfig read_train_config(const config::ConfigNode& node);
 
-// The observation spec of a run on `grid` (the first training chart).
+// The observation spec stored in a model file; throws nn::ModelFileError naming it.
+ObservationSpec model_observation_spec(const std::filesystem::path& model);
+// What the learner of `config` sees on `grid` (the first training chart): the config's observation, or with init_from
+// the model's (its chart size and distance scale kept; any other difference throws
+// nn::ModelFileError naming the model).
 ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid);
 
 // Everything that shaped the run, for the model file and summary.json: of the learner
