@@ -22,6 +22,7 @@ network:
   activation: tanh
 shaping:
   geodesic_per_cell: 1.0   # potential-based, on the true geodesic distance (cannot be gamed by loops)
+  path_length_per_cell: 1.0  # and a cost per cell sailed: a move off the shortest path costs what it adds
 knowledge:
   - {mode: known}
   - {mode: partial, seed: 5, phantom_land: 4, uncharted_islands: 3, uncharted_rocks: 15,
