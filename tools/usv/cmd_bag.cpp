@@ -187,6 +187,15 @@ int bag_play(const Args& argv) {
   args.multi_option("--wait-for-match", "TOPIC",
                     "first wait until TOPIC has a subscriber (repeatable)");
   args.option("--wait-timeout", "S", "how long --wait-for-match waits", "10");
+  args.option("--discovery-settle", "S",
+              "before publishing, wait until discovery has been quiet this long and every "
+              "discovered reader has matched",
+              "1");
+  args.option("--discovery-timeout", "S", "at most this long (then a warning, and play)", "10");
+  args.flag("--no-wait-for-acks",
+            "exit without waiting for reliable readers to acknowledge every sample");
+  args.option("--ack-timeout", "S",
+              "how long to wait for the acknowledgements (exit 1 if some are missing)", "10");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
   args.parse(argv);
 
@@ -204,6 +213,13 @@ int bag_play(const Args& argv) {
   o.delay_s = args.get_double("--delay");
   o.wait_for_match = args.get_all("--wait-for-match");
   o.wait_timeout_s = args.get_double("--wait-timeout");
+  o.discovery_settle_s = args.get_double("--discovery-settle");
+  if (!(o.discovery_settle_s >= 0)) args.fail("--discovery-settle: expected >= 0");
+  o.discovery_timeout_s = args.get_double("--discovery-timeout");
+  if (!(o.discovery_timeout_s >= 0)) args.fail("--discovery-timeout: expected >= 0");
+  o.wait_for_acks = !args.flag_set("--no-wait-for-acks");
+  o.ack_timeout_s = args.get_double("--ack-timeout");
+  if (!(o.ack_timeout_s >= 0)) args.fail("--ack-timeout: expected >= 0");
   o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
 
   dds::block_shutdown_signals();
@@ -215,11 +231,27 @@ int bag_play(const Args& argv) {
     return 1;
   }
   const auto& s = player.stats();
+  for (const auto& [topic, n] : s.unmatched_at_start) {
+    std::cerr << "usv bag play: warning: " << topic << ": " << n
+              << " discovered reader(s) had not matched after " << o.discovery_timeout_s
+              << " s; played without them\n";
+  }
+  for (const auto& [topic, n] : s.failed_by_topic) {
+    std::cerr << "usv bag play: " << topic << ": " << n
+              << " sample(s) not published (the writer's history stayed full of unacknowledged "
+                 "samples)\n";
+  }
+  for (const auto& u : s.unacknowledged) {
+    std::cerr << "usv bag play: " << u.topic << ": of " << u.written
+              << " samples written, not every one was acknowledged by its " << u.readers
+              << " matched reader(s) within " << o.ack_timeout_s << " s\n";
+  }
   std::cout << "published " << s.published << " messages (" << s.latched_primed
-            << " latched from before the offset), " << s.failed << " failed; timing error mean "
-            << std::setprecision(3) << s.mean_abs_timing_error_s * 1e3 << " ms, max "
-            << s.max_abs_timing_error_s * 1e3 << " ms\n";
-  return s.failed ? 1 : 0;
+            << " latched from before the offset), " << s.failed << " failed; discovery settle "
+            << std::setprecision(3) << s.settle_s << " s; timing error mean "
+            << s.mean_abs_timing_error_s * 1e3 << " ms, max " << s.max_abs_timing_error_s * 1e3
+            << " ms\n";
+  return s.failed || !s.unacknowledged.empty() ? 1 : 0;
 }
 
 }  // namespace

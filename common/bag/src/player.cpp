@@ -8,11 +8,15 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -29,6 +33,7 @@
 namespace usv::bag {
 
 namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -44,11 +49,48 @@ std::string dds_type_from_schema_name(const std::string& name) {
 }
 
 constexpr const char* kClockTopic = "rt/clock";
+// How many samples a latched (transient-local, reliable) topic's writer keeps for late joiners.
+constexpr std::int32_t kLatchedHistory = 1000;
 constexpr const char* kClockType = "rosgraph_msgs::msg::dds_::Clock_";
 
 }  // namespace
 
 struct Player::Impl {
+  // Remote readers as discovery announces them, so the player knows which readers exist before
+  // it publishes. The callbacks only record; the player's thread decides.
+  class DiscoveryListener : public dds::DomainParticipantListener {
+   public:
+    explicit DiscoveryListener(Impl& m) : m_(m) {}
+    void on_participant_discovery(dds::DomainParticipant*,
+                                  rtps::ParticipantDiscoveryInfo&& info) override {
+      if (info.status != rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) return;
+      std::lock_guard<std::mutex> lock(m_.discovery_mutex);
+      m_.last_discovery = Clock::now();
+    }
+    void on_subscriber_discovery(dds::DomainParticipant*,
+                                 rtps::ReaderDiscoveryInfo&& info) override {
+      std::lock_guard<std::mutex> lock(m_.discovery_mutex);
+      const rtps::GUID_t guid = info.info.guid();
+      if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER) {
+        const auto& q = info.info.m_qos;
+        m_.remote_readers[guid] = {info.info.topicName().to_string(),
+                                   q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
+                                   q.m_durability.kind != dds::VOLATILE_DURABILITY_QOS};
+        m_.last_discovery = Clock::now();
+      } else if (info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER) {
+        m_.remote_readers.erase(guid);
+      }
+    }
+
+   private:
+    Impl& m_;
+  };
+  struct RemoteReader {
+    std::string topic;
+    bool reliable = false;         // requests reliable
+    bool transient_local = false;  // requests transient local (or more)
+  };
+
   PlayerOptions options;
   std::vector<std::unique_ptr<McapReader>> readers;
   std::set<std::string> topics;  // normalised filter
@@ -56,12 +98,20 @@ struct Player::Impl {
   struct Out {
     dds::DataWriter* writer = nullptr;
     bool latched = false;
+    bool reliable = false;
+    std::uint64_t written = 0;
   };
   std::map<std::string, Out> outs;  // by topic
   dds::DataWriter* clock_writer = nullptr;
 
   dds::DomainParticipant* participant = nullptr;
   dds::Publisher* publisher = nullptr;
+
+  std::mutex discovery_mutex;  // guards what the listener writes
+  std::map<rtps::GUID_t, RemoteReader> remote_readers;
+  Clock::time_point last_discovery{};
+  Clock::time_point writers_created{};
+  std::unique_ptr<DiscoveryListener> listener;
 
   std::atomic<bool> stopping{false};
   std::mutex mutex;
@@ -97,13 +147,27 @@ struct Player::Impl {
     wq.durability().kind = qos.durability == Durability::kVolatile
                                ? dds::VOLATILE_DURABILITY_QOS
                                : dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    const auto depth = static_cast<std::int32_t>(std::max<std::uint32_t>(qos.depth, 1));
     if (qos.history == History::kKeepAll) {
       wq.history().kind = dds::KEEP_ALL_HISTORY_QOS;
       wq.resource_limits().max_samples = 10000;
       wq.resource_limits().max_samples_per_instance = 10000;
+    } else if (qos.reliability == Reliability::kReliable) {
+      // A reliable KEEP_LAST writer drops its oldest sample when the history is full,
+      // acknowledged or not, and a recording says keep_last/1 for every latched topic (discovery
+      // carries no depth), the lockstep ones included: played like that, a reader that had not
+      // acknowledged a sample when the next was written could lose it. KEEP_ALL makes write()
+      // wait for the oldest sample's acknowledgement instead. Its limit is what a late joiner
+      // gets: the last kLatchedHistory samples, the depth of the graph's deepest latched
+      // writers (lockstep topics, /rosout). KEEP_ALL with the recorded depth 1 as the limit
+      // waited for an acknowledgement at every write: the demo's steps played 1.5 s late.
+      const std::int32_t limit = std::max(depth, kLatchedHistory);
+      wq.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      wq.resource_limits().max_samples = limit;
+      wq.resource_limits().max_samples_per_instance = limit;
     } else {
       wq.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-      wq.history().depth = static_cast<std::int32_t>(qos.depth);
+      wq.history().depth = depth;
     }
     wq.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50000000);
     wq.endpoint().history_memory_policy =
@@ -122,8 +186,10 @@ struct Player::Impl {
     std::lock_guard<std::mutex> lock(mutex);
     if (ok) {
       ++stats.published;
+      ++it->second.written;
     } else {
       ++stats.failed;
+      ++stats.failed_by_topic[topic];
     }
   }
 
@@ -170,6 +236,75 @@ struct Player::Impl {
       }
       next += period;
       if (!wait_until(next)) break;
+    }
+  }
+
+  // Discovered readers of each played topic that its writer has not matched (yet): readers
+  // whose requested QoS the writer offers (a reliable reader never matches a best-effort
+  // writer, nor a transient-local reader a volatile one).
+  std::map<std::string, int> unmatched_readers() {
+    std::map<std::string, int> expected;
+    {
+      std::lock_guard<std::mutex> lock(discovery_mutex);
+      for (const auto& [guid, r] : remote_readers) {
+        auto it = outs.find(r.topic);
+        if (it == outs.end()) continue;
+        if (r.reliable && !it->second.reliable) continue;
+        if (r.transient_local && !it->second.latched) continue;
+        ++expected[r.topic];
+      }
+    }
+    std::map<std::string, int> missing;
+    for (const auto& [topic, n] : expected) {
+      dds::PublicationMatchedStatus s;
+      outs.at(topic).writer->get_publication_matched_status(s);
+      if (s.current_count < n) missing[topic] = n - s.current_count;
+    }
+    return missing;
+  }
+
+  // Waits until discovery has been quiet for discovery_settle_s and every discovered reader
+  // has matched, at most discovery_timeout_s. A recorder running `-a` creates its readers only
+  // once it has seen our writers, so the quiet period starts again at each discovery.
+  void wait_for_discovery() {
+    const auto start = Clock::now();
+    const auto settle = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(std::max(options.discovery_settle_s, 0.0)));
+    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(options.discovery_timeout_s));
+    while (!stopping) {
+      const auto now = Clock::now();
+      Clock::time_point quiet_since;
+      {
+        std::lock_guard<std::mutex> lock(discovery_mutex);
+        quiet_since = std::max(last_discovery, writers_created);
+      }
+      auto missing = unmatched_readers();
+      if (now - quiet_since >= settle && missing.empty()) break;
+      if (now >= deadline) {
+        stats.unmatched_at_start = std::move(missing);
+        break;
+      }
+      // Matching and discovery have no single condition to wait on; 10 ms steps cost nothing
+      // beside a settle time of a second.
+      wait_until(std::min(deadline, now + std::chrono::milliseconds(10)));
+    }
+    stats.settle_s = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  void wait_for_acknowledgments() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(options.ack_timeout_s));
+    for (auto& [topic, out] : outs) {
+      if (!out.reliable) continue;
+      const double left =
+          std::max(0.0, std::chrono::duration<double>(deadline - Clock::now()).count());
+      if (out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left)) ==
+          ReturnCode_t::RETCODE_OK)
+        continue;
+      dds::PublicationMatchedStatus s;
+      out.writer->get_publication_matched_status(s);
+      stats.unacknowledged.push_back({topic, out.written, s.current_count});
     }
   }
 
@@ -247,8 +382,10 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   // may join while it plays, hence the quicker announcements.
   dds::DomainParticipantQos pqos = dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
   usv::dds::use_fast_discovery(pqos);
-  m.participant =
-      dds::DomainParticipantFactory::get_instance()->create_participant(m.options.domain_id, pqos);
+  m.listener = std::make_unique<Impl::DiscoveryListener>(m);
+  // Discovery callbacks are not status callbacks: the mask stays empty.
+  m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(
+      m.options.domain_id, pqos, m.listener.get(), dds::StatusMask::none());
   if (!m.participant) {
     throw std::runtime_error("cannot create a participant on domain " +
                              std::to_string(m.options.domain_id));
@@ -275,6 +412,7 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
       Impl::Out out;
       out.writer = m.make_writer(c.topic, type_name, qos);
       out.latched = qos && qos->durability != Durability::kVolatile;
+      out.reliable = !qos || qos->reliability == Reliability::kReliable;
       m.outs[c.topic] = out;
     }
   }
@@ -288,11 +426,14 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
     clock_qos.reliability = Reliability::kBestEffort;
     m.clock_writer = m.make_writer(kClockTopic, kClockType, clock_qos);
   }
+  std::lock_guard<std::mutex> lock(m.discovery_mutex);
+  m.writers_created = Clock::now();
 }
 
 Player::~Player() {
   Impl& m = *impl_;
   if (m.participant) {
+    m.participant->set_listener(nullptr);
     m.participant->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(m.participant);
   }
@@ -319,6 +460,7 @@ bool Player::run() {
       waitset.wait(active, eprosima::fastrtps::Duration_t(0, 100'000'000));
     }
   }
+  m.wait_for_discovery();
   if (m.options.delay_s > 0) {
     m.wait_until(Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                     std::chrono::duration<double>(m.options.delay_s)));
@@ -328,8 +470,7 @@ bool Player::run() {
   while (!m.stopping) {
     if (!m.play_once() || !m.options.loop) break;
   }
-  for (auto& [topic, out] : m.outs)
-    out.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  if (m.options.wait_for_acks && !m.stopping) m.wait_for_acknowledgments();
   stop();
   if (clock_thread.joinable()) clock_thread.join();
   return true;

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -21,7 +22,24 @@ struct PlayerOptions {
   // Before playing, wait until each of these topics' writer has a matched reader.
   std::vector<std::string> wait_for_match;
   double wait_timeout_s = 10;
+  // Before the first sample: wait until discovery has been quiet this long (no new participant,
+  // no new reader of a played topic), so readers that exist when play starts, and readers that
+  // a recorder creates on seeing our writers, are there; then until each discovered reader has
+  // matched its writer. Both within `discovery_timeout_s`; past it, a warning and play.
+  double discovery_settle_s = 1.0;
+  double discovery_timeout_s = 10;
+  // At the end: wait up to `ack_timeout_s` until every matched reliable reader acknowledged
+  // every sample (rosbag2's --wait-for-all-acked, here the default).
+  bool wait_for_acks = true;
+  double ack_timeout_s = 10;
   int domain_id = 0;
+};
+
+// A reliable topic whose readers had not acknowledged every sample when play ended.
+struct UnacknowledgedTopic {
+  std::string topic;
+  std::uint64_t written = 0;  // samples written on it
+  int readers = 0;            // matched readers at the end
 };
 
 struct PlayStats {
@@ -30,6 +48,11 @@ struct PlayStats {
   std::uint64_t latched_primed = 0;    // latched samples from before the start offset
   double mean_abs_timing_error_s = 0;  // |actual - scheduled| publish time, over timed messages
   double max_abs_timing_error_s = 0;
+  std::map<std::string, std::uint64_t> failed_by_topic;  // write() refusals, by topic
+  // Discovered readers not matched when play started, by topic (0 when every one matched).
+  std::map<std::string, int> unmatched_at_start;
+  std::vector<UnacknowledgedTopic> unacknowledged;  // with wait_for_acks
+  double settle_s = 0;                              // time spent waiting for discovery
 };
 
 // Replays MCAP files onto DDS, like `ros2 bag play`: each channel gets a pass-through writer
@@ -46,8 +69,9 @@ class Player {
   Player(const Player&) = delete;
   Player& operator=(const Player&) = delete;
 
-  // Plays (and loops) until done or stop(); waits for reliable readers' acknowledgements at the
-  // end. Returns false if a wait_for_match topic never matched.
+  // Waits for discovery (discovery_settle_s), plays (and loops) until done or stop(), then waits
+  // for reliable readers' acknowledgements (wait_for_acks). Returns false if a wait_for_match
+  // topic never matched; stats() says what was not delivered.
   bool run();
   void stop();
   const PlayStats& stats() const;
