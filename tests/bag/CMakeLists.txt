@@ -105,3 +105,17 @@ endif()
 add_executable(bag_idl_schemas_test idl_schemas_test.cpp)
 target_link_libraries(bag_idl_schemas_test PRIVATE usv_bag GTest::gtest_main)
 gtest_discover_tests(bag_idl_schemas_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
+# Nothing lost: a recording played into a running recorder (every message, every byte), and
+# late-joining recorders and loggers under two busy loops. 3 repeats in the default set; the
+# `slow` entry runs the 20 repeats issue 12 asks for (figures: README "Recording").
+add_executable(bag_lossless_playback_test lossless_playback_test.cpp)
+target_link_libraries(bag_lossless_playback_test PRIVATE usv_recording_harness
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(bag_lossless_playback_test usv usv_chart_node usv_radar_sim_node usv_planner_node
+                 usv_logger_node)
+gtest_discover_tests(bag_lossless_playback_test TEST_PREFIX "bag."
+                     PROPERTIES LABELS integration TIMEOUT 600)
+add_test(NAME bag.lossless_20_repeats COMMAND bag_lossless_playback_test)
+set_tests_properties(bag.lossless_20_repeats PROPERTIES LABELS "integration;slow" TIMEOUT 3600
+                     ENVIRONMENT USV_LOSSLESS_REPEATS=20)

@@ -5,6 +5,9 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "usv/dds/qos.hpp"
 #include "usv/dds/stale_shared_memory.hpp"
 
@@ -40,6 +43,11 @@ DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std
 }
 
 DdsNode::~DdsNode() {
+  for (const auto& topic : wait_for_all_acknowledgments(kFinalAcknowledgmentWait)) {
+    std::fprintf(stderr, "[WARN] [%s]: %s: not every sample was acknowledged by its readers within %lld ms\n",
+                 name_.c_str(), topic.c_str(),
+                 static_cast<long long>(kFinalAcknowledgmentWait.count()));
+  }
   for (const auto& e : endpoints_) waitset_.detach_condition(*e.condition);
   if (participant_) {
     participant_->delete_contained_entities();
@@ -150,6 +158,21 @@ bool DdsNode::wait_for_matches(const std::function<bool()>& ready, std::chrono::
   }
   if (stopping_) stop_condition_.set_trigger_value(true);
   return result;
+}
+
+std::vector<std::string> DdsNode::wait_for_all_acknowledgments(std::chrono::milliseconds timeout) {
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + timeout;
+  std::vector<std::string> unacknowledged;
+  for (const auto& e : endpoints_) {
+    if (!e.writer) continue;
+    const auto left = std::max(std::chrono::milliseconds(0),
+                               std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()));
+    // Returns at once when nothing is outstanding or no reader is matched.
+    if (e.writer->wait_for_acknowledgments(to_duration(left)) != ReturnCode_t::RETCODE_OK)
+      unacknowledged.push_back(e.writer->get_topic()->get_name());
+  }
+  return unacknowledged;
 }
 
 void DdsNode::stop() {

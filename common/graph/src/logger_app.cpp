@@ -140,6 +140,14 @@ void LoggerApp::take_events() {
   usv_msgs::msg::EpisodeEvent ev;
   while (event_reader_.take(ev)) {
     last_seen_ = last_seen_ || ev.last_episode();
+    if (ev.step() == 0) begun_.insert(ev.episode());
+    if (!begun_.count(ev.episode())) {
+      if (joined_mid_episode_.insert(ev.episode()).second) {
+        log_.info("joined during episode " + std::to_string(ev.episode()) + " (at step " +
+                  std::to_string(ev.step()) + "): it is not logged");
+      }
+      continue;
+    }
     if (auto done = assembler_.add(ev)) pending_.push_back(*done);
   }
 }

@@ -62,9 +62,13 @@ int SimulatorApp::run() {
   for (int ep = 0; ep < episodes_ && next == Next::kGoOn; ++ep) next = run_episode(ep);
   if (next != Next::kGoOn) return next == Next::kFail ? 1 : 0;
   print_loop_stats(loop_start);
-  // The logger must have every event before the graph is stopped.
-  if (!event_writer_.wait_for_acknowledgments(5000ms))
-    log_.warn("not every episode event was acknowledged");
+  // The logger (and a recorder) must have every event before the graph is stopped: a reader
+  // still matched that has not acknowledged them all within the wait is a run with a hole.
+  if (!event_writer_.wait_for_acknowledgments(5000ms)) {
+    log_.error("not every episode event was acknowledged by the " +
+               std::to_string(event_writer_.matched()) + " reader(s) of /usv/episode within 5 s");
+    return 1;
+  }
   log_.info("all episodes done");
   return 0;
 }

@@ -133,6 +133,13 @@ class DdsNode {
   void stop();
   bool stopping() const { return stopping_.load(); }
 
+  // Waits, at most `timeout` in all, until every matched reliable reader of every writer of
+  // this node has acknowledged every sample; returns the topics where one had not. The
+  // destructor calls it (kFinalAcknowledgmentWait) and names those topics on stderr, so a node
+  // does not exit with its last samples still on the way (a recorder's or logger's copy).
+  std::vector<std::string> wait_for_all_acknowledgments(std::chrono::milliseconds timeout);
+  static constexpr std::chrono::milliseconds kFinalAcknowledgmentWait{3000};
+
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }

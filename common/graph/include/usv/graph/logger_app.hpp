@@ -14,6 +14,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,10 @@ class LoggerApp {
   // What has arrived so far.
   std::shared_ptr<const core::Grid> grid_;  // the truth, or (known mode) the chart once here
   EpisodeAssembler assembler_;
+  // Episodes whose step 0 arrived: a logger that joins mid-episode cannot rebuild that
+  // episode's path or step count, so it logs only those that it saw begin.
+  std::set<std::uint32_t> begun_;
+  std::set<std::uint32_t> joined_mid_episode_;
   eval::EvalReport report_;
   std::vector<eval::EpisodeRecord> pending_;  // ended before the chart arrived
   bool last_seen_ = false;                    // the simulator's last episode has ended
