@@ -44,9 +44,10 @@ DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std
 
 DdsNode::~DdsNode() {
   for (const auto& topic : wait_for_all_acknowledgments(kFinalAcknowledgmentWait)) {
-    std::fprintf(stderr, "[WARN] [%s]: %s: not every sample was acknowledged by its readers within %lld ms\n",
-                 name_.c_str(), topic.c_str(),
-                 static_cast<long long>(kFinalAcknowledgmentWait.count()));
+    std::fprintf(
+        stderr,
+        "[WARN] [%s]: %s: not every sample was acknowledged by its readers within %lld ms\n",
+        name_.c_str(), topic.c_str(), static_cast<long long>(kFinalAcknowledgmentWait.count()));
   }
   for (const auto& e : endpoints_) waitset_.detach_condition(*e.condition);
   if (participant_) {
@@ -166,8 +167,9 @@ std::vector<std::string> DdsNode::wait_for_all_acknowledgments(std::chrono::mill
   std::vector<std::string> unacknowledged;
   for (const auto& e : endpoints_) {
     if (!e.writer) continue;
-    const auto left = std::max(std::chrono::milliseconds(0),
-                               std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()));
+    const auto left =
+        std::max(std::chrono::milliseconds(0),
+                 std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()));
     // Returns at once when nothing is outstanding or no reader is matched.
     if (e.writer->wait_for_acknowledgments(to_duration(left)) != ReturnCode_t::RETCODE_OK)
       unacknowledged.push_back(e.writer->get_topic()->get_name());
