@@ -218,6 +218,11 @@ TEST(LateJoiners, GetTheChartAndEveryEpisodeEventAfterJoiningUnderLoad) {
     }
     // The late logger: every episode it logged is the live logger's, and it saw the last one.
     const auto live_json = nlohmann::json::parse(read_text(live / "episodes.json"));
+    if (!fs::exists(late_out / "episodes.json")) {
+      ADD_FAILURE() << "repeat " << i + 1 << ": the late logger wrote no episodes.json (killed "
+                    << "after 30 s without the last episode)";
+      continue;
+    }
     const auto late_json = nlohmann::json::parse(read_text(late_out / "episodes.json"));
     bool logger_ok = !late_json["episodes"].empty();
     for (const auto& e : late_json["episodes"]) {
