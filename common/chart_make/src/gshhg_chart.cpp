@@ -211,7 +211,8 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
   return mask;
 }
 
-void write_chart(const LandMask& mask, const std::filesystem::path& yaml_path, const std::string& command_line) {
+void write_chart(const LandMask& mask, const std::filesystem::path& yaml_path, const std::string& command_line,
+                 const std::string& source) {
   const auto& g = mask.grid;
   if (yaml_path.extension() != ".yaml") throw ChartMakeError("-o " + yaml_path.string() + ": expected NAME.yaml");
   const auto dir = yaml_path.has_parent_path() ? yaml_path.parent_path() : std::filesystem::path(".");
@@ -224,7 +225,7 @@ void write_chart(const LandMask& mask, const std::filesystem::path& yaml_path, c
   }
   if (!cv::imwrite(png_path.string(), img)) throw ChartMakeError("cannot write " + png_path.string());
   std::ofstream out(yaml_path);
-  out << "# GSHHG 2.3.7 full-resolution shoreline (gmt grdlandmask) on a UTM grid, made by\n"
+  out << "# " << source << " on a UTM grid, made by\n"
       << "#   " << command_line << "\n"
       << "image: " << png_path.filename().string() << "\n"
       << "resolution: " << num(g.cell_m) << "        # metres per cell, square on the UTM grid\n"

@@ -61,7 +61,8 @@ struct LandMask {
 LandMask make_land_mask(const Region& region, const UtmGrid& grid);
 
 // Writes NAME.png and NAME.yaml (`yaml_path` names the YAML; the PNG goes beside it).
-void write_chart(const LandMask& mask, const std::filesystem::path& yaml_path,
-                 const std::string& command_line);
+// `source` says in the YAML's first comment what the land came from.
+void write_chart(const LandMask& mask, const std::filesystem::path& yaml_path, const std::string& command_line,
+                 const std::string& source = "GSHHG 2.3.7 full-resolution shoreline (gmt grdlandmask)");
 
 }  // namespace usv::chart_make

@@ -1,0 +1,5 @@
+find_package(GDAL REQUIRED)
+add_executable(chart_import_tests chart_import_test.cpp)
+target_link_libraries(chart_import_tests PRIVATE usv_chart_import usv_chart_make usv_chart_io usv_geo GDAL::GDAL GTest::gtest_main)
+target_include_directories(chart_import_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+gtest_discover_tests(chart_import_tests TEST_PREFIX "chart_import." PROPERTIES LABELS unit)
