@@ -18,3 +18,6 @@ set_tests_properties(cli.listings PROPERTIES LABELS integration)
 # SIGKILL leaves a Fast DDS segment in /dev/shm; the next node's start removes it.
 add_test(NAME dds.stale_shared_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stale_shm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(dds.stale_shared_memory PROPERTIES LABELS integration TIMEOUT 60)
+
+add_test(NAME cli.chart_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chart_import_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.chart_import PROPERTIES LABELS integration)

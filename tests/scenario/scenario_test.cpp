@@ -188,3 +188,90 @@ TEST(Scenario, NamesALatLonPositionOffTheChartOrOnAChartWithoutGeo) {
   EXPECT_NE(nogeo.find("start_goal.pairs[0].start: "), std::string::npos) << nogeo;
   EXPECT_NE(nogeo.find("has no geo block"), std::string::npos) << nogeo;
 }
+
+namespace {
+// Cells 100..109 x 40..44 of zhoushan (102 m cells): as a rectangle in chart-frame metres
+// and in lat/lon (0.18° / 170 cells of longitude, 0.075666° / 82 cells of latitude).
+const char* kZoneMetres =
+    "no_go_zones:\n  - {name: anchorage, polygon: [[10200, 4080], [11220, 4080], [11220, 4590], "
+    "[10200, 4590]]}\n";
+std::string zone_lat_lon() {
+  const double w = 122.106833, s = 29.817667, dx = (122.286833 - w) / 170,
+               dy = (29.893333 - s) / 82;
+  auto v = [&](int x, int y) {
+    return "{lat: " + std::to_string(s + y * dy) + ", lon: " + std::to_string(w + x * dx) + "}";
+  };
+  return "no_go_zones:\n  - polygon: [" + v(100, 40) + ", " + v(110, 40) + ", " + v(110, 45) +
+         ", " + v(100, 45) + "]\n";
+}
+}  // namespace
+
+TEST(NoGoZones, BurnEveryCellWhoseCentreIsInsideAndNoOther) {
+  usv::testing::TempDir dir;
+  const auto s = load(dir, kZoneMetres);
+  ASSERT_EQ(s.no_go_zones.size(), 1u);
+  EXPECT_EQ(s.no_go_zones[0].key, "no_go_zones[0] (anchorage)");
+  const auto chart = chart_io::load_chart(kChart);
+  const auto burnt = scenario::burn_no_go_zones(chart.grid, s.no_go_zones, kChart, s.file);
+  int inside_water = 0;
+  for (int i = 0; i < chart.grid.width() * chart.grid.height(); ++i) {
+    const auto c = chart.grid.cell_at(i);
+    const bool inside = c.x >= 100 && c.x <= 109 && c.y >= 40 && c.y <= 44;
+    if (inside) {
+      EXPECT_FALSE(burnt.is_water(c)) << to_string(c);
+      inside_water += chart.grid.is_water(c);
+    } else {
+      EXPECT_EQ(burnt.value(c), chart.grid.value(c)) << to_string(c);
+    }
+  }
+  EXPECT_GT(inside_water, 10);  // the zone lies over water, so the test sees it burn
+  EXPECT_EQ(burnt.water_cell_count(), chart.grid.water_cell_count() - inside_water);
+}
+
+TEST(NoGoZones, InLatLonBurnTheSameCellsAsInMetres) {
+  usv::testing::TempDir dir;
+  const auto chart = chart_io::load_chart(kChart);
+  const auto metres = load(dir, kZoneMetres);
+  const auto lat_lon = load(dir, zone_lat_lon());
+  EXPECT_TRUE(lat_lon.no_go_zones[0].lat_lon);
+  EXPECT_EQ(scenario::burn_no_go_zones(chart.grid, lat_lon.no_go_zones, kChart, "").occupancy(),
+            scenario::burn_no_go_zones(chart.grid, metres.no_go_zones, kChart, "").occupancy());
+}
+
+TEST(NoGoZones, NameAShortPolygonAZoneOffTheChartAndLatLonWithoutGeo) {
+  usv::testing::TempDir dir;
+  const auto short_zone =
+      error_of([&] { load(dir, "no_go_zones: [{polygon: [[0, 0], [100, 0]]}]\n"); });
+  EXPECT_NE(short_zone.find("no_go_zones[0].polygon: a zone needs at least 3 vertices, got 2"),
+            std::string::npos)
+      << short_zone;
+  const auto off = error_of([&] {
+    load(dir,
+         "no_go_zones: [{name: far, polygon: [[-5000, -5000], [-4000, -5000], [-4000, -4000]]}]\n");
+  });
+  EXPECT_NE(off.find("no_go_zones[0] (far): the polygon holds no cell centre of the chart"),
+            std::string::npos)
+      << off;
+  EXPECT_NE(off.find("off the chart or thinner than a cell"), std::string::npos) << off;
+  const auto mixed = error_of([&] {
+    load(dir, "no_go_zones: [{polygon: [[0, 0], {lat: 29.85, lon: 122.2}, [100, 100]]}]\n");
+  });
+  EXPECT_NE(mixed.find("no_go_zones[0].polygon[1]: mixes {lat, lon} and [x, y] metres"),
+            std::string::npos)
+      << mixed;
+  EXPECT_NE(error_of([&] {
+              load(dir, "no_go_zones: [{polygon: [[0, 0], [1, 2, 3], [100, 100]]}]\n");
+            }).find("expected [x, y] in metres, got 3 numbers"),
+            std::string::npos);
+  dir.write("nogeo.yaml",
+            "image: " + std::string(USV_SOURCE_DIR) +
+                "/config/charts/zhoushan.png\nresolution: 102\norigin: [0, 0, 0]\nnegate: 0\n"
+                "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const auto nogeo = error_of([&] {
+    scenario::load_scenario(dir.write("g.yaml", "chart: nogeo.yaml\n" + zone_lat_lon()));
+  });
+  EXPECT_NE(nogeo.find("g.yaml: no_go_zones[0]: a polygon in lat/lon needs a geo chart"),
+            std::string::npos)
+      << nogeo;
+  EXPECT_NE(nogeo.find("has no geo block"), std::string::npos) << nogeo;
+}

@@ -1,5 +1,6 @@
 // usv chart: charts of real coasts. `make` rasterises the GSHHG shoreline of any region
-// onto a UTM grid; `info` prints a chart's size, water, connected water areas and, for a
+// onto a UTM grid; `import` does the same for any raster, vector or S-57 ENC cell GDAL
+// reads; `info` prints a chart's size, water, connected water areas and, for a
 // geo chart, its bounds and true cell size.
 #include <filesystem>
 #include <fstream>
@@ -8,10 +9,12 @@
 #include "commands.hpp"
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_render.hpp"
+#include "usv/chart_import/chart_import.hpp"
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/eval/episode_record.hpp"
+#include "usv/scenario/scenario.hpp"
 
 namespace usv::tools {
 
@@ -62,6 +65,60 @@ int make(const Args& argv) {
   return 0;
 }
 
+int import(const Args& argv) {
+  cli::ArgParser args(
+      "usv chart import",
+      "Makes a chart from a raster (GeoTIFF, netCDF mask: land where the value is above "
+      "--threshold), a vector file (GeoJSON, Shapefile, GeoPackage: polygons are land) or an "
+      "S-57 ENC cell (.000, updates .001+ applied: LNDARE land; OBSTRN, WRECKS, UWTROC hazards; "
+      "with --draft, DEPARE/DRGARE and soundings shallower than draft + safety depth; outside "
+      "M_COVR unknown), through GDAL, on the UTM grid of the box's centre with square cells.");
+  args.positional("SRC", "the file to import");
+  args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt, true);
+  args.option("--cell", "M", "cell size in metres (default: the raster's pixel, else 1/500 of the longer side)");
+  args.option("--bbox", "W,S,E,N", "degrees, the part to import (default: all of the data)");
+  args.option("--layer", "NAME", "vector: the one layer whose polygons are land (default: every layer)");
+  args.option("--threshold", "V", "raster: land where the value is above V", "0");
+  args.option("--draft", "M", "S-57: the vessel's draft; depth areas and soundings shallower than "
+              "draft + safety depth are obstacles");
+  args.option("--safety-depth", "M", "S-57: water kept under the keel", "0");
+  args.option("--max-cells", "N", "largest grid side allowed", "4096");
+  args.parse(argv);
+  chart_import::ImportOptions o;
+  o.source = args.get("SRC");
+  if (args.has("--cell")) o.cell_m = args.get_double("--cell");
+  if (const auto bbox = args.get_optional("--bbox")) o.bbox = chart_import::parse_bbox(*bbox);
+  o.layer = args.get_optional("--layer").value_or("");
+  o.raster_threshold = args.get_double("--threshold");
+  if (args.has("--draft")) o.draft_m = args.get_double("--draft");
+  o.safety_depth_m = args.get_double("--safety-depth");
+  if (args.has("--safety-depth") && args.get("--safety-depth") != "0" && !o.draft_m) {
+    args.fail("--safety-depth needs --draft");
+  }
+  o.max_cells_per_side = static_cast<int>(args.get_int_at_least("--max-cells", 2));
+  chart_import::ImportSummary summary;
+  const auto mask = chart_import::import_chart(o, &summary);
+  std::string command = "usv chart import " + o.source.filename().string();
+  for (const char* key : {"--cell", "--bbox", "--layer", "--threshold", "--draft", "--safety-depth"}) {
+    if (const auto v = args.get_optional(key); v && *v != "0") command += std::string(" ") + key + " " + *v;
+  }
+  command += " -o " + std::filesystem::path(args.get("-o")).filename().string();
+  chart_make::write_chart(mask, args.get("-o"), command, o.source.filename().string() + " (GDAL/OGR)");
+  const auto& g = mask.grid;
+  std::cout << "wrote " << args.get("-o") << ": " << g.width << " x " << g.height << " cells of " << g.cell_m
+            << " m, UTM zone " << g.zone << (g.north ? "N" : "S") << " (EPSG:" << g.epsg << "), "
+            << static_cast<int>(100.0 * mask.land_share() + 0.5) << " % obstacle\n";
+  if (summary.kind == chart_import::SourceKind::kVector) {
+    std::cout << "  " << summary.land_features << " land polygons\n";
+  } else if (summary.kind == chart_import::SourceKind::kS57) {
+    std::cout << "  S-57: " << summary.land_features << " LNDARE, " << summary.depth_areas << " depth areas ("
+              << summary.shallow_depth_areas << " too shallow), " << summary.soundings << " soundings ("
+              << summary.shallow_soundings << " too shallow), " << summary.hazards << " hazards, "
+              << summary.coverage_areas << " coverage areas, " << summary.updates_applied << " update files\n";
+  }
+  return 0;
+}
+
 int render(const Args& argv) {
   cli::ArgParser args(
       "usv chart render",
@@ -69,10 +126,15 @@ int render(const Args& argv) {
       "every episode's path coloured by its outcome, with a legend.");
   args.positional("CHART.yaml", "a map_server chart YAML");
   args.option("--eval", "RUN.json", "episodes to draw: a usv eval --json file");
+  args.option("--scenario", "FILE.yaml", "burn this scenario's no_go_zones into the chart drawn");
   args.option("-o", "OUT.png", "the picture to write", std::nullopt, true);
   args.option("--pixels-per-cell", "N", "pixels per chart cell", "6");
   args.parse(argv);
-  const auto chart = chart_io::load_chart(args.get("CHART.yaml"));
+  auto chart = chart_io::load_chart(args.get("CHART.yaml"));
+  if (const auto scenario_file = args.get_optional("--scenario")) {
+    const auto sc = scenario::load_scenario(*scenario_file);
+    chart.grid = scenario::burn_no_go_zones(chart.grid, sc.no_go_zones, chart.metadata.yaml_path, sc.file);
+  }
   chart_io::RenderOptions options;
   options.pixels_per_cell = static_cast<int>(args.get_int_at_least("--pixels-per-cell", 1));
   options.geo =
@@ -116,6 +178,7 @@ int run_chart(const Args& args) {
       "usage: usv chart SUBVERB [options]   (usv chart SUBVERB --help for each)\n\n"
       "subverbs:\n"
       "  make     a chart of any coast from GSHHG, on a UTM grid of square cells\n"
+      "  import   a chart from a raster, vector or S-57 ENC file read by GDAL\n"
       "  info     size, water, connected water areas, lat/lon bounds, true cell size\n"
       "  render   a picture of the chart, with the paths of a usv eval run\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
@@ -124,6 +187,7 @@ int run_chart(const Args& args) {
   }
   const Args rest(args.begin() + 1, args.end());
   if (args[0] == "make") return make(rest);
+  if (args[0] == "import") return import(rest);
   if (args[0] == "info") return info(rest);
   if (args[0] == "render") return render(rest);
   std::cerr << "usv chart: unknown subverb \"" << args[0] << "\"\n" << usage;

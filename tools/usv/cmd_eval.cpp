@@ -83,8 +83,10 @@ int run_eval(const Args& argv) {
                 << "\n";
     if (quiet) progress.update(++done);
   };
-  const auto world =
-      knowledge::make_world(std::make_shared<const core::Grid>(chart.grid), scenario.knowledge);
+  const auto world = knowledge::make_world(
+      std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
+          chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, scenario.file)),
+      scenario.knowledge);
   auto report =
       eval::run_evaluation(world, scenario.knowledge.mode, chart.name, scenario, *planner, options);
   if (quiet) progress.finish();

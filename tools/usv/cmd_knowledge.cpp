@@ -36,7 +36,10 @@ int run_knowledge(const Args& argv) {
   if (args.has("--seed"))
     config.seed = static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0));
   const auto chart = chart_io::load_chart(chart_path);
-  const auto world = knowledge::make_world(std::make_shared<const core::Grid>(chart.grid), config);
+  const auto world = knowledge::make_world(
+      std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
+          chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, scenario.file)),
+      config);
 
   const auto n = knowledge::count_cells(*world.truth, *world.believed);
   std::string title = chart.name + " - knowledge: " + knowledge::to_string(config.mode);

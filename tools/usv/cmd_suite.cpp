@@ -44,7 +44,8 @@ int run_suite(const Args& argv) {
   for (const auto& path : suite.scenarios) {
     auto sc = scenario::load_scenario(path);
     auto loaded = chart_io::load_chart(sc.chart_path);
-    auto grid = std::make_shared<const core::Grid>(loaded.grid);
+    auto grid = std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
+        loaded.grid, sc.no_go_zones, loaded.metadata.yaml_path, sc.file));
     charts.push_back({std::move(sc), std::move(loaded), std::move(grid)});
   }
   for (const auto& p : suite.planners) planning::make_planner(p.config.string(), std::nullopt);

@@ -213,6 +213,21 @@ chart_make::LandMask mask_of(GDALDataset& ds, const chart_make::UtmGrid& g,
 
 // ---- rasters ---------------------------------------------------------------------------
 
+// A netCDF grid with CF longitude/latitude axes but no grid_mapping (what GMT writes, e.g.
+// grdlandmask's masks) has no CRS in GDAL; its axes say it is lon/lat, taken as WGS 84.
+bool cf_lon_lat(GDALDataset& src) {
+  bool east = false, north = false;
+  for (char** md = src.GetMetadata(); md && *md; ++md) {
+    const std::string item = *md;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq < 6 || item.compare(eq - 6, 6, "#units") != 0) continue;
+    const std::string value = item.substr(eq + 1);
+    east = east || value == "degrees_east";
+    north = north || value == "degrees_north";
+  }
+  return east && north;
+}
+
 chart_make::LandMask import_raster(const ImportOptions& o, GDALDataset& src,
                                    ImportSummary& summary) {
   summary.kind = SourceKind::kRaster;
@@ -223,8 +238,8 @@ chart_make::LandMask import_raster(const ImportOptions& o, GDALDataset& src,
   if (src.GetGeoTransform(gt) != CE_None)
     fail(o, "the raster has no geotransform, so its pixels are nowhere");
   const OGRSpatialReference* srs = src.GetSpatialRef();
-  if (!srs) fail(o, "the raster has no coordinate reference system");
-  OGRSpatialReference src_srs(*srs);
+  if (!srs && !cf_lon_lat(src)) fail(o, "the raster has no coordinate reference system");
+  OGRSpatialReference src_srs(srs ? *srs : srs_of_epsg(4326));
   src_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   const auto wgs84 = srs_of_epsg(4326);
   const int sw = src.GetRasterXSize(), sh = src.GetRasterYSize();

@@ -76,8 +76,8 @@ std::vector<LatLon> GeoReference::cell_centres(const std::vector<core::Cell>& ce
 
 LatLon GeoReference::cell_centre(core::Cell cell) const { return cell_centres({cell}).front(); }
 
-core::Cell GeoReference::cell_at(LatLon p) const {
-  double gx, gy;  // position in cells from the south-west corner
+std::pair<double, double> GeoReference::grid_position(LatLon p) const {
+  double gx, gy;
   if (utm_) {
     std::vector<double> x{p.lon}, y{p.lat};
     utm_->to_utm(x, y);
@@ -89,6 +89,11 @@ core::Cell GeoReference::cell_at(LatLon p) const {
     gx = (lon - bounds_.west) / (bounds_.east - bounds_.west) * bounds_.width;
     gy = (p.lat - bounds_.south) / (bounds_.north - bounds_.south) * bounds_.height;
   }
+  return {gx, gy};
+}
+
+core::Cell GeoReference::cell_at(LatLon p) const {
+  const auto [gx, gy] = grid_position(p);
   const core::Cell c{static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy))};
   if (!std::isfinite(gx) || !std::isfinite(gy) || c.x < 0 || c.y < 0 || c.x >= bounds_.width || c.y >= bounds_.height) {
     throw GeoError("position " + degrees(p.lat) + ", " + degrees(p.lon) + " (lat, lon) is off the chart " + chart_name_ +

@@ -65,7 +65,7 @@ core::RewardConfig read_reward(const config::ConfigNode& node) {
 
 std::vector<std::string> scenario_keys() {
   return {"chart", "charts", "episodes", "seed", "step_limit", "edge_policy", "allow_corner_cutting",
-          "radar", "reward", "start_goal", "knowledge"};
+          "radar", "reward", "start_goal", "knowledge", "no_go_zones"};
 }
 
 core::EpisodeConfig read_episode_config(const config::ConfigNode& node) {
@@ -153,6 +153,13 @@ Scenario read_scenario(const config::ConfigNode& node) {
   };
   if (auto sg = node.optional_child("start_goal")) s.start_goal = read_start_goal(*sg, to_cell);
   if (auto k = node.optional_child("knowledge")) s.knowledge = knowledge::read_knowledge_config(*k);
+  if (node.has("no_go_zones")) {
+    if (s.chart_paths.size() > 1) node.fail("no_go_zones", "no-go zones need a scenario of one chart");
+    s.no_go_zones = read_no_go_zones(node);
+    // Burnt once here, so a zone that does not fit the chart fails when the file is read.
+    if (!chart) chart = chart_io::load_chart(s.chart_path);
+    burn_no_go_zones(chart->grid, s.no_go_zones, s.chart_path.string(), s.file.empty() ? "scenario" : s.file);
+  }
   return s;
 }
 

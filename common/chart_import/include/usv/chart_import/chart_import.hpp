@@ -8,7 +8,8 @@
 // What becomes an obstacle cell:
 //   raster  the value of the pixel under the cell centre is above `raster_threshold`
 //           (default 0: any nonzero value is land); nodata and cells the raster does not
-//           cover are obstacles (unknown is not water);
+//           cover are obstacles (unknown is not water); a netCDF grid without a CRS but
+//           with CF axes in degrees_east/degrees_north (GMT's masks) is read as WGS 84;
 //   vector  a cell whose centre lies in a polygon of the layer (every layer when none is
 //           named); points and lines are ignored (land is an area);
 //   S-57    land: LNDARE (centre rule); hazards: OBSTRN, WRECKS, UWTROC, every cell they

@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "usv/chart_io/chart_info.hpp"
@@ -50,6 +51,9 @@ class GeoReference {
   // The cell holding `position`; throws GeoError naming it and the chart's bounds if it
   // is off the chart.
   core::Cell cell_at(LatLon position) const;
+  // Where `position` is on the grid in cells from the south-west corner, fractional and
+  // possibly off the chart (cell (x, y) spans [x, x + 1) x [y, y + 1)).
+  std::pair<double, double> grid_position(LatLon position) const;
   const chart_io::GeoBounds& bounds() const { return bounds_; }
 
  private:

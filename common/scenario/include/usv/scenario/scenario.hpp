@@ -21,6 +21,8 @@
 //     pairs:                         # fixed: cycled through by episode index
 //       - {start: [20, 10], goal: [150, 70]}
 //       - {start: {lat: 29.85, lon: 122.15}, goal: [150, 70]}   # lat/lon: a geo chart's cell
+//   no_go_zones:                     # polygons burnt in as land (see no_go_zones.hpp)
+//     - {name: anchorage, polygon: [{lat: 29.85, lon: 122.15}, {lat: 29.86, lon: 122.16}, {lat: 29.84, lon: 122.17}]}
 //   knowledge:                       # what the planners' chart shows (default: mode known)
 //     mode: partial                  # known | partial | unknown
 //     seed: 7                        # seeds the perturbations
@@ -35,6 +37,7 @@
 #include "usv/core/episode.hpp"
 #include "usv/core/sampling.hpp"
 #include "usv/knowledge/knowledge.hpp"
+#include "usv/scenario/no_go_zones.hpp"
 
 namespace usv::scenario {
 
@@ -55,6 +58,7 @@ struct Scenario {
   int episodes = 5;
   std::uint64_t seed = 1;
   knowledge::KnowledgeConfig knowledge;  // true and believed charts (knowledge::make_world)
+  std::vector<NoGoZone> no_go_zones;     // burn_no_go_zones() onto the chart before make_world
 };
 
 Scenario load_scenario(const std::filesystem::path& path);
