@@ -140,6 +140,7 @@ TEST(ImportS57, LandHazardsAndCoverageAreObstaclesAndShallowWaterIsNotWithoutADr
   EXPECT_EQ(s.kind, chart_import::SourceKind::kS57);
   EXPECT_EQ(s.land_features, 1);
   EXPECT_EQ(s.depth_areas, 2);
+  EXPECT_EQ(s.soundings, 2);
   EXPECT_EQ(s.hazards, 1);
   EXPECT_EQ(s.coverage_areas, 1);
   EXPECT_EQ(s.updates_applied, 0);

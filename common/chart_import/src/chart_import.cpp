@@ -490,9 +490,11 @@ chart_make::LandMask import_s57(const ImportOptions& o, GDALDataset& src, Import
         collect("SOUNDG", shallow_sounding, &summary.soundings, &summary.shallow_soundings);
     burn(*ds, 1, soundings, 1, true);
   } else {
-    for (const char* name : {"DEPARE", "DRGARE"}) {
-      if (auto* l = src.GetLayerByName(name))
-        summary.depth_areas += static_cast<int>(l->GetFeatureCount());
+    for (const char* name : {"DEPARE", "DRGARE", "SOUNDG"}) {
+      auto* l = src.GetLayerByName(name);
+      if (!l) continue;
+      (name[0] == 'S' ? summary.soundings : summary.depth_areas) +=
+          static_cast<int>(l->GetFeatureCount());
     }
   }
   // M_COVR, CATCOV 1: the area the cell's data covers; elsewhere nothing is known.
