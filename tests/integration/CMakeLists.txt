@@ -23,3 +23,6 @@ if(MPI_CXX_FOUND)
   add_test(NAME rl.data_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_parallel_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
   set_tests_properties(rl.data_parallel PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
+
+add_test(NAME cli.chart_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chart_import_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.chart_import PROPERTIES LABELS integration)
