@@ -14,6 +14,8 @@ usv_generate_idl(
     nav_msgs/msg/OccupancyGrid.idl
     nav_msgs/msg/Path.idl
     rcl_interfaces/msg/Log.idl
+    sensor_msgs/msg/NavSatStatus.idl
+    sensor_msgs/msg/NavSatFix.idl
     usv_msgs/msg/UsvState.idl
     usv_msgs/msg/RadarScan.idl
     usv_msgs/msg/MoveCommand.idl

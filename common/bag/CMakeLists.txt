@@ -38,8 +38,11 @@ endif()
 # which writes through an interface that tests fake. Internal headers in src/.
 add_library(usv_bag_recording STATIC
   src/sample_queue.cpp
-  src/split_writer.cpp)
-target_include_directories(usv_bag_recording PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+  src/split_writer.cpp
+  src/rosbag2_metadata.cpp)
+target_include_directories(usv_bag_recording PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                           # topic_names.hpp only (header-only, no Fast DDS): ROS topic names.
+                           PRIVATE "${PROJECT_SOURCE_DIR}/common/dds/include")
 target_link_libraries(usv_bag_recording PUBLIC usv_bag_mcap Threads::Threads)
 
 # usv_bag: the DDS side of recording: pass-through type, recorder, player, and the omgidl

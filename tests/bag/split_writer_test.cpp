@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rosbag2_metadata.hpp"
 #include "support/temp_dir.hpp"
 #include "usv/bag/mcap_reader.hpp"
 
@@ -49,7 +50,9 @@ struct FakeFile {
   };
   std::string path;
   std::vector<std::string> schema_names;  // schema id = index + 1
-  std::vector<Declared> channels;         // channel id = index
+  std::vector<std::string> schema_encodings;
+  std::vector<bag::Metadata> metadata;
+  std::vector<Declared> channels;  // channel id = index
   std::vector<Written> messages;
   bool closed = false;
   Statistics statistics;
@@ -67,9 +70,10 @@ class FakeBagFileWriter final : public BagFileWriter {
  public:
   explicit FakeBagFileWriter(std::shared_ptr<FakeFile> file) : file_(std::move(file)) {}
 
-  std::uint16_t add_schema(const std::string& name, const std::string&,
+  std::uint16_t add_schema(const std::string& name, const std::string& encoding,
                            const std::string&) override {
     file_->schema_names.push_back(name);
+    file_->schema_encodings.push_back(encoding);
     return static_cast<std::uint16_t>(file_->schema_names.size());
   }
   std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string&,
@@ -82,6 +86,10 @@ class FakeBagFileWriter final : public BagFileWriter {
     EXPECT_FALSE(file_->closed) << "write after close";
     file_->messages.push_back({channel_id, log_time, publish_time, {data, data + size}});
     bytes_ += size;
+  }
+  void add_metadata(const bag::Metadata& metadata) override {
+    EXPECT_FALSE(file_->closed) << "metadata after close";
+    file_->metadata.push_back(metadata);
   }
   void close() override {
     EXPECT_FALSE(file_->closed) << "closed twice";
@@ -212,11 +220,53 @@ TEST_F(SplitWriter, DeclaresATopicWithItsSchemaQosAndTypeNames) {
   ASSERT_EQ(f.channels.size(), 2u);
   EXPECT_EQ(f.schema_names, std::vector<std::string>{"usv_msgs::msg::State"});
   EXPECT_EQ(f.channels[0].schema_id, 1u);
-  EXPECT_EQ(f.channels[0].topic, "rt/usv/chart");
+  EXPECT_EQ(f.channels[0].topic, "/usv/chart");  // the ROS name
   EXPECT_EQ(f.channels[0].metadata.at(bag::kQosDurabilityKey), "transient_local");
   EXPECT_EQ(f.channels[0].metadata.at(bag::kDdsTypeNameKey), "usv_msgs::msg::dds_::State_");
   EXPECT_EQ(f.channels[0].metadata.at(bag::kRosTypeNameKey), "usv_msgs/msg/State");
   EXPECT_EQ(f.channels[1].schema_id, 0u);  // no IDL: "no schema"
+}
+
+// rosbag2's own form: the schema named as ROS names it, encoded ros2msg, and the QoS as rosbag2's
+// offered_qos_profiles YAML beside our keys.
+TEST_F(SplitWriter, DeclaresARos2msgTopicAsRosbag2Does) {
+  bag::SplitWriter w(options(), files.opener(), stats_source(), clock.clock());
+  TopicChannel c = channel("rt/usv/chart", Durability::kTransientLocal);
+  c.schema_encoding = bag::SchemaEncoding::kRos2Msg;
+  c.schema_text = "float64 x\n";
+  c.qos.history = bag::History::kKeepLast;
+  c.qos.depth = 7;
+  w.add_topic(c);
+  const FakeFile& f = *files.opened[0];
+  EXPECT_EQ(f.schema_names, std::vector<std::string>{"usv_msgs/msg/State"});
+  EXPECT_EQ(f.schema_encodings, std::vector<std::string>{"ros2msg"});
+  EXPECT_EQ(f.channels[0].topic, "/usv/chart");
+  const std::string qos = f.channels[0].metadata.at(bag::kOfferedQosProfilesKey);
+  EXPECT_EQ(qos.rfind("- history: 1\n  depth: 7\n  reliability: 1\n  durability: 1\n", 0), 0u)
+      << qos;
+}
+
+// Each file ends with rosbag2's Metadata record: that file's own messages and topics.
+TEST_F(SplitWriter, EndsEachFileWithARosbag2MetadataRecord) {
+  bag::SplitWriter w(options(0, 1.0), files.opener(), stats_source(), clock.clock());
+  const TopicId a = w.add_topic(channel("rt/a"));
+  write(w, {sample(a, 100)});
+  clock.now += std::chrono::seconds(1);
+  w.split_if_due();
+  w.close();
+  ASSERT_EQ(files.opened.size(), 2u);
+  for (const auto& f : files.opened) {
+    ASSERT_EQ(f->metadata.size(), 1u);
+    EXPECT_EQ(f->metadata[0].name, "rosbag2");
+    EXPECT_EQ(f->metadata[0].metadata.at("ROS_DISTRO"), "humble");
+    const std::string yaml = f->metadata[0].metadata.at("serialized_metadata");
+    EXPECT_NE(yaml.find("version: 5\nstorage_identifier: mcap\n"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("name: /a\n"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("relative_file_paths:\n  - " +
+                        std::filesystem::path(f->path).filename().string() + "\n"),
+              std::string::npos)
+        << yaml;
+  }
 }
 
 TEST_F(SplitWriter, WritesSamplesInOrderOnTheirTopicsChannels) {
@@ -225,7 +275,7 @@ TEST_F(SplitWriter, WritesSamplesInOrderOnTheirTopicsChannels) {
   const TopicId b = w.add_topic(channel("rt/b"));
   write(w, {sample(b, 100), sample(a, 101), sample(b, 102)});
   const FakeFile& f = *files.opened[0];
-  EXPECT_EQ(f.topics_written(), (std::vector<std::string>{"rt/b", "rt/a", "rt/b"}));
+  EXPECT_EQ(f.topics_written(), (std::vector<std::string>{"/b", "/a", "/b"}));
   EXPECT_EQ(f.messages[1].log_time, 101u);
   EXPECT_EQ(f.messages[1].publish_time, 100u);
   EXPECT_EQ(f.messages[1].bytes, std::vector<std::uint8_t>(10, 101));
@@ -277,9 +327,9 @@ TEST_F(SplitWriter, DeclaresEveryTopicAgainInEachNewFileInNameOrder) {
   w.split_if_due();
   const FakeFile& second = *files.opened.at(1);
   ASSERT_EQ(second.channels.size(), 2u);
-  EXPECT_EQ(second.channels[0].topic, "rt/a");
+  EXPECT_EQ(second.channels[0].topic, "/a");
   EXPECT_EQ(second.channels[0].schema_id, 0u);
-  EXPECT_EQ(second.channels[1].topic, "rt/b");
+  EXPECT_EQ(second.channels[1].topic, "/b");
   EXPECT_EQ(second.channels[1].schema_id, 1u);
 }
 
@@ -300,14 +350,14 @@ TEST_F(SplitWriter, ReseedsLatchedSamplesIntoEachNewFile) {
     const FakeFile& f = *files.opened[i];
     ASSERT_FALSE(f.messages.empty()) << "file " << i;
     // The chart's last sample, first in the file, with its original times and bytes.
-    EXPECT_EQ(f.topic_of(f.messages[0]), "rt/chart") << "file " << i;
+    EXPECT_EQ(f.topic_of(f.messages[0]), "/chart") << "file " << i;
     EXPECT_EQ(f.messages[0].log_time, 12u);
     EXPECT_EQ(f.messages[0].publish_time, 11u);
     EXPECT_EQ(f.messages[0].bytes, std::vector<std::uint8_t>(7, 12));
   }
   // Volatile samples are not repeated.
-  EXPECT_EQ(files.opened[1]->topics_written(), (std::vector<std::string>{"rt/chart", "rt/state"}));
-  EXPECT_EQ(files.opened[2]->topics_written(), std::vector<std::string>{"rt/chart"});
+  EXPECT_EQ(files.opened[1]->topics_written(), (std::vector<std::string>{"/chart", "/state"}));
+  EXPECT_EQ(files.opened[2]->topics_written(), std::vector<std::string>{"/chart"});
 }
 
 TEST_F(SplitWriter, DeclaresLaterFilesWithTheUpdatedQos) {
@@ -342,24 +392,64 @@ TEST_F(SplitWriter, WritesMetadataListingEveryFile) {
   write(w, {sample(c, 300, 4, true)});
   w.close();
 
+  const std::string qos =
+      "\"- history: 1\\n  depth: 1\\n  reliability: 2\\n  durability: 2\\n  deadline:\\n    sec: "
+      "2147483647\\n    nsec: 4294967295\\n  lifespan:\\n    sec: 2147483647\\n    nsec: "
+      "4294967295\\n  liveliness: 1\\n  liveliness_lease_duration:\\n    sec: 2147483647\\n    "
+      "nsec: 4294967295\\n  avoid_ros_namespace_conventions: false\"";
   EXPECT_EQ(read_text(dir.path() / "rec" / "metadata.yaml"),
-            "# usv bag record: the files of this recording, in order.\n"
-            "storage_identifier: mcap\n"
-            "compression: \"lz4\"\n"
-            "files:\n"
-            "  - path: rec_0.mcap\n"
-            "    message_count: 2\n"
-            "    start_time_ns: 100\n"
-            "    end_time_ns: 150\n"
-            "  - path: rec_1.mcap\n"
-            "    message_count: 1\n"  // the re-seeded copy is not counted
-            "    start_time_ns: 150\n"
-            "    end_time_ns: 300\n"
-            "topics:\n"
-            "  - name: rt/chart\n"
-            "    type: usv_msgs::msg::dds_::Chart_\n"
-            "    message_count: 2\n"
-            "    lost: 5\n");
+            "rosbag2_bagfile_information:\n"
+            "  version: 5\n"
+            "  storage_identifier: mcap\n"
+            "  duration:\n"
+            "    nanoseconds: 200\n"
+            "  starting_time:\n"
+            "    nanoseconds_since_epoch: 100\n"
+            "  message_count: 3\n"
+            "  topics_with_message_count:\n"
+            "    - topic_metadata:\n"
+            "        name: /chart\n"
+            "        type: usv_msgs/msg/State\n"
+            "        serialization_format: cdr\n"
+            "        offered_qos_profiles: " +
+                qos +
+                "\n"
+                "      message_count: 2\n"
+                "  compression_format: \"\"\n"
+                "  compression_mode: \"\"\n"
+                "  relative_file_paths:\n"
+                "    - rec_0.mcap\n"
+                "    - rec_1.mcap\n"
+                "  files:\n"
+                "    - path: rec_0.mcap\n"
+                "      starting_time:\n"
+                "        nanoseconds_since_epoch: 100\n"
+                "      duration:\n"
+                "        nanoseconds: 50\n"
+                "      message_count: 2\n"
+                "    - path: rec_1.mcap\n"
+                "      starting_time:\n"
+                "        nanoseconds_since_epoch: 150\n"
+                "      duration:\n"
+                "        nanoseconds: 150\n"
+                "      message_count: 1\n"
+                "# usv bag record: the files of this recording, in order.\n"
+                "storage_identifier: mcap\n"
+                "compression: \"lz4\"\n"
+                "files:\n"
+                "  - path: rec_0.mcap\n"
+                "    message_count: 2\n"
+                "    start_time_ns: 100\n"
+                "    end_time_ns: 150\n"
+                "  - path: rec_1.mcap\n"
+                "    message_count: 1\n"  // the re-seeded copy is not counted
+                "    start_time_ns: 150\n"
+                "    end_time_ns: 300\n"
+                "topics:\n"
+                "  - name: /chart\n"
+                "    type: usv_msgs::msg::dds_::Chart_\n"
+                "    message_count: 2\n"
+                "    lost: 5\n");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "rec" / "metadata.yaml.tmp"));
 }
 
@@ -404,7 +494,7 @@ TEST(SplitWriterWithMcap, WritesCompleteFilesThatReadBackWithTheirChannels) {
   std::vector<std::string> topics;
   for (const Message& m : second.read_messages())
     topics.push_back(second.channels().at(m.channel_id).topic);
-  EXPECT_EQ(topics, (std::vector<std::string>{"rt/chart", "rt/state"}));
+  EXPECT_EQ(topics, (std::vector<std::string>{"/chart", "/state"}));
 }
 
 }  // namespace

@@ -131,10 +131,18 @@ int bag_record(const Args& argv) {
   args.option("--compression", "zstd|lz4|none", "chunk compression", "zstd");
   args.option("--chunk-size", "BYTES",
               "close a chunk at this size; a crash loses at most one chunk", "1048576");
+  args.option("--schema-encoding", "ros2msg|omgidl",
+              "ros2msg: files as rosbag2 writes them (ros2 bag, Foxglove); omgidl: IDL schemas",
+              "ros2msg");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
   args.parse(argv);
 
   bag::RecorderOptions o;
+  const std::string encoding = args.get("--schema-encoding");
+  const auto schema_encoding = bag::parse_schema_encoding(encoding);
+  if (!schema_encoding)
+    args.fail("--schema-encoding: expected ros2msg or omgidl, got \"" + encoding + "\"");
+  o.schema_encoding = *schema_encoding;
   o.chunk_size = static_cast<std::uint64_t>(args.get_int_at_least("--chunk-size", 1));
   o.output = args.get("-o");
   o.all_topics = args.flag_set("-a");

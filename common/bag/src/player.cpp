@@ -35,9 +35,11 @@ namespace {
 
 using usv::dds::dds_topic_name;
 
-// "a::b::C" (an omgidl schema name) -> "a::b::dds_::C_", the name fastddsgen -typeros2 and ROS 2
-// register, for files from recorders that did not store dds_type_name.
-std::string dds_type_from_schema_name(const std::string& name) {
+// "a::b::C" (an omgidl schema name) or "a/b/C" (ros2msg, as rosbag2 writes) -> "a::b::dds_::C_",
+// the name fastddsgen -typeros2 and ROS 2 register, for files that do not store dds_type_name.
+std::string dds_type_from_schema_name(std::string name) {
+  for (std::size_t at = name.find('/'); at != std::string::npos; at = name.find('/', at))
+    name.replace(at, 1, "::");
   const std::size_t at = name.rfind("::");
   if (at == std::string::npos) return name;
   return name.substr(0, at) + "::dds_::" + name.substr(at + 2) + "_";
@@ -185,8 +187,8 @@ struct Player::Impl {
       before.end_time = offset_time - 1;
       for (auto& r : readers) {
         r->for_each_message(before, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
-          auto it = outs.find(c.topic);
-          if (it != outs.end() && it->second.latched) last[c.topic] = m.data;
+          auto it = outs.find(dds_topic_name(c.topic));
+          if (it != outs.end() && it->second.latched) last[it->first] = m.data;
         });
       }
       for (const auto& [topic, data] : last) {
@@ -210,7 +212,8 @@ struct Player::Impl {
         const Channel& c = cm.channel;
         const Message& m = cm.message;
         file_end = std::max(file_end, m.log_time);
-        if (outs.find(c.topic) == outs.end()) continue;
+        const std::string topic = dds_topic_name(c.topic);
+        if (outs.find(topic) == outs.end()) continue;
         const auto target =
             wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                         static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
@@ -218,7 +221,7 @@ struct Player::Impl {
           stopped = true;
           break;
         }
-        publish(c.topic, m.data);
+        publish(topic, m.data);
         const double error =
             std::abs(std::chrono::duration<double>(Clock::now() - target).count());
         std::lock_guard<std::mutex> lock(mutex);
@@ -258,8 +261,10 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
 
   for (auto& r : m.readers) {
     for (const auto& [id, c] : r->channels()) {
-      if (m.outs.count(c.topic) || !m.selected(c.topic)) continue;
-      if (m.options.clock && c.topic == kClockTopic) continue;
+      // Writers go by DDS name: new files name channels "/usv/chart", older ones "rt/usv/chart".
+      const std::string topic = dds_topic_name(c.topic);
+      if (m.outs.count(topic) || !m.selected(topic)) continue;
+      if (m.options.clock && topic == kClockTopic) continue;
       std::string type_name;
       if (auto it = c.metadata.find(kDdsTypeNameKey); it != c.metadata.end())
         type_name = it->second;
@@ -273,9 +278,9 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
       }
       const std::optional<ChannelQos> qos = read_qos(c.metadata);
       Impl::Out out;
-      out.writer = m.make_writer(c.topic, type_name, qos);
+      out.writer = m.make_writer(topic, type_name, qos);
       out.latched = qos && qos->durability != Durability::kVolatile;
-      m.outs[c.topic] = out;
+      m.outs[topic] = out;
     }
   }
   for (const auto& t : m.options.wait_for_match) {

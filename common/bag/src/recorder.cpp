@@ -8,6 +8,7 @@
 #include "sample_queue.hpp"
 #include "split_writer.hpp"
 #include "topic_subscriber.hpp"
+#include "usv/bag/idl_schemas.hpp"
 
 namespace usv::bag {
 
@@ -37,6 +38,8 @@ struct Recorder::Impl final : SampleSink {
     WriterOptions wo;
     wo.compression = options.compression;
     wo.chunk_size = options.chunk_size;
+    // The ros2 profile promises ros2msg schemas and offered_qos_profiles (spec, profiles).
+    if (options.schema_encoding == SchemaEncoding::kRos2Msg) wo.profile = "ros2";
     writer = std::make_unique<SplitWriter>(so, mcap_files(wo), [this] { return topic_stats(); });
 
     SampleQueue::Options qo;
@@ -57,7 +60,15 @@ struct Recorder::Impl final : SampleSink {
     subscriber.reset();
   }
 
-  TopicId add_topic(const TopicChannel& channel) override { return writer->add_topic(channel); }
+  // The subscriber describes a topic with its omgidl text; the schema the files carry is chosen
+  // here, where the option is known.
+  TopicId add_topic(const TopicChannel& channel) override {
+    TopicChannel c = channel;
+    c.schema_encoding = options.schema_encoding;
+    if (c.schema_encoding == SchemaEncoding::kRos2Msg && c.schema_text)
+      c.schema_text = ros2msg_schema_text(c.ros_type_name);
+    return writer->add_topic(std::move(c));
+  }
   void update_topic_qos(TopicId topic, const ChannelQos& qos) override {
     writer->update_topic_qos(topic, qos);
   }

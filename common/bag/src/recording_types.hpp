@@ -12,6 +12,7 @@
 
 #include "usv/bag/channel_qos.hpp"
 #include "usv/bag/mcap_types.hpp"
+#include "usv/bag/schema_encoding.hpp"
 
 namespace usv::bag {
 
@@ -23,8 +24,10 @@ struct TopicChannel {
   std::string topic;          // DDS name, "rt/usv/chart"
   std::string dds_type_name;  // "usv_msgs::msg::dds_::Chart_"
   std::string ros_type_name;  // "usv_msgs/msg/Chart"
-  // The omgidl text from idl/, nullopt for a type we have no IDL for (schema id 0).
+  // The schema text from idl/ in `schema_encoding`, nullopt for a type we have no IDL for
+  // (schema id 0).
   std::optional<std::string> schema_text;
+  SchemaEncoding schema_encoding = SchemaEncoding::kOmgIdl;
   ChannelQos qos;
 };
 

@@ -6,7 +6,9 @@
 #include <system_error>
 #include <utility>
 
+#include "rosbag2_metadata.hpp"
 #include "usv/bag/channel_qos.hpp"
+#include "usv/dds/topic_names.hpp"
 
 namespace usv::bag {
 
@@ -30,6 +32,8 @@ void McapFileWriter::write(std::uint16_t channel_id, Timestamp log_time, Timesta
                            const std::uint8_t* data, std::size_t size) {
   writer_.write(channel_id, log_time, publish_time, data, size);
 }
+
+void McapFileWriter::add_metadata(const Metadata& metadata) { writer_.add_metadata(metadata); }
 
 void McapFileWriter::close() { writer_.close(); }
 
@@ -154,6 +158,7 @@ void SplitWriter::open_next_file() {
 
 void SplitWriter::close_file() {
   if (!file_) return;
+  write_rosbag2_record();
   file_->close();
   const Statistics& s = file_->statistics();
   files_.back().start_time = s.message_start_time;
@@ -165,14 +170,37 @@ void SplitWriter::declare(Topic& topic) {
   const TopicChannel& c = topic.channel;
   std::uint16_t schema_id = 0;  // "no schema"
   if (c.schema_text) {
-    schema_id =
-        file_->add_schema(ros_name_to_idl_scoped(c.ros_type_name), "omgidl", *c.schema_text);
+    // rosbag2 names a ros2msg schema as ROS does; omgidl decoders look the name up in the IDL.
+    const std::string name = c.schema_encoding == SchemaEncoding::kRos2Msg
+                                 ? c.ros_type_name
+                                 : ros_name_to_idl_scoped(c.ros_type_name);
+    schema_id = file_->add_schema(name, to_string(c.schema_encoding), *c.schema_text);
   }
   KeyValueMap metadata;
   write_qos(c.qos, metadata);
   metadata[kDdsTypeNameKey] = c.dds_type_name;
   metadata[kRosTypeNameKey] = c.ros_type_name;
-  topic.channel_id = file_->add_channel(schema_id, c.topic, "cdr", metadata);
+  metadata[kOfferedQosProfilesKey] = offered_qos_profiles_yaml(c.qos);
+  topic.channel_id =
+      file_->add_channel(schema_id, usv::dds::ros_topic_name(c.topic), "cdr", metadata);
+}
+
+void SplitWriter::write_rosbag2_record() {
+  const Statistics& stats = file_->statistics();
+  std::vector<Rosbag2Topic> topics;
+  for (const auto& [name, id] : by_name_) {
+    const Topic& t = topics_[id];
+    const auto count = stats.channel_message_counts.find(t.channel_id);
+    topics.push_back({usv::dds::ros_topic_name(name), t.channel.ros_type_name, t.channel.qos,
+                      count == stats.channel_message_counts.end() ? 0 : count->second});
+  }
+  const Rosbag2File file{fs::path(files_.back().path).filename().string(), stats.message_start_time,
+                         stats.message_end_time, stats.message_count};
+  Metadata record;
+  record.name = kRosbag2MetadataName;
+  record.metadata[kRosbag2SerializedMetadataKey] = rosbag2_metadata_yaml({file}, topics, 0);
+  record.metadata[kRosbag2DistroKey] = kRosbag2Distro;
+  file_->add_metadata(record);
 }
 
 // The topics' figures come from the subscriber, whose lock must not be taken under ours.
@@ -185,6 +213,19 @@ void SplitWriter::rewrite_metadata() {
 void SplitWriter::write_metadata(const std::vector<TopicRecordStats>& topics) const {
   const fs::path path = fs::path(options_.folder) / "metadata.yaml";
   std::ofstream out(path.string() + ".tmp");
+  std::vector<Rosbag2File> rosbag2_files;
+  for (const File& f : files_) {
+    rosbag2_files.push_back(
+        {fs::path(f.path).filename().string(), f.start_time, f.end_time, f.messages});
+  }
+  std::vector<Rosbag2Topic> rosbag2_topics;
+  for (const TopicRecordStats& t : topics) {
+    const auto it = by_name_.find(t.topic);
+    const std::string type = it == by_name_.end() ? "" : topics_[it->second].channel.ros_type_name;
+    rosbag2_topics.push_back({usv::dds::ros_topic_name(t.topic), type, t.qos, t.messages});
+  }
+  out << "rosbag2_bagfile_information:\n"
+      << rosbag2_metadata_yaml(rosbag2_files, rosbag2_topics, 2);
   out << "# usv bag record: the files of this recording, in order.\n";
   out << "storage_identifier: mcap\ncompression: \"" << to_string(options_.compression) << "\"\n";
   out << "files:\n";
@@ -196,7 +237,7 @@ void SplitWriter::write_metadata(const std::vector<TopicRecordStats>& topics) co
   }
   out << "topics:\n";
   for (const TopicRecordStats& t : topics) {
-    out << "  - name: " << t.topic << "\n    type: " << t.dds_type_name
+    out << "  - name: " << usv::dds::ros_topic_name(t.topic) << "\n    type: " << t.dds_type_name
         << "\n    message_count: " << t.messages << "\n    lost: " << t.missing() << "\n";
   }
   out.close();

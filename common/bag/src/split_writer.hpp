@@ -31,6 +31,7 @@ class BagFileWriter {
                                     const KeyValueMap& metadata) = 0;
   virtual void write(std::uint16_t channel_id, Timestamp log_time, Timestamp publish_time,
                      const std::uint8_t* data, std::size_t size) = 0;
+  virtual void add_metadata(const Metadata& metadata) = 0;
   // Writes what completes the file (summary, footer). Called once.
   virtual void close() = 0;
   // Bytes in the file so far: what the size limit is checked against.
@@ -54,6 +55,7 @@ class McapFileWriter final : public BagFileWriter {
                             const KeyValueMap& metadata) override;
   void write(std::uint16_t channel_id, Timestamp log_time, Timestamp publish_time,
              const std::uint8_t* data, std::size_t size) override;
+  void add_metadata(const Metadata& metadata) override;
   void close() override;
   std::uint64_t bytes_written() const override;
   const Statistics& statistics() const override;
@@ -75,7 +77,8 @@ struct SplitWriterOptions {
   double max_duration_s = 0;    // per file; 0 = no split by time
 };
 
-// Writes a recording as a sequence of files, as rosbag2's SequentialWriter does: a new file
+// Writes a recording as a sequence of files, as rosbag2's SequentialWriter does, under the
+// topics' ROS names ("rt/usv/chart" is recorded as "/usv/chart"): a new file
 // starts when the current one has reached the size or duration limit, and every file is
 // complete on its own. It declares every topic again and starts with a copy of each latched
 // topic's last sample (its original log time), so playing only the third file still delivers
@@ -139,6 +142,8 @@ class SplitWriter {
   void open_next_file();
   void close_file();
   void declare(Topic& topic);
+  // The `rosbag2` Metadata record of the current file (its own messages and topics).
+  void write_rosbag2_record();
   void write_metadata(const std::vector<TopicRecordStats>& topics) const;
   // Without mutex_ held: asks for the topics' figures, then writes.
   void rewrite_metadata();

@@ -11,6 +11,7 @@
 
 #include "usv/bag/channel_qos.hpp"
 #include "usv/bag/mcap_types.hpp"
+#include "usv/bag/schema_encoding.hpp"
 
 namespace usv::bag {
 
@@ -26,6 +27,9 @@ struct RecorderOptions {
   double max_bag_duration_s = 0;    // seconds per file; 0 = no split by time
   Compression compression = Compression::kZstd;
   std::uint64_t chunk_size = 1024 * 1024;
+  // --schema-encoding: ros2msg files are rosbag2's own; omgidl is the layout before (with ROS
+  // topic names now too).
+  SchemaEncoding schema_encoding = SchemaEncoding::kRos2Msg;
   int domain_id = 0;
   // After a pass that took samples, wait this long before looking again, so that samples are
   // taken in batches: each wake-up of a thread blocked on the WaitSet costs Fast DDS's receiving
@@ -39,7 +43,7 @@ struct RecorderOptions {
 struct TopicRecordStats {
   std::string topic;
   std::string dds_type_name;
-  bool has_schema = false;  // an omgidl schema from idl/ was written
+  bool has_schema = false;  // a schema from idl/ was written
   ChannelQos qos;
   std::uint64_t writers = 0;  // writers discovered
   std::uint64_t messages = 0;
