@@ -7,6 +7,7 @@ add_library(usv_graph STATIC
   src/planner_app.cpp
   src/logger_app.cpp
   src/episode_assembler.cpp
-  src/world_from_scenario.cpp)
+  src/world_from_scenario.cpp
+  src/nav_sat_fix.cpp)
 target_include_directories(usv_graph PUBLIC include)
-target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge)
+target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge usv_geo)

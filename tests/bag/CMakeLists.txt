@@ -105,3 +105,8 @@ endif()
 add_executable(bag_idl_schemas_test idl_schemas_test.cpp)
 target_link_libraries(bag_idl_schemas_test PRIVATE usv_bag GTest::gtest_main)
 gtest_discover_tests(bag_idl_schemas_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
+add_executable(bag_foxglove_layout_test foxglove_layout_test.cpp)
+target_link_libraries(bag_foxglove_layout_test
+                      PRIVATE usv_bag usv_dds nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(bag_foxglove_layout_test TEST_PREFIX "bag." PROPERTIES LABELS unit)

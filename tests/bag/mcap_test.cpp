@@ -538,6 +538,32 @@ TEST(ChannelQos, RejectsABadValueNamingTheKeyAndValue) {
   EXPECT_THROW(read_qos({{"history_depth", "0"}}), std::invalid_argument);
 }
 
+// A rosbag2 file has no keys of ours: the first writer's profile of offered_qos_profiles, in
+// Humble's numbers or Jazzy's words, gives the QoS to replay with.
+TEST(ChannelQos, ReadsRosbag2OfferedQosProfilesWhenOurKeysAreMissing) {
+  const std::string humble =
+      "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: "
+      "2147483647\n    nsec: 4294967295\n  liveliness: 1\n"
+      "- history: 2\n  depth: 0\n  reliability: 2\n  durability: 2\n";
+  const auto latched = read_qos({{"offered_qos_profiles", humble}});
+  ASSERT_TRUE(latched.has_value());
+  EXPECT_EQ(latched->durability, Durability::kTransientLocal);
+  EXPECT_EQ(latched->reliability, Reliability::kReliable);
+  EXPECT_EQ(latched->history, History::kKeepLast);
+  EXPECT_EQ(latched->depth, 1u);
+  const auto jazzy = read_qos({{"offered_qos_profiles",
+                                "- history: keep_all\n  depth: 0\n  reliability: best_effort\n"
+                                "  durability: volatile\n"}});
+  ASSERT_TRUE(jazzy.has_value());
+  EXPECT_EQ(jazzy->durability, Durability::kVolatile);
+  EXPECT_EQ(jazzy->reliability, Reliability::kBestEffort);
+  EXPECT_EQ(jazzy->history, History::kKeepAll);
+  EXPECT_THROW(read_qos({{"offered_qos_profiles", "- reliability: 7\n"}}), std::invalid_argument);
+  // Our keys win when both are there (our own recordings carry both).
+  EXPECT_EQ(read_qos({{"durability", "volatile"}, {"offered_qos_profiles", humble}})->durability,
+            Durability::kVolatile);
+}
+
 TEST(ChannelQos, TurnsRosNamesIntoScopedIdlNames) {
   EXPECT_EQ(ros_name_to_idl_scoped("std_msgs/msg/Header"), "std_msgs::msg::Header");
 }

@@ -1,6 +1,7 @@
 // A real `usv bag record` process against a publisher in this test: graceful stop on SIGINT
 // records every reliable sample; SIGKILL mid-run leaves a file that `usv bag info` and `play`
 // read and `usv bag recover` completes; a latched topic is replayed even with a start offset.
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -12,6 +13,7 @@
 #include "integration/recording_harness.hpp"
 #include "usv/bag/bag_tools.hpp"
 #include "usv/bag/mcap_reader.hpp"
+#include "usv/bag/mcap_writer.hpp"
 #include "usv/bag/recorder.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/qos.hpp"
@@ -69,15 +71,62 @@ TEST(BagRecordProcess, SigintFinishesTheFileWithEveryReliableSampleAndNoLoss) {
 
   usv::bag::McapReader reader(dir.file("rec/rec_0.mcap"));
   EXPECT_TRUE(reader.report().complete);
-  const auto messages = reader.read_messages({{"rt/test/state"}});
+  const auto messages = reader.read_messages({{"/test/state"}});
   ASSERT_EQ(messages.size(), 5000u);
   const auto& ch = reader.channels().begin()->second;
   EXPECT_EQ(ch.message_encoding, "cdr");
   EXPECT_EQ(ch.metadata.at("dds_type_name"), "usv_msgs::msg::dds_::UsvState_");
   EXPECT_EQ(ch.metadata.at("reliability"), "reliable");
-  EXPECT_EQ(reader.schemas().at(ch.schema_id).name, "usv_msgs::msg::UsvState");
-  EXPECT_EQ(reader.schemas().at(ch.schema_id).encoding, "omgidl");
+  // As rosbag2 writes it: the ROS topic name, a ros2msg schema named as ROS names the type.
+  EXPECT_EQ(ch.topic, "/test/state");
+  EXPECT_EQ(reader.schemas().at(ch.schema_id).name, "usv_msgs/msg/UsvState");
+  EXPECT_EQ(reader.schemas().at(ch.schema_id).encoding, "ros2msg");
+  EXPECT_NE(ch.metadata.at("offered_qos_profiles").find("reliability: 1\n"), std::string::npos);
+  EXPECT_EQ(reader.profile(), "ros2");
   EXPECT_TRUE(fs::exists(dir.file("rec/metadata.yaml")));
+}
+
+// A file as an older recorder wrote it (channel "rt/test/state", omgidl schema, no
+// dds_type_name) and one as rosbag2 writes it ("/test/state", ros2msg schema named
+// usv_msgs/msg/UsvState, no dds_type_name, no QoS keys of ours): `usv bag play` publishes both on
+// the DDS topic rt/test/state with the type ROS 2 registers.
+TEST(BagRecordProcess, PlaysOldFilesAndRosbag2FilesOnTheirDdsTopics) {
+  struct Layout {
+    std::string topic, schema_name, encoding;
+  };
+  const std::vector<Layout> layouts = {{"rt/test/state", "usv_msgs::msg::UsvState", "omgidl"},
+                                       {"/test/state", "usv_msgs/msg/UsvState", "ros2msg"}};
+  for (const Layout& layout : layouts) {
+    TempDir dir;
+    {
+      usv::bag::McapWriter w(dir.file("in.mcap"));
+      const auto schema = w.add_schema(layout.schema_name, layout.encoding, std::string("x"));
+      const auto ch = w.add_channel(schema, layout.topic, "cdr", {});
+      StateType type;
+      for (std::uint32_t i = 0; i < 5; ++i) {
+        auto s = state(i);
+        eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&s)());
+        ASSERT_TRUE(type.serialize(&s, &payload));
+        w.write(ch, 1000000000ull + i * 1000000ull, 0, payload.data, payload.length);
+      }
+      w.close();
+    }
+    const int domain = usv::testing::unique_domain(37);
+    usv::dds::DdsNode node("subscriber", domain);
+    auto reader = node.make_reader<StateType>("rt/test/state", usv::dds::profiles::kEventsReader);
+    ChildProcess player({kUsv, "bag", "play", dir.file("in.mcap"), "--wait-for-match",
+                         "/test/state", "--domain", std::to_string(domain)},
+                        dir.file("play.log"));
+    std::vector<std::uint32_t> steps;
+    usv_msgs::msg::UsvState got;
+    const auto deadline = std::chrono::steady_clock::now() + 15s;
+    while (std::chrono::steady_clock::now() < deadline && steps.size() < 5) {
+      node.wait(100ms);
+      while (reader.take(got)) steps.push_back(got.step());
+    }
+    EXPECT_EQ(player.wait(10s), 0) << layout.topic;
+    EXPECT_EQ(steps, (std::vector<std::uint32_t>{0, 1, 2, 3, 4})) << layout.topic;
+  }
 }
 
 TEST(BagRecordProcess, AfterSigkillInfoAndPlayReadTheFileAndRecoverCompletesIt) {
@@ -146,7 +195,7 @@ TEST(BagRecordProcess, ALatchedTopicIsRecordedLateAndReplayedLatchedEvenWithASta
     ASSERT_EQ(recorder->wait(15s), 0);
   }
   usv::bag::McapReader reader(dir.file("rec/rec_0.mcap"));
-  ASSERT_EQ(reader.read_messages({{"rt/test/latched"}}).size(), 1u);
+  ASSERT_EQ(reader.read_messages({{"/test/latched"}}).size(), 1u);
 
   // Play from 0.6 s in, into a late-joining latched reader: it still gets the latched sample.
   const int play_domain = usv::testing::unique_domain(35);
@@ -209,12 +258,12 @@ TEST(BagRecordProcess, SplitsByDurationAndEveryFileStartsWithTheLatchedSample) {
   for (const auto& f : files) {
     usv::bag::McapReader reader(f);
     EXPECT_TRUE(reader.report().complete) << f;
-    const std::size_t latched = reader.read_messages({{"rt/test/latched"}}).size();
+    const std::size_t latched = reader.read_messages({{"/test/latched"}}).size();
     if (latched_seen) {
       EXPECT_EQ(latched, 1u) << f << "\n" << record_log;
     }
     latched_seen = latched_seen || latched > 0;
-    stream_total += reader.read_messages({{"rt/test/stream"}}).size();
+    stream_total += reader.read_messages({{"/test/stream"}}).size();
   }
   EXPECT_EQ(stream_total, 60u);
   std::ifstream meta(dir.file("rec/metadata.yaml"));

@@ -61,19 +61,32 @@ TEST_F(RecordedDemo, RecordingShowsEveryGoalReachedInLockstepWithoutGapsOrLoss) 
   EXPECT_EQ(rec.event_step_gaps, 0);
   EXPECT_EQ(rec.state_step_gaps, 0);
   // One state, radar scan, command and event per step; chart once; goal and plan per episode.
-  EXPECT_EQ(rec.count("rt/usv/episode"), steps);
-  EXPECT_EQ(rec.count("rt/usv/state"), steps);
-  EXPECT_EQ(rec.count("rt/usv/radar"), steps);
-  EXPECT_EQ(rec.count("rt/usv/cmd"), steps);
-  EXPECT_EQ(rec.count("rt/usv/chart"), 1u) << run_->record_log;
-  EXPECT_EQ(rec.count("rt/usv/goal"), static_cast<std::size_t>(kEpisodes));
-  EXPECT_EQ(rec.count("rt/usv/plan"), static_cast<std::size_t>(kEpisodes));
-  EXPECT_GE(rec.count("rt/rosout"), 4u);
+  EXPECT_EQ(rec.count("/usv/episode"), steps);
+  EXPECT_EQ(rec.count("/usv/state"), steps);
+  EXPECT_EQ(rec.count("/usv/radar"), steps);
+  EXPECT_EQ(rec.count("/usv/cmd"), steps);
+  EXPECT_EQ(rec.count("/usv/chart"), 1u) << run_->record_log;
+  EXPECT_EQ(rec.count("/usv/goal"), static_cast<std::size_t>(kEpisodes));
+  EXPECT_EQ(rec.count("/usv/plan"), static_cast<std::size_t>(kEpisodes));
+  EXPECT_GE(rec.count("/rosout"), 4u);
+  // The chart has a geo block: a NavSatFix per state, at that state's cell centre (zhoushan.yaml:
+  // a degree grid, west 122.106833, east 122.286833, south 29.817667, north 29.893333, 170x82).
+  ASSERT_EQ(rec.fixes.size(), rec.states.size());
+  for (std::size_t i = 0; i < rec.fixes.size(); ++i) {
+    const auto& s = rec.states[i];
+    EXPECT_NEAR(rec.fixes[i].latitude(),
+                29.817667 + (s.cell_y() + 0.5) * (29.893333 - 29.817667) / 82, 1e-9)
+        << "state " << i;
+    EXPECT_NEAR(rec.fixes[i].longitude(),
+                122.106833 + (s.cell_x() + 0.5) * (122.286833 - 122.106833) / 170, 1e-9)
+        << "state " << i;
+  }
   EXPECT_TRUE(rec.events.back().last_episode());
-  // Every topic decodes in Foxglove: an omgidl schema from idl/.
-  EXPECT_EQ(rec.types.at("rt/usv/state"), "usv_msgs::msg::UsvState");
-  EXPECT_EQ(rec.types.at("rt/usv/chart"), "nav_msgs::msg::OccupancyGrid");
-  EXPECT_EQ(rec.types.at("rt/rosout"), "rcl_interfaces::msg::Log");
+  // Every topic decodes in ROS 2 and Foxglove: a ros2msg schema from idl/, named as ROS names it.
+  EXPECT_EQ(rec.types.at("/usv/state"), "usv_msgs/msg/UsvState");
+  EXPECT_EQ(rec.types.at("/usv/chart"), "nav_msgs/msg/OccupancyGrid");
+  EXPECT_EQ(rec.types.at("/rosout"), "rcl_interfaces/msg/Log");
+  for (const auto& [topic, encoding] : rec.encodings) EXPECT_EQ(encoding, "ros2msg") << topic;
 
   // The recording agrees with the live logger cell for cell.
   const auto live = read_json(run_->out_dir / "episodes.json");
@@ -112,19 +125,72 @@ TEST_F(RecordedDemo, ReplayIntoAFreshLoggerGivesTheLiveEpisodeTable) {
 }
 
 #ifdef USV_NODE_EXECUTABLE
-TEST_F(RecordedDemo, FoxgloveDecodersReadEveryRecordedMessage) {
-  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+// The reference readers decode `file` from the schemas stored in it (tests/bag/js); their
+// per-topic counts and /usv/state fields must equal ours.
+nlohmann::json decode_with_foxglove_readers(const fs::path& bag) {
   std::string out;
   const int rc = usv::testing::run_command(
       {USV_NODE_EXECUTABLE, std::string(USV_BAG_JS_DIR) + "/decode_recording.js",
-       (run_->bag / "bag_0.mcap").string()},
+       (bag / "bag_0.mcap").string()},
       &out);
-  ASSERT_EQ(rc, 0) << out;
-  const auto counts = nlohmann::json::parse(out.substr(out.find('{')));
-  const auto rec = usv::testing::load_recording(run_->bag);
-  ASSERT_EQ(counts.size(), rec.messages.size()) << out;
+  EXPECT_EQ(rc, 0) << out;
+  if (rc != 0) return nlohmann::json::object();
+  const auto decoded = nlohmann::json::parse(out.substr(out.find('{')));
+  const auto rec = usv::testing::load_recording(bag);
+  const auto& counts = decoded.at("counts");
+  EXPECT_EQ(counts.size(), rec.messages.size()) << out;
   for (const auto& [topic, messages] : rec.messages) {
     EXPECT_EQ(counts.value(topic, 0u), messages.size()) << topic;
   }
+  const auto& states = decoded.at("states");
+  EXPECT_EQ(states.size(), rec.states.size());
+  for (std::size_t i = 0; i < std::min<std::size_t>(states.size(), rec.states.size()); ++i) {
+    const auto& s = rec.states[i];
+    EXPECT_EQ(states[i], nlohmann::json::array({s.episode(), s.step(), s.cell_x(), s.cell_y()}))
+        << "state " << i;
+  }
+  return decoded;
+}
+
+// ros2msg (the default): @foxglove/rosmsg parses each schema, rosmsg2-serialization decodes.
+TEST_F(RecordedDemo, Ros2ReadersDecodeEveryRecordedMessageFromItsRos2msgSchema) {
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const auto decoded = decode_with_foxglove_readers(run_->bag);
+  ASSERT_FALSE(decoded.empty());
+  EXPECT_EQ(decoded.at("profile"), "ros2");
+  EXPECT_EQ(decoded.at("metadata"), nlohmann::json::array({"rosbag2"}));
+  for (const auto& [topic, encoding] : decoded.at("encodings").items())
+    EXPECT_EQ(encoding, "ros2msg") << topic;
+  ASSERT_TRUE(decoded.at("counts").contains("/usv/chart"));
+  // The Map panel's topic decodes too, to the last state's position.
+  const auto rec = usv::testing::load_recording(run_->bag);
+  ASSERT_FALSE(rec.fixes.empty());
+  EXPECT_DOUBLE_EQ(decoded.at("fix").at("latitude").get<double>(), rec.fixes.back().latitude());
+  EXPECT_DOUBLE_EQ(decoded.at("fix").at("longitude").get<double>(), rec.fixes.back().longitude());
+}
+
+// --schema-encoding omgidl: the same recording decodes through Foxglove's OMG IDL path.
+class RecordedDemoOmgIdl : public RecordedDemo {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new usv::bag::testing::TempDir();
+    const fs::path work = fs::path(dir_->file("run"));
+    fs::create_directories(work);
+    const auto launch = usv::testing::write_demo_launch_file(work);
+    run_ = new usv::testing::RecordedRun(usv::testing::record_launch(
+        work, launch, {"episodes:=2", "seed:=6"}, usv::testing::unique_domain(43), 120s,
+        {"--schema-encoding", "omgidl"}));
+  }
+};
+
+TEST_F(RecordedDemoOmgIdl, OmgIdlReadersDecodeEveryRecordedMessageFromItsIdlSchema) {
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const auto rec = usv::testing::load_recording(run_->bag);
+  EXPECT_EQ(rec.types.at("/usv/chart"), "nav_msgs::msg::OccupancyGrid");
+  const auto decoded = decode_with_foxglove_readers(run_->bag);
+  ASSERT_FALSE(decoded.empty());
+  EXPECT_EQ(decoded.at("profile"), "");
+  for (const auto& [topic, encoding] : decoded.at("encodings").items())
+    EXPECT_EQ(encoding, "omgidl") << topic;
 }
 #endif

@@ -10,9 +10,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sensor_msgs/msg/NavSatFixPubSubTypes.h"
 #include "support/test_domain.hpp"
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/recorder.hpp"
+#include "usv/dds/topic_names.hpp"
 #include "usv/graph/episode_assembler.hpp"
 #include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
 #include "usv_msgs/msg/UsvStatePubSubTypes.h"
@@ -91,15 +93,18 @@ std::string read_text(const fs::path& p) {
 
 RecordedRun record_launch(const fs::path& work, const fs::path& launch_file,
                           const std::vector<std::string>& launch_args, int domain,
-                          std::chrono::seconds timeout) {
+                          std::chrono::seconds timeout,
+                          const std::vector<std::string>& record_args) {
   RecordedRun run;
   run.bag = work / "bag";
   run.out_dir = work / "live";
   const fs::path record_log = work / "record.log";
   const fs::path launch_log = work / "launch.log";
-  ChildProcess recorder({bin_dir() + "/usv", "bag", "record", "-a", "-o", run.bag.string(),
-                         "--domain", std::to_string(domain)},
-                        record_log);
+  std::vector<std::string> record = {
+      bin_dir() + "/usv",    "bag", "record", "-a", "-o", run.bag.string(), "--domain",
+      std::to_string(domain)};
+  record.insert(record.end(), record_args.begin(), record_args.end());
+  ChildProcess recorder(record, record_log);
   const fs::path first_file = run.bag / "bag_0.mcap";
   for (int i = 0; i < 500 && !fs::exists(first_file) && recorder.running(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -146,7 +151,9 @@ Recording load_recording(const fs::path& bag) {
     bag::McapReader reader(file);
     for (const auto& [id, c] : reader.channels()) {
       const auto s = reader.schemas().find(c.schema_id);
-      rec.types[c.topic] = s == reader.schemas().end() ? "" : s->second.name;
+      const std::string topic = usv::dds::ros_topic_name(c.topic);
+      rec.types[topic] = s == reader.schemas().end() ? "" : s->second.name;
+      rec.encodings[topic] = s == reader.schemas().end() ? "" : s->second.encoding;
     }
     bag::Timestamp end = previous_end;
     bag::MessageFilter filter;
@@ -154,19 +161,21 @@ Recording load_recording(const fs::path& bag) {
     filter.start_time = previous_end ? previous_end + 1 : 0;
     reader.for_each_message(filter, bag::ReadOrder::kLogTime,
                             [&](const bag::Channel& c, const bag::Message& m) {
-                              rec.messages[c.topic].push_back(m);
+                              rec.messages[usv::dds::ros_topic_name(c.topic)].push_back(m);
                               end = std::max(end, m.log_time);
                             });
     previous_end = end;
   }
   graph::EpisodeAssembler assembler;
-  for (const auto& m : rec.messages["rt/usv/episode"]) {
+  for (const auto& m : rec.messages["/usv/episode"]) {
     rec.events.push_back(decode<usv_msgs::msg::EpisodeEventPubSubType>(m));
     if (auto done = assembler.add(rec.events.back())) rec.episodes.push_back(*done);
   }
   rec.event_step_gaps = assembler.gaps();
   std::map<std::uint32_t, std::uint32_t> next_step;
-  for (const auto& m : rec.messages["rt/usv/state"]) {
+  for (const auto& m : rec.messages["/usv/fix"])
+    rec.fixes.push_back(decode<sensor_msgs::msg::NavSatFixPubSubType>(m));
+  for (const auto& m : rec.messages["/usv/state"]) {
     rec.states.push_back(decode<usv_msgs::msg::UsvStatePubSubType>(m));
     const auto& s = rec.states.back();
     auto& expected = next_step[s.episode()];

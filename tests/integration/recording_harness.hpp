@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sensor_msgs/msg/NavSatFix.h"
 #include "usv/bag/mcap_types.hpp"
 #include "usv/eval/episode_record.hpp"
 #include "usv/process/child.hpp"
@@ -37,7 +38,9 @@ class ChildProcess {
   ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
   // SIGKILLs the group if still running (process::Child's destructor).
 
-  void signal(int sig) { child_.signal(sig); }  // to the process only (it forwards to its own children)
+  void signal(int sig) {
+    child_.signal(sig);
+  }  // to the process only (it forwards to its own children)
   void kill_group() { child_.signal_group(SIGKILL); }
   // The exit status (128 + signal for a signalled process), or -1 on timeout.
   int wait(std::chrono::milliseconds timeout);
@@ -69,19 +72,23 @@ struct RecordedRun {
   std::string launch_log, record_log;
 };
 
-// Starts `usv bag record -a`, waits until its first file exists, runs `usv launch FILE ARGS
-// --out OUT --domain D`, then stops the recorder with SIGINT once the launch has exited.
+// Starts `usv bag record -a RECORD_ARGS`, waits until its first file exists, runs `usv launch
+// FILE ARGS --out OUT --domain D`, then stops the recorder with SIGINT once the launch has exited.
 RecordedRun record_launch(const std::filesystem::path& work,
                           const std::filesystem::path& launch_file,
                           const std::vector<std::string>& launch_args, int domain,
-                          std::chrono::seconds timeout = std::chrono::seconds(120));
+                          std::chrono::seconds timeout = std::chrono::seconds(120),
+                          const std::vector<std::string>& record_args = {});
 
 // The decoded recording.
 struct Recording {
+  // By ROS topic name ("/usv/state", also for files that name channels "rt/usv/state").
   std::map<std::string, std::vector<bag::Message>> messages;  // by topic, in log-time order
   std::map<std::string, std::string> types;                   // topic -> schema name
-  std::vector<usv_msgs::msg::EpisodeEvent> events;            // rt/usv/episode
-  std::vector<usv_msgs::msg::UsvState> states;                // rt/usv/state
+  std::map<std::string, std::string> encodings;               // topic -> schema encoding
+  std::vector<usv_msgs::msg::EpisodeEvent> events;            // /usv/episode
+  std::vector<usv_msgs::msg::UsvState> states;                // /usv/state
+  std::vector<sensor_msgs::msg::NavSatFix> fixes;             // /usv/fix
   std::vector<eval::EpisodeRecord> episodes;                  // reassembled from events
   long long event_step_gaps = 0;                              // from EpisodeAssembler
   long long state_step_gaps = 0;  // UsvState steps not 0,1,2,... within an episode

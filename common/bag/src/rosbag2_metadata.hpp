@@ -16,8 +16,6 @@
 
 namespace usv::bag {
 
-// The channel metadata key rosbag2 reads a topic's QoS from.
-inline constexpr const char* kOfferedQosProfilesKey = "offered_qos_profiles";
 // The Metadata record rosbag2 writes into each MCAP file, and its keys.
 inline constexpr const char* kRosbag2MetadataName = "rosbag2";
 inline constexpr const char* kRosbag2SerializedMetadataKey = "serialized_metadata";

@@ -8,6 +8,7 @@
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
+#include "usv/graph/nav_sat_fix.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 
 namespace usv::graph {
@@ -52,7 +53,9 @@ SimulatorApp::SimulatorApp(const SimulatorAppConfig& config)
       event_writer_(node_.make_writer<usv_msgs::msg::EpisodeEventPubSubType>(
           dds::topics::kEpisode, dds::profiles::kEventsWriter)),
       goal_writer_(node_.make_writer<geometry_msgs::msg::PoseStampedPubSubType>(
-          dds::topics::kGoal, dds::profiles::kLatchedWriter)) {}
+          dds::topics::kGoal, dds::profiles::kLatchedWriter)),
+      fix_writer_(node_.make_writer<sensor_msgs::msg::NavSatFixPubSubType>(
+          dds::topics::kFix, dds::profiles::kLockstepWriter)) {}
 
 int SimulatorApp::run() {
   Next next = receive_chart();
@@ -105,6 +108,13 @@ SimulatorApp::Next SimulatorApp::choose_episodes() {
     return Next::kFail;
   }
   env_.emplace(grid_, sc.episode);
+  try {
+    if (auto bounds = chart_io::load_geo_bounds(sc.chart_path, grid_->width(), grid_->height()))
+      geo_.emplace(*bounds, grid_->resolution(), sc.chart_path.string());
+  } catch (const std::exception& e) {
+    log_.error(std::string("the geo block of the chart: ") + e.what());
+    return Next::kFail;
+  }
   return Next::kGoOn;
 }
 
@@ -160,6 +170,12 @@ SimulatorApp::Next SimulatorApp::run_episode(int ep) {
 void SimulatorApp::publish_step(int ep, const core::Observation& obs) {
   const auto episode = static_cast<std::uint32_t>(ep);
   state_writer_.write(dds::to_state(*grid_, obs, episode));
+  if (geo_) {
+    sensor_msgs::msg::NavSatFix fix = nav_sat_fix(*geo_, obs.position, grid_->resolution());
+    fix.header().stamp(dds::now_msg());
+    fix.header().frame_id("map");
+    fix_writer_.write(fix);
+  }
   radar_writer_.write(dds::to_radar(*grid_, obs, config_.scenario.episode.radar.range_m, episode));
 }
 

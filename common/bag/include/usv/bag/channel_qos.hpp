@@ -25,6 +25,8 @@ inline constexpr const char* kQosDepthKey = "history_depth";      // e.g. "10"
 inline constexpr const char* kDdsTypeNameKey = "dds_type_name";
 // The ROS-style name ("std_msgs/msg/Header"), for people and ROS tools.
 inline constexpr const char* kRosTypeNameKey = "ros_type_name";
+// rosbag2's channel metadata: the writers' QoS as a YAML list of profiles.
+inline constexpr const char* kOfferedQosProfilesKey = "offered_qos_profiles";
 
 struct ChannelQos {
   Durability durability = Durability::kVolatile;
@@ -37,8 +39,10 @@ struct ChannelQos {
 
 // Adds the four QoS keys to `metadata`, replacing existing values.
 void write_qos(const ChannelQos& qos, KeyValueMap& metadata);
-// Returns nullopt when no QoS key is present (a file from another recorder). Throws
-// std::invalid_argument naming the key and value when a present key has a bad value.
+// Returns nullopt when no QoS key is present (a file from another recorder). Without our keys it
+// reads the first profile of rosbag2's `offered_qos_profiles` (rmw numbers as Humble writes them,
+// or Jazzy's words). Throws std::invalid_argument naming the key and value when a present key has
+// a bad value.
 std::optional<ChannelQos> read_qos(const KeyValueMap& metadata);
 
 // "std_msgs/msg/Header" -> "std_msgs::msg::Header": the name an omgidl Schema record must carry,

@@ -21,8 +21,8 @@ struct WriterOptions {
   std::uint64_t chunk_size = 1024 * 1024;
   // Also fsync() after each chunk, so a power cut (not only a killed process) keeps it.
   bool sync_each_chunk = false;
-  // "" rather than "ros2": the ros2 profile requires ros2msg/ros2idl schemas and rosbag2's
-  // offered_qos_profiles YAML, while we store omgidl schemas and our own QoS keys.
+  // The Header's profile: "ros2" promises ros2msg/ros2idl schemas and rosbag2's
+  // offered_qos_profiles YAML (the recorder sets it for ros2msg recordings); "" promises nothing.
   std::string profile;
   std::string library = "usv-planning";
 };

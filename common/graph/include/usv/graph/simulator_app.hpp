@@ -4,7 +4,8 @@
 // answers step k, applies it through core::Episode, and publishes /usv/episode.
 //
 // The USV moves on the TRUE chart. With the scenario's knowledge mode known, that is the
-// chart on /usv/chart. Otherwise /usv/chart carries only the planners' belief: the
+// chart on /usv/chart. On a chart with a geo block it also publishes the USV's position as
+// sensor_msgs/NavSatFix on /usv/fix with each state. Otherwise /usv/chart carries only the planners' belief: the
 // simulator builds the truth from its scenario (world_from_scenario.hpp), as the chart
 // node built the belief, and checks that the chart it receives has the truth's size.
 #include <chrono>
@@ -16,9 +17,11 @@
 
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
+#include "sensor_msgs/msg/NavSatFixPubSubTypes.h"
 #include "usv/core/episode.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
+#include "usv/geo/geo_reference.hpp"
 #include "usv/scenario/episode_source.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
@@ -75,12 +78,16 @@ class SimulatorApp {
   dds::Reader<usv_msgs::msg::MoveCommandPubSubType> cmd_reader_;
   dds::Writer<usv_msgs::msg::EpisodeEventPubSubType> event_writer_;
   dds::Writer<geometry_msgs::msg::PoseStampedPubSubType> goal_writer_;
+  // /usv/fix: the USV's cell centre in lat/lon, published beside /usv/state when the scenario's
+  // chart has a geo block (geo_), so map views (Foxglove's Map panel) can show it.
+  dds::Writer<sensor_msgs::msg::NavSatFixPubSubType> fix_writer_;
 
   // The run, as receive_chart() and choose_episodes() set it up.
   std::shared_ptr<const core::Grid> grid_;
   int episodes_ = 0;
   std::uint64_t seed_ = 0;
   std::unique_ptr<scenario::EpisodeSource> source_;
+  std::optional<geo::GeoReference> geo_;
   std::optional<core::Episode> env_;
   usv_msgs::msg::MoveCommand cmd_;  // the command answering the current step
   std::vector<double> latency_us_;  // per step, with print_stats
