@@ -222,7 +222,8 @@ struct Player::Impl {
           break;
         }
         publish(topic, m.data);
-        const double error = std::abs(std::chrono::duration<double>(Clock::now() - target).count());
+        const double error =
+            std::abs(std::chrono::duration<double>(Clock::now() - target).count());
         std::lock_guard<std::mutex> lock(mutex);
         error_sum += error;
         ++timed;
@@ -247,8 +248,7 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
 
   // The factory default, so a Fast DDS XML default profile still applies; its subscribers
   // may join while it plays, hence the quicker announcements.
-  dds::DomainParticipantQos pqos =
-      dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
+  dds::DomainParticipantQos pqos = dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
   usv::dds::use_fast_discovery(pqos);
   m.participant =
       dds::DomainParticipantFactory::get_instance()->create_participant(m.options.domain_id, pqos);
