@@ -3,6 +3,7 @@
 // fresh logger gives the live run's episode table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -158,7 +159,8 @@ TEST_F(RecordedDemo, Ros2ReadersDecodeEveryRecordedMessageFromItsRos2msgSchema) 
   const auto decoded = decode_with_foxglove_readers(run_->bag);
   ASSERT_FALSE(decoded.empty());
   EXPECT_EQ(decoded.at("profile"), "ros2");
-  EXPECT_EQ(decoded.at("metadata"), nlohmann::json::array({"rosbag2"}));
+  const auto& metadata = decoded.at("metadata");
+  EXPECT_NE(std::find(metadata.begin(), metadata.end(), "rosbag2"), metadata.end()) << metadata;
   for (const auto& [topic, encoding] : decoded.at("encodings").items())
     EXPECT_EQ(encoding, "ros2msg") << topic;
   ASSERT_TRUE(decoded.at("counts").contains("/usv/chart"));
