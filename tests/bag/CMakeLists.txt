@@ -119,3 +119,8 @@ gtest_discover_tests(bag_lossless_playback_test TEST_PREFIX "bag."
 add_test(NAME bag.lossless_20_repeats COMMAND bag_lossless_playback_test)
 set_tests_properties(bag.lossless_20_repeats PROPERTIES LABELS "integration;slow" TIMEOUT 3600
                      ENVIRONMENT USV_LOSSLESS_REPEATS=20)
+
+add_executable(bag_foxglove_layout_test foxglove_layout_test.cpp)
+target_link_libraries(bag_foxglove_layout_test
+                      PRIVATE usv_bag usv_dds nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(bag_foxglove_layout_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
