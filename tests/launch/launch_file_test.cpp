@@ -1,8 +1,9 @@
+#include "usv/launch/launch_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include "support/temp_dir.hpp"
 #include "usv/config/config_node.hpp"
-#include "usv/launch/launch_file.hpp"
 
 using namespace usv;
 
@@ -29,7 +30,8 @@ TEST(LaunchFile, SubstitutesArgumentsAndFolders) {
   usv::testing::TempDir dir;
   const auto f = dir.write("l.yaml",
                            "arguments:\n  n: {default: \"5\"}\nnodes:\n"
-                           "  - {name: a, executable: x, args: [\"$(arg n)\", \"$(out)/f\", \"$(share)\", \"$(domain)\"]}\n");
+                           "  - {name: a, executable: x, args: [\"$(arg n)\", \"$(out)/f\", "
+                           "\"$(share)\", \"$(domain)\"]}\n");
   auto c = ctx();
   auto d = launch::load_launch_file(f, c);
   ASSERT_EQ(d.nodes.size(), 1u);
@@ -45,7 +47,8 @@ TEST(LaunchFile, RejectsAnUndeclaredArgumentOverride) {
   const auto f = dir.write("l.yaml", "nodes:\n  - {name: a, executable: x}\n");
   auto c = ctx();
   c.argument_overrides["planer"] = "x";
-  EXPECT_NE(error_of(f, c).find("planer:=x: no such argument"), std::string::npos) << error_of(f, c);
+  EXPECT_NE(error_of(f, c).find("planer:=x: no such argument"), std::string::npos)
+      << error_of(f, c);
 }
 
 TEST(LaunchFile, RejectsAnUnknownSubstitution) {
@@ -57,26 +60,71 @@ TEST(LaunchFile, RejectsAnUnknownSubstitution) {
 TEST(LaunchFile, RejectsMalformedFiles) {
   usv::testing::TempDir dir;
   EXPECT_NE(error_of(dir.write("a.yaml", "- 1\n")).find("must be a mapping"), std::string::npos);
-  EXPECT_NE(error_of(dir.write("b.yaml", "nodes: []\n")).find("at least one node"), std::string::npos);
-  EXPECT_NE(error_of(dir.write("c.yaml", "nodes:\n  - {executable: x}\n")).find("name: missing"), std::string::npos);
-  EXPECT_NE(error_of(dir.write("d.yaml", "nodes:\n  - {name: a, executable: x, requird: true}\n")).find("requird: unknown key"),
+  EXPECT_NE(error_of(dir.write("b.yaml", "nodes: []\n")).find("at least one node"),
             std::string::npos);
-  EXPECT_NE(error_of(dir.write("e.yaml", "nodes:\n  - {name: a, executable: x}\n  - {name: a, executable: y}\n"))
-                .find("two nodes are named"),
+  EXPECT_NE(error_of(dir.write("c.yaml", "nodes:\n  - {executable: x}\n")).find("name: missing"),
             std::string::npos);
-  EXPECT_NE(error_of(dir.write("f.yaml", "nodes: [unclosed\n")).find("not valid YAML"), std::string::npos);
-  EXPECT_NE(error_of(dir.write("g.yaml", "nodes:\n  - {name: a, executable: x, args: 3}\n")).find("args: expected a list"),
+  EXPECT_NE(error_of(dir.write("d.yaml", "nodes:\n  - {name: a, executable: x, requird: true}\n"))
+                .find("requird: unknown key"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(dir.write("e.yaml",
+                         "nodes:\n  - {name: a, executable: x}\n  - {name: a, executable: y}\n"))
+          .find("two nodes are named"),
+      std::string::npos);
+  EXPECT_NE(error_of(dir.write("f.yaml", "nodes: [unclosed\n")).find("not valid YAML"),
+            std::string::npos);
+  EXPECT_NE(error_of(dir.write("g.yaml", "nodes:\n  - {name: a, executable: x, args: 3}\n"))
+                .find("args: expected a list"),
             std::string::npos);
 }
 
 TEST(LaunchFile, NamesTheNodeWhoseExecutableIsMissing) {
   usv::testing::TempDir dir;
-  auto d = launch::load_launch_file(dir.write("l.yaml", "nodes:\n  - {name: sim, executable: no_such_node_binary}\n"), ctx());
+  auto d = launch::load_launch_file(
+      dir.write("l.yaml", "nodes:\n  - {name: sim, executable: no_such_node_binary}\n"), ctx());
   try {
     launch::resolve_executables(d, dir.path().string());
     FAIL();
   } catch (const launch::LaunchError& e) {
-    EXPECT_NE(std::string(e.what()).find("node sim: executable \"no_such_node_binary\" not found"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("node sim: executable \"no_such_node_binary\" not found"),
+              std::string::npos)
         << e.what();
   }
+}
+
+TEST(LaunchFile, ReadsRespawnAndItsDelayInSeconds) {
+  usv::testing::TempDir dir;
+  const auto d = launch::load_launch_file(
+      dir.write("l.yaml",
+                "nodes:\n  - {name: a, executable: x, respawn: true, respawn_delay: 0.25}\n"
+                "  - {name: b, executable: x, respawn: true}\n  - {name: c, executable: x}\n"),
+      ctx());
+  ASSERT_EQ(d.nodes.size(), 3u);
+  EXPECT_TRUE(d.nodes[0].respawn);
+  EXPECT_EQ(d.nodes[0].respawn_delay, std::chrono::milliseconds(250));
+  EXPECT_TRUE(d.nodes[1].respawn);
+  EXPECT_EQ(d.nodes[1].respawn_delay, std::chrono::milliseconds(0));
+  EXPECT_FALSE(d.nodes[2].respawn);
+}
+
+TEST(LaunchFile, RejectsBadRespawnValuesNamingTheFileAndKey) {
+  usv::testing::TempDir dir;
+  const auto expect_error = [&](const std::string& node, const std::string& wanted) {
+    const auto f = dir.write("bad.yaml", "nodes:\n  - {name: a, executable: x, " + node + "}\n");
+    const std::string e = error_of(f);
+    EXPECT_NE(e.find(f.string()), std::string::npos) << e;
+    EXPECT_NE(e.find(wanted), std::string::npos) << node << " -> " << e;
+  };
+  expect_error("respawn: maybe", "respawn: expected a boolean");
+  expect_error("respawn: true, respawn_delay: soon", "respawn_delay: expected a number");
+  expect_error("respawn: true, respawn_delay: -1",
+               "respawn_delay: expected seconds in 0..3600, got \"-1\"");
+  expect_error("respawn: true, respawn_delay: 5000",
+               "respawn_delay: expected seconds in 0..3600, got \"5000\"");
+  expect_error("respawn: true, respawn_delay: .nan", "respawn_delay: expected seconds in 0..3600");
+  expect_error("respawn_delay: 1", "respawn_delay: has no effect without respawn: true");
+  expect_error("respawn: false, respawn_delay: 1",
+               "respawn_delay: has no effect without respawn: true");
+  expect_error("respawn: true, respawn_dealy: 1", "respawn_dealy: unknown key");
 }

@@ -1,9 +1,12 @@
+#include "usv/launch/launcher.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 #include "support/temp_dir.hpp"
-#include "usv/launch/launcher.hpp"
 
 using namespace usv;
 
@@ -18,7 +21,20 @@ struct Run {
   std::vector<launch::NodeExit> exits;
 };
 
-Run run(std::vector<launch::NodeSpec> nodes) {
+launch::NodeSpec respawning(const std::string& name, const std::string& script, int delay_ms) {
+  launch::NodeSpec n = shell(name, script, true);
+  n.respawn = true;
+  n.respawn_delay = std::chrono::milliseconds(delay_ms);
+  return n;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+  return n;
+}
+
+Run run(std::vector<launch::NodeSpec> nodes, int respawn_limit = 5) {
   launch::LaunchDescription d;
   d.file = "test";
   d.nodes = std::move(nodes);
@@ -28,6 +44,7 @@ Run run(std::vector<launch::NodeSpec> nodes) {
   launch::LauncherOptions o;
   o.out = out;
   o.grace = std::chrono::milliseconds(1000);
+  o.respawn_limit = respawn_limit;
   launch::Launcher l(d, o);
   const int rc = l.run();
   std::fclose(out);
@@ -48,7 +65,8 @@ TEST(Launcher, StopsTheOthersWhenARequiredNodeEnds) {
   const auto r = run({shell("server", "trap 'exit 0' INT; while true; do sleep 0.05; done", false),
                       shell("sim", "sleep 0.2", true)});
   EXPECT_EQ(r.rc, 0) << r.output;
-  EXPECT_NE(r.output.find("stopping the graph: required node sim ended"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopping the graph: required node sim ended"), std::string::npos)
+      << r.output;
 }
 
 TEST(Launcher, FailsWhenARequiredNodeFails) {
@@ -68,8 +86,10 @@ TEST(Launcher, EscalatesToSigkillForANodeThatIgnoresInterrupts) {
   const usv::testing::TempDir dir;
   const std::string ready = (dir.path() / "traps_set").string();
   const auto start = std::chrono::steady_clock::now();
-  const auto r = run({shell("stubborn", "trap '' INT TERM; touch " + ready + "; while true; do sleep 0.05; done", false),
-                      shell("sim", "while [ ! -e " + ready + " ]; do sleep 0.01; done", true)});
+  const auto r =
+      run({shell("stubborn",
+                 "trap '' INT TERM; touch " + ready + "; while true; do sleep 0.05; done", false),
+           shell("sim", "while [ ! -e " + ready + " ]; do sleep 0.01; done", true)});
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.output.find("sending Killed"), std::string::npos) << r.output;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
@@ -96,4 +116,85 @@ TEST(Launcher, StopsTheGraphWhenARequiredNodeCannotBeExecuted) {
   EXPECT_NE(r.output.find("stopping the graph: required node sim could not start"),
             std::string::npos)
       << r.output;
+}
+
+TEST(Launcher, RespawnsACrashedNodeAfterItsDelayAndTellsItTheCount) {
+  // The worker crashes twice, then stays; the simulator ends the graph once the third
+  // instance has written its count. Every instance sees USV_RESPAWN_COUNT.
+  const usv::testing::TempDir dir;
+  const std::string marks = (dir.path() / "marks").string();
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run(
+      {respawning("worker",
+                  "echo run $USV_RESPAWN_COUNT >> " + marks +
+                      "; [ $USV_RESPAWN_COUNT -ge 2 ] || kill -9 $$; "
+                      "trap 'exit 0' INT; while true; do sleep 0.05; done",
+                  200),
+       shell("sim",
+             "while [ $(wc -l < " + marks + " 2>/dev/null || echo 0) -lt 3 ]; do sleep 0.02; done",
+             true)});
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_EQ(count(r.output, "worker killed by signal 9 (Killed)"), 2u) << r.output;
+  EXPECT_EQ(count(r.output, "respawning worker in 0.200 s"), 2u) << r.output;
+  EXPECT_NE(r.output.find("respawned worker (pid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("respawn 2)"), std::string::npos) << r.output;
+  EXPECT_GE(took, 0.4) << "two respawns of 0.2 s each";
+  ASSERT_EQ(r.exits.size(), 2u);
+  EXPECT_EQ(r.exits[0].respawns, 2);
+  EXPECT_TRUE(r.exits[0].ok());
+  std::ifstream in(marks);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text, "run 0\nrun 1\nrun 2\n");
+}
+
+TEST(Launcher, RespawnsANodeThatExitsWellUnasked) {
+  const usv::testing::TempDir dir;
+  const std::string marks = (dir.path() / "marks").string();
+  const auto r = run(
+      {respawning("worker", "echo x >> " + marks + "; exit 0", 0),
+       shell("sim",
+             "while [ $(wc -l < " + marks + " 2>/dev/null || echo 0) -lt 3 ]; do sleep 0.02; done",
+             true)},
+      100);
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_GE(count(r.output, "respawning worker"), 2u) << r.output;
+}
+
+TEST(Launcher, GivesUpOnACrashLoopAndStopsTheGraph) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run({respawning("crasher", "exit 7", 10),
+                      shell("server", "trap 'exit 0' INT; while true; do sleep 0.05; done", true)},
+                     3);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_EQ(count(r.output, "crasher exited with status 7"), 4u) << r.output;
+  EXPECT_NE(r.output.find("crasher was respawned 3 times within 60 s: not again"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("stopping the graph: required node crasher ended"), std::string::npos)
+      << r.output;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
+TEST(Launcher, StopsTheGraphWhenANodeWithoutRespawnIsKilled) {
+  const auto r =
+      run({respawning("planner", "trap 'exit 0' INT; while true; do sleep 0.05; done", 0),
+           shell("simulator", "kill -9 $$", true)});
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.output.find("[launch] simulator killed by signal 9 (Killed)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("stopping the graph: required node simulator ended"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("respawning"), std::string::npos) << r.output;
+  ASSERT_EQ(r.exits.size(), 2u);
+  EXPECT_TRUE(r.exits[0].ok()) << "the planner stopped cleanly on SIGINT";
+  EXPECT_FALSE(r.exits[1].ok());
+}
+
+TEST(Launcher, DoesNotRespawnANodeThatEndsWhileTheGraphStops) {
+  const auto r = run({respawning("logger", "trap 'exit 3' INT; while true; do sleep 0.05; done", 0),
+                      shell("sim", "sleep 0.3", true)});
+  EXPECT_EQ(r.output.find("respawning"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("logger exited with status 3"), std::string::npos) << r.output;
 }

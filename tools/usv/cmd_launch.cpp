@@ -63,7 +63,7 @@ int run_launch(const Args& argv) {
   launch::Launcher launcher(std::move(description), options);
   const int rc = launcher.run();
   for (const auto& e : launcher.exits()) {
-    if (!e.ok()) std::cout << "[launch] node " << e.name << " failed\n";
+    if (!e.ok()) std::cout << "[launch] node " << e.name << " failed: " << e.how() << "\n";
   }
   std::cout << "[launch] " << (rc == 0 ? "graph finished" : "graph failed") << "\n";
   return rc;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <set>
 
@@ -11,6 +12,8 @@
 namespace usv::launch {
 
 namespace {
+
+constexpr double kMaxRespawnDelaySeconds = 3600;
 
 std::string substitute(const std::string& text, const std::string& where,
                        const std::map<std::string, std::string>& simple,
@@ -32,7 +35,8 @@ std::string substitute(const std::string& text, const std::string& where,
     const std::string arg = space == std::string::npos ? "" : expr.substr(space + 1);
     if (head == "arg") {
       const auto it = arguments.find(arg);
-      if (it == arguments.end()) throw LaunchError(where + ": $(arg " + arg + ") is not a declared argument");
+      if (it == arguments.end())
+        throw LaunchError(where + ": $(arg " + arg + ") is not a declared argument");
       out += it->second;
     } else if (head == "env") {
       const char* v = std::getenv(arg.c_str());
@@ -51,7 +55,8 @@ std::string substitute(const std::string& text, const std::string& where,
 
 }  // namespace
 
-LaunchDescription load_launch_file(const std::filesystem::path& path, const SubstitutionContext& ctx) {
+LaunchDescription load_launch_file(const std::filesystem::path& path,
+                                   const SubstitutionContext& ctx) {
   const auto doc = config::ConfigNode::load_file(path);
   if (!doc.is_map()) doc.fail("", "a launch file must be a mapping with a nodes list");
   doc.allow_only({"arguments", "nodes"});
@@ -71,8 +76,8 @@ LaunchDescription load_launch_file(const std::filesystem::path& path, const Subs
       spec.allow_only({"default", "description"});
       declared.insert(name);
       const auto it = ctx.argument_overrides.find(name);
-      const std::string raw = it != ctx.argument_overrides.end() ? it->second
-                                                                 : spec.required<std::string>("default");
+      const std::string raw =
+          it != ctx.argument_overrides.end() ? it->second : spec.required<std::string>("default");
       d.arguments[name] = substitute(raw, d.file + ": arguments." + name, simple, {});
     }
   }
@@ -80,24 +85,38 @@ LaunchDescription load_launch_file(const std::filesystem::path& path, const Subs
     if (!declared.count(name)) {
       std::string known;
       for (const auto& k : declared) known += (known.empty() ? "" : ", ") + k;
-      throw LaunchError(d.file + ": " + name + ":=" + value + ": no such argument (declared: " +
-                        (known.empty() ? "none" : known) + ")");
+      throw LaunchError(d.file + ": " + name + ":=" + value +
+                        ": no such argument (declared: " + (known.empty() ? "none" : known) + ")");
     }
   }
 
   std::set<std::string> names;
   for (const auto& n : doc.elements("nodes")) {
-    n.allow_only({"name", "executable", "args", "required"});
+    n.allow_only({"name", "executable", "args", "required", "respawn", "respawn_delay"});
     NodeSpec spec;
     spec.name = n.required<std::string>("name");
     if (spec.name.empty()) n.fail("name", "must not be empty");
-    if (!names.insert(spec.name).second) n.fail("name", "two nodes are named \"" + spec.name + "\"");
+    if (!names.insert(spec.name).second)
+      n.fail("name", "two nodes are named \"" + spec.name + "\"");
     const std::string where = d.file + ": " + n.key_path("");
-    spec.executable = substitute(n.required<std::string>("executable"), where + ".executable", simple, d.arguments);
+    spec.executable = substitute(n.required<std::string>("executable"), where + ".executable",
+                                 simple, d.arguments);
     for (const auto& a : n.optional<std::vector<std::string>>("args", {})) {
       spec.args.push_back(substitute(a, where + ".args", simple, d.arguments));
     }
     spec.required = n.optional<bool>("required", true);
+    spec.respawn = n.optional<bool>("respawn", false);
+    if (n.has("respawn_delay")) {
+      const double delay_s = n.required<double>("respawn_delay");
+      // Beyond an hour it is a typo (milliseconds for seconds), not a plan.
+      if (!std::isfinite(delay_s) || delay_s < 0 || delay_s > kMaxRespawnDelaySeconds) {
+        n.fail("respawn_delay", "expected seconds in 0.." +
+                                    std::to_string(int(kMaxRespawnDelaySeconds)) + ", got " +
+                                    config::describe_value(n.yaml()["respawn_delay"]));
+      }
+      if (!spec.respawn) n.fail("respawn_delay", "has no effect without respawn: true");
+      spec.respawn_delay = std::chrono::milliseconds(std::llround(delay_s * 1000.0));
+    }
     d.nodes.push_back(std::move(spec));
   }
   if (d.nodes.empty()) doc.fail("nodes", "a launch file needs at least one node");
@@ -108,7 +127,8 @@ void resolve_executables(LaunchDescription& description, const std::string& bin_
   for (auto& node : description.nodes) {
     bool found = false;
     if (node.executable.find('/') != std::string::npos) {
-      found = std::filesystem::is_regular_file(node.executable) && access(node.executable.c_str(), X_OK) == 0;
+      found = std::filesystem::is_regular_file(node.executable) &&
+              access(node.executable.c_str(), X_OK) == 0;
     } else if (const std::string local = bin_dir + "/" + node.executable;
                std::filesystem::is_regular_file(local) && access(local.c_str(), X_OK) == 0) {
       node.executable = local;  // the build's own nodes before any on PATH
@@ -118,8 +138,8 @@ void resolve_executables(LaunchDescription& description, const std::string& bin_
       found = true;
     }
     if (!found) {
-      throw LaunchError(description.file + ": node " + node.name + ": executable \"" + node.executable +
-                        "\" not found (looked in " + bin_dir + " and PATH)");
+      throw LaunchError(description.file + ": node " + node.name + ": executable \"" +
+                        node.executable + "\" not found (looked in " + bin_dir + " and PATH)");
     }
   }
 }

@@ -5,15 +5,24 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <deque>
+#include <optional>
 #include <string>
 
 #include "usv/process/child.hpp"
 
 namespace usv::launch {
 
+std::string NodeExit::how() const {
+  if (signal == 0) return "exited with status " + std::to_string(exit_code);
+  return "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
+}
+
 bool NodeExit::ok() const {
+  if (respawn_cancelled) return true;
   if (signal == 0) return exit_code == 0;
   return stopped_by_us && (signal == SIGINT || signal == SIGTERM);
 }
@@ -27,6 +36,9 @@ struct Child {
   bool running = false;
   std::chrono::steady_clock::time_point ended;  // when it was reaped
   NodeExit exit;
+  // Respawning: when it is due (set while it waits), and when the earlier restarts were.
+  std::optional<std::chrono::steady_clock::time_point> respawn_at;
+  std::deque<std::chrono::steady_clock::time_point> restarts;
 };
 
 // Each node leads its own process group; signalling the group reaches the helpers
@@ -42,7 +54,8 @@ void emit_lines(Child& c, std::FILE* out, bool flush_partial) {
   while (true) {
     const auto nl = c.pending.find('\n', start);
     if (nl == std::string::npos) break;
-    std::fprintf(out, "[%s] %s\n", c.spec.name.c_str(), c.pending.substr(start, nl - start).c_str());
+    std::fprintf(out, "[%s] %s\n", c.spec.name.c_str(),
+                 c.pending.substr(start, nl - start).c_str());
     start = nl + 1;
   }
   c.pending.erase(0, start);
@@ -55,10 +68,12 @@ void emit_lines(Child& c, std::FILE* out, bool flush_partial) {
 
 // A node in a process group of its own (a terminal's Ctrl-C reaches only the launcher, which
 // forwards it), its output into a pipe.
-process::Child spawn(const NodeSpec& spec, int domain_id) {
+// USV_RESPAWN_COUNT tells a restarted node that it is one (the logger resumes its files).
+process::Child spawn(const NodeSpec& spec, int domain_id, int respawn_count) {
   process::SpawnOptions o;
   o.output = process::SpawnOptions::Output::kPipe;
-  o.environment = {{"ROS_DOMAIN_ID", std::to_string(domain_id)}};
+  o.environment = {{"ROS_DOMAIN_ID", std::to_string(domain_id)},
+                   {"USV_RESPAWN_COUNT", std::to_string(respawn_count)}};
   std::vector<std::string> argv{spec.executable};
   argv.insert(argv.end(), spec.args.begin(), spec.args.end());
   return process::spawn(argv, o);
@@ -87,7 +102,7 @@ int Launcher::run() {
     c.spec = spec;
     c.exit.name = spec.name;
     try {
-      c.process = spawn(spec, options_.domain_id);
+      c.process = spawn(spec, options_.domain_id, 0);
       c.running = true;
       std::fprintf(options_.out, "[launch] started %s (pid %d): %s\n", spec.name.c_str(),
                    c.process.pid(), spec.executable.c_str());
@@ -117,13 +132,62 @@ int Launcher::run() {
         c.exit.stopped_by_us = true;
         signal_node(c, SIGINT);
       }
+      if (c.respawn_at) {
+        c.respawn_at.reset();
+        c.exit.respawn_cancelled = true;
+        std::fprintf(options_.out, "[launch] %s is not respawned: the graph is stopping\n",
+                     c.spec.name.c_str());
+      }
     }
+  };
+
+  // Whether a node that has just ended unasked is started again (and when).
+  auto schedule_respawn = [&](Child& c) {
+    if (!c.spec.respawn || stopping || c.exit.stopped_by_us) return false;
+    const auto now = clock::now();
+    while (!c.restarts.empty() && now - c.restarts.front() > options_.respawn_window)
+      c.restarts.pop_front();
+    if (static_cast<int>(c.restarts.size()) >= options_.respawn_limit) {
+      std::fprintf(options_.out, "[launch] %s was respawned %d times within %.0f s: not again\n",
+                   c.spec.name.c_str(), options_.respawn_limit,
+                   std::chrono::duration<double>(options_.respawn_window).count());
+      return false;
+    }
+    c.respawn_at = now + c.spec.respawn_delay;
+    std::fprintf(options_.out, "[launch] respawning %s in %.3f s\n", c.spec.name.c_str(),
+                 std::chrono::duration<double>(c.spec.respawn_delay).count());
+    return true;
+  };
+  auto respawn = [&](Child& c) {
+    c.respawn_at.reset();
+    if (c.process.output_fd() >= 0) {
+      emit_lines(c, options_.out, true);
+      c.process.close_output();
+    }
+    signal_node(c, SIGKILL);  // what the ended node left behind in its group
+    c.restarts.push_back(clock::now());
+    ++c.exit.respawns;
+    try {
+      c.process = spawn(c.spec, options_.domain_id, c.exit.respawns);
+    } catch (const process::SpawnError& e) {
+      c.exit = NodeExit{c.spec.name, 127, 0, false, c.exit.respawns, false};
+      c.ended = clock::now();
+      std::fprintf(options_.out, "[launch] cannot respawn %s: %s\n", c.spec.name.c_str(), e.what());
+      if (c.spec.required) begin_stop("required node " + c.spec.name + " could not be respawned");
+      return;
+    }
+    c.running = true;
+    const int respawns = c.exit.respawns;
+    c.exit = NodeExit{c.spec.name, 0, 0, false, respawns, false};
+    std::fprintf(options_.out, "[launch] respawned %s (pid %d, respawn %d) %.3f s after it ended\n",
+                 c.spec.name.c_str(), c.process.pid(), respawns,
+                 std::chrono::duration<double>(clock::now() - c.ended).count());
   };
   if (!failed_to_start.empty()) begin_stop("required node " + failed_to_start + " could not start");
 
   auto any_open = [&] {
     for (const auto& c : children) {
-      if (c.running || c.process.output_fd() >= 0) return true;
+      if (c.running || c.respawn_at || c.process.output_fd() >= 0) return true;
     }
     return false;
   };
@@ -134,7 +198,14 @@ int Launcher::run() {
     for (const auto& c : children) {
       if (c.process.output_fd() >= 0) fds.push_back({c.process.output_fd(), POLLIN, 0});
     }
-    poll(fds.data(), fds.size(), 100);
+    auto timeout = std::chrono::milliseconds(100);
+    for (const auto& c : children) {
+      if (c.respawn_at) {
+        const auto due = std::chrono::ceil<std::chrono::milliseconds>(*c.respawn_at - clock::now());
+        timeout = std::clamp(due, std::chrono::milliseconds(0), timeout);
+      }
+    }
+    poll(fds.data(), fds.size(), static_cast<int>(timeout.count()));
 
     signalfd_siginfo si;
     while (read(sfd, &si, sizeof si) == static_cast<ssize_t>(sizeof si)) {
@@ -163,15 +234,20 @@ int Launcher::run() {
       c.ended = clock::now();
       c.exit.exit_code = status->exit_code;
       c.exit.signal = status->signal;
-      const std::string how = c.exit.signal ? std::string("killed by ") + strsignal(c.exit.signal)
-                                            : "exited with status " + std::to_string(c.exit.exit_code);
+      const std::string how = c.exit.how();
       std::fprintf(options_.out, "[launch] %s %s\n", c.spec.name.c_str(), how.c_str());
       std::fflush(options_.out);
+      if (schedule_respawn(c)) continue;
       if (c.spec.required && !stopping) begin_stop("required node " + c.spec.name + " ended");
       if (!c.spec.required && !c.exit.ok() && !stopping) {
-        std::fprintf(options_.out, "[launch] warning: node %s failed; the graph goes on\n", c.spec.name.c_str());
+        std::fprintf(options_.out, "[launch] warning: node %s failed; the graph goes on\n",
+                     c.spec.name.c_str());
       }
     }
+    for (auto& c : children) {
+      if (c.respawn_at && clock::now() >= *c.respawn_at) respawn(c);
+    }
+    std::fflush(options_.out);
     for (auto& c : children) {
       if (!c.running && c.process.output_fd() >= 0 && clock::now() - c.ended > kDrainAfterExit) {
         emit_lines(c, options_.out, true);
@@ -185,7 +261,8 @@ int Launcher::run() {
       const int sig = stop_stage == 2 ? SIGTERM : SIGKILL;
       for (auto& c : children) {
         if (!c.running) continue;
-        std::fprintf(options_.out, "[launch] %s did not stop, sending %s\n", c.spec.name.c_str(), strsignal(sig));
+        std::fprintf(options_.out, "[launch] %s did not stop, sending %s\n", c.spec.name.c_str(),
+                     strsignal(sig));
         signal_node(c, sig);
       }
       std::fflush(options_.out);

@@ -8,11 +8,21 @@
 //       executable: usv_chart_node   # looked up next to `usv`, then on PATH
 //       args: [--chart, "$(share)/config/charts/zhoushan.yaml"]
 //       required: false              # true (default): the graph stops when it exits
+//       respawn: true                # restart it whenever it ends unasked (default false)
+//       respawn_delay: 0.5           # seconds between its end and the restart (default 0)
+//
+// `respawn` and `respawn_delay` are ros2 launch's names. A respawnable node that ends
+// (any exit, or a signal, that the launcher did not ask for) is started again after the
+// delay, with USV_RESPAWN_COUNT=n in its environment (n = 1, 2, ...) so it can resume its
+// output; its end counts as the end of a required node only once the launcher gives up
+// respawning it (LauncherOptions: at most respawn_limit restarts within respawn_window).
+// respawn_delay is 0..3600 s and needs respawn: true.
 //
 // Substitutions in `executable` and `args`: $(dir) the launch file's folder,
 // $(share) the project's source folder, $(bin) the folder of the `usv` binary,
 // $(out) the run's output folder, $(domain) the DDS domain id, $(arg NAME) a
 // declared argument, $(env NAME) an environment variable.
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -31,6 +41,8 @@ struct NodeSpec {
   std::string executable;  // resolved to a path by resolve_executables()
   std::vector<std::string> args;
   bool required = true;
+  bool respawn = false;
+  std::chrono::milliseconds respawn_delay{0};
 };
 
 struct SubstitutionContext {
@@ -49,7 +61,8 @@ struct LaunchDescription {
 
 // Throws config::ConfigError for a malformed file, LaunchError for an unknown
 // substitution or argument.
-LaunchDescription load_launch_file(const std::filesystem::path& path, const SubstitutionContext& ctx);
+LaunchDescription load_launch_file(const std::filesystem::path& path,
+                                   const SubstitutionContext& ctx);
 
 // Replaces each node's executable with a path that exists and is executable;
 // throws LaunchError naming the node and the executable otherwise.
