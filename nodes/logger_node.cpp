@@ -1,4 +1,6 @@
 // usv_logger_node: collects /rosout and records finished episodes to files.
+#include <cstdlib>
+
 #include "usv/cli/guarded_main.hpp"
 #include "usv/dds/domain.hpp"
 #include "usv/dds/shutdown.hpp"
@@ -16,11 +18,16 @@ int main(int argc, char** argv) {
                 "the simulator's scenario: the optimal lengths' rules, and the true chart when its "
                 "knowledge mode is partial or unknown");
     args.flag("--exit-after-last-episode", "exit once the simulator reports its last episode");
+    args.flag("--resume",
+              "continue the files of an earlier logger in --out (implied when usv launch respawns "
+              "it: USV_RESPAWN_COUNT > 0)");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
     args.parse(argc - 1, argv + 1);
     usv::graph::LoggerAppConfig config;
     config.out_dir = args.get("--out");
     config.exit_after_last_episode = args.flag_set("--exit-after-last-episode");
+    const char* respawn_count = std::getenv("USV_RESPAWN_COUNT");
+    config.resume = args.flag_set("--resume") || (respawn_count && std::atoi(respawn_count) > 0);
     if (auto s = args.get_optional("--scenario"))
       config.scenario = usv::scenario::load_scenario(*s);
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));

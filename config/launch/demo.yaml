@@ -8,6 +8,10 @@
 # scenario's knowledge: block); the simulator moves the USV on the true chart:
 #   usv launch config/launch/demo.yaml scenario:=$PWD/config/scenarios/kornati_partial.yaml \
 #     planner:=$PWD/config/planners/dstar_lite.yaml
+# The chart node, planner and logger are respawned when they crash (the planner replays
+# the pending episode, the logger resumes its files); the simulator owns the run, so
+# its end ends the graph. Its step timeout leaves a respawned planner time to start
+# (several seconds on a loaded machine) and to get the chart.
 arguments:
   scenario:
     default: "$(share)/config/scenarios/zhoushan_random.yaml"
@@ -26,14 +30,20 @@ arguments:
     description: "readers each simulator topic and /usv/cmd need before the first step (2 with usv bag record running)"
 nodes:
   - name: chart
+    respawn: true
+    respawn_delay: 0.5
     executable: usv_chart_node
     args: [--scenario, "$(arg scenario)"]
   - name: logger
+    respawn: true
+    respawn_delay: 0.5
     executable: usv_logger_node
     args: [--out, "$(out)", --scenario, "$(arg scenario)"]
   - name: planner
+    respawn: true
+    respawn_delay: 0.5
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator
     executable: usv_radar_sim_node
-    args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger, --wait-for-readers, "$(arg readers)"]
+    args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]

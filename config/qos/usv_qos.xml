@@ -58,19 +58,36 @@
     </qos>
     <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
   </data_writer>
+  <!-- Readers keep as much: a planner respawned in the middle of an episode replays the
+       episode's steps from the simulator's history before it answers the pending one. -->
   <data_reader profile_name="usv_lockstep_reader">
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
-  <!-- Episode events: every one must reach the logger, so nothing is overwritten. -->
+  <!-- Episode events: every one must reach the logger, also a logger respawned after a
+       crash. Transient local, so the new logger gets what the simulator wrote while there
+       was none (and what the old one received but had not written yet: it skips episodes
+       its files already hold). The writer keeps the last 2000 events: on a reliable
+       KEEP_LAST writer an unacknowledged sample can be overwritten, so the simulator
+       (with a logger) waits at the end of each episode until its events are acknowledged.
+       A history of 20000 events stalled the simulator for good when a logger joined late
+       after 6000 events (2 of 2 runs, loaded machine). -->
   <data_writer profile_name="usv_events_writer">
-    <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos>
+      <resourceLimitsQos>
+        <max_samples>2000</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>2000</max_samples_per_instance>
+        <allocated_samples>1000</allocated_samples>
+      </resourceLimitsQos>
+    </topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
     <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
   </data_writer>
@@ -78,7 +95,7 @@
     <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
   <!-- /rosout, as ROS 2 sets it up: reliable, transient local, depth 1000. -->

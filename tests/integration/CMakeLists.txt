@@ -18,3 +18,11 @@ set_tests_properties(cli.listings PROPERTIES LABELS integration)
 # SIGKILL leaves a Fast DDS segment in /dev/shm; the next node's start removes it.
 add_test(NAME dds.stale_shared_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stale_shm_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(dds.stale_shared_memory PROPERTIES LABELS integration TIMEOUT 60)
+# SIGKILL of the respawnable nodes (planner, logger, chart) in a 200-episode run: every
+# episode logged once, as undisturbed; the slow variant kills through 1000 episodes.
+add_test(NAME launch.respawn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respawn_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 200 7)
+set_tests_properties(launch.respawn PROPERTIES LABELS integration TIMEOUT 120)
+add_test(NAME launch.respawn_long COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respawn_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 1000 8 2 6)
+set_tests_properties(launch.respawn_long PROPERTIES LABELS "integration;slow" TIMEOUT 600)
+add_test(NAME launch.simulator_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulator_kill_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(launch.simulator_kill PROPERTIES LABELS integration TIMEOUT 60)

@@ -10,6 +10,7 @@ std::optional<eval::EpisodeRecord> EpisodeAssembler::add(const usv_msgs::msg::Ep
     p.record.start = {ev.start_x(), ev.start_y()};
     p.record.goal = {ev.goal_x(), ev.goal_y()};
     p.record.path.push_back(p.record.start);
+    p.from_step_0 = ev.step() == 0;
   }
   if (ev.step() != p.next_step) ++gaps_;
   p.next_step = ev.step() + 1;
@@ -25,7 +26,12 @@ std::optional<eval::EpisodeRecord> EpisodeAssembler::add(const usv_msgs::msg::Ep
   if (outcome == core::Outcome::kRunning) return std::nullopt;
   p.record.outcome = outcome;
   eval::EpisodeRecord done = std::move(p.record);
+  const bool whole = p.from_step_0;
   open_.erase(it);
+  if (!whole) {
+    ++incomplete_;
+    return std::nullopt;
+  }
   return done;
 }
 

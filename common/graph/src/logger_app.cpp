@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "usv/chart_io/chart_render.hpp"
@@ -37,6 +38,14 @@ std::string csv_path(const std::vector<core::Cell>& cells) {
   return s;
 }
 
+std::string csv_row(const eval::EpisodeRecord& r) {
+  std::ostringstream row;
+  row << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y
+      << "," << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m << ","
+      << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path) << "\n";
+  return row.str();
+}
+
 std::shared_ptr<const core::Grid> truth_of(const LoggerAppConfig& config) {
   if (!config.scenario || config.scenario->knowledge.mode == knowledge::KnowledgeMode::kKnown)
     return nullptr;
@@ -56,7 +65,7 @@ LoggerApp::LoggerApp(const LoggerAppConfig& config)
       rules_(config.scenario ? config.scenario->episode.motion : core::MotionRules{}),
       mode_(config.scenario ? config.scenario->knowledge.mode : knowledge::KnowledgeMode::kKnown),
       truth_(truth_of(config)),
-      out_(open_outputs(config.out_dir)),
+      out_(open_outputs(config.out_dir, config.resume, kept_)),
       node_("logger", config.domain_id),
       rosout_reader_(node_.make_reader<rcl_interfaces::msg::LogPubSubType>(
           dds::topics::kRosout, dds::profiles::kRosoutReader)),
@@ -68,10 +77,13 @@ LoggerApp::LoggerApp(const LoggerAppConfig& config)
       grid_(truth_) {
   report_.planner = "dds";
   report_.knowledge = knowledge::to_string(mode_);
+  for (auto& e : kept_) written_.insert(static_cast<std::uint32_t>(e.index));
+  report_.episodes = std::move(kept_);
   if (grid_) name_chart();
 }
 
-LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir) {
+LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir, bool resume,
+                                           std::vector<eval::EpisodeRecord>& kept) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec || !std::filesystem::is_directory(out_dir)) {
@@ -80,13 +92,28 @@ LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir) {
   }
   Outputs out;
   out.dir = out_dir;
-  out.log_file.open(out.dir / "log.txt", std::ios::trunc);
-  out.csv.open(out.dir / "episodes.csv", std::ios::trunc);
+  const auto json_path = out.dir / "episodes.json";
+  resume = resume && std::filesystem::exists(json_path);
+  if (resume) {
+    std::ifstream in(json_path);
+    try {
+      const auto earlier = nlohmann::json::parse(in);
+      for (const auto& e : earlier.at("episodes")) kept.push_back(eval::episode_from_json(e));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(json_path.string() + ": cannot resume from it: " + e.what());
+    }
+  }
+  // The CSV row of an episode is written before episodes.json; rebuilt from the JSON, a
+  // row the earlier logger wrote (even half) just before it died is not there twice.
+  std::string csv =
+      "episode,start_x,start_y,goal_x,goal_y,outcome,steps,path_length_m,optimal_length_m,"
+      "return,path\n";
+  for (const auto& r : kept) csv += csv_row(r);
+  eval::write_text_file(out.dir / "episodes.csv", csv);
+  out.log_file.open(out.dir / "log.txt", resume ? std::ios::app : std::ios::trunc);
+  out.csv.open(out.dir / "episodes.csv", std::ios::app);
   if (!out.log_file || !out.csv)
     throw std::runtime_error(out_dir + ": cannot write log.txt / episodes.csv");
-  out.csv << "episode,start_x,start_y,goal_x,goal_y,outcome,steps,path_length_m,optimal_length_m,"
-             "return,path\n";
-  out.csv.flush();
   return out;
 }
 
@@ -140,24 +167,31 @@ void LoggerApp::take_events() {
   usv_msgs::msg::EpisodeEvent ev;
   while (event_reader_.take(ev)) {
     last_seen_ = last_seen_ || ev.last_episode();
+    // Resumed, or the simulator's history brings an episode again: written once only.
+    if (written_.count(ev.episode())) {
+      ++skipped_events_;
+      continue;
+    }
     if (auto done = assembler_.add(ev)) pending_.push_back(*done);
   }
 }
 
 void LoggerApp::record_pending() {
   if (!grid_ && !final_pass_) return;
+  if (pending_.empty()) return;
+  // One rewrite of the files for all that came together: a logger behind the simulator
+  // catches up instead of redrawing the chart for every episode.
   for (auto& done : pending_) record(done);
   pending_.clear();
+  write_outputs(false);
 }
 
 void LoggerApp::record(eval::EpisodeRecord done) {
   if (grid_) done.optimal_length_m = eval::optimal_length_m(*grid_, rules_, done.start, done.goal);
   report_.episodes.push_back(done);
   const auto& r = report_.episodes.back();
-  out_.csv << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y
-           << "," << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m
-           << "," << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path)
-           << "\n";
+  written_.insert(static_cast<std::uint32_t>(r.index));
+  out_.csv << csv_row(r);
   out_.csv.flush();
   if (!header_printed_) {
     std::cout << eval::format_table_header() << "\n";
@@ -166,12 +200,14 @@ void LoggerApp::record(eval::EpisodeRecord done) {
   std::cout << eval::format_table_row(r) << std::endl;
   if (!r.plan_status.ok())
     std::cout << "      plan " << planning::to_string(r.plan_status) << std::endl;
-  write_outputs();
 }
 
-void LoggerApp::write_outputs() {
+void LoggerApp::write_outputs(bool final) {
   eval::write_json_file(out_.dir / "episodes.json", eval::to_json(report_));
   if (!grid_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!final && now - png_written_at_ < 1s) return;
+  png_written_at_ = now;
   std::vector<chart_io::DrawnPath> paths;
   for (const auto& e : report_.episodes) {
     paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
@@ -199,9 +235,13 @@ void LoggerApp::finish() {
   if (!grid_ && !report_.episodes.empty()) {
     std::cerr << "[WARN] [logger]: no chart on /usv/chart: optimal_length_m is 0 in episodes.csv\n";
   }
-  write_outputs();
+  write_outputs(true);
   if (!report_.episodes.empty())
     std::cout << eval::format_summary(eval::summarise(report_.episodes)) << std::endl;
+  if (assembler_.incomplete() > 0) {
+    std::cerr << "[ERROR] [logger]: " << assembler_.incomplete()
+              << " episodes began before the first event received and are not in the files\n";
+  }
   if (assembler_.gaps() > 0) {
     std::cerr << "[WARN] [logger]: " << assembler_.gaps() << " gaps in the lockstep step numbers\n";
   }

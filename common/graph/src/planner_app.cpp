@@ -16,6 +16,14 @@ static_assert(static_cast<int>(planning::PlanCode::kNoPath) ==
 
 using namespace std::chrono_literals;
 
+namespace {
+bool same_chart(const core::Grid& a, const core::Grid& b) {
+  return a.width() == b.width() && a.height() == b.height() && a.resolution() == b.resolution() &&
+         a.origin_x() == b.origin_x() && a.origin_y() == b.origin_y() &&
+         a.occupancy() == b.occupancy();
+}
+}  // namespace
+
 PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning::Planner> planner)
     : config_(config),
       planner_(std::move(planner)),
@@ -51,27 +59,47 @@ int PlannerApp::run() {
 void PlannerApp::take_chart() {
   nav_msgs::msg::OccupancyGrid chart_msg;
   if (!chart_reader_.take(chart_msg)) return;
-  grid_ = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+  auto received = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+  // A respawned chart node publishes the same chart again; planning goes on undisturbed.
+  if (grid_ && same_chart(*received, *grid_)) return;
+  grid_ = std::move(received);
   planner_->set_environment(grid_, config_.episode);
-  current_episode_ = -1;  // a new chart restarts planning
+  current_episode_ = -1;  // a new chart restarts planning (replaying the episode so far)
   log_.info("chart received: " + std::to_string(grid_->width()) + "x" +
             std::to_string(grid_->height()) + " cells");
 }
 
+PlannerApp::StepSample& PlannerApp::slot(std::uint32_t episode, std::uint32_t step) {
+  if (static_cast<long long>(episode) < buffer_episode_) return discard_;
+  if (static_cast<long long>(episode) > buffer_episode_) {
+    buffer_episode_ = episode;
+    for (auto& s : steps_) s.have_state = s.have_radar = false;
+    newest_step_ = -1;
+  }
+  if (step >= steps_.size()) steps_.resize(step + 1);
+  return steps_[step];
+}
+
 void PlannerApp::take_step() {
   while (state_reader_.take(incoming_state_)) {
-    state_ = incoming_state_;
-    have_state_ = true;
+    StepSample& s = slot(incoming_state_.episode(), incoming_state_.step());
+    std::swap(s.state, incoming_state_);
+    s.have_state = true;
+    if (&s != &discard_) newest_step_ = std::max<long long>(newest_step_, s.state.step());
   }
   while (radar_reader_.take(incoming_radar_)) {
-    radar_ = incoming_radar_;
-    have_radar_ = true;
+    StepSample& s = slot(incoming_radar_.episode(), incoming_radar_.step());
+    std::swap(s.radar, incoming_radar_);
+    s.have_radar = true;
+    if (&s != &discard_) newest_step_ = std::max<long long>(newest_step_, s.radar.step());
   }
 }
 
 bool PlannerApp::step_complete() const {
-  return grid_ && have_state_ && have_radar_ && state_.episode() == radar_.episode() &&
-         state_.step() == radar_.step();
+  if (!grid_ || newest_step_ < 0) return false;
+  const StepSample& s = steps_[static_cast<std::size_t>(newest_step_)];
+  const bool answered = buffer_episode_ == current_episode_ && newest_step_ <= answered_step_;
+  return s.have_state && s.have_radar && !answered;
 }
 
 bool PlannerApp::enough_cmd_readers() {
@@ -85,21 +113,44 @@ bool PlannerApp::enough_cmd_readers() {
   return node_.wait_for_matches(enough, 500ms);
 }
 
-void PlannerApp::answer_step() {
-  if (static_cast<long long>(state_.episode()) != current_episode_) {
-    current_episode_ = state_.episode();
-    const core::Cell start{state_.cell_x(), state_.cell_y()};
-    const core::Cell goal{state_.goal_x(), state_.goal_y()};
-    const planning::PlanStatus status = planner_->begin_episode(start, goal);
-    if (!status.ok())
-      log_.warn("episode " + std::to_string(current_episode_) + ": " + planning::to_string(status));
-    // Every command of the episode carries why its plan failed, for the logger.
-    cmd_.plan_status(static_cast<std::uint8_t>(status.code));
-    cmd_.plan_message(status.message);
-    if (!planner_->global_plan().empty())
-      plan_writer_.write(dds::to_path(*grid_, planner_->global_plan()));
+void PlannerApp::begin_episode() {
+  current_episode_ = buffer_episode_;
+  answered_step_ = -1;
+  const auto k = static_cast<std::size_t>(newest_step_);
+  bool replay = k > 0;
+  for (std::size_t j = 0; j < k && replay; ++j)
+    replay = steps_[j].have_state && steps_[j].have_radar;
+  // Without the earlier steps (an episode longer than the simulator's history), the
+  // best there is: the episode as if it began here.
+  const StepSample& first = replay || k == 0 ? steps_[0] : steps_[k];
+  const core::Cell start{first.state.cell_x(), first.state.cell_y()};
+  const core::Cell goal{first.state.goal_x(), first.state.goal_y()};
+  const planning::PlanStatus status = planner_->begin_episode(start, goal);
+  if (!status.ok())
+    log_.warn("episode " + std::to_string(current_episode_) + ": " + planning::to_string(status));
+  // Every command of the episode carries why its plan failed, for the logger.
+  cmd_.plan_status(static_cast<std::uint8_t>(status.code));
+  cmd_.plan_message(status.message);
+  if (!planner_->global_plan().empty())
+    plan_writer_.write(dds::to_path(*grid_, planner_->global_plan()));
+  if (k == 0) return;
+  if (!replay) {
+    log_.warn("episode " + std::to_string(current_episode_) + ": joined at step " +
+              std::to_string(k) + " without the steps before it; planning from here");
+    return;
   }
-  dds::to_observation(state_, radar_, grid_->resolution(), obs_);
+  for (std::size_t j = 0; j < k; ++j) {
+    dds::to_observation(steps_[j].state, steps_[j].radar, grid_->resolution(), obs_);
+    planner_->next_action(obs_);  // answered before this planner started
+  }
+  log_.info("episode " + std::to_string(current_episode_) + ": joined at step " +
+            std::to_string(k) + ", replayed the steps before it");
+}
+
+void PlannerApp::answer_step() {
+  if (buffer_episode_ != current_episode_) begin_episode();
+  const StepSample& s = steps_[static_cast<std::size_t>(newest_step_)];
+  dds::to_observation(s.state, s.radar, grid_->resolution(), obs_);
   const auto t0 = std::chrono::steady_clock::now();
   const core::Action action = planner_->next_action(obs_);
   if (config_.print_stats) {
@@ -108,11 +159,11 @@ void PlannerApp::answer_step() {
   }
   cmd_.header().stamp(dds::now_msg());
   cmd_.header().frame_id("map");
-  cmd_.episode(state_.episode());
-  cmd_.step(state_.step());
+  cmd_.episode(s.state.episode());
+  cmd_.step(s.state.step());
   cmd_.action(static_cast<std::uint8_t>(action));
   cmd_writer_.write(cmd_);
-  have_state_ = have_radar_ = false;
+  answered_step_ = newest_step_;
 }
 
 void PlannerApp::print_decision_stats() {

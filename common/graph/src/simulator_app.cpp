@@ -62,11 +62,23 @@ int SimulatorApp::run() {
   for (int ep = 0; ep < episodes_ && next == Next::kGoOn; ++ep) next = run_episode(ep);
   if (next != Next::kGoOn) return next == Next::kFail ? 1 : 0;
   print_loop_stats(loop_start);
-  // The logger must have every event before the graph is stopped.
-  if (!event_writer_.wait_for_acknowledgments(5000ms))
+  // The logger must have every event before the graph is stopped. A logger killed near the
+  // end stays matched until its participant's lease (10 s) runs out, and only then can
+  // its respawned successor's acknowledgments complete the set.
+  if (!events_acknowledged(config_.wait_for_logger ? 20000ms : 5000ms))
     log_.warn("not every episode event was acknowledged");
   log_.info("all episodes done");
   return 0;
+}
+
+bool SimulatorApp::events_acknowledged(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline && !node_.stopping()) {
+    const bool logger_there = !config_.wait_for_logger || event_writer_.matched() > 0;
+    if (logger_there && event_writer_.wait_for_acknowledgments(500ms)) return true;
+    if (!logger_there) node_.wait(100ms);
+  }
+  return false;
 }
 
 SimulatorApp::Next SimulatorApp::receive_chart() {
@@ -152,6 +164,13 @@ SimulatorApp::Next SimulatorApp::run_episode(int ep) {
     }
     publish_event(ep, step, pair, env_->step(action));
   }
+  // The event history covers a few episodes only: a logger that died (it stays matched
+  // until its lease runs out) holds the run here, not behind an overwritten history.
+  if (config_.wait_for_logger && !events_acknowledged(config_.step_timeout)) {
+    log_.error("the events of episode " + std::to_string(ep) + " were not acknowledged within " +
+               std::to_string(config_.step_timeout.count()) + " ms: is the logger alive?");
+    return Next::kFail;
+  }
   log_.info("episode " + std::to_string(ep) + ": " + core::outcome_name(env_->outcome()) +
             " after " + std::to_string(env_->steps()) + " steps");
   return Next::kGoOn;
@@ -165,8 +184,17 @@ void SimulatorApp::publish_step(int ep, const core::Observation& obs) {
 
 SimulatorApp::Next SimulatorApp::await_command(int ep, std::uint32_t step) {
   // Older commands are stale: only the one answering this step counts.
-  const auto deadline = std::chrono::steady_clock::now() + config_.step_timeout;
+  auto deadline = std::chrono::steady_clock::now() + config_.step_timeout;
+  int planners_seen = cmd_reader_.matched_total();
   while (true) {
+    // A planner that joins meanwhile (respawned after a crash; the dead one stays matched
+    // until its lease runs out) gets the whole timeout to take the pending step.
+    if (const int seen = cmd_reader_.matched_total(); seen != planners_seen) {
+      planners_seen = seen;
+      deadline = std::chrono::steady_clock::now() + config_.step_timeout;
+      log_.info("a planner joined /usv/cmd at episode " + std::to_string(ep) + " step " +
+                std::to_string(step));
+    }
     while (cmd_reader_.take(cmd_)) {
       if (cmd_.episode() == static_cast<std::uint32_t>(ep) && cmd_.step() == step)
         return Next::kGoOn;

@@ -82,6 +82,12 @@ class Reader {
     reader_->get_subscription_matched_status(s);
     return s.current_count;
   }
+  // Writers matched since the reader was created (a restarted peer counts again).
+  int matched_total() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus s;
+    reader_->get_subscription_matched_status(s);
+    return s.total_count;
+  }
   eprosima::fastdds::dds::DataReader* entity() const { return reader_; }
 
  private:

@@ -9,11 +9,19 @@
 // chart: the one on /usv/chart, unless the scenario's knowledge mode is partial or
 // unknown, when /usv/chart is only the planners' belief and the logger builds the truth
 // from the scenario (world_from_scenario.hpp), as the simulator does.
+//
+// Resuming (`resume`: a logger respawned by `usv launch`, or --resume) continues the
+// files of an earlier logger in the same folder: the episodes of its episodes.json
+// (written atomically, so whole) are kept, episodes.csv is rewritten from them and then
+// appended to, log.txt is appended to. Episodes it already holds are skipped when the
+// simulator's events (transient local) bring them again; an episode whose first events
+// are no longer in the simulator's history is reported, not written half.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +45,7 @@ struct LoggerAppConfig {
   // The simulator's scenario (--scenario): its rules for the optimal lengths, its
   // knowledge block for the truth. None: default rules, the chart on /usv/chart.
   std::optional<scenario::Scenario> scenario;
+  bool resume = false;  // continue the files already in out_dir (see above)
 };
 
 class LoggerApp {
@@ -54,7 +63,9 @@ class LoggerApp {
     std::ofstream log_file;  // log.txt
     std::ofstream csv;       // episodes.csv
   };
-  static Outputs open_outputs(const std::string& out_dir);
+  // Resuming, the episodes of an earlier logger's episodes.json come back in `kept`.
+  static Outputs open_outputs(const std::string& out_dir, bool resume,
+                              std::vector<eval::EpisodeRecord>& kept);
 
   // Takes everything received, even after a stop request, so nothing is lost.
   void drain();
@@ -65,7 +76,9 @@ class LoggerApp {
   // late after the first episodes: they wait in pending_ until it is here (or the end).
   void record_pending();
   void record(eval::EpisodeRecord done);
-  void write_outputs();
+  // episodes.json; paths.png at most once a second (its drawing grows with the run) unless
+  // `final`.
+  void write_outputs(bool final);
   void name_chart();
   bool run_is_over(std::chrono::steady_clock::time_point now);
   void finish();
@@ -74,6 +87,7 @@ class LoggerApp {
   core::MotionRules rules_;
   knowledge::KnowledgeMode mode_ = knowledge::KnowledgeMode::kKnown;
   std::shared_ptr<const core::Grid> truth_;  // null: the chart on /usv/chart is the truth
+  std::vector<eval::EpisodeRecord> kept_;    // from an earlier logger (resume), before out_
   Outputs out_;
   dds::DdsNode node_;
   dds::Reader<rcl_interfaces::msg::LogPubSubType> rosout_reader_;
@@ -85,11 +99,14 @@ class LoggerApp {
   std::shared_ptr<const core::Grid> grid_;  // the truth, or (known mode) the chart once here
   EpisodeAssembler assembler_;
   eval::EvalReport report_;
+  std::set<std::uint32_t> written_;           // episode indices in the files
+  long long skipped_events_ = 0;              // of episodes already written
   std::vector<eval::EpisodeRecord> pending_;  // ended before the chart arrived
   bool last_seen_ = false;                    // the simulator's last episode has ended
   std::optional<std::chrono::steady_clock::time_point> last_seen_at_;
   std::chrono::steady_clock::time_point last_rosout_at_{};
   bool header_printed_ = false;
+  std::chrono::steady_clock::time_point png_written_at_{};
   bool final_pass_ = false;
 };
 

@@ -2,6 +2,14 @@
 // The planner node: answers each lockstep step with a move from any Planner built
 // by the registry (A*, Dijkstra, greedy, a trained policy): swapping planners is a
 // config change. Publishes the planner's global route on /usv/plan when it has one.
+//
+// A planner that starts in the middle of an episode (respawned after a crash) gets the
+// episode's earlier steps from the simulator's transient-local history and replays them
+// through begin_episode and next_action before it answers the pending step, so a planner
+// whose state lives within an episode (every built-in one, a deterministic policy)
+// answers as the planner before it would have. Samples of an episode older than the
+// newest one seen are ignored: a planner serves one simulator run.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,10 +43,19 @@ class PlannerApp {
   void stop() { node_.stop(); }
 
  private:
+  // The state and radar of one step of the newest episode, as received.
+  struct StepSample {
+    usv_msgs::msg::UsvState state;
+    usv_msgs::msg::RadarScan radar;
+    bool have_state = false, have_radar = false;
+  };
+
   void take_chart();
-  void take_step();            // keeps the newest state and radar
-  bool step_complete() const;  // a chart, and state and radar of the same step
+  void take_step();  // files every state and radar under its step
+  StepSample& slot(std::uint32_t episode, std::uint32_t step);  // null episode: older
+  bool step_complete() const;  // a chart, and state and radar of an unanswered step
   bool enough_cmd_readers();   // waits a while for them when there are too few
+  void begin_episode();        // at step 0, or replaying the steps before this one
   void answer_step();
   void print_decision_stats();
 
@@ -53,13 +70,18 @@ class PlannerApp {
   dds::Writer<nav_msgs::msg::PathPubSubType> plan_writer_;
 
   std::shared_ptr<const core::Grid> grid_;
-  // Reused from step to step, as every sample buffer here: no allocation per step.
-  usv_msgs::msg::UsvState state_, incoming_state_;
-  usv_msgs::msg::RadarScan radar_, incoming_radar_;
+  // Reused from step to step, as every sample buffer here: no allocation per step once
+  // the longest episode has been seen.
+  usv_msgs::msg::UsvState incoming_state_;
+  usv_msgs::msg::RadarScan incoming_radar_;
+  long long buffer_episode_ = -1;  // the episode steps_ holds
+  std::vector<StepSample> steps_;  // by step number
+  long long newest_step_ = -1;     // in steps_
+  long long answered_step_ = -1;   // of current_episode_
   core::Observation obs_;
   usv_msgs::msg::MoveCommand cmd_;
-  bool have_state_ = false, have_radar_ = false;
-  long long current_episode_ = -1;
+  long long current_episode_ = -1;  // the episode begin_episode() was called for
+  StepSample discard_;              // where samples of older episodes go
   bool told_waiting_ = false;
   std::vector<double> decision_us_;
 };

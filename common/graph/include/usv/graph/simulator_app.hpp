@@ -38,7 +38,8 @@ struct SimulatorAppConfig {
   // must have before the first step: 2 when a recorder listens beside the planner
   // and logger, so it misses nothing of a volatile topic.
   int wait_for_readers = 1;
-  std::chrono::milliseconds step_timeout{10000};  // a planner silent this long is an error
+  // A planner silent this long is an error; counted again from when a planner joins.
+  std::chrono::milliseconds step_timeout{10000};
   bool print_stats = false;  // loop rate and per-step latency (state out -> command in)
 };
 
@@ -64,6 +65,8 @@ class SimulatorApp {
   void publish_event(int episode, std::uint32_t step, const core::StartGoal& pair,
                      const core::StepResult& result);
   void print_loop_stats(std::chrono::steady_clock::time_point loop_start);
+  // Every event acknowledged by every matched reader (and, waiting for a logger, by one).
+  bool events_acknowledged(std::chrono::milliseconds timeout);
 
   SimulatorAppConfig config_;
   std::shared_ptr<const core::Grid> truth_;  // null: the chart on /usv/chart is the truth

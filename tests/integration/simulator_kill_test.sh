@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# SIGKILL of the simulator under `usv launch`: it is not respawnable (it owns the run),
+# so the launcher reports how it ended, stops the other nodes cleanly and exits non-zero.
+set -u
+bin="$1"
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+# A domain no other test process holds: the lock files of tests/support/test_domain.hpp
+# (flock; held on descriptor 9 until this script exits).
+domain=""
+for i in $(seq 0 231); do
+  d=$(( 1 + ($$ + i) % 232 ))
+  exec 9<>"${TMPDIR:-/tmp}/usv-test-domain-$d.lock" 2>/dev/null || continue
+  if flock -n 9; then domain=$d; break; fi
+  exec 9<&-
+done
+[ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
+"$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
+  planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
+launcher=$!
+for _ in $(seq 1 300); do
+  [ "$(wc -l < "$tmp/run/episodes.csv" 2>/dev/null || echo 0)" -ge 2 ] && break
+  sleep 0.05
+done
+sim=$(grep -E "\[launch\] started simulator \(pid " "$tmp/out.txt" | sed -E 's/.*\(pid ([0-9]+).*/\1/')
+kill -9 "$sim"
+start=$(date +%s)
+wait "$launcher"
+rc=$?
+took=$(( $(date +%s) - start ))
+fails=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
+check "launcher exits non-zero (got $rc)" '[ "$rc" -ne 0 ]'
+check "launcher reports the kill" 'grep -q "\[launch\] simulator killed by signal 9" "$tmp/out.txt" &&
+  grep -q "\[launch\] node simulator failed: killed by signal 9" "$tmp/out.txt"'
+check "the simulator is not respawned" '! grep -q "respawn.* simulator" "$tmp/out.txt"'
+check "the other three stop cleanly" '[ "$(grep -c "exited with status 0" "$tmp/out.txt")" -eq 3 ]'
+check "graph stops within 10 s (took $took s)" '[ "$took" -le 10 ]'
+check "no node process is left" '! pgrep -f "$tmp/run" >/dev/null'
+[ "$fails" -eq 0 ] || tail -20 "$tmp/out.txt"
+echo "simulator kill: $(( 6 - fails )) passed, $fails failed"
+[ "$fails" -eq 0 ]
