@@ -98,6 +98,23 @@
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
+  <!-- A reliable stream without history for late joiners (what /usv/episode was before
+       respawn made it transient local): the recorder records it as it comes and does not
+       re-seed it into each file of a split recording. -->
+  <data_writer profile_name="usv_stream_writer">
+    <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+  </data_writer>
+  <data_reader profile_name="usv_stream_reader">
+    <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+  </data_reader>
   <!-- /rosout, as ROS 2 sets it up: reliable, transient local, depth 1000. -->
   <data_writer profile_name="usv_rosout_writer">
     <topic><historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos></topic>

@@ -122,7 +122,7 @@ TEST_F(LosslessPlayback, PlayIntoARunningRecorderDeliversEveryMessageOnEveryTopi
   ASSERT_EQ(run_->launch_status, 0) << run_->launch_log;
   ASSERT_EQ(run_->record_status, 0) << run_->record_log;
   const Recording original = usv::testing::load_recording(run_->bag);
-  ASSERT_GT(original.count("rt/usv/episode"), 100u) << counts(original);
+  ASSERT_GT(original.count("/usv/episode"), 100u) << counts(original);
   const int domain = usv::testing::unique_domain(62);
   const int n = repeats();
   int passed = 0;
@@ -194,15 +194,15 @@ TEST(LateJoiners, GetTheChartAndEveryEpisodeEventAfterJoiningUnderLoad) {
 
     const Recording all = usv::testing::load_recording(work / ("early" + tag));
     const Recording got = usv::testing::load_recording(work / ("late" + tag));
-    const auto& want_events = all.messages.at("rt/usv/episode");
+    const auto& want_events = all.messages.at("/usv/episode");
     ASSERT_TRUE(all.events.back().last_episode());
-    bool ok = got.count("rt/usv/chart") == 1 &&
-              got.messages.at("rt/usv/chart")[0].data == all.messages.at("rt/usv/chart")[0].data;
-    EXPECT_TRUE(ok) << "repeat " << i + 1 << ": the late recorder has " << got.count("rt/usv/chart")
+    bool ok = got.count("/usv/chart") == 1 &&
+              got.messages.at("/usv/chart")[0].data == all.messages.at("/usv/chart")[0].data;
+    EXPECT_TRUE(ok) << "repeat " << i + 1 << ": the late recorder has " << got.count("/usv/chart")
                     << " charts";
     std::size_t first = want_events.size();
-    if (got.count("rt/usv/episode") > 0) {
-      const auto& g = got.messages.at("rt/usv/episode");
+    if (got.count("/usv/episode") > 0) {
+      const auto& g = got.messages.at("/usv/episode");
       for (std::size_t k = 0; k < want_events.size(); ++k) {
         if (want_events[k].data == g[0].data) first = k;
       }

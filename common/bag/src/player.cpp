@@ -138,8 +138,12 @@ struct Player::Impl {
     }
     dds::Topic* t = participant->create_topic(topic, type_name, dds::TOPIC_QOS_DEFAULT);
     if (!t) throw std::runtime_error("cannot create topic " + topic + " of type " + type_name);
-    ChannelQos qos;  // reliable, volatile when the file does not say
+    // When the file does not say: reliable, transient local, keep all. That offers the most,
+    // so every reader matches (a transient-local reader, as the logger's of /usv/episode,
+    // never matches a volatile writer).
+    ChannelQos qos;
     qos.history = History::kKeepAll;
+    qos.durability = Durability::kTransientLocal;
     if (recorded) qos = *recorded;
     dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
     wq.reliability().kind = qos.reliability == Reliability::kReliable

@@ -221,10 +221,10 @@ void LoggerApp::write_outputs(bool final) {
     paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
                      core::outcome_name(e.outcome)});
   }
-  chart_io::render_chart_png(
-      *grid_, paths, out_.dir / "paths.png",
-      {6, report_.chart + ": " + std::to_string(report_.episodes.size()) + " episodes" +
-              (truth_ ? " (" + report_.knowledge + ", true chart)" : std::string())});
+  chart_io::RenderOptions options;
+  options.title = report_.chart + ": " + std::to_string(report_.episodes.size()) + " episodes" +
+                  (truth_ ? " (" + report_.knowledge + ", true chart)" : std::string());
+  chart_io::render_chart_png(*grid_, paths, out_.dir / "paths.png", options);
 }
 
 void LoggerApp::name_chart() {

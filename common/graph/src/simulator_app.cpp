@@ -69,10 +69,18 @@ int SimulatorApp::run() {
   // still matched that has not acknowledged them all is a run with a hole. A logger killed
   // near the end stays matched until its participant's lease (10 s) runs out, and only then
   // can its respawned successor's acknowledgments complete the set.
+  // With --wait-for-logger every episode's events were acknowledged before the next began,
+  // so what is left unacknowledged here is a dead logger's, which its respawned successor
+  // takes from the history: a warning. Without it, a hole: the run fails.
   if (!events_acknowledged(config_.wait_for_logger ? 20000ms : 5000ms)) {
-    log_.error("not every episode event was acknowledged by the " +
-               std::to_string(event_writer_.matched()) + " reader(s) of /usv/episode");
-    return 1;
+    const std::string what = "not every episode event was acknowledged by the " +
+                             std::to_string(event_writer_.matched()) + " reader(s) of /usv/episode";
+    if (config_.wait_for_logger) {
+      log_.warn(what);
+    } else {
+      log_.error(what);
+      return 1;
+    }
   }
   log_.info("all episodes done");
   return 0;
