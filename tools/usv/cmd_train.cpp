@@ -63,6 +63,8 @@ int run_train(const Args& argv) {
     args.fail("give one of --config FILE or --experiment FILE");
 
   if (args.has("--experiment")) {
+    if (parallel::World::get().parallel())
+      args.fail("--experiment runs one process: start it without mpirun");
     rl::Experiment experiment = rl::load_experiment(args.get("--experiment"));
     if (args.has("--steps")) experiment.total_steps = args.get_int_at_least("--steps", 1);
     if (args.has("--seed"))
