@@ -2,7 +2,7 @@
 # Data-parallel PPO over Open MPI (common/parallel): `mpirun -np 2 usv train` runs two
 # ranks whose averaged gradients keep one model; the same seed and rank count give the
 # same bytes; one rank under mpirun gives the bytes of a plain run; rank 1 leaves no
-# files behind; a learner without data-parallel training is refused by name.
+# files behind; a learner without data-parallel training, and an experiment, are refused by name.
 set -u
 bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -46,4 +46,7 @@ cmp -s "$tmp/plain/model.safetensors" "$tmp/np2_a/model.safetensors" \
 TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --config "$share/config/train/dqn_zhoushan.yaml" --steps 2000 \
   --out "$tmp/dqn" > "$tmp/dqn.log" 2>&1 && fail "DQN over 2 ranks was not refused"
 grep -q "only PPO trains data-parallel" "$tmp/dqn.log" || { cat "$tmp/dqn.log"; fail "no message naming the refusal"; }
+TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --experiment "$share/config/experiments/exp5.yaml" \
+  --out "$tmp/exp" > "$tmp/exp.log" 2>&1 && fail "an experiment over 2 ranks was not refused"
+grep -q "start it without mpirun" "$tmp/exp.log" || { cat "$tmp/exp.log"; fail "no message naming the refusal"; }
 echo "PASS"
