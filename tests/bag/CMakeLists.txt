@@ -114,8 +114,12 @@ target_link_libraries(bag_lossless_playback_test PRIVATE usv_recording_harness
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(bag_lossless_playback_test usv usv_chart_node usv_radar_sim_node usv_planner_node
                  usv_logger_node)
-gtest_discover_tests(bag_lossless_playback_test TEST_PREFIX "bag."
-                     PROPERTIES LABELS integration TIMEOUT 600)
+add_test(NAME bag.LosslessPlayback COMMAND bag_lossless_playback_test --gtest_filter=LosslessPlayback.*)
+set_tests_properties(bag.LosslessPlayback PROPERTIES LABELS integration TIMEOUT 600)
+# The late joiners failed now and then in CI beside the other integration tests (ctest -j2
+# on 2 cores), so they run in the slow set until that is understood.
+add_test(NAME bag.LateJoiners COMMAND bag_lossless_playback_test --gtest_filter=LateJoiners.*)
+set_tests_properties(bag.LateJoiners PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME bag.lossless_20_repeats COMMAND bag_lossless_playback_test)
 set_tests_properties(bag.lossless_20_repeats PROPERTIES LABELS "integration;slow" TIMEOUT 3600
                      ENVIRONMENT USV_LOSSLESS_REPEATS=20)
