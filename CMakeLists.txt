@@ -36,9 +36,6 @@ endif()
 # Warnings apply to our own code only (generated IDL code opts out).
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# Where the project's shipped data lives, so binaries run from any working directory.
-add_compile_definitions(USV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
 if(USV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -51,6 +48,12 @@ foreach(dir idl common nodes tools tests benchmarks)
   endif()
   if(dir STREQUAL "benchmarks" AND NOT USV_BUILD_BENCHMARKS)
     continue()
+  endif()
+  # Where the project's shipped data lives, so the tools, tests and benchmarks run from
+  # any working directory. Not for idl/, common/ and nodes/: an absolute path in their
+  # flags would make every checkout recompile them instead of sharing a compiler cache.
+  if(dir STREQUAL "tools")
+    add_compile_definitions(USV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
   if(EXISTS "${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
