@@ -34,7 +34,7 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          chart_width == o.chart_width && chart_height == o.chart_height &&
          distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
          guided == o.guided && route_lookahead == o.route_lookahead &&
-         coarse_scale == o.coarse_scale;
+         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -72,6 +72,7 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
                                 std::to_string(memory.coarse_scale));
   }
   spec.coarse_scale = memory.coarse_scale;
+  spec.chart_prior = memory.chart_prior;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -95,6 +96,8 @@ nlohmann::json to_json(const ObservationSpec& spec) {
     j["guided"] = spec.guided;
     j["route_lookahead"] = spec.route_lookahead;
     j["coarse_scale"] = spec.coarse_scale;
+    // Written only when off, so the models made before the setting keep their bytes.
+    if (!spec.chart_prior) j["chart_prior"] = false;
   }
   return j;
 }
@@ -127,6 +130,7 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     spec.guided = get<bool>(json, "guided");
     spec.route_lookahead = get<int>(json, "route_lookahead");
     spec.coarse_scale = get<int>(json, "coarse_scale");
+    spec.chart_prior = json.contains("chart_prior") ? get<bool>(json, "chart_prior") : true;
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
       throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " + json.dump());
     if (spec.crop_radius < 1 || spec.crop_radius > 32 || spec.route_lookahead < 1 || !spec.sensing) {
@@ -199,6 +203,7 @@ void encode_observation(const ObservationSpec& spec, const core::Observation& ob
 // Unguided, the memory is a bare belief map; guided, the BeliefRoute's own map, so the
 // crop shows exactly what the route was planned on (after a distrust, too).
 struct ObservationEncoder::Memory {
+  core::Grid blank;             // chart_prior off: the chart's geometry, every cell unknown
   core::BeliefMap belief;       // unguided
   planning::BeliefRoute route;  // guided
   bool guided = false;
@@ -224,10 +229,17 @@ void ObservationEncoder::begin_episode(const core::Grid& believed, const core::M
                                        core::Cell start, core::Cell goal) {
   if (!memory_) return;
   Memory& m = *memory_;
+  const core::Grid* prior = &believed;
+  if (!spec_.chart_prior) {
+    m.blank = core::Grid(believed.width(), believed.height(), believed.resolution(),
+                         std::vector<std::int8_t>(believed.occupancy().size(), core::kUnknown),
+                         believed.origin_x(), believed.origin_y());
+    prior = &m.blank;
+  }
   if (spec_.guided) {
-    m.route.begin(believed, rules, start, goal);
+    m.route.begin(*prior, rules, start, goal);
   } else {
-    m.belief.reset(believed);
+    m.belief.reset(*prior);
   }
   m.guided = spec_.guided;
   m.started = true;

@@ -132,6 +132,12 @@ ParamTable<TrainConfig> observation_params() {
           "coarse_scale", [](TrainConfig& c) -> int& { return c.memory.coarse_scale; },
           "cells per block of a coarse whole-chart view", Range::between(2, 16).or_off(0))
       .only_when(belief, belief_only)
+      .add_at<bool>(
+          "chart_prior", [](TrainConfig& c) -> bool& { return c.memory.chart_prior; },
+          "false: the memory starts all unknown, the chart is never read (radar and memory "
+          "only)")
+      .only_when(belief, belief_only)
+      .written_if([](const TrainConfig& c) { return !c.memory.chart_prior; })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -298,7 +304,9 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   ObservationSpec model = model_observation_spec(config.init_from);
   auto layout = [](const ObservationSpec& s) {
     nlohmann::json j = to_json(s);
-    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells"}) j.erase(k);
+    // chart_prior is how the memory starts, not a network input: this config's stands.
+    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior"})
+      j.erase(k);
     return j;
   };
   if (layout(model) != layout(spec)) {
@@ -306,6 +314,7 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
                              "the model sees " + to_json(model).dump() +
                                  ", this config's observation is " + to_json(spec).dump());
   }
+  model.chart_prior = spec.chart_prior;
   return model;
 }
 

@@ -34,6 +34,9 @@
 // distance_scale_cells (100 cells), then, guided, cos and sin of the bearing to the
 // route's cell route_lookahead cells ahead (the goal's when the route is shorter or
 // none is known). The radar image's size does not enter, so any radar range fits.
+// With chart_prior false the belief map starts all unknown: the chart the planner is
+// given is never read (its geometry only), so the route, guided, is planned on what
+// the radar has shown in this episode, unknown cells assumed free.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -69,6 +72,9 @@ struct ObservationSpec {
   bool guided = false;      // route channel and waypoint bearing
   int route_lookahead = 6;  // cells ahead on the route for the waypoint bearing
   int coarse_scale = 0;     // 0: no coarse planes; s: blocks of s x s cells
+  // false: the memory starts all unknown whatever chart the planner is given, so the
+  // model plans on radar and memory only (the pure generalist); true: on the chart.
+  bool chart_prior = true;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
@@ -98,6 +104,7 @@ struct MemoryConfig {
   bool guided = false;
   int route_lookahead = 6;
   int coarse_scale = 0;
+  bool chart_prior = true;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,
