@@ -100,6 +100,33 @@ TEST(BeliefObservation, GuidedRouteChannelAndWaypointFollowTheDStarLiteRoute) {
   EXPECT_GT(v[v.size() - 1], 0.5f);
 }
 
+TEST(BeliefObservation, WithoutTheChartPriorTheMemoryIgnoresTheChartAndPlansOnTheRadarAlone) {
+  const auto truth = walled_grid();
+  MemoryConfig m;
+  m.crop_radius = 7;
+  m.guided = true;
+  m.chart_prior = false;
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, *truth, cfg(150), m);
+  EXPECT_FALSE(spec.chart_prior);
+  core::Episode ep(truth, cfg(150));  // radar half size 1: the wall 2 cells east is unseen
+  ep.reset({4, 2}, {9, 2});
+  ObservationEncoder enc(spec);
+  enc.begin_episode(*truth, ep.config().motion, {4, 2}, {9, 2});  // given the true chart
+  std::vector<float> v(static_cast<std::size_t>(spec.input_dim()));
+  enc.encode(ep.observation(), v.data());
+  // The chart's wall at x = 6 is not in the memory: unknown, and the route runs east
+  // straight at it (unknown assumed free), where the chart-prior route went north.
+  EXPECT_EQ(at(v, spec, 0, 2, 0), 0.0f);
+  EXPECT_EQ(at(v, spec, 1, 2, 0), 1.0f);
+  EXPECT_EQ(at(v, spec, 3, 2, 0), 1.0f);
+  EXPECT_NEAR(v[v.size() - 1], 0.0f, 1e-6);  // the waypoint bearing is due east
+  // The setting is part of the model's spec, written only when off.
+  const auto j = to_json(spec);
+  EXPECT_EQ(j.at("chart_prior"), false);
+  EXPECT_EQ(observation_spec_from_json(j), spec);
+  EXPECT_FALSE(to_json(belief_spec(*truth, 7, true)).contains("chart_prior"));
+}
+
 TEST(BeliefObservation, CoarsePlanesAverageBlocksOfCells) {
   const auto truth = walled_grid();
   const auto spec = belief_spec(*truth, 2, false, 2);
