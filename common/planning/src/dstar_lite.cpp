@@ -10,7 +10,10 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 }
 
-bool DStarLite::passable(core::Cell c) const { return c == goal_ || belief_->passable(c); }
+void DStarLite::refresh_passable(core::Cell c) {
+  passable_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] =
+      c == goal_ || belief_->passable(c);
+}
 
 double DStarLite::edge_cost(core::Cell from, int action) const {
   const auto d = core::kActionDeltas[static_cast<std::size_t>(action)];
@@ -53,6 +56,9 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   g_.assign(n, kInfinity);
   rhs_.assign(n, kInfinity);
+  passable_.assign(static_cast<std::size_t>(width_ + 2) * static_cast<std::size_t>(height_ + 2), 0);
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) refresh_passable({x, y});
   open_ = {};
   const int gi = index_of(goal);
   rhs_[static_cast<std::size_t>(gi)] = 0.0;
@@ -69,7 +75,8 @@ void DStarLite::update_vertex(core::Cell c) {
   const auto k = static_cast<std::size_t>(i);
   if (c != goal_) {
     double best = kInfinity;
-    for (int a = 0; a < core::kActionCount; ++a) {
+    // A cell that cannot be crossed has no edges (edge_cost would say so 8 times).
+    for (int a = 0; a < core::kActionCount && passable(c); ++a) {
       const double cost = edge_cost(c, a);
       if (cost == kInfinity) continue;
       const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
@@ -84,6 +91,8 @@ void DStarLite::cells_changed(const std::vector<core::Cell>& cells) {
   if (cells.empty()) return;
   km_ += heuristic(last_, start_);
   last_ = start_;
+  for (const core::Cell& c : cells)
+    if (belief_->in_bounds(c)) refresh_passable(c);
   // A changed cell alters the edges it ends and the diagonals it is a corner of; the
   // ends of all of them are the cell and its 8 neighbours.
   for (const core::Cell& c : cells) {

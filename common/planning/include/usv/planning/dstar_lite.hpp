@@ -65,7 +65,13 @@ class DStarLite {
     }
   };
 
-  bool passable(core::Cell c) const;
+  // passable_ holds the belief's passability with a one-cell border of "no" round the
+  // map, so the inner loops read one byte and test no bounds; cells_changed() keeps it
+  // in step with the belief.
+  bool passable(core::Cell c) const {
+    return passable_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] != 0;
+  }
+  void refresh_passable(core::Cell c);
   double edge_cost(core::Cell from, int action) const;
   double heuristic(core::Cell a, core::Cell b) const;
   Key key_of(int index) const;
@@ -84,6 +90,7 @@ class DStarLite {
   double km_ = 0.0;
   std::vector<double> g_;
   std::vector<double> rhs_;
+  std::vector<std::uint8_t> passable_;
   std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
   long expanded_ = 0;
 };
