@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <optional>
+
 #include "support/temp_dir.hpp"
 #include "usv/config/config_node.hpp"
 
@@ -72,18 +75,45 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
   EXPECT_EQ(to_json(rows).size(), 2u);
 }
 
-TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChart) {
-  // The held-out promise: no chart of the suite is a chart the generalists train on.
+// The WGS 84 box of a chart's geo block (the region asked for), if it has one.
+struct GeoBox {
+  double west, east, south, north;
+};
+std::optional<GeoBox> geo_box(const std::filesystem::path& chart_yaml) {
+  const auto node = config::ConfigNode::load_file(chart_yaml.string());
+  if (!node.has("geo")) return std::nullopt;
+  const auto geo = node.child("geo");
+  return GeoBox{geo.required<double>("west"), geo.required<double>("east"),
+                geo.required<double>("south"), geo.required<double>("north")};
+}
+bool overlap(const GeoBox& a, const GeoBox& b) {
+  return a.west < b.east && b.west < a.east && a.south < b.north && b.south < a.north;
+}
+
+TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChartNorItsWaters) {
+  // The held-out promise: no chart of the suite is a chart the generalists train on,
+  // nor a chart of the same waters under another name.
   const auto suite = load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/zero_shot.yaml");
-  const auto train = config::ConfigNode::load_file(std::string(USV_SOURCE_DIR) +
-                                                   "/config/scenarios/generalist_train.yaml");
-  for (const auto& sc : suite.scenarios) {
-    const auto node = config::ConfigNode::load_file(sc);
-    const auto chart = node.resolve_path(node.required<std::string>("chart")).lexically_normal();
-    for (const auto& t : train.elements("charts")) {
-      EXPECT_NE(train.resolve_path(t.as<std::string>()).lexically_normal(), chart) << sc;
+  int compared = 0;
+  for (const char* training : {"generalist_train.yaml", "generalist_train_wide.yaml"}) {
+    const auto train = config::ConfigNode::load_file(std::string(USV_SOURCE_DIR) +
+                                                     "/config/scenarios/" + training);
+    for (const auto& sc : suite.scenarios) {
+      const auto node = config::ConfigNode::load_file(sc);
+      const auto chart = node.resolve_path(node.required<std::string>("chart")).lexically_normal();
+      const auto held_out = geo_box(chart);
+      ASSERT_TRUE(held_out) << chart << " has no geo block";
+      for (const auto& t : train.elements("charts")) {
+        const auto trained = train.resolve_path(t.as<std::string>()).lexically_normal();
+        EXPECT_NE(trained, chart) << training << " trains on " << chart;
+        const auto box = geo_box(trained);
+        ASSERT_TRUE(box) << trained << " has no geo block";
+        EXPECT_FALSE(overlap(*box, *held_out)) << trained << " covers waters of " << chart;
+        ++compared;
+      }
     }
   }
+  EXPECT_EQ(compared, 7 * (4 + 16));
 }
 
 }  // namespace
