@@ -60,9 +60,10 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) refresh_passable({x, y});
   open_ = {};
+  queued_.assign(n, Key{-1.0, 0.0});
   const int gi = index_of(goal);
   rhs_[static_cast<std::size_t>(gi)] = 0.0;
-  open_.push({key_of(gi), gi});
+  push(gi, key_of(gi));
 }
 
 void DStarLite::move_to(core::Cell start) {
@@ -84,7 +85,22 @@ void DStarLite::update_vertex(core::Cell c) {
     }
     rhs_[k] = best;
   }
-  if (g_[k] != rhs_[k]) open_.push({key_of(i), i});
+  if (g_[k] != rhs_[k]) {
+    const Key key = key_of(i);
+    if (!(queued_[k] == key)) push(i, key);
+  }
+}
+
+void DStarLite::pop() {
+  const Entry& top = open_.top();
+  Key& queued = queued_[static_cast<std::size_t>(top.index)];
+  if (queued == top.key) queued = Key{-1.0, 0.0};
+  open_.pop();
+}
+
+void DStarLite::push(int index, const Key& key) {
+  queued_[static_cast<std::size_t>(index)] = key;
+  open_.push({key, index});
 }
 
 void DStarLite::cells_changed(const std::vector<core::Cell>& cells) {
@@ -112,19 +128,19 @@ void DStarLite::compute() {
     const Entry top = open_.top();
     const auto u = static_cast<std::size_t>(top.index);
     if (g_[u] == rhs_[u]) {  // consistent: a stale entry
-      open_.pop();
+      pop();
       continue;
     }
     // Keys go stale as km grows and the start moves: only a cell queued at its
     // current key is expanded, any other entry is queued again at that key.
     const Key now = key_of(top.index);
     if (!(top.key == now)) {
-      open_.pop();
-      open_.push({now, top.index});
+      pop();
+      if (!(queued_[u] == now)) push(top.index, now);
       continue;
     }
     if (!(top.key < key_of(si)) && rhs_[s] == g_[s]) break;
-    open_.pop();
+    pop();
     ++expanded_;
     const core::Cell c = cell_of(top.index);
     if (g_[u] > rhs_[u]) {

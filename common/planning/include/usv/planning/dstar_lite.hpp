@@ -92,6 +92,12 @@ class DStarLite {
   std::vector<double> rhs_;
   std::vector<std::uint8_t> passable_;
   std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
+  // The key of each cell's newest entry still in open_ (k1 < 0: none), so update_vertex
+  // does not queue a cell again at the key it is already queued at: half the heap work
+  // was such duplicates, and a duplicate can never be expanded before its twin.
+  std::vector<Key> queued_;
+  void push(int index, const Key& key);
+  void pop();  // open_.pop(), forgetting the cell's queued key if this was its newest entry
   long expanded_ = 0;
 };
 
