@@ -143,6 +143,8 @@ nlohmann::json settings_json(const rl::TrainConfig& c, const rl::ObservationSpec
   nlohmann::json j;
   j["config"] = c.file;
   j["image_side"] = spec.image_side();
+  j["image_channels"] = spec.image_channels();
+  j["conv_stride"] = c.network.conv_stride;
   j["scalar_dim"] = spec.scalar_dim();
   j["input_dim"] = spec.input_dim();
   j["conv_channels"] = c.network.conv_channels;
@@ -180,8 +182,8 @@ int run(int argc, char** argv) {
   const auto& p = config.ppo;
   const auto chart = chart_io::load_chart(config.scenario.chart_path);
   const auto grid = std::make_shared<const core::Grid>(chart.grid);
-  const auto spec = rl::make_observation_spec(config.observation_mode, config.sensing, *grid,
-                                              config.scenario.episode);
+  // The config's own observation (memory and route planes too), on its scenario's chart.
+  const auto spec = rl::observation_spec_for(config, *grid);
 
   nn::Rng init_rng(1);
   nn::Network actor(rl::actor_architecture(config.network, spec), init_rng,

@@ -5,7 +5,12 @@
 # a real `usv train` run. C++ and PyTorch run back to back in each of REPEATS rounds;
 # every figure is the median of the rounds (each round: the median of ITERATIONS PPO
 # iterations). Installs python3-torch and OpenBLAS (Debian packages) when missing.
-#   benchmarks/rl/bench_vs_pytorch.sh [BUILD_DIR] [REPEATS] [ITERATIONS]
+#   benchmarks/rl/bench_vs_pytorch.sh [BUILD_DIR] [REPEATS] [ITERATIONS] [TRAIN_CONFIG]
+#
+# TRAIN_CONFIG (default Experiment 1's) may be any PPO config, e.g. the generalists'
+# config/train/generalist_guided.yaml (7 memory and route planes of 15 x 15, stride-2
+# convs). Only Experiment 1 is also trained whole for its measured wall time: the
+# others' runs take an hour, so their totals are the implied ones.
 #
 # PyTorch runs with OpenBLAS: Debian's python3-torch is built against the generic BLAS
 # interface, and the reference BLAS behind it by default makes its matrix products
@@ -18,7 +23,10 @@ build="${1:-$root/build}"
 repeats="${2:-3}"
 iterations="${3:-10}"
 bin="$build/bin"
-config="$root/config/train/cnn_ppo_zhoushan.yaml"
+default_config="$root/config/train/cnn_ppo_zhoushan.yaml"
+config="$(realpath "${4:-$default_config}")"
+train_whole=0
+[ "$config" = "$(realpath "$default_config")" ] && train_whole=1
 python=/usr/bin/python3
 openblas=/usr/lib/x86_64-linux-gnu/openblas-openmp
 
@@ -47,18 +55,22 @@ field() { awk -v n="$1" -v c="${3:-2}" '$1 == n { print $c }' "$2"; }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 for r in $(seq "$repeats"); do
-  echo "round $r/$repeats: C++ and PyTorch phases at 2 and 1 threads, usv train (Experiment 1)" >&2
-  "$bin/bench_ppo_phases" "$config" --iterations "$iterations" --dump "$work/dump" > "$work/cpp2.$r"
+  echo "round $r/$repeats: C++ and PyTorch phases at 2 and 1 threads$([ $train_whole = 1 ] && echo ', usv train (Experiment 1)')" >&2
+  "$bin/bench_ppo_phases" "$config" --iterations "$iterations" --threads 2 --dump "$work/dump" > "$work/cpp2.$r"
   "$bin/bench_ppo_phases" "$config" --iterations "$iterations" --threads 1 > "$work/cpp1.$r"
   for t in 2 1; do
     LD_LIBRARY_PATH="$openblas" "$python" "$root/benchmarks/rl/pytorch_ppo_baseline.py" \
       --settings "$work/dump/settings.json" --observations "$work/dump/observations.f32" \
       --check "$work/dump" --iterations "$iterations" --threads "$t" > "$work/torch$t.$r"
   done
-  "$bin/usv" train --config "$config" --out "$work/exp1" > /dev/null 2>&1
-  "$python" -c 'import json, sys; print(json.load(open(sys.argv[1]))["wall_seconds"])' \
-    "$work/exp1/summary.json" > "$work/wall.$r"
-  rm -rf "$work/exp1"
+  if [ $train_whole = 1 ]; then
+    "$bin/usv" train --config "$config" --out "$work/exp1" > /dev/null 2>&1
+    "$python" -c 'import json, sys; print(json.load(open(sys.argv[1]))["wall_seconds"])' \
+      "$work/exp1/summary.json" > "$work/wall.$r"
+    rm -rf "$work/exp1"
+  else
+    echo 0 > "$work/wall.$r"
+  fi
 done
 
 # The two sides must have built the same networks (pytorch_ppo_baseline.py --check also
@@ -91,7 +103,7 @@ awk -v c2f="$(med rollout_forward cpp2)" -v c2u="$(med trainer_update cpp2)" \
     -v c1r="$(med trainer_rollout cpp1)" \
     -v t2f="$(med rollout_forward torch2)" -v t2u="$(med update torch2)" \
     -v t1f="$(med rollout_forward torch1)" -v t1u="$(med update torch1)" \
-    -v steps="$total_steps" -v batch="$batch" -v wall="$wall" '
+    -v steps="$total_steps" -v batch="$batch" -v wall="$wall" -v measured="$train_whole" -v name="$(basename "$config")" '
 function min(a, b) { return a < b ? a : b }
 function row(name, c2, c1, t2, t1) {
   printf "%-36s %8.1f %8.1f %11.1f %11.1f %9.1fx %9.1fx\n", name, c2, c1, t2, t1, t2 / c2,
@@ -108,8 +120,8 @@ BEGIN {
   printf "%-36s %8.1f  (trainer rollout %.1f ms minus its network work; VecEnv::step alone %.2f ms)\n",
     "our env + rollout bookkeeping", env, c2r, ce
   n = int((steps + batch - 1) / batch)
-  printf "\nExperiment 1: %d env steps = %d PPO iterations\n", steps, n
-  printf "  ours, measured (usv train, 2 threads, wall)        %7.1f s\n", wall
+  printf "\n%s: %d env steps = %d PPO iterations\n", name, steps, n
+  if (measured == 1) printf "  ours, measured (usv train, 2 threads, wall)        %7.1f s\n", wall
   printf "  ours, implied (trainer rollout + update)           %7.1f s (2t) %7.1f s (1t)\n",
     n * (c2r + c2u) / 1000, n * (c1r + c1u) / 1000
   printf "  PyTorch networks + our env, implied                %7.1f s (2t) %7.1f s (1t)\n",

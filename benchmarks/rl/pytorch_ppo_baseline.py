@@ -3,7 +3,8 @@
 
 The same networks as PpoLearner builds (common/rl/src/ppo.cpp, common/nn/network.cpp):
 separate actor (8 logits) and critic (1 value), each
-    radar image 1 x S x S -> Conv2d(3x3, stride 1, pad 1) + act, per conv_channels
+    image C x S x S -> Conv2d(3x3, conv_stride, pad 1) + act, per conv_channels
+    (C = 1 radar plane, or the memory models' belief/route planes)
     -> flatten (channel-major, as nn::Flatten) -> concat the scalar features
     -> Linear + act per hidden width -> Linear head
 initialised as CleanRL's layer_init (orthogonal, gain sqrt 2, head 0.01 / 1, zero bias),
@@ -64,14 +65,20 @@ class Net(nn.Module):
         super().__init__()
         act = ACTIVATIONS[s["activation"]]
         self.side = s["image_side"]
-        self.image_size = self.side * self.side
-        layers, channels = [], 1
+        self.channels = s.get("image_channels", 1)  # memory models: several planes
+        self.image_size = self.channels * self.side * self.side
+        stride = s.get("conv_stride", 1)  # 3x3, padding 1: stride 2 halves the image
+        layers, channels = [], self.channels
         if self.side > 0:
             for out in s["conv_channels"]:
-                layers += [layer_init(nn.Conv2d(channels, out, 3, 1, 1), math.sqrt(2)), act()]
+                layers += [layer_init(nn.Conv2d(channels, out, 3, stride, 1), math.sqrt(2)), act()]
                 channels = out
         self.conv = nn.Sequential(*layers, nn.Flatten()) if layers else None
-        width = (channels * self.image_size if self.side > 0 else 0) + s["scalar_dim"]
+        width = s["scalar_dim"]
+        if self.side > 0:
+            with torch.no_grad():
+                probe = torch.zeros(1, self.channels, self.side, self.side)
+                width += (self.conv(probe) if self.conv is not None else probe.flatten(1)).shape[1]
         mlp = []
         for h in s["hidden"]:
             mlp += [layer_init(nn.Linear(width, h), math.sqrt(2)), act()]
@@ -81,7 +88,7 @@ class Net(nn.Module):
 
     def forward(self, x):
         if self.side > 0:
-            image = x[:, : self.image_size].reshape(-1, 1, self.side, self.side)
+            image = x[:, : self.image_size].reshape(-1, self.channels, self.side, self.side)
             features = self.conv(image) if self.conv is not None else image.flatten(1)
             x = torch.cat([features, x[:, self.image_size:]], dim=1)
         return self.head(self.mlp(x))

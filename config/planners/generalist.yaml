@@ -1,5 +1,7 @@
-# The pure generalist: CNN-PPO over radar and memory (a belief-map crop), no route, no
-# chart beyond what the chart node publishes (models/generalist.yaml regenerates it).
+# The pure generalist: CNN-PPO over radar and memory only. Its memory starts all unknown
+# (the model's chart_prior: false), so the chart the chart node publishes is never read;
+# the route channel is D* Lite on what the radar has shown this episode
+# (config/train/generalist.yaml regenerates it).
 plugin: policy
 model: ../../models/generalist.safetensors
 deterministic: true
