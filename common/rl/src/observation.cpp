@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "usv/core/radar.hpp"
+#include "usv/nn/model_file.hpp"
+#include "usv/nn/safetensors.hpp"
 #include "usv/planning/dstar_lite.hpp"
 
 namespace usv::rl {
@@ -143,6 +145,16 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     throw std::invalid_argument("observation spec: out-of-range values in " + json.dump());
   }
   return spec;
+}
+
+ObservationSpec observation_spec_of(const nn::SafetensorsFile& model, const std::string& path) {
+  const auto it = model.metadata.find("observation_spec");
+  if (it == model.metadata.end()) throw nn::ModelFileError(path, "no observation_spec in the metadata");
+  try {
+    return observation_spec_from_json(nlohmann::json::parse(it->second));
+  } catch (const std::exception& e) {
+    throw nn::ModelFileError(path, std::string("bad observation_spec: ") + e.what());
+  }
 }
 
 void check_compatible(const ObservationSpec& spec, const core::Grid& grid,

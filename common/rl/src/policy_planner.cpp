@@ -16,14 +16,7 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
                              bool shield)
     : path_(model_path), deterministic_(deterministic), seed_(seed), shield_(shield), rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
-  const auto it = file.metadata.find("observation_spec");
-  if (it == file.metadata.end())
-    throw nn::ModelFileError(model_path, "no observation_spec in the metadata");
-  try {
-    spec_ = observation_spec_from_json(nlohmann::json::parse(it->second));
-  } catch (const std::exception& e) {
-    throw nn::ModelFileError(model_path, std::string("bad observation_spec: ") + e.what());
-  }
+  spec_ = observation_spec_of(file, model_path);
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   // PPO runs its actor's logits; DQN its Q values (argmax: greedy; sampled: softmax).

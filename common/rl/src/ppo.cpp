@@ -423,13 +423,13 @@ void PpoLearner::init_from(const std::string& path) {
   // observation_spec_for gave this learner the model's observation when the config
   // names it; a model given here directly must see what this learner sees.
   // chart_prior only says how the memory starts: a model may continue with either.
-  ObservationSpec theirs = model_observation_spec(path);
+  const auto model = nn::load_safetensors(path);
+  ObservationSpec theirs = observation_spec_of(model, path);
   theirs.chart_prior = spec_.chart_prior;
   if (!(theirs == spec_)) {
     throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
                                        ", this config's observation is " + to_json(spec_).dump());
   }
-  const auto model = nn::load_safetensors(path);
   nn::load_parameters(model, "actor", *actor_);
   nn::load_parameters(model, "critic", *critic_);
 }

@@ -283,15 +283,7 @@ nlohmann::json to_json(const TrainConfig& c) {
 }
 
 ObservationSpec model_observation_spec(const std::filesystem::path& model) {
-  const auto file = nn::load_safetensors(model.string());
-  const auto it = file.metadata.find("observation_spec");
-  if (it == file.metadata.end())
-    throw nn::ModelFileError(model.string(), "no observation_spec in the metadata");
-  try {
-    return observation_spec_from_json(nlohmann::json::parse(it->second));
-  } catch (const std::exception& e) {
-    throw nn::ModelFileError(model.string(), std::string("bad observation_spec: ") + e.what());
-  }
+  return observation_spec_of(nn::load_safetensors(model.string()), model.string());
 }
 
 ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid) {

@@ -46,6 +46,10 @@
 #include "usv/core/episode.hpp"
 #include "usv/core/grid.hpp"
 
+namespace usv::nn {
+struct SafetensorsFile;
+}
+
 namespace usv::rl {
 
 enum class ObservationMode { kPaper, kEgocentric, kBelief };
@@ -113,6 +117,10 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
 nlohmann::json to_json(const ObservationSpec& spec);
 // Throws std::invalid_argument naming the key for a missing or bad value.
 ObservationSpec observation_spec_from_json(const nlohmann::json& json);
+// The spec a model file was trained with (its "observation_spec" metadata); throws
+// nn::ModelFileError naming `path` when it is missing or bad. The one reader of it: the
+// policy planner, continued training and the checks of both use this.
+ObservationSpec observation_spec_of(const nn::SafetensorsFile& model, const std::string& path);
 
 // Throws ObservationSpecError when a model trained with `spec` cannot run episodes on
 // `grid` under `episode`: another radar half size, or (paper mode, whose position
