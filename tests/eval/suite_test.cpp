@@ -32,12 +32,15 @@ TEST(SuiteConfig, ReadsPlannersInFileOrderAndResolvesPathsAgainstTheFile) {
 
 TEST(SuiteConfig, NamesTheFileAndKeyOfEveryBadSetting) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"episodes: 0\nscenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\n", "episodes"},
+      {"episodes: 0\nscenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\n",
+       "episodes"},
       {"scenarios: []\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\n", "scenarios"},
       {"scenarios: [a.yaml]\nknowledge: [{mode: maybe}]\nplanners: {a: a.yaml}\n", "mode"},
       {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {}\n", "planners"},
-      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\npicture: b\n", "picture"},
-      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\nplaners: 1\n", "planers"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\npicture: b\n",
+       "picture"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\nplaners: 1\n",
+       "planers"},
       {"- just a list\n", "mapping"},
   };
   for (const auto& [yaml, key] : cases) {
@@ -93,27 +96,31 @@ bool overlap(const GeoBox& a, const GeoBox& b) {
 TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChartNorItsWaters) {
   // The held-out promise: no chart of the suite is a chart the generalists train on,
   // nor a chart of the same waters under another name.
-  const auto suite = load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/zero_shot.yaml");
-  int compared = 0;
-  for (const char* training : {"generalist_train.yaml", "generalist_train_wide.yaml"}) {
-    const auto train = config::ConfigNode::load_file(std::string(USV_SOURCE_DIR) +
-                                                     "/config/scenarios/" + training);
-    for (const auto& sc : suite.scenarios) {
-      const auto node = config::ConfigNode::load_file(sc);
-      const auto chart = node.resolve_path(node.required<std::string>("chart")).lexically_normal();
-      const auto held_out = geo_box(chart);
-      ASSERT_TRUE(held_out) << chart << " has no geo block";
-      for (const auto& t : train.elements("charts")) {
-        const auto trained = train.resolve_path(t.as<std::string>()).lexically_normal();
-        EXPECT_NE(trained, chart) << training << " trains on " << chart;
-        const auto box = geo_box(trained);
-        ASSERT_TRUE(box) << trained << " has no geo block";
-        EXPECT_FALSE(overlap(*box, *held_out)) << trained << " covers waters of " << chart;
-        ++compared;
+  for (const char* suite_file : {"zero_shot.yaml", "zero_shot_utm.yaml"}) {
+    const auto suite =
+        load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/" + suite_file);
+    int compared = 0;
+    for (const char* training : {"generalist_train.yaml", "generalist_train_wide.yaml"}) {
+      const auto train = config::ConfigNode::load_file(std::string(USV_SOURCE_DIR) +
+                                                       "/config/scenarios/" + training);
+      for (const auto& sc : suite.scenarios) {
+        const auto node = config::ConfigNode::load_file(sc);
+        const auto chart =
+            node.resolve_path(node.required<std::string>("chart")).lexically_normal();
+        const auto held_out = geo_box(chart);
+        ASSERT_TRUE(held_out) << chart << " has no geo block";
+        for (const auto& t : train.elements("charts")) {
+          const auto trained = train.resolve_path(t.as<std::string>()).lexically_normal();
+          EXPECT_NE(trained, chart) << training << " trains on " << chart;
+          const auto box = geo_box(trained);
+          ASSERT_TRUE(box) << trained << " has no geo block";
+          EXPECT_FALSE(overlap(*box, *held_out)) << trained << " covers waters of " << chart;
+          ++compared;
+        }
       }
     }
+    EXPECT_EQ(compared, 7 * (4 + 16)) << suite_file;
   }
-  EXPECT_EQ(compared, 7 * (4 + 16));
 }
 
 }  // namespace
