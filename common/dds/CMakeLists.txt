@@ -16,6 +16,7 @@ add_library(usv_dds STATIC
   src/conversions.cpp
   src/shutdown.cpp
   src/stale_shared_memory.cpp
+  src/transport.cpp
   "${qos_cpp}")
 target_include_directories(usv_dds PUBLIC include)
 target_link_libraries(usv_dds PUBLIC usv_idl usv_core fastrtps fastcdr Threads::Threads)

@@ -29,6 +29,7 @@
 #include "usv/bag/passthrough_type.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/topic_names.hpp"
+#include "usv/dds/transport.hpp"
 
 namespace usv::bag {
 
@@ -389,6 +390,7 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   // may join while it plays, hence the quicker announcements.
   dds::DomainParticipantQos pqos = dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
   usv::dds::use_fast_discovery(pqos);
+  usv::dds::apply_transport_environment(pqos);
   m.listener = std::make_unique<Impl::DiscoveryListener>(m);
   // Discovery callbacks are not status callbacks: the mask stays empty.
   m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(

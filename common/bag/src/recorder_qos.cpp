@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "usv/dds/qos.hpp"
+#include "usv/dds/transport.hpp"
 
 namespace usv::bag {
 
@@ -28,6 +29,8 @@ dds::DomainParticipantQos recorder_participant_qos(const std::string& name) {
   pqos.transport().use_builtin_transports = false;
   pqos.transport().user_transports.push_back(shm);
   pqos.transport().user_transports.push_back(udp);
+  // FASTDDS_BUILTIN_TRANSPORTS=UDPv4 drops the shared memory here too; static peers.
+  usv::dds::apply_transport_environment(pqos);
   return pqos;
 }
 

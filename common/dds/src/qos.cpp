@@ -8,6 +8,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "usv/dds/transport.hpp"
+
 namespace usv::dds {
 
 extern const char* const kEmbeddedQosXml;
@@ -42,6 +44,8 @@ DomainParticipantQos participant_qos(const std::string& name) {
                              profiles::kParticipant + " in the loaded QoS profiles");
   }
   qos.name(name);
+  // Several hosts, UDP only, static peers: settings of the environment (transport.hpp).
+  apply_transport_environment(qos);
   return qos;
 }
 
