@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev
   gmt gmt-gshhg-full libgdal-dev
   libopenmpi-dev openmpi-bin
+  iproute2 fastdds-tools
 )
 
 missing=()

@@ -36,3 +36,14 @@ add_test(NAME launch.respawn_long COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respa
 set_tests_properties(launch.respawn_long PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME launch.simulator_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulator_kill_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.simulator_kill PROPERTIES LABELS integration TIMEOUT 60)
+
+# Several hosts: the graph over UDP across network namespaces (ip netns, as root), with
+# multicast discovery, static peers, a Fast DDS Discovery Server, and loss, delay and
+# reordering from netem_relay (a user-space switch: this kernel has no sch_netem).
+add_executable(netem_relay netem_relay.cpp)
+# Root only: unprivileged they report "skipped" with the reason (exit 77), or fail when
+# USV_NETNS_REQUIRED=1 (tools/test.sh sets it as root, so CI cannot skip them unseen).
+foreach(mode multicast peers server netem)
+  add_test(NAME multihost.${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${mode} 5 3)
+  set_tests_properties(multihost.${mode} PROPERTIES LABELS "integration;netns" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
