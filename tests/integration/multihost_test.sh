@@ -95,13 +95,13 @@ stop_relay() {
 "$bin/usv" eval --planner astar --quiet --episodes "$episodes" --seed "$seed" \
   --json "$tmp/reference.json" > /dev/null 2>&1 || { echo "FAIL: usv eval"; exit 1; }
 
-# node_in NS_INDEX OUT CMD...: a node in a namespace, in the background, UDP only, for 240 s
+# node_in NS_INDEX OUT CMD...: a node in a namespace, in the background, UDP only, for 120 s
 # at most.
 node_in() {
   local i="$1" out="$2"
   shift 2
   # timeout: a run that hangs ends (SIGINT, then the checks fail) instead of the test.
-  timeout -s INT 240 ip netns exec "${spaces[$i]}" env FASTDDS_BUILTIN_TRANSPORTS=UDPv4 "$@" > "$out" 2>&1 &
+  timeout -s INT 120 ip netns exec "${spaces[$i]}" env FASTDDS_BUILTIN_TRANSPORTS=UDPv4 "$@" > "$out" 2>&1 &
   pids+=($!)
 }
 # run_graph NAME [VAR=VALUE...]: chart and logger in a, simulator in b, planner in c; waits
