@@ -16,9 +16,12 @@ add_library(usv_dds STATIC
   src/conversions.cpp
   src/shutdown.cpp
   src/stale_shared_memory.cpp
+  src/security.cpp
   "${qos_cpp}")
 target_include_directories(usv_dds PUBLIC include)
-target_link_libraries(usv_dds PUBLIC usv_idl usv_core fastrtps fastcdr Threads::Threads)
+# libcrypto checks an enclave's files before Fast DDS reads them (security.cpp).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(usv_dds PUBLIC usv_idl usv_core fastrtps fastcdr Threads::Threads PRIVATE OpenSSL::Crypto)
 
 # Debian's Fast DDS is built without NDEBUG, and its reliable readers then make ~9 gettid
 # system calls per received sample; src/fastdds_thread_id_cache.cpp says why and how this

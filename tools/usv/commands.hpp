@@ -17,5 +17,6 @@ int run_chart_generate(const Args& args);
 int run_knowledge(const Args& args);
 int run_suite(const Args& args);
 int run_planners(const Args& args);
+int run_security(const Args& args);
 
 }  // namespace usv::tools

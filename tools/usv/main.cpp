@@ -38,6 +38,9 @@ const std::map<std::string, Verb>& verbs() {
       {"planners",
        {usv::tools::run_planners,
         "list every planner plugin with its parameters (defaults, ranges, docs)"}},
+      {"security",
+       {usv::tools::run_security,
+        "DDS Security keystores the SROS2 way: create-keystore, create-enclave, list-enclaves"}},
   };
   return table;
 }

@@ -28,6 +28,7 @@
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/passthrough_type.hpp"
 #include "usv/dds/qos.hpp"
+#include "usv/dds/security.hpp"
 #include "usv/dds/topic_names.hpp"
 
 namespace usv::bag {
@@ -389,13 +390,18 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   // may join while it plays, hence the quicker announcements.
   dds::DomainParticipantQos pqos = dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
   usv::dds::use_fast_discovery(pqos);
+  const usv::dds::SecurityOutcome security =
+      usv::dds::add_security_properties(pqos, usv::dds::default_enclave("usv_bag_player"));
   m.listener = std::make_unique<Impl::DiscoveryListener>(m);
   // Discovery callbacks are not status callbacks: the mask stays empty.
   m.participant = dds::DomainParticipantFactory::get_instance()->create_participant(
       m.options.domain_id, pqos, m.listener.get(), dds::StatusMask::none());
   if (!m.participant) {
     throw std::runtime_error("cannot create a participant on domain " +
-                             std::to_string(m.options.domain_id));
+                             std::to_string(m.options.domain_id) +
+                             (security.secured ? " with the security enclave " + security.enclave +
+                                                     ": Fast DDS refused it"
+                                               : std::string()));
   }
   m.publisher = m.participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   if (!m.publisher) throw std::runtime_error("cannot create a publisher");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "usv/dds/qos.hpp"
+#include "usv/dds/security.hpp"
 
 namespace usv::bag {
 
@@ -17,6 +18,7 @@ dds::DomainParticipantQos recorder_participant_qos(const std::string& name) {
   // A recorder usually joins a running graph: it must find every participant within a short
   // run, and they it.
   usv::dds::use_fast_discovery(pqos);
+  usv::dds::add_security_properties(pqos, usv::dds::default_enclave(name));
   // A recorder takes samples in bursts from many writers: a deep shared-memory port queue keeps
   // a burst from overflowing it (a dropped datagram costs a NACK/repair round trip), and UDP
   // stays for other hosts.

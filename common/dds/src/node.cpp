@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "usv/dds/qos.hpp"
+#include "usv/dds/security.hpp"
 #include "usv/dds/stale_shared_memory.hpp"
 
 namespace usv::dds {
@@ -32,9 +33,15 @@ DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std
   // Before this participant adds its own: what killed participants left in /dev/shm.
   remove_stale_shared_memory();
   load_qos_profiles(qos_file);
-  participant_ = DomainParticipantFactory::get_instance()->create_participant(
-      domain_id, participant_qos(name));
-  if (!participant_) throw DdsError(name + ": cannot create a participant on domain " + std::to_string(domain_id));
+  DomainParticipantQos qos = participant_qos(name);
+  const SecurityOutcome security = add_security_properties(qos, default_enclave(name));
+  participant_ = DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
+  if (!participant_) {
+    throw DdsError(name + ": cannot create a participant on domain " + std::to_string(domain_id) +
+                   (security.secured ? " with the security enclave " + security.enclave + " (" +
+                                           security.enclave_dir + "): Fast DDS refused it"
+                                     : std::string()));
+  }
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   if (!publisher_) throw DdsError(name + ": cannot create a publisher");
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Bad security input at a node's start: an error naming the path and a non-zero exit under
+# Enforce, a warning and an unsecured run under Permissive (a missing keystore or enclave),
+# and an error naming the file for a corrupt certificate whatever the strategy.
+set -u
+bin="$1"
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+domain=$((100 + $$ % 50))
+fails=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
+chart() {  # ENV...: runs a chart node for at most 3 s; sets rc, writes $tmp/err
+  env "$@" timeout -s INT 3 "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" \
+    --domain "$domain" > "$tmp/out" 2> "$tmp/err"
+  rc=$?
+}
+"$bin/usv" security create-keystore "$tmp/ks" > /dev/null
+
+chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/none" ROS_SECURITY_STRATEGY=Enforce
+check "Enforce, missing keystore: exit $rc, names it" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "keystore $tmp/none not found" "$tmp/err"'
+chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/none"
+check "Permissive, missing keystore: warns and runs unsecured" 'grep -q "\[WARN\] security: keystore $tmp/none not found.*running unsecured" "$tmp/err" && grep -q "published on /usv/chart" "$tmp/out" "$tmp/err"'
+chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/ks" ROS_SECURITY_STRATEGY=Enforce
+check "Enforce, missing enclave: exit $rc, names its folder" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "enclave /usv/chart_node not found: no folder $tmp/ks/enclaves/usv/chart_node" "$tmp/err"'
+"$bin/usv" security create-enclave "$tmp/ks" /usv/chart_node > /dev/null
+echo garbage > "$tmp/ks/enclaves/usv/chart_node/cert.pem"
+chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/ks"
+check "corrupt certificate: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "$tmp/ks/enclaves/usv/chart_node/cert.pem: not a PEM X.509 certificate" "$tmp/err"'
+"$bin/usv" security create-enclave "$tmp/ks" /usv/chart_node > /dev/null
+sed -i 's|<topic>rt/usv/chart</topic>|<topic>rt/usv/cmd</topic>|' "$tmp/ks/enclaves/usv/chart_node/permissions.p7s"
+chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/ks" ROS_SECURITY_STRATEGY=Enforce
+check "altered permissions: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "permissions.p7s: its S/MIME signature does not verify" "$tmp/err"'
+"$bin/usv" security create-enclave "$tmp/nokeystore" /usv/chart_node > /dev/null 2> "$tmp/err"
+rc=$?
+check "create-enclave outside a keystore: exit $rc, names the folder" '[ "$rc" -ne 0 ] && grep -q "$tmp/nokeystore: not a keystore" "$tmp/err"'
+[ "$fails" -eq 0 ] || cat "$tmp/err"
+exit "$fails"

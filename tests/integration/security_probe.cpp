@@ -1,0 +1,107 @@
+// An outsider on the domain, for tests/integration/security_test.sh: a participant with the
+// security of its environment (none, or an enclave through ROS_SECURITY_ENCLAVE_OVERRIDE)
+// that counts what it discovers and tries to command the USV on rt/usv/cmd.
+//   security_probe DOMAIN SECONDS [write]
+// Prints, when SECONDS are over:
+//   participants=N      remote participants discovered
+//   endpoints=N         remote readers and writers discovered (topics of the graph)
+//   cmd_writer=created|refused   whether access control let it create its /usv/cmd writer
+//   cmd_matched=N       most readers its /usv/cmd writer matched at once
+//   written=N           commands written ("write" given)
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "usv/dds/qos.hpp"
+#include "usv/dds/security.hpp"
+#include "usv_msgs/msg/MoveCommandPubSubTypes.h"
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+struct Counter : dds::DomainParticipantListener {
+  std::atomic<int> participants{0}, endpoints{0};
+  void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) ++participants;
+  }
+  void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER) ++endpoints;
+  }
+  void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) ++endpoints;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: security_probe DOMAIN SECONDS [write]\n");
+    return 2;
+  }
+  const int domain = std::stoi(argv[1]);
+  const double seconds = std::stod(argv[2]);
+  const bool write = argc > 3 && std::string(argv[3]) == "write";
+  try {
+    dds::DomainParticipantQos qos = usv::dds::participant_qos("security_probe");
+    usv::dds::add_security_properties(qos, "/usv/security_probe");
+    Counter counter;
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    dds::DomainParticipant* p = factory->create_participant(domain, qos, &counter, dds::StatusMask::none());
+    if (!p) {
+      std::fprintf(stderr, "security_probe: cannot create a participant on domain %d\n", domain);
+      return 1;
+    }
+    dds::TypeSupport type(new usv_msgs::msg::MoveCommandPubSubType());
+    type.register_type(p);
+    dds::Publisher* pub = p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    dds::Topic* topic = p->create_topic(usv::dds::topics::kCmd, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    dds::DataWriter* writer = nullptr;
+    if (pub && topic) {
+      dds::DataWriterQos wqos = dds::DATAWRITER_QOS_DEFAULT;
+      pub->get_datawriter_qos_from_profile(usv::dds::profiles::kLockstepWriter, wqos);
+      writer = pub->create_datawriter(topic, wqos);
+    }
+    int matched = 0;
+    int written = 0;
+    usv_msgs::msg::MoveCommand cmd;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      if (writer) {
+        dds::PublicationMatchedStatus s;
+        writer->get_publication_matched_status(s);
+        matched = std::max(matched, s.current_count);
+        if (write) {
+          // The first steps of the first episodes: what a live simulator waits for.
+          cmd.episode(static_cast<uint32_t>(written % 3));
+          cmd.step(static_cast<uint32_t>(written % 5));
+          cmd.action(static_cast<uint8_t>(written % 8));
+          if (writer->write(&cmd)) ++written;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::printf("participants=%d\nendpoints=%d\ncmd_writer=%s\ncmd_matched=%d\nwritten=%d\n",
+                counter.participants.load(), counter.endpoints.load(), writer ? "created" : "refused", matched,
+                written);
+    std::fflush(stdout);
+    p->set_listener(nullptr);
+    p->delete_contained_entities();
+    factory->delete_participant(p);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "security_probe: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

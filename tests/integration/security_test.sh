@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# DDS Security with real processes and a keystore made by `usv security` in a temp dir:
+#  1. a secured graph (Enforce, an enclave per node) runs the same episodes as an unsecured
+#     one of the same seed;
+#  2. an unauthenticated participant on the domain discovers none of the secured graph's
+#     endpoints and its /usv/cmd writer matches no reader (on the unsecured graph the same
+#     probe sees them: the check can fail);
+#  3. a participant with the chart node's valid credentials cannot create a /usv/cmd writer;
+#  4. `usv bag record -a` with the recorder's enclave records the secured graph.
+#   security_test.sh BIN [EPISODES]
+set -u
+bin="$1"
+episodes="${2:-6}"
+seed=5
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+tmp="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  [ -n "${KEEP_TMP:-}" ] && echo "kept $tmp" || rm -rf "$tmp"
+}
+trap cleanup EXIT
+# A domain no other test process holds (tests/support/test_domain.hpp's lock files).
+domain=""
+for i in $(seq 0 231); do
+  d=$(( 1 + ($$ + i) % 232 ))
+  exec 9<>"${TMPDIR:-/tmp}/usv-test-domain-$d.lock" 2>/dev/null || continue
+  if flock -n 9; then domain=$d; break; fi
+  exec 9<&-
+done
+[ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
+
+fails=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
+value() { sed -n "s/^$1=//p" "$2"; }
+
+ks="$tmp/keystore"
+"$bin/usv" security create-keystore "$ks" > /dev/null || { echo "FAIL: create-keystore"; exit 1; }
+"$bin/usv" security create-enclave "$ks" /usv/chart_node /usv/radar_sim_node /usv/planner_node \
+  /usv/logger_node /usv/recorder > /dev/null || { echo "FAIL: create-enclave"; exit 1; }
+secure=(env ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$ks" ROS_SECURITY_STRATEGY=Enforce)
+
+# The graph with two readers on every lockstep topic when the recorder runs beside it.
+run_graph() {  # OUT READERS [env...]
+  local out="$1" readers="$2"
+  shift 2
+  "$@" "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$out" \
+    planner:="$share/config/planners/astar.yaml" episodes:="$episodes" seed:="$seed" readers:="$readers" \
+    > "$out.log" 2>&1
+}
+
+# Unsecured, with a probe that only looks.
+"$bin/security_probe" "$domain" 6 > "$tmp/probe_plain.txt" 2>&1 &
+probe=$!
+sleep 0.5
+run_graph "$tmp/plain" 1 env
+plain_rc=$?
+wait "$probe"
+check "unsecured graph exits 0 (got $plain_rc)" '[ "$plain_rc" -eq 0 ]'
+check "on the unsecured graph the probe discovers endpoints ($(value endpoints "$tmp/probe_plain.txt")) and matches the simulator's /usv/cmd reader ($(value cmd_matched "$tmp/probe_plain.txt"))" \
+  '[ "$(value endpoints "$tmp/probe_plain.txt")" -gt 0 ] && [ "$(value cmd_matched "$tmp/probe_plain.txt")" -ge 1 ]'
+
+# Secured: the recorder (its own enclave), an unauthenticated probe that writes commands, and
+# the chart node's credentials trying to write /usv/cmd, all running while the graph runs.
+"${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag" --domain "$domain" > "$tmp/record.log" 2>&1 &
+recorder=$!
+pids+=("$recorder")
+"$bin/security_probe" "$domain" 8 write > "$tmp/probe_outsider.txt" 2>&1 &
+outsider=$!
+"${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 8 write \
+  > "$tmp/probe_chart.txt" 2>&1 &
+insider=$!
+sleep 0.5
+start=$EPOCHREALTIME
+run_graph "$tmp/secure" 2 "${secure[@]}"
+secure_rc=$?
+echo "secured graph: $episodes episodes in $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }') s"
+wait "$outsider" "$insider"
+sleep 1
+kill -INT "$recorder"
+wait "$recorder"
+record_rc=$?
+pids=()
+
+check "secured graph exits 0 (got $secure_rc)" '[ "$secure_rc" -eq 0 ]'
+check "the secured nodes ran secured (no 'running unsecured' warning)" '! grep -q "running unsecured" "$tmp/secure.log"'
+compare=$(python3 - "$tmp/plain/episodes.json" "$tmp/secure/episodes.json" "$episodes" <<'EOF'
+import json, sys
+try:
+    plain = {e["index"]: e for e in json.load(open(sys.argv[1]))["episodes"]}
+    secure = {e["index"]: e for e in json.load(open(sys.argv[2]))["episodes"]}
+except Exception as e:
+    print(f"cannot read the episodes: {e}"); sys.exit(0)
+n = int(sys.argv[3])
+keys = ["start", "goal", "outcome", "steps", "path", "return", "path_length_m"]
+if sorted(plain) != list(range(n)) or sorted(secure) != list(range(n)):
+    print(f"episodes: unsecured {sorted(plain)}, secured {sorted(secure)}, want 0..{n-1}"); sys.exit(0)
+diff = [f"{i}: {k}" for i in range(n) for k in keys if plain[i][k] != secure[i][k]]
+print("same" if not diff else "differ " + ", ".join(diff[:10]))
+EOF
+)
+check "secured episodes equal the unsecured ones ($compare)" '[ "$compare" = same ]'
+
+o="$tmp/probe_outsider.txt"
+check "the unauthenticated probe ran ($(tr '\n' ' ' < "$o"))" '[ -n "$(value written "$o")" ] && [ "$(value written "$o")" -gt 0 ]'
+check "the unauthenticated probe discovers no endpoint of the secured graph ($(value endpoints "$o"))" '[ "$(value endpoints "$o")" = 0 ]'
+check "its /usv/cmd writer matches no reader ($(value cmd_matched "$o"))" '[ "$(value cmd_matched "$o")" = 0 ]'
+
+c="$tmp/probe_chart.txt"
+check "the chart node's credentials authenticate: endpoints discovered ($(value endpoints "$c"))" '[ -n "$(value endpoints "$c")" ] && [ "$(value endpoints "$c")" -gt 0 ]'
+check "the chart node's credentials cannot create a /usv/cmd writer ($(value cmd_writer "$c"))" '[ "$(value cmd_writer "$c")" = refused ]'
+
+"$bin/usv" bag info "$tmp/bag" > "$tmp/info.txt" 2>&1
+count() { awk -v t="$1" '$1 == t { for (i = 2; i <= NF; i++) if ($i ~ /^[0-9]+$/) { print $i; exit } }' "$tmp/info.txt"; }
+steps=$(python3 -c "import json,sys; print(sum(e['steps'] for e in json.load(open(sys.argv[1]))['episodes']))" "$tmp/secure/episodes.json" 2>/dev/null)
+check "recorder exits 0 (got $record_rc)" '[ "$record_rc" -eq 0 ]'
+check "the recording holds every step on /usv/state, /usv/cmd and /usv/episode ($(count /usv/state), $(count /usv/cmd), $(count /usv/episode); $steps steps)" \
+  '[ -n "$steps" ] && [ "$(count /usv/state)" = "$steps" ] && [ "$(count /usv/cmd)" = "$steps" ] && [ "$(count /usv/episode)" = "$steps" ]'
+check "the recording holds the chart" '[ "$(count /usv/chart)" = 1 ]'
+[ "$fails" -eq 0 ] || { echo "--- logs"; tail -20 "$tmp/secure.log" "$tmp/record.log" "$tmp"/probe_*.txt "$tmp/info.txt"; }
+exit "$fails"
