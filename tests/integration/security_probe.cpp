@@ -8,11 +8,14 @@
 //   cmd_writer=created|refused   whether access control let it create its /usv/cmd writer
 //   cmd_matched=N       most readers its /usv/cmd writer matched at once
 //   written=N           commands written ("write" given)
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
 
 #include <algorithm>
 #include <atomic>
@@ -25,21 +28,23 @@
 #include "usv/dds/security.hpp"
 #include "usv_msgs/msg/MoveCommandPubSubTypes.h"
 
-namespace dds = eprosima::fastdds::dds;
+namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 
-struct Counter : dds::DomainParticipantListener {
+// Fast DDS reports the participant's own endpoints too: those are not counted.
+struct Counter : fdds::DomainParticipantListener {
   std::atomic<int> participants{0}, endpoints{0};
-  void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+  rtps::GuidPrefix_t self;
+  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) ++participants;
   }
-  void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
-    if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER) ++endpoints;
+  void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER && info.info.guid().guidPrefix != self) ++endpoints;
   }
-  void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
-    if (info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) ++endpoints;
+  void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER && info.info.guid().guidPrefix != self) ++endpoints;
   }
 };
 
@@ -54,22 +59,23 @@ int main(int argc, char** argv) {
   const double seconds = std::stod(argv[2]);
   const bool write = argc > 3 && std::string(argv[3]) == "write";
   try {
-    dds::DomainParticipantQos qos = usv::dds::participant_qos("security_probe");
+    fdds::DomainParticipantQos qos = usv::dds::participant_qos("security_probe");
     usv::dds::add_security_properties(qos, "/usv/security_probe");
     Counter counter;
-    auto* factory = dds::DomainParticipantFactory::get_instance();
-    dds::DomainParticipant* p = factory->create_participant(domain, qos, &counter, dds::StatusMask::none());
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipant* p = factory->create_participant(domain, qos, &counter, fdds::StatusMask::none());
     if (!p) {
       std::fprintf(stderr, "security_probe: cannot create a participant on domain %d\n", domain);
       return 1;
     }
-    dds::TypeSupport type(new usv_msgs::msg::MoveCommandPubSubType());
+    counter.self = p->guid().guidPrefix;
+    fdds::TypeSupport type(new usv_msgs::msg::MoveCommandPubSubType());
     type.register_type(p);
-    dds::Publisher* pub = p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-    dds::Topic* topic = p->create_topic(usv::dds::topics::kCmd, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
-    dds::DataWriter* writer = nullptr;
+    fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    fdds::Topic* topic = p->create_topic(usv::dds::topics::kCmd, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::DataWriter* writer = nullptr;
     if (pub && topic) {
-      dds::DataWriterQos wqos = dds::DATAWRITER_QOS_DEFAULT;
+      fdds::DataWriterQos wqos = fdds::DATAWRITER_QOS_DEFAULT;
       pub->get_datawriter_qos_from_profile(usv::dds::profiles::kLockstepWriter, wqos);
       writer = pub->create_datawriter(topic, wqos);
     }
@@ -79,7 +85,7 @@ int main(int argc, char** argv) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < end) {
       if (writer) {
-        dds::PublicationMatchedStatus s;
+        fdds::PublicationMatchedStatus s;
         writer->get_publication_matched_status(s);
         matched = std::max(matched, s.current_count);
         if (write) {

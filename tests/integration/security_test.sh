@@ -112,7 +112,7 @@ check "the chart node's credentials authenticate: endpoints discovered ($(value 
 check "the chart node's credentials cannot create a /usv/cmd writer ($(value cmd_writer "$c"))" '[ "$(value cmd_writer "$c")" = refused ]'
 
 "$bin/usv" bag info "$tmp/bag" > "$tmp/info.txt" 2>&1
-count() { awk -v t="$1" '$1 == t { for (i = 2; i <= NF; i++) if ($i ~ /^[0-9]+$/) { print $i; exit } }' "$tmp/info.txt"; }
+count() { sed -n "s#^ *Topic: $1 |.*| Count: \([0-9]*\) |.*#\1#p" "$tmp/info.txt"; }
 steps=$(python3 -c "import json,sys; print(sum(e['steps'] for e in json.load(open(sys.argv[1]))['episodes']))" "$tmp/secure/episodes.json" 2>/dev/null)
 check "recorder exits 0 (got $record_rc)" '[ "$record_rc" -eq 0 ]'
 check "the recording holds every step on /usv/state, /usv/cmd and /usv/episode ($(count /usv/state), $(count /usv/cmd), $(count /usv/episode); $steps steps)" \

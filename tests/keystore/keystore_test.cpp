@@ -40,6 +40,12 @@ SecuritySettings enforce(const fs::path& keystore) {
   return s;
 }
 
+int security_properties(const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  int n = 0;
+  for (const auto& p : qos.properties().properties()) n += p.name().rfind("dds.sec.", 0) == 0;
+  return n;
+}
+
 std::string property(const eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& name) {
   for (const auto& p : qos.properties().properties()) {
     if (p.name() == name) return p.value();
@@ -68,11 +74,12 @@ TEST(EnclaveTable, ChartNodeMayPublishOnlyTheChartAndItsLogAndSubscribeNothing) 
   EXPECT_EQ(usv::dds::default_enclave("usv_bag_recorder"), "/usv/recorder");
 }
 
-TEST(EnclaveTable, OnlyThePlannerMayPublishCommandsAndOnlyTheSimulatorReadThem) {
+// By name: the player's "*" (it replays any recorded topic) and the recorder's are patterns.
+TEST(EnclaveTable, OnlyThePlannerNamesCommandsToPublishAndOnlyTheSimulatorToRead) {
   for (const auto& p : usv::dds::enclave_policies()) {
     const bool publishes = std::count(p.publish.begin(), p.publish.end(), usv::dds::topics::kCmd) > 0;
     const bool subscribes = std::count(p.subscribe.begin(), p.subscribe.end(), usv::dds::topics::kCmd) > 0;
-    EXPECT_EQ(publishes, p.enclave == "/usv/planner_node" || p.enclave == "/usv/player") << p.enclave;
+    EXPECT_EQ(publishes, p.enclave == "/usv/planner_node") << p.enclave;
     EXPECT_EQ(subscribes, p.enclave == "/usv/radar_sim_node") << p.enclave;
   }
 }
@@ -114,11 +121,12 @@ TEST_F(KeystoreTest, SecurityPropertiesNameTheBuiltinPluginsAndTheEnclaveFiles) 
   eprosima::fastdds::dds::DomainParticipantQos qos;
   const auto out = usv::dds::add_security_properties(qos, "/usv/chart_node", enforce(ks_));
   EXPECT_TRUE(out.secured);
+  EXPECT_EQ(security_properties(qos), 9);
   EXPECT_EQ(property(qos, "dds.sec.auth.plugin"), "builtin.PKI-DH");
   EXPECT_EQ(property(qos, "dds.sec.access.plugin"), "builtin.Access-Permissions");
   EXPECT_EQ(property(qos, "dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
   EXPECT_EQ(property(qos, "dds.sec.access.builtin.Access-Permissions.permissions"),
-            "file:" + fs::absolute(chart_ / "permissions.p7s").string());
+            "file://" + fs::absolute(chart_ / "permissions.p7s").string());
 }
 
 TEST_F(KeystoreTest, EnclaveOverrideWinsOverTheParticipantsEnclave) {
@@ -133,7 +141,7 @@ TEST(Security, DisabledLeavesTheQosUnchanged) {
   SecuritySettings s;
   s.keystore = "/nonexistent";
   EXPECT_FALSE(usv::dds::add_security_properties(qos, "/usv/chart_node", s).secured);
-  EXPECT_TRUE(qos.properties().properties().empty());
+  EXPECT_EQ(security_properties(qos), 0);
 }
 
 TEST(Security, EnforceWithAMissingKeystoreIsAnErrorNamingIt) {
@@ -148,7 +156,7 @@ TEST(Security, PermissiveWithAMissingKeystoreRunsUnsecured) {
   SecuritySettings s = enforce("/no/ks");
   s.strategy = SecurityStrategy::kPermissive;
   EXPECT_FALSE(usv::dds::add_security_properties(qos, "/usv/chart_node", s).secured);
-  EXPECT_TRUE(qos.properties().properties().empty());
+  EXPECT_EQ(security_properties(qos), 0);
 }
 
 TEST_F(KeystoreTest, EnforceWithAMissingEnclaveNamesItsFolder) {
