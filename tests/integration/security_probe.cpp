@@ -8,12 +8,6 @@
 //   cmd_writer=created|refused   whether access control let it create its /usv/cmd writer
 //   cmd_matched=N       most readers its /usv/cmd writer matched at once
 //   written=N           commands written ("write" given)
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 
@@ -21,6 +15,12 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <string>
 #include <thread>
 
@@ -37,14 +37,20 @@ namespace {
 struct Counter : fdds::DomainParticipantListener {
   std::atomic<int> participants{0}, endpoints{0};
   rtps::GuidPrefix_t self;
-  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                rtps::ParticipantDiscoveryInfo&& info) override {
     if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) ++participants;
   }
-  void on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
-    if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER && info.info.guid().guidPrefix != self) ++endpoints;
+  void on_subscriber_discovery(fdds::DomainParticipant*,
+                               rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER &&
+        info.info.guid().guidPrefix != self)
+      ++endpoints;
   }
   void on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
-    if (info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER && info.info.guid().guidPrefix != self) ++endpoints;
+    if (info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER &&
+        info.info.guid().guidPrefix != self)
+      ++endpoints;
   }
 };
 
@@ -63,7 +69,8 @@ int main(int argc, char** argv) {
     usv::dds::add_security_properties(qos, "/usv/security_probe");
     Counter counter;
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipant* p = factory->create_participant(domain, qos, &counter, fdds::StatusMask::none());
+    fdds::DomainParticipant* p =
+        factory->create_participant(domain, qos, &counter, fdds::StatusMask::none());
     if (!p) {
       std::fprintf(stderr, "security_probe: cannot create a participant on domain %d\n", domain);
       return 1;
@@ -72,7 +79,8 @@ int main(int argc, char** argv) {
     fdds::TypeSupport type(new usv_msgs::msg::MoveCommandPubSubType());
     type.register_type(p);
     fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    fdds::Topic* topic = p->create_topic(usv::dds::topics::kCmd, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* topic =
+        p->create_topic(usv::dds::topics::kCmd, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     fdds::DataWriter* writer = nullptr;
     if (pub && topic) {
       fdds::DataWriterQos wqos = fdds::DATAWRITER_QOS_DEFAULT;
@@ -99,8 +107,8 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     std::printf("participants=%d\nendpoints=%d\ncmd_writer=%s\ncmd_matched=%d\nwritten=%d\n",
-                counter.participants.load(), counter.endpoints.load(), writer ? "created" : "refused", matched,
-                written);
+                counter.participants.load(), counter.endpoints.load(),
+                writer ? "created" : "refused", matched, written);
     std::fflush(stdout);
     p->set_listener(nullptr);
     p->delete_contained_entities();

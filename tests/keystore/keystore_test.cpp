@@ -46,7 +46,8 @@ int security_properties(const eprosima::fastdds::dds::DomainParticipantQos& qos)
   return n;
 }
 
-std::string property(const eprosima::fastdds::dds::DomainParticipantQos& qos, const std::string& name) {
+std::string property(const eprosima::fastdds::dds::DomainParticipantQos& qos,
+                     const std::string& name) {
   for (const auto& p : qos.properties().properties()) {
     if (p.name() == name) return p.value();
   }
@@ -77,20 +78,23 @@ TEST(EnclaveTable, ChartNodeMayPublishOnlyTheChartAndItsLogAndSubscribeNothing) 
 // By name: the player's "*" (it replays any recorded topic) and the recorder's are patterns.
 TEST(EnclaveTable, OnlyThePlannerNamesCommandsToPublishAndOnlyTheSimulatorToRead) {
   for (const auto& p : usv::dds::enclave_policies()) {
-    const bool publishes = std::count(p.publish.begin(), p.publish.end(), usv::dds::topics::kCmd) > 0;
-    const bool subscribes = std::count(p.subscribe.begin(), p.subscribe.end(), usv::dds::topics::kCmd) > 0;
+    const bool publishes =
+        std::count(p.publish.begin(), p.publish.end(), usv::dds::topics::kCmd) > 0;
+    const bool subscribes =
+        std::count(p.subscribe.begin(), p.subscribe.end(), usv::dds::topics::kCmd) > 0;
     EXPECT_EQ(publishes, p.enclave == "/usv/planner_node") << p.enclave;
     EXPECT_EQ(subscribes, p.enclave == "/usv/radar_sim_node") << p.enclave;
   }
 }
 
 TEST_F(KeystoreTest, LaysTheKeystoreOutAsSros2Does) {
-  for (const char* f : {"public/ca.cert.pem", "public/identity_ca.cert.pem", "public/permissions_ca.cert.pem",
-                        "private/ca.key.pem", "enclaves/governance.xml", "enclaves/governance.p7s"}) {
+  for (const char* f :
+       {"public/ca.cert.pem", "public/identity_ca.cert.pem", "public/permissions_ca.cert.pem",
+        "private/ca.key.pem", "enclaves/governance.xml", "enclaves/governance.p7s"}) {
     EXPECT_TRUE(fs::exists(ks_ / f)) << f;
   }
-  for (const char* f : {"cert.pem", "key.pem", "identity_ca.cert.pem", "permissions_ca.cert.pem", "governance.p7s",
-                        "permissions.xml", "permissions.p7s"}) {
+  for (const char* f : {"cert.pem", "key.pem", "identity_ca.cert.pem", "permissions_ca.cert.pem",
+                        "governance.p7s", "permissions.xml", "permissions.p7s"}) {
     EXPECT_TRUE(fs::exists(chart_ / f)) << f;
   }
   EXPECT_EQ(fs::status(chart_ / "key.pem").permissions() & fs::perms::others_read, fs::perms::none);
@@ -105,14 +109,16 @@ TEST_F(KeystoreTest, PermissionsGrantTheChartNodeItsTopicsOnlyAndDenyTheRest) {
   EXPECT_EQ(section(xml, "subscribe"), "");
   EXPECT_NE(xml.find("<default>DENY</default>"), std::string::npos);
   // The signed copy carries the same document.
-  EXPECT_NE(read(chart_ / "permissions.p7s").find("<topic>rt/usv/chart</topic>"), std::string::npos);
+  EXPECT_NE(read(chart_ / "permissions.p7s").find("<topic>rt/usv/chart</topic>"),
+            std::string::npos);
 }
 
 TEST_F(KeystoreTest, GovernanceEncryptsEverythingAndAdmitsOnlyAuthenticatedParticipants) {
   const std::string xml = read(ks_ / "enclaves" / "governance.xml");
   EXPECT_NE(xml.find("<allow_unauthenticated_participants>false<"), std::string::npos);
-  for (const char* kind : {"discovery_protection_kind", "liveliness_protection_kind", "rtps_protection_kind",
-                           "metadata_protection_kind", "data_protection_kind"}) {
+  for (const char* kind :
+       {"discovery_protection_kind", "liveliness_protection_kind", "rtps_protection_kind",
+        "metadata_protection_kind", "data_protection_kind"}) {
     EXPECT_NE(xml.find(std::string("<") + kind + ">ENCRYPT<"), std::string::npos) << kind;
   }
 }
@@ -133,7 +139,8 @@ TEST_F(KeystoreTest, EnclaveOverrideWinsOverTheParticipantsEnclave) {
   eprosima::fastdds::dds::DomainParticipantQos qos;
   SecuritySettings s = enforce(ks_);
   s.enclave_override = "/usv/chart_node";
-  EXPECT_EQ(usv::dds::add_security_properties(qos, "/usv/planner_node", s).enclave, "/usv/chart_node");
+  EXPECT_EQ(usv::dds::add_security_properties(qos, "/usv/planner_node", s).enclave,
+            "/usv/chart_node");
 }
 
 TEST(Security, DisabledLeavesTheQosUnchanged) {
@@ -146,9 +153,11 @@ TEST(Security, DisabledLeavesTheQosUnchanged) {
 
 TEST(Security, EnforceWithAMissingKeystoreIsAnErrorNamingIt) {
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  EXPECT_EQ(error_of<SecurityError>([&] { usv::dds::add_security_properties(qos, "/usv/chart_node", enforce("/no/ks")); }),
-            "keystore /no/ks not found (no enclaves/ folder; usv security create-keystore makes one) "
-            "(ROS_SECURITY_STRATEGY=Enforce)");
+  EXPECT_EQ(
+      error_of<SecurityError>(
+          [&] { usv::dds::add_security_properties(qos, "/usv/chart_node", enforce("/no/ks")); }),
+      "keystore /no/ks not found (no enclaves/ folder; usv security create-keystore makes one) "
+      "(ROS_SECURITY_STRATEGY=Enforce)");
 }
 
 TEST(Security, PermissiveWithAMissingKeystoreRunsUnsecured) {
@@ -161,8 +170,8 @@ TEST(Security, PermissiveWithAMissingKeystoreRunsUnsecured) {
 
 TEST_F(KeystoreTest, EnforceWithAMissingEnclaveNamesItsFolder) {
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  const std::string e =
-      error_of<SecurityError>([&] { usv::dds::add_security_properties(qos, "/usv/planner_node", enforce(ks_)); });
+  const std::string e = error_of<SecurityError>(
+      [&] { usv::dds::add_security_properties(qos, "/usv/planner_node", enforce(ks_)); });
   EXPECT_NE(e.find("enclave /usv/planner_node not found: no folder " +
                    fs::absolute(ks_ / "enclaves" / "usv" / "planner_node").string()),
             std::string::npos)
@@ -177,13 +186,16 @@ TEST_F(KeystoreTest, PermissiveWithAMissingEnclaveRunsUnsecured) {
 }
 
 TEST_F(KeystoreTest, ACorruptCertificateIsAnErrorNamingTheFileEvenWhenPermissive) {
-  std::ofstream(chart_ / "cert.pem") << "-----BEGIN CERTIFICATE-----\nnot base64\n-----END CERTIFICATE-----\n";
+  std::ofstream(chart_ / "cert.pem")
+      << "-----BEGIN CERTIFICATE-----\nnot base64\n-----END CERTIFICATE-----\n";
   SecuritySettings s = enforce(ks_);
   s.strategy = SecurityStrategy::kPermissive;
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  const std::string e =
-      error_of<SecurityError>([&] { usv::dds::add_security_properties(qos, "/usv/chart_node", s); });
-  EXPECT_EQ(e.rfind(fs::absolute(chart_ / "cert.pem").string() + ": not a PEM X.509 certificate", 0), 0u) << e;
+  const std::string e = error_of<SecurityError>(
+      [&] { usv::dds::add_security_properties(qos, "/usv/chart_node", s); });
+  EXPECT_EQ(
+      e.rfind(fs::absolute(chart_ / "cert.pem").string() + ": not a PEM X.509 certificate", 0), 0u)
+      << e;
 }
 
 TEST_F(KeystoreTest, AlteredPermissionsAreAnErrorNamingTheFile) {
@@ -193,9 +205,11 @@ TEST_F(KeystoreTest, AlteredPermissionsAreAnErrorNamingTheFile) {
   p7s.replace(p7s.find(from), from.size(), "<topic>rt/usv/cmd*</topic>");
   std::ofstream(chart_ / "permissions.p7s", std::ios::binary) << p7s;
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  const std::string e =
-      error_of<SecurityError>([&] { usv::dds::add_security_properties(qos, "/usv/chart_node", enforce(ks_)); });
-  EXPECT_EQ(e.rfind(fs::absolute(chart_ / "permissions.p7s").string() + ": its S/MIME signature does not verify", 0),
+  const std::string e = error_of<SecurityError>(
+      [&] { usv::dds::add_security_properties(qos, "/usv/chart_node", enforce(ks_)); });
+  EXPECT_EQ(e.rfind(fs::absolute(chart_ / "permissions.p7s").string() +
+                        ": its S/MIME signature does not verify",
+                    0),
             0u)
       << e;
 }
@@ -204,30 +218,33 @@ TEST_F(KeystoreTest, PermissionsSignedByAnotherCaAreRefused) {
   usv::testing::TempDir other;
   usv::keystore::create_keystore(other.path() / "ks");
   usv::keystore::create_enclave(other.path() / "ks", "/usv/chart_node");
-  fs::copy_file(other.path() / "ks/enclaves/usv/chart_node/permissions.p7s", chart_ / "permissions.p7s",
-                fs::copy_options::overwrite_existing);
+  fs::copy_file(other.path() / "ks/enclaves/usv/chart_node/permissions.p7s",
+                chart_ / "permissions.p7s", fs::copy_options::overwrite_existing);
   eprosima::fastdds::dds::DomainParticipantQos qos;
-  const std::string e =
-      error_of<SecurityError>([&] { usv::dds::add_security_properties(qos, "/usv/chart_node", enforce(ks_)); });
+  const std::string e = error_of<SecurityError>(
+      [&] { usv::dds::add_security_properties(qos, "/usv/chart_node", enforce(ks_)); });
   EXPECT_NE(e.find("permissions.p7s: not signed by the permissions CA"), std::string::npos) << e;
 }
 
 TEST_F(KeystoreTest, ASecondKeystoreInTheSameFolderIsRefused) {
-  EXPECT_NE(error_of<usv::keystore::KeystoreError>([&] { usv::keystore::create_keystore(ks_); }).find("already a keystore"),
+  EXPECT_NE(error_of<usv::keystore::KeystoreError>([&] {
+              usv::keystore::create_keystore(ks_);
+            }).find("already a keystore"),
             std::string::npos);
 }
 
 TEST_F(KeystoreTest, AnEnclaveOutsideTheTableIsRefusedListingTheKnownOnes) {
-  const std::string e =
-      error_of<usv::keystore::KeystoreError>([&] { usv::keystore::create_enclave(ks_, "/usv/intruder"); });
-  EXPECT_NE(e.find("enclave \"/usv/intruder\": not in the enclave table; known: /usv/chart_node"), std::string::npos)
+  const std::string e = error_of<usv::keystore::KeystoreError>(
+      [&] { usv::keystore::create_enclave(ks_, "/usv/intruder"); });
+  EXPECT_NE(e.find("enclave \"/usv/intruder\": not in the enclave table; known: /usv/chart_node"),
+            std::string::npos)
       << e;
 }
 
 TEST(Keystore, AnEnclaveInAFolderThatIsNoKeystoreIsRefused) {
   usv::testing::TempDir tmp;
-  const std::string e =
-      error_of<usv::keystore::KeystoreError>([&] { usv::keystore::create_enclave(tmp.path(), "/usv/chart_node"); });
+  const std::string e = error_of<usv::keystore::KeystoreError>(
+      [&] { usv::keystore::create_enclave(tmp.path(), "/usv/chart_node"); });
   EXPECT_NE(e.find(": not a keystore"), std::string::npos) << e;
 }
 

@@ -13,8 +13,9 @@ namespace usv::tools {
 namespace {
 
 int create_keystore(const Args& argv) {
-  cli::ArgParser args("usv security create-keystore",
-                      "Creates a keystore: a CA (identity and permissions), the governance signed by it.");
+  cli::ArgParser args(
+      "usv security create-keystore",
+      "Creates a keystore: a CA (identity and permissions), the governance signed by it.");
   args.positional("DIR", "keystore folder (created if missing; must not hold a keystore)");
   args.parse(argv);
   keystore::create_keystore(args.get("DIR"));
@@ -23,8 +24,9 @@ int create_keystore(const Args& argv) {
 }
 
 int create_enclave(const Args& argv) {
-  cli::ArgParser args("usv security create-enclave",
-                      "Creates enclaves in a keystore: key, certificate and signed permissions of each.");
+  cli::ArgParser args(
+      "usv security create-enclave",
+      "Creates enclaves in a keystore: key, certificate and signed permissions of each.");
   args.positional("DIR", "keystore folder (usv security create-keystore)");
   args.positional("NAME", "enclave, e.g. /usv/chart_node (usv security list-enclaves)");
   args.rest("NAME...", "more enclaves");
@@ -48,8 +50,8 @@ int list_enclaves(const Args& argv) {
     return s.empty() ? std::string("-") : s;
   };
   for (const auto& p : dds::enclave_policies()) {
-    std::cout << p.enclave << "\n  publish:   " << join(p.publish) << "\n  subscribe: " << join(p.subscribe)
-              << "\n";
+    std::cout << p.enclave << "\n  publish:   " << join(p.publish)
+              << "\n  subscribe: " << join(p.subscribe) << "\n";
   }
   return 0;
 }

@@ -52,7 +52,8 @@ BioPtr open_file(const fs::path& file) {
 X509Ptr read_certificate(const fs::path& file) {
   BioPtr bio = open_file(file);
   X509Ptr cert(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
-  if (!cert) throw SecurityError(file.string() + ": not a PEM X.509 certificate" + openssl_reason());
+  if (!cert)
+    throw SecurityError(file.string() + ": not a PEM X.509 certificate" + openssl_reason());
   return cert;
 }
 
@@ -70,14 +71,17 @@ void check_signed_by(const fs::path& file, X509* ca, const fs::path& ca_file) {
   BIO* content = nullptr;
   Pkcs7Ptr p7(SMIME_read_PKCS7(bio.get(), &content));
   BioPtr content_owner(content);
-  if (!p7) throw SecurityError(file.string() + ": not an S/MIME signed document" + openssl_reason());
+  if (!p7)
+    throw SecurityError(file.string() + ": not an S/MIME signed document" + openssl_reason());
   // NOVERIFY: the signer's chain is not checked here, the signer is compared with the CA below.
-  if (PKCS7_verify(p7.get(), nullptr, nullptr, content, nullptr, PKCS7_TEXT | PKCS7_NOVERIFY) != 1) {
+  if (PKCS7_verify(p7.get(), nullptr, nullptr, content, nullptr, PKCS7_TEXT | PKCS7_NOVERIFY) !=
+      1) {
     throw SecurityError(file.string() + ": its S/MIME signature does not verify (altered?)" +
                         openssl_reason());
   }
   STACK_OF(X509)* signers = PKCS7_get0_signers(p7.get(), nullptr, 0);
-  const bool by_ca = signers && sk_X509_num(signers) == 1 && X509_cmp(sk_X509_value(signers, 0), ca) == 0;
+  const bool by_ca =
+      signers && sk_X509_num(signers) == 1 && X509_cmp(sk_X509_value(signers, 0), ca) == 0;
   sk_X509_free(signers);
   if (!by_ca) {
     throw SecurityError(file.string() + ": not signed by the permissions CA " + ca_file.string());
@@ -87,9 +91,11 @@ void check_signed_by(const fs::path& file, X509* ca, const fs::path& ca_file) {
 // Every file of the enclave, in the order a reader would look at them.
 void check_enclave_files(const fs::path& dir) {
   namespace f = enclave_files;
-  for (const char* name : {f::kIdentityCa, f::kCert, f::kKey, f::kPermissionsCa, f::kGovernance, f::kPermissions}) {
+  for (const char* name :
+       {f::kIdentityCa, f::kCert, f::kKey, f::kPermissionsCa, f::kGovernance, f::kPermissions}) {
     if (!fs::exists(dir / name)) {
-      throw SecurityError((dir / name).string() + ": missing from the enclave (usv security create-enclave writes it)");
+      throw SecurityError((dir / name).string() +
+                          ": missing from the enclave (usv security create-enclave writes it)");
     }
   }
   const X509Ptr identity_ca = read_certificate(dir / f::kIdentityCa);
@@ -110,11 +116,13 @@ void check_enclave_files(const fs::path& dir) {
 }
 
 // Enforce: an error; Permissive: a warning, and the participant runs unsecured.
-SecurityOutcome missing(const SecuritySettings& settings, const std::string& what, SecurityOutcome out) {
+SecurityOutcome missing(const SecuritySettings& settings, const std::string& what,
+                        SecurityOutcome out) {
   if (settings.strategy == SecurityStrategy::kEnforce) {
     throw SecurityError(what + " (ROS_SECURITY_STRATEGY=Enforce)");
   }
-  std::fprintf(stderr, "[WARN] security: %s; running unsecured (ROS_SECURITY_STRATEGY=Permissive)\n",
+  std::fprintf(stderr,
+               "[WARN] security: %s; running unsecured (ROS_SECURITY_STRATEGY=Permissive)\n",
                what.c_str());
   return out;
 }
@@ -132,7 +140,8 @@ SecuritySettings SecuritySettings::from_environment() {
   } else if (strategy.empty() || strategy == "Permissive") {
     s.strategy = SecurityStrategy::kPermissive;
   } else {
-    throw SecurityError("ROS_SECURITY_STRATEGY=\"" + strategy + "\": expected Enforce or Permissive");
+    throw SecurityError("ROS_SECURITY_STRATEGY=\"" + strategy +
+                        "\": expected Enforce or Permissive");
   }
   return s;
 }
@@ -144,7 +153,8 @@ const std::vector<EnclavePolicy>& enclave_policies() {
       {"/usv/chart_node", "chart", {topics::kChart, topics::kRosout}, {}},
       {"/usv/radar_sim_node",
        "radar_simulator",
-       {topics::kState, topics::kRadar, topics::kEpisode, topics::kGoal, topics::kFix, topics::kRosout},
+       {topics::kState, topics::kRadar, topics::kEpisode, topics::kGoal, topics::kFix,
+        topics::kRosout},
        {topics::kChart, topics::kCmd}},
       {"/usv/planner_node",
        "planner",
@@ -175,7 +185,8 @@ std::string default_enclave(const std::string& participant) {
 }
 
 SecurityOutcome add_security_properties(eprosima::fastdds::dds::DomainParticipantQos& qos,
-                                        const std::string& enclave, const SecuritySettings& settings) {
+                                        const std::string& enclave,
+                                        const SecuritySettings& settings) {
   SecurityOutcome out;
   out.enclave = settings.enclave_override.empty() ? enclave : settings.enclave_override;
   if (!settings.enabled) return out;
@@ -190,29 +201,33 @@ SecurityOutcome add_security_properties(eprosima::fastdds::dds::DomainParticipan
                    out);
   }
   if (out.enclave.empty() || out.enclave[0] != '/') {
-    throw SecurityError("enclave \"" + out.enclave + "\": expected an absolute path such as /usv/chart_node");
+    throw SecurityError("enclave \"" + out.enclave +
+                        "\": expected an absolute path such as /usv/chart_node");
   }
   const fs::path dir = fs::absolute(keystore / "enclaves" / out.enclave.substr(1));
   out.enclave_dir = dir.string();
   if (!fs::is_directory(dir)) {
     return missing(settings,
                    "enclave " + out.enclave + " not found: no folder " + dir.string() +
-                       " (usv security create-enclave " + keystore.string() + " " + out.enclave + ")",
+                       " (usv security create-enclave " + keystore.string() + " " + out.enclave +
+                       ")",
                    out);
   }
   check_enclave_files(dir);
 
   namespace f = enclave_files;
-  auto file = [&](const char* name) { return "file:" + (dir / name).string(); };
+  auto file = [&](const char* name) { return "file://" + (dir / name).string(); };
   auto& props = qos.properties().properties();
   props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(f::kIdentityCa));
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(f::kCert));
   props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(f::kKey));
   props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(f::kPermissionsCa));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                     file(f::kPermissionsCa));
   props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file(f::kGovernance));
-  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(f::kPermissions));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                     file(f::kPermissions));
   props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   out.secured = true;
   return out;

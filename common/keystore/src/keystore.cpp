@@ -57,7 +57,8 @@ void add_extension(X509* cert, X509* issuer, int nid, const char* value) {
   X509V3_set_ctx_nodb(&ctx);
   X509V3_set_ctx(&ctx, issuer, cert, nullptr, nullptr, 0);
   ExtPtr ext(X509V3_EXT_conf_nid(nullptr, &ctx, nid, value));
-  if (!ext || X509_add_ext(cert, ext.get(), -1) != 1) fail(std::string("cannot add extension ") + value);
+  if (!ext || X509_add_ext(cert, ext.get(), -1) != 1)
+    fail(std::string("cannot add extension ") + value);
 }
 
 // A certificate for `cn` over `key`, issued by `issuer` (self-signed when null) with
@@ -66,7 +67,8 @@ X509Ptr make_certificate(const std::string& cn, EVP_PKEY* key, X509* issuer, EVP
   X509Ptr cert(X509_new());
   if (!cert) fail("cannot allocate a certificate");
   uint64_t serial = 0;
-  if (RAND_bytes(reinterpret_cast<unsigned char*>(&serial), sizeof serial) != 1) fail("no random serial");
+  if (RAND_bytes(reinterpret_cast<unsigned char*>(&serial), sizeof serial) != 1)
+    fail("no random serial");
   X509_set_version(cert.get(), 2);
   ASN1_INTEGER_set_uint64(X509_get_serialNumber(cert.get()), serial >> 1);
   // An hour of slack for clocks a little behind the one that made the keystore.
@@ -74,8 +76,8 @@ X509Ptr make_certificate(const std::string& cn, EVP_PKEY* key, X509* issuer, EVP
   X509_gmtime_adj(X509_getm_notAfter(cert.get()), 86400L * kValidityDays);
   X509_set_pubkey(cert.get(), key);
   X509_NAME* name = X509_get_subject_name(cert.get());
-  X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC, reinterpret_cast<const unsigned char*>(cn.c_str()), -1,
-                             -1, 0);
+  X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC,
+                             reinterpret_cast<const unsigned char*>(cn.c_str()), -1, -1, 0);
   X509_set_issuer_name(cert.get(), issuer ? X509_get_subject_name(issuer) : name);
   X509* ctx_issuer = issuer ? issuer : cert.get();
   if (issuer) {
@@ -84,17 +86,21 @@ X509Ptr make_certificate(const std::string& cn, EVP_PKEY* key, X509* issuer, EVP
   } else {
     add_extension(cert.get(), ctx_issuer, NID_basic_constraints, "critical,CA:TRUE");
     // digitalSignature too: the CA itself signs the governance and permissions documents.
-    add_extension(cert.get(), ctx_issuer, NID_key_usage, "critical,digitalSignature,keyCertSign,cRLSign");
+    add_extension(cert.get(), ctx_issuer, NID_key_usage,
+                  "critical,digitalSignature,keyCertSign,cRLSign");
   }
   add_extension(cert.get(), ctx_issuer, NID_subject_key_identifier, "hash");
-  if (X509_sign(cert.get(), issuer_key, EVP_sha256()) == 0) fail("cannot sign the certificate of " + cn);
+  if (X509_sign(cert.get(), issuer_key, EVP_sha256()) == 0)
+    fail("cannot sign the certificate of " + cn);
   return cert;
 }
 
 BioPtr create_file(const fs::path& file, bool secret = false) {
   BioPtr bio(BIO_new_file(file.c_str(), "w"));
   if (!bio) fail(file.string() + ": cannot create");
-  if (secret) fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+  if (secret)
+    fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write,
+                    fs::perm_options::replace);
   return bio;
 }
 
@@ -124,7 +130,8 @@ void write_signed(const fs::path& file, const std::string& text, X509* signer, E
   Pkcs7Ptr p7(PKCS7_sign(signer, key, nullptr, in.get(), flags));
   if (!p7) fail(file.string() + ": cannot sign");
   BioPtr out = create_file(file);
-  if (SMIME_write_PKCS7(out.get(), p7.get(), in.get(), flags) != 1) fail(file.string() + ": cannot write");
+  if (SMIME_write_PKCS7(out.get(), p7.get(), in.get(), flags) != 1)
+    fail(file.string() + ": cannot write");
 }
 
 X509Ptr read_certificate(const fs::path& file) {
@@ -152,7 +159,8 @@ constexpr const char* kDomains =
     "          <id_range><min>0</min><max>232</max></id_range>\n"
     "        </domains>\n";
 
-void topic_list(std::ostringstream& x, const char* element, const std::vector<std::string>& topics) {
+void topic_list(std::ostringstream& x, const char* element,
+                const std::vector<std::string>& topics) {
   if (topics.empty()) return;
   x << "        <" << element << ">\n          <topics>\n";
   for (const auto& t : topics) x << "            <topic>" << t << "</topic>\n";
@@ -208,7 +216,8 @@ std::string permissions_xml(const usv::dds::EnclavePolicy& policy, const std::st
     << kDomains;
   topic_list(x, "publish", policy.publish);
   topic_list(x, "subscribe", policy.subscribe);
-  x << "      </allow_rule>\n      <default>DENY</default>\n    </grant>\n  </permissions>\n</dds>\n";
+  x << "      </allow_rule>\n      <default>DENY</default>\n    </grant>\n  "
+       "</permissions>\n</dds>\n";
   return x.str();
 }
 
@@ -240,10 +249,12 @@ void create_enclave(const fs::path& dir, const std::string& enclave) {
     for (const auto& p : usv::dds::enclave_policies()) known += " " + p.enclave;
     throw KeystoreError("enclave \"" + enclave + "\": not in the enclave table; known:" + known);
   }
-  if (!fs::exists(dir / "public" / "ca.cert.pem") || !fs::exists(dir / "enclaves" / "governance.p7s")) {
-    throw KeystoreError(dir.string() +
-                        ": not a keystore (no public/ca.cert.pem or enclaves/governance.p7s; usv security "
-                        "create-keystore makes one)");
+  if (!fs::exists(dir / "public" / "ca.cert.pem") ||
+      !fs::exists(dir / "enclaves" / "governance.p7s")) {
+    throw KeystoreError(
+        dir.string() +
+        ": not a keystore (no public/ca.cert.pem or enclaves/governance.p7s; usv security "
+        "create-keystore makes one)");
   }
   const X509Ptr identity_ca = read_certificate(dir / "public" / "identity_ca.cert.pem");
   const KeyPtr identity_key = read_key(dir / "private" / "identity_ca.key.pem");
@@ -262,7 +273,9 @@ void create_enclave(const fs::path& dir, const std::string& enclave) {
   write_certificate(out / files::kPermissionsCa, permissions_ca.get());
   fs::copy_file(dir / "enclaves" / "governance.p7s", out / files::kGovernance,
                 fs::copy_options::overwrite_existing, ec);
-  if (ec) throw KeystoreError((out / files::kGovernance).string() + ": cannot write (" + ec.message() + ")");
+  if (ec)
+    throw KeystoreError((out / files::kGovernance).string() + ": cannot write (" + ec.message() +
+                        ")");
   const std::time_t now = std::time(nullptr);
   const std::string permissions =
       permissions_xml(*policy, xml_time(now - 86400), xml_time(now + 86400L * kValidityDays));

@@ -17,7 +17,6 @@
 // participants publishes and subscribes; `usv security create-enclave` writes its
 // permissions from it.
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,7 +32,7 @@ enum class SecurityStrategy { kPermissive, kEnforce };
 
 struct SecuritySettings {
   bool enabled = false;
-  std::string keystore;          // ROS_SECURITY_KEYSTORE
+  std::string keystore;  // ROS_SECURITY_KEYSTORE
   SecurityStrategy strategy = SecurityStrategy::kPermissive;
   std::string enclave_override;  // ROS_SECURITY_ENCLAVE_OVERRIDE
 
