@@ -38,10 +38,10 @@ add_test(NAME launch.simulator_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim
 set_tests_properties(launch.simulator_kill PROPERTIES LABELS integration TIMEOUT 60)
 # DDS Security: a keystore made by `usv security` in a temp dir; the graph secured, an
 # outsider and a node with other credentials refused, a recording with the recorder's
-# enclave (~25 s: default set), and bad security input at a node's start.
+# enclave and a replay with the player's (20-55 s under load: default set), and bad security input at a node's start.
 add_executable(security_probe security_probe.cpp)
 target_link_libraries(security_probe PRIVATE usv_dds)
 add_test(NAME security.graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
-set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 120)
+set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 180)
 add_test(NAME security.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_bad_input_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(security.bad_input PROPERTIES LABELS integration TIMEOUT 60)

@@ -7,7 +7,15 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-domain=$((100 + $$ % 50))
+# A domain no other test process holds (tests/support/test_domain.hpp's lock files).
+domain=""
+for i in $(seq 0 231); do
+  d=$(( 1 + ($$ + i) % 232 ))
+  exec 9<>"${TMPDIR:-/tmp}/usv-test-domain-$d.lock" 2>/dev/null || continue
+  if flock -n 9; then domain=$d; break; fi
+  exec 9<&-
+done
+[ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
 fails=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 chart() {  # ENV...: runs a chart node for at most 3 s; sets rc, writes $tmp/err

@@ -6,7 +6,8 @@
 #     endpoints and its /usv/cmd writer matches no reader (on the unsecured graph the same
 #     probe sees them: the check can fail);
 #  3. a participant with the chart node's valid credentials cannot create a /usv/cmd writer;
-#  4. `usv bag record -a` with the recorder's enclave records the secured graph.
+#  4. `usv bag record -a` with the recorder's enclave records the secured graph, and
+#     `usv bag play` with the player's replays it into another secured recorder.
 #   security_test.sh BIN [EPISODES]
 set -u
 bin="$1"
@@ -38,7 +39,7 @@ value() { sed -n "s/^$1=//p" "$2"; }
 ks="$tmp/keystore"
 "$bin/usv" security create-keystore "$ks" > /dev/null || { echo "FAIL: create-keystore"; exit 1; }
 "$bin/usv" security create-enclave "$ks" /usv/chart_node /usv/radar_sim_node /usv/planner_node \
-  /usv/logger_node /usv/recorder > /dev/null || { echo "FAIL: create-enclave"; exit 1; }
+  /usv/logger_node /usv/recorder /usv/player > /dev/null || { echo "FAIL: create-enclave"; exit 1; }
 secure=(env ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$ks" ROS_SECURITY_STRATEGY=Enforce)
 
 # The graph with two readers on every lockstep topic when the recorder runs beside it.
@@ -118,5 +119,19 @@ check "recorder exits 0 (got $record_rc)" '[ "$record_rc" -eq 0 ]'
 check "the recording holds every step on /usv/state, /usv/cmd and /usv/episode ($(count /usv/state), $(count /usv/cmd), $(count /usv/episode); $steps steps)" \
   '[ -n "$steps" ] && [ "$(count /usv/state)" = "$steps" ] && [ "$(count /usv/cmd)" = "$steps" ] && [ "$(count /usv/episode)" = "$steps" ]'
 check "the recording holds the chart" '[ "$(count /usv/chart)" = 1 ]'
+
+"${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag2" --domain "$domain" > "$tmp/record2.log" 2>&1 &
+recorder=$!
+pids+=("$recorder")
+sleep 1
+"${secure[@]}" "$bin/usv" bag play "$tmp/bag" --domain "$domain" > "$tmp/play.log" 2>&1
+play_rc=$?
+sleep 1
+kill -INT "$recorder"
+wait "$recorder"
+pids=()
+recorded() { sed -n 's/^recorded \([0-9]*\) messages.*/\1/p' "$1"; }
+check "the player (its enclave) replays every recorded message into a secured recorder (play exit $play_rc; $(recorded "$tmp/record.log") recorded, $(recorded "$tmp/record2.log") re-recorded)" \
+  '[ "$play_rc" -eq 0 ] && [ -n "$(recorded "$tmp/record.log")" ] && [ "$(recorded "$tmp/record2.log")" = "$(recorded "$tmp/record.log")" ]'
 [ "$fails" -eq 0 ] || { echo "--- logs"; tail -20 "$tmp/secure.log" "$tmp/record.log" "$tmp"/probe_*.txt "$tmp/info.txt"; }
 exit "$fails"
