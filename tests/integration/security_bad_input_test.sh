@@ -18,8 +18,10 @@ done
 [ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
 fails=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
-chart() {  # ENV...: runs a chart node for at most 3 s; sets rc, writes $tmp/err
-  env "$@" timeout -s INT 3 "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" \
+# The error cases end by themselves; 20 s is for a machine busy with builds, where a start
+# alone took 3.7 s.
+chart() {  # ENV...: runs a chart node for at most 20 s; sets rc, writes $tmp/err
+  env "$@" timeout -s INT 20 "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" \
     --domain "$domain" > "$tmp/out" 2> "$tmp/err"
   rc=$?
 }
@@ -27,7 +29,16 @@ chart() {  # ENV...: runs a chart node for at most 3 s; sets rc, writes $tmp/err
 
 chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/none" ROS_SECURITY_STRATEGY=Enforce
 check "Enforce, missing keystore: exit $rc, names it" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "keystore $tmp/none not found" "$tmp/err"'
-chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/none"
+# Permissive: it runs; stopped once it has published.
+env ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/none" "$bin/usv_chart_node" \
+  --chart "$share/config/charts/zhoushan.yaml" --domain "$domain" > "$tmp/out" 2> "$tmp/err" &
+node=$!
+for _ in $(seq 200); do
+  grep -q "published on /usv/chart" "$tmp/out" "$tmp/err" && break
+  sleep 0.1
+done
+kill -INT "$node"
+wait "$node"
 check "Permissive, missing keystore: warns and runs unsecured" 'grep -q "\[WARN\] security: keystore $tmp/none not found.*running unsecured" "$tmp/err" && grep -q "published on /usv/chart" "$tmp/out" "$tmp/err"'
 chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/ks" ROS_SECURITY_STRATEGY=Enforce
 check "Enforce, missing enclave: exit $rc, names its folder" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "enclave /usv/chart_node not found: no folder $tmp/ks/enclaves/usv/chart_node" "$tmp/err"'

@@ -67,9 +67,9 @@ check "on the unsecured graph the probe discovers endpoints ($(value endpoints "
 "${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag" --domain "$domain" > "$tmp/record.log" 2>&1 &
 recorder=$!
 pids+=("$recorder")
-"$bin/security_probe" "$domain" 8 write > "$tmp/probe_outsider.txt" 2>&1 &
+"$bin/security_probe" "$domain" 12 write > "$tmp/probe_outsider.txt" 2>&1 &
 outsider=$!
-"${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 8 write \
+"${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 12 write \
   > "$tmp/probe_chart.txt" 2>&1 &
 insider=$!
 sleep 0.5
@@ -104,7 +104,10 @@ EOF
 check "secured episodes equal the unsecured ones ($compare)" '[ "$compare" = same ]'
 
 o="$tmp/probe_outsider.txt"
-check "the unauthenticated probe ran ($(tr '\n' ' ' < "$o"))" '[ -n "$(value written "$o")" ] && [ "$(value written "$o")" -gt 0 ]'
+# Participant announcements are not protected (DDS Security): seeing them proves the probe
+# ran while the graph did, so the checks after it are not vacuous.
+check "the unauthenticated probe wrote commands while the graph ran ($(tr '\n' ' ' < "$o"))" \
+  '[ -n "$(value written "$o")" ] && [ "$(value written "$o")" -gt 0 ] && [ "$(value participants "$o")" -gt 0 ]'
 check "the unauthenticated probe discovers no endpoint of the secured graph ($(value endpoints "$o"))" '[ "$(value endpoints "$o")" = 0 ]'
 check "its /usv/cmd writer matches no reader ($(value cmd_matched "$o"))" '[ "$(value cmd_matched "$o")" = 0 ]'
 
