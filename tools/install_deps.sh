@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev
   libzstd-dev liblz4-dev zlib1g-dev
+  libssl-dev  # DDS Security: keystores (common/keystore) and enclave checks (common/dds)
   libgtest-dev libgmock-dev
   gmt gmt-gshhg-full libgdal-dev
   libopenmpi-dev openmpi-bin
