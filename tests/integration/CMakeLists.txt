@@ -45,7 +45,8 @@ add_test(NAME security.graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_t
 set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 180)
 add_test(NAME security.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_bad_input_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(security.bad_input PROPERTIES LABELS integration TIMEOUT 60)
-# dds.stale_shared_memory takes every new /dev/shm segment while its node starts for that
-# node's: in one full run it failed beside security.graph's dozen participants starting
-# (alone it passes), so these do not run at the same time.
+# dds.stale_shared_memory takes every new /dev/shm segment on the machine while its node
+# starts for that node's: it failed once in a full run beside security.graph's dozen
+# participants starting (alone it passed 6 of 6), so these do not run at the same time.
+# Other processes on the machine can still disturb it.
 set_tests_properties(dds.stale_shared_memory security.graph security.bad_input PROPERTIES RESOURCE_LOCK dev_shm_segments)
