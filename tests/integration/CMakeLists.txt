@@ -47,3 +47,17 @@ foreach(mode multicast peers server netem)
   add_test(NAME multihost.${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${mode} 5 3)
   set_tests_properties(multihost.${mode} PROPERTIES LABELS "integration;netns" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+# DDS Security: a keystore made by `usv security` in a temp dir; the graph secured, an
+# outsider and a node with other credentials refused, a recording with the recorder's
+# enclave and a replay with the player's (20-55 s under load: default set), and bad security input at a node's start.
+add_executable(security_probe security_probe.cpp)
+target_link_libraries(security_probe PRIVATE usv_dds)
+add_test(NAME security.graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 180)
+add_test(NAME security.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_bad_input_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(security.bad_input PROPERTIES LABELS integration TIMEOUT 60)
+# dds.stale_shared_memory takes every new /dev/shm segment on the machine while its node
+# starts for that node's: it failed once in a full run beside security.graph's dozen
+# participants starting (alone it passed 6 of 6), so these do not run at the same time.
+# Other processes on the machine can still disturb it.
+set_tests_properties(dds.stale_shared_memory security.graph security.bad_input PROPERTIES RESOURCE_LOCK dev_shm_segments)
