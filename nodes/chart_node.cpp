@@ -4,6 +4,7 @@
 #include "usv/dds/domain.hpp"
 #include "usv/dds/shutdown.hpp"
 #include "usv/graph/chart_app.hpp"
+#include "usv/names/names.hpp"
 
 int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
@@ -14,14 +15,19 @@ int main(int argc, char** argv) {
                 "map_server chart YAML (default with --scenario: the scenario's chart)");
     args.option("--scenario", "FILE.yaml",
                 "publish the believed chart of this scenario's knowledge: block");
+    args.option("--namespace", "NS",
+                "ROS 2 namespace of the node's topics (default /usv; or --ros-args -r __ns:=NS)");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
-    args.parse(argc - 1, argv + 1);
+    // ROS 2's --ros-args -r __ns:=/usv1 -r FROM:=TO, as ros2 launch passes a namespace.
+    const auto ros_args = usv::names::take_ros_args({argv + 1, argv + argc});
+    args.parse(ros_args.rest);
     if (!args.has("--chart") && !args.has("--scenario"))
       args.fail("give --chart FILE.yaml, --scenario FILE.yaml or both");
     usv::graph::ChartAppConfig config;
     config.chart_yaml = args.get_optional("--chart").value_or("");
     config.scenario_yaml = args.get_optional("--scenario").value_or("");
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
+    config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     usv::graph::ChartApp app(config);
     usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();

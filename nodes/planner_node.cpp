@@ -3,6 +3,7 @@
 #include "usv/dds/domain.hpp"
 #include "usv/dds/shutdown.hpp"
 #include "usv/graph/planner_app.hpp"
+#include "usv/names/names.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/rl/policy_planner.hpp"
 
@@ -21,12 +22,17 @@ int main(int argc, char** argv) {
                 "answer no step before N readers match /usv/cmd (2 with usv bag record running)",
                 "1");
     args.flag("--stats", "print the decision latency (p50, p99) of the planner at exit");
+    args.option("--namespace", "NS",
+                "ROS 2 namespace of the node's topics (default /usv; or --ros-args -r __ns:=NS)");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
-    args.parse(argc - 1, argv + 1);
+    // ROS 2's --ros-args -r __ns:=/usv1 -r FROM:=TO, as ros2 launch passes a namespace.
+    const auto ros_args = usv::names::take_ros_args({argv + 1, argv + argc});
+    args.parse(ros_args.rest);
     usv::graph::PlannerAppConfig config;
     if (auto s = args.get_optional("--scenario"))
       config.episode = usv::scenario::load_scenario(*s).episode;
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
+    config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     config.print_stats = args.flag_set("--stats");
     config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
     auto planner = usv::planning::make_planner(args.get_optional("--planner-config"),

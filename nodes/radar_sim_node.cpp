@@ -3,6 +3,7 @@
 #include "usv/dds/domain.hpp"
 #include "usv/dds/shutdown.hpp"
 #include "usv/graph/simulator_app.hpp"
+#include "usv/names/names.hpp"
 
 int main(int argc, char** argv) {
   usv::dds::block_shutdown_signals();
@@ -22,8 +23,12 @@ int main(int argc, char** argv) {
                 "before the first step",
                 "1");
     args.flag("--stats", "print the loop rate and per-step latency at the end");
+    args.option("--namespace", "NS",
+                "ROS 2 namespace of the node's topics (default /usv; or --ros-args -r __ns:=NS)");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
-    args.parse(argc - 1, argv + 1);
+    // ROS 2's --ros-args -r __ns:=/usv1 -r FROM:=TO, as ros2 launch passes a namespace.
+    const auto ros_args = usv::names::take_ros_args({argv + 1, argv + argc});
+    args.parse(ros_args.rest);
     usv::graph::SimulatorAppConfig config;
     config.scenario = usv::scenario::load_scenario(args.get("--scenario"));
     if (args.has("--episodes"))
@@ -34,6 +39,7 @@ int main(int argc, char** argv) {
     config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
     config.step_timeout = std::chrono::milliseconds(args.get_int_at_least("--step-timeout-ms", 1));
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
+    config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     usv::graph::SimulatorApp app(config);
     usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();

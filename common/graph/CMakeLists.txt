@@ -10,4 +10,4 @@ add_library(usv_graph STATIC
   src/world_from_scenario.cpp
   src/nav_sat_fix.cpp)
 target_include_directories(usv_graph PUBLIC include)
-target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge usv_geo)
+target_link_libraries(usv_graph PUBLIC usv_names usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge usv_geo)

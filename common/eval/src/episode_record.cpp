@@ -67,6 +67,7 @@ nlohmann::json to_json(const EpisodeRecord& r) {
     j["plan_status"] = {{"code", planning::status_name(r.plan_status.code)},
                         {"message", r.plan_status.message}};
   }
+  if (!r.vessel.empty()) j["vessel"] = r.vessel;
   return j;
 }
 
@@ -86,6 +87,7 @@ EpisodeRecord episode_from_json(const nlohmann::json& j) {
     r.plan_status = {planning::plan_code_from_name(s.at("code").get<std::string>()),
                      s.at("message").get<std::string>()};
   }
+  if (j.contains("vessel")) r.vessel = j.at("vessel").get<std::string>();
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
+#include "usv/dds/topic_names.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -28,10 +29,11 @@ std::string counts_summary(const knowledge::CellCounts& c) {
 
 ChartApp::ChartApp(const ChartAppConfig& config)
     : chart_(load(config)),
-      node_("chart", config.domain_id),
+      names_(config.names),
+      node_(config.names.logger_name("chart"), config.domain_id),
       log_(node_),
       chart_writer_(node_.make_writer<nav_msgs::msg::OccupancyGridPubSubType>(
-          dds::topics::kChart, dds::profiles::kLatchedWriter)) {}
+          config.names.dds_topic(dds::relative_topics::kChart), dds::profiles::kLatchedWriter)) {}
 
 ChartApp::Chart ChartApp::load(const ChartAppConfig& config) {
   Chart out;
@@ -54,7 +56,8 @@ ChartApp::Chart ChartApp::load(const ChartAppConfig& config) {
 
 int ChartApp::run() {
   chart_writer_.write(chart_.message);
-  log_.info("published on /usv/chart: " + chart_.description);
+  log_.info("published on " + names_.resolve(dds::relative_topics::kChart) + ": " +
+            chart_.description);
   while (!node_.stopping()) node_.wait(std::chrono::milliseconds(1000));
   return 0;
 }

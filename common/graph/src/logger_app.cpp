@@ -13,6 +13,7 @@
 #include "usv/chart_io/chart_render.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
+#include "usv/dds/topic_names.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 
 namespace usv::graph {
@@ -38,8 +39,9 @@ std::string csv_path(const std::vector<core::Cell>& cells) {
   return s;
 }
 
-std::string csv_row(const eval::EpisodeRecord& r) {
+std::string csv_row(const eval::EpisodeRecord& r, bool fleet) {
   std::ostringstream row;
+  if (fleet) row << r.vessel << ",";
   row << r.index << "," << r.start.x << "," << r.start.y << "," << r.goal.x << "," << r.goal.y
       << "," << core::outcome_name(r.outcome) << "," << r.steps << "," << r.path_length_m << ","
       << r.optimal_length_m << "," << r.episode_return << "," << csv_path(r.path) << "\n";
@@ -58,31 +60,69 @@ constexpr auto kChartGrace = std::chrono::seconds(2);
 // only now, and its transient-local log lines then arrive (seen under load: a planner's
 // lines missing from a run that ended 0.5 s after the logger started).
 constexpr auto kRosoutQuiet = 300ms;
+
+// "usv1:3" for episode 3 of /usv1 in a fleet's paths.png; "3" for one vessel.
+std::string path_label(const eval::EpisodeRecord& e) {
+  return (e.vessel.empty() ? "" : e.vessel.substr(e.vessel.rfind('/') + 1) + ":") +
+         std::to_string(e.index);
+}
 }  // namespace
+
+std::vector<std::string> parse_vessel_list(const std::string& what, const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    const auto end = std::min(list.find(',', begin), list.size());
+    const std::string ns = list.substr(begin, end - begin);
+    if (const auto why = names::namespace_problem(ns); !why.empty()) {
+      throw std::invalid_argument(what + " " + list + ": \"" + ns +
+                                  "\" is not a valid ROS 2 namespace: it " + why);
+    }
+    if (std::find(out.begin(), out.end(), ns) != out.end())
+      throw std::invalid_argument(what + " " + list + ": " + ns + " is named twice");
+    out.push_back(ns);
+    begin = end + 1;
+  }
+  return out;
+}
 
 LoggerApp::LoggerApp(const LoggerAppConfig& config)
     : config_(config),
       rules_(config.scenario ? config.scenario->episode.motion : core::MotionRules{}),
       mode_(config.scenario ? config.scenario->knowledge.mode : knowledge::KnowledgeMode::kKnown),
       truth_(truth_of(config)),
-      out_(open_outputs(config.out_dir, config.resume, kept_)),
-      node_("logger", config.domain_id),
+      out_(open_outputs(config.out_dir, config.resume, !config.vessels.empty(), kept_)),
+      node_(config.names.logger_name("logger"), config.domain_id),
       rosout_reader_(node_.make_reader<rcl_interfaces::msg::LogPubSubType>(
           dds::topics::kRosout, dds::profiles::kRosoutReader)),
-      event_reader_(node_.make_reader<usv_msgs::msg::EpisodeEventPubSubType>(
-          dds::topics::kEpisode, dds::profiles::kEventsReader)),
       chart_reader_(node_.make_reader<nav_msgs::msg::OccupancyGridPubSubType>(
-          dds::topics::kChart, dds::profiles::kLatchedReader)),
+          config.names.dds_topic(dds::relative_topics::kChart), dds::profiles::kLatchedReader)),
       log_(node_),
       grid_(truth_) {
   report_.planner = "dds";
   report_.knowledge = knowledge::to_string(mode_);
-  for (auto& e : kept_) written_.insert(static_cast<std::uint32_t>(e.index));
+  auto add_vessel = [&](const std::string& label, const names::NameResolver& names) {
+    Vessel v;
+    v.label = label;
+    v.reader = node_.make_reader<usv_msgs::msg::EpisodeEventPubSubType>(
+        names.dds_topic(dds::relative_topics::kEpisode), dds::profiles::kEventsReader);
+    vessels_.push_back(std::move(v));
+  };
+  if (fleet()) {
+    for (const auto& ns : config_.vessels) add_vessel(ns, names::NameResolver(ns));
+  } else {
+    add_vessel("", config_.names);
+  }
+  for (auto& e : kept_) {
+    for (auto& v : vessels_) {
+      if (v.label == e.vessel) v.written.insert(static_cast<std::uint32_t>(e.index));
+    }
+  }
   report_.episodes = std::move(kept_);
   if (grid_) name_chart();
 }
 
-LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir, bool resume,
+LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir, bool resume, bool fleet,
                                            std::vector<eval::EpisodeRecord>& kept) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
@@ -106,9 +146,10 @@ LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir, bool resu
   // The CSV row of an episode is written before episodes.json; rebuilt from the JSON, a
   // row the earlier logger wrote (even half) just before it died is not there twice.
   std::string csv =
+      std::string(fleet ? "vessel," : "") +
       "episode,start_x,start_y,goal_x,goal_y,outcome,steps,path_length_m,optimal_length_m,"
       "return,path\n";
-  for (const auto& r : kept) csv += csv_row(r);
+  for (const auto& r : kept) csv += csv_row(r, fleet);
   eval::write_text_file(out.dir / "episodes.csv", csv);
   out.log_file.open(out.dir / "log.txt", resume ? std::ios::app : std::ios::trunc);
   out.csv.open(out.dir / "episodes.csv", std::ios::app);
@@ -127,6 +168,9 @@ int LoggerApp::run() {
   final_pass_ = true;
   drain();
   finish();
+  for (const auto& v : vessels_) {
+    if (v.lost) return 1;
+  }
   return 0;
 }
 
@@ -145,9 +189,10 @@ void LoggerApp::take_charts() {
       grid_ = received;
       name_chart();
     } else if (received->width() != truth_->width() || received->height() != truth_->height()) {
-      log_.warn("the chart on /usv/chart (" + std::to_string(received->width()) + "x" +
-                std::to_string(received->height()) + ") is not a belief of the scenario's chart (" +
-                std::to_string(truth_->width()) + "x" + std::to_string(truth_->height()) + ")");
+      log_.warn("the chart on " + config_.names.resolve(dds::relative_topics::kChart) + " (" +
+                std::to_string(received->width()) + "x" + std::to_string(received->height()) +
+                ") is not a belief of the scenario's chart (" + std::to_string(truth_->width()) +
+                "x" + std::to_string(truth_->height()) + ")");
     }
   }
 }
@@ -164,23 +209,43 @@ void LoggerApp::take_log_lines() {
 }
 
 void LoggerApp::take_events() {
+  bool all_over = true;
+  for (auto& v : vessels_) {
+    // Read before taking: what a simulator wrote before it left is taken below.
+    const bool left = v.reader.matched_total() > 0 && v.reader.matched() == 0;
+    take_events(v);
+    if (fleet() && left && !v.last_seen && !v.lost) {
+      v.lost = true;
+      log_.error("the simulator of " + v.label +
+                 " left before its last episode: its remaining episodes are not logged");
+    }
+    all_over = all_over && (v.last_seen || v.lost);
+  }
+  last_seen_ = all_over;
+}
+
+void LoggerApp::take_events(Vessel& v) {
   usv_msgs::msg::EpisodeEvent ev;
-  while (event_reader_.take(ev)) {
-    last_seen_ = last_seen_ || ev.last_episode();
+  while (v.reader.take(ev)) {
+    v.last_seen = v.last_seen || ev.last_episode();
     // Resumed, or the simulator's history brings an episode again: written once only.
-    if (written_.count(ev.episode())) {
+    if (v.written.count(ev.episode())) {
       ++skipped_events_;
       continue;
     }
-    if (ev.step() == 0) begun_.insert(ev.episode());
-    if (!begun_.count(ev.episode())) {
-      if (joined_mid_episode_.insert(ev.episode()).second) {
-        log_.info("joined during episode " + std::to_string(ev.episode()) + " (at step " +
+    if (ev.step() == 0) v.begun.insert(ev.episode());
+    if (!v.begun.count(ev.episode())) {
+      if (v.joined_mid_episode.insert(ev.episode()).second) {
+        log_.info("joined during episode " + std::to_string(ev.episode()) +
+                  (v.label.empty() ? "" : " of " + v.label) + " (at step " +
                   std::to_string(ev.step()) + "): it is not logged");
       }
       continue;
     }
-    if (auto done = assembler_.add(ev)) pending_.push_back(*done);
+    if (auto done = v.assembler.add(ev)) {
+      done->vessel = v.label;
+      pending_.push_back(*done);
+    }
   }
 }
 
@@ -198,13 +263,16 @@ void LoggerApp::record(eval::EpisodeRecord done) {
   if (grid_) done.optimal_length_m = eval::optimal_length_m(*grid_, rules_, done.start, done.goal);
   report_.episodes.push_back(done);
   const auto& r = report_.episodes.back();
-  written_.insert(static_cast<std::uint32_t>(r.index));
-  out_.csv << csv_row(r);
+  for (auto& v : vessels_) {
+    if (v.label == r.vessel) v.written.insert(static_cast<std::uint32_t>(r.index));
+  }
+  out_.csv << csv_row(r, fleet());
   out_.csv.flush();
   if (!header_printed_) {
-    std::cout << eval::format_table_header() << "\n";
+    std::cout << (fleet() ? "vessel  " : "") << eval::format_table_header() << "\n";
     header_printed_ = true;
   }
+  if (fleet()) std::cout << r.vessel << "  ";
   std::cout << eval::format_table_row(r) << std::endl;
   if (!r.plan_status.ok())
     std::cout << "      plan " << planning::to_string(r.plan_status) << std::endl;
@@ -218,7 +286,7 @@ void LoggerApp::write_outputs(bool final) {
   png_written_at_ = now;
   std::vector<chart_io::DrawnPath> paths;
   for (const auto& e : report_.episodes) {
-    paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
+    paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, path_label(e),
                      core::outcome_name(e.outcome)});
   }
   chart_io::RenderOptions options;
@@ -246,12 +314,17 @@ void LoggerApp::finish() {
   write_outputs(true);
   if (!report_.episodes.empty())
     std::cout << eval::format_summary(eval::summarise(report_.episodes)) << std::endl;
-  if (assembler_.incomplete() > 0) {
-    std::cerr << "[ERROR] [logger]: " << assembler_.incomplete()
+  long long incomplete = 0, gaps = 0;
+  for (const auto& v : vessels_) {
+    incomplete += v.assembler.incomplete();
+    gaps += v.assembler.gaps();
+  }
+  if (incomplete > 0) {
+    std::cerr << "[ERROR] [logger]: " << incomplete
               << " episodes began before the first event received and are not in the files\n";
   }
-  if (assembler_.gaps() > 0) {
-    std::cerr << "[WARN] [logger]: " << assembler_.gaps() << " gaps in the lockstep step numbers\n";
+  if (gaps > 0) {
+    std::cerr << "[WARN] [logger]: " << gaps << " gaps in the lockstep step numbers\n";
   }
 }
 

@@ -7,6 +7,7 @@
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
+#include "usv/dds/topic_names.hpp"
 
 namespace usv::graph {
 
@@ -27,21 +28,22 @@ bool same_chart(const core::Grid& a, const core::Grid& b) {
 PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning::Planner> planner)
     : config_(config),
       planner_(std::move(planner)),
-      node_("planner", config.domain_id),
+      node_(config.names.logger_name("planner"), config.domain_id),
       log_(node_),
       chart_reader_(node_.make_reader<nav_msgs::msg::OccupancyGridPubSubType>(
-          dds::topics::kChart, dds::profiles::kLatchedReader)),
+          config.names.dds_topic(dds::relative_topics::kChart), dds::profiles::kLatchedReader)),
       state_reader_(node_.make_reader<usv_msgs::msg::UsvStatePubSubType>(
-          dds::topics::kState, dds::profiles::kLockstepReader)),
+          config.names.dds_topic(dds::relative_topics::kState), dds::profiles::kLockstepReader)),
       radar_reader_(node_.make_reader<usv_msgs::msg::RadarScanPubSubType>(
-          dds::topics::kRadar, dds::profiles::kLockstepReader)),
+          config.names.dds_topic(dds::relative_topics::kRadar), dds::profiles::kLockstepReader)),
       cmd_writer_(node_.make_writer<usv_msgs::msg::MoveCommandPubSubType>(
-          dds::topics::kCmd, dds::profiles::kLockstepWriter)),
+          config.names.dds_topic(dds::relative_topics::kCmd), dds::profiles::kLockstepWriter)),
       plan_writer_(node_.make_writer<nav_msgs::msg::PathPubSubType>(
-          dds::topics::kPlan, dds::profiles::kLatchedWriter)) {}
+          config.names.dds_topic(dds::relative_topics::kPlan), dds::profiles::kLatchedWriter)) {}
 
 int PlannerApp::run() {
-  log_.info("planner " + planner_->type() + " ready, waiting for the chart on /usv/chart");
+  log_.info("planner " + planner_->type() + " ready, waiting for the chart on " +
+            config_.names.resolve(dds::relative_topics::kChart));
   while (!node_.stopping()) {
     take_chart();
     take_step();
@@ -106,7 +108,8 @@ bool PlannerApp::enough_cmd_readers() {
   const auto enough = [this] { return cmd_writer_.matched() >= config_.wait_for_readers; };
   if (enough()) return true;
   if (!told_waiting_) {
-    log_.info("waiting for " + std::to_string(config_.wait_for_readers) + " readers on /usv/cmd");
+    log_.info("waiting for " + std::to_string(config_.wait_for_readers) + " readers on " +
+              config_.names.resolve(dds::relative_topics::kCmd));
     told_waiting_ = true;
   }
   // Back to the loop now and then: a newer step or chart may have come meanwhile.

@@ -8,6 +8,7 @@
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
+#include "usv/dds/topic_names.hpp"
 #include "usv/graph/nav_sat_fix.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 
@@ -40,22 +41,22 @@ std::shared_ptr<const core::Grid> truth_of(const scenario::Scenario& scenario) {
 SimulatorApp::SimulatorApp(const SimulatorAppConfig& config)
     : config_(config),
       truth_(truth_of(config_.scenario)),
-      node_("radar_simulator", config.domain_id),
+      node_(config.names.logger_name("radar_simulator"), config.domain_id),
       log_(node_),
       chart_reader_(node_.make_reader<nav_msgs::msg::OccupancyGridPubSubType>(
-          dds::topics::kChart, dds::profiles::kLatchedReader)),
+          config.names.dds_topic(dds::relative_topics::kChart), dds::profiles::kLatchedReader)),
       state_writer_(node_.make_writer<usv_msgs::msg::UsvStatePubSubType>(
-          dds::topics::kState, dds::profiles::kLockstepWriter)),
+          config.names.dds_topic(dds::relative_topics::kState), dds::profiles::kLockstepWriter)),
       radar_writer_(node_.make_writer<usv_msgs::msg::RadarScanPubSubType>(
-          dds::topics::kRadar, dds::profiles::kLockstepWriter)),
+          config.names.dds_topic(dds::relative_topics::kRadar), dds::profiles::kLockstepWriter)),
       cmd_reader_(node_.make_reader<usv_msgs::msg::MoveCommandPubSubType>(
-          dds::topics::kCmd, dds::profiles::kLockstepReader)),
+          config.names.dds_topic(dds::relative_topics::kCmd), dds::profiles::kLockstepReader)),
       event_writer_(node_.make_writer<usv_msgs::msg::EpisodeEventPubSubType>(
-          dds::topics::kEpisode, dds::profiles::kEventsWriter)),
+          config.names.dds_topic(dds::relative_topics::kEpisode), dds::profiles::kEventsWriter)),
       goal_writer_(node_.make_writer<geometry_msgs::msg::PoseStampedPubSubType>(
-          dds::topics::kGoal, dds::profiles::kLatchedWriter)),
+          config.names.dds_topic(dds::relative_topics::kGoal), dds::profiles::kLatchedWriter)),
       fix_writer_(node_.make_writer<sensor_msgs::msg::NavSatFixPubSubType>(
-          dds::topics::kFix, dds::profiles::kLockstepWriter)) {}
+          config.names.dds_topic(dds::relative_topics::kFix), dds::profiles::kLockstepWriter)) {}
 
 int SimulatorApp::run() {
   Next next = receive_chart();
@@ -74,7 +75,8 @@ int SimulatorApp::run() {
   // takes from the history: a warning. Without it, a hole: the run fails.
   if (!events_acknowledged(config_.wait_for_logger ? 20000ms : 5000ms)) {
     const std::string what = "not every episode event was acknowledged by the " +
-                             std::to_string(event_writer_.matched()) + " reader(s) of /usv/episode";
+                             std::to_string(event_writer_.matched()) + " reader(s) of " +
+                             config_.names.resolve(dds::relative_topics::kEpisode);
     if (config_.wait_for_logger) {
       log_.warn(what);
     } else {
@@ -99,7 +101,7 @@ bool SimulatorApp::events_acknowledged(std::chrono::milliseconds timeout) {
 SimulatorApp::Next SimulatorApp::receive_chart() {
   // The chart comes from the chart node, latched.
   nav_msgs::msg::OccupancyGrid chart_msg;
-  log_.info("waiting for the chart on /usv/chart");
+  log_.info("waiting for the chart on " + config_.names.resolve(dds::relative_topics::kChart));
   while (!chart_reader_.take(chart_msg)) {
     if (node_.stopping()) return Next::kStop;
     node_.wait(500ms);
@@ -110,12 +112,14 @@ SimulatorApp::Next SimulatorApp::receive_chart() {
   const auto& sc = config_.scenario;
   const std::string mismatch = geometry_mismatch(*grid_, *truth_);
   if (!mismatch.empty()) {
-    log_.error(sc.file + ": the chart on /usv/chart is not a belief of the scenario's chart " +
-               sc.chart_path.string() + ": " + mismatch);
+    log_.error(sc.file + ": the chart on " + config_.names.resolve(dds::relative_topics::kChart) +
+               " is not a belief of the scenario's chart " + sc.chart_path.string() + ": " +
+               mismatch);
     return Next::kFail;
   }
-  log_.info(std::string("knowledge ") + knowledge::to_string(sc.knowledge.mode) +
-            ": /usv/chart is the planners' belief; the USV moves on the true chart of " +
+  log_.info(std::string("knowledge ") + knowledge::to_string(sc.knowledge.mode) + ": " +
+            config_.names.resolve(dds::relative_topics::kChart) +
+            " is the planners' belief; the USV moves on the true chart of " +
             sc.chart_path.string());
   grid_ = truth_;
   return Next::kGoOn;
@@ -152,9 +156,11 @@ SimulatorApp::Next SimulatorApp::wait_for_planner_and_logger() {
   };
   if (!ready()) {
     if (node_.stopping()) return Next::kStop;
-    log_.info(config_.wait_for_logger
-                  ? "waiting for a planner on /usv/cmd and a logger on /usv/episode"
-                  : "waiting for a planner on /usv/cmd");
+    log_.info(
+        config_.wait_for_logger
+            ? "waiting for a planner on " + config_.names.resolve(dds::relative_topics::kCmd) +
+                  " and a logger on " + config_.names.resolve(dds::relative_topics::kEpisode)
+            : "waiting for a planner on " + config_.names.resolve(dds::relative_topics::kCmd));
     while (!node_.wait_for_matches(ready, 1000ms)) {
       if (node_.stopping()) return Next::kStop;
     }
@@ -220,8 +226,8 @@ SimulatorApp::Next SimulatorApp::await_command(int ep, std::uint32_t step) {
     if (const int seen = cmd_reader_.matched_total(); seen != planners_seen) {
       planners_seen = seen;
       deadline = std::chrono::steady_clock::now() + config_.step_timeout;
-      log_.info("a planner joined /usv/cmd at episode " + std::to_string(ep) + " step " +
-                std::to_string(step));
+      log_.info("a planner joined " + config_.names.resolve(dds::relative_topics::kCmd) +
+                " at episode " + std::to_string(ep) + " step " + std::to_string(step));
     }
     while (cmd_reader_.take(cmd_)) {
       if (cmd_.episode() == static_cast<std::uint32_t>(ep) && cmd_.step() == step)

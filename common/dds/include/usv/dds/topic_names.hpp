@@ -17,3 +17,18 @@ inline std::string ros_topic_name(const std::string& dds_name) {
 }
 
 }  // namespace usv::dds
+
+namespace usv::dds::relative_topics {
+// The graph's topics by their relative ROS names, which each node resolves in its namespace
+// (usv::names::NameResolver): in the default namespace /usv they are exactly qos.hpp's
+// topics:: names ("chart" -> /usv/chart -> rt/usv/chart). /rosout stays absolute: one log for
+// every vessel, as in ROS 2.
+constexpr const char* kChart = "chart";
+constexpr const char* kGoal = "goal";
+constexpr const char* kState = "state";
+constexpr const char* kRadar = "radar";
+constexpr const char* kCmd = "cmd";
+constexpr const char* kEpisode = "episode";
+constexpr const char* kPlan = "plan";
+constexpr const char* kFix = "fix";
+}  // namespace usv::dds::relative_topics

@@ -7,7 +7,8 @@
 //                "steps": 57, "path_length_m": 6124.3, "optimal_length_m": 6124.3,
 //                "return": 212.9, "path": [[x, y], ...]}, ...],
 //   (and, when the planner's begin_episode failed: "plan_status": {"code": "no_path",
-//    "message": "no water route from (3, 4) to (9, 9) on the planner's 40x30 chart"})
+//    "message": "no water route from (3, 4) to (9, 9) on the planner's 40x30 chart"};
+//    and, from a logger of several vessels: "vessel": "/usv1")
 //  "summary": {"episodes": 5, "success_rate": 1.0, "mean_path_length_ratio": 1.0,
 //              "collisions": 0, "out_of_bounds": 0, "timeouts": 0, "mean_return": ...}}
 //
@@ -35,6 +36,9 @@ struct EpisodeRecord {
   double episode_return = 0.0;
   std::vector<core::Cell> path;
   planning::PlanStatus plan_status;  // what the planner's begin_episode said
+  // The namespace of the simulator that ran it ("/usv1"), from a fleet's logger; "" for one
+  // vessel, when JSON has no "vessel" key (the layout it always had).
+  std::string vessel;
 };
 
 struct Summary {

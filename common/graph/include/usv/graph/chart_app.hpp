@@ -10,6 +10,7 @@
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
+#include "usv/names/names.hpp"
 
 namespace usv::graph {
 
@@ -17,6 +18,8 @@ struct ChartAppConfig {
   std::string chart_yaml;     // "": the scenario's chart (then scenario_yaml is required)
   std::string scenario_yaml;  // "": publish the chart as it is
   int domain_id = 0;
+  // The node's namespace (default /usv: /usv/chart, ...) and remaps; see usv/names/names.hpp.
+  names::NameResolver names;
 };
 
 class ChartApp {
@@ -35,6 +38,7 @@ class ChartApp {
   static Chart load(const ChartAppConfig& config);
 
   Chart chart_;
+  names::NameResolver names_;
   dds::DdsNode node_;
   dds::RosoutLogger log_;
   dds::Writer<nav_msgs::msg::OccupancyGridPubSubType> chart_writer_;

@@ -16,6 +16,15 @@
 // appended to, log.txt is appended to. Episodes it already holds are skipped when the
 // simulator's events (transient local) bring them again; an episode whose first events
 // are no longer in the simulator's history is reported, not written half.
+//
+// A fleet (`vessels`: the namespaces /usv1, /usv2, ... of several simulators on one domain)
+// is logged by one logger: it reads each vessel's episode topic (/usv1/episode, ...), keeps
+// episodes apart by (vessel, episode index), since every simulator counts its episodes from
+// 0, and writes the vessel of each: a first `vessel` column in episodes.csv, "vessel" in
+// episodes.json, "usv1:3" in paths.png. The run is over when every vessel's last episode has
+// ended. The chart is the logger's own (its namespace's chart topic): a fleet shares one.
+// A vessel whose simulator leaves before its last episode (it failed: the launcher lets the
+// others go on) is reported and counts as over, and the logger then exits with status 1.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +42,7 @@
 #include "usv/eval/evaluation.hpp"
 #include "usv/graph/episode_assembler.hpp"
 #include "usv/knowledge/knowledge.hpp"
+#include "usv/names/names.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
 
@@ -45,8 +55,16 @@ struct LoggerAppConfig {
   // The simulator's scenario (--scenario): its rules for the optimal lengths, its
   // knowledge block for the truth. None: default rules, the chart on /usv/chart.
   std::optional<scenario::Scenario> scenario;
-  bool resume = false;  // continue the files already in out_dir (see above)
+  bool resume = false;        // continue the files already in out_dir (see above)
+  names::NameResolver names;  // its namespace (the chart, and the one vessel by default)
+  // The namespaces of the vessels whose episodes it logs; empty: the one vessel of its own
+  // namespace, and the files have no vessel column (as before fleets).
+  std::vector<std::string> vessels;
 };
+
+// "/usv1,/usv2" -> {"/usv1", "/usv2"}; throws std::invalid_argument naming `what` and the
+// value when one is not a valid ROS 2 namespace or comes twice.
+std::vector<std::string> parse_vessel_list(const std::string& what, const std::string& list);
 
 class LoggerApp {
  public:
@@ -64,7 +82,8 @@ class LoggerApp {
     std::ofstream csv;       // episodes.csv
   };
   // Resuming, the episodes of an earlier logger's episodes.json come back in `kept`.
-  static Outputs open_outputs(const std::string& out_dir, bool resume,
+  // With `fleet`, episodes.csv has a first column `vessel`.
+  static Outputs open_outputs(const std::string& out_dir, bool resume, bool fleet,
                               std::vector<eval::EpisodeRecord>& kept);
 
   // Takes everything received, even after a stop request, so nothing is lost.
@@ -72,6 +91,21 @@ class LoggerApp {
   void take_charts();
   void take_log_lines();
   void take_events();
+  // One vessel's episode events, and what the logger knows of its episodes.
+  struct Vessel {
+    std::string label;  // its namespace; "" with one vessel (no vessel column)
+    dds::Reader<usv_msgs::msg::EpisodeEventPubSubType> reader;
+    EpisodeAssembler assembler;
+    // Episodes whose step 0 arrived: a logger that joins mid-episode cannot rebuild that
+    // episode's path or step count, so it logs only those that it saw begin.
+    std::set<std::uint32_t> begun;
+    std::set<std::uint32_t> joined_mid_episode;
+    std::set<std::uint32_t> written;  // episode indices in the files
+    bool last_seen = false;           // the simulator's last episode has ended
+    bool lost = false;                // its simulator left before that (a fleet: an error)
+  };
+  void take_events(Vessel& vessel);
+  bool fleet() const { return !config_.vessels.empty(); }
   // An episode's optimal length needs the chart, which can reach a logger that started
   // late after the first episodes: they wait in pending_ until it is here (or the end).
   void record_pending();
@@ -91,22 +125,16 @@ class LoggerApp {
   Outputs out_;
   dds::DdsNode node_;
   dds::Reader<rcl_interfaces::msg::LogPubSubType> rosout_reader_;
-  dds::Reader<usv_msgs::msg::EpisodeEventPubSubType> event_reader_;
   dds::Reader<nav_msgs::msg::OccupancyGridPubSubType> chart_reader_;
   dds::RosoutLogger log_;
 
   // What has arrived so far.
   std::shared_ptr<const core::Grid> grid_;  // the truth, or (known mode) the chart once here
-  EpisodeAssembler assembler_;
-  // Episodes whose step 0 arrived: a logger that joins mid-episode cannot rebuild that
-  // episode's path or step count, so it logs only those that it saw begin.
-  std::set<std::uint32_t> begun_;
-  std::set<std::uint32_t> joined_mid_episode_;
+  std::vector<Vessel> vessels_;
   eval::EvalReport report_;
-  std::set<std::uint32_t> written_;           // episode indices in the files
   long long skipped_events_ = 0;              // of episodes already written
   std::vector<eval::EpisodeRecord> pending_;  // ended before the chart arrived
-  bool last_seen_ = false;                    // the simulator's last episode has ended
+  bool last_seen_ = false;                    // every vessel's last episode has ended
   std::optional<std::chrono::steady_clock::time_point> last_seen_at_;
   std::chrono::steady_clock::time_point last_rosout_at_{};
   bool header_printed_ = false;

@@ -18,6 +18,7 @@
 #include "nav_msgs/msg/PathPubSubTypes.h"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
+#include "usv/names/names.hpp"
 #include "usv/planning/planner.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "usv_msgs/msg/MoveCommandPubSubTypes.h"
@@ -29,6 +30,8 @@ namespace usv::graph {
 struct PlannerAppConfig {
   core::EpisodeConfig episode;  // the rules the simulator plays by (corner cutting, radar)
   int domain_id = 0;
+  // The node's namespace (default /usv: /usv/chart, ...) and remaps; see usv/names/names.hpp.
+  names::NameResolver names;
   bool print_stats = false;  // decision latency (p50, p99) of next_action at exit
   // Answer no step before this many readers (the simulator, and a recorder that must
   // not miss the first commands) have matched /usv/cmd.

@@ -5,9 +5,9 @@
 //
 // The USV moves on the TRUE chart. With the scenario's knowledge mode known, that is the
 // chart on /usv/chart. On a chart with a geo block it also publishes the USV's position as
-// sensor_msgs/NavSatFix on /usv/fix with each state. Otherwise /usv/chart carries only the planners' belief: the
-// simulator builds the truth from its scenario (world_from_scenario.hpp), as the chart
-// node built the belief, and checks that the chart it receives has the truth's size.
+// sensor_msgs/NavSatFix on /usv/fix with each state. Otherwise /usv/chart carries only the
+// planners' belief: the simulator builds the truth from its scenario (world_from_scenario.hpp), as
+// the chart node built the belief, and checks that the chart it receives has the truth's size.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -22,6 +22,7 @@
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
 #include "usv/geo/geo_reference.hpp"
+#include "usv/names/names.hpp"
 #include "usv/scenario/episode_source.hpp"
 #include "usv/scenario/scenario.hpp"
 #include "usv_msgs/msg/EpisodeEventPubSubTypes.h"
@@ -36,6 +37,8 @@ struct SimulatorAppConfig {
   int episodes = 0;     // 0: the scenario's
   long long seed = -1;  // -1: the scenario's
   int domain_id = 0;
+  // The node's namespace (default /usv: /usv/chart, ...) and remaps; see usv/names/names.hpp.
+  names::NameResolver names;
   bool wait_for_logger = false;  // hold the first step until /usv/episode has a reader
   // Readers each of /usv/state, /usv/radar (and, waiting for a logger, /usv/episode)
   // must have before the first step: 2 when a recorder listens beside the planner
