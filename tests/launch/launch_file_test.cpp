@@ -128,3 +128,52 @@ TEST(LaunchFile, RejectsBadRespawnValuesNamingTheFileAndKey) {
                "respawn_delay: has no effect without respawn: true");
   expect_error("respawn: true, respawn_dealy: 1", "respawn_dealy: unknown key");
 }
+
+TEST(LaunchFile, PassesANamespaceAndRemapsAsRos2Does) {
+  usv::testing::TempDir dir;
+  const auto f =
+      dir.write("l.yaml",
+                "arguments:\n  n: {default: \"3\"}\nnodes:\n"
+                "  - {name: a, executable: x, args: [--seed, \"1\"], namespace: \"/usv$(arg n)\",\n"
+                "     remap: [{from: chart, to: /usv/chart}]}\n"
+                "  - {name: b, executable: x, args: [--seed, \"1\"]}\n");
+  const auto d = launch::load_launch_file(f, ctx());
+  EXPECT_EQ(d.nodes[0].ns, "/usv3");
+  EXPECT_EQ(launch::command_line(d.nodes[0]),
+            (std::vector<std::string>{"--seed", "1", "--ros-args", "-r", "__ns:=/usv3", "-r",
+                                      "chart:=/usv/chart"}));
+  // Without either, the command line is the node's args alone, as before namespaces.
+  EXPECT_EQ(launch::command_line(d.nodes[1]), (std::vector<std::string>{"--seed", "1"}));
+}
+
+TEST(LaunchFile, RejectsANamespaceThatIsNotARos2NameNamingFileNodeAndValue) {
+  usv::testing::TempDir dir;
+  const std::pair<const char*, const char*> cases[] = {
+      {"usv1", "must start with '/'"},
+      {"/usv//1", "contains '//'"},
+      {"/usv1/", "ends with '/'"},
+      {"/usv-1", "contains '-'"},
+      {"/usv 1", "contains ' '"},
+      {"/2usv", "has a token that starts with a digit"},
+      {"", "is empty"}};
+  for (const auto& [ns, why] : cases) {
+    const auto f =
+        dir.write("bad.yaml", std::string("nodes:\n  - {name: a, executable: x}\n"
+                                          "  - {name: sim3, executable: x, namespace: \"") +
+                                  ns + "\"}\n");
+    const std::string e = error_of(f);
+    EXPECT_NE(e.find(f.string() + ": node sim3: nodes[1].namespace: \"" + ns +
+                     "\" is not a valid ROS 2 namespace: it " + why),
+              std::string::npos)
+        << ns << ": " << e;
+  }
+  const auto f = dir.write(
+      "remap.yaml", "nodes:\n  - {name: p1, executable: x, remap: [{from: chart, to: /a//b}]}\n");
+  EXPECT_NE(
+      error_of(f).find("node p1: nodes[0].remap[0].to: \"/a//b\" is not a valid ROS 2 topic name"),
+      std::string::npos)
+      << error_of(f);
+  const auto g = dir.write(
+      "remap2.yaml", "nodes:\n  - {name: p1, executable: x, remap: [{from: chart, too: /a}]}\n");
+  EXPECT_NE(error_of(g), "");
+}

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "usv/config/config_node.hpp"
+#include "usv/names/names.hpp"
 #include "usv/process/child.hpp"
 
 namespace usv::launch {
@@ -92,7 +93,8 @@ LaunchDescription load_launch_file(const std::filesystem::path& path,
 
   std::set<std::string> names;
   for (const auto& n : doc.elements("nodes")) {
-    n.allow_only({"name", "executable", "args", "required", "respawn", "respawn_delay"});
+    n.allow_only({"name", "executable", "args", "required", "respawn", "respawn_delay", "namespace",
+                  "remap"});
     NodeSpec spec;
     spec.name = n.required<std::string>("name");
     if (spec.name.empty()) n.fail("name", "must not be empty");
@@ -117,10 +119,42 @@ LaunchDescription load_launch_file(const std::filesystem::path& path,
       if (!spec.respawn) n.fail("respawn_delay", "has no effect without respawn: true");
       spec.respawn_delay = std::chrono::milliseconds(std::llround(delay_s * 1000.0));
     }
+    if (n.has("namespace")) {
+      spec.ns = substitute(n.required<std::string>("namespace"), where + ".namespace", simple,
+                           d.arguments);
+      if (const auto why = names::namespace_problem(spec.ns); !why.empty()) {
+        throw LaunchError(d.file + ": node " + spec.name + ": " + n.key_path("namespace") + ": \"" +
+                          spec.ns + "\" is not a valid ROS 2 namespace: it " + why +
+                          " (e.g. /usv1)");
+      }
+    }
+    if (n.has("remap")) {
+      for (const auto& m : n.elements("remap")) {
+        m.allow_only({"from", "to"});
+        std::pair<std::string, std::string> rule;
+        for (auto [key, value] : {std::pair{"from", &rule.first}, std::pair{"to", &rule.second}}) {
+          *value = substitute(m.required<std::string>(key), where + ".remap", simple, d.arguments);
+          if (const auto why = names::topic_problem(*value); !why.empty()) {
+            throw LaunchError(d.file + ": node " + spec.name + ": " + m.key_path(key) + ": \"" +
+                              *value + "\" is not a valid ROS 2 topic name: it " + why);
+          }
+        }
+        spec.remaps.push_back(rule);
+      }
+    }
     d.nodes.push_back(std::move(spec));
   }
   if (d.nodes.empty()) doc.fail("nodes", "a launch file needs at least one node");
   return d;
+}
+
+std::vector<std::string> command_line(const NodeSpec& spec) {
+  std::vector<std::string> argv = spec.args;
+  if (spec.ns.empty() && spec.remaps.empty()) return argv;
+  argv.push_back("--ros-args");
+  if (!spec.ns.empty()) argv.insert(argv.end(), {"-r", "__ns:=" + spec.ns});
+  for (const auto& [from, to] : spec.remaps) argv.insert(argv.end(), {"-r", from + ":=" + to});
+  return argv;
 }
 
 void resolve_executables(LaunchDescription& description, const std::string& bin_dir) {

@@ -75,7 +75,8 @@ process::Child spawn(const NodeSpec& spec, int domain_id, int respawn_count) {
   o.environment = {{"ROS_DOMAIN_ID", std::to_string(domain_id)},
                    {"USV_RESPAWN_COUNT", std::to_string(respawn_count)}};
   std::vector<std::string> argv{spec.executable};
-  argv.insert(argv.end(), spec.args.begin(), spec.args.end());
+  const auto rest = command_line(spec);
+  argv.insert(argv.end(), rest.begin(), rest.end());
   return process::spawn(argv, o);
 }
 

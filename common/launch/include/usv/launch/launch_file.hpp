@@ -10,6 +10,14 @@
 //       required: false              # true (default): the graph stops when it exits
 //       respawn: true                # restart it whenever it ends unasked (default false)
 //       respawn_delay: 0.5           # seconds between its end and the restart (default 0)
+//       namespace: /usv1             # ROS 2 namespace of its topics (default: the node's, /usv)
+//       remap:                       # ROS 2 remap rules, resolved in that namespace
+//         - {from: chart, to: /usv/chart}
+//
+// `namespace` and `remap` are ros2 launch's YAML keys, passed to the node as ros2 launch
+// does: `--ros-args -r __ns:=/usv1 -r chart:=/usv/chart` after its args (command_line()).
+// A namespace must be a valid ROS 2 namespace and each remap side a valid topic name (see
+// usv/names/names.hpp); both take substitutions ("/usv$(arg n)").
 //
 // `respawn` and `respawn_delay` are ros2 launch's names. A respawnable node that ends
 // (any exit, or a signal, that the launcher did not ask for) is started again after the
@@ -43,7 +51,13 @@ struct NodeSpec {
   bool required = true;
   bool respawn = false;
   std::chrono::milliseconds respawn_delay{0};
+  std::string ns;  // "": not given (the node's default namespace)
+  std::vector<std::pair<std::string, std::string>> remaps;  // from, to
 };
+
+// The node's argv after the executable: its args, then --ros-args with the namespace and
+// remaps when it has any.
+std::vector<std::string> command_line(const NodeSpec& spec);
 
 struct SubstitutionContext {
   std::string share_dir;
