@@ -36,3 +36,17 @@ add_test(NAME launch.respawn_long COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respa
 set_tests_properties(launch.respawn_long PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME launch.simulator_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulator_kill_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.simulator_kill PROPERTIES LABELS integration TIMEOUT 60)
+
+# Several vessels in one domain (config/launch/fleet.yaml, namespaces /usv1 ... /usv8): the
+# 2-vessel cut of the file in the default set, the whole 8-vessel fleet in the slow set.
+add_executable(fleet_integration_test fleet_test.cpp)
+target_link_libraries(fleet_integration_test PRIVATE usv_eval yaml-cpp GTest::gtest_main)
+target_include_directories(fleet_integration_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(fleet_integration_test PRIVATE USV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(fleet_integration_test usv usv_chart_node usv_radar_sim_node usv_planner_node usv_logger_node)
+add_test(NAME Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
+         COMMAND fleet_integration_test --gtest_filter=Fleet.TwoVessels*)
+set_tests_properties(Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
+         COMMAND fleet_integration_test --gtest_filter=Fleet.EightVessels*)
+set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)

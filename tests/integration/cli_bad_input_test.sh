@@ -43,6 +43,14 @@ expect_error "several charts for one eval" 'lists 3 charts (for training); usv e
 expect_error "bad episode count" '--episodes: must be at least 1' "$bin/usv" eval --planner astar --episodes 0
 expect_error "missing node binary" 'node sim: executable "usv_no_such_node" not found' "$bin/usv" launch "$tmp/launch.yaml"
 expect_error "malformed launch file" 'broken.yaml: not valid YAML' "$bin/usv" launch "$tmp/broken.yaml"
+# Namespaces (several vessels in one domain): not valid ROS 2 names, in a launch file and at a node.
+printf 'nodes:\n  - {name: chart, executable: usv_chart_node}\n  - {name: sim2, executable: usv_radar_sim_node, namespace: "/usv//2"}\n' > "$tmp/bad_ns.yaml"
+expect_error "launch namespace with //" "bad_ns.yaml: node sim2: nodes[1].namespace: \"/usv//2\" is not a valid ROS 2 namespace: it contains '//'" "$bin/usv" launch "$tmp/bad_ns.yaml"
+printf 'nodes:\n  - {name: sim2, executable: usv_radar_sim_node, namespace: usv2}\n' > "$tmp/rel_ns.yaml"
+expect_error "launch namespace without /" "rel_ns.yaml: node sim2: nodes[0].namespace: \"usv2\" is not a valid ROS 2 namespace: it must start with '/'" "$bin/usv" launch "$tmp/rel_ns.yaml"
+expect_error "node --namespace with a trailing /" "--namespace /usv1/: \"/usv1/\" is not a valid ROS 2 namespace: it ends with '/'" "$bin/usv_planner_node" --planner astar --namespace /usv1/
+expect_error "node __ns with a bad character" "__ns:=/usv-1: \"/usv-1\" is not a valid ROS 2 namespace: it contains '-'" "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" --ros-args -r __ns:=/usv-1
+expect_error "logger --vessels with a bad namespace" "--vessels /usv1,usv2: \"usv2\" is not a valid ROS 2 namespace: it must start with '/'" "$bin/usv_logger_node" --out "$tmp/lg" --vessels /usv1,usv2
 expect_error "unknown verb" 'unknown verb "fly"' "$bin/usv" fly
 expect_error "chart node with a bad chart" 'does not exist' "$bin/usv_chart_node" --chart "$tmp/chart.yaml" --domain 231
 expect_error "bad domain id" 'expected a DDS domain id 0..232' "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" --domain 999
