@@ -69,6 +69,16 @@ TEST(EpisodeRecordJson, RoundTripsEveryField) {
   EXPECT_EQ(back.path, r.path);
 }
 
+// A fleet's logger names each episode's vessel; one vessel's files keep the layout they had.
+TEST(EpisodeRecordJson, CarriesTheVesselOnlyWhenThereIsOne) {
+  EpisodeRecord r = record(core::Outcome::kGoal, 1.0, 1.0);
+  EXPECT_FALSE(to_json(r).contains("vessel"));
+  EXPECT_EQ(episode_from_json(to_json(r)).vessel, "");
+  r.vessel = "/usv3";
+  EXPECT_EQ(to_json(r).at("vessel"), "/usv3");
+  EXPECT_EQ(episode_from_json(to_json(r)).vessel, "/usv3");
+}
+
 TEST(EpisodeRecordJson, AnUnknownOutcomeNameIsRejectedByName) {
   try {
     outcome_from_name("sunk");
