@@ -61,3 +61,16 @@ set_tests_properties(security.bad_input PROPERTIES LABELS integration TIMEOUT 60
 # participants starting (alone it passed 6 of 6), so these do not run at the same time.
 # Other processes on the machine can still disturb it.
 set_tests_properties(dds.stale_shared_memory security.graph security.bad_input PROPERTIES RESOURCE_LOCK dev_shm_segments)
+# Several vessels in one domain (config/launch/fleet.yaml, namespaces /usv1 ... /usv8): the
+# 2-vessel cut of the file in the default set, the whole 8-vessel fleet in the slow set.
+add_executable(fleet_integration_test fleet_test.cpp)
+target_link_libraries(fleet_integration_test PRIVATE usv_eval yaml-cpp GTest::gtest_main)
+target_include_directories(fleet_integration_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(fleet_integration_test PRIVATE USV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(fleet_integration_test usv usv_chart_node usv_radar_sim_node usv_planner_node usv_logger_node)
+add_test(NAME Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
+         COMMAND fleet_integration_test --gtest_filter=Fleet.TwoVessels*)
+set_tests_properties(Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
+         COMMAND fleet_integration_test --gtest_filter=Fleet.EightVessels*)
+set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)
