@@ -8,17 +8,20 @@ domain=$((150 + $$ % 50))
 segments() { ls /dev/shm 2>/dev/null | grep -E '^fastrtps_[0-9a-f]{16}$' | sort; }
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+# The segments a process maps (its own: alone on its domain it maps nobody else's), so
+# other processes' nodes starting on this machine at the same time are not taken for its.
+own_segments() {
+  grep -oE '/dev/shm/fastrtps_[0-9a-f]{16}$' "/proc/$1/maps" 2>/dev/null | sed 's|/dev/shm/||' | sort -u
+}
 start_chart_node() {  # sets pid; writes the segments the new node made to $tmp/new
-  local before after
-  before="$(segments)"
   "$bin/usv_chart_node" --chart "$share/config/charts/zhoushan.yaml" --domain "$domain" >/dev/null 2>&1 &
   pid=$!
-  for _ in $(seq 50); do
-    after="$(segments)"
-    [ "$after" != "$before" ] && break
+  : > "$tmp/new"
+  for _ in $(seq 100); do
+    own_segments "$pid" > "$tmp/new"
+    [ -s "$tmp/new" ] && break
     sleep 0.1
   done
-  comm -13 <(echo "$before") <(echo "$after") > "$tmp/new"
 }
 
 start_chart_node
