@@ -47,7 +47,7 @@ echo garbage > "$tmp/ks/enclaves/usv/chart_node/cert.pem"
 chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/ks"
 check "corrupt certificate: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "$tmp/ks/enclaves/usv/chart_node/cert.pem: not a PEM X.509 certificate" "$tmp/err"'
 "$bin/usv" security create-enclave "$tmp/ks" /usv/chart_node > /dev/null
-sed -i 's|<topic>rt/usv/chart</topic>|<topic>rt/usv/cmd</topic>|' "$tmp/ks/enclaves/usv/chart_node/permissions.p7s"
+sed -i 's|<topic>rt/\*/chart</topic>|<topic>rt/*/cmd</topic>|' "$tmp/ks/enclaves/usv/chart_node/permissions.p7s"
 chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$tmp/ks" ROS_SECURITY_STRATEGY=Enforce
 check "altered permissions: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -q "permissions.p7s: its S/MIME signature does not verify" "$tmp/err"'
 "$bin/usv" security create-enclave "$tmp/nokeystore" /usv/chart_node > /dev/null 2> "$tmp/err"

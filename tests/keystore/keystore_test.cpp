@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fnmatch.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -68,7 +70,8 @@ class KeystoreTest : public ::testing::Test {
 TEST(EnclaveTable, ChartNodeMayPublishOnlyTheChartAndItsLogAndSubscribeNothing) {
   const auto* p = usv::dds::find_enclave_policy("/usv/chart_node");
   ASSERT_NE(p, nullptr);
-  EXPECT_EQ(p->publish, (std::vector<std::string>{"rt/usv/chart", "rt/rosout"}));
+  // The chart of any vessel namespace (rt/*/chart), and nothing else.
+  EXPECT_EQ(p->publish, (std::vector<std::string>{"rt/*/chart", "rt/rosout"}));
   EXPECT_TRUE(p->subscribe.empty());
   EXPECT_EQ(usv::dds::default_enclave("chart"), "/usv/chart_node");
   EXPECT_EQ(usv::dds::default_enclave("radar_simulator"), "/usv/radar_sim_node");
@@ -77,13 +80,20 @@ TEST(EnclaveTable, ChartNodeMayPublishOnlyTheChartAndItsLogAndSubscribeNothing) 
 
 // By name: the player's "*" (it replays any recorded topic) and the recorder's are patterns.
 TEST(EnclaveTable, OnlyThePlannerNamesCommandsToPublishAndOnlyTheSimulatorToRead) {
-  for (const auto& p : usv::dds::enclave_policies()) {
-    const bool publishes =
-        std::count(p.publish.begin(), p.publish.end(), usv::dds::topics::kCmd) > 0;
-    const bool subscribes =
-        std::count(p.subscribe.begin(), p.subscribe.end(), usv::dds::topics::kCmd) > 0;
-    EXPECT_EQ(publishes, p.enclave == "/usv/planner_node") << p.enclave;
-    EXPECT_EQ(subscribes, p.enclave == "/usv/radar_sim_node") << p.enclave;
+  // Permissions' topic names are fnmatch patterns (as Fast DDS matches them), so check
+  // what they match: the default vessel's and another vessel's command topic. The
+  // recorder's and the player's "*" (every topic, by design) are left out.
+  auto names = [](const std::vector<std::string>& patterns, const char* topic) {
+    for (const auto& p : patterns)
+      if (p != "*" && fnmatch(p.c_str(), topic, 0) == 0) return true;
+    return false;
+  };
+  for (const char* cmd : {usv::dds::topics::kCmd, "rt/usv3/cmd"}) {
+    for (const auto& p : usv::dds::enclave_policies()) {
+      EXPECT_EQ(names(p.publish, cmd), p.enclave == "/usv/planner_node") << p.enclave << " " << cmd;
+      EXPECT_EQ(names(p.subscribe, cmd), p.enclave == "/usv/radar_sim_node")
+          << p.enclave << " " << cmd;
+    }
   }
 }
 
@@ -104,12 +114,12 @@ TEST_F(KeystoreTest, PermissionsGrantTheChartNodeItsTopicsOnlyAndDenyTheRest) {
   const std::string xml = read(chart_ / "permissions.xml");
   EXPECT_NE(xml.find("<subject_name>CN=/usv/chart_node</subject_name>"), std::string::npos);
   const std::string publish = section(xml, "publish");
-  EXPECT_NE(publish.find("<topic>rt/usv/chart</topic>"), std::string::npos);
-  EXPECT_EQ(publish.find("rt/usv/cmd"), std::string::npos);
+  EXPECT_NE(publish.find("<topic>rt/*/chart</topic>"), std::string::npos);
+  EXPECT_EQ(publish.find("cmd"), std::string::npos);
   EXPECT_EQ(section(xml, "subscribe"), "");
   EXPECT_NE(xml.find("<default>DENY</default>"), std::string::npos);
   // The signed copy carries the same document.
-  EXPECT_NE(read(chart_ / "permissions.p7s").find("<topic>rt/usv/chart</topic>"),
+  EXPECT_NE(read(chart_ / "permissions.p7s").find("<topic>rt/*/chart</topic>"),
             std::string::npos);
 }
 
@@ -201,7 +211,7 @@ TEST_F(KeystoreTest, ACorruptCertificateIsAnErrorNamingTheFileEvenWhenPermissive
 TEST_F(KeystoreTest, AlteredPermissionsAreAnErrorNamingTheFile) {
   // The chart node's grant edited to publish /usv/cmd: the signature no longer verifies.
   std::string p7s = read(chart_ / "permissions.p7s");
-  const std::string from = "<topic>rt/usv/chart</topic>";
+  const std::string from = "<topic>rt/*/chart</topic>";
   p7s.replace(p7s.find(from), from.size(), "<topic>rt/usv/cmd*</topic>");
   std::ofstream(chart_ / "permissions.p7s", std::ios::binary) << p7s;
   eprosima::fastdds::dds::DomainParticipantQos qos;

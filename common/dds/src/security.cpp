@@ -146,24 +146,37 @@ SecuritySettings SecuritySettings::from_environment() {
   return s;
 }
 
+namespace {
+// A graph topic in any vessel's namespace: "rt/usv/cmd" -> "rt/*/cmd" (the permissions'
+// topic names are fnmatch patterns), so a fleet (/usv1, /usv2, ...) runs secured with the
+// same enclaves. Each enclave still gets only its kinds of topic: no pattern of the chart
+// node's matches a cmd topic.
+std::string in_any_namespace(const char* topic) {
+  const std::string t(topic);
+  const std::string prefix = "rt/usv/";
+  return t.rfind(prefix, 0) == 0 ? "rt/*/" + t.substr(prefix.size()) : t;
+}
+}  // namespace
+
 const std::vector<EnclavePolicy>& enclave_policies() {
   // From the app objects in common/graph/src (make_writer / make_reader) and rosout.cpp:
   // every node writes /rosout. A new endpoint in a node needs its topic here.
+  const auto ns = in_any_namespace;
   static const std::vector<EnclavePolicy> table = {
-      {"/usv/chart_node", "chart", {topics::kChart, topics::kRosout}, {}},
+      {"/usv/chart_node", "chart", {ns(topics::kChart), topics::kRosout}, {}},
       {"/usv/radar_sim_node",
        "radar_simulator",
-       {topics::kState, topics::kRadar, topics::kEpisode, topics::kGoal, topics::kFix,
-        topics::kRosout},
-       {topics::kChart, topics::kCmd}},
+       {ns(topics::kState), ns(topics::kRadar), ns(topics::kEpisode), ns(topics::kGoal),
+        ns(topics::kFix), topics::kRosout},
+       {ns(topics::kChart), ns(topics::kCmd)}},
       {"/usv/planner_node",
        "planner",
-       {topics::kCmd, topics::kPlan, topics::kRosout},
-       {topics::kChart, topics::kState, topics::kRadar}},
+       {ns(topics::kCmd), ns(topics::kPlan), topics::kRosout},
+       {ns(topics::kChart), ns(topics::kState), ns(topics::kRadar)}},
       {"/usv/logger_node",
        "logger",
        {topics::kRosout},
-       {topics::kRosout, topics::kEpisode, topics::kChart}},
+       {topics::kRosout, ns(topics::kEpisode), ns(topics::kChart)}},
       {"/usv/recorder", "usv_bag_recorder", {}, {"*"}},
       {"/usv/player", "usv_bag_player", {"*"}, {}},
   };
