@@ -12,6 +12,32 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 option(USV_BUILD_TESTS "Build the unit and integration tests" ON)
 option(USV_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Sanitizers for every target of the project (tools/sanitize.sh): "address,undefined" or
+# "thread". Fast DDS, OpenCV and the other Debian libraries stay uninstrumented.
+set(USV_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined | thread | empty")
+# libFuzzer targets in fuzz/ (tools/fuzz.sh); clang only. Every library is built with
+# coverage hooks and ASan + UBSan, so the fuzzers see inside the parsers they drive.
+option(USV_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(USV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "USV_FUZZ needs clang: CC=clang CXX=clang++ cmake -DUSV_FUZZ=ON ...")
+  endif()
+  if(USV_SANITIZE STREQUAL "")
+    set(USV_SANITIZE "address,undefined" CACHE STRING "" FORCE)
+  elseif(NOT USV_SANITIZE STREQUAL "address,undefined")
+    message(FATAL_ERROR "USV_FUZZ builds with USV_SANITIZE=address,undefined, not '${USV_SANITIZE}'")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(NOT USV_SANITIZE STREQUAL "")
+  if(NOT USV_SANITIZE MATCHES "^(address,undefined|address|undefined|thread)$")
+    message(FATAL_ERROR "USV_SANITIZE='${USV_SANITIZE}': expected address,undefined or thread")
+  endif()
+  # Debug information comes from the build type (tools/sanitize.sh: RelWithDebInfo).
+  add_compile_options(-fsanitize=${USV_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${USV_SANITIZE})
+  message(STATUS "Sanitizers: ${USV_SANITIZE}")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(FastDdsIdl)
@@ -42,17 +68,20 @@ if(USV_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-foreach(dir idl common nodes tools tests benchmarks)
+foreach(dir idl common nodes tools tests benchmarks fuzz)
   if(dir STREQUAL "tests" AND NOT USV_BUILD_TESTS)
     continue()
   endif()
   if(dir STREQUAL "benchmarks" AND NOT USV_BUILD_BENCHMARKS)
     continue()
   endif()
+  if(dir STREQUAL "fuzz" AND NOT USV_FUZZ)
+    continue()
+  endif()
   # Where the project's shipped data lives, so the tools, tests and benchmarks run from
   # any working directory. Not for idl/, common/ and nodes/: an absolute path in their
   # flags would make every checkout recompile them instead of sharing a compiler cache.
-  if(dir STREQUAL "tools")
+  if(dir STREQUAL "tools" OR dir STREQUAL "fuzz")
     add_compile_definitions(USV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
   if(EXISTS "${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt")

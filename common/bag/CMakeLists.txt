@@ -20,19 +20,6 @@ target_link_libraries(usv_bag_mcap PRIVATE PkgConfig::USV_ZSTD PkgConfig::USV_LZ
 target_compile_features(usv_bag_mcap PUBLIC cxx_std_17)
 set_target_properties(usv_bag_mcap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The fuzz target is clang-only (libFuzzer); the top level does not know the folder, so the
-# library that it exercises adds it.
-option(USV_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
-if(USV_BUILD_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "USV_BUILD_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
-  endif()
-  # The library is instrumented too, so the sanitizers see inside the parser.
-  target_compile_options(usv_bag_mcap PRIVATE -fsanitize=fuzzer-no-link,address,undefined -g)
-  target_link_options(usv_bag_mcap INTERFACE -fsanitize=address,undefined)
-  add_subdirectory("${PROJECT_SOURCE_DIR}/fuzz/bag" "${CMAKE_BINARY_DIR}/fuzz/bag")
-endif()
-
 # usv_bag_recording: the recorder's parts that need no DDS: the sample queue with its file thread,
 # and the split writer (split policy, latched samples re-seeded into each file, metadata.yaml),
 # which writes through an interface that tests fake. Internal headers in src/.
