@@ -1,0 +1,2 @@
+# The astar planner (see README "Planners").
+plugin: astar

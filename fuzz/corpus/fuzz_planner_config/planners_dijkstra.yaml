@@ -1,0 +1,2 @@
+# The dijkstra planner (see README "Planners").
+plugin: dijkstra

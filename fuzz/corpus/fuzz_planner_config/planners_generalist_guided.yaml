@@ -1,0 +1,6 @@
+# The guided generalist: CNN-PPO over memory plus the believed chart's D* Lite route on
+# the belief map (models/generalist_guided.yaml regenerates it).
+plugin: policy
+model: ../../models/generalist_guided.safetensors
+deterministic: true
+shield: true   # never a move into what the radar shows as land (common/rl/README.md)

@@ -1,0 +1,2 @@
+# The greedy planner (see README "Planners").
+plugin: greedy

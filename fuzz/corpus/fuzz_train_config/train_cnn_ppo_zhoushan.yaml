@@ -1,0 +1,36 @@
+# Experiment 1 (PAPER.md): CNN-PPO on zhoushan with a fixed start and goal that have an
+# island between them (scene and the choice of cells: ../experiments/exp1_zhoushan_fixed.yaml).
+# PPO settings from the paper's Table 2 (actor lr 1e-4, critic lr 3e-4, gamma 0.99,
+# batch 1500 = 10 envs x 150 steps, 3e5 steps, clip 0.2); the rest CleanRL's defaults.
+#   usv train --config config/train/cnn_ppo_zhoushan.yaml --out runs/cnn_ppo_zhoushan
+algorithm: ppo
+scenario: scenario.yaml
+seed: 1
+total_steps: 300000
+threads: 2
+observation:
+  mode: paper          # the paper's state: own cell, 3x3 radar image, distance to goal
+  sensing: true        # the radar image goes through the conv front end
+network:
+  conv_channels: [8, 8]  # 3x3 kernels, stride 1, padding 1 (paper Table 1, made small)
+  hidden: [64, 64]
+  activation: tanh
+ppo:
+  n_envs: 10
+  n_steps: 150
+  epochs: 10
+  minibatches: 4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip: 0.2
+  entropy_coef: 0.01
+  value_coef: 0.5
+  max_grad_norm: 0.5
+  actor_lr: 1.0e-4
+  critic_lr: 3.0e-4
+  anneal_lr: false
+  normalize_advantages: true
+  reward_scale: 0.02   # the critic sees returns of about +-6, not +-300 (common/rl/README.md)
+convergence:
+  window: 50
+  band: 0.1
