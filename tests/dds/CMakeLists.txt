@@ -5,7 +5,7 @@ if(TARGET usv_fastdds_thread_id_cache)
   gtest_discover_tests(dds_thread_id_cache_test TEST_PREFIX "dds." PROPERTIES LABELS unit)
 endif()
 
-add_executable(dds_tests node_test.cpp qos_test.cpp stale_shared_memory_test.cpp topic_names_test.cpp)
+add_executable(dds_tests checked_type_test.cpp node_test.cpp qos_test.cpp stale_shared_memory_test.cpp topic_names_test.cpp)
 target_link_libraries(dds_tests PRIVATE usv_dds GTest::gtest_main)
 target_include_directories(dds_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(dds_tests TEST_PREFIX "dds." PROPERTIES LABELS unit)

@@ -32,6 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "usv/dds/checked_type.hpp"
+
 namespace usv::dds {
 
 class DdsError : public std::runtime_error {
@@ -162,7 +164,7 @@ class DdsNode {
 
   template <class PubSubType>
   std::string register_type() {
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    eprosima::fastdds::dds::TypeSupport type(new CheckedType<PubSubType>());
     const std::string type_name = type.get_type_name();
     if (!participant_->find_type(type_name).empty()) return type_name;
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
