@@ -97,6 +97,34 @@ TEST(ConfigNode, BadYamlAndMissingFilesNameTheFile) {
   std::filesystem::remove_all(dir);
 }
 
+// YAML allows a list or a mapping as a key; keys() used to convert each with yaml-cpp, which
+// threw its own exception (no file, no key) out of every allow_only().
+TEST(ConfigNode, AKeyThatIsAListIsAConfigErrorNamingTheFile) {
+  const auto node = ConfigNode::load_string("{[a, b]: 1, name: x}", "f.yaml");
+  EXPECT_EQ(error_of([&] { node.allow_only({"name"}); }),
+            "f.yaml: a key must be a plain name, found a list of 2 items");
+  EXPECT_EQ(error_of([&] { node.keys(); }),
+            "f.yaml: a key must be a plain name, found a list of 2 items");
+}
+
+// A FIFO would block the reader forever and /dev/zero would never end.
+TEST(ConfigNode, RefusesAFileThatIsNotARegularFile) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_file("/dev/zero"); }), "/dev/zero: not a regular file");
+}
+
+TEST(ConfigNode, RefusesAYamlFileOverTheSizeLimit) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("usv_config_big_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(path);
+    out << "a: 1\n";
+  }
+  std::filesystem::resize_file(path, (std::uintmax_t{16} << 20) + 1);  // sparse: no disk used
+  EXPECT_EQ(error_of([&] { ConfigNode::load_file(path); }),
+            path.string() + ": 16777217 bytes, more than the limit of 16777216 for a YAML file");
+  std::filesystem::remove(path);
+}
+
 TEST(ConfigNode, ResolvesRelativePathsAgainstTheFilesFolder) {
   const ConfigNode c(YAML::Load("chart: charts/a.yaml"), "/work/config/scenario.yaml", "");
   EXPECT_EQ(c.resolve_path("charts/a.yaml"), std::filesystem::path("/work/config/charts/a.yaml"));

@@ -8,6 +8,10 @@
 namespace usv::config {
 
 namespace {
+// The largest YAML file load_file reads (the shipped configs are a few kB; README.md, "What is
+// promised and how it is tested").
+constexpr std::uintmax_t kMaxYamlBytes = std::uintmax_t{16} << 20;
+
 std::string compose(const std::string& file, const std::string& key, const std::string& message) {
   std::string where = file.empty() ? std::string("<config>") : file;
   if (!key.empty()) where += ": " + key;
@@ -29,6 +33,16 @@ std::string describe_value(const YAML::Node& node) {
 
 ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
   const std::string name = path.string();
+  // A FIFO or a device would block or never end, a huge file would be read whole.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError(name, "", "not a regular file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxYamlBytes) {
+    throw ConfigError(name, "", std::to_string(bytes) + " bytes, more than the limit of " +
+                                    std::to_string(kMaxYamlBytes) + " for a YAML file");
+  }
   std::ifstream in(path);
   if (!in) throw ConfigError(name, "", "cannot open file (does it exist and is it readable?)");
   std::stringstream text;
@@ -100,7 +114,12 @@ std::vector<ConfigNode> ConfigNode::elements(const std::string& key) const {
 std::vector<std::string> ConfigNode::keys() const {
   std::vector<std::string> out;
   if (!node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    // YAML allows a list or a mapping as a key ({[a, b]: 1}); no setting is named so, and
+    // converting one to a string would throw yaml-cpp's exception instead of ours.
+    if (!kv.first.IsScalar()) fail("", "a key must be a plain name, found " + describe_value(kv.first));
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 
