@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "support/temp_dir.hpp"
 #include "usv/chart_io/chart_loader.hpp"
@@ -136,4 +138,37 @@ TEST(ChartLoader, RejectsAnAllLandChart) {
 TEST(ChartLoader, ReportsAMissingYamlFile) {
   const std::string err = error_of("/nonexistent/chart.yaml");
   EXPECT_NE(err.find("/nonexistent/chart.yaml: cannot open"), std::string::npos) << err;
+}
+
+// A 70-byte PNG whose header claims 30000 x 30000 pixels (within OpenCV's own limit of 2^30):
+// refused from the header, before OpenCV allocates 900 MB to decode it.
+TEST(ChartLoader, RefusesAnImageHeaderBeyondTheCellLimitBeforeDecoding) {
+  usv::testing::TempDir dir;
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", cv::Mat(1, 1, CV_8UC1, cv::Scalar(255)), png);
+  for (int at : {16, 20}) {  // IHDR width and height, big-endian
+    png[at] = 0x00, png[at + 1] = 0x00, png[at + 2] = 0x75, png[at + 3] = 0x30;
+  }
+  std::ofstream(dir.path() / "c.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  const std::string err = error_of(dir.write("c.yaml", kGoodYaml));
+  EXPECT_NE(err.find("30000x30000 pixels, more than the limit of 67108864 cells"),
+            std::string::npos)
+      << err;
+}
+
+TEST(ChartLoader, RefusesAPgmHeaderBeyondTheCellLimit) {
+  usv::testing::TempDir dir;
+  dir.write("c.png", "P5\n# a comment\n9000 9000\n255\n");
+  const std::string err = error_of(dir.write("c.yaml", kGoodYaml));
+  EXPECT_NE(err.find("9000x9000 pixels, more than the limit"), std::string::npos) << err;
+}
+
+// A device would never end (/dev/zero) or block (a FIFO): only regular files are read.
+TEST(ChartLoader, RefusesAnImageThatIsNotARegularFile) {
+  usv::testing::TempDir dir;
+  std::string y = kGoodYaml;
+  y.replace(y.find("c.png"), 5, "/dev/zero");
+  const std::string err = error_of(dir.write("c.yaml", y));
+  EXPECT_NE(err.find("/dev/zero is not a regular file"), std::string::npos) << err;
 }

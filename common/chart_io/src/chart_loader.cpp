@@ -1,7 +1,12 @@
 #include "usv/chart_io/chart_loader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 
 #include "usv/config/config_node.hpp"
@@ -24,6 +29,56 @@ std::int8_t occupancy_from_shade(double shade, double alpha, const ChartMetadata
 }
 
 namespace {
+
+// What a chart may ask for; beyond it load_chart throws ChartError before decoding (the image
+// file's size, and for PNG and PNM the size in the header; other formats are checked after
+// decoding, within OpenCV's own limit of 2^30 pixels). The shipped charts are below 1 MB and
+// 1 M cells.
+constexpr std::uintmax_t kMaxChartImageBytes = std::uintmax_t{256} << 20;
+constexpr long long kMaxChartCells = 1LL << 26;  // 8192 x 8192
+
+// Width and height from a PNG or PNM header, read without decoding, so that a small file that
+// claims a huge image is refused before OpenCV allocates it. nullopt for other formats.
+std::optional<std::pair<long long, long long>> header_dimensions(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[64] = {};
+  in.read(head, sizeof(head));
+  const std::streamsize n = in.gcount();
+  const auto* u = reinterpret_cast<const unsigned char*>(head);
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (n >= 24 && std::equal(kPng, kPng + 8, u)) {
+    auto be32 = [u](int at) {
+      return (static_cast<long long>(u[at]) << 24) | (u[at + 1] << 16) | (u[at + 2] << 8) | u[at + 3];
+    };
+    return std::make_pair(be32(16), be32(20));  // IHDR width, height
+  }
+  if (n >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6') {
+    long long values[2] = {0, 0};
+    std::streamsize i = 2;
+    for (long long& v : values) {
+      for (;;) {  // whitespace and # comments
+        while (i < n && std::isspace(u[i])) ++i;
+        if (i < n && head[i] == '#') {
+          while (i < n && head[i] != '\n') ++i;
+          continue;
+        }
+        break;
+      }
+      if (i >= n || !std::isdigit(u[i])) return std::nullopt;  // let OpenCV judge it
+      while (i < n && std::isdigit(u[i]) && v <= kMaxChartCells) v = v * 10 + (head[i++] - '0');
+    }
+    return std::make_pair(values[0], values[1]);
+  }
+  return std::nullopt;
+}
+
+void check_cells(const ChartMetadata& m, long long width, long long height) {
+  if (width > kMaxChartCells || height > kMaxChartCells || width * height > kMaxChartCells) {
+    throw ChartError(m.yaml_path + ": image: " + m.image_path + " is " + std::to_string(width) +
+                     "x" + std::to_string(height) + " pixels, more than the limit of " +
+                     std::to_string(kMaxChartCells) + " cells");
+  }
+}
 
 ChartMetadata read_metadata(const std::filesystem::path& yaml_path) {
   const auto doc = config::ConfigNode::load_file(yaml_path);
@@ -79,7 +134,24 @@ Chart load_chart(const std::filesystem::path& yaml_path) {
   if (!std::filesystem::exists(m.image_path)) {
     throw ChartError(m.yaml_path + ": image: file " + m.image_path + " does not exist");
   }
-  const cv::Mat image = cv::imread(m.image_path, cv::IMREAD_UNCHANGED);
+  // A FIFO or a device (/dev/zero) would block or never end: only regular files are read.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(m.image_path, ec)) {
+    throw ChartError(m.yaml_path + ": image: " + m.image_path + " is not a regular file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(m.image_path, ec);
+  if (ec || bytes > kMaxChartImageBytes) {
+    throw ChartError(m.yaml_path + ": image: " + m.image_path + " has " +
+                     (ec ? std::string("an unknown size") : std::to_string(bytes) + " bytes") +
+                     ", more than the limit of " + std::to_string(kMaxChartImageBytes));
+  }
+  if (const auto dims = header_dimensions(m.image_path)) check_cells(m, dims->first, dims->second);
+  cv::Mat image;
+  try {
+    image = cv::imread(m.image_path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw ChartError(m.yaml_path + ": image: " + m.image_path + " cannot be decoded: " + e.what());
+  }
   if (image.empty()) {
     throw ChartError(m.yaml_path + ": image: " + m.image_path +
                      " is not an image OpenCV can read (PNG, PGM, BMP, TIFF, ...)");
@@ -87,6 +159,7 @@ Chart load_chart(const std::filesystem::path& yaml_path) {
   if (image.dims != 2 || image.rows <= 0 || image.cols <= 0) {
     throw ChartError(m.yaml_path + ": image: " + m.image_path + " has no pixels");
   }
+  check_cells(m, image.cols, image.rows);
   // Work in 8-bit: 16-bit images scale down, as map_server's loader sees them.
   cv::Mat img8;
   if (image.depth() == CV_8U) img8 = image;
