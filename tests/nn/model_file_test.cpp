@@ -133,6 +133,26 @@ TEST(ModelFile, ReportsAnInvalidArchitecture) {
   expect_network_error(path, "critic", "\"activation\"");
 }
 
+// A model file of a few kB whose architecture claims two hidden layers of 10^6: the network
+// (10^12 parameters, 4 TB) was allocated before any tensor was checked, and std::bad_alloc
+// escaped. Now the architecture's parameter count is checked against the file's values first.
+TEST(ModelFile, RefusesAnArchitectureFarLargerThanTheFileBeforeAllocating) {
+  test::TempDir dir;
+  const std::string path = write_modified(dir, "huge.safetensors", [](TensorMap&, Metadata& m) {
+    m["critic.architecture"] =
+        R"({"scalar_dim": 3, "hidden": [1000000, 1000000], "output_dim": 1})";
+  });
+  expect_network_error(path, "critic", "network 'critic': its architecture has 1000006000001");
+}
+
+TEST(ModelFile, RefusesAnArchitectureSizeBeyondTheLimit) {
+  test::TempDir dir;
+  const std::string path = write_modified(dir, "wide.safetensors", [](TensorMap&, Metadata& m) {
+    m["critic.architecture"] = R"({"image": [1, 4000000000, 4000000000], "output_dim": 1})";
+  });
+  expect_network_error(path, "critic", "\"image\" dimensions must be at most 1048576");
+}
+
 TEST(ModelFile, ReportsAMissingTensor) {
   test::TempDir dir;
   const std::string path = write_modified(

@@ -102,6 +102,11 @@ TEST(Safetensors, ReportsAMissingFile) {
   test::expect_load_error(dir.file("nowhere.safetensors"), "does not exist");
 }
 
+// /dev/zero would be read forever: only regular files are read.
+TEST(Safetensors, RefusesAPathThatIsNotARegularFile) {
+  test::expect_load_error("/dev/zero", "not a regular file");
+}
+
 TEST(Safetensors, ReportsAFileShorterThanTheLengthField) {
   test::TempDir dir;
   const std::string path = dir.file("short.safetensors");

@@ -35,6 +35,24 @@ std::vector<Eigen::Index> read_sizes(const nlohmann::json& json, const std::stri
 }  // namespace
 
 void Architecture::validate() const {
+  // Every size at most 2^20, so that the products below (image size, layer shapes) stay far
+  // inside Eigen::Index: a model file's architecture is input like any other.
+  constexpr Eigen::Index kMaxSize = Eigen::Index{1} << 20;
+  const std::string too_big = "must be at most " + std::to_string(kMaxSize);
+  if (image && (image->channels > kMaxSize || image->height > kMaxSize || image->width > kMaxSize)) {
+    fail("image", "dimensions " + too_big);
+  }
+  for (Eigen::Index c : conv_channels) {
+    if (c > kMaxSize) fail("conv_channels", "entries " + too_big);
+  }
+  for (Eigen::Index h : hidden) {
+    if (h > kMaxSize) fail("hidden", "entries " + too_big);
+  }
+  if (scalar_dim > kMaxSize) fail("scalar_dim", too_big);
+  if (output_dim > kMaxSize) fail("output_dim", too_big);
+  if (conv.kernel_size > kMaxSize) fail("conv_kernel", too_big);
+  if (conv.stride > kMaxSize) fail("conv_stride", too_big);
+  if (conv.padding > kMaxSize) fail("conv_padding", too_big);
   if (image && (image->channels <= 0 || image->height <= 0 || image->width <= 0)) {
     fail("image", "dimensions must be positive");
   }

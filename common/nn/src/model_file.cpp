@@ -34,6 +34,29 @@ Architecture stored_architecture(const SafetensorsFile& file, const std::string&
   }
 }
 
+// How many parameters a network of this (validated) architecture has, in long double: with
+// every size up to 2^20 a conv layer's count can pass 2^64.
+long double parameter_count(const Architecture& a) {
+  long double count = 0;
+  long double features = static_cast<long double>(a.scalar_dim);
+  if (a.image) {
+    ImageShape shape = *a.image;
+    for (Eigen::Index c : a.conv_channels) {
+      count += static_cast<long double>(c) * shape.channels * a.conv.kernel_size *
+                   a.conv.kernel_size + c;
+      shape = {c, (shape.height + 2 * a.conv.padding - a.conv.kernel_size) / a.conv.stride + 1,
+               (shape.width + 2 * a.conv.padding - a.conv.kernel_size) / a.conv.stride + 1};
+    }
+    features += static_cast<long double>(shape.channels) * shape.height * shape.width;
+  }
+  long double in = features;
+  for (Eigen::Index h : a.hidden) {
+    count += in * h + h;
+    in = static_cast<long double>(h);
+  }
+  return count + in * a.output_dim + a.output_dim;
+}
+
 }  // namespace
 
 void save_networks(const std::string& path, const std::vector<NamedNetwork>& networks,
@@ -116,7 +139,25 @@ void load_parameters(const SafetensorsFile& file, const std::string& name, Netwo
 }
 
 Network load_network(const SafetensorsFile& file, const std::string& name) {
-  Network network(stored_architecture(file, name));
+  const Architecture architecture = stored_architecture(file, name);
+  // The network is allocated before its tensors are checked one by one, so an architecture
+  // that asks for far more parameters than the file holds values (a small file claiming
+  // hidden: [1000000]) is refused first: loading never allocates more than the file's values
+  // plus 2^20 parameters (4 MB). Within that slack the per-tensor errors below name what is
+  // missing.
+  std::uint64_t held = 0;
+  const std::string prefix = name + ".";
+  for (const auto& [key, tensor] : file.tensors) {
+    if (key.compare(0, prefix.size(), prefix) == 0) held += tensor.values.size();
+  }
+  const long double needed = parameter_count(architecture);
+  if (needed > static_cast<long double>(held) + (1 << 20)) {
+    throw ModelFileError(file.path, "network '" + name + "': its architecture has " +
+                                        std::to_string(static_cast<double>(needed)) +
+                                        " parameters, the file holds " + std::to_string(held) +
+                                        " values for it");
+  }
+  Network network(architecture);
   load_parameters(file, name, network);
   return network;
 }

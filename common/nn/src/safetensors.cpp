@@ -16,6 +16,8 @@ namespace usv::nn {
 namespace {
 
 constexpr std::uint64_t kMaxHeaderBytes = 100'000'000;  // the reference implementation's cap
+// The largest model file read (the shipped models are below 1 MB): the file is read whole.
+constexpr std::uintmax_t kMaxModelFileBytes = std::uintmax_t{1} << 30;
 
 bool host_is_little_endian() {
   const std::uint32_t probe = 1;
@@ -135,6 +137,12 @@ SafetensorsFile load_safetensors(const std::string& path) {
   if (!host_is_little_endian()) throw ModelFileError(path, "big-endian hosts are not supported");
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw ModelFileError(path, "file does not exist");
+  if (!std::filesystem::is_regular_file(path, ec)) throw ModelFileError(path, "not a regular file");
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  if (!ec && file_bytes > kMaxModelFileBytes) {
+    throw ModelFileError(path, std::to_string(file_bytes) + " bytes, more than the limit of " +
+                                   std::to_string(kMaxModelFileBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelFileError(path, "cannot open for reading");
   std::ostringstream buffer;
