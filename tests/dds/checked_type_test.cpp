@@ -43,7 +43,7 @@ TEST(CheckedType, DecodesAWellFormedSampleAsTheGeneratedTypeDoes) {
   EXPECT_EQ(grid.data(), (std::vector<std::int8_t>{0, 100}));
 }
 
-// Found by fuzz_cdr: an encapsulation kind other than CDR big/little endian makes fastcdr
+// Found while writing fuzz_cdr: an encapsulation kind other than CDR big/little endian makes fastcdr
 // throw BadParamException, which fastddsgen's deserialize() does not catch, so it escaped
 // DataReader::take() and ended the node.
 TEST(CheckedType, RejectsAnUnknownEncapsulationInsteadOfThrowing) {

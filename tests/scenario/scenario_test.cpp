@@ -238,6 +238,21 @@ TEST(NoGoZones, InLatLonBurnTheSameCellsAsInMetres) {
             scenario::burn_no_go_zones(chart.grid, metres.no_go_zones, kChart, "").occupancy());
 }
 
+// A vertex far beyond any chart is finite, but its cell index is beyond int: the conversion
+// was undefined behaviour (UBSan: float-cast-overflow). Now it is a zone off the chart, and a
+// ConfigError like every other bad setting.
+TEST(NoGoZones, AVertexFarBeyondTheChartIsAZoneOffTheChart) {
+  usv::testing::TempDir dir;
+  try {
+    load(dir, "no_go_zones: [{polygon: [[1e300, 1e300], [2e300, 1e300], [2e300, 2e300]]}]\n");
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_go_zones[0]: the polygon holds no cell centre"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(NoGoZones, NameAShortPolygonAZoneOffTheChartAndLatLonWithoutGeo) {
   usv::testing::TempDir dir;
   const auto short_zone =

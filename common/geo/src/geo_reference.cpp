@@ -94,13 +94,14 @@ std::pair<double, double> GeoReference::grid_position(LatLon p) const {
 
 core::Cell GeoReference::cell_at(LatLon p) const {
   const auto [gx, gy] = grid_position(p);
-  const core::Cell c{static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy))};
-  if (!std::isfinite(gx) || !std::isfinite(gy) || c.x < 0 || c.y < 0 || c.x >= bounds_.width || c.y >= bounds_.height) {
+  // Checked in double before the conversion: a position far off the chart (or NaN) does not
+  // fit an int, and converting it would be undefined.
+  if (!(gx >= 0 && gy >= 0 && gx < bounds_.width && gy < bounds_.height)) {
     throw GeoError("position " + degrees(p.lat) + ", " + degrees(p.lon) + " (lat, lon) is off the chart " + chart_name_ +
                    ", which spans " + degrees(bounds_.south) + " to " + degrees(bounds_.north) + " N and " +
                    degrees(bounds_.west) + " to " + degrees(bounds_.east) + " E");
   }
-  return c;
+  return {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy))};
 }
 
 GeoReference load_geo_reference(const std::string& chart_yaml, const core::Grid& grid) {

@@ -68,8 +68,8 @@ core::Grid burn_no_go_zones(const core::Grid& chart, const std::vector<NoGoZone>
       try {
         georef.emplace(geo::load_geo_reference(chart_yaml, chart));
       } catch (const geo::GeoError& e) {
-        throw std::runtime_error(where + ": " + zone.key +
-                                 ": a polygon in lat/lon needs a geo chart: " + e.what());
+        throw config::ConfigError(where, zone.key,
+                                  std::string("a polygon in lat/lon needs a geo chart: ") + e.what());
       }
     }
     for (const auto& [a, b] : zone.vertices) {
@@ -81,10 +81,14 @@ core::Grid burn_no_go_zones(const core::Grid& chart, const std::vector<NoGoZone>
     for (const auto& [x, y] : poly) {
       x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
     }
-    const int cx0 = std::max(0, static_cast<int>(std::floor(x0))),
-              cx1 = std::min(chart.width() - 1, static_cast<int>(std::ceil(x1)));
-    const int cy0 = std::max(0, static_cast<int>(std::floor(y0))),
-              cy1 = std::min(chart.height() - 1, static_cast<int>(std::ceil(y1)));
+    // Clamped before the conversion: a vertex at 1e300 m is finite, but beyond int.
+    auto cell = [](double v, int size) {
+      return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(size)));
+    };
+    const int cx0 = std::max(0, cell(std::floor(x0), chart.width())),
+              cx1 = std::min(chart.width() - 1, cell(std::ceil(x1), chart.width()));
+    const int cy0 = std::max(0, cell(std::floor(y0), chart.height())),
+              cy1 = std::min(chart.height() - 1, cell(std::ceil(y1), chart.height()));
     int burnt = 0;
     for (int cy = cy0; cy <= cy1; ++cy) {
       for (int cx = cx0; cx <= cx1; ++cx) {
@@ -102,9 +106,9 @@ core::Grid burn_no_go_zones(const core::Grid& chart, const std::vector<NoGoZone>
       }
     }
     if (burnt == 0) {
-      throw std::runtime_error(
-          where + ": " + zone.key + ": the polygon holds no cell centre of the chart " +
-          chart_yaml + " (" + std::to_string(chart.width()) + " x " +
+      throw config::ConfigError(
+          where, zone.key,
+          "the polygon holds no cell centre of the chart " + chart_yaml + " (" + std::to_string(chart.width()) + " x " +
           std::to_string(chart.height()) + " cells): it is off the chart or thinner than a cell");
     }
   }
