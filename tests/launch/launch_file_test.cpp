@@ -128,3 +128,21 @@ TEST(LaunchFile, RejectsBadRespawnValuesNamingTheFileAndKey) {
                "respawn_delay: has no effect without respawn: true");
   expect_error("respawn: true, respawn_dealy: 1", "respawn_dealy: unknown key");
 }
+
+// Found by fuzz_launch (fuzz/corpus/fuzz_launch/regression_list_key): a node whose key is a
+// YAML complex key (`? args: [...]`) made allow_only() throw yaml-cpp's conversion exception,
+// which named neither the file nor the key. It is a ConfigError naming the file now.
+TEST(LaunchFile, AComplexKeyIsAConfigErrorNamingTheFile) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write("l.yaml",
+                           "nodes:\n  - name: planner\n    executable: usv_planner_node\n"
+                           "    ? args: [--planner-config, x]\n");
+  try {
+    launch::load_launch_file(f, ctx());
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string() + ": nodes[0]: a key must be a plain name"),
+              std::string::npos)
+        << e.what();
+  }
+}
