@@ -107,9 +107,10 @@ TEST(ConfigNode, AKeyThatIsAListIsAConfigErrorNamingTheFile) {
             "f.yaml: a key must be a plain name, found a list of 2 items");
 }
 
-// A FIFO would block the reader forever and /dev/zero would never end.
-TEST(ConfigNode, RefusesAFileThatIsNotARegularFile) {
-  EXPECT_EQ(error_of([] { ConfigNode::load_file("/dev/zero"); }), "/dev/zero: not a regular file");
+// /dev/zero never ends: it is refused at the size limit instead of read forever.
+TEST(ConfigNode, RefusesAnEndlessFileAtTheSizeLimit) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_file("/dev/zero"); }),
+            "/dev/zero: larger than the limit of 16777216 bytes for a YAML file");
 }
 
 TEST(ConfigNode, RefusesAYamlFileOverTheSizeLimit) {
@@ -121,7 +122,7 @@ TEST(ConfigNode, RefusesAYamlFileOverTheSizeLimit) {
   }
   std::filesystem::resize_file(path, (std::uintmax_t{16} << 20) + 1);  // sparse: no disk used
   EXPECT_EQ(error_of([&] { ConfigNode::load_file(path); }),
-            path.string() + ": 16777217 bytes, more than the limit of 16777216 for a YAML file");
+            path.string() + ": larger than the limit of 16777216 bytes for a YAML file");
   std::filesystem::remove(path);
 }
 

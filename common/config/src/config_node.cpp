@@ -33,22 +33,21 @@ std::string describe_value(const YAML::Node& node) {
 
 ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
   const std::string name = path.string();
-  // A FIFO or a device would block or never end, a huge file would be read whole.
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-    throw ConfigError(name, "", "not a regular file");
-  }
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (!ec && bytes > kMaxYamlBytes) {
-    throw ConfigError(name, "", std::to_string(bytes) + " bytes, more than the limit of " +
-                                    std::to_string(kMaxYamlBytes) + " for a YAML file");
-  }
   std::ifstream in(path);
   if (!in) throw ConfigError(name, "", "cannot open file (does it exist and is it readable?)");
-  std::stringstream text;
-  text << in.rdbuf();
+  // Read in pieces up to the limit: a huge file is refused without being read whole, and a
+  // device that never ends (/dev/zero) is refused at the limit. Pipes (`<(...)`) still work.
+  std::string text;
+  char piece[1 << 16];
+  while (in.read(piece, sizeof(piece)) || in.gcount() > 0) {
+    text.append(piece, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlBytes) {
+      throw ConfigError(name, "", "larger than the limit of " + std::to_string(kMaxYamlBytes) +
+                                      " bytes for a YAML file");
+    }
+  }
   try {
-    return ConfigNode(YAML::Load(text.str()), name, "");
+    return ConfigNode(YAML::Load(text), name, "");
   } catch (const YAML::Exception& e) {
     throw ConfigError(name, "", "not valid YAML: " + e.msg + " at line " +
                                     std::to_string(e.mark.line + 1));
