@@ -177,3 +177,21 @@ TEST(LaunchFile, RejectsANamespaceThatIsNotARos2NameNamingFileNodeAndValue) {
       "remap2.yaml", "nodes:\n  - {name: p1, executable: x, remap: [{from: chart, too: /a}]}\n");
   EXPECT_NE(error_of(g), "");
 }
+
+// Found by fuzz_launch (fuzz/corpus/fuzz_launch/regression_list_key): a node whose key is a
+// YAML complex key (`? args: [...]`) made allow_only() throw yaml-cpp's conversion exception,
+// which named neither the file nor the key. It is a ConfigError naming the file now.
+TEST(LaunchFile, AComplexKeyIsAConfigErrorNamingTheFile) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write("l.yaml",
+                           "nodes:\n  - name: planner\n    executable: usv_planner_node\n"
+                           "    ? args: [--planner-config, x]\n");
+  try {
+    launch::load_launch_file(f, ctx());
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string() + ": nodes[0]: a key must be a plain name"),
+              std::string::npos)
+        << e.what();
+  }
+}

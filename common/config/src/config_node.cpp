@@ -8,6 +8,10 @@
 namespace usv::config {
 
 namespace {
+// The largest YAML file load_file reads (the shipped configs are a few kB; README.md, "What is
+// promised and how it is tested").
+constexpr std::uintmax_t kMaxYamlBytes = std::uintmax_t{16} << 20;
+
 std::string compose(const std::string& file, const std::string& key, const std::string& message) {
   std::string where = file.empty() ? std::string("<config>") : file;
   if (!key.empty()) where += ": " + key;
@@ -31,10 +35,19 @@ ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::ifstream in(path);
   if (!in) throw ConfigError(name, "", "cannot open file (does it exist and is it readable?)");
-  std::stringstream text;
-  text << in.rdbuf();
+  // Read in pieces up to the limit: a huge file is refused without being read whole, and a
+  // device that never ends (/dev/zero) is refused at the limit. Pipes (`<(...)`) still work.
+  std::string text;
+  char piece[1 << 16];
+  while (in.read(piece, sizeof(piece)) || in.gcount() > 0) {
+    text.append(piece, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlBytes) {
+      throw ConfigError(name, "", "larger than the limit of " + std::to_string(kMaxYamlBytes) +
+                                      " bytes for a YAML file");
+    }
+  }
   try {
-    return ConfigNode(YAML::Load(text.str()), name, "");
+    return ConfigNode(YAML::Load(text), name, "");
   } catch (const YAML::Exception& e) {
     throw ConfigError(name, "", "not valid YAML: " + e.msg + " at line " +
                                     std::to_string(e.mark.line + 1));
@@ -100,7 +113,12 @@ std::vector<ConfigNode> ConfigNode::elements(const std::string& key) const {
 std::vector<std::string> ConfigNode::keys() const {
   std::vector<std::string> out;
   if (!node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    // YAML allows a list or a mapping as a key ({[a, b]: 1}); no setting is named so, and
+    // converting one to a string would throw yaml-cpp's exception instead of ours.
+    if (!kv.first.IsScalar()) fail("", "a key must be a plain name, found " + describe_value(kv.first));
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 
