@@ -75,6 +75,7 @@ TEST(EnclaveTable, ChartNodeMayPublishOnlyTheChartAndItsLogAndSubscribeNothing) 
   EXPECT_TRUE(p->subscribe.empty());
   EXPECT_EQ(usv::dds::default_enclave("chart"), "/usv/chart_node");
   EXPECT_EQ(usv::dds::default_enclave("radar_simulator"), "/usv/radar_sim_node");
+  EXPECT_EQ(usv::dds::default_enclave("usv3.planner"), "/usv/planner_node");  // a fleet's vessel
   EXPECT_EQ(usv::dds::default_enclave("usv_bag_recorder"), "/usv/recorder");
 }
 

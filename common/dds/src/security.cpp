@@ -191,8 +191,12 @@ const EnclavePolicy* find_enclave_policy(const std::string& enclave) {
 }
 
 std::string default_enclave(const std::string& participant) {
+  // A node in a vessel namespace is named "usv3.planner": it takes its kind's enclave, as
+  // its permissions' rt/*/NAME patterns cover every namespace.
+  const auto dot = participant.rfind('.');
+  const std::string kind = dot == std::string::npos ? participant : participant.substr(dot + 1);
   for (const auto& p : enclave_policies()) {
-    if (p.participant == participant) return p.enclave;
+    if (p.participant == participant || p.participant == kind) return p.enclave;
   }
   return "/usv/" + participant;
 }
