@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "chart_draw.hpp"
+
 namespace usv::chart_io {
 
 namespace {
@@ -16,88 +18,54 @@ const cv::Scalar kPalette[] = {
     {180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {189, 103, 148}, {75, 86, 140},
     {194, 119, 227}, {34, 189, 188}, {207, 190, 23}, {40, 39, 214}, {127, 127, 127}};
 
-// Outcome colours (BGR), in legend order.
-const std::pair<const char*, cv::Scalar> kOutcomeColours[] = {{"goal", {60, 150, 30}},
-                                                               {"collision", {40, 40, 220}},
-                                                               {"out_of_bounds", {160, 60, 150}},
-                                                               {"timeout", {0, 140, 255}}};
-
-const cv::Scalar kText(30, 30, 30);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-
-cv::Scalar outcome_colour(const std::string& outcome) {
-  for (const auto& [name, colour] : kOutcomeColours) {
-    if (outcome == name) return colour;
-  }
-  return {127, 127, 127};
-}
-
-cv::Point centre_px(core::Cell c, int height, int ppc) {
-  return {c.x * ppc + ppc / 2, (height - 1 - c.y) * ppc + ppc / 2};
-}
-
-// 1, 2 or 5 times a power of ten, the largest not above `limit`.
-double nice_below(double limit) {
-  const double p = std::pow(10.0, std::floor(std::log10(limit)));
-  for (double m : {5.0, 2.0, 1.0}) {
-    if (m * p <= limit) return m * p;
-  }
-  return p;
-}
-
-std::string metres_text(double m) {
-  char buf[32];
-  if (m >= 1000) std::snprintf(buf, sizeof buf, "%g km", m / 1000.0);
-  else std::snprintf(buf, sizeof buf, "%g m", m);
-  return buf;
-}
-
-void text_with_halo(cv::Mat& img, const std::string& text, cv::Point at, double scale) {
-  cv::putText(img, text, at, kFont, scale, cv::Scalar(255, 255, 255), 3, cv::LINE_AA);
-  cv::putText(img, text, at, kFont, scale, kText, 1, cv::LINE_AA);
-}
-
-void draw_scale_bar(cv::Mat& chart, double metres_per_px) {
-  const double target_px = chart.cols / 5.0;
-  const double metres = nice_below(target_px * metres_per_px);
-  const int len = static_cast<int>(std::lround(metres / metres_per_px));
-  const cv::Point a(12, chart.rows - 14), b(12 + len, chart.rows - 14);
-  cv::rectangle(chart, cv::Rect(4, chart.rows - 36, len + 16, 30), cv::Scalar(255, 255, 255), cv::FILLED);
-  cv::line(chart, a, b, kText, 2);
-  cv::line(chart, a + cv::Point(0, -5), a + cv::Point(0, 5), kText, 2);
-  cv::line(chart, b + cv::Point(0, -5), b + cv::Point(0, 5), kText, 2);
-  cv::putText(chart, metres_text(metres), a + cv::Point(0, -9), kFont, 0.45, kText, 1, cv::LINE_AA);
-}
+using draw::centre_px;
+using draw::kFont;
+using draw::kText;
+using draw::nice_below;
 
 void draw_legend(cv::Mat& chart, const std::vector<DrawnPath>& paths) {
-  std::vector<std::pair<std::string, cv::Scalar>> rows;
+  if (paths.empty()) return;
   std::map<std::string, int> counts;
   for (const auto& p : paths) {
     if (!p.outcome.empty()) ++counts[p.outcome];
   }
-  for (const auto& [name, colour] : kOutcomeColours) {
-    if (counts.count(name)) rows.push_back({std::string(name) + " (" + std::to_string(counts[name]) + ")", colour});
+  // A row is a path line (outcome colour, with the count) or a marker; only what is drawn.
+  struct Row {
+    std::string label, marker;  // marker: "", "start", "goal" or "end:" and an outcome
+    cv::Scalar line;
+  };
+  std::vector<Row> rows;
+  for (const char* name : draw::kOutcomes) {
+    if (counts.count(name)) rows.push_back({std::string(name) + " (" + std::to_string(counts[name]) + ")", "", draw::outcome_colour(name)});
   }
-  if (paths.empty()) return;
-  const int line_h = 18, width = 190;
-  const int height = line_h * (static_cast<int>(rows.size()) + 3) + 6;
+  rows.push_back({"start", "start", {}});
+  rows.push_back({"goal", "goal", {}});
+  bool any_failed_without_outcome = false;
+  for (const auto& p : paths) any_failed_without_outcome |= p.outcome.empty() && !p.reached_goal;
+  for (const char* name : draw::kOutcomes) {
+    if (counts.count(name)) rows.push_back({"end: " + draw::end_label(name), std::string("end:") + name, {}});
+  }
+  if (any_failed_without_outcome) rows.push_back({"end of a failed path", "end:collision", {}});
+  const int line_h = 20, width = 200;
+  const int height = line_h * static_cast<int>(rows.size()) + 10;
   const cv::Rect box(chart.cols - width - 6, 6, width, height);
   cv::rectangle(chart, box, cv::Scalar(255, 255, 255), cv::FILLED);
   cv::rectangle(chart, box, cv::Scalar(180, 180, 180), 1);
   int y = box.y + line_h;
-  for (const auto& [label, colour] : rows) {
-    cv::line(chart, {box.x + 8, y - 4}, {box.x + 30, y - 4}, colour, 3, cv::LINE_AA);
-    cv::putText(chart, label, {box.x + 38, y}, kFont, 0.42, kText, 1, cv::LINE_AA);
+  for (const auto& row : rows) {
+    const cv::Point at(box.x + 19, y - 5);
+    if (row.marker.empty()) cv::line(chart, {box.x + 8, y - 5}, {box.x + 30, y - 5}, row.line, 3, cv::LINE_AA);
+    else if (row.marker == "start") draw::draw_start(chart, at, 4);
+    else if (row.marker == "goal") draw::draw_goal(chart, at, 4);
+    else if (row.marker == "end:goal") {
+      draw::draw_goal(chart, at, 3);
+      draw::draw_end(chart, at, 1, "goal");
+    } else {
+      draw::draw_end(chart, at, 4, row.marker.substr(4));
+    }
+    cv::putText(chart, row.label, {box.x + 38, y}, kFont, 0.42, kText, 1, cv::LINE_AA);
     y += line_h;
   }
-  cv::circle(chart, {box.x + 19, y - 4}, 4, cv::Scalar(0, 160, 0), cv::FILLED, cv::LINE_AA);
-  cv::putText(chart, "start", {box.x + 38, y}, kFont, 0.42, kText, 1, cv::LINE_AA);
-  y += line_h;
-  cv::drawMarker(chart, {box.x + 19, y - 4}, cv::Scalar(0, 0, 200), cv::MARKER_STAR, 11, 1);
-  cv::putText(chart, "goal", {box.x + 38, y}, kFont, 0.42, kText, 1, cv::LINE_AA);
-  y += line_h;
-  cv::drawMarker(chart, {box.x + 19, y - 4}, cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS, 11, 2);
-  cv::putText(chart, "end of a failed path", {box.x + 38, y}, kFont, 0.42, kText, 1, cv::LINE_AA);
 }
 
 // Ticks along the bottom (x) and left (y) margins; `to_value` maps a chart pixel to the
@@ -149,41 +117,31 @@ void render_chart_png(const core::Grid& grid, const std::vector<DrawnPath>& path
   cv::Mat img(chart_rect.height + title_h + bottom, chart_rect.width + left + (options.geo ? 30 : 0), CV_8UC3,
               cv::Scalar(255, 255, 255));
   cv::Mat chart = img(chart_rect);
-  for (int y = 0; y < grid.height(); ++y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      const core::Cell c{x, y};
-      cv::Scalar colour(250, 240, 225);  // water: pale blue
-      if (!grid.is_water(c)) colour = grid.value(c) < 0 ? cv::Scalar(160, 160, 160)   // unknown
-                                                        : cv::Scalar(120, 170, 200);  // land
-      cv::rectangle(chart, cv::Rect(x * ppc, (grid.height() - 1 - y) * ppc, ppc, ppc), colour,
-                    cv::FILLED);
-    }
-  }
+  draw::draw_cells(chart, grid, ppc);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const auto& p = paths[i];
     if (p.cells.empty()) continue;
     const cv::Scalar colour = p.outcome.empty() ? kPalette[i % (sizeof(kPalette) / sizeof(kPalette[0]))]
-                                                : outcome_colour(p.outcome);
+                                                : draw::outcome_colour(p.outcome);
     for (std::size_t k = 1; k < p.cells.size(); ++k) {
       cv::line(chart, centre_px(p.cells[k - 1], grid.height(), ppc),
                centre_px(p.cells[k], grid.height(), ppc), colour, std::max(1, ppc / 3), cv::LINE_AA);
     }
   }
-  // Markers over every path, so no path hides another's start or goal.
+  // Markers over every path, so no path hides another's start or goal; the ends last.
+  const int r = std::max(3, ppc / 2 + 1);
   for (const auto& p : paths) {
     if (p.cells.empty()) continue;
-    const int r = std::max(2, ppc / 2 + 1);
-    cv::circle(chart, centre_px(p.cells.front(), grid.height(), ppc), r, cv::Scalar(0, 160, 0),
-               cv::FILLED, cv::LINE_AA);
-    cv::drawMarker(chart, centre_px(p.goal, grid.height(), ppc), cv::Scalar(0, 0, 200),
-                   cv::MARKER_STAR, 3 * r, std::max(1, ppc / 3));
-    if (!p.reached_goal) {
-      cv::drawMarker(chart, centre_px(p.cells.back(), grid.height(), ppc), cv::Scalar(0, 0, 255),
-                     cv::MARKER_TILTED_CROSS, 3 * r, 2);
-    }
+    draw::draw_start(chart, centre_px(p.cells.front(), grid.height(), ppc), r);
+    draw::draw_goal(chart, centre_px(p.goal, grid.height(), ppc), r);
+  }
+  for (const auto& p : paths) {
+    if (p.cells.empty()) continue;
+    const std::string outcome = !p.outcome.empty() ? p.outcome : p.reached_goal ? "goal" : "collision";
+    draw::draw_end(chart, centre_px(p.cells.back(), grid.height(), ppc), r, outcome);
   }
   draw_legend(chart, paths);
-  if (grid.resolution() > 0 && chart.cols >= 60) draw_scale_bar(chart, grid.resolution() / ppc);
+  if (grid.resolution() > 0 && chart.cols >= 60) draw::draw_scale_bar(chart, grid.resolution() / ppc);
   if (options.geo) draw_edge_ticks(img, chart_rect, *options.geo, grid.resolution());
   if (title_h > 0) {
     cv::putText(img, options.title, cv::Point(6, 17), kFont, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);

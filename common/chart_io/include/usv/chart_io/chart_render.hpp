@@ -1,7 +1,9 @@
 #pragma once
 // Draws a chart with paths on it, for a person to look at (PNG): water, land and unknown
-// cells, each path with its start (green dot), goal (red star) and, where it failed, its
-// end (red cross); a legend, a scale bar in metres and, on a geo chart, edge ticks.
+// cells, each path with its start (green disc), goal (gold star) and end by outcome (a
+// green ring round the goal reached, a red cross for a collision, a purple one for leaving
+// the chart, an orange square for a timeout); a legend, a scale bar in metres and, on a
+// geo chart, edge ticks.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,7 +16,7 @@ namespace usv::chart_io {
 
 struct DrawnPath {
   std::vector<core::Cell> cells;
-  bool reached_goal = true;  // failed paths are drawn dashed-red at their end
+  bool reached_goal = true;  // without an outcome: a failed path's end is a red cross
   core::Cell goal;
   std::string label;
   // "goal", "collision", "out_of_bounds", "timeout" (core::outcome_name): the path is
