@@ -9,6 +9,7 @@ packages=(
   fastddsgen libfastrtps-dev libfastcdr-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
   libopencv-dev
+  ffmpeg  # ffprobe checks the episode videos (tests/integration/video_cli_test.sh)
   libzstd-dev liblz4-dev zlib1g-dev
   libgtest-dev libgmock-dev
   gmt gmt-gshhg-full libgdal-dev

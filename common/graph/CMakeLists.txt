@@ -8,6 +8,9 @@ add_library(usv_graph STATIC
   src/logger_app.cpp
   src/episode_assembler.cpp
   src/world_from_scenario.cpp
-  src/nav_sat_fix.cpp)
+  src/nav_sat_fix.cpp
+  src/recorded_episodes.cpp)
 target_include_directories(usv_graph PUBLIC include)
 target_link_libraries(usv_graph PUBLIC usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge usv_geo)
+# The recorded episodes (pictures from a recording) read MCAP files.
+target_link_libraries(usv_graph PRIVATE usv_bag)

@@ -89,7 +89,8 @@ add_dependencies(bag_record_process_test usv)
 gtest_discover_tests(bag_record_process_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
 
 add_executable(bag_recording_integration_test recording_integration_test.cpp)
-target_link_libraries(bag_recording_integration_test PRIVATE usv_recording_harness GTest::gtest_main)
+target_link_libraries(bag_recording_integration_test PRIVATE usv_recording_harness opencv_core opencv_imgcodecs
+                      opencv_videoio GTest::gtest_main)
 add_dependencies(bag_recording_integration_test usv usv_chart_node usv_radar_sim_node usv_planner_node
                  usv_logger_node)
 if(USV_NODE AND USV_NPM)

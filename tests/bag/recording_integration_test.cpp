@@ -9,6 +9,10 @@
 
 #include "bag_test_util.hpp"
 #include "integration/recording_harness.hpp"
+#include "usv/graph/recorded_episodes.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 namespace {
 
@@ -123,6 +127,51 @@ TEST_F(RecordedDemo, ReplayIntoAFreshLoggerGivesTheLiveEpisodeTable) {
   const auto replayed = read_json(replay / "episodes.json");
   EXPECT_EQ(replayed["episodes"], live["episodes"]);
   EXPECT_EQ(replayed["summary"], live["summary"]);
+}
+
+// `usv chart render --bag` reads the recording's episodes as the logger wrote them, draws
+// their paths, and writes a video with a frame per step plus a held end frame per episode.
+TEST_F(RecordedDemo, ChartRenderFromTheRecordingDrawsItsEpisodesAndAVideoWithAFramePerStep) {
+  ASSERT_EQ(run_->launch_status, 0) << run_->launch_log;
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const auto recorded = usv::graph::read_recorded_episodes(run_->bag.string());
+  const auto live = read_json(run_->out_dir / "episodes.json");
+  ASSERT_EQ(recorded.episodes.size(), live["episodes"].size());
+  int frames = 0;
+  for (std::size_t i = 0; i < recorded.episodes.size(); ++i) {
+    const auto expected = usv::eval::episode_from_json(live["episodes"][i]);
+    EXPECT_EQ(recorded.episodes[i].path, expected.path) << "episode " << i;
+    EXPECT_EQ(recorded.episodes[i].outcome, expected.outcome) << "episode " << i;
+    frames += recorded.episodes[i].steps + 1 + 10;  // a frame per step, the end, 10 held (1 s)
+  }
+  EXPECT_DOUBLE_EQ(recorded.radar_range_m, 153.0);  // zhoushan_random.yaml
+
+  const fs::path png = dir_->file("from_bag.png"), mp4 = dir_->file("from_bag.mp4");
+  std::string out;
+  ASSERT_EQ(usv::testing::run_command(
+                {usv::testing::bin_dir() + "/usv", "chart", "render",
+                 std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml", "--bag", run_->bag.string(), "-o",
+                 png.string(), "--video", mp4.string(), "--video-episodes", std::to_string(kEpisodes)},
+                &out),
+            0)
+      << out;
+  const cv::Mat img = cv::imread(png.string());
+  ASSERT_FALSE(img.empty()) << out;
+  // Each path ends in the green ring round its goal (zhoushan: 82 rows, 6 px a cell, a 24 px
+  // title, 78 px of tick margin on the left); the ring passes 9 px right of the centre.
+  for (const auto& e : recorded.episodes) {
+    const cv::Vec3b px = img.at<cv::Vec3b>(24 + (82 - 1 - e.goal.y) * 6 + 3, 78 + e.goal.x * 6 + 3 + 9);
+    EXPECT_LT(px[2], 120) << "episode " << e.index << " ring " << px;
+    EXPECT_GT(px[1], 120) << "episode " << e.index << " ring " << px;
+  }
+  cv::VideoCapture cap(mp4.string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(cap.isOpened()) << out;
+  int read = 0;
+  for (cv::Mat m; cap.read(m);) ++read;
+  EXPECT_EQ(read, frames) << out;
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 170 * 6);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 30 + 82 * 6);
+  EXPECT_NE(out.find(std::to_string(frames) + " frames"), std::string::npos) << out;
 }
 
 #ifdef USV_NODE_EXECUTABLE

@@ -36,3 +36,6 @@ add_test(NAME launch.respawn_long COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respa
 set_tests_properties(launch.respawn_long PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME launch.simulator_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulator_kill_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.simulator_kill PROPERTIES LABELS integration TIMEOUT 60)
+# usv eval --video, read back by ffprobe (skipped without ffmpeg).
+add_test(NAME cli.eval_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/video_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.eval_video PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)

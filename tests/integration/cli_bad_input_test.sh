@@ -62,6 +62,10 @@ expect_error "chart make with a zero cell" '--cell 0: must be a positive number 
 printf '{"episodes": [{"index": 0}]}' > "$tmp/bad_eval.json"
 expect_error "chart render of a file that is not an eval run" 'bad_eval.json: not a usv eval --json file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/bad_eval.json" -o "$tmp/r.png"
 expect_error "chart render of a missing eval file" 'none.json: not a usv eval --json file: cannot open file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/none.json" -o "$tmp/r.png"
+expect_error "chart render of a video without a recording" '--video needs --bag' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --video "$tmp/v.mp4"
+expect_error "chart render of a missing recording" 'none.mcap' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --bag "$tmp/none.mcap" -o "$tmp/r.png"
+expect_error "chart render of a file that is not a recording" 'bad_eval.json' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --bag "$tmp/bad_eval.json" -o "$tmp/r.png"
+expect_error "eval video at a frame rate of 0" '--video-fps: 0 is not in (0, 120]' "$bin/usv" eval --planner astar --episodes 1 --video "$tmp/v.mp4" --video-fps 0
 printf 'image: %s/config/charts/zhoushan.png\nresolution: 102\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' "$share" > "$tmp/nogeo.yaml"
 expect_error "eval --gpx on a chart without a geo block" 'nogeo.yaml: the chart has no geo block' "$bin/usv" eval --planner astar --chart "$tmp/nogeo.yaml" --episodes 1 --gpx "$tmp/p.gpx"
 expect_error "chart info of a missing file" 'cannot open file' "$bin/usv" chart info "$tmp/none.yaml"

@@ -2,6 +2,8 @@
 // onto a UTM grid; `import` does the same for any raster, vector or S-57 ENC cell GDAL
 // reads; `info` prints a chart's size, water, connected water areas and, for a
 // geo chart, its bounds and true cell size.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,11 +11,13 @@
 #include "commands.hpp"
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_render.hpp"
+#include "usv/chart_io/episode_video.hpp"
 #include "usv/chart_import/chart_import.hpp"
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/eval/episode_record.hpp"
+#include "usv/graph/recorded_episodes.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv::tools {
@@ -122,14 +126,23 @@ int import(const Args& argv) {
 int render(const Args& argv) {
   cli::ArgParser args(
       "usv chart render",
-      "Draws a chart (PNG) with a scale bar, edge ticks on a geo chart and, with --eval, "
-      "every episode's path coloured by its outcome, with a legend.");
+      "Draws a chart (PNG) with a scale bar, edge ticks on a geo chart and, with --eval or "
+      "--bag, every episode's path coloured by its outcome, with a legend; with --bag and "
+      "--video, an episode video of the recording.");
   args.positional("CHART.yaml", "a map_server chart YAML");
   args.option("--eval", "RUN.json", "episodes to draw: a usv eval --json file");
+  args.option("--bag", "FILE.mcap", "episodes to draw: a recording (usv bag record), file or folder");
+  args.option("--video", "OUT.mp4", "with --bag: the recorded episodes as a video, step by step");
+  args.option("--video-episodes", "N", "episodes in the video, from the first recorded", "1");
+  args.option("--video-fps", "F", "frames (steps) per second of the video", "10");
   args.option("--scenario", "FILE.yaml", "burn this scenario's no_go_zones into the chart drawn");
-  args.option("-o", "OUT.png", "the picture to write", std::nullopt, true);
+  args.option("-o", "OUT.png", "the picture to write");
   args.option("--pixels-per-cell", "N", "pixels per chart cell", "6");
   args.parse(argv);
+  if (args.has("--eval") && args.has("--bag")) args.fail("--eval and --bag: give one of them");
+  if (args.has("--video") && !args.has("--bag"))
+    args.fail("--video needs --bag (usv eval --video draws a run as it happens)");
+  if (!args.has("-o") && !args.has("--video")) args.fail("-o OUT.png is required (or --bag with --video)");
   auto chart = chart_io::load_chart(args.get("CHART.yaml"));
   if (const auto scenario_file = args.get_optional("--scenario")) {
     const auto sc = scenario::load_scenario(*scenario_file);
@@ -166,8 +179,64 @@ int render(const Args& argv) {
                      run.value("knowledge", std::string("known")) + "), " +
                      std::to_string(paths.size()) + " episodes";
   }
-  chart_io::render_chart_png(chart.grid, paths, args.get("-o"), options);
-  std::cout << "wrote " << args.get("-o") << "\n";
+  if (const auto bag_file = args.get_optional("--bag")) {
+    const auto recorded = graph::read_recorded_episodes(*bag_file);
+    if (recorded.episodes.empty())
+      throw std::runtime_error(*bag_file + ": the recording holds no finished episode");
+    for (const auto& e : recorded.episodes) {
+      for (const auto& c : e.path) {
+        if (!chart.grid.in_bounds(c)) {
+          throw std::runtime_error(*bag_file + ": episode " + std::to_string(e.index) + " has cell (" +
+                                   std::to_string(c.x) + ", " + std::to_string(c.y) + ") off " +
+                                   args.get("CHART.yaml") + "; is it the chart the graph ran on?");
+        }
+      }
+      paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
+                       core::outcome_name(e.outcome)});
+    }
+    if (recorded.incomplete > 0)
+      std::cerr << "[WARN] " << *bag_file << ": " << recorded.incomplete
+                << " episode(s) recorded from their middle only are left out\n";
+    options.title += " - " + std::filesystem::path(*bag_file).filename().string() + ", " +
+                     std::to_string(paths.size()) + " episodes";
+    if (const auto out = args.get_optional("--video")) {
+      const double fps = args.get_double("--video-fps");
+      if (!(fps > 0 && fps <= 120)) args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
+      chart_io::VideoOptions vo;
+      vo.fps = fps;
+      vo.hold_frames = static_cast<int>(std::lround(fps));
+      vo.radar_range_m = recorded.radar_range_m;
+      vo.pixels_per_cell = options.pixels_per_cell;
+      vo.title = chart.name;
+      chart_io::EpisodeVideo video(chart.grid, *out, vo);
+      const auto n = std::min<std::size_t>(recorded.episodes.size(),
+                                           static_cast<std::size_t>(args.get_int_at_least("--video-episodes", 1)));
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& e = recorded.episodes[i];
+        // One frame before each move and one at the end, as usv eval --video draws them; a
+        // blocked last move leaves the USV where it was.
+        for (int k = 0; k <= e.steps; ++k) {
+          const std::size_t at = std::min<std::size_t>(static_cast<std::size_t>(k), e.path.size() - 1);
+          chart_io::EpisodeFrame f;
+          f.episode = e.index;
+          f.step = k;
+          f.start = e.start;
+          f.goal = e.goal;
+          f.usv = e.path[at];
+          f.trail.assign(e.path.begin(), e.path.begin() + static_cast<std::ptrdiff_t>(at) + 1);
+          if (k == e.steps) f.outcome = core::outcome_name(e.outcome);
+          video.add(f);
+        }
+      }
+      video.close();
+      std::cout << "wrote " << *out << " (" << n << " episodes, " << video.frames() << " frames, "
+                << video.width() << "x" << video.height() << ", " << video.codec() << ")\n";
+    }
+  }
+  if (const auto out = args.get_optional("-o")) {
+    chart_io::render_chart_png(chart.grid, paths, *out, options);
+    std::cout << "wrote " << *out << "\n";
+  }
   return 0;
 }
 
@@ -180,7 +249,7 @@ int run_chart(const Args& args) {
       "  make     a chart of any coast from GSHHG, on a UTM grid of square cells\n"
       "  import   a chart from a raster, vector or S-57 ENC file read by GDAL\n"
       "  info     size, water, connected water areas, lat/lon bounds, true cell size\n"
-      "  render   a picture of the chart, with the paths of a usv eval run\n";
+      "  render   a picture of the chart, with the paths of a usv eval run or a recording\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << usage;
     return args.empty() ? 2 : 0;

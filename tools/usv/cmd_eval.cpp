@@ -1,11 +1,14 @@
 // usv eval: runs a planner over a scenario's episodes in this process and writes
 // the episodes and a summary as JSON (layout: common/eval/episode_record.hpp).
+#include <cmath>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/chart_io/chart_render.hpp"
+#include "usv/chart_io/episode_video.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
@@ -32,6 +35,11 @@ int run_eval(const Args& argv) {
   args.option("--seed", "S", "seed (default: the scenario's)");
   args.option("--json", "OUT.json", "where to write the episodes and summary");
   args.option("--png", "OUT.png", "also draw the chart with every path");
+  args.option("--video", "OUT.mp4",
+              "an episode video: per step the chart, the USV, its radar radius and the planner's "
+              "route and belief map where it has them");
+  args.option("--video-episodes", "N", "episodes in the video, from the first", "1");
+  args.option("--video-fps", "F", "frames (steps) per second of the video", "10");
   args.option("--geojson", "OUT.geojson",
               "every path as a GeoJSON LineString in lat/lon (geo charts)");
   args.option("--gpx", "OUT.gpx", "every path as a GPX 1.1 route, as OpenCPN imports (geo charts)");
@@ -87,9 +95,45 @@ int run_eval(const Args& argv) {
       std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
           chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, scenario.file)),
       scenario.knowledge);
+  std::unique_ptr<chart_io::EpisodeVideo> video;
+  if (auto out = args.get_optional("--video")) {
+    options.step_episodes = static_cast<int>(args.get_int_at_least("--video-episodes", 1));
+    const double fps = args.get_double("--video-fps");
+    if (!(fps > 0 && fps <= 120)) args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
+    options.on_step = [&, out = *out, fps](const eval::StepView& v) {
+      const auto* belief = v.planner.belief_map();
+      if (!video) {
+        // The first frame decides the layout: a second panel only for a planner with a memory.
+        chart_io::VideoOptions vo;
+        vo.fps = fps;
+        vo.hold_frames = static_cast<int>(std::lround(fps));
+        vo.radar_range_m = scenario.episode.radar.range_m;
+        vo.belief_panel = belief != nullptr;
+        vo.title = chart.name + " - " + planner->type();
+        video = std::make_unique<chart_io::EpisodeVideo>(*world.truth, out, vo);
+      }
+      chart_io::EpisodeFrame f;
+      f.episode = v.episode;
+      f.step = v.env.steps();
+      f.step_limit = v.env.config().step_limit;
+      f.start = v.env.start();
+      f.goal = v.env.goal();
+      f.usv = v.env.position();
+      f.trail = v.env.path();
+      if (v.env.done()) f.outcome = core::outcome_name(v.env.outcome());
+      f.belief = belief;
+      f.route = v.planner.current_route();
+      video->add(f);
+    };
+  }
   auto report =
       eval::run_evaluation(world, scenario.knowledge.mode, chart.name, scenario, *planner, options);
   if (quiet) progress.finish();
+  if (video) {
+    video->close();
+    std::cout << "wrote " << args.get("--video") << " (" << video->frames() << " frames, " << video->width()
+              << "x" << video->height() << ", " << video->codec() << ")\n";
+  }
   const auto summary = eval::summarise(report.episodes);
   std::cout << eval::format_summary(summary) << "\n";
   if (auto out = args.get_optional("--json")) {

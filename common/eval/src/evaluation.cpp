@@ -16,7 +16,8 @@ double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, 
 }
 
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
-                          int index, std::vector<double>* decision_us) {
+                          int index, std::vector<double>* decision_us,
+                          const StepCallback& on_step) {
   env.reset(pair.start, pair.goal);
   planning::PlanStatus plan_status = planner.begin_episode(pair.start, pair.goal);
   using Clock = std::chrono::steady_clock;
@@ -27,8 +28,10 @@ EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::
       decision_us->push_back(
           std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     }
+    if (on_step) on_step(StepView{index, env, planner, a});
     env.step(a);
   }
+  if (on_step) on_step(StepView{index, env, planner, std::nullopt});
   EpisodeRecord r;
   r.index = index;
   r.start = pair.start;
@@ -64,7 +67,8 @@ EvalReport run_evaluation(const knowledge::World& world, knowledge::KnowledgeMod
   report.knowledge = knowledge::to_string(mode);
   std::vector<double> times;
   for (int i = 0; i < options.episodes; ++i) {
-    report.episodes.push_back(run_episode(env, planner, source.episode(i), i, &times));
+    report.episodes.push_back(run_episode(env, planner, source.episode(i), i, &times,
+                                          i < options.step_episodes ? options.on_step : StepCallback{}));
     if (options.on_episode) options.on_episode(report.episodes.back());
   }
   if (!times.empty()) {

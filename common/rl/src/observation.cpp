@@ -225,6 +225,11 @@ const core::BeliefMap* ObservationEncoder::belief() const {
   return memory_ && memory_->started ? &memory_->map() : nullptr;
 }
 
+std::vector<core::Cell> ObservationEncoder::route(int max_cells) const {
+  if (!memory_ || !memory_->started || !memory_->guided) return {};
+  return memory_->route.route(max_cells);
+}
+
 void ObservationEncoder::begin_episode(const core::Grid& believed, const core::MotionRules& rules,
                                        core::Cell start, core::Cell goal) {
   if (!memory_) return;

@@ -65,6 +65,11 @@ planning::PlanStatus PolicyPlanner::begin_episode(core::Cell start, core::Cell g
   return status;
 }
 
+std::vector<core::Cell> PolicyPlanner::current_route() const {
+  if (!encoder_ || !chart_) return {};
+  return encoder_->route(chart_->width() * chart_->height());
+}
+
 core::Action PolicyPlanner::next_action(const core::Observation& observation) {
   if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
   encoder_->encode(observation, input_.data());

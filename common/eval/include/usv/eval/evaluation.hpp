@@ -3,6 +3,7 @@
 // same per-episode seeds as the simulator node, so the two agree cell for cell.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "usv/core/grid.hpp"
@@ -17,15 +18,31 @@ namespace usv::eval {
 double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, core::Cell start,
                         core::Cell goal);
 
+// One moment of an episode, for pictures: before each move, after the planner chose it
+// (so its belief holds this step's scan), and once more when the episode has ended
+// (`action` empty, env.done()).
+struct StepView {
+  int episode = 0;
+  const core::Episode& env;
+  const planning::Planner& planner;
+  std::optional<core::Action> action;
+};
+using StepCallback = std::function<void(const StepView&)>;
+
 // Runs one episode to its end. The planner has had set_environment() already. With
-// `decision_us`, the wall time of each next_action call is appended to it.
+// `decision_us`, the wall time of each next_action call is appended to it; `on_step`
+// (outside the timing) sees every step.
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
-                          int index, std::vector<double>* decision_us = nullptr);
+                          int index, std::vector<double>* decision_us = nullptr,
+                          const StepCallback& on_step = {});
 
 struct EvaluationOptions {
   int episodes = 5;
   std::uint64_t seed = 1;
   std::function<void(const EpisodeRecord&)> on_episode;  // called after each episode
+  // Called at every step of the first `step_episodes` episodes (the episode video).
+  StepCallback on_step;
+  int step_episodes = 0;
 };
 
 EvalReport run_evaluation(std::shared_ptr<const core::Grid> chart, const std::string& chart_name,

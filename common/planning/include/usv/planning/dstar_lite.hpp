@@ -129,6 +129,7 @@ class DStarLitePlanner : public Planner {
 
   const core::BeliefMap& belief() const { return memory_.belief(); }
   const DStarLite& search() const { return memory_.search(); }
+  const core::BeliefMap* belief_map() const override { return started_ ? &memory_.belief() : nullptr; }
 
  private:
   std::shared_ptr<const core::Grid> chart_;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "usv/core/belief_map.hpp"
 #include "usv/core/episode.hpp"
 
 namespace usv::planning {
@@ -72,6 +73,14 @@ class Planner {
 
   // The route found by begin_episode, start to goal; empty for reactive planners.
   virtual const std::vector<core::Cell>& global_plan() const;
+
+  // For pictures (the episode video): what the planner believes of the chart now, after
+  // the last observation it was given; null for planners without a memory.
+  virtual const core::BeliefMap* belief_map() const { return nullptr; }
+  // For pictures: the route the planner means to follow from where it stands now
+  // (global_plan() unless it replans); empty for reactive planners. Computed on demand,
+  // so the hot path does not pay for it.
+  virtual std::vector<core::Cell> current_route() const { return global_plan(); }
 };
 
 }  // namespace usv::planning

@@ -146,6 +146,9 @@ class ObservationEncoder {
   const ObservationSpec& spec() const { return spec_; }
   // Mode belief: the memory (for pictures and tests); null otherwise.
   const core::BeliefMap* belief() const;
+  // Mode belief, guided: the D* Lite route from the USV's cell, at most `max_cells` cells
+  // after it (for pictures); empty otherwise.
+  std::vector<core::Cell> route(int max_cells) const;
 
  private:
   struct Memory;

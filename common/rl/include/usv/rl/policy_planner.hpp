@@ -36,6 +36,9 @@ class PolicyPlanner : public planning::Planner {
 
   const ObservationSpec& spec() const { return spec_; }
   const std::string& algorithm() const { return algorithm_; }
+  // The memory of a belief-mode model and, guided, its D* Lite route (for pictures).
+  const core::BeliefMap* belief_map() const override { return encoder_ ? encoder_->belief() : nullptr; }
+  std::vector<core::Cell> current_route() const override;
 
  private:
   std::string path_;
