@@ -103,15 +103,16 @@ TEST(EpisodeFramePng, ShowsTheUsvTheRouteAndTheBeliefWithUnscannedCellsFaded) {
   const auto grid = open_water(30, 20);
   core::BeliefMap belief;
   belief.reset(grid);
-  const auto scan = core::radar_scan(grid, {5, 5}, core::RadarConfig{});  // 3x3 on 100 m cells
-  belief.observe(scan, {5, 5});
+  core::RadarConfig radar;
+  radar.range_m = 350;  // 3 cells of 100 m: reaches past the USV's disc
+  belief.observe(core::radar_scan(grid, {12, 12}, radar), {12, 12});
   chart_io::EpisodeFrame f;
-  f.start = {3, 5};
-  f.goal = {20, 5};
-  f.usv = {5, 5};
-  f.trail = {{3, 5}, {4, 5}, {5, 5}};
+  f.start = {10, 12};
+  f.goal = {25, 12};
+  f.usv = {12, 12};
+  f.trail = {{10, 12}, {11, 12}, {12, 12}};
   f.belief = &belief;
-  f.route = {{5, 5}, {6, 6}, {7, 7}, {8, 7}};
+  f.route = {{12, 12}, {13, 13}, {14, 14}, {15, 14}};
   chart_io::VideoOptions options;
   options.pixels_per_cell = 6;
   options.belief_panel = true;
@@ -121,18 +122,19 @@ TEST(EpisodeFramePng, ShowsTheUsvTheRouteAndTheBeliefWithUnscannedCellsFaded) {
   ASSERT_EQ(img.cols, 2 * 30 * 6 + 8);
   ASSERT_EQ(img.rows, 30 + 20 * 6);
   const int right = 30 * 6 + 8;
-  // The USV (dark blue) on both panels; the route (magenta) at (7, 7).
-  EXPECT_TRUE(near(at_cell(img, {5, 5}, 20, 6, 30), 120, 40, 10))
-      << at_cell(img, {5, 5}, 20, 6, 30);
-  EXPECT_TRUE(near(at_cell(img, {5, 5}, 20, 6, 30, right), 120, 40, 10));
-  EXPECT_TRUE(near(at_cell(img, {7, 7}, 20, 6, 30, right), 200, 60, 200))
-      << at_cell(img, {7, 7}, 20, 6, 30, right);
+  // The USV (dark blue) on both panels; the route (magenta) at (14, 14) on both.
+  EXPECT_TRUE(near(at_cell(img, {12, 12}, 20, 6, 30), 120, 40, 10))
+      << at_cell(img, {12, 12}, 20, 6, 30);
+  EXPECT_TRUE(near(at_cell(img, {12, 12}, 20, 6, 30, right), 120, 40, 10));
+  EXPECT_TRUE(near(at_cell(img, {14, 14}, 20, 6, 30), 200, 60, 200))
+      << at_cell(img, {14, 14}, 20, 6, 30);
+  EXPECT_TRUE(near(at_cell(img, {14, 14}, 20, 6, 30, right), 200, 60, 200));
   // A scanned water cell keeps the water colour; one no scan has shown is faded towards grey.
-  EXPECT_TRUE(near(at_cell(img, {5, 4}, 20, 6, 30, right), 250, 240, 225))
-      << at_cell(img, {5, 4}, 20, 6, 30, right);
-  const auto far = at_cell(img, {25, 15}, 20, 6, 30, right);
-  EXPECT_LT(far[0], 240) << far;
+  EXPECT_TRUE(near(at_cell(img, {12, 9}, 20, 6, 30, right), 250, 240, 225))
+      << at_cell(img, {12, 9}, 20, 6, 30, right);
+  const auto far = at_cell(img, {25, 5}, 20, 6, 30, right);
   EXPECT_TRUE(near(far, 227, 222, 214)) << far;
+  EXPECT_LT(far[0], 240) << far;
 }
 
 TEST(RenderChartPng, DrawsStartGoalAndEveryEndInAShapeAndColourOfItsOwn) {

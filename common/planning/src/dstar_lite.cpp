@@ -218,6 +218,11 @@ PlanStatus DStarLitePlanner::begin_episode(core::Cell start, core::Cell goal) {
   return PlanStatus::success();
 }
 
+std::vector<core::Cell> DStarLitePlanner::current_route() const {
+  if (!started_ || !memory_.has_route()) return {};
+  return memory_.route(chart_->width() * chart_->height());
+}
+
 core::Action DStarLitePlanner::next_action(const core::Observation& observation) {
   if (!started_) throw std::logic_error("dstar_lite: next_action before begin_episode");
   memory_.observe(observation);

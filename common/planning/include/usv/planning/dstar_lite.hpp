@@ -130,6 +130,8 @@ class DStarLitePlanner : public Planner {
   const core::BeliefMap& belief() const { return memory_.belief(); }
   const DStarLite& search() const { return memory_.search(); }
   const core::BeliefMap* belief_map() const override { return started_ ? &memory_.belief() : nullptr; }
+  // The repaired route from where the USV is now (global_plan() is the first one).
+  std::vector<core::Cell> current_route() const override;
 
  private:
   std::shared_ptr<const core::Grid> chart_;
