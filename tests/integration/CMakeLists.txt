@@ -74,3 +74,6 @@ set_tests_properties(Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeed
 add_test(NAME Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.EightVessels*)
 set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)
+# usv eval --video, read back by ffprobe (skipped without ffmpeg).
+add_test(NAME cli.eval_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/video_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.eval_video PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
