@@ -12,29 +12,34 @@ function(usv_generate_idl)
   cmake_parse_arguments(ARG "" "TARGET;IDL_ROOT" "FILES" ${ARGN})
   set(gen_root "${CMAKE_BINARY_DIR}/idl_gen")
   set(sources "")
+  set(all_outputs "")
+  set(all_idl "")
+  set(commands "")
   foreach(rel IN LISTS ARG_FILES)
     get_filename_component(rel_dir "${rel}" DIRECTORY)
     get_filename_component(name "${rel}" NAME_WE)
     set(out_dir "${gen_root}/${rel_dir}")
-    set(outputs
+    list(APPEND all_outputs
       "${out_dir}/${name}.cxx" "${out_dir}/${name}.h"
       "${out_dir}/${name}PubSubTypes.cxx" "${out_dir}/${name}PubSubTypes.h")
-    # Every IDL is a dependency of every output: an edit to an included type must
-    # regenerate its users too, and the set is small enough not to matter.
-    set(all_idl "")
-    foreach(dep IN LISTS ARG_FILES)
-      list(APPEND all_idl "${ARG_IDL_ROOT}/${dep}")
-    endforeach()
-    add_custom_command(
-      OUTPUT ${outputs}
+    list(APPEND all_idl "${ARG_IDL_ROOT}/${rel}")
+    list(APPEND commands
       COMMAND ${CMAKE_COMMAND} -E make_directory "${out_dir}"
       COMMAND ${FASTDDSGEN} -cs -typeros2 -replace -I "${ARG_IDL_ROOT}" -d "${out_dir}"
-              "${ARG_IDL_ROOT}/${rel}" > "${out_dir}/${name}.fastddsgen.log"
-      DEPENDS ${all_idl}
-      COMMENT "fastddsgen ${rel}"
-      VERBATIM)
+              "${ARG_IDL_ROOT}/${rel}" > "${out_dir}/${name}.fastddsgen.log")
     list(APPEND sources "${out_dir}/${name}.cxx" "${out_dir}/${name}PubSubTypes.cxx")
   endforeach()
+  # One command runs fastddsgen for every file, one after another, before anything is
+  # compiled: generating Pose.idl rewrites the Quaternion.h it includes, so two
+  # fastddsgen runs at once (or one beside a compile) could leave a truncated header
+  # (seen in fresh -j2 builds). Every IDL is also a dependency of every output: an edit
+  # to an included type must regenerate its users too.
+  add_custom_command(
+    OUTPUT ${all_outputs}
+    ${commands}
+    DEPENDS ${all_idl}
+    COMMENT "fastddsgen: the IDL files of ${ARG_TARGET}"
+    VERBATIM)
   add_library(${ARG_TARGET} STATIC ${sources})
   target_include_directories(${ARG_TARGET} PUBLIC "${gen_root}")
   target_link_libraries(${ARG_TARGET} PUBLIC fastrtps fastcdr)
