@@ -306,8 +306,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     auto f = open_out(options.out_dir / "summary.json");
     f << s.dump(2) << "\n";
   }
-  std::vector<CurveSeries> series{
-      {learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed), {}, {}}};
+  std::vector<CurveSeries> series(1);
+  series[0].label = learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed);
   std::vector<double> returns;
   for (const auto& e : episodes) returns.push_back(e.episode_return);
   const auto ma = moving_average(returns, config.convergence.window);
