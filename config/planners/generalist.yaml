@@ -1,7 +1,8 @@
 # The pure generalist: CNN-PPO over radar and memory only. Its memory starts all unknown
 # (the model's chart_prior: false), so the chart the chart node publishes is never read;
 # the route channel is D* Lite on what the radar has shown this episode
-# (config/train/generalist.yaml regenerates it).
+# (config/train/generalist_long.yaml, the last stage of tools/train_generalists.sh,
+# regenerates it).
 plugin: policy
 model: ../../models/generalist.safetensors
 deterministic: true

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Regenerates both shipped generalists in one command, the way they were made:
+#
+#   tools/train_generalists.sh [BUILD_DIR] [OUT_DIR] [--install]
+#
+#   1. config/train/generalist_guided.yaml  from scratch, 4e6 steps    (~50 min on an idle core)
+#   2. config/train/generalist.yaml         from 1, 1e6 steps           (~8 min)
+#   3. config/train/generalist_long.yaml    from 2, 1e7 steps           (~75 min)
+# into OUT_DIR/{guided,pure_1e6,pure} (default runs/generalists). A stage whose model exists
+# is not trained again, and each writes checkpoints, so an interrupted run continues where
+# it stopped when run again. --install copies 1 and 3 (model, summary, curve) into models/.
+# The same seed, thread count and instruction set give the same bytes (README,
+# "Reproducible").
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(realpath "${1:-$root/build}")"
+out="$(realpath -m "${2:-$root/runs/generalists}")"
+install="${3:-}"
+usv="$build/bin/usv"
+[ -x "$usv" ] || { echo "train_generalists: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
+mkdir -p "$out"
+
+stage() {  # NAME CONFIG [INIT_FROM]
+  local dir="$out/$1"
+  if [ -f "$dir/model.safetensors" ]; then echo "train_generalists: $dir is done"; return; fi
+  local resume=()
+  [ -f "$dir/checkpoint.safetensors" ] && resume=(--resume "$dir")
+  "$usv" train --config "$root/$2" ${3:+--init-from "$3"} --checkpoint-every 500000 \
+    --out "$dir" "${resume[@]}"
+}
+stage guided config/train/generalist_guided.yaml
+stage pure_1e6 config/train/generalist.yaml "$out/guided/model.safetensors"
+stage pure config/train/generalist_long.yaml "$out/pure_1e6/model.safetensors"
+
+if [ "$install" = --install ]; then
+  for pair in "guided generalist_guided" "pure generalist"; do
+    set -- $pair
+    cp "$out/$1/model.safetensors" "$root/models/$2.safetensors"
+    cp "$out/$1/summary.json" "$root/models/$2.summary.json"
+    cp "$out/$1/curve.png" "$root/models/$2.curve.png"
+  done
+  echo "train_generalists: installed models/generalist_guided.* and models/generalist.*"
+fi
