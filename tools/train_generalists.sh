@@ -10,7 +10,7 @@
 # is not trained again, and each writes checkpoints, so an interrupted run continues where
 # it stopped when run again. --install copies 1 and 3 (model, summary, curve) into models/.
 # The same seed, thread count and instruction set give the same bytes (README,
-# "Reproducible").
+# "Reproducible"). USV_TRAIN_STEPS=N gives every stage N steps instead (a smoke run).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -26,6 +26,7 @@ stage() {  # NAME CONFIG [INIT_FROM]
   local resume=()
   [ -f "$dir/checkpoint.safetensors" ] && resume=(--resume "$dir")
   "$usv" train --config "$root/$2" ${3:+--init-from "$3"} --checkpoint-every 500000 \
+    ${USV_TRAIN_STEPS:+--steps "$USV_TRAIN_STEPS"} \
     --out "$dir" "${resume[@]}"
 }
 stage guided config/train/generalist_guided.yaml
