@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Endpoint discovery among N participants on one host, secured or not, with no graph node in
 # the way: N security_probe processes (tests/integration/security_probe.cpp) each create one
-# /usv/cmd writer and count, after SECONDS, the remote participants and endpoints they
-# discovered. A full mesh is N-1 of each. This isolates the stall of secured fleets
-# (issue 12): under DDS Security, Fast DDS 2.9 authenticates all participants within seconds
-# but discovers only a few of their endpoints.
+# /usv/cmd writer and count, after SECONDS, the remote participants they saw announced, those
+# they authenticated and the endpoints they discovered. A full mesh is N-1 of each. This
+# isolates the stall of secured fleets (issue 12): under DDS Security, Fast DDS 2.9 leaves some
+# pairs of participants unauthenticated, and so blind to each other's endpoints.
 #   tools/secure_discovery_mesh.sh BIN N SECONDS [secure]
 # Environment: KEYSTORE (default: a fresh one from `usv security` in a temp dir), and what the
 # nodes honour (FASTDDS_BUILTIN_TRANSPORTS=UDPv4, ...). A probe that does not exit within
@@ -40,5 +40,6 @@ wait
 hist() { sed -n "s/^$1=//p" "$tmp"/*.txt | sort -n | uniq -c | awk '{printf "%sx%s ", $1, $2}'; }
 echo "N=$n ${secure:-unsecured} ${seconds}s domain $domain"
 echo "participants discovered (count x value): $(hist participants)"
+echo "authenticated           (count x value): $(hist authenticated)"
 echo "endpoints discovered    (count x value): $(hist endpoints)"
 echo "aborted: $(grep -l 'terminate called' "$tmp"/*.err 2>/dev/null | wc -l)  hung (killed): $(( n - $(cat "$tmp"/*.txt | grep -c '^written=') ))"

@@ -3,7 +3,9 @@
 // that counts what it discovers and tries to command the USV on rt/usv/cmd.
 //   security_probe DOMAIN SECONDS [write]
 // Prints, when SECONDS are over:
-//   participants=N      remote participants discovered
+//   participants=N      remote participants discovered (their announcements: Fast DDS reports
+//                       them before authentication)
+//   authenticated=N     remote participants authenticated (0 when unsecured)
 //   endpoints=N         remote readers and writers discovered (topics of the graph)
 //   cmd_writer=created|refused   whether access control let it create its /usv/cmd writer
 //   cmd_matched=N       most readers its /usv/cmd writer matched at once
@@ -35,12 +37,18 @@ namespace {
 
 // Fast DDS reports the participant's own endpoints too: those are not counted.
 struct Counter : fdds::DomainParticipantListener {
-  std::atomic<int> participants{0}, endpoints{0};
+  std::atomic<int> participants{0}, endpoints{0}, authenticated{0};
   rtps::GuidPrefix_t self;
   void on_participant_discovery(fdds::DomainParticipant*,
                                 rtps::ParticipantDiscoveryInfo&& info) override {
     if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) ++participants;
   }
+#if HAVE_SECURITY
+  void onParticipantAuthentication(fdds::DomainParticipant*,
+                                   rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) ++authenticated;
+  }
+#endif
   void on_subscriber_discovery(fdds::DomainParticipant*,
                                rtps::ReaderDiscoveryInfo&& info) override {
     if (info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER &&
@@ -106,9 +114,11 @@ int main(int argc, char** argv) {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    std::printf("participants=%d\nendpoints=%d\ncmd_writer=%s\ncmd_matched=%d\nwritten=%d\n",
-                counter.participants.load(), counter.endpoints.load(),
-                writer ? "created" : "refused", matched, written);
+    std::printf(
+        "participants=%d\nauthenticated=%d\nendpoints=%d\ncmd_writer=%s\ncmd_matched=%d\nwritten=%"
+        "d\n",
+        counter.participants.load(), counter.authenticated.load(), counter.endpoints.load(),
+        writer ? "created" : "refused", matched, written);
     std::fflush(stdout);
     p->set_listener(nullptr);
     p->delete_contained_entities();
