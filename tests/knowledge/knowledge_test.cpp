@@ -438,7 +438,8 @@ TEST(KnowledgeErrors, NegativeCountsAndRadiiNameTheKey) {
           {"unknown_radius_cells", [](auto& p) { p.unknown_radius_cells = -1; }},
       };
   for (const auto& [key, set] : cases) {
-    const auto err = error_of([&] { knowledge::make_world(kornati(), partial(1, set)); });
+    // C++17 cannot capture a structured binding (clang refuses; C++20 allows it): by name.
+    const auto err = error_of([&set = set] { knowledge::make_world(kornati(), partial(1, set)); });
     EXPECT_NE(err.find("knowledge." + key + ": expected an integer >= 0, got -1"),
               std::string::npos)
         << err;
@@ -513,7 +514,8 @@ TEST(KnowledgeConfigReader, BadInputNamesFileKeyAndValue) {
       {"seed: -1\n", "k.yaml: seed: must be a non-negative integer, got -1"},
   };
   for (const auto& [yaml, expected] : cases) {
-    const auto err = error_of([&] { read(yaml); });
+    // C++17 cannot capture a structured binding (clang refuses; C++20 allows it): by name.
+    const auto err = error_of([&, &yaml = yaml] { read(yaml); });
     EXPECT_NE(err.find(expected), std::string::npos) << yaml << " -> " << err;
   }
 }

@@ -144,7 +144,8 @@ TEST(Scenario, NamesABadKnowledgeKeyAndValue) {
       {"knowledge: partial\n", "s.yaml: knowledge: expected a mapping"},
   };
   for (const auto& [text, expected] : cases) {
-    const auto err = error_of([&] { load(dir, text); });
+    // C++17 cannot capture a structured binding (clang refuses; C++20 allows it): by name.
+    const auto err = error_of([&, &text = text] { load(dir, text); });
     EXPECT_NE(err.find(expected), std::string::npos) << text << " -> " << err;
   }
 }
