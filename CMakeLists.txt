@@ -66,6 +66,10 @@ if(USV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Every test binary lists its tests when it is linked (gtest_discover_tests). CMake allows
+  # 5 s for that; a sanitized binary linking OpenCV and GDAL took longer at a load of 50
+  # (chart_io_tests under ASan), which failed the build. 60 s costs nothing when idle.
+  set(USV_GTEST_DISCOVERY_TIMEOUT 60 CACHE STRING "Seconds a test binary may take to list its tests")
 endif()
 
 foreach(dir idl common nodes tools tests benchmarks fuzz)

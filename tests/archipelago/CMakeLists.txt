@@ -1,3 +1,3 @@
 add_executable(archipelago_tests archipelago_test.cpp)
 target_link_libraries(archipelago_tests PRIVATE usv_archipelago usv_planning GTest::gtest_main)
-gtest_discover_tests(archipelago_tests PROPERTIES LABELS unit)
+gtest_discover_tests(archipelago_tests DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} PROPERTIES LABELS unit)

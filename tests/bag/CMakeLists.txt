@@ -5,7 +5,7 @@ include_directories(${PROJECT_SOURCE_DIR}/tests)
 
 add_executable(bag_mcap_test mcap_test.cpp)
 target_link_libraries(bag_mcap_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_mcap_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_mcap_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 # The codec's internals (records, framing) are tested directly, hence the src include.
 add_executable(bag_mcap_records_test mcap_records_test.cpp)
@@ -13,27 +13,27 @@ target_include_directories(bag_mcap_records_test PRIVATE ${PROJECT_SOURCE_DIR}/c
 target_compile_definitions(bag_mcap_records_test
                            PRIVATE USV_BAG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(bag_mcap_records_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_mcap_records_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_mcap_records_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 add_executable(bag_crc32_test crc32_test.cpp)
 target_include_directories(bag_crc32_test PRIVATE ${PROJECT_SOURCE_DIR}/common/bag/src)
 target_link_libraries(bag_crc32_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_crc32_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_crc32_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 add_executable(bag_mcap_mutation_test mcap_mutation_test.cpp)
 target_link_libraries(bag_mcap_mutation_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_mcap_mutation_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_mcap_mutation_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 add_executable(bag_recorder_stats_test recorder_stats_test.cpp)
 target_link_libraries(bag_recorder_stats_test PRIVATE usv_bag_mcap GTest::gtest_main)
-gtest_discover_tests(bag_recorder_stats_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_recorder_stats_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 # The recorder's DDS-free parts: the split writer with a fake file, the sample queue.
 foreach(t split_writer sample_queue)
   add_executable(bag_${t}_test ${t}_test.cpp)
   target_include_directories(bag_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/common/bag/src)
   target_link_libraries(bag_${t}_test PRIVATE usv_bag_recording GTest::gtest_main)
-  gtest_discover_tests(bag_${t}_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+  gtest_discover_tests(bag_${t}_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 endforeach()
 
 # Third-party check: the official Node.js MCAP and OMG IDL packages read our files.
@@ -54,7 +54,7 @@ if(USV_NODE AND USV_NPM)
                         PRIVATE usv_bag_mcap nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(bag_mcap_js_interop_test PRIVATE
                              USV_NODE_EXECUTABLE="${USV_NODE}" USV_BAG_JS_DIR="${js_dir}")
-  gtest_discover_tests(bag_mcap_js_interop_test TEST_PREFIX "bag."
+  gtest_discover_tests(bag_mcap_js_interop_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag."
                        PROPERTIES LABELS integration FIXTURES_REQUIRED bag_js)
 else()
   # Fail loudly rather than skip: install nodejs and npm (tools/install_deps.sh does).
@@ -67,7 +67,7 @@ usv_generate_idl(TARGET bag_test_idl IDL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/idl"
                  FILES bag_test_msgs/msg/Sample.idl)
 add_executable(bag_passthrough_type_test passthrough_type_test.cpp)
 target_link_libraries(bag_passthrough_type_test PRIVATE usv_bag bag_test_idl GTest::gtest_main)
-gtest_discover_tests(bag_passthrough_type_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_passthrough_type_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 # Recorder and player through the `usv` binary: bad input at the command line (no DDS beyond
 # a participant), a real recorder process killed with SIGINT and SIGKILL, and the demo graph
@@ -81,7 +81,7 @@ target_compile_definitions(usv_recording_harness PUBLIC USV_BIN_DIR="${CMAKE_RUN
 add_executable(bag_cli_test bag_cli_test.cpp)
 target_link_libraries(bag_cli_test PRIVATE usv_recording_harness GTest::gtest_main)
 add_dependencies(bag_cli_test usv)
-gtest_discover_tests(bag_cli_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
+gtest_discover_tests(bag_cli_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
 
 add_executable(bag_record_process_test record_process_test.cpp)
 target_link_libraries(bag_record_process_test PRIVATE usv_recording_harness usv_dds GTest::gtest_main)
@@ -89,7 +89,7 @@ add_dependencies(bag_record_process_test usv)
 # SigintFinishesTheFile... failed in a fresh-clone CI (4,796 of 5,000 acknowledged samples in
 # the file after SIGINT) and under load for helpers before: the recorder may stop before it
 # has taken what its readers hold. Until that is fixed it runs in the slow set.
-gtest_discover_tests(bag_record_process_test TEST_PREFIX "bag." PROPERTIES LABELS integration
+gtest_discover_tests(bag_record_process_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration
                      TEST_FILTER "-BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss")
 add_test(NAME bag.BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss
          COMMAND bag_record_process_test
@@ -106,15 +106,15 @@ if(USV_NODE AND USV_NPM)
   # Also decodes the recording with the Foxglove npm packages (installed by bag_js_npm_ci).
   target_compile_definitions(bag_recording_integration_test PRIVATE
                              USV_NODE_EXECUTABLE="${USV_NODE}" USV_BAG_JS_DIR="${js_dir}")
-  gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag."
+  gtest_discover_tests(bag_recording_integration_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag."
                        PROPERTIES LABELS integration FIXTURES_REQUIRED bag_js)
 else()
-  gtest_discover_tests(bag_recording_integration_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
+  gtest_discover_tests(bag_recording_integration_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
 endif()
 
 add_executable(bag_idl_schemas_test idl_schemas_test.cpp)
 target_link_libraries(bag_idl_schemas_test PRIVATE usv_bag GTest::gtest_main)
-gtest_discover_tests(bag_idl_schemas_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_idl_schemas_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
 
 # Nothing lost: a recording played into a running recorder (every message, every byte), and
 # late-joining recorders and loggers under two busy loops. 3 repeats in the default set; the
@@ -137,4 +137,4 @@ set_tests_properties(bag.lossless_20_repeats PROPERTIES LABELS "integration;slow
 add_executable(bag_foxglove_layout_test foxglove_layout_test.cpp)
 target_link_libraries(bag_foxglove_layout_test
                       PRIVATE usv_bag usv_dds nlohmann_json::nlohmann_json GTest::gtest_main)
-gtest_discover_tests(bag_foxglove_layout_test TEST_PREFIX "bag." PROPERTIES LABELS unit)
+gtest_discover_tests(bag_foxglove_layout_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)

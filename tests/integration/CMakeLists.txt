@@ -5,7 +5,7 @@ target_link_libraries(graph_integration_test PRIVATE usv_eval GTest::gtest_main)
 target_include_directories(graph_integration_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(graph_integration_test PRIVATE USV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(graph_integration_test usv usv_chart_node usv_radar_sim_node usv_planner_node usv_logger_node)
-gtest_discover_tests(graph_integration_test PROPERTIES LABELS integration DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(graph_integration_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} PROPERTIES LABELS integration)
 
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.bad_input PROPERTIES LABELS integration)

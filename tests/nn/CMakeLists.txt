@@ -16,5 +16,5 @@ target_link_libraries(usv_nn_tests PRIVATE usv_nn GTest::gtest_main Threads::Thr
 target_compile_definitions(usv_nn_tests PRIVATE
   USV_NN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # The "nn." prefix lets `ctest -R nn` select this library's tests.
-gtest_discover_tests(usv_nn_tests TEST_PREFIX "nn." PROPERTIES LABELS unit)
+gtest_discover_tests(usv_nn_tests DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "nn." PROPERTIES LABELS unit)
 target_include_directories(usv_nn_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

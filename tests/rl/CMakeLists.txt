@@ -13,4 +13,4 @@ add_executable(usv_rl_tests
 target_link_libraries(usv_rl_tests PRIVATE usv_rl usv_chart_io usv_eval opencv_core opencv_imgcodecs GTest::gtest_main Threads::Threads)
 target_include_directories(usv_rl_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 # The "rl." prefix lets `ctest -R rl` select this library's tests.
-gtest_discover_tests(usv_rl_tests TEST_PREFIX "rl." PROPERTIES LABELS unit)
+gtest_discover_tests(usv_rl_tests DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "rl." PROPERTIES LABELS unit)
