@@ -5,6 +5,8 @@
 
 #include <functional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "bag_test_util.hpp"
@@ -31,13 +33,15 @@ using testing::write_sample;
 
 const std::string kName = "memory";
 
-// Encodes `record` alone, checks that the framing loop finds exactly one record of `opcode`
-// spanning all the bytes, and returns what `parse` makes of its content.
+// Encodes `record` alone into `bytes`, checks that the framing loop finds exactly one record
+// of `opcode` spanning all of them, and returns what `parse` makes of its content. A parsed
+// Message or Chunk record points into `bytes`, so the caller keeps them (ASan found the test
+// reading them after they were freed).
 template <typename R, typename Parse>
-auto round_trip(const R& record, Opcode opcode, Parse parse) {
+auto round_trip(const R& record, Opcode opcode, Parse parse, std::vector<std::uint8_t>& bytes) {
   MemoryOutput out;
   detail::write(out, record);
-  const std::vector<std::uint8_t>& bytes = out.bytes();
+  bytes = out.bytes();
   EXPECT_EQ(out.size(), bytes.size());
   SpanInput input(bytes.data(), bytes.size(), kName);
   RecordReader reader(input, 0, bytes.size(), RecordSpan{"test", true, 0});
@@ -53,6 +57,17 @@ auto round_trip(const R& record, Opcode opcode, Parse parse) {
   return parsed;
 }
 
+// For records whose parse copies what it reads.
+template <typename R, typename Parse>
+auto round_trip(const R& record, Opcode opcode, Parse parse) {
+  using Parsed = decltype(parse(std::declval<ByteCursor&>()));
+  static_assert(!std::is_same_v<Parsed, detail::MessageRecord> &&
+                    !std::is_same_v<Parsed, detail::ChunkRecord>,
+                "a parsed Message or Chunk record points into the bytes: pass them in");
+  std::vector<std::uint8_t> bytes;
+  return round_trip(record, opcode, parse, bytes);
+}
+
 McapError error_of(const std::function<void()>& f) {
   try {
     f();
@@ -64,8 +79,8 @@ McapError error_of(const std::function<void()>& f) {
 }
 
 TEST(McapRecords, HeaderRoundTrips) {
-  const detail::Header h = round_trip(detail::Header{"ros2", "usv-planning"}, Opcode::kHeader,
-                                      detail::parse_header);
+  const detail::Header h =
+      round_trip(detail::Header{"ros2", "usv-planning"}, Opcode::kHeader, detail::parse_header);
   EXPECT_EQ(h.profile, "ros2");
   EXPECT_EQ(h.library, "usv-planning");
 }
@@ -99,10 +114,12 @@ TEST(McapRecords, ChannelRoundTrips) {
 
 TEST(McapRecords, MessageRoundTrips) {
   const Message in{4, 99, 1'000'000'123, 1'000'000'000, {9, 8, 7}};
-  const Message m = detail::to_message(round_trip(in, Opcode::kMessage, detail::parse_message));
+  std::vector<std::uint8_t> bytes;
+  const Message m =
+      detail::to_message(round_trip(in, Opcode::kMessage, detail::parse_message, bytes));
   EXPECT_TRUE(same_message(m, in));
   const Message empty = detail::to_message(
-      round_trip(Message{1, 0, 5, 5, {}}, Opcode::kMessage, detail::parse_message));
+      round_trip(Message{1, 0, 5, 5, {}}, Opcode::kMessage, detail::parse_message, bytes));
   EXPECT_TRUE(empty.data.empty());
 }
 
@@ -115,7 +132,8 @@ TEST(McapRecords, ChunkRoundTripsWithItsRecordsAndFileOffset) {
   in.uncompressed_crc = detail::crc32(records.data(), records.size());
   in.records = records.data();
   in.records_size = records.size();
-  const detail::ChunkRecord c = round_trip(in, Opcode::kChunk, detail::parse_chunk);
+  std::vector<std::uint8_t> bytes;
+  const detail::ChunkRecord c = round_trip(in, Opcode::kChunk, detail::parse_chunk, bytes);
   EXPECT_EQ(c.message_start_time, 10u);
   EXPECT_EQ(c.message_end_time, 20u);
   EXPECT_EQ(c.uncompressed_size, records.size());
@@ -130,8 +148,7 @@ TEST(McapRecords, ChunkRoundTripsWithItsRecordsAndFileOffset) {
 
 TEST(McapRecords, MessageIndexRoundTrips) {
   const detail::MessageIndex in{2, {{100, 0}, {90, 31}, {110, 62}}};
-  const detail::MessageIndex m =
-      round_trip(in, Opcode::kMessageIndex, detail::parse_message_index);
+  const detail::MessageIndex m = round_trip(in, Opcode::kMessageIndex, detail::parse_message_index);
   EXPECT_EQ(m.channel_id, 2);
   EXPECT_EQ(m.records, in.records);
 }
@@ -237,9 +254,8 @@ TEST(McapRecords, MetadataIndexRoundTrips) {
 }
 
 TEST(McapRecords, SummaryOffsetRoundTrips) {
-  const detail::SummaryOffset s =
-      round_trip(detail::SummaryOffset{Opcode::kChunkIndex, 1000, 200}, Opcode::kSummaryOffset,
-                 detail::parse_summary_offset);
+  const detail::SummaryOffset s = round_trip(detail::SummaryOffset{Opcode::kChunkIndex, 1000, 200},
+                                             Opcode::kSummaryOffset, detail::parse_summary_offset);
   EXPECT_EQ(s.group_opcode, Opcode::kChunkIndex);
   EXPECT_EQ(s.group_start, 1000u);
   EXPECT_EQ(s.group_length, 200u);
