@@ -42,7 +42,8 @@ if [[ "$mode" == asan ]]; then
   nice -n 10 ctest --test-dir "$build" -LE slow -j2 --timeout 1800 --output-on-failure
 else
   # The recorder's queue and writer threads, the recording processes with their nodes, the
-  # launcher's supervisor, the PPO workers and vectorised environments.
+  # launcher's supervisor, the PPO workers and vectorised environments. Every rl unit test
+  # (rl.[A-Z]: the PPO runs use threads: 2); rl.data_parallel (Open MPI) is left out.
   tsan_targets=(bag_sample_queue_test bag_split_writer_test bag_record_process_test
                 bag_recording_integration_test bag_passthrough_type_test launch_tests
                 usv_rl_tests usv usv_chart_node usv_radar_sim_node usv_planner_node
@@ -50,6 +51,6 @@ else
   nice -n 10 cmake --build "$build" -j2 --target "${tsan_targets[@]}"
   built=$(date +%s)
   nice -n 10 ctest --test-dir "$build" -j2 --timeout 1800 --output-on-failure -LE slow -R \
-    '^(bag\.(SampleQueue|SplitWriter|BagRecordProcess|RecordedDemo|PassthroughType)|Launcher\.|rl\.(VecEnv|SmallRun|Checkpoint))'
+    '^(bag\.(SampleQueue|SplitWriter|BagRecordProcess|RecordedDemo|PassthroughType)|Launch(er|File)\.|rl\.[A-Z])'
 fi
 echo "tools/sanitize.sh $mode: build $(( (built - start) / 60 )) min, tests $(( ($(date +%s) - built) / 60 )) min"
