@@ -52,5 +52,24 @@ else
   built=$(date +%s)
   nice -n 10 ctest --test-dir "$build" -j2 --timeout 1800 --output-on-failure -LE slow -R \
     '^(bag\.(SampleQueue|SplitWriter|BagRecordProcess|RecordedDemo|PassthroughType)|Launch(er|File)\.|rl\.[A-Z])'
+  # The demo graph with every process instrumented (launcher, chart, simulator, planner,
+  # logger) and a recorder beside it; respawn off, so a node that TSan stops (exit 66) fails
+  # the run instead of being restarted. Then a short PPO run with its two update threads.
+  out="$(mktemp -d)"
+  recorder=""
+  trap '[[ -n "$recorder" ]] && kill "$recorder" 2>/dev/null; rm -rf "$out"' EXIT
+  sed '/^ *respawn\(_delay\)\?:/d' "$root/config/launch/demo.yaml" > "$out/demo.yaml"
+  domain=$(( 100 + RANDOM % 100 ))
+  nice -n 10 "$build/bin/usv" bag record -a -o "$out/bag" --domain "$domain" > "$out/record.log" 2>&1 &
+  recorder=$!
+  sleep 2
+  nice -n 10 "$build/bin/usv" launch "$out/demo.yaml" --domain "$domain" --out "$out/graph" \
+    episodes:=30 readers:=2
+  kill -INT "$recorder"
+  wait "$recorder" || { cat "$out/record.log"; exit 1; }
+  recorder=""
+  nice -n 10 "$build/bin/usv" bag info "$out/bag"
+  nice -n 10 "$build/bin/usv" train --config "$root/config/train/cnn_ppo_zhoushan.yaml" \
+    --steps 6000 --threads 2 --out "$out/train"
 fi
 echo "tools/sanitize.sh $mode: build $(( (built - start) / 60 )) min, tests $(( ($(date +%s) - built) / 60 )) min"
