@@ -36,9 +36,9 @@ TEST(Safetensors, RoundTripIsBitExactAndKeepsTheMetadata) {
     const TensorData& loaded = file.tensors.at(name);
     EXPECT_EQ(loaded.shape, tensor.shape) << name;
     ASSERT_EQ(loaded.values.size(), tensor.values.size()) << name;
-    EXPECT_EQ(std::memcmp(loaded.values.data(), tensor.values.data(),
-                          tensor.values.size() * sizeof(float)),
-              0)
+    // memcmp of an empty tensor's null data is undefined (UBSan), so only non-empty ones.
+    EXPECT_TRUE(tensor.values.empty() || std::memcmp(loaded.values.data(), tensor.values.data(),
+                                                     tensor.values.size() * sizeof(float)) == 0)
         << name;
   }
   EXPECT_EQ(file.metadata.at("seed"), "7");
