@@ -1,4 +1,4 @@
-add_executable(chart_io_tests chart_info_test.cpp chart_loader_test.cpp chart_render_test.cpp episode_video_test.cpp)
-target_link_libraries(chart_io_tests PRIVATE usv_chart_io opencv_core opencv_imgcodecs opencv_videoio GTest::gtest_main)
+add_executable(chart_io_tests chart_info_test.cpp chart_loader_test.cpp)
+target_link_libraries(chart_io_tests PRIVATE usv_chart_io opencv_core opencv_imgcodecs GTest::gtest_main)
 target_include_directories(chart_io_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(chart_io_tests PROPERTIES LABELS unit)

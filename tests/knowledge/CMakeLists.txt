@@ -1,5 +1,4 @@
-add_executable(knowledge_tests knowledge_test.cpp knowledge_png_test.cpp)
-target_link_libraries(knowledge_tests PRIVATE usv_knowledge usv_chart_io usv_scenario opencv_core opencv_imgcodecs
-                      GTest::gtest_main)
+add_executable(knowledge_tests knowledge_test.cpp)
+target_link_libraries(knowledge_tests PRIVATE usv_knowledge usv_chart_io usv_scenario GTest::gtest_main)
 target_include_directories(knowledge_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(knowledge_tests PROPERTIES LABELS unit)

@@ -10,14 +10,14 @@
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_info.hpp"
-#include "usv/chart_io/chart_render.hpp"
-#include "usv/chart_io/episode_video.hpp"
 #include "usv/chart_import/chart_import.hpp"
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/eval/episode_record.hpp"
 #include "usv/graph/recorded_episodes.hpp"
+#include "usv/pictures/chart_render.hpp"
+#include "usv/pictures/episode_video.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv::tools {
@@ -148,12 +148,12 @@ int render(const Args& argv) {
     const auto sc = scenario::load_scenario(*scenario_file);
     chart.grid = scenario::burn_no_go_zones(chart.grid, sc.no_go_zones, chart.metadata.yaml_path, sc.file);
   }
-  chart_io::RenderOptions options;
+  pictures::RenderOptions options;
   options.pixels_per_cell = static_cast<int>(args.get_int_at_least("--pixels-per-cell", 1));
   options.geo =
       chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
   options.title = chart.name;
-  std::vector<chart_io::DrawnPath> paths;
+  std::vector<pictures::DrawnPath> paths;
   if (const auto eval_file = args.get_optional("--eval")) {
     nlohmann::json run;
     try {
@@ -202,13 +202,13 @@ int render(const Args& argv) {
     if (const auto out = args.get_optional("--video")) {
       const double fps = args.get_double("--video-fps");
       if (!(fps > 0 && fps <= 120)) args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
-      chart_io::VideoOptions vo;
+      pictures::VideoOptions vo;
       vo.fps = fps;
       vo.hold_frames = static_cast<int>(std::lround(fps));
       vo.radar_range_m = recorded.radar_range_m;
       vo.pixels_per_cell = options.pixels_per_cell;
       vo.title = chart.name;
-      chart_io::EpisodeVideo video(chart.grid, *out, vo);
+      pictures::EpisodeVideo video(chart.grid, *out, vo);
       const auto n = std::min<std::size_t>(recorded.episodes.size(),
                                            static_cast<std::size_t>(args.get_int_at_least("--video-episodes", 1)));
       for (std::size_t i = 0; i < n; ++i) {
@@ -217,7 +217,7 @@ int render(const Args& argv) {
         // blocked last move leaves the USV where it was.
         for (int k = 0; k <= e.steps; ++k) {
           const std::size_t at = std::min<std::size_t>(static_cast<std::size_t>(k), e.path.size() - 1);
-          chart_io::EpisodeFrame f;
+          pictures::EpisodeFrame f;
           f.episode = e.index;
           f.step = k;
           f.start = e.start;
@@ -234,7 +234,7 @@ int render(const Args& argv) {
     }
   }
   if (const auto out = args.get_optional("-o")) {
-    chart_io::render_chart_png(chart.grid, paths, *out, options);
+    pictures::render_chart_png(chart.grid, paths, *out, options);
     std::cout << "wrote " << *out << "\n";
   }
   return 0;

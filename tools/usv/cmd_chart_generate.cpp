@@ -12,9 +12,9 @@
 #include "commands.hpp"
 #include "usv/archipelago/archipelago.hpp"
 #include "usv/chart_io/chart_loader.hpp"
-#include "usv/chart_io/chart_render.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/core/components.hpp"
+#include "usv/pictures/chart_render.hpp"
 
 namespace usv::tools {
 
@@ -143,7 +143,7 @@ int run_chart_generate(const Args& argv) {
             << " rocks, " << stats.joined_pockets << " water bodies joined, "
             << stats.filled_pockets << " pockets filled\n";
   if (auto preview = args.get_optional("--preview")) {
-    chart_io::render_chart_png(grid, {}, *preview,
+    pictures::render_chart_png(grid, {}, *preview,
                                {4, chart.name + " (seed " + std::to_string(seed) + ")"});
     std::cout << "wrote " << *preview << "\n";
   }

@@ -7,15 +7,15 @@
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_loader.hpp"
-#include "usv/chart_io/chart_render.hpp"
-#include "usv/chart_io/episode_video.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/geo/geo_reference.hpp"
-#include "usv/route_export/path_export.hpp"
 #include "usv/knowledge/knowledge.hpp"
+#include "usv/pictures/chart_render.hpp"
+#include "usv/pictures/episode_video.hpp"
 #include "usv/planning/registry.hpp"
+#include "usv/route_export/path_export.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv::tools {
@@ -95,7 +95,7 @@ int run_eval(const Args& argv) {
       std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
           chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, scenario.file)),
       scenario.knowledge);
-  std::unique_ptr<chart_io::EpisodeVideo> video;
+  std::unique_ptr<pictures::EpisodeVideo> video;
   if (auto out = args.get_optional("--video")) {
     options.step_episodes = static_cast<int>(args.get_int_at_least("--video-episodes", 1));
     const double fps = args.get_double("--video-fps");
@@ -104,15 +104,15 @@ int run_eval(const Args& argv) {
       const auto* belief = v.planner.belief_map();
       if (!video) {
         // The first frame decides the layout: a second panel only for a planner with a memory.
-        chart_io::VideoOptions vo;
+        pictures::VideoOptions vo;
         vo.fps = fps;
         vo.hold_frames = static_cast<int>(std::lround(fps));
         vo.radar_range_m = scenario.episode.radar.range_m;
         vo.belief_panel = belief != nullptr;
         vo.title = chart.name + " - " + planner->type();
-        video = std::make_unique<chart_io::EpisodeVideo>(*world.truth, out, vo);
+        video = std::make_unique<pictures::EpisodeVideo>(*world.truth, out, vo);
       }
-      chart_io::EpisodeFrame f;
+      pictures::EpisodeFrame f;
       f.episode = v.episode;
       f.step = v.env.steps();
       f.step_limit = v.env.config().step_limit;
@@ -149,12 +149,12 @@ int run_eval(const Args& argv) {
     std::cout << "wrote " << *out << "\n";
   }
   if (auto png = args.get_optional("--png")) {
-    std::vector<chart_io::DrawnPath> paths;
+    std::vector<pictures::DrawnPath> paths;
     for (const auto& e : report.episodes) {
       paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
                        core::outcome_name(e.outcome)});
     }
-    chart_io::render_chart_png(
+    pictures::render_chart_png(
         *world.truth, paths, *png,
         {6, chart.name + " - " + report.planner + " (" + report.knowledge + ")"});
     std::cout << "wrote " << *png << "\n";

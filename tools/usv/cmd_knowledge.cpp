@@ -5,9 +5,9 @@
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_loader.hpp"
-#include "usv/chart_io/knowledge_png.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/knowledge/knowledge.hpp"
+#include "usv/pictures/knowledge_png.hpp"
 #include "usv/scenario/scenario.hpp"
 
 namespace usv::tools {
@@ -55,7 +55,7 @@ int run_knowledge(const Args& argv) {
     std::cout << "  " << std::left << std::setw(16) << name << count << "\n";
 
   const auto out = args.get("-o");
-  chart_io::write_knowledge_png(*world.truth, *world.believed, out, {0, title});
+  pictures::write_knowledge_png(*world.truth, *world.believed, out, {0, title});
   std::cout << "wrote " << out << "\n";
   return 0;
 }

@@ -6,11 +6,11 @@
 
 #include "commands.hpp"
 #include "usv/chart_io/chart_loader.hpp"
-#include "usv/chart_io/chart_render.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/eval/suite.hpp"
+#include "usv/pictures/chart_render.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/scenario/scenario.hpp"
 
@@ -70,11 +70,11 @@ int run_suite(const Args& argv) {
         eval::write_json_file(out / "runs" / (c.chart.name + "_" + mode + "_" + p.name + ".json"),
                               eval::to_json(report));
         if (p.name == suite.picture) {
-          std::vector<chart_io::DrawnPath> paths;
+          std::vector<pictures::DrawnPath> paths;
           for (const auto& e : report.episodes)
             paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal,
                              std::to_string(e.index), core::outcome_name(e.outcome)});
-          chart_io::render_chart_png(*world.truth, paths,
+          pictures::render_chart_png(*world.truth, paths,
                                      out / (c.chart.name + "_" + mode + ".png"),
                                      {4, c.chart.name + " - " + p.name + " (" + mode + ")"});
         }

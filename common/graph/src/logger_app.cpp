@@ -10,11 +10,11 @@
 #include <sstream>
 #include <vector>
 
-#include "usv/chart_io/chart_render.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/topic_names.hpp"
 #include "usv/graph/world_from_scenario.hpp"
+#include "usv/pictures/chart_render.hpp"
 
 namespace usv::graph {
 
@@ -284,15 +284,15 @@ void LoggerApp::write_outputs(bool final) {
   const auto now = std::chrono::steady_clock::now();
   if (!final && now - png_written_at_ < 1s) return;
   png_written_at_ = now;
-  std::vector<chart_io::DrawnPath> paths;
+  std::vector<pictures::DrawnPath> paths;
   for (const auto& e : report_.episodes) {
     paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, path_label(e),
                      core::outcome_name(e.outcome)});
   }
-  chart_io::RenderOptions options;
+  pictures::RenderOptions options;
   options.title = report_.chart + ": " + std::to_string(report_.episodes.size()) + " episodes" +
                   (truth_ ? " (" + report_.knowledge + ", true chart)" : std::string());
-  chart_io::render_chart_png(*grid_, paths, out_.dir / "paths.png", options);
+  pictures::render_chart_png(*grid_, paths, out_.dir / "paths.png", options);
 }
 
 void LoggerApp::name_chart() {

@@ -1,4 +1,4 @@
-#include "usv/chart_io/knowledge_png.hpp"
+#include "usv/pictures/knowledge_png.hpp"
 
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
@@ -8,7 +8,7 @@
 
 #include "usv/knowledge/knowledge.hpp"
 
-namespace usv::chart_io {
+namespace usv::pictures {
 
 namespace {
 
@@ -133,4 +133,4 @@ void write_knowledge_png(const core::Grid& truth, const core::Grid& believed,
   if (!ok) throw std::runtime_error("cannot write PNG " + path.string());
 }
 
-}  // namespace usv::chart_io
+}  // namespace usv::pictures

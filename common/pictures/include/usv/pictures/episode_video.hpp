@@ -14,7 +14,7 @@
 #include "usv/core/belief_map.hpp"
 #include "usv/core/grid.hpp"
 
-namespace usv::chart_io {
+namespace usv::pictures {
 
 struct EpisodeFrame {
   int episode = 0;
@@ -67,4 +67,4 @@ class EpisodeVideo {
 void write_episode_frame_png(const core::Grid& chart, const EpisodeFrame& frame,
                              const VideoOptions& options, const std::filesystem::path& out);
 
-}  // namespace usv::chart_io
+}  // namespace usv::pictures

@@ -1,4 +1,4 @@
-#include "usv/chart_io/chart_render.hpp"
+#include "usv/pictures/chart_render.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "chart_draw.hpp"
 
-namespace usv::chart_io {
+namespace usv::pictures {
 
 namespace {
 // A palette that stays distinguishable on white water and sand-coloured land.
@@ -70,7 +70,7 @@ void draw_legend(cv::Mat& chart, const std::vector<DrawnPath>& paths) {
 
 // Ticks along the bottom (x) and left (y) margins; `to_value` maps a chart pixel to the
 // coordinate the tick names.
-void draw_edge_ticks(cv::Mat& img, cv::Rect chart, const GeoBounds& geo, double resolution_m) {
+void draw_edge_ticks(cv::Mat& img, cv::Rect chart, const chart_io::GeoBounds& geo, double resolution_m) {
   double x0, x1, y0, y1;  // the chart's extent in tick units
   std::string x_suffix, y_suffix;
   if (geo.utm()) {
@@ -157,4 +157,4 @@ void render_chart_png(const core::Grid& grid, const std::vector<DrawnPath>& path
   if (!ok) throw std::runtime_error("cannot write PNG " + out.string());
 }
 
-}  // namespace usv::chart_io
+}  // namespace usv::pictures

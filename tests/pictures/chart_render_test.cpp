@@ -1,5 +1,5 @@
 // Chart pictures: paths in their outcome's colour, margins for the edge ticks of a geo chart.
-#include "usv/chart_io/chart_render.hpp"
+#include "usv/pictures/chart_render.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,12 +20,12 @@ core::Grid open_water(int w, int h) {
 TEST(RenderChartPng, DrawsAPathInItsOutcomesColour) {
   usv::testing::TempDir dir;
   const auto grid = open_water(40, 30);
-  std::vector<chart_io::DrawnPath> paths = {
+  std::vector<pictures::DrawnPath> paths = {
       {{{2, 20}, {3, 20}, {4, 20}, {5, 20}, {6, 20}, {7, 20}}, false, {20, 20}, "0", "collision"}};
-  chart_io::RenderOptions options;
+  pictures::RenderOptions options;
   options.pixels_per_cell = 6;
   const auto out = dir.path() / "c.png";
-  chart_io::render_chart_png(grid, paths, out, options);
+  pictures::render_chart_png(grid, paths, out, options);
   const cv::Mat img = cv::imread(out.string());
   ASSERT_EQ(img.cols, 40 * 6);
   ASSERT_EQ(img.rows, 30 * 6);
@@ -38,12 +38,12 @@ TEST(RenderChartPng, DrawsAPathInItsOutcomesColour) {
 TEST(RenderChartPng, LeavesMarginsForTheTicksOfAGeoChart) {
   usv::testing::TempDir dir;
   const auto grid = open_water(40, 30);
-  chart_io::RenderOptions options;
+  pictures::RenderOptions options;
   options.pixels_per_cell = 4;
   options.title = "t";
   options.geo = chart_io::GeoBounds{"EPSG:4326", 21.6, 21.7, 60.0, 60.05, 40, 30};
   const auto out = dir.path() / "g.png";
-  chart_io::render_chart_png(grid, {}, out, options);
+  pictures::render_chart_png(grid, {}, out, options);
   const cv::Mat img = cv::imread(out.string());
   EXPECT_GT(img.cols, 40 * 4 + 50);
   EXPECT_GT(img.rows, 30 * 4 + 24 + 20);
@@ -52,7 +52,7 @@ TEST(RenderChartPng, LeavesMarginsForTheTicksOfAGeoChart) {
 TEST(RenderChartPng, AnUnwritablePathIsAnErrorNamingIt) {
   const auto grid = open_water(4, 4);
   try {
-    chart_io::render_chart_png(grid, {}, "/proc/usv_no/c.png");
+    pictures::render_chart_png(grid, {}, "/proc/usv_no/c.png");
     FAIL() << "wrote into /proc";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/proc/usv_no/c.png"), std::string::npos) << e.what();

@@ -1,7 +1,7 @@
 // Episode videos: an MP4 that OpenCV (and ffprobe, where installed) reads back with a frame
 // per step plus the held end, at the size the layout promises; frames and chart pictures
 // whose markers differ in colour.
-#include "usv/chart_io/episode_video.hpp"
+#include "usv/pictures/episode_video.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "support/temp_dir.hpp"
-#include "usv/chart_io/chart_render.hpp"
+#include "usv/pictures/chart_render.hpp"
 
 using namespace usv;
 
@@ -48,16 +48,16 @@ TEST(EpisodeVideo, WritesAnMp4WithAFramePerStepAndTheHeldEndThatOpenCvAndFfprobe
   const auto grid = open_water(40, 30);
   core::BeliefMap belief;
   belief.reset(grid);
-  chart_io::VideoOptions options;
+  pictures::VideoOptions options;
   options.pixels_per_cell = 5;
   options.hold_frames = 3;
   options.radar_range_m = 150;
   options.belief_panel = true;
   const auto out = dir.path() / "v.mp4";
-  chart_io::EpisodeVideo video(grid, out, options);
+  pictures::EpisodeVideo video(grid, out, options);
   EXPECT_EQ(video.width(), 2 * 40 * 5 + 8);
   EXPECT_EQ(video.height(), 30 + 30 * 5);
-  chart_io::EpisodeFrame f;
+  pictures::EpisodeFrame f;
   f.start = {2, 2};
   f.goal = {8, 2};
   f.belief = &belief;
@@ -91,7 +91,7 @@ TEST(EpisodeVideo, WritesAnMp4WithAFramePerStepAndTheHeldEndThatOpenCvAndFfprobe
 TEST(EpisodeVideo, RefusesAFileItCannotWriteNamingIt) {
   const auto grid = open_water(10, 10);
   try {
-    chart_io::EpisodeVideo video(grid, "/proc/no_such_dir/v.mp4", {});
+    pictures::EpisodeVideo video(grid, "/proc/no_such_dir/v.mp4", {});
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/proc/no_such_dir/v.mp4"), std::string::npos) << e.what();
@@ -106,18 +106,18 @@ TEST(EpisodeFramePng, ShowsTheUsvTheRouteAndTheBeliefWithUnscannedCellsFaded) {
   core::RadarConfig radar;
   radar.range_m = 350;  // 3 cells of 100 m: reaches past the USV's disc
   belief.observe(core::radar_scan(grid, {12, 12}, radar), {12, 12});
-  chart_io::EpisodeFrame f;
+  pictures::EpisodeFrame f;
   f.start = {10, 12};
   f.goal = {25, 12};
   f.usv = {12, 12};
   f.trail = {{10, 12}, {11, 12}, {12, 12}};
   f.belief = &belief;
   f.route = {{12, 12}, {13, 13}, {14, 14}, {15, 14}};
-  chart_io::VideoOptions options;
+  pictures::VideoOptions options;
   options.pixels_per_cell = 6;
   options.belief_panel = true;
   const auto out = dir.path() / "f.png";
-  chart_io::write_episode_frame_png(grid, f, options, out);
+  pictures::write_episode_frame_png(grid, f, options, out);
   const cv::Mat img = cv::imread(out.string());
   ASSERT_EQ(img.cols, 2 * 30 * 6 + 8);
   ASSERT_EQ(img.rows, 30 + 20 * 6);
@@ -140,14 +140,14 @@ TEST(EpisodeFramePng, ShowsTheUsvTheRouteAndTheBeliefWithUnscannedCellsFaded) {
 TEST(RenderChartPng, DrawsStartGoalAndEveryEndInAShapeAndColourOfItsOwn) {
   usv::testing::TempDir dir;
   const auto grid = open_water(60, 40);
-  std::vector<chart_io::DrawnPath> paths = {
+  std::vector<pictures::DrawnPath> paths = {
       {{{2, 30}, {3, 30}, {4, 30}, {5, 30}}, true, {5, 30}, "0", "goal"},
       {{{2, 20}, {3, 20}, {4, 20}}, false, {30, 20}, "1", "collision"},
       {{{2, 10}, {3, 10}, {4, 10}}, false, {30, 10}, "2", "timeout"}};
-  chart_io::RenderOptions options;
+  pictures::RenderOptions options;
   options.pixels_per_cell = 8;
   const auto out = dir.path() / "m.png";
-  chart_io::render_chart_png(grid, paths, out, options);
+  pictures::render_chart_png(grid, paths, out, options);
   const cv::Mat img = cv::imread(out.string());
   ASSERT_EQ(img.rows, 40 * 8);
   const auto start = at_cell(img, {2, 20}, 40, 8), goal = at_cell(img, {30, 20}, 40, 8),

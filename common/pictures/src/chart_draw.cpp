@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-namespace usv::chart_io::draw {
+namespace usv::pictures::draw {
 
 namespace {
 
@@ -125,4 +125,4 @@ void draw_scale_bar(cv::Mat& chart, double metres_per_px) {
   cv::putText(chart, metres_text(metres), a + cv::Point(0, -9), kFont, 0.45, kText, 1, cv::LINE_AA);
 }
 
-}  // namespace usv::chart_io::draw
+}  // namespace usv::pictures::draw

@@ -7,7 +7,7 @@
 
 #include "usv/core/grid.hpp"
 
-namespace usv::chart_io::draw {
+namespace usv::pictures::draw {
 
 inline const cv::Scalar kText(30, 30, 30);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -39,4 +39,4 @@ double nice_below(double limit);
 void text_with_halo(cv::Mat& img, const std::string& text, cv::Point at, double scale);
 void draw_scale_bar(cv::Mat& chart, double metres_per_px);
 
-}  // namespace usv::chart_io::draw
+}  // namespace usv::pictures::draw

@@ -12,7 +12,7 @@
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/core/grid.hpp"
 
-namespace usv::chart_io {
+namespace usv::pictures {
 
 struct DrawnPath {
   std::vector<core::Cell> cells;
@@ -29,11 +29,11 @@ struct RenderOptions {
   std::string title;
   // A geo chart's place on Earth: ticks in degrees along the left and bottom edges
   // (UTM charts: easting and northing in km). Without it, only the scale bar.
-  std::optional<GeoBounds> geo;
+  std::optional<chart_io::GeoBounds> geo;
 };
 
 // Writes a PNG; throws std::runtime_error naming the path if it cannot be written.
 void render_chart_png(const core::Grid& grid, const std::vector<DrawnPath>& paths,
                       const std::filesystem::path& out, const RenderOptions& options = {});
 
-}  // namespace usv::chart_io
+}  // namespace usv::pictures

@@ -7,7 +7,7 @@
 
 #include "usv/core/grid.hpp"
 
-namespace usv::chart_io {
+namespace usv::pictures {
 
 struct KnowledgePngOptions {
   int pixels_per_cell = 0;  // 0: chosen so that the chart is about 900 pixels wide
@@ -20,4 +20,4 @@ void write_knowledge_png(const core::Grid& truth, const core::Grid& believed,
                          const std::filesystem::path& path,
                          const KnowledgePngOptions& options = {});
 
-}  // namespace usv::chart_io
+}  // namespace usv::pictures

@@ -1,4 +1,4 @@
-#include "usv/chart_io/episode_video.hpp"
+#include "usv/pictures/episode_video.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "chart_draw.hpp"
 
-namespace usv::chart_io {
+namespace usv::pictures {
 
 namespace {
 
@@ -200,4 +200,4 @@ void write_episode_frame_png(const core::Grid& chart, const EpisodeFrame& frame,
   if (!ok) throw std::runtime_error("cannot write PNG " + out.string());
 }
 
-}  // namespace usv::chart_io
+}  // namespace usv::pictures

@@ -1,4 +1,4 @@
-#include "usv/chart_io/knowledge_png.hpp"
+#include "usv/pictures/knowledge_png.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +25,7 @@ cv::Vec3b pixel_of_cell(const cv::Mat& img, int x, int ppc, int title_h) {
 TEST(KnowledgePng, ColoursEachCategoryApartAndAddsALegend) {
   usv::testing::TempDir dir;
   const auto out = dir.path() / "sub" / "k.png";
-  chart_io::write_knowledge_png(kTruth, kBelieved, out, {10, ""});
+  pictures::write_knowledge_png(kTruth, kBelieved, out, {10, ""});
   const cv::Mat img = cv::imread(out.string());
   ASSERT_FALSE(img.empty());
   EXPECT_GE(img.cols, 480);     // room for the legend
@@ -39,7 +39,7 @@ TEST(KnowledgePng, ColoursEachCategoryApartAndAddsALegend) {
 
 TEST(KnowledgePng, RejectsGridsOfDifferentSizesAndUnwritablePaths) {
   const core::Grid other(3, 1, 10.0, {0, 0, 0});
-  EXPECT_THROW(chart_io::write_knowledge_png(kTruth, other, "/tmp/x.png"), std::invalid_argument);
-  EXPECT_THROW(chart_io::write_knowledge_png(kTruth, kBelieved, "/proc/no/such/dir/k.png"),
+  EXPECT_THROW(pictures::write_knowledge_png(kTruth, other, "/tmp/x.png"), std::invalid_argument);
+  EXPECT_THROW(pictures::write_knowledge_png(kTruth, kBelieved, "/proc/no/such/dir/k.png"),
                std::runtime_error);
 }
