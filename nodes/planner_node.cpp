@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
     args.option("--wait-for-readers", "N",
                 "answer no step before N readers match /usv/cmd (2 with usv bag record running)",
                 "1");
+    args.option("--publish-belief", "true|false",
+                "publish the planner's belief map on /usv/belief and its route after every step "
+                "on /usv/plan (planners that have them)",
+                "false");
     args.flag("--stats", "print the decision latency (p50, p99) of the planner at exit");
     args.option("--namespace", "NS",
                 "ROS 2 namespace of the node's topics (default /usv; or --ros-args -r __ns:=NS)");
@@ -34,6 +38,7 @@ int main(int argc, char** argv) {
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     config.print_stats = args.flag_set("--stats");
+    config.publish_belief = args.get_bool("--publish-belief");
     config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
     auto planner = usv::planning::make_planner(args.get_optional("--planner-config"),
                                                args.get_optional("--planner"));

@@ -89,6 +89,24 @@ TEST(ArgParser, NumbersMustBeFinite) {
   }
 }
 
+TEST(ArgParser, BooleansAreTrueOrFalseAndAnythingElseNamesTheValue) {
+  ArgParser p = eval_like_parser();
+  p.parse({"--planner", "a", "--ratio", "true"});
+  EXPECT_TRUE(p.get_bool("--ratio"));
+  ArgParser q = eval_like_parser();
+  q.parse({"--planner", "a", "--ratio", "false"});
+  EXPECT_FALSE(q.get_bool("--ratio"));
+  ArgParser r = eval_like_parser();
+  r.parse({"--planner", "a", "--ratio", "yes"});
+  try {
+    (void)r.get_bool("--ratio");
+    FAIL() << "yes was taken as a boolean";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "usv eval: --ratio: expected true or false, got \"yes\" (see usv eval --help)");
+  }
+}
+
 TEST(ArgParser, PositionalsFillInOrderAndTheRestIsCollected) {
   ArgParser p("usv bag record", "Records topics.");
   p.positional("OUT", "output file");

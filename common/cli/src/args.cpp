@@ -141,6 +141,13 @@ double ArgParser::get_double(const std::string& name) const {
   return x;
 }
 
+bool ArgParser::get_bool(const std::string& name) const {
+  const std::string v = get(name);
+  if (v == "true") return true;
+  if (v == "false") return false;
+  fail(name + ": expected true or false, got \"" + v + "\"");
+}
+
 std::string ArgParser::help() const {
   std::ostringstream out;
   out << "usage: " << program_;

@@ -39,7 +39,14 @@ PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning:
       cmd_writer_(node_.make_writer<usv_msgs::msg::MoveCommandPubSubType>(
           config.names.dds_topic(dds::relative_topics::kCmd), dds::profiles::kLockstepWriter)),
       plan_writer_(node_.make_writer<nav_msgs::msg::PathPubSubType>(
-          config.names.dds_topic(dds::relative_topics::kPlan), dds::profiles::kLatchedWriter)) {}
+          config.names.dds_topic(dds::relative_topics::kPlan), dds::profiles::kLatchedWriter)) {
+  // Latched as the chart is (Nav2's costmap and map topics are too): RViz or Foxglove
+  // started mid-episode draws the current belief at once. Keep-last 1 holds one map.
+  if (config_.publish_belief) {
+    belief_writer_ = node_.make_writer<nav_msgs::msg::OccupancyGridPubSubType>(
+        config.names.dds_topic(dds::relative_topics::kBelief), dds::profiles::kLatchedWriter);
+  }
+}
 
 int PlannerApp::run() {
   log_.info("planner " + planner_->type() + " ready, waiting for the chart on " +
@@ -65,6 +72,8 @@ void PlannerApp::take_chart() {
   // A respawned chart node publishes the same chart again; planning goes on undisturbed.
   if (grid_ && same_chart(*received, *grid_)) return;
   grid_ = std::move(received);
+  belief_msg_ = chart_msg;
+  belief_published_ = route_published_ = false;
   planner_->set_environment(grid_, config_.episode);
   current_episode_ = -1;  // a new chart restarts planning (replaying the episode so far)
   log_.info("chart received: " + std::to_string(grid_->width()) + "x" +
@@ -134,7 +143,8 @@ void PlannerApp::begin_episode() {
   // Every command of the episode carries why its plan failed, for the logger.
   cmd_.plan_status(static_cast<std::uint8_t>(status.code));
   cmd_.plan_message(status.message);
-  if (!planner_->global_plan().empty())
+  // With publish_belief, each answered step publishes the route instead (stamped by its step).
+  if (!config_.publish_belief && !planner_->global_plan().empty())
     plan_writer_.write(dds::to_path(*grid_, planner_->global_plan()));
   if (k == 0) return;
   if (!replay) {
@@ -165,8 +175,47 @@ void PlannerApp::answer_step() {
   cmd_.episode(s.state.episode());
   cmd_.step(s.state.step());
   cmd_.action(static_cast<std::uint8_t>(action));
+  // Before the command: the simulator's next step waits for it, so the loop does not
+  // overtake these, and a recording holds each step's belief before its move.
+  if (config_.publish_belief) publish_belief(s.state);
   cmd_writer_.write(cmd_);
   answered_step_ = newest_step_;
+}
+
+void PlannerApp::publish_belief(const usv_msgs::msg::UsvState& state) {
+  if (const core::BeliefMap* belief = planner_->belief_map();
+      belief && belief->width() == grid_->width() && belief->height() == grid_->height()) {
+    auto& data = belief_msg_.data();
+    const std::size_t n = static_cast<std::size_t>(belief->width()) * belief->height();
+    bool changed = !belief_published_ || data.size() != n;
+    data.resize(n);
+    // One pass that copies and compares: a scan changes a few cells, most steps none.
+    std::size_t i = 0;
+    for (int y = 0; y < belief->height(); ++y) {
+      for (int x = 0; x < belief->width(); ++x, ++i) {
+        const std::int8_t v = belief->value({x, y});
+        changed = changed || data[i] != v;
+        data[i] = v;
+      }
+    }
+    if (changed) {
+      belief_msg_.header().stamp(state.header().stamp());
+      belief_writer_.write(belief_msg_);
+      belief_published_ = true;
+    }
+  }
+  std::vector<core::Cell> route = planner_->current_route();
+  // An empty route is published once it replaces one (no way left), never by itself: a
+  // planner without routes (greedy) publishes no plan.
+  if ((route.empty() && !route_published_) || (route_published_ && route == published_route_))
+    return;
+  nav_msgs::msg::Path path = dds::to_path(*grid_, route);
+  path.header().stamp(state.header().stamp());
+  path.header().frame_id(belief_msg_.header().frame_id());
+  for (auto& pose : path.poses()) pose.header(path.header());
+  plan_writer_.write(path);
+  published_route_ = std::move(route);
+  route_published_ = true;
 }
 
 void PlannerApp::print_decision_stats() {

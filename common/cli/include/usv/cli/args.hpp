@@ -45,6 +45,8 @@ class ArgParser {
   std::vector<std::string> get_all(const std::string& name) const;
   long long get_int_at_least(const std::string& name, long long min_value) const;
   double get_double(const std::string& name) const;
+  // "true" or "false" (as a launch argument passes it); anything else is an error.
+  bool get_bool(const std::string& name) const;
   const std::vector<std::string>& rest_values() const { return rest_; }
 
   std::string help() const;

@@ -20,6 +20,7 @@ constexpr const char* kRadar = "rt/usv/radar";      // usv_msgs/RadarScan, locks
 constexpr const char* kCmd = "rt/usv/cmd";          // usv_msgs/MoveCommand, lockstep
 constexpr const char* kEpisode = "rt/usv/episode";  // usv_msgs/EpisodeEvent, keep all
 constexpr const char* kPlan = "rt/usv/plan";        // nav_msgs/Path, latched
+constexpr const char* kBelief = "rt/usv/belief";    // nav_msgs/OccupancyGrid, latched
 constexpr const char* kFix = "rt/usv/fix";          // sensor_msgs/NavSatFix (geo charts), lockstep
 constexpr const char* kRosout = "rt/rosout";        // rcl_interfaces/Log
 }  // namespace topics

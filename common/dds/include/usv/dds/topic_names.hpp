@@ -30,5 +30,6 @@ constexpr const char* kRadar = "radar";
 constexpr const char* kCmd = "cmd";
 constexpr const char* kEpisode = "episode";
 constexpr const char* kPlan = "plan";
+constexpr const char* kBelief = "belief";
 constexpr const char* kFix = "fix";
 }  // namespace usv::dds::relative_topics

@@ -3,6 +3,14 @@
 // by the registry (A*, Dijkstra, greedy, a trained policy): swapping planners is a
 // config change. Publishes the planner's global route on /usv/plan when it has one.
 //
+// With publish_belief, it publishes what it believes instead, as Nav2 users expect to see
+// it: after each answered step, its belief map on /usv/belief (nav_msgs/OccupancyGrid with
+// the chart's frame, resolution and origin) when the belief changed, and the route it means
+// to follow from there on /usv/plan (nav_msgs/Path) when the route changed. Both carry the
+// stamp of the /usv/state they answer, so a recording puts them on the episode's steps.
+// A planner without a belief (A*, greedy) publishes none; one without a route (greedy), no
+// plan.
+//
 // A planner that starts in the middle of an episode (respawned after a crash) gets the
 // episode's earlier steps from the simulator's transient-local history and replays them
 // through begin_episode and next_action before it answers the pending step, so a planner
@@ -36,6 +44,9 @@ struct PlannerAppConfig {
   // Answer no step before this many readers (the simulator, and a recorder that must
   // not miss the first commands) have matched /usv/cmd.
   int wait_for_readers = 1;
+  // The belief map and the current route after every step (see above); off by default:
+  // copying and comparing the belief costs the lockstep loop (README "Topics").
+  bool publish_belief = false;
 };
 
 class PlannerApp {
@@ -60,6 +71,8 @@ class PlannerApp {
   bool enough_cmd_readers();   // waits a while for them when there are too few
   void begin_episode();        // at step 0, or replaying the steps before this one
   void answer_step();
+  // The belief and route after `state`'s step, each when it changed since last published.
+  void publish_belief(const usv_msgs::msg::UsvState& state);
   void print_decision_stats();
 
   PlannerAppConfig config_;
@@ -71,6 +84,7 @@ class PlannerApp {
   dds::Reader<usv_msgs::msg::RadarScanPubSubType> radar_reader_;
   dds::Writer<usv_msgs::msg::MoveCommandPubSubType> cmd_writer_;
   dds::Writer<nav_msgs::msg::PathPubSubType> plan_writer_;
+  dds::Writer<nav_msgs::msg::OccupancyGridPubSubType> belief_writer_;  // with publish_belief only
 
   std::shared_ptr<const core::Grid> grid_;
   // Reused from step to step, as every sample buffer here: no allocation per step once
@@ -87,6 +101,11 @@ class PlannerApp {
   StepSample discard_;              // where samples of older episodes go
   bool told_waiting_ = false;
   std::vector<double> decision_us_;
+  // The chart's message minus its cells: the belief goes out with its frame and geometry.
+  nav_msgs::msg::OccupancyGrid belief_msg_;
+  bool belief_published_ = false;
+  std::vector<core::Cell> published_route_;
+  bool route_published_ = false;
 };
 
 }  // namespace usv::graph
