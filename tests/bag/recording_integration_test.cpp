@@ -9,8 +9,10 @@
 
 #include "bag_test_util.hpp"
 #include "integration/recording_harness.hpp"
+#include "usv/chart_io/chart_loader.hpp"
 #include "usv/graph/recorded_episodes.hpp"
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -47,6 +49,32 @@ class RecordedDemo : public ::testing::Test {
 
 usv::bag::testing::TempDir* RecordedDemo::dir_ = nullptr;
 usv::testing::RecordedRun* RecordedDemo::run_ = nullptr;
+
+// The same graph with D* Lite publishing its belief and route (--publish-belief true).
+class RecordedBeliefDemo : public ::testing::Test {
+ protected:
+  static constexpr int kBeliefEpisodes = 2;
+  static void SetUpTestSuite() {
+    dir_ = new usv::bag::testing::TempDir();
+    const fs::path work = fs::path(dir_->file("run"));
+    fs::create_directories(work);
+    const auto launch = usv::testing::write_demo_launch_file(work, 1.0, "dstar_lite", true);
+    run_ = new usv::testing::RecordedRun(usv::testing::record_launch(
+        work, launch, {"episodes:=" + std::to_string(kBeliefEpisodes), "seed:=7"},
+        usv::testing::unique_domain(47)));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete dir_;
+  }
+  static usv::bag::testing::TempDir* dir_;
+  static usv::testing::RecordedRun* run_;
+};
+
+usv::bag::testing::TempDir* RecordedBeliefDemo::dir_ = nullptr;
+usv::testing::RecordedRun* RecordedBeliefDemo::run_ = nullptr;
+
+const std::string kZhoushan = std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml";
 
 }  // namespace
 
@@ -243,5 +271,96 @@ TEST_F(RecordedDemoOmgIdl, OmgIdlReadersDecodeEveryRecordedMessageFromItsIdlSche
   EXPECT_EQ(decoded.at("profile"), "");
   for (const auto& [topic, encoding] : decoded.at("encodings").items())
     EXPECT_EQ(encoding, "omgidl") << topic;
+}
+#endif
+
+// Each step's route, read back from the recording by its stamp, starts where the USV stood at
+// that step and ends at the episode's goal: the views sit on the steps they were planned at.
+// On the known Zhoushan chart the belief is the chart itself.
+TEST_F(RecordedBeliefDemo, RecordingPutsTheBeliefAndARouteFromTheUsvOnEveryStep) {
+  ASSERT_EQ(run_->launch_status, 0) << run_->launch_log;
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const auto chart = usv::chart_io::load_chart(kZhoushan);
+  const auto recorded = usv::graph::read_recorded_episodes(run_->bag.string());
+  ASSERT_EQ(recorded.episodes.size(), static_cast<std::size_t>(kBeliefEpisodes));
+  const auto views =
+      usv::graph::read_recorded_planner_views(run_->bag.string(), chart.grid, kBeliefEpisodes - 1);
+  ASSERT_FALSE(views.beliefs.empty());
+  EXPECT_EQ(views.beliefs.begin()->first, std::make_pair(0, 0));
+  for (const auto& [at, belief] : views.beliefs)
+    EXPECT_EQ(belief.occupancy(), chart.grid.occupancy()) << at.first << "/" << at.second;
+  for (const auto& e : recorded.episodes) {
+    for (int k = 0; k < e.steps; ++k) {
+      const auto* route = views.route_at(e.index, k);
+      ASSERT_NE(route, nullptr) << "episode " << e.index << " step " << k;
+      ASSERT_FALSE(route->empty());
+      EXPECT_EQ(route->front(), e.path[static_cast<std::size_t>(k)])
+          << "episode " << e.index << " step " << k;
+      EXPECT_EQ(route->back(), e.goal) << "episode " << e.index << " step " << k;
+    }
+  }
+}
+
+// The video from such a recording has the belief panel beside the chart (twice as wide, less
+// the 8 px gap) with the belief's land and water in it, and the route's magenta dots.
+TEST_F(RecordedBeliefDemo, VideoFromTheRecordingHasTheBeliefPanelAndTheRoute) {
+  ASSERT_EQ(run_->launch_status, 0) << run_->launch_log;
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const fs::path mp4 = dir_->file("belief.mp4");
+  std::string out;
+  ASSERT_EQ(usv::testing::run_command({usv::testing::bin_dir() + "/usv", "chart", "render", kZhoushan,
+                                       "--bag", run_->bag.string(), "--video", mp4.string(),
+                                       "--video-episodes", "1"},
+                                      &out),
+            0)
+      << out;
+  cv::VideoCapture cap(mp4.string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(cap.isOpened()) << out;
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 2 * 170 * 6 + 8);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 30 + 82 * 6);
+  cv::Mat first;
+  ASSERT_TRUE(cap.read(first));
+  const cv::Mat panel = first(cv::Rect(170 * 6 + 8, 30, 170 * 6, 82 * 6));
+  // "no belief map" would be one flat grey; the belief has water and land.
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(panel, mean, stddev);
+  EXPECT_GT(stddev[0], 20.0) << "the belief panel looks empty";
+  int magenta = 0;
+  for (int y = 0; y < panel.rows; ++y) {
+    for (int x = 0; x < panel.cols; ++x) {
+      const cv::Vec3b p = panel.at<cv::Vec3b>(y, x);
+      magenta += p[0] > 150 && p[1] < 120 && p[2] > 150;
+    }
+  }
+  EXPECT_GT(magenta, 50) << "no route drawn in the belief panel";
+  std::string probe;
+  ASSERT_EQ(usv::testing::run_command({"/usr/bin/ffprobe", "-v", "error", "-select_streams", "v:0",
+                                       "-show_entries", "stream=width,height", "-of", "csv=p=0",
+                                       mp4.string()},
+                                      &probe),
+            0)
+      << probe;
+  EXPECT_EQ(probe, "2048,522\n");
+}
+
+#ifdef USV_NODE_EXECUTABLE
+// Foxglove's readers decode /usv/belief from its ros2msg schema, with the chart's geometry.
+TEST_F(RecordedBeliefDemo, Ros2ReadersDecodeTheBeliefWithTheChartsGeometry) {
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const auto decoded = decode_with_foxglove_readers(run_->bag);
+  ASSERT_FALSE(decoded.empty());
+  EXPECT_EQ(decoded.at("encodings").value("/usv/belief", ""), "ros2msg");
+  EXPECT_EQ(decoded.at("types").value("/usv/belief", ""), "nav_msgs/msg/OccupancyGrid");
+  EXPECT_EQ(decoded.at("types").value("/usv/plan", ""), "nav_msgs/msg/Path");
+  const auto chart = usv::chart_io::load_chart(kZhoushan);
+  const auto& belief = decoded.at("belief");
+  ASSERT_TRUE(belief.is_object()) << decoded.dump();
+  EXPECT_EQ(belief.at("width"), 170);
+  EXPECT_EQ(belief.at("height"), 82);
+  EXPECT_EQ(belief.at("cells"), 170 * 82);
+  EXPECT_EQ(belief.at("frame_id"), "map");
+  EXPECT_NEAR(belief.at("resolution").get<double>(), chart.grid.resolution(), 1e-3);
+  EXPECT_DOUBLE_EQ(belief.at("origin_x").get<double>(), chart.grid.origin_x());
+  EXPECT_DOUBLE_EQ(belief.at("origin_y").get<double>(), chart.grid.origin_y());
 }
 #endif

@@ -57,7 +57,8 @@ int run_command(const std::vector<std::string>& argv, std::string* output,
   return status;
 }
 
-fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s) {
+fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s,
+                                const std::string& planner, bool publish_belief) {
   const std::string share = USV_SOURCE_DIR;
   const std::string scenario = share + "/config/scenarios/zhoushan_random.yaml";
   const fs::path path = folder / "recorded_demo.yaml";
@@ -75,8 +76,9 @@ fs::path write_demo_launch_file(const fs::path& folder, double planner_delay_s) 
       << "  - name: planner\n    executable: bash\n"
       << "    args: [-c, 'sleep " << planner_delay_s
       << " && exec \"$0\" \"$@\"', \"$(bin)/usv_planner_node\", "
-      << "--planner-config, \"" << share << "/config/planners/astar.yaml\", --scenario, \""
-      << scenario << "\", --wait-for-readers, \"2\"]\n    required: false\n"
+      << "--planner-config, \"" << share << "/config/planners/" << planner
+      << ".yaml\", --scenario, \"" << scenario << "\", --wait-for-readers, \"2\", --publish-belief, \""
+      << (publish_belief ? "true" : "false") << "\"]\n    required: false\n"
       << "  - name: simulator\n    executable: usv_radar_sim_node\n"
       << "    args: [--scenario, \"" << scenario
       << "\", --episodes, \"$(arg episodes)\", --seed, \"$(arg seed)\", "

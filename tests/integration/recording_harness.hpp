@@ -61,8 +61,11 @@ int run_command(const std::vector<std::string>& argv, std::string* output = null
 // readers on each topic they write, the recorder beside the logger or planner. Starting on
 // the planner's arrival alone, once the recorder had had `planner_delay_s` to discover the
 // simulator, lost the first episode's events now and then on a loaded machine.
+// `planner` names a config in config/planners/; `publish_belief` passes --publish-belief true.
 std::filesystem::path write_demo_launch_file(const std::filesystem::path& folder,
-                                             double planner_delay_s = 1.0);
+                                             double planner_delay_s = 1.0,
+                                             const std::string& planner = "astar",
+                                             bool publish_belief = false);
 
 struct RecordedRun {
   int launch_status = -1;

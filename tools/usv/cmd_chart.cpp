@@ -14,6 +14,8 @@
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/config/config_node.hpp"
+#include "usv/core/belief_map.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/eval/episode_record.hpp"
 #include "usv/graph/recorded_episodes.hpp"
 #include "usv/pictures/chart_render.hpp"
@@ -208,11 +210,22 @@ int render(const Args& argv) {
       vo.radar_range_m = recorded.radar_range_m;
       vo.pixels_per_cell = options.pixels_per_cell;
       vo.title = chart.name;
-      pictures::EpisodeVideo video(chart.grid, *out, vo);
       const auto n = std::min<std::size_t>(recorded.episodes.size(),
                                            static_cast<std::size_t>(args.get_int_at_least("--video-episodes", 1)));
+      int last_episode = 0;
+      for (std::size_t i = 0; i < n; ++i) last_episode = std::max(last_episode, recorded.episodes[i].index);
+      // A planner run with --publish-belief left its belief and route in the recording.
+      const auto views = graph::read_recorded_planner_views(*bag_file, chart.grid, last_episode);
+      vo.belief_panel = !views.beliefs.empty();
+      core::RadarConfig radar;
+      radar.range_m = recorded.radar_range_m;
+      pictures::EpisodeVideo video(chart.grid, *out, vo);
       for (std::size_t i = 0; i < n; ++i) {
         const auto& e = recorded.episodes[i];
+        // The belief as the planner held it: the recorded map, with the cells the radar has
+        // shown so far marked seen (a scan shows every cell within range of the USV).
+        core::BeliefMap belief;
+        const core::Grid* belief_shown = nullptr;
         // One frame before each move and one at the end, as usv eval --video draws them; a
         // blocked last move leaves the USV where it was.
         for (int k = 0; k <= e.steps; ++k) {
@@ -225,6 +238,17 @@ int render(const Args& argv) {
           f.usv = e.path[at];
           f.trail.assign(e.path.begin(), e.path.begin() + static_cast<std::ptrdiff_t>(at) + 1);
           if (k == e.steps) f.outcome = core::outcome_name(e.outcome);
+          if (const core::Grid* b = views.belief_at(e.index, k)) {
+            if (b != belief_shown) {
+              belief.reset(*b);
+              for (const auto& c : f.trail) belief.observe(core::radar_scan(*b, c, radar), c);
+              belief_shown = b;
+            } else {
+              belief.observe(core::radar_scan(*b, f.usv, radar), f.usv);
+            }
+            f.belief = &belief;
+          }
+          if (const auto* route = views.route_at(e.index, k)) f.route = *route;
           video.add(f);
         }
       }
