@@ -27,6 +27,7 @@ const std::map<std::string, std::string>& graph_topics() {
   static const std::map<std::string, std::string> t = {
       {usv::dds::ros_topic_name(topics::kChart), "nav_msgs/msg/OccupancyGrid"},
       {usv::dds::ros_topic_name(topics::kPlan), "nav_msgs/msg/Path"},
+      {usv::dds::ros_topic_name(topics::kBelief), "nav_msgs/msg/OccupancyGrid"},
       {usv::dds::ros_topic_name(topics::kGoal), "geometry_msgs/msg/PoseStamped"},
       {usv::dds::ros_topic_name(topics::kFix), "sensor_msgs/msg/NavSatFix"},
       {usv::dds::ros_topic_name(topics::kEpisode), "usv_msgs/msg/EpisodeEvent"},
@@ -62,6 +63,9 @@ TEST(FoxgloveLayout, ShowsTheChartPathAndFixUnderTheTopicsTheGraphPublishes) {
   EXPECT_EQ(t.at("/usv/chart"), "nav_msgs/msg/OccupancyGrid");
   EXPECT_TRUE(config.at("3D!usv_chart").at("topics").contains("/usv/chart"));
   EXPECT_TRUE(config.at("3D!usv_chart").at("topics").contains("/usv/plan"));
+  // The planner's belief (usv_planner_node --publish-belief true) over the chart.
+  EXPECT_TRUE(config.at("3D!usv_chart").at("topics").contains("/usv/belief"));
+  EXPECT_EQ(t.at("/usv/belief"), "nav_msgs/msg/OccupancyGrid");
   const std::string follow = config.at("map!usv_fix").at("followTopic");
   ASSERT_TRUE(t.count(follow));
   EXPECT_EQ(t.at(follow), "sensor_msgs/msg/NavSatFix");  // the Map panel draws NavSatFix only
