@@ -41,6 +41,20 @@
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
+  <!-- What the planner believes (belief map, per-step route: the planner node with
+       publish_belief on): latched as the chart, but a history of 100, not 1: a reliable
+       KEEP_LAST writer drops its oldest sample when the history is full, acknowledged or
+       not, and with depth 1 a recorder on a loaded machine missed a step's route (the video
+       test, bag.RecordedBeliefDemo). A late joiner gets the last 100, newest last, and
+       draws the newest. 100 maps of a 170 x 82 chart are 1.4 MB of writer memory. -->
+  <data_writer profile_name="usv_view_writer">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+  </data_writer>
   <!-- Lockstep topics (state, radar, cmd): one step in flight at a time.
        Transient local: the simulator sends a step once its writer has matched the
        planner's reader, but the reader side may match a moment later, and a volatile

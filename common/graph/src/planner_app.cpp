@@ -39,12 +39,14 @@ PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning:
       cmd_writer_(node_.make_writer<usv_msgs::msg::MoveCommandPubSubType>(
           config.names.dds_topic(dds::relative_topics::kCmd), dds::profiles::kLockstepWriter)),
       plan_writer_(node_.make_writer<nav_msgs::msg::PathPubSubType>(
-          config.names.dds_topic(dds::relative_topics::kPlan), dds::profiles::kLatchedWriter)) {
+          config.names.dds_topic(dds::relative_topics::kPlan),
+          config.publish_belief ? dds::profiles::kViewWriter : dds::profiles::kLatchedWriter)) {
   // Latched as the chart is (Nav2's costmap and map topics are too): RViz or Foxglove
-  // started mid-episode draws the current belief at once. Keep-last 1 holds one map.
+  // started mid-episode draws the current belief at once; a history of 100 so that a
+  // recorder a few steps behind still gets every map (config/qos/usv_qos.xml).
   if (config_.publish_belief) {
     belief_writer_ = node_.make_writer<nav_msgs::msg::OccupancyGridPubSubType>(
-        config.names.dds_topic(dds::relative_topics::kBelief), dds::profiles::kLatchedWriter);
+        config.names.dds_topic(dds::relative_topics::kBelief), dds::profiles::kViewWriter);
   }
 }
 

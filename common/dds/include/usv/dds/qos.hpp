@@ -29,6 +29,7 @@ namespace profiles {
 constexpr const char* kParticipant = "usv_participant";
 constexpr const char* kLatchedWriter = "usv_latched_writer";
 constexpr const char* kLatchedReader = "usv_latched_reader";
+constexpr const char* kViewWriter = "usv_view_writer";  // the planner's belief and route
 constexpr const char* kLockstepWriter = "usv_lockstep_writer";
 constexpr const char* kLockstepReader = "usv_lockstep_reader";
 constexpr const char* kEventsWriter = "usv_events_writer";
