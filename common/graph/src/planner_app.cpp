@@ -179,7 +179,14 @@ void PlannerApp::answer_step() {
   cmd_.action(static_cast<std::uint8_t>(action));
   // Before the command: the simulator's next step waits for it, so the loop does not
   // overtake these, and a recording holds each step's belief before its move.
-  if (config_.publish_belief) publish_belief(s.state);
+  if (config_.publish_belief) {
+    const auto p0 = std::chrono::steady_clock::now();
+    publish_belief(s.state);
+    if (config_.print_stats) {
+      publish_us_.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - p0).count());
+    }
+  }
   cmd_writer_.write(cmd_);
   answered_step_ = newest_step_;
 }
@@ -227,6 +234,11 @@ void PlannerApp::print_decision_stats() {
                p99 = core::percentile(decision_us_, 0.99);
   std::printf("decision_stats planner=%s decisions=%zu p50_us=%.2f p99_us=%.2f\n",
               planner_->type().c_str(), n, p50, p99);
+  if (!publish_us_.empty()) {
+    // What --publish-belief adds to each step: copying, comparing and writing belief and route.
+    std::printf("publish_stats steps=%zu p50_us=%.2f p99_us=%.2f\n", publish_us_.size(),
+                core::percentile(publish_us_, 0.5), core::percentile(publish_us_, 0.99));
+  }
   std::fflush(stdout);
 }
 

@@ -40,7 +40,8 @@ struct PlannerAppConfig {
   int domain_id = 0;
   // The node's namespace (default /usv: /usv/chart, ...) and remaps; see usv/names/names.hpp.
   names::NameResolver names;
-  bool print_stats = false;  // decision latency (p50, p99) of next_action at exit
+  bool print_stats =
+      false;  // decision latency (p50, p99) of next_action at exit, and of publishing
   // Answer no step before this many readers (the simulator, and a recorder that must
   // not miss the first commands) have matched /usv/cmd.
   int wait_for_readers = 1;
@@ -101,6 +102,7 @@ class PlannerApp {
   StepSample discard_;              // where samples of older episodes go
   bool told_waiting_ = false;
   std::vector<double> decision_us_;
+  std::vector<double> publish_us_;  // publish_belief() per step, with print_stats
   // The chart's message minus its cells: the belief goes out with its frame and geometry.
   nav_msgs::msg::OccupancyGrid belief_msg_;
   bool belief_published_ = false;
