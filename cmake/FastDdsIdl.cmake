@@ -14,7 +14,12 @@ function(usv_generate_idl)
   set(sources "")
   set(all_outputs "")
   set(all_idl "")
-  set(commands "")
+  # fastddsgen writes each preprocessed file to <temp dir>/<Name>.idl.cc, /tmp by default:
+  # two builds on one machine (worktrees, CI jobs) running it at once read each other's half
+  # written Time.idl.cc ("mismatched input '<EOF>'", then a NullPointerException), so each
+  # build directory gets its own.
+  set(tmp_dir "${gen_root}/tmp")
+  set(commands COMMAND ${CMAKE_COMMAND} -E make_directory "${tmp_dir}")
   foreach(rel IN LISTS ARG_FILES)
     get_filename_component(rel_dir "${rel}" DIRECTORY)
     get_filename_component(name "${rel}" NAME_WE)
@@ -25,7 +30,7 @@ function(usv_generate_idl)
     list(APPEND all_idl "${ARG_IDL_ROOT}/${rel}")
     list(APPEND commands
       COMMAND ${CMAKE_COMMAND} -E make_directory "${out_dir}"
-      COMMAND ${FASTDDSGEN} -cs -typeros2 -replace -I "${ARG_IDL_ROOT}" -d "${out_dir}"
+      COMMAND ${FASTDDSGEN} -cs -typeros2 -replace -t "${tmp_dir}" -I "${ARG_IDL_ROOT}" -d "${out_dir}"
               "${ARG_IDL_ROOT}/${rel}" > "${out_dir}/${name}.fastddsgen.log")
     list(APPEND sources "${out_dir}/${name}.cxx" "${out_dir}/${name}PubSubTypes.cxx")
   endforeach()
