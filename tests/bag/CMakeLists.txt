@@ -86,16 +86,7 @@ gtest_discover_tests(bag_cli_test TEST_PREFIX "bag." PROPERTIES LABELS integrati
 add_executable(bag_record_process_test record_process_test.cpp)
 target_link_libraries(bag_record_process_test PRIVATE usv_recording_harness usv_dds GTest::gtest_main)
 add_dependencies(bag_record_process_test usv)
-# SigintFinishesTheFile... failed in a fresh-clone CI (4,796 of 5,000 acknowledged samples in
-# the file after SIGINT) and under load for helpers before: the recorder may stop before it
-# has taken what its readers hold. Until that is fixed it runs in the slow set.
-gtest_discover_tests(bag_record_process_test TEST_PREFIX "bag." PROPERTIES LABELS integration
-                     TEST_FILTER "-BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss")
-add_test(NAME bag.BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss
-         COMMAND bag_record_process_test
-                 --gtest_filter=BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss)
-set_tests_properties(bag.BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss
-                     PROPERTIES LABELS "integration;slow" TIMEOUT 120)
+gtest_discover_tests(bag_record_process_test TEST_PREFIX "bag." PROPERTIES LABELS integration)
 
 add_executable(bag_recording_integration_test recording_integration_test.cpp)
 target_link_libraries(bag_recording_integration_test PRIVATE usv_recording_harness opencv_core opencv_imgcodecs

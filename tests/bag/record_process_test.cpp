@@ -64,15 +64,28 @@ TEST(BagRecordProcess, SigintFinishesTheFileWithEveryReliableSampleAndNoLoss) {
   usv::dds::DdsNode node("publisher", domain);
   auto writer = node.make_writer<StateType>("rt/test/state", usv::dds::profiles::kEventsWriter);
   wait_matched(writer);
-  for (std::uint32_t i = 0; i < 5000; ++i) ASSERT_TRUE(writer.write(state(i)));
-  ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms));
+  // The events profile keeps the last 2000 samples, and a reliable KEEP_LAST writer drops its
+  // oldest one when full, acknowledged or not; wait_for_acknowledgments() then covers only what
+  // is still in the history. So the samples go in bursts of 1000, each acknowledged before the
+  // next can push it out, as the simulator waits for each episode's events: every one of the
+  // 5000 has been acknowledged by the recorder's reader when SIGINT comes. (One burst of 5000
+  // lost up to 204 samples on a loaded machine, and the recorder reported them lost.)
+  for (std::uint32_t i = 0; i < 5000; ++i) {
+    ASSERT_TRUE(writer.write(state(i)));
+    if ((i + 1) % 1000 == 0) ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms)) << i;
+  }
   recorder->signal(SIGINT);
   ASSERT_EQ(recorder->wait(15s), 0);
+  std::ifstream log(dir.file("record.log"));
+  const std::string record_log((std::istreambuf_iterator<char>(log)), {});
+  EXPECT_NE(record_log.find("recorded 5000 messages on 1 topics into 1 file(s); lost 0"),
+            std::string::npos)
+      << record_log;
 
   usv::bag::McapReader reader(dir.file("rec/rec_0.mcap"));
   EXPECT_TRUE(reader.report().complete);
   const auto messages = reader.read_messages({{"/test/state"}});
-  ASSERT_EQ(messages.size(), 5000u);
+  ASSERT_EQ(messages.size(), 5000u) << record_log;
   const auto& ch = reader.channels().begin()->second;
   EXPECT_EQ(ch.message_encoding, "cdr");
   EXPECT_EQ(ch.metadata.at("dds_type_name"), "usv_msgs::msg::dds_::UsvState_");
