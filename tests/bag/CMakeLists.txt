@@ -117,8 +117,10 @@ add_dependencies(bag_lossless_playback_test usv usv_chart_node usv_radar_sim_nod
                  usv_logger_node)
 add_test(NAME bag.LosslessPlayback COMMAND bag_lossless_playback_test --gtest_filter=LosslessPlayback.*)
 set_tests_properties(bag.LosslessPlayback PROPERTIES LABELS integration TIMEOUT 600)
-# The late joiners failed now and then in CI beside the other integration tests (ctest -j2
-# on 2 cores), so they run in the slow set until that is understood.
+# The late joiners fail now and then under load (7 of 8 repeats beside two busy loops): a late
+# logger or recorder can need longer to start (15 s seen) than the rest of the 30-episode run,
+# and then joins a graph that has ended (README "Recording"). Slow set until the test holds the
+# run until they are up.
 add_test(NAME bag.LateJoiners COMMAND bag_lossless_playback_test --gtest_filter=LateJoiners.*)
 set_tests_properties(bag.LateJoiners PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME bag.lossless_20_repeats COMMAND bag_lossless_playback_test)

@@ -29,8 +29,9 @@ set_tests_properties(cli.chart_import PROPERTIES LABELS integration)
 # SIGKILL of the respawnable nodes (planner, logger, chart) in a 200-episode run: every
 # episode logged once, as undisturbed; the slow variant kills through 1000 episodes.
 add_test(NAME launch.respawn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respawn_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 200 7)
-# Slow set for now: after the merge with the lossless work it failed now and then in CI
-# beside the other integration tests (ctest -j2 on 2 cores); alone it passes.
+# Slow set for now: under load it outlasts its timeout (5 min 29 s beside two busy loops, all
+# checks passed): each logger kill holds the simulator for the dead reader's 10 s lease, each
+# planner kill for the respawned node's start-up (7-25 s there, near the 30 s step timeout).
 set_tests_properties(launch.respawn PROPERTIES LABELS "integration;slow" TIMEOUT 120)
 add_test(NAME launch.respawn_long COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respawn_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 1000 8 2 6)
 set_tests_properties(launch.respawn_long PROPERTIES LABELS "integration;slow" TIMEOUT 600)
