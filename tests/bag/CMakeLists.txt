@@ -86,16 +86,7 @@ gtest_discover_tests(bag_cli_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOU
 add_executable(bag_record_process_test record_process_test.cpp)
 target_link_libraries(bag_record_process_test PRIVATE usv_recording_harness usv_dds GTest::gtest_main)
 add_dependencies(bag_record_process_test usv)
-# SigintFinishesTheFile... failed in a fresh-clone CI (4,796 of 5,000 acknowledged samples in
-# the file after SIGINT) and under load for helpers before: the recorder may stop before it
-# has taken what its readers hold. Until that is fixed it runs in the slow set.
-gtest_discover_tests(bag_record_process_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration
-                     TEST_FILTER "-BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss")
-add_test(NAME bag.BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss
-         COMMAND bag_record_process_test
-                 --gtest_filter=BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss)
-set_tests_properties(bag.BagRecordProcess.SigintFinishesTheFileWithEveryReliableSampleAndNoLoss
-                     PROPERTIES LABELS "integration;slow" TIMEOUT 120)
+gtest_discover_tests(bag_record_process_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
 
 add_executable(bag_recording_integration_test recording_integration_test.cpp)
 target_link_libraries(bag_recording_integration_test PRIVATE usv_recording_harness opencv_core opencv_imgcodecs
@@ -126,8 +117,10 @@ add_dependencies(bag_lossless_playback_test usv usv_chart_node usv_radar_sim_nod
                  usv_logger_node)
 add_test(NAME bag.LosslessPlayback COMMAND bag_lossless_playback_test --gtest_filter=LosslessPlayback.*)
 set_tests_properties(bag.LosslessPlayback PROPERTIES LABELS integration TIMEOUT 600)
-# The late joiners failed now and then in CI beside the other integration tests (ctest -j2
-# on 2 cores), so they run in the slow set until that is understood.
+# The late joiners fail now and then under load (7 of 8 repeats beside two busy loops): a late
+# logger or recorder can need longer to start (15 s seen) than the rest of the 30-episode run,
+# and then joins a graph that has ended (README "Recording"). Slow set until the test holds the
+# run until they are up.
 add_test(NAME bag.LateJoiners COMMAND bag_lossless_playback_test --gtest_filter=LateJoiners.*)
 set_tests_properties(bag.LateJoiners PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME bag.lossless_20_repeats COMMAND bag_lossless_playback_test)

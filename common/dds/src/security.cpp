@@ -171,7 +171,7 @@ const std::vector<EnclavePolicy>& enclave_policies() {
        {ns(topics::kChart), ns(topics::kCmd)}},
       {"/usv/planner_node",
        "planner",
-       {ns(topics::kCmd), ns(topics::kPlan), topics::kRosout},
+       {ns(topics::kCmd), ns(topics::kPlan), ns(topics::kBelief), topics::kRosout},
        {ns(topics::kChart), ns(topics::kState), ns(topics::kRadar)}},
       {"/usv/logger_node",
        "logger",
