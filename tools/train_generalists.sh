@@ -3,12 +3,13 @@
 #
 #   tools/train_generalists.sh [BUILD_DIR] [OUT_DIR] [--install]
 #
-#   1. config/train/generalist_guided.yaml  from scratch, 4e6 steps    (~50 min on an idle core)
-#   2. config/train/generalist.yaml         from 1, 1e6 steps           (~8 min)
-#   3. config/train/generalist_long.yaml    from 2, 1e7 steps           (~75 min)
-# into OUT_DIR/{guided,pure_1e6,pure} (default runs/generalists). A stage whose model exists
+#   1. config/train/generalist_guided.yaml       from scratch, 4e6 steps (~50 min on an idle core)
+#   2. config/train/generalist_guided_long.yaml  from 1, 3e6 steps       (~23 min): the guided one
+#   3. config/train/generalist.yaml              from 1, 1e6 steps       (~8 min)
+#   4. config/train/generalist_long.yaml         from 3, 1e7 steps       (~75 min): the pure one
+# into OUT_DIR/{guided_4e6,guided,pure_1e6,pure} (default runs/generalists). A stage whose model exists
 # is not trained again, and each writes checkpoints, so an interrupted run continues where
-# it stopped when run again. --install copies 1 and 3 (model, summary, curve) into models/.
+# it stopped when run again. --install copies 2 and 4 (model, summary, curve) into models/.
 # The same seed, thread count and instruction set give the same bytes (README,
 # "Reproducible"). USV_TRAIN_STEPS=N gives every stage N steps instead (a smoke run).
 set -euo pipefail
@@ -29,8 +30,9 @@ stage() {  # NAME CONFIG [INIT_FROM]
     ${USV_TRAIN_STEPS:+--steps "$USV_TRAIN_STEPS"} \
     --out "$dir" "${resume[@]}"
 }
-stage guided config/train/generalist_guided.yaml
-stage pure_1e6 config/train/generalist.yaml "$out/guided/model.safetensors"
+stage guided_4e6 config/train/generalist_guided.yaml
+stage guided config/train/generalist_guided_long.yaml "$out/guided_4e6/model.safetensors"
+stage pure_1e6 config/train/generalist.yaml "$out/guided_4e6/model.safetensors"
 stage pure config/train/generalist_long.yaml "$out/pure_1e6/model.safetensors"
 
 if [ "$install" = --install ]; then

@@ -1,16 +1,16 @@
 # The shipped pure generalist (models/generalist.safetensors): radar and memory, no chart.
-# The 1e6-step model of config/train/generalist.yaml (itself continued from the guided
-# generalist) continued for 1e7 env steps on the 16 real charts of the wide scenario and 24
+# The 1e6-step model of config/train/generalist.yaml (itself continued from the 4e6-step
+# guided generalist) continued for 1e7 env steps on the 16 real charts of the wide scenario and 24
 # generated archipelagos, with both step sizes decayed linearly to 0 so that the last
 # updates settle instead of wandering. ~75 min on an idle core (2,300 steps/s).
-# tools/train_generalists.sh runs the three stages in order and passes each the model of
+# tools/train_generalists.sh runs the four stages in order and passes each the model of
 # the one before (--init-from); by hand:
 #   usv train --config config/train/generalist_long.yaml --init-from runs/generalists/pure_1e6/model.safetensors \
 #     --checkpoint-every 500000 --out runs/generalists/pure      (again with --resume DIR to continue)
 # The held-out charts (config/charts/heldout/, kornati) appear in no training config.
 algorithm: ppo
 scenario: ../scenarios/generalist_train_wide.yaml
-init_from: ../../runs/generalists/pure_1e6/model.safetensors   # stage 2 of tools/train_generalists.sh
+init_from: ../../runs/generalists/pure_1e6/model.safetensors   # stage 3 of tools/train_generalists.sh
 seed: 1
 total_steps: 10000000
 threads: 1
