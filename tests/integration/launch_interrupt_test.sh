@@ -6,16 +6,8 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-# A domain no other test process holds: the lock files of tests/support/test_domain.hpp
-# (flock; held on descriptor 9 until this script exits).
-domain=""
-for i in $(seq 0 231); do
-  d=$(( 1 + ($$ + i) % 232 ))
-  exec 9<>"${TMPDIR:-/tmp}/usv-test-domain-$d.lock" 2>/dev/null || continue
-  if flock -n 9; then domain=$d; break; fi
-  exec 9<&-
-done
-[ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
+. "$(dirname "$0")/lib.sh"
+take_test_domain   # sets $domain, held until this script exits
 "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
   planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
 launcher=$!

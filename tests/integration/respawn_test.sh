@@ -19,16 +19,8 @@ cleanup() {
   [ -n "${KEEP_TMP:-}" ] && echo "kept $tmp" || rm -rf "$tmp"
 }
 trap cleanup EXIT
-# A domain no other test process holds: the lock files of tests/support/test_domain.hpp
-# (flock; held on descriptor 9 until this script exits).
-domain=""
-for i in $(seq 0 231); do
-  d=$(( 1 + ($$ + i) % 232 ))
-  exec 9<>"${TMPDIR:-/tmp}/usv-test-domain-$d.lock" 2>/dev/null || continue
-  if flock -n 9; then domain=$d; break; fi
-  exec 9<&-
-done
-[ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
+. "$(dirname "$0")/lib.sh"
+take_test_domain   # sets $domain, held until this script exits
 RANDOM=$seed
 
 "$bin/usv" eval --planner astar --quiet --episodes "$episodes" --seed "$seed" \

@@ -7,15 +7,8 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-# A domain no other test process holds (tests/support/test_domain.hpp's lock files).
-domain=""
-for i in $(seq 0 231); do
-  d=$(( 1 + ($$ + i) % 232 ))
-  exec 9<>"${TMPDIR:-/tmp}/usv-test-domain-$d.lock" 2>/dev/null || continue
-  if flock -n 9; then domain=$d; break; fi
-  exec 9<&-
-done
-[ -n "$domain" ] || { echo "no free DDS domain for the test" >&2; exit 1; }
+. "$(dirname "$0")/lib.sh"
+take_test_domain   # sets $domain, held until this script exits
 fails=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 # The error cases end by themselves; 20 s is for a machine busy with builds, where a start
