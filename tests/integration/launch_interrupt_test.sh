@@ -8,22 +8,15 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/lib.sh"
 take_test_domain   # sets $domain, held until this script exits
-"$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
-  planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
-launcher=$!
+launch_demo_with_greedy "$tmp/run" "$tmp/out.txt"
 # Interrupt once the logger has written an episode (the simulator's "episode 0:" line can
 # come before the logger has the episode), so "kept the finished episodes" has one to keep.
-for _ in $(seq 1 200); do
-  [ "$(wc -l < "$tmp/run/episodes.csv" 2>/dev/null || echo 0)" -ge 2 ] && break
-  sleep 0.05
-done
+wait_for_logged_episode "$tmp/run/episodes.csv" 200
 kill -INT "$launcher"
 start=$(date +%s)
 wait "$launcher"
 rc=$?
 took=$(( $(date +%s) - start ))
-fails=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 check "launcher exits 0 after Ctrl-C (got $rc)" '[ "$rc" -eq 0 ]'
 check "graph stops within 10 s (took $took s)" '[ "$took" -le 10 ]'
 check "every node stopped cleanly" '[ "$(grep -c "exited with status 0" "$tmp/out.txt")" -eq 4 ]'

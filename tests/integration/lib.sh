@@ -15,3 +15,27 @@ take_test_domain() {
   echo "no free DDS domain for the test" >&2
   exit 1
 }
+
+# check WHAT CONDITION: evaluates CONDITION, prints "ok: WHAT" or "FAIL: WHAT" and counts the
+# failures in $fails, so a script reports every broken promise before it exits non-zero.
+fails=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
+
+# launch_demo_with_greedy OUT_DIR LOG: starts `usv launch` of the demo graph (greedy planner,
+# episodes without end) in the background on $domain; sets $launcher to its pid.
+launch_demo_with_greedy() {
+  "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$1" \
+    planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$2" 2>&1 &
+  launcher=$!
+}
+
+# wait_for_logged_episode CSV TRIES: waits (TRIES x 50 ms at most) until the logger has written
+# an episode row under the header. The simulator's "episode 0:" line can come first.
+wait_for_logged_episode() {
+  local _
+  for _ in $(seq 1 "$2"); do
+    [ "$(wc -l < "$1" 2>/dev/null || echo 0)" -ge 2 ] && return 0
+    sleep 0.05
+  done
+  return 1
+}

@@ -24,6 +24,7 @@ mode="$2"
 episodes="${3:-5}"
 seed="${4:-3}"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
+. "$(dirname "$0")/lib.sh"   # check
 scenario="$share/config/scenarios/zhoushan_random.yaml"
 planner="$share/config/planners/astar.yaml"
 
@@ -125,8 +126,6 @@ run_graph() {
   return $rc
 }
 
-fails=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 # same_as_reference NAME: every episode logged once, equal to usv eval's.
 same_as_reference() {
   python3 - "$tmp/reference.json" "$tmp/$1/run/episodes.json" "$episodes" << 'EOF'

@@ -77,8 +77,6 @@ rc=$?
 launcher=""
 sleep 0.2  # the stamping loop writes the launcher's last lines
 
-fails=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 total_kills=$(( ${kills[planner]} + ${kills[logger]} + ${kills[chart]} ))
 check "launcher exits 0 (got $rc)" '[ "$rc" -eq 0 ]'
 check "planner, logger and chart node were each killed (${kills[planner]}, ${kills[logger]}, ${kills[chart]})" \

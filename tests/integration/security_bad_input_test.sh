@@ -9,8 +9,6 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/lib.sh"
 take_test_domain   # sets $domain, held until this script exits
-fails=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 # The error cases end by themselves; 20 s is for a machine busy with builds, where a start
 # alone took 3.7 s.
 chart() {  # ENV...: runs a chart node for at most 20 s; sets rc, writes $tmp/err

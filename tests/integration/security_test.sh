@@ -25,8 +25,6 @@ trap cleanup EXIT
 . "$(dirname "$0")/lib.sh"
 take_test_domain   # sets $domain, held until this script exits
 
-fails=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 value() { sed -n "s/^$1=//p" "$2"; }
 
 ks="$tmp/keystore"

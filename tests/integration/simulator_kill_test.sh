@@ -8,21 +8,14 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/lib.sh"
 take_test_domain   # sets $domain, held until this script exits
-"$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$tmp/run" \
-  planner:="$share/config/planners/greedy.yaml" episodes:=100000 > "$tmp/out.txt" 2>&1 &
-launcher=$!
-for _ in $(seq 1 300); do
-  [ "$(wc -l < "$tmp/run/episodes.csv" 2>/dev/null || echo 0)" -ge 2 ] && break
-  sleep 0.05
-done
+launch_demo_with_greedy "$tmp/run" "$tmp/out.txt"
+wait_for_logged_episode "$tmp/run/episodes.csv" 300
 sim=$(grep -E "\[launch\] started simulator \(pid " "$tmp/out.txt" | sed -E 's/.*\(pid ([0-9]+).*/\1/')
 kill -9 "$sim"
 start=$(date +%s)
 wait "$launcher"
 rc=$?
 took=$(( $(date +%s) - start ))
-fails=0
-check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 check "launcher exits non-zero (got $rc)" '[ "$rc" -ne 0 ]'
 check "launcher reports the kill" 'grep -q "\[launch\] simulator killed by signal 9" "$tmp/out.txt" &&
   grep -q "\[launch\] node simulator failed: killed by signal 9" "$tmp/out.txt"'
