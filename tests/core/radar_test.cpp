@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "usv/core/radar.hpp"
 
 using namespace usv::core;
@@ -58,4 +60,26 @@ TEST(Radar, SeesOnlyItsOwnCellAtZeroRange) {
   cfg.range_m = 0.0;
   const auto img = radar_scan(open_grid(3, 3), {1, 1}, cfg);
   EXPECT_EQ(img.side(), 1);
+}
+
+TEST(Radar, CoverageWarningIsEmptyWhenEveryMoveIsSeen) {
+  RadarConfig cfg;  // the paper's 153 m on its 102 m cells: 1.5 cells, past the diagonal
+  EXPECT_EQ(radar_coverage_warning(cfg, 102.0), "");
+  cfg.range_m = 500.0;
+  EXPECT_EQ(radar_coverage_warning(cfg, 250.0), "");
+}
+
+TEST(Radar, CoverageWarningNamesTheRangeTheCellsAndWhatWouldCover) {
+  RadarConfig cfg;
+  cfg.range_m = 500.0;
+  const auto diagonal = radar_coverage_warning(cfg, 500.0);
+  EXPECT_NE(diagonal.find("range_m 500"), std::string::npos) << diagonal;
+  EXPECT_NE(diagonal.find("cells of 500 m"), std::string::npos) << diagonal;
+  EXPECT_NE(diagonal.find("diagonal neighbours"), std::string::npos) << diagonal;
+  EXPECT_NE(diagonal.find("708 m"), std::string::npos) << diagonal;
+  // Shorter than a cell: no neighbour at all is seen.
+  EXPECT_NE(radar_coverage_warning(cfg, 600.0).find("any neighbour"), std::string::npos);
+  // A radius of exactly the diagonal is enough (the radar's own rounding).
+  cfg.range_m = 250.0 * std::sqrt(2.0);
+  EXPECT_EQ(radar_coverage_warning(cfg, 250.0), "");
 }

@@ -34,6 +34,7 @@ printf 'chart: %s/config/charts/kornati.yaml\nknowledge: {mode: known, phantom_l
 printf 'chart: %s/config/charts/kornati.yaml\nknowledge: {mode: partial, uncharted_islands: 999}\n' "$share" > "$tmp/knowledge_fit.yaml"
 
 expect_error "unknown planner type" 'unknown planner type "teleport"' "$bin/usv" eval --planner teleport
+expect_error "a planner file given as the type" "use --planner-config $tmp/planner.yaml" "$bin/usv" eval --planner "$tmp/planner.yaml"
 expect_error "unknown plugin in a planner file" 'planner.yaml: plugin: unknown planner type' "$bin/usv" eval --planner-config "$tmp/planner.yaml"
 expect_error "start on land" 'start (0, 81) is on land' "$bin/usv" eval --planner astar --scenario "$tmp/land.yaml"
 expect_error "goal off the chart" 'goal (999, 5) is off the chart' "$bin/usv" eval --planner astar --scenario "$tmp/off.yaml"
@@ -77,6 +78,15 @@ expect_error "eval video at a frame rate of 0" '--video-fps: 0 is not in (0, 120
 printf 'image: %s/config/charts/zhoushan.png\nresolution: 102\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' "$share" > "$tmp/nogeo.yaml"
 expect_error "eval --gpx on a chart without a geo block" 'nogeo.yaml: the chart has no geo block' "$bin/usv" eval --planner astar --chart "$tmp/nogeo.yaml" --episodes 1 --gpx "$tmp/p.gpx"
 expect_error "chart info of a missing file" 'cannot open file' "$bin/usv" chart info "$tmp/none.yaml"
+
+# A radar shorter than a diagonal move is a warning, not an error: the run goes on.
+printf 'chart: %s/config/charts/zhoushan.yaml\nradar: {range_m: 120}\nepisodes: 1\n' "$share" > "$tmp/short_radar.yaml"
+out="$(timeout 60 "$bin/usv" eval --planner astar --scenario "$tmp/short_radar.yaml" --quiet 2>&1)"
+if [ $? -ne 0 ] || ! grep -qF 'radar range_m 120 is shorter than a diagonal move on cells of 102 m' <<<"$out"; then
+  echo "FAIL: a short radar warns and runs:"; echo "$out" | head -5; fails=$((fails + 1))
+else
+  pass=$((pass + 1))
+fi
 
 echo "cli bad input: $pass passed, $fails failed"
 [ "$fails" -eq 0 ]

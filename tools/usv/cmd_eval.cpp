@@ -1,6 +1,7 @@
 // usv eval: runs a planner over a scenario's episodes in this process and writes
 // the episodes and a summary as JSON (layout: common/eval/episode_record.hpp).
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/geo/geo_reference.hpp"
 #include "usv/knowledge/knowledge.hpp"
@@ -47,6 +49,12 @@ int run_eval(const Args& argv) {
   args.parse(argv);
   if (!args.has("--planner") && !args.has("--planner-config"))
     args.fail("give --planner TYPE or --planner-config FILE");
+  // A config file given as the type is the usual slip: say which option takes it.
+  if (const auto type = args.get_optional("--planner");
+      type && (std::filesystem::path(*type).extension() == ".yaml" ||
+               std::filesystem::path(*type).extension() == ".yml"))
+    args.fail("--planner takes a planner type (astar, dijkstra, dstar_lite, greedy, policy); "
+              "for the planner config " + *type + " use --planner-config " + *type);
 
   auto scenario = scenario::load_scenario(args.get("--scenario"));
   if (auto chart = args.get_optional("--chart")) {
@@ -57,6 +65,9 @@ int run_eval(const Args& argv) {
               " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
   }
   const auto chart = chart_io::load_chart(scenario.chart_path);
+  if (const auto blind = core::radar_coverage_warning(scenario.episode.radar, chart.grid.resolution());
+      !blind.empty())
+    std::cerr << "[WARN] " << scenario.file << " with " << chart.metadata.yaml_path << ": " << blind << "\n";
   // Before the run, so a chart without a geo block fails at once.
   std::optional<geo::GeoReference> georef;
   if (args.has("--geojson") || args.has("--gpx"))

@@ -8,6 +8,7 @@
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/eval/suite.hpp"
 #include "usv/pictures/chart_render.hpp"
@@ -44,6 +45,9 @@ int run_suite(const Args& argv) {
   for (const auto& path : suite.scenarios) {
     auto sc = scenario::load_scenario(path);
     auto loaded = chart_io::load_chart(sc.chart_path);
+    if (const auto blind = core::radar_coverage_warning(sc.episode.radar, loaded.grid.resolution());
+        !blind.empty())
+      std::cerr << "[WARN] " << sc.file << ": " << blind << "\n";
     auto grid = std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
         loaded.grid, sc.no_go_zones, loaded.metadata.yaml_path, sc.file));
     charts.push_back({std::move(sc), std::move(loaded), std::move(grid)});

@@ -1,12 +1,27 @@
 #include "usv/core/radar.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace usv::core {
 
 int radar_half_size(const RadarConfig& config, double resolution_m) {
   // The small epsilon keeps a radius of exactly k cells from flooring to k - 1.
   return static_cast<int>(std::floor(config.range_m / resolution_m + 1e-9));
+}
+
+std::string radar_coverage_warning(const RadarConfig& config, double resolution_m) {
+  const double diagonal_m = resolution_m * std::sqrt(2.0);
+  if (config.range_m + 1e-9 >= diagonal_m) return "";
+  const bool sees_sides = config.range_m + 1e-9 >= resolution_m;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "radar range_m %.0f is shorter than %s on cells of %.0f m: the radar cannot see %s, "
+                "so a planner that steers by it can move into land it has not seen (%.0f m or more "
+                "covers every move)",
+                config.range_m, sees_sides ? "a diagonal move" : "one move", resolution_m,
+                sees_sides ? "the diagonal neighbours" : "any neighbour", std::ceil(diagonal_m));
+  return text;
 }
 
 void radar_scan_into(const Grid& grid, Cell centre, const RadarConfig& config, RadarImage& out) {

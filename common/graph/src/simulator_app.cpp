@@ -10,6 +10,7 @@
 #include "usv/dds/ros_time.hpp"
 #include "usv/dds/topic_names.hpp"
 #include "usv/graph/nav_sat_fix.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 
 namespace usv::graph {
@@ -108,6 +109,9 @@ SimulatorApp::Next SimulatorApp::receive_chart() {
   }
   node_.stop_waking_on(chart_reader_);  // read once; a later sample is not taken
   grid_ = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
+  const std::string blind =
+      core::radar_coverage_warning(config_.scenario.episode.radar, grid_->resolution());
+  if (!blind.empty()) log_.warn(config_.scenario.file + ": " + blind);
   if (!truth_) return Next::kGoOn;
   const auto& sc = config_.scenario;
   const std::string mismatch = geometry_mismatch(*grid_, *truth_);

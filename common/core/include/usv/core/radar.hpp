@@ -2,6 +2,7 @@
 // The 360-degree radar: every cell whose centre lies within the radius of the USV's
 // cell centre, as a square image centred on the USV.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "usv/core/grid.hpp"
@@ -17,6 +18,13 @@ struct RadarConfig {
 
 // Half the window's side in cells: floor(range / resolution).
 int radar_half_size(const RadarConfig& config, double resolution_m);
+
+// "" when the radar sees every cell one move away (range >= the diagonal, resolution * sqrt 2);
+// otherwise a sentence saying which moves go blind and what range would cover them. With a
+// shorter radar a planner that steers by it can move into land it could not see, so every
+// tool that pairs a scenario with a chart warns with this (a chart of coarser cells given to a
+// scenario written for finer ones is the usual cause).
+std::string radar_coverage_warning(const RadarConfig& config, double resolution_m);
 
 // Window of (2h+1)^2 cells around the USV, laid out like an OccupancyGrid: index =
 // (dy + h) * side + (dx + h), dy growing north. kFree, kOccupied, or kUnknown for the
