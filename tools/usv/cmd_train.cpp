@@ -51,12 +51,19 @@ int run_train(const Args& argv) {
       "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
   args.option("--init-from", "MODEL",
               "PPO: start from this model's networks (the config's init_from)");
+  args.option("--redraw-curve", "DIR",
+              "draw DIR/curve.png again from a finished run's episodes.csv and summary.json, and exit");
   args.flag("--list-keys",
             "list every key of a training config (type, default, range, doc) and exit");
   args.parse(argv);
   if (args.flag_set("--list-keys")) {
     std::cout << "keys of a training config (--config FILE.yaml):\n"
               << config::format_params(rl::train_config_params().list(), "  ");
+    return 0;
+  }
+  if (auto dir = args.get_optional("--redraw-curve")) {
+    rl::redraw_curve(*dir);
+    std::cout << "wrote " << (std::filesystem::path(*dir) / "curve.png").string() << "\n";
     return 0;
   }
   if (args.has("--config") == args.has("--experiment"))

@@ -90,9 +90,15 @@ long long check_resumable(const std::string& checkpoint, const nlohmann::json& c
                               (now.contains(key) ? now.at(key).dump() : "absent") + " here)");
 }
 
-std::vector<EpisodeStats> read_episodes_csv(const std::filesystem::path& path) {
+std::string curve_y_label(int window) {
+  return "average reward (moving mean of " + std::to_string(window) + " episodes)";
+}
+
+// `who` starts the error messages: the option that asked for the file.
+std::vector<EpisodeStats> read_episodes_csv(const std::filesystem::path& path,
+                                            const std::string& who) {
   std::ifstream f(path);
-  if (!f) throw std::runtime_error("--resume: cannot read '" + path.string() + "'");
+  if (!f) throw std::runtime_error(who + ": cannot read '" + path.string() + "'");
   std::vector<EpisodeStats> out;
   std::string line;
   std::getline(f, line);  // header
@@ -107,7 +113,7 @@ std::vector<EpisodeStats> read_episodes_csv(const std::filesystem::path& path) {
     std::getline(s, outcome, ',');
     s >> e.chart;
     if (!s || c1 != ',' || c4 != ',') {
-      throw std::runtime_error("--resume: " + path.string() + " row " + std::to_string(row) +
+      throw std::runtime_error(who + ": " + path.string() + " row " + std::to_string(row) +
                                " is not end_step,env,return,length,outcome,chart");
     }
     e.outcome = outcome == "goal" ? core::Outcome::kGoal
@@ -165,7 +171,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   if (options.resume) {
     resumed_at = check_resumable(checkpoint, cfg_json);
     learner->resume(checkpoint);
-    episodes = read_episodes_csv(options.out_dir / "episodes.csv");
+    episodes = read_episodes_csv(options.out_dir / "episodes.csv", "--resume");
   } else if (!config.init_from.empty()) {
     learner->init_from(config.init_from.string());
   }
@@ -302,25 +308,53 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["build"] = {{"simd", USV_SIMD_NAME}};
   s["observation_spec"] = to_json(learner->spec());
   s["config"] = cfg_json;
+  // What the curve's legend says, so `usv train --redraw-curve` can draw it again.
+  s["curve_label"] =
+      learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed);
   {
     auto f = open_out(options.out_dir / "summary.json");
     f << s.dump(2) << "\n";
   }
-  std::vector<CurveSeries> series(1);
-  series[0].label = learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed);
-  std::vector<double> returns;
-  for (const auto& e : episodes) returns.push_back(e.episode_return);
-  const auto ma = moving_average(returns, config.convergence.window);
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
-    series[0].steps.push_back(static_cast<double>(episodes[i].end_step));
-    series[0].values.push_back(ma[i]);
-  }
-  draw_curve_png(
-      series, options.out_dir / "curve.png",
-      "average reward (moving mean of " + std::to_string(config.convergence.window) + " episodes)");
+  const ReturnCurve curve = return_curve(
+      episodes, config.convergence.window,
+      learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed));
+  draw_curve_png({curve.series}, options.out_dir / "curve.png", curve_y_label(curve.window));
   result.summary = s;
-  result.curve = series[0];
+  result.curve = curve.series;
   return result;
+}
+
+void redraw_curve(const std::filesystem::path& run_dir, const std::filesystem::path& out) {
+  const auto summary_path = run_dir / "summary.json";
+  std::ifstream f(summary_path);
+  if (!f) throw std::runtime_error(summary_path.string() + ": cannot open (not a finished usv train run?)");
+  nlohmann::json s;
+  try {
+    s = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(summary_path.string() + ": not JSON: " + e.what());
+  }
+  int window = 0;
+  std::string label;
+  try {
+    window = s.at("config").at("convergence").at("window").get<int>();
+    // Summaries written before curve_label existed: the algorithm and the seed.
+    if (s.contains("curve_label")) {
+      label = s["curve_label"].get<std::string>();
+    } else {
+      std::string name = s.at("algorithm").get<std::string>();
+      for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      const auto& conv = s.at("config").at("network").at("conv_channels");
+      const bool image = s.at("observation_spec").contains("image");
+      label = (!conv.empty() && image ? "CNN-" : "") + name + " seed " +
+              std::to_string(s.at("seed").get<long long>());
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(summary_path.string() + ": not a usv train summary: " + e.what());
+  }
+  const auto episodes = read_episodes_csv(run_dir / "episodes.csv", "usv train --redraw-curve");
+  const ReturnCurve curve = return_curve(episodes, window, label);
+  draw_curve_png({curve.series}, out.empty() ? run_dir / "curve.png" : out, curve_y_label(curve.window));
 }
 
 std::string learner_name(const TrainConfig& config, const ObservationSpec& spec) {

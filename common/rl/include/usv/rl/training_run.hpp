@@ -54,6 +54,11 @@ TrainingCharts training_charts(const TrainConfig& config);
 
 RunResult run_training(const TrainConfig& config, const RunOptions& options);
 
+// Draws run_dir/curve.png again (or `out`) from the run's episodes.csv and summary.json, with
+// the curve's current rules (return_curve in summary.hpp): for runs made before them.
+// Throws std::runtime_error naming the file that is missing or malformed.
+void redraw_curve(const std::filesystem::path& run_dir, const std::filesystem::path& out = {});
+
 // An experiment file runs several training configs over several seeds:
 //
 //   runs:                                  # one row of the table each
