@@ -42,4 +42,31 @@ echo "N=$n ${secure:-unsecured} ${seconds}s domain $domain"
 echo "participants discovered (count x value): $(hist participants)"
 echo "authenticated           (count x value): $(hist authenticated)"
 echo "endpoints discovered    (count x value): $(hist endpoints)"
+if grep -q '^match_lock=' "$tmp"/*.txt 2>/dev/null; then
+  echo "security match lock       (count x value): $(hist match_lock)"
+  echo "overlapping match calls   (count x value): $(hist match_overlaps)"
+fi
 echo "aborted: $(grep -l 'terminate called' "$tmp"/*.err 2>/dev/null | wc -l)  hung (killed): $(( n - $(cat "$tmp"/*.txt | grep -c '^written=') ))"
+# Every pair of finished probes that did not authenticate each other both ways. PKI-DH's
+# initiator is the participant with the smaller GUID (Fast DDS 2.9 PKIDH::validate_remote_identity);
+# the prefixes print as fixed-width hex, so string order is GUID order. "overlap yes": that side's
+# Fast DDS matched the other's builtin security endpoints while another thread did the same for a
+# third participant (common/dds/src/fastdds_security_match_lock.cpp).
+awk '
+  FNR == 1 { f++ }
+  /^self=/ { self[f] = substr($0, 6) }
+  /^seen=/ { split(substr($0, 6), a, " "); seen[f, a[1]] = a[2] }
+  /^auth=/ { split(substr($0, 6), a, " "); auth[f, a[1]] = a[2] }
+  /^overlap=/ { split(substr($0, 9), a, " "); ov[f, a[1]] = 1; ov[f, a[2]] = 1 }
+  END {
+    for (i = 1; i <= f; i++) for (j = i + 1; j <= f; j++) {
+      if (!(i in self) || !(j in self)) continue
+      x = self[i] < self[j] ? i : j; y = x == i ? j : i
+      if (((x, self[y]) in auth) && ((y, self[x]) in auth)) continue
+      printf "unauthenticated pair: initiator %s (saw at %s, auth at %s, overlap %s)  replier %s (saw at %s, auth at %s, overlap %s)\n",
+        self[x], ((x, self[y]) in seen) ? seen[x, self[y]] : "-", ((x, self[y]) in auth) ? auth[x, self[y]] : "-",
+        ((x, self[y]) in ov) ? "yes" : "no",
+        self[y], ((y, self[x]) in seen) ? seen[y, self[x]] : "-", ((y, self[x]) in auth) ? auth[y, self[x]] : "-",
+        ((y, self[x]) in ov) ? "yes" : "no"
+    }
+  }' "$tmp"/*.txt

@@ -42,3 +42,20 @@ if(USV_FASTDDS_THREAD_ID_CACHE AND fastrtps_VERSION VERSION_GREATER_EQUAL 2.9
 else()
   message(STATUS "usv: Fast DDS ${fastrtps_VERSION} (${usv_fastrtps_type}): thread-id cache off")
 endif()
+
+# Fast DDS 2.9 fills the proxies of a newly discovered participant's handshake and key-exchange
+# endpoints in shared members without a lock, and two participants discovered at once on two
+# receive threads can then leave a pair that never authenticates (README "Security");
+# src/fastdds_security_match_lock.cpp serialises those two functions. Fixed upstream in 2.10.
+option(USV_FASTDDS_SECURITY_MATCH_LOCK "Serialise Fast DDS 2.9's security builtin-endpoint matching" ON)
+if(USV_FASTDDS_SECURITY_MATCH_LOCK AND fastrtps_VERSION VERSION_GREATER_EQUAL 2.9
+   AND fastrtps_VERSION VERSION_LESS 2.10 AND usv_fastrtps_type STREQUAL "SHARED_LIBRARY")
+  add_library(usv_fastdds_security_match_lock OBJECT src/fastdds_security_match_lock.cpp)
+  target_include_directories(usv_fastdds_security_match_lock PUBLIC include)
+  target_link_libraries(usv_dds INTERFACE "$<TARGET_OBJECTS:usv_fastdds_security_match_lock>" ${CMAKE_DL_LIBS})
+  add_dependencies(usv_dds usv_fastdds_security_match_lock)
+  target_compile_definitions(usv_dds PUBLIC USV_HAS_FASTDDS_SECURITY_MATCH_LOCK)
+  message(STATUS "usv: Fast DDS ${fastrtps_VERSION}: security match lock on (USV_FASTDDS_SECURITY_MATCH_LOCK)")
+else()
+  message(STATUS "usv: Fast DDS ${fastrtps_VERSION} (${usv_fastrtps_type}): security match lock off")
+endif()

@@ -1,22 +1,21 @@
 // The thread-id cache that stands in for Debian Fast DDS's WriterProxy::get_thread_id()
 // (common/dds/src/fastdds_thread_id_cache.cpp): it must give the kernel's id on every thread
 // and in a forked child, and the library's own calls must reach it.
+#include "usv/dds/thread_id_cache.hpp"
+
 #include <dlfcn.h>
-#include <elf.h>
-#include <link.h>
+#include <gtest/gtest.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "usv/dds/thread_id_cache.hpp"
+#include "plt_check.hpp"
 
 namespace {
 
@@ -66,62 +65,17 @@ bool fast_dds_loaded() {
 // The dynamic linker's global lookup, which binds the library's calls, finds our definition.
 TEST(ThreadIdCache, FastDdsCallsBindToThisExecutablesDefinition) {
   ASSERT_TRUE(fast_dds_loaded());
-  void* found = dlsym(RTLD_DEFAULT, kSymbol);
-  ASSERT_NE(found, nullptr);
-  // In the same object as this test's own code, i.e. not in libfastrtps.
-  Dl_info found_in{}, test_in{};
-  ASSERT_NE(dladdr(found, &found_in), 0);
-  ASSERT_NE(dladdr(reinterpret_cast<void*>(&kernel_thread_id), &test_in), 0);
-  EXPECT_EQ(found_in.dli_fbase, test_in.dli_fbase) << "the symbol resolves into " << found_in.dli_fname;
+  ASSERT_NE(dlsym(RTLD_DEFAULT, kSymbol), nullptr);
+  EXPECT_TRUE(
+      usv::testing::resolves_into_object_of(kSymbol, reinterpret_cast<void*>(&kernel_thread_id)))
+      << "the symbol resolves into another object than this test's";
 }
 
 // And the library calls it through its PLT (no -Bsymbolic binding to its own copy): it has a
 // jump-slot relocation for the symbol, and no DT_SYMBOLIC.
-struct PltCheck {
-  bool found_library = false;
-  bool symbolic = false;
-  bool has_jump_slot = false;
-};
-
-int inspect(struct dl_phdr_info* object, size_t, void* data) {
-  auto& check = *static_cast<PltCheck*>(data);
-  if (!object->dlpi_name || !std::strstr(object->dlpi_name, "libfastrtps.so")) return 0;
-  check.found_library = true;
-  const ElfW(Dyn)* dynamic = nullptr;
-  for (int i = 0; i < object->dlpi_phnum; ++i) {
-    if (object->dlpi_phdr[i].p_type == PT_DYNAMIC) {
-      dynamic = reinterpret_cast<const ElfW(Dyn)*>(object->dlpi_addr + object->dlpi_phdr[i].p_vaddr);
-    }
-  }
-  if (!dynamic) return 1;
-  const ElfW(Rela)* jmprel = nullptr;
-  std::size_t pltrelsz = 0;
-  const ElfW(Sym)* symtab = nullptr;
-  const char* strtab = nullptr;
-  for (const ElfW(Dyn)* d = dynamic; d->d_tag != DT_NULL; ++d) {
-    // glibc has already relocated these d_ptr entries to addresses.
-    switch (d->d_tag) {
-      case DT_JMPREL: jmprel = reinterpret_cast<const ElfW(Rela)*>(d->d_un.d_ptr); break;
-      case DT_PLTRELSZ: pltrelsz = d->d_un.d_val; break;
-      case DT_SYMTAB: symtab = reinterpret_cast<const ElfW(Sym)*>(d->d_un.d_ptr); break;
-      case DT_STRTAB: strtab = reinterpret_cast<const char*>(d->d_un.d_ptr); break;
-      case DT_SYMBOLIC: check.symbolic = true; break;
-      case DT_FLAGS: check.symbolic = check.symbolic || (d->d_un.d_val & DF_SYMBOLIC); break;
-      default: break;
-    }
-  }
-  if (!jmprel || !symtab || !strtab) return 1;
-  for (std::size_t i = 0; i < pltrelsz / sizeof(ElfW(Rela)); ++i) {
-    const ElfW(Sym)& sym = symtab[ELF64_R_SYM(jmprel[i].r_info)];
-    if (std::strcmp(strtab + sym.st_name, kSymbol) == 0) check.has_jump_slot = true;
-  }
-  return 1;
-}
-
 TEST(ThreadIdCache, FastDdsReachesTheFunctionThroughItsPlt) {
   ASSERT_TRUE(fast_dds_loaded());
-  PltCheck check;
-  dl_iterate_phdr(inspect, &check);
+  const auto check = usv::testing::check_plt("libfastrtps.so", kSymbol);
   ASSERT_TRUE(check.found_library) << "libfastrtps is not loaded";
   EXPECT_FALSE(check.symbolic);
   EXPECT_TRUE(check.has_jump_slot) << "libfastrtps calls " << kSymbol << " directly";

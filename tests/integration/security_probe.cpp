@@ -10,6 +10,12 @@
 //   cmd_writer=created|refused   whether access control let it create its /usv/cmd writer
 //   cmd_matched=N       most readers its /usv/cmd writer matched at once
 //   written=N           commands written ("write" given)
+//   self=GUIDPREFIX     this participant's GUID prefix
+//   match_lock=on|off, match_calls=N, match_overlaps=N   the Fast DDS 2.9 security match lock
+//                       (common/dds/src/fastdds_security_match_lock.cpp), where it is built
+//   seen=GUIDPREFIX T   per remote participant: discovered T s after start
+//   auth=GUIDPREFIX T   per remote participant: authenticated T s after start
+// (the last three let tools/secure_discovery_mesh.sh name the pairs that never authenticated)
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 
@@ -23,11 +29,17 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <mutex>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "usv/dds/qos.hpp"
 #include "usv/dds/security.hpp"
+#ifdef USV_HAS_FASTDDS_SECURITY_MATCH_LOCK
+#include "usv/dds/security_match_lock.hpp"
+#endif
 #include "usv_msgs/msg/MoveCommandPubSubTypes.h"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -39,14 +51,30 @@ namespace {
 struct Counter : fdds::DomainParticipantListener {
   std::atomic<int> participants{0}, endpoints{0}, authenticated{0};
   rtps::GuidPrefix_t self;
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::mutex events_mutex;
+  std::vector<std::string> events;  // "seen=PREFIX T", "auth=PREFIX T"
+  void event(const char* what, const rtps::GuidPrefix_t& prefix) {
+    std::ostringstream line;
+    line << what << '=' << prefix << ' '
+         << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::lock_guard<std::mutex> lock(events_mutex);
+    events.push_back(line.str());
+  }
   void on_participant_discovery(fdds::DomainParticipant*,
                                 rtps::ParticipantDiscoveryInfo&& info) override {
-    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) ++participants;
+    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
+      ++participants;
+      event("seen", info.info.m_guid.guidPrefix);
+    }
   }
 #if HAVE_SECURITY
   void onParticipantAuthentication(fdds::DomainParticipant*,
                                    rtps::ParticipantAuthenticationInfo&& info) override {
-    if (info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) ++authenticated;
+    if (info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+      ++authenticated;
+      event("auth", info.guid.guidPrefix);
+    }
   }
 #endif
   void on_subscriber_discovery(fdds::DomainParticipant*,
@@ -119,6 +147,21 @@ int main(int argc, char** argv) {
         "d\n",
         counter.participants.load(), counter.authenticated.load(), counter.endpoints.load(),
         writer ? "created" : "refused", matched, written);
+    {
+      std::ostringstream self;
+      self << counter.self;
+      std::printf("self=%s\n", self.str().c_str());
+#ifdef USV_HAS_FASTDDS_SECURITY_MATCH_LOCK
+      const auto stats = usv::dds::security_match_stats();
+      std::printf("match_lock=%s\nmatch_calls=%ld\nmatch_overlaps=%ld\n",
+                  usv::dds::security_match_lock_enabled() ? "on" : "off", stats.calls,
+                  stats.overlaps);
+      for (const auto& o : usv::dds::security_match_overlaps())
+        std::printf("overlap=%s\n", o.c_str());
+#endif
+      std::lock_guard<std::mutex> lock(counter.events_mutex);
+      for (const auto& e : counter.events) std::printf("%s\n", e.c_str());
+    }
     std::fflush(stdout);
     p->set_listener(nullptr);
     p->delete_contained_entities();
