@@ -3,9 +3,13 @@
 # the way: N security_probe processes (tests/integration/security_probe.cpp) each create one
 # /usv/cmd writer and count, after SECONDS, the remote participants they saw announced, those
 # they authenticated and the endpoints they discovered. A full mesh is N-1 of each. This
-# isolates the stall of secured fleets (issue 12): under DDS Security, Fast DDS 2.9 leaves some
-# pairs of participants unauthenticated, and so blind to each other's endpoints.
+# isolates the stall of secured fleets (issue 12): under DDS Security, Fast DDS 2.9 left some
+# pairs of participants unauthenticated, and so blind to each other's endpoints, by a race that
+# common/dds/src/fastdds_security_match_lock.cpp works around (USV_FASTDDS_SECURITY_MATCH_LOCK=0
+# in the environment shows it again).
 #   tools/secure_discovery_mesh.sh BIN N SECONDS [secure]
+# Exits 0 only for a full mesh (test security.mesh); secured, it names each pair that did not
+# authenticate.
 # Environment: KEYSTORE (default: a fresh one from `usv security` in a temp dir), and what the
 # nodes honour (FASTDDS_BUILTIN_TRANSPORTS=UDPv4, ...). A probe that does not exit within
 # SECONDS + 15 s is killed and counted as hung.
@@ -46,13 +50,15 @@ if grep -q '^match_lock=' "$tmp"/*.txt 2>/dev/null; then
   echo "security match lock       (count x value): $(hist match_lock)"
   echo "overlapping match calls   (count x value): $(hist match_overlaps)"
 fi
-echo "aborted: $(grep -l 'terminate called' "$tmp"/*.err 2>/dev/null | wc -l)  hung (killed): $(( n - $(cat "$tmp"/*.txt | grep -c '^written=') ))"
+aborted=$(grep -l 'terminate called' "$tmp"/*.err 2>/dev/null | wc -l)
+hung=$(( n - $(cat "$tmp"/*.txt | grep -c '^written=') ))
+echo "aborted: $aborted  hung (killed): $hung"
 # Every pair of finished probes that did not authenticate each other both ways. PKI-DH's
 # initiator is the participant with the smaller GUID (Fast DDS 2.9 PKIDH::validate_remote_identity);
 # the prefixes print as fixed-width hex, so string order is GUID order. "overlap yes": that side's
 # Fast DDS matched the other's builtin security endpoints while another thread did the same for a
 # third participant (common/dds/src/fastdds_security_match_lock.cpp).
-awk '
+[ "$secure" = secure ] && awk '
   FNR == 1 { f++ }
   /^self=/ { self[f] = substr($0, 6) }
   /^seen=/ { split(substr($0, 6), a, " "); seen[f, a[1]] = a[2] }
@@ -70,3 +76,10 @@ awk '
         ((y, self[x]) in ov) ? "yes" : "no"
     }
   }' "$tmp"/*.txt
+
+# Exit status: 0 for a full mesh (every probe finished and found all N-1 peers' endpoints, and,
+# secured, authenticated all N-1), 1 otherwise, so that a test can run this tool as it is.
+full=$(( n - 1 ))
+[ "$aborted" -eq 0 ] && [ "$hung" -eq 0 ] &&
+  [ "$(sed -n 's/^endpoints=//p' "$tmp"/*.txt | grep -vcx "$full")" -eq 0 ] &&
+  { [ "$secure" != secure ] || [ "$(sed -n 's/^authenticated=//p' "$tmp"/*.txt | grep -vcx "$full")" -eq 0 ]; }

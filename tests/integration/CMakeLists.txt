@@ -50,20 +50,26 @@ foreach(mode multicast peers server netem)
 endforeach()
 # DDS Security: a keystore made by `usv security` in a temp dir; the graph secured, an
 # outsider and a node with other credentials refused, a recording with the recorder's
-# enclave and a replay with the player's (20-55 s under load: default set), and bad security input at a node's start.
+# enclave and a replay with the player's, and bad security input at a node's start.
 add_executable(security_probe security_probe.cpp)
 target_link_libraries(security_probe PRIVATE usv_dds)
 add_test(NAME security.graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
-# In the slow set for now: in one of two fresh-clone CI runs the secured graph stalled in
-# discovery (timeout at 180 s after the unsecured half passed), the stall seen in secured fleets.
-set_tests_properties(security.graph PROPERTIES LABELS "integration;slow" TIMEOUT 180)
+# Back in the default set: its stall (pairs of participants that never authenticated) was a
+# race in Fast DDS 2.9, worked around by common/dds/src/fastdds_security_match_lock.cpp
+# (README "Why the secured graph stalled"; 37-40 s beside two busy loops).
+set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 180)
+# 14 bare secured participants must all authenticate each other (91 pairs) and see each other's
+# endpoints: without the match lock Fast DDS 2.9 left 10-15 of 153 pairs of an 18-participant
+# mesh unauthenticated in every run (README "Why the secured graph stalled").
+add_test(NAME security.mesh COMMAND bash ${CMAKE_SOURCE_DIR}/tools/secure_discovery_mesh.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 14 15 secure)
+set_tests_properties(security.mesh PROPERTIES LABELS integration TIMEOUT 90)
 add_test(NAME security.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_bad_input_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(security.bad_input PROPERTIES LABELS integration TIMEOUT 60)
 # dds.stale_shared_memory takes every new /dev/shm segment on the machine while its node
 # starts for that node's: it failed once in a full run beside security.graph's dozen
 # participants starting (alone it passed 6 of 6), so these do not run at the same time.
 # Other processes on the machine can still disturb it.
-set_tests_properties(dds.stale_shared_memory security.graph security.bad_input PROPERTIES RESOURCE_LOCK dev_shm_segments)
+set_tests_properties(dds.stale_shared_memory security.graph security.mesh security.bad_input PROPERTIES RESOURCE_LOCK dev_shm_segments)
 # Several vessels in one domain (config/launch/fleet.yaml, namespaces /usv1 ... /usv8): the
 # 2-vessel cut of the file in the default set, the whole 8-vessel fleet in the slow set.
 add_executable(fleet_integration_test fleet_test.cpp)
@@ -74,6 +80,9 @@ add_dependencies(fleet_integration_test usv usv_chart_node usv_radar_sim_node us
 add_test(NAME Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.TwoVessels*)
 set_tests_properties(Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
+         COMMAND fleet_integration_test --gtest_filter=Fleet.TwoSecuredVessels*)
+set_tests_properties(Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
 add_test(NAME Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.EightVessels*)
 set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)

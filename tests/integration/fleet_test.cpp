@@ -103,16 +103,16 @@ void expect_same_episodes(const std::vector<usv::eval::EpisodeRecord>& got,
 }
 
 // Launches `file` with `episodes` per vessel, then checks the logger's files vessel by vessel.
-// Returns the vessels' episodes by namespace.
+// Returns the vessels' episodes by namespace. `env` ("VAR=value ...") goes before the launcher.
 std::map<std::string, std::vector<usv::eval::EpisodeRecord>> run_fleet(
     const usv::testing::TempDir& dir, const std::filesystem::path& file, int vessels, int episodes,
-    int domain_key) {
+    int domain_key, const std::string& env = "") {
   std::string out;
   const auto live = dir.path() / "live";
   const auto t0 = std::chrono::steady_clock::now();
-  const int rc = run("timeout 500 " + kBin + "/usv launch " + file.string() + " --domain " +
-                         std::to_string(usv::testing::claim_domain(domain_key)) + " --out " +
-                         live.string() + " episodes:=" + std::to_string(episodes),
+  const int rc = run("env " + env + " timeout 500 " + kBin + "/usv launch " + file.string() +
+                         " --domain " + std::to_string(usv::testing::claim_domain(domain_key)) +
+                         " --out " + live.string() + " episodes:=" + std::to_string(episodes),
                      &out);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -183,6 +183,29 @@ TEST(Fleet, TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
     EXPECT_EQ(one.back().vessel, "");  // one vessel: the layout it always had
   }
   expect_same_episodes(by_vessel.at("/usv2"), one, "/usv2 against a one-vessel graph");
+}
+
+// The same two vessels under DDS Security (Enforce, each node in its executable's enclave, the
+// two planners sharing /usv/planner_node, ...): 6 secured participants must all authenticate
+// each other, which Fast DDS 2.9 alone did not always do (common/dds/src/
+// fastdds_security_match_lock.cpp).
+TEST(Fleet, TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
+  usv::testing::TempDir dir;
+  const auto ks = dir.path() / "keystore";
+  ASSERT_EQ(run(kBin + "/usv security create-keystore " + ks.string()), 0);
+  ASSERT_EQ(run(kBin + "/usv security create-enclave " + ks.string() +
+                " /usv/chart_node /usv/radar_sim_node /usv/planner_node /usv/logger_node"),
+            0);
+  const int episodes = 3;
+  const auto by_vessel =
+      run_fleet(dir, first_vessels_of_fleet(dir, 2), 2, episodes, 4,
+                "ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce ROS_SECURITY_KEYSTORE=" +
+                    ks.string());
+  for (int k = 1; k <= 2; ++k) {
+    const std::string ns = "/usv" + std::to_string(k);
+    ASSERT_TRUE(by_vessel.count(ns)) << ns;
+    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
+  }
 }
 
 // The whole fleet.yaml: 8 pairs, 18 processes, in one domain.

@@ -49,6 +49,7 @@ class SecurityManager {
 
 namespace {
 
+using eprosima::fastrtps::rtps::GuidPrefix_t;
 using eprosima::fastrtps::rtps::ParticipantProxyData;
 using eprosima::fastrtps::rtps::security::SecurityManager;
 using Original = void (*)(SecurityManager*, const ParticipantProxyData&);
@@ -65,8 +66,6 @@ const bool lock_enabled = [] {
   return !(v != nullptr && std::strcmp(v, "0") == 0);
 }();
 
-std::atomic<long> calls{0}, overlaps{0};
-
 // One function and its own lock. Each function races only with itself (each fills its own
 // members), and one lock for both deadlocks: the stateless listener holds the handshake reader's
 // mutex when it reaches match_builtin_key_exchange_endpoints, and match_builtin_endpoints, on a
@@ -75,15 +74,16 @@ std::atomic<long> calls{0}, overlaps{0};
 struct Site {
   explicit Site(Original original) : f(original) {}
   Original f;
-  std::mutex mutex;
-  std::atomic<int> inside{0};
-  std::atomic<const ParticipantProxyData*> current{nullptr};
+  std::mutex mutex;  // the lock itself
+  // Who is inside, for the overlap count (under state_mutex, taken only briefly).
+  std::mutex state_mutex;
+  int inside = 0;
+  GuidPrefix_t current;  // the participant whose match runs in the library's function
 };
 
+std::atomic<long> calls{0}, overlaps{0};
 std::mutex overlaps_mutex;
-std::vector<
-    std::pair<eprosima::fastrtps::rtps::GuidPrefix_t, eprosima::fastrtps::rtps::GuidPrefix_t>>
-    overlap_pairs;
+std::vector<std::pair<GuidPrefix_t, GuidPrefix_t>> overlap_pairs;  // (entering, inside)
 
 // The library's definition. Without it a secured participant cannot match anyone, so its
 // absence (a libfastrtps other than the 2.9 this was built for) stops the process loudly.
@@ -99,25 +99,32 @@ Original original(const char* symbol) {
   return reinterpret_cast<Original>(f);
 }
 
+void run(Site& site, SecurityManager* self, const ParticipantProxyData& data) {
+  {
+    std::lock_guard<std::mutex> state(site.state_mutex);
+    site.current = data.m_guid.guidPrefix;
+  }
+  site.f(self, data);
+}
+
 void call(Site& site, SecurityManager* self, const ParticipantProxyData& data) {
   calls.fetch_add(1, std::memory_order_relaxed);
-  if (site.inside.fetch_add(1) > 0) {
-    overlaps.fetch_add(1, std::memory_order_relaxed);
-    const ParticipantProxyData* other = site.current.load();
-    std::lock_guard<std::mutex> lock(overlaps_mutex);
-    overlap_pairs.emplace_back(
-        data.m_guid.guidPrefix,
-        other ? other->m_guid.guidPrefix : eprosima::fastrtps::rtps::GuidPrefix_t());
+  {
+    std::lock_guard<std::mutex> state(site.state_mutex);
+    if (site.inside++ > 0) {
+      overlaps.fetch_add(1, std::memory_order_relaxed);
+      std::lock_guard<std::mutex> lock(overlaps_mutex);
+      overlap_pairs.emplace_back(data.m_guid.guidPrefix, site.current);
+    }
   }
   if (lock_enabled) {
     std::lock_guard<std::mutex> lock(site.mutex);
-    site.current = &data;
-    site.f(self, data);
+    run(site, self, data);
   } else {
-    site.current = &data;
-    site.f(self, data);
+    run(site, self, data);
   }
-  site.inside.fetch_sub(1);
+  std::lock_guard<std::mutex> state(site.state_mutex);
+  --site.inside;
 }
 
 }  // namespace
