@@ -83,6 +83,9 @@ set_tests_properties(Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeed
 add_test(NAME Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.TwoSecuredVessels*)
 set_tests_properties(Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME Fleet.EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
+         COMMAND fleet_integration_test --gtest_filter=Fleet.EightSecuredVessels*)
+set_tests_properties(Fleet.EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.EightVessels*)
 set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)

@@ -153,6 +153,18 @@ std::map<std::string, std::vector<usv::eval::EpisodeRecord>> run_fleet(
   return by_vessel;
 }
 
+// A keystore in `dir` with the four nodes' enclaves, and the environment that makes every node
+// of a launch use it (Enforce).
+std::string secured_environment(const usv::testing::TempDir& dir) {
+  const auto ks = dir.path() / "keystore";
+  EXPECT_EQ(run(kBin + "/usv security create-keystore " + ks.string()), 0);
+  EXPECT_EQ(run(kBin + "/usv security create-enclave " + ks.string() +
+                " /usv/chart_node /usv/radar_sim_node /usv/planner_node /usv/logger_node"),
+            0);
+  return "ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce ROS_SECURITY_KEYSTORE=" +
+         ks.string();
+}
+
 }  // namespace
 
 // Two vessels of fleet.yaml: each logged in full under its namespace, each equal to `usv eval`
@@ -191,17 +203,24 @@ TEST(Fleet, TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
 // fastdds_security_match_lock.cpp).
 TEST(Fleet, TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
   usv::testing::TempDir dir;
-  const auto ks = dir.path() / "keystore";
-  ASSERT_EQ(run(kBin + "/usv security create-keystore " + ks.string()), 0);
-  ASSERT_EQ(run(kBin + "/usv security create-enclave " + ks.string() +
-                " /usv/chart_node /usv/radar_sim_node /usv/planner_node /usv/logger_node"),
-            0);
   const int episodes = 3;
   const auto by_vessel =
-      run_fleet(dir, first_vessels_of_fleet(dir, 2), 2, episodes, 4,
-                "ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce ROS_SECURITY_KEYSTORE=" +
-                    ks.string());
+      run_fleet(dir, first_vessels_of_fleet(dir, 2), 2, episodes, 4, secured_environment(dir));
   for (int k = 1; k <= 2; ++k) {
+    const std::string ns = "/usv" + std::to_string(k);
+    ASSERT_TRUE(by_vessel.count(ns)) << ns;
+    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
+  }
+}
+
+// The whole fleet.yaml secured: 18 participants. Without the match lock one such run timed out
+// with 21 of its 24 episodes (README "Why the secured graph stalled").
+TEST(Fleet, EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
+  usv::testing::TempDir dir;
+  const int episodes = 3;
+  const auto by_vessel = run_fleet(dir, kShare + "/config/launch/fleet.yaml", 8, episodes, 5,
+                                   secured_environment(dir));
+  for (int k = 1; k <= 8; ++k) {
     const std::string ns = "/usv" + std::to_string(k);
     ASSERT_TRUE(by_vessel.count(ns)) << ns;
     expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
