@@ -72,7 +72,9 @@ TEST(BagRecordProcess, SigintFinishesTheFileWithEveryReliableSampleAndNoLoss) {
   // lost up to 204 samples on a loaded machine, and the recorder reported them lost.)
   for (std::uint32_t i = 0; i < 5000; ++i) {
     ASSERT_TRUE(writer.write(state(i)));
-    if ((i + 1) % 1000 == 0) ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms)) << i;
+    if ((i + 1) % 1000 == 0) {
+      ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms)) << i;
+    }
   }
   recorder->signal(SIGINT);
   ASSERT_EQ(recorder->wait(15s), 0);

@@ -157,7 +157,8 @@ TEST(TransportEnvironment, ParticipantsFindEachOtherThroughAStaticPeerAlone) {
     usv::dds::DdsNode pub("pub", domain), sub("sub", domain);
     auto writer = pub.make_writer<usv_msgs::msg::MoveCommandPubSubType>(
         "rt/usv_test/transport", usv::dds::profiles::kLockstepWriter);
-    auto reader = sub.make_reader<usv_msgs::msg::MoveCommandPubSubType>(
+    // Only there to be matched.
+    [[maybe_unused]] auto reader = sub.make_reader<usv_msgs::msg::MoveCommandPubSubType>(
         "rt/usv_test/transport", usv::dds::profiles::kLockstepReader);
     return pub.wait_for_matches([&] { return writer.matched() > 0; }, timeout);
   };

@@ -11,8 +11,18 @@
 using namespace usv;
 
 namespace {
+launch::NodeSpec node(const std::string& name, const std::string& executable,
+                      std::vector<std::string> args, bool required) {
+  launch::NodeSpec spec;
+  spec.name = name;
+  spec.executable = executable;
+  spec.args = std::move(args);
+  spec.required = required;
+  return spec;
+}
+
 launch::NodeSpec shell(const std::string& name, const std::string& script, bool required) {
-  return {name, "/bin/sh", {"-c", script}, required};
+  return node(name, "/bin/sh", {"-c", script}, required);
 }
 
 struct Run {
@@ -107,7 +117,7 @@ TEST(Launcher, StopsPromptlyWhenANodesChildHoldsItsOutputOpen) {
 
 TEST(Launcher, StopsTheGraphWhenARequiredNodeCannotBeExecuted) {
   const auto r = run({shell("server", "trap 'exit 0' INT; while true; do sleep 0.05; done", false),
-                      {"sim", "/no/such/usv_node", {}, true}});
+                      node("sim", "/no/such/usv_node", {}, true)});
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.output.find("[launch] cannot start sim: cannot execute /no/such/usv_node: No such "
                           "file or directory"),

@@ -143,8 +143,10 @@ int run_chart_generate(const Args& argv) {
             << " rocks, " << stats.joined_pockets << " water bodies joined, "
             << stats.filled_pockets << " pockets filled\n";
   if (auto preview = args.get_optional("--preview")) {
-    pictures::render_chart_png(grid, {}, *preview,
-                               {4, chart.name + " (seed " + std::to_string(seed) + ")"});
+    pictures::RenderOptions picture;  // a generated chart has no place on Earth: no geo ticks
+    picture.pixels_per_cell = 4;
+    picture.title = chart.name + " (seed " + std::to_string(seed) + ")";
+    pictures::render_chart_png(grid, {}, *preview, picture);
     std::cout << "wrote " << *preview << "\n";
   }
   return 0;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
@@ -165,9 +166,12 @@ int run_eval(const Args& argv) {
       paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
                        core::outcome_name(e.outcome)});
     }
-    pictures::render_chart_png(
-        *world.truth, paths, *png,
-        {6, chart.name + " - " + report.planner + " (" + report.knowledge + ")"});
+    pictures::RenderOptions picture;
+    picture.title = chart.name + " - " + report.planner + " (" + report.knowledge + ")";
+    // Lat/lon ticks on a geo chart, as usv chart render draws them.
+    picture.geo = chart_io::load_geo_bounds(chart.metadata.yaml_path, chart.grid.width(),
+                                            chart.grid.height());
+    pictures::render_chart_png(*world.truth, paths, *png, picture);
     std::cout << "wrote " << *png << "\n";
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
@@ -78,9 +79,13 @@ int run_suite(const Args& argv) {
           for (const auto& e : report.episodes)
             paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal,
                              std::to_string(e.index), core::outcome_name(e.outcome)});
+          pictures::RenderOptions picture;
+          picture.pixels_per_cell = 4;
+          picture.title = c.chart.name + " - " + p.name + " (" + mode + ")";
+          picture.geo = chart_io::load_geo_bounds(c.chart.metadata.yaml_path, c.grid->width(),
+                                                  c.grid->height());
           pictures::render_chart_png(*world.truth, paths,
-                                     out / (c.chart.name + "_" + mode + ".png"),
-                                     {4, c.chart.name + " - " + p.name + " (" + mode + ")"});
+                                     out / (c.chart.name + "_" + mode + ".png"), picture);
         }
         progress.update(++done);
       }
