@@ -248,7 +248,8 @@ TEST(BagRecordProcess, SplitsByDurationAndEveryFileStartsWithTheLatchedSample) {
     usv::dds::DdsNode node("publisher", domain);
     auto latched =
         node.make_writer<StateType>("rt/test/latched", usv::dds::profiles::kLatchedWriter);
-    auto stream = node.make_writer<StateType>("rt/test/stream", "usv_stream_writer");  // volatile: not re-seeded
+    auto stream = node.make_writer<StateType>("rt/test/stream",
+                                              "usv_stream_writer");  // volatile: not re-seeded
     ASSERT_TRUE(latched.write(state(77)));
     auto recorder =
         start_recorder(dir, domain, {"--max-bag-duration", "0.4", "--compression", "lz4"});

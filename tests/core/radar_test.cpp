@@ -1,13 +1,15 @@
+#include "usv/core/radar.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "usv/core/radar.hpp"
-
 using namespace usv::core;
 
 namespace {
-Grid open_grid(int w, int h) { return Grid(w, h, 102.0, std::vector<std::int8_t>(static_cast<std::size_t>(w * h), 0)); }
+Grid open_grid(int w, int h) {
+  return Grid(w, h, 102.0, std::vector<std::int8_t>(static_cast<std::size_t>(w * h), 0));
+}
 }  // namespace
 
 TEST(Radar, SeesTheThreeByThreeNeighbourhoodAtThePapersRange) {

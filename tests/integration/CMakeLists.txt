@@ -82,7 +82,11 @@ add_test(NAME Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
 set_tests_properties(Fleet.TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
 add_test(NAME Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.TwoSecuredVessels*)
-set_tests_properties(Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300)
+# Not beside the other secured tests: in one full -j2 run its planner's /rosout lines missed the
+# logger (the planner's exit flush waits 1 s for a match, and the two had not finished their
+# handshake) while another secured test ran beside it.
+set_tests_properties(Fleet.TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS integration TIMEOUT 300
+                     RESOURCE_LOCK dev_shm_segments)
 add_test(NAME Fleet.EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.EightSecuredVessels*)
 set_tests_properties(Fleet.EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)

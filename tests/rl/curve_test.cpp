@@ -1,5 +1,7 @@
 // Learning-curve pictures: tick texts a person can read, and the learner named as the
 // paper names it in the legend.
+#include "usv/rl/curve.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,7 +10,6 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "usv/rl/curve.hpp"
 #include "usv/rl/summary.hpp"
 #include "usv/rl/training_run.hpp"
 
@@ -51,7 +52,8 @@ namespace usv::rl {
 namespace {
 
 TEST(DrawCurvePng, ShadesTheSpreadBandBehindTheLine) {
-  const auto dir = std::filesystem::temp_directory_path() / ("usv_curve_band_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("usv_curve_band_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   CurveSeries s;
   s.label = "CNN-PPO (3 seeds)";
@@ -70,9 +72,9 @@ TEST(DrawCurvePng, ShadesTheSpreadBandBehindTheLine) {
                              90 + static_cast<int>(std::lround(x / 100.0 * 780)));
   };
   const cv::Vec3b white(255, 255, 255);
-  EXPECT_NE(at(50, 5), white);       // inside the band: tinted
-  EXPECT_EQ(at(50, 10.8), white);    // above it: paper
-  EXPECT_NE(at(50, 5), at(50, 0));   // the line is darker than the band
+  EXPECT_NE(at(50, 5), white);      // inside the band: tinted
+  EXPECT_EQ(at(50, 10.8), white);   // above it: paper
+  EXPECT_NE(at(50, 5), at(50, 0));  // the line is darker than the band
   std::filesystem::remove_all(dir);
 }
 
@@ -128,7 +130,8 @@ TEST(RedrawCurve, DrawsAFinishedRunAgainAndNamesWhatIsMissing) {
   {
     std::ofstream csv(dir / "episodes.csv");
     csv << "end_step,env,return,length,outcome,chart\n";
-    for (int i = 0; i < 500; ++i) csv << 10 * (i + 1) << ",0," << (i % 2 ? 100 : 0) << ",12,goal,0\n";
+    for (int i = 0; i < 500; ++i)
+      csv << 10 * (i + 1) << ",0," << (i % 2 ? 100 : 0) << ",12,goal,0\n";
   }
   redraw_curve(dir);
   EXPECT_FALSE(cv::imread((dir / "curve.png").string()).empty());

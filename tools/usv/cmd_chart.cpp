@@ -9,8 +9,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_import/chart_import.hpp"
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
 #include "usv/config/config_node.hpp"
@@ -80,12 +80,16 @@ int import(const Args& argv) {
       "with --draft, DEPARE/DRGARE and soundings shallower than draft + safety depth; outside "
       "M_COVR unknown), through GDAL, on the UTM grid of the box's centre with square cells.");
   args.positional("SRC", "the file to import");
-  args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt, true);
-  args.option("--cell", "M", "cell size in metres (default: the raster's pixel, else 1/500 of the longer side)");
+  args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt,
+              true);
+  args.option("--cell", "M",
+              "cell size in metres (default: the raster's pixel, else 1/500 of the longer side)");
   args.option("--bbox", "W,S,E,N", "degrees, the part to import (default: all of the data)");
-  args.option("--layer", "NAME", "vector: the one layer whose polygons are land (default: every layer)");
+  args.option("--layer", "NAME",
+              "vector: the one layer whose polygons are land (default: every layer)");
   args.option("--threshold", "V", "raster: land where the value is above V", "0");
-  args.option("--draft", "M", "S-57: the vessel's draft; depth areas and soundings shallower than "
+  args.option("--draft", "M",
+              "S-57: the vessel's draft; depth areas and soundings shallower than "
               "draft + safety depth are obstacles");
   args.option("--safety-depth", "M", "S-57: water kept under the keel", "0");
   args.option("--max-cells", "N", "largest grid side allowed", "4096");
@@ -105,22 +109,26 @@ int import(const Args& argv) {
   chart_import::ImportSummary summary;
   const auto mask = chart_import::import_chart(o, &summary);
   std::string command = "usv chart import " + o.source.filename().string();
-  for (const char* key : {"--cell", "--bbox", "--layer", "--threshold", "--draft", "--safety-depth"}) {
-    if (const auto v = args.get_optional(key); v && *v != "0") command += std::string(" ") + key + " " + *v;
+  for (const char* key :
+       {"--cell", "--bbox", "--layer", "--threshold", "--draft", "--safety-depth"}) {
+    if (const auto v = args.get_optional(key); v && *v != "0")
+      command += std::string(" ") + key + " " + *v;
   }
   command += " -o " + std::filesystem::path(args.get("-o")).filename().string();
-  chart_make::write_chart(mask, args.get("-o"), command, o.source.filename().string() + " (GDAL/OGR)");
+  chart_make::write_chart(mask, args.get("-o"), command,
+                          o.source.filename().string() + " (GDAL/OGR)");
   const auto& g = mask.grid;
-  std::cout << "wrote " << args.get("-o") << ": " << g.width << " x " << g.height << " cells of " << g.cell_m
-            << " m, UTM zone " << g.zone << (g.north ? "N" : "S") << " (EPSG:" << g.epsg << "), "
-            << static_cast<int>(100.0 * mask.land_share() + 0.5) << " % obstacle\n";
+  std::cout << "wrote " << args.get("-o") << ": " << g.width << " x " << g.height << " cells of "
+            << g.cell_m << " m, UTM zone " << g.zone << (g.north ? "N" : "S") << " (EPSG:" << g.epsg
+            << "), " << static_cast<int>(100.0 * mask.land_share() + 0.5) << " % obstacle\n";
   if (summary.kind == chart_import::SourceKind::kVector) {
     std::cout << "  " << summary.land_features << " land polygons\n";
   } else if (summary.kind == chart_import::SourceKind::kS57) {
-    std::cout << "  S-57: " << summary.land_features << " LNDARE, " << summary.depth_areas << " depth areas ("
-              << summary.shallow_depth_areas << " too shallow), " << summary.soundings << " soundings ("
-              << summary.shallow_soundings << " too shallow), " << summary.hazards << " hazards, "
-              << summary.coverage_areas << " coverage areas, " << summary.updates_applied << " update files\n";
+    std::cout << "  S-57: " << summary.land_features << " LNDARE, " << summary.depth_areas
+              << " depth areas (" << summary.shallow_depth_areas << " too shallow), "
+              << summary.soundings << " soundings (" << summary.shallow_soundings
+              << " too shallow), " << summary.hazards << " hazards, " << summary.coverage_areas
+              << " coverage areas, " << summary.updates_applied << " update files\n";
   }
   return 0;
 }
@@ -133,7 +141,8 @@ int render(const Args& argv) {
       "--video, an episode video of the recording.");
   args.positional("CHART.yaml", "a map_server chart YAML");
   args.option("--eval", "RUN.json", "episodes to draw: a usv eval --json file");
-  args.option("--bag", "FILE.mcap", "episodes to draw: a recording (usv bag record), file or folder");
+  args.option("--bag", "FILE.mcap",
+              "episodes to draw: a recording (usv bag record), file or folder");
   args.option("--video", "OUT.mp4", "with --bag: the recorded episodes as a video, step by step");
   args.option("--video-episodes", "N", "episodes in the video, from the first recorded", "1");
   args.option("--video-fps", "F", "frames (steps) per second of the video", "10");
@@ -144,11 +153,13 @@ int render(const Args& argv) {
   if (args.has("--eval") && args.has("--bag")) args.fail("--eval and --bag: give one of them");
   if (args.has("--video") && !args.has("--bag"))
     args.fail("--video needs --bag (usv eval --video draws a run as it happens)");
-  if (!args.has("-o") && !args.has("--video")) args.fail("-o OUT.png is required (or --bag with --video)");
+  if (!args.has("-o") && !args.has("--video"))
+    args.fail("-o OUT.png is required (or --bag with --video)");
   auto chart = chart_io::load_chart(args.get("CHART.yaml"));
   if (const auto scenario_file = args.get_optional("--scenario")) {
     const auto sc = scenario::load_scenario(*scenario_file);
-    chart.grid = scenario::burn_no_go_zones(chart.grid, sc.no_go_zones, chart.metadata.yaml_path, sc.file);
+    chart.grid =
+        scenario::burn_no_go_zones(chart.grid, sc.no_go_zones, chart.metadata.yaml_path, sc.file);
   }
   pictures::RenderOptions options;
   options.pixels_per_cell = static_cast<int>(args.get_int_at_least("--pixels-per-cell", 1));
@@ -188,9 +199,10 @@ int render(const Args& argv) {
     for (const auto& e : recorded.episodes) {
       for (const auto& c : e.path) {
         if (!chart.grid.in_bounds(c)) {
-          throw std::runtime_error(*bag_file + ": episode " + std::to_string(e.index) + " has cell (" +
-                                   std::to_string(c.x) + ", " + std::to_string(c.y) + ") off " +
-                                   args.get("CHART.yaml") + "; is it the chart the graph ran on?");
+          throw std::runtime_error(*bag_file + ": episode " + std::to_string(e.index) +
+                                   " has cell (" + std::to_string(c.x) + ", " +
+                                   std::to_string(c.y) + ") off " + args.get("CHART.yaml") +
+                                   "; is it the chart the graph ran on?");
         }
       }
       paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal, std::to_string(e.index),
@@ -203,17 +215,20 @@ int render(const Args& argv) {
                      std::to_string(paths.size()) + " episodes";
     if (const auto out = args.get_optional("--video")) {
       const double fps = args.get_double("--video-fps");
-      if (!(fps > 0 && fps <= 120)) args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
+      if (!(fps > 0 && fps <= 120))
+        args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
       pictures::VideoOptions vo;
       vo.fps = fps;
       vo.hold_frames = static_cast<int>(std::lround(fps));
       vo.radar_range_m = recorded.radar_range_m;
       vo.pixels_per_cell = options.pixels_per_cell;
       vo.title = chart.name;
-      const auto n = std::min<std::size_t>(recorded.episodes.size(),
-                                           static_cast<std::size_t>(args.get_int_at_least("--video-episodes", 1)));
+      const auto n = std::min<std::size_t>(
+          recorded.episodes.size(),
+          static_cast<std::size_t>(args.get_int_at_least("--video-episodes", 1)));
       int last_episode = 0;
-      for (std::size_t i = 0; i < n; ++i) last_episode = std::max(last_episode, recorded.episodes[i].index);
+      for (std::size_t i = 0; i < n; ++i)
+        last_episode = std::max(last_episode, recorded.episodes[i].index);
       // A planner run with --publish-belief left its belief and route in the recording.
       const auto views = graph::read_recorded_planner_views(*bag_file, chart.grid, last_episode);
       vo.belief_panel = !views.beliefs.empty();
@@ -229,7 +244,8 @@ int render(const Args& argv) {
         // One frame before each move and one at the end, as usv eval --video draws them; a
         // blocked last move leaves the USV where it was.
         for (int k = 0; k <= e.steps; ++k) {
-          const std::size_t at = std::min<std::size_t>(static_cast<std::size_t>(k), e.path.size() - 1);
+          const std::size_t at =
+              std::min<std::size_t>(static_cast<std::size_t>(k), e.path.size() - 1);
           pictures::EpisodeFrame f;
           f.episode = e.index;
           f.step = k;

@@ -54,8 +54,10 @@ int run_eval(const Args& argv) {
   if (const auto type = args.get_optional("--planner");
       type && (std::filesystem::path(*type).extension() == ".yaml" ||
                std::filesystem::path(*type).extension() == ".yml"))
-    args.fail("--planner takes a planner type (astar, dijkstra, dstar_lite, greedy, policy); "
-              "for the planner config " + *type + " use --planner-config " + *type);
+    args.fail(
+        "--planner takes a planner type (astar, dijkstra, dstar_lite, greedy, policy); "
+        "for the planner config " +
+        *type + " use --planner-config " + *type);
 
   auto scenario = scenario::load_scenario(args.get("--scenario"));
   if (auto chart = args.get_optional("--chart")) {
@@ -66,9 +68,11 @@ int run_eval(const Args& argv) {
               " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
   }
   const auto chart = chart_io::load_chart(scenario.chart_path);
-  if (const auto blind = core::radar_coverage_warning(scenario.episode.radar, chart.grid.resolution());
+  if (const auto blind =
+          core::radar_coverage_warning(scenario.episode.radar, chart.grid.resolution());
       !blind.empty())
-    std::cerr << "[WARN] " << scenario.file << " with " << chart.metadata.yaml_path << ": " << blind << "\n";
+    std::cerr << "[WARN] " << scenario.file << " with " << chart.metadata.yaml_path << ": " << blind
+              << "\n";
   // Before the run, so a chart without a geo block fails at once.
   std::optional<geo::GeoReference> georef;
   if (args.has("--geojson") || args.has("--gpx"))
@@ -111,7 +115,8 @@ int run_eval(const Args& argv) {
   if (auto out = args.get_optional("--video")) {
     options.step_episodes = static_cast<int>(args.get_int_at_least("--video-episodes", 1));
     const double fps = args.get_double("--video-fps");
-    if (!(fps > 0 && fps <= 120)) args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
+    if (!(fps > 0 && fps <= 120))
+      args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");
     options.on_step = [&, out = *out, fps](const eval::StepView& v) {
       const auto* belief = v.planner.belief_map();
       if (!video) {
@@ -143,8 +148,8 @@ int run_eval(const Args& argv) {
   if (quiet) progress.finish();
   if (video) {
     video->close();
-    std::cout << "wrote " << args.get("--video") << " (" << video->frames() << " frames, " << video->width()
-              << "x" << video->height() << ", " << video->codec() << ")\n";
+    std::cout << "wrote " << args.get("--video") << " (" << video->frames() << " frames, "
+              << video->width() << "x" << video->height() << ", " << video->codec() << ")\n";
   }
   const auto summary = eval::summarise(report.episodes);
   std::cout << eval::format_summary(summary) << "\n";

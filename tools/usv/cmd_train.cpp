@@ -51,8 +51,9 @@ int run_train(const Args& argv) {
       "PPO: continue the run in DIR from its checkpoint (same --config; --steps may grow it)");
   args.option("--init-from", "MODEL",
               "PPO: start from this model's networks (the config's init_from)");
-  args.option("--redraw-curve", "DIR",
-              "draw DIR/curve.png again from a finished run's episodes.csv and summary.json, and exit");
+  args.option(
+      "--redraw-curve", "DIR",
+      "draw DIR/curve.png again from a finished run's episodes.csv and summary.json, and exit");
   args.flag("--list-keys",
             "list every key of a training config (type, default, range, doc) and exit");
   args.parse(argv);

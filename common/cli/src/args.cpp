@@ -55,7 +55,8 @@ void ArgParser::parse(const std::vector<std::string>& args) {
   std::size_t next_positional = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i];
-    if (arg.size() > 1 && arg[0] == '-' && !(arg.size() > 1 && std::isdigit(static_cast<unsigned char>(arg[1])))) {
+    if (arg.size() > 1 && arg[0] == '-' &&
+        !(arg.size() > 1 && std::isdigit(static_cast<unsigned char>(arg[1])))) {
       std::optional<std::string> inline_value;
       if (const auto eq = arg.find('='); eq != std::string::npos) {
         inline_value = arg.substr(eq + 1);
@@ -73,9 +74,12 @@ void ArgParser::parse(const std::vector<std::string>& args) {
         continue;
       }
       std::string value;
-      if (inline_value) value = *inline_value;
-      else if (i + 1 < args.size()) value = args[++i];
-      else fail(arg + " needs a value (" + spec->metavar + ")");
+      if (inline_value)
+        value = *inline_value;
+      else if (i + 1 < args.size())
+        value = args[++i];
+      else
+        fail(arg + " needs a value (" + spec->metavar + ")");
       if (!spec->multi && values_.count(arg)) fail(arg + " given twice");
       values_[arg].push_back(value);
       continue;
@@ -92,7 +96,8 @@ void ArgParser::parse(const std::vector<std::string>& args) {
     if (positionals_[k].required) fail("missing " + positionals_[k].name);
   }
   for (const auto& s : specs_) {
-    if (s.required && !values_.count(s.name)) fail("missing required option " + s.name + " " + s.metavar);
+    if (s.required && !values_.count(s.name))
+      fail("missing required option " + s.name + " " + s.metavar);
   }
 }
 
@@ -128,7 +133,8 @@ long long ArgParser::get_int_at_least(const std::string& name, long long min_val
   char* end = nullptr;
   errno = 0;
   const long long x = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || errno == ERANGE) fail(name + ": expected an integer, got \"" + v + "\"");
+  if (v.empty() || *end != '\0' || errno == ERANGE)
+    fail(name + ": expected an integer, got \"" + v + "\"");
   if (x < min_value) fail(name + ": must be at least " + std::to_string(min_value) + ", got " + v);
   return x;
 }
@@ -137,7 +143,8 @@ double ArgParser::get_double(const std::string& name) const {
   const std::string v = get(name);
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x)) fail(name + ": expected a number, got \"" + v + "\"");
+  if (v.empty() || *end != '\0' || !std::isfinite(x))
+    fail(name + ": expected a number, got \"" + v + "\"");
   return x;
 }
 
@@ -151,7 +158,8 @@ bool ArgParser::get_bool(const std::string& name) const {
 std::string ArgParser::help() const {
   std::ostringstream out;
   out << "usage: " << program_;
-  for (const auto& p : positionals_) out << (p.required ? " " : " [") << p.name << (p.required ? "" : "]");
+  for (const auto& p : positionals_)
+    out << (p.required ? " " : " [") << p.name << (p.required ? "" : "]");
   if (rest_spec_) out << " [" << rest_spec_->name << "...]";
   out << " [options]\n\n" << summary_ << "\n\n";
   for (const auto& p : positionals_) out << "  " << p.name << "\n      " << p.help << "\n";

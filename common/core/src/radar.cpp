@@ -15,12 +15,13 @@ std::string radar_coverage_warning(const RadarConfig& config, double resolution_
   if (config.range_m + 1e-9 >= diagonal_m) return "";
   const bool sees_sides = config.range_m + 1e-9 >= resolution_m;
   char text[320];
-  std::snprintf(text, sizeof text,
-                "radar range_m %.0f is shorter than %s on cells of %.0f m: the radar cannot see %s, "
-                "so a planner that steers by it can move into land it has not seen (%.0f m or more "
-                "covers every move)",
-                config.range_m, sees_sides ? "a diagonal move" : "one move", resolution_m,
-                sees_sides ? "the diagonal neighbours" : "any neighbour", std::ceil(diagonal_m));
+  std::snprintf(
+      text, sizeof text,
+      "radar range_m %.0f is shorter than %s on cells of %.0f m: the radar cannot see %s, "
+      "so a planner that steers by it can move into land it has not seen (%.0f m or more "
+      "covers every move)",
+      config.range_m, sees_sides ? "a diagonal move" : "one move", resolution_m,
+      sees_sides ? "the diagonal neighbours" : "any neighbour", std::ceil(diagonal_m));
   return text;
 }
 

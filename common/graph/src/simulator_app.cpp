@@ -5,12 +5,12 @@
 #include <cstdio>
 
 #include "usv/core/percentile.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
 #include "usv/dds/topic_names.hpp"
 #include "usv/graph/nav_sat_fix.hpp"
-#include "usv/core/radar.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 
 namespace usv::graph {

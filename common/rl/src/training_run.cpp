@@ -1,4 +1,3 @@
-#include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/training_run.hpp"
 
 #include <algorithm>
@@ -10,8 +9,9 @@
 #include <limits>
 #include <sstream>
 
-#include "usv/nn/model_file.hpp"
 #include "usv/chart_io/chart_loader.hpp"
+#include "usv/nn/model_file.hpp"
+#include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/curve.hpp"
 #include "usv/rl/learner.hpp"
 #include "usv/rl/summary.hpp"
@@ -64,12 +64,14 @@ long long check_resumable(const std::string& checkpoint, const nlohmann::json& c
   }
   const auto file = nn::load_safetensors(checkpoint);
   const auto it = file.metadata.find("training_config");
-  if (it == file.metadata.end()) throw nn::ModelFileError(checkpoint, "no training_config in the metadata");
+  if (it == file.metadata.end())
+    throw nn::ModelFileError(checkpoint, "no training_config in the metadata");
   const auto stored = resumable_part(nlohmann::json::parse(it->second));
   const auto now = resumable_part(config);
   if (stored == now) {
     const auto steps = file.metadata.find("global_step");
-    if (steps == file.metadata.end()) throw nn::ModelFileError(checkpoint, "no global_step in the metadata");
+    if (steps == file.metadata.end())
+      throw nn::ModelFileError(checkpoint, "no global_step in the metadata");
     return std::stoll(steps->second);
   }
   // Name the first top-level key that differs.
@@ -84,10 +86,10 @@ long long check_resumable(const std::string& checkpoint, const nlohmann::json& c
     for (auto i = now.begin(); i != now.end(); ++i)
       if (!stored.contains(i.key())) key = i.key();
   }
-  throw std::invalid_argument("--resume: the checkpoint '" + checkpoint +
-                              "' was trained with another config (key \"" + key + "\": " +
-                              (stored.contains(key) ? stored.at(key).dump() : "absent") + " there, " +
-                              (now.contains(key) ? now.at(key).dump() : "absent") + " here)");
+  throw std::invalid_argument(
+      "--resume: the checkpoint '" + checkpoint + "' was trained with another config (key \"" +
+      key + "\": " + (stored.contains(key) ? stored.at(key).dump() : "absent") + " there, " +
+      (now.contains(key) ? now.at(key).dump() : "absent") + " here)");
 }
 
 std::string curve_y_label(int window) {
@@ -116,8 +118,8 @@ std::vector<EpisodeStats> read_episodes_csv(const std::filesystem::path& path,
       throw std::runtime_error(who + ": " + path.string() + " row " + std::to_string(row) +
                                " is not end_step,env,return,length,outcome,chart");
     }
-    e.outcome = outcome == "goal" ? core::Outcome::kGoal
-                : outcome == "collision" ? core::Outcome::kCollision
+    e.outcome = outcome == "goal"            ? core::Outcome::kGoal
+                : outcome == "collision"     ? core::Outcome::kCollision
                 : outcome == "out_of_bounds" ? core::Outcome::kOutOfBounds
                                              : core::Outcome::kTimeout;
     out.push_back(e);
@@ -148,9 +150,9 @@ TrainingCharts training_charts(const TrainConfig& config) {
       const knowledge::World world = knowledge::make_world(grid, k);
       const bool known = k.mode == knowledge::KnowledgeMode::kKnown;
       // One mode keeps the plain file name, as before the knowledge setting existed.
-      charts.push_back({modes.size() == 1 && known ? name
-                                                   : name + " [" + knowledge::to_string(k.mode) + "]",
-                        world.truth, known ? nullptr : world.believed});
+      charts.push_back(
+          {modes.size() == 1 && known ? name : name + " [" + knowledge::to_string(k.mode) + "]",
+           world.truth, known ? nullptr : world.believed});
     }
   }
   return charts;
@@ -280,7 +282,8 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
     for (const auto& e : episodes) {
       if (e.chart == static_cast<int>(c)) mine.push_back(&e);
     }
-    const std::size_t m = std::min<std::size_t>(mine.size(), static_cast<std::size_t>(config.convergence.window));
+    const std::size_t m =
+        std::min<std::size_t>(mine.size(), static_cast<std::size_t>(config.convergence.window));
     double chart_return = 0.0;
     int chart_goals = 0;
     for (std::size_t i = mine.size() - m; i < mine.size(); ++i) {
@@ -309,15 +312,14 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   s["observation_spec"] = to_json(learner->spec());
   s["config"] = cfg_json;
   // What the curve's legend says, so `usv train --redraw-curve` can draw it again.
-  s["curve_label"] =
-      learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed);
+  s["curve_label"] = learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed);
   {
     auto f = open_out(options.out_dir / "summary.json");
     f << s.dump(2) << "\n";
   }
-  const ReturnCurve curve = return_curve(
-      episodes, config.convergence.window,
-      learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed));
+  const ReturnCurve curve =
+      return_curve(episodes, config.convergence.window,
+                   learner_name(config, learner->spec()) + " seed " + std::to_string(config.seed));
   draw_curve_png({curve.series}, options.out_dir / "curve.png", curve_y_label(curve.window));
   result.summary = s;
   result.curve = curve.series;
@@ -327,7 +329,9 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
 void redraw_curve(const std::filesystem::path& run_dir, const std::filesystem::path& out) {
   const auto summary_path = run_dir / "summary.json";
   std::ifstream f(summary_path);
-  if (!f) throw std::runtime_error(summary_path.string() + ": cannot open (not a finished usv train run?)");
+  if (!f)
+    throw std::runtime_error(summary_path.string() +
+                             ": cannot open (not a finished usv train run?)");
   nlohmann::json s;
   try {
     s = nlohmann::json::parse(f);
@@ -354,7 +358,8 @@ void redraw_curve(const std::filesystem::path& run_dir, const std::filesystem::p
   }
   const auto episodes = read_episodes_csv(run_dir / "episodes.csv", "usv train --redraw-curve");
   const ReturnCurve curve = return_curve(episodes, window, label);
-  draw_curve_png({curve.series}, out.empty() ? run_dir / "curve.png" : out, curve_y_label(curve.window));
+  draw_curve_png({curve.series}, out.empty() ? run_dir / "curve.png" : out,
+                 curve_y_label(curve.window));
 }
 
 std::string learner_name(const TrainConfig& config, const ObservationSpec& spec) {
