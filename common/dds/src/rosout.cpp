@@ -1,9 +1,11 @@
 #include "usv/dds/rosout.hpp"
 
 #include <cstdio>
+#include <exception>
 
 #include "usv/dds/qos.hpp"
 #include "usv/dds/ros_time.hpp"
+#include "usv/dds/security.hpp"
 
 namespace usv::dds {
 
@@ -23,7 +25,24 @@ RosoutLogger::RosoutLogger(DdsNode& node)
       writer_(node.make_writer<rcl_interfaces::msg::LogPubSubType>(topics::kRosout,
                                                                    profiles::kRosoutWriter)) {}
 
-RosoutLogger::~RosoutLogger() { flush(); }
+namespace {
+
+// How long a node waits on its way out for a /rosout reader. A secured logger must finish a
+// PKI-DH handshake with this node before it can even match, and on a loaded machine that took
+// longer than the unsecured budget: a 4 s secured fleet run once lost a planner's lines
+// (Fleet.TwoSecuredVessels...). A bad security environment is the node's start-up error, not
+// this destructor's, so it counts as unsecured here.
+std::chrono::milliseconds exit_flush_budget() {
+  try {
+    if (SecuritySettings::from_environment().enabled) return std::chrono::milliseconds(5000);
+  } catch (const std::exception&) {
+  }
+  return std::chrono::milliseconds(1000);
+}
+
+}  // namespace
+
+RosoutLogger::~RosoutLogger() { flush(exit_flush_budget()); }
 
 void RosoutLogger::flush(std::chrono::milliseconds max_wait) {
   using clock = std::chrono::steady_clock;
