@@ -24,12 +24,8 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 
-constexpr const char* kMatch =
-    "_ZN8eprosima8fastrtps4rtps8security15SecurityManager23match_builtin_endpointsERKNS1_"
-    "20ParticipantProxyDataE";
-constexpr const char* kMatchKeyExchange =
-    "_ZN8eprosima8fastrtps4rtps8security15SecurityManager36match_builtin_key_exchange_"
-    "endpointsERKNS1_20ParticipantProxyDataE";
+constexpr const char* kMatch = usv::dds::kSecurityMatchSymbol;
+constexpr const char* kMatchKeyExchange = usv::dds::kSecurityMatchKeyExchangeSymbol;
 
 bool fast_dds_loaded() { return fdds::DomainParticipantFactory::get_instance() != nullptr; }
 

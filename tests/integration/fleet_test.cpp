@@ -153,6 +153,18 @@ std::map<std::string, std::vector<usv::eval::EpisodeRecord>> run_fleet(
   return by_vessel;
 }
 
+// Each of the first `vessels` namespaces logged the episodes `usv eval` runs for its seed.
+void expect_each_vessel_as_eval(
+    const usv::testing::TempDir& dir,
+    const std::map<std::string, std::vector<usv::eval::EpisodeRecord>>& by_vessel, int vessels,
+    int episodes) {
+  for (int k = 1; k <= vessels; ++k) {
+    const std::string ns = "/usv" + std::to_string(k);
+    ASSERT_TRUE(by_vessel.count(ns)) << ns;
+    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
+  }
+}
+
 // A keystore in `dir` with the four nodes' enclaves, and the environment that makes every node
 // of a launch use it (Enforce).
 std::string secured_environment(const usv::testing::TempDir& dir) {
@@ -174,11 +186,7 @@ TEST(Fleet, TwoVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
   usv::testing::TempDir dir;
   const int episodes = 3;
   const auto by_vessel = run_fleet(dir, first_vessels_of_fleet(dir, 2), 2, episodes, 1);
-  for (int k = 1; k <= 2; ++k) {
-    const std::string ns = "/usv" + std::to_string(k);
-    ASSERT_TRUE(by_vessel.count(ns)) << ns;
-    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_each_vessel_as_eval(dir, by_vessel, 2, episodes));
   std::string out;
   ASSERT_EQ(
       run("timeout 120 " + kBin + "/usv launch " + kShare + "/config/launch/demo.yaml --domain " +
@@ -206,11 +214,7 @@ TEST(Fleet, TwoSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
   const int episodes = 3;
   const auto by_vessel =
       run_fleet(dir, first_vessels_of_fleet(dir, 2), 2, episodes, 4, secured_environment(dir));
-  for (int k = 1; k <= 2; ++k) {
-    const std::string ns = "/usv" + std::to_string(k);
-    ASSERT_TRUE(by_vessel.count(ns)) << ns;
-    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_each_vessel_as_eval(dir, by_vessel, 2, episodes));
 }
 
 // The whole fleet.yaml secured: 18 participants. Without the match lock one such run timed out
@@ -220,11 +224,7 @@ TEST(Fleet, EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
   const int episodes = 3;
   const auto by_vessel = run_fleet(dir, kShare + "/config/launch/fleet.yaml", 8, episodes, 5,
                                    secured_environment(dir));
-  for (int k = 1; k <= 8; ++k) {
-    const std::string ns = "/usv" + std::to_string(k);
-    ASSERT_TRUE(by_vessel.count(ns)) << ns;
-    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_each_vessel_as_eval(dir, by_vessel, 8, episodes));
 }
 
 // The whole fleet.yaml: 8 pairs, 18 processes, in one domain.
@@ -232,9 +232,5 @@ TEST(Fleet, EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds) {
   usv::testing::TempDir dir;
   const int episodes = 3;
   const auto by_vessel = run_fleet(dir, kShare + "/config/launch/fleet.yaml", 8, episodes, 3);
-  for (int k = 1; k <= 8; ++k) {
-    const std::string ns = "/usv" + std::to_string(k);
-    ASSERT_TRUE(by_vessel.count(ns)) << ns;
-    expect_same_episodes(by_vessel.at(ns), in_process(dir, episodes, k), ns + " against usv eval");
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_each_vessel_as_eval(dir, by_vessel, 8, episodes));
 }

@@ -54,12 +54,8 @@ using eprosima::fastrtps::rtps::ParticipantProxyData;
 using eprosima::fastrtps::rtps::security::SecurityManager;
 using Original = void (*)(SecurityManager*, const ParticipantProxyData&);
 
-constexpr const char* kMatch =
-    "_ZN8eprosima8fastrtps4rtps8security15SecurityManager23match_builtin_endpointsERKNS1_"
-    "20ParticipantProxyDataE";
-constexpr const char* kMatchKeyExchange =
-    "_ZN8eprosima8fastrtps4rtps8security15SecurityManager36match_builtin_key_exchange_"
-    "endpointsERKNS1_20ParticipantProxyDataE";
+constexpr const char* kMatch = usv::dds::kSecurityMatchSymbol;
+constexpr const char* kMatchKeyExchange = usv::dds::kSecurityMatchKeyExchangeSymbol;
 
 const bool lock_enabled = [] {
   const char* v = std::getenv("USV_FASTDDS_SECURITY_MATCH_LOCK");

@@ -8,6 +8,15 @@
 
 namespace usv::dds {
 
+// The mangled names of the two functions in libfastrtps 2.9 (the lock finds the library's own
+// definitions by them; the tests check that both resolve to ours).
+inline constexpr const char* kSecurityMatchSymbol =
+    "_ZN8eprosima8fastrtps4rtps8security15SecurityManager23match_builtin_endpointsERKNS1_"
+    "20ParticipantProxyDataE";
+inline constexpr const char* kSecurityMatchKeyExchangeSymbol =
+    "_ZN8eprosima8fastrtps4rtps8security15SecurityManager36match_builtin_key_exchange_"
+    "endpointsERKNS1_20ParticipantProxyDataE";
+
 // What the interposed functions saw since the process started.
 struct SecurityMatchStats {
   long calls = 0;     // calls of either function
