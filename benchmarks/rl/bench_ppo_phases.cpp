@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "usv/nn/distributions.hpp"
+#include "usv/nn/heap.hpp"
 #include "usv/nn/model_file.hpp"
 #include "usv/nn/network.hpp"
 #include "usv/chart_io/chart_loader.hpp"
@@ -288,6 +289,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  usv::nn::keep_freed_buffers_in_heap();  // as `usv train` does
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

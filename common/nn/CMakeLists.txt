@@ -6,6 +6,7 @@ add_library(usv_nn
   src/conv2d.cpp
   src/distributions.cpp
   src/gradient_check.cpp
+  src/heap.cpp
   src/init.cpp
   src/linear.cpp
   src/losses.cpp

@@ -5,6 +5,7 @@ add_executable(usv_nn_tests
   conv2d_test.cpp
   distributions_test.cpp
   gradient_check_test.cpp
+  heap_test.cpp
   init_test.cpp
   linear_test.cpp
   losses_test.cpp

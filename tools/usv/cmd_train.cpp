@@ -9,6 +9,7 @@
 #include "usv/cli/args.hpp"
 #include "usv/cli/progress.hpp"
 #include "usv/config/param_table.hpp"
+#include "usv/nn/heap.hpp"
 #include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/training_run.hpp"
 
@@ -101,6 +102,7 @@ int run_train(const Args& argv) {
     args.fail("mpirun -np N: only PPO trains data-parallel, not " + config.algorithm);
   if (world.parallel() && args.has("--resume"))
     args.fail("--resume: a data-parallel run cannot resume yet; resume it as one process");
+  nn::keep_freed_buffers_in_heap();
   // Rank 0 writes the run; the others train beside it and write into a scratch folder.
   if (world.rank() > 0) return run_train_follower(config, world);
   const long long batch = config.ppo.batch() * world.size();
