@@ -125,34 +125,6 @@ TEST(Conv2d, WithoutInputGradientStillComputesTheSameParameterGradients) {
   EXPECT_EQ(with.bias_grad(), without.bias_grad());
 }
 
-// forward() and backward() take a batch in blocks of samples that fit in L2 (3 samples of
-// this 4 x 16 x 16 image in double), so a batch of 7 is three blocks, the last one short.
-TEST(Conv2d, ABatchOfSeveralBlocksGivesEachSampleWhatItGetsAlone) {
-  const ImageShape shape{4, 16, 16};
-  const Conv2dOptions options{3, 1, 1};
-  Conv2dT<double> batched(shape, 5, options), single(shape, 5, options);
-  auto p_batched = batched.parameters("");
-  auto p_single = single.parameters("");
-  test::randomise_parameters(p_batched, 8);
-  test::randomise_parameters(p_single, 8);
-  const Eigen::Index batch = 7;
-  const Eigen::MatrixXd input = test::random_matrix(shape.size(), batch, 9);
-  const Eigen::MatrixXd grad = test::random_matrix(5 * 16 * 16, batch, 10);
-
-  const Eigen::MatrixXd output = batched.forward(input);
-  EXPECT_TRUE(output.isApprox(
-      naive_conv(input, shape, batched.weight(), batched.bias(), 5, options), 1e-12));
-  const Eigen::MatrixXd grad_input = batched.backward(grad);
-  for (Eigen::Index n = 0; n < batch; ++n) {
-    EXPECT_TRUE(single.forward(input.col(n)).isApprox(output.col(n), 1e-12)) << "sample " << n;
-    // single accumulates its parameter gradients over the seven calls, as a batch sums them.
-    EXPECT_TRUE(single.backward(grad.col(n)).isApprox(grad_input.col(n), 1e-12))
-        << "sample " << n;
-  }
-  EXPECT_TRUE(single.weight_grad().isApprox(batched.weight_grad(), 1e-12));
-  EXPECT_TRUE(single.bias_grad().isApprox(batched.bias_grad(), 1e-12));
-}
-
 TEST(Conv2d, RejectsAKernelLargerThanThePaddedImage) {
   EXPECT_THROW(Conv2d({1, 2, 2}, 1, {5, 1, 1}), std::invalid_argument);
 }

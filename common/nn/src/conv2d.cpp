@@ -70,23 +70,14 @@ void Conv2dT<Scalar>::build_taps() {
 }
 
 template <typename Scalar>
-Eigen::Index Conv2dT<Scalar>::samples_per_block() const {
-  // A block's columns take at most 256 KiB, so they stay in L2 between im2col and the
-  // product that reads them (or the product and col2im, in backward()). Against one
-  // product over the whole batch, this made the generalists' first conv's forward 1.2x
-  // faster at a minibatch of 512 (common/nn/README.md, "Performance").
+void Conv2dT<Scalar>::im2col(const Input& input) {
+  const Eigen::Index batch = input.cols();
   const Eigen::Index pixels = output_shape_.height * output_shape_.width;
-  const Eigen::Index row_bytes = weight_.cols() * pixels * Eigen::Index(sizeof(Scalar));
-  return std::max<Eigen::Index>(1, (Eigen::Index(256) << 10) / row_bytes);
-}
-
-template <typename Scalar>
-void Conv2dT<Scalar>::im2col(const Input& input, Eigen::Index first, Eigen::Index end) {
-  const Eigen::Index pixels = output_shape_.height * output_shape_.width;
+  columns_.resize(batch * pixels, weight_.cols());
   for (Eigen::Index col = 0; col < weight_.cols(); ++col) {
     const Eigen::Index* tap = taps_.data() + col * pixels;
-    Scalar* dst = columns_.col(col).data() + first * pixels;
-    for (Eigen::Index b = first; b < end; ++b, dst += pixels) {
+    Scalar* dst = columns_.col(col).data();
+    for (Eigen::Index b = 0; b < batch; ++b, dst += pixels) {
       const Scalar* image = input.col(b).data();
       for (Eigen::Index i = 0; i < pixels; ++i) dst[i] = tap[i] >= 0 ? image[tap[i]] : Scalar(0);
     }
@@ -94,14 +85,15 @@ void Conv2dT<Scalar>::im2col(const Input& input, Eigen::Index first, Eigen::Inde
 }
 
 template <typename Scalar>
-void Conv2dT<Scalar>::col2im(Eigen::Index first, Eigen::Index end) {
+void Conv2dT<Scalar>::col2im(Eigen::Index batch) {
   const Eigen::Index pixels = output_shape_.height * output_shape_.width;
+  grad_input_.setZero(input_shape_.size(), batch);
   // Same summation order as a loop over (channel, ky, kx), sample, output pixel, so the
   // sums do not depend on how the taps are stored.
   for (Eigen::Index col = 0; col < weight_.cols(); ++col) {
     const Eigen::Index* tap = taps_.data() + col * pixels;
     const Scalar* src = grad_columns_.col(col).data();
-    for (Eigen::Index b = first; b < end; ++b, src += pixels) {
+    for (Eigen::Index b = 0; b < batch; ++b, src += pixels) {
       Scalar* image = grad_input_.col(b).data();
       for (Eigen::Index i = 0; i < pixels; ++i) {
         if (tap[i] >= 0) image[tap[i]] += src[i];
@@ -119,15 +111,9 @@ auto Conv2dT<Scalar>::forward(const Input& input) -> const Matrix& {
   }
   const Eigen::Index batch = input.cols();
   const Eigen::Index pixels = output_shape_.height * output_shape_.width;
-  columns_.resize(batch * pixels, weight_.cols());
+  im2col(input);
   product_.resize(columns_.rows(), output_shape_.channels);
-  const Eigen::Index block = samples_per_block();
-  for (Eigen::Index first = 0; first < batch; first += block) {
-    const Eigen::Index end = std::min(batch, first + block);
-    im2col(input, first, end);
-    product_.middleRows(first * pixels, (end - first) * pixels).noalias() =
-        columns_.middleRows(first * pixels, (end - first) * pixels) * weight_.transpose();
-  }
+  product_.noalias() = columns_ * weight_.transpose();
   // product_ is pixel-major per channel; the output wants each sample's channels
   // stacked, so copy contiguous runs of one channel of one sample.
   output_.resize(output_shape_.size(), batch);
@@ -152,25 +138,15 @@ auto Conv2dT<Scalar>::backward(const Input& grad_output) -> const Matrix& {
       product_.col(o).segment(b * pixels, pixels) = grad_output.col(b).segment(o * pixels, pixels);
     }
   }
-  // One product over the whole batch for the weights: blocking this reduction made the
-  // second conv's backward slower.
   weight_grad_.noalias() += product_.transpose() * columns_;
   bias_grad_.col(0) += product_.colwise().sum().transpose();
   if (!input_grad_enabled_) {
     grad_input_.resize(0, 0);
     return grad_input_;
   }
-  // The input gradient block by block, as forward(): col2im scatters a block's column
-  // gradients while they are still in cache.
-  grad_input_.setZero(input_shape_.size(), batch);
-  const Eigen::Index block = samples_per_block();
-  for (Eigen::Index first = 0; first < batch; first += block) {
-    const Eigen::Index end = std::min(batch, first + block);
-    const auto grad_rows = product_.middleRows(first * pixels, (end - first) * pixels);
-    grad_columns_.resize(grad_rows.rows(), columns_.cols());
-    grad_columns_.noalias() = grad_rows * weight_;
-    col2im(first, end);
-  }
+  grad_columns_.resize(columns_.rows(), columns_.cols());
+  grad_columns_.noalias() = product_ * weight_;
+  col2im(batch);
   return grad_input_;
 }
 

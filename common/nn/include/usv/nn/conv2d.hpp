@@ -59,14 +59,10 @@ class Conv2dT final : public LayerT<Scalar> {
   // A table instead of per-row bounds logic: for the small radar images here (3x3 to
   // 11x11) the rows are so short that the per-row copy calls cost more than the data.
   void build_taps();
-  // Fills the rows of columns_ (row n = (sample, output pixel), column k = (channel, ky,
-  // kx)) of the samples first..end-1.
-  void im2col(const Input& input, Eigen::Index first, Eigen::Index end);
-  // Scatters grad_columns_ (the rows of the samples first..end-1, from its row 0) back
-  // onto those samples' input pixels, summing overlaps.
-  void col2im(Eigen::Index first, Eigen::Index end);
-  // How many samples forward() and backward() take at a time.
-  Eigen::Index samples_per_block() const;
+  // Fills columns_ (row n = (sample, output pixel), column k = (channel, ky, kx)).
+  void im2col(const Input& input);
+  // Scatters grad_columns_ back onto the input pixels, summing overlaps.
+  void col2im(Eigen::Index batch);
 
   ImageShape input_shape_;
   ImageShape output_shape_;
@@ -79,7 +75,7 @@ class Conv2dT final : public LayerT<Scalar> {
   std::vector<Eigen::Index> taps_;
   Matrix columns_;       // (batch*out_pixels) × (in*kh*kw)
   Matrix product_;       // (batch*out_pixels) × out, reused for the output gradient
-  Matrix grad_columns_;  // one block's rows of columns_
+  Matrix grad_columns_;  // same shape as columns_
   Matrix output_;
   Matrix grad_input_;
 };
