@@ -40,7 +40,9 @@ add_compile_definitions(USV_SIMD_NAME="${usv_simd_chosen}")
 if(usv_simd_chosen MATCHES "^avx")
   add_compile_options(-mavx2 -mfma)
   if(usv_simd_chosen STREQUAL "avx512")
-    add_compile_options(-mavx512f -mavx512bw -mavx512dq -mavx512vl)
+    # GCC 12 warns "may be used uninitialized" inside its own AVX-512 intrinsics headers
+    # wherever Eigen uses them (hundreds of lines, none about our code).
+    add_compile_options(-mavx512f -mavx512bw -mavx512dq -mavx512vl -Wno-maybe-uninitialized)
   endif()
   # Linked into every target defined after this point; its check runs before any code
   # that might use the new instructions, so it is itself compiled for the baseline.
