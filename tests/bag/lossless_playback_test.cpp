@@ -166,10 +166,13 @@ TEST(LateJoiners, GetTheChartAndEveryEpisodeEventAfterJoiningUnderLoad) {
     const std::string tag = std::to_string(i);
     const fs::path live = work / ("live" + tag), late_out = work / ("late_logger" + tag);
     auto early = start_recorder(work / ("early" + tag), domain, work / ("early" + tag + ".log"));
+    // 120 episodes, so that the run outlasts the late joiners' start-up: beside two busy loops
+    // a node needed 5-25 s from exec to its first line, and a 30-episode run (0.55 s per
+    // episode) once ended before both late joiners were up.
     ChildProcess graph({bin_dir() + "/usv", "launch", launch.string(), "--out", live.string(),
-                        "--domain", std::to_string(domain), "episodes:=30", "seed:=" + tag},
+                        "--domain", std::to_string(domain), "episodes:=120", "seed:=" + tag},
                        work / ("launch" + tag + ".log"));
-    // Join at a different moment each repeat: once the live logger has logged 1 to 4 episodes of 30
+    // Join at a different moment each repeat: once the live logger has logged 1 to 4 episodes
     // (episodes.csv is flushed per episode), in the middle of the next.
     const std::size_t lines = 2 + static_cast<std::size_t>(i % 4);  // header + episodes
     for (int k = 0; k < 12000 && graph.running(); ++k) {
@@ -183,7 +186,15 @@ TEST(LateJoiners, GetTheChartAndEveryEpisodeEventAfterJoiningUnderLoad) {
         {bin_dir() + "/usv_logger_node", "--out", late_out.string(), "--domain",
          std::to_string(domain), "--scenario", scenario, "--exit-after-last-episode"},
         work / ("late_logger" + tag + ".log"));
-    const int graph_status = graph.wait(180s);
+    const fs::path late_log = work / ("late_logger" + tag + ".log");
+    for (int k = 0; k < 6000 && graph.running(); ++k) {
+      if (read_text(late_log).find("logging to") != std::string::npos) break;
+      std::this_thread::sleep_for(10ms);
+    }
+    std::cout << "repeat " << i + 1 << ": late joiners up after "
+              << count_lines(live / "episodes.csv") - 1 << " episodes"
+              << (graph.running() ? "" : ", after the graph ended") << std::endl;
+    const int graph_status = graph.wait(300s);
     const int logger_status = logger.wait(30s);
     std::this_thread::sleep_for(300ms);
     const int late_status = stop(*late), early_status = stop(*early);
