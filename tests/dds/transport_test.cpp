@@ -34,7 +34,8 @@ class Environment {
  public:
   explicit Environment(const std::map<std::string, std::string>& vars) {
     for (const auto& name :
-         {"FASTDDS_BUILTIN_TRANSPORTS", "ROS_STATIC_PEERS", "ROS_AUTOMATIC_DISCOVERY_RANGE"}) {
+         {"FASTDDS_BUILTIN_TRANSPORTS", "ROS_STATIC_PEERS", "ROS_AUTOMATIC_DISCOVERY_RANGE",
+          "USV_RESPAWN_COUNT"}) {
       const char* v = std::getenv(name);
       saved_[name] = v ? std::optional<std::string>(v) : std::nullopt;
       unsetenv(name);
@@ -91,6 +92,26 @@ TEST(TransportEnvironment, UdpV4ReplacesTheBuiltinTransportsWithUdpAlone) {
   EXPECT_EQ(count<UDPv4TransportDescriptor>(qos), 1);
   EXPECT_EQ(count<SharedMemTransportDescriptor>(qos), 0);
   EXPECT_TRUE(qos.wire_protocol().builtin.initialPeersList.empty());
+}
+
+TEST(TransportEnvironment, ARespawnedNodeRunsOnUdpAloneUnlessTheTransportsAreSet) {
+  {
+    Environment env(Vars{{"USV_RESPAWN_COUNT", "1"}});
+    const DomainParticipantQos qos = usv::dds::participant_qos("planner");
+    EXPECT_FALSE(qos.transport().use_builtin_transports);
+    EXPECT_EQ(count<UDPv4TransportDescriptor>(qos), 1);
+    EXPECT_EQ(count<SharedMemTransportDescriptor>(qos), 0);
+  }
+  {  // the first run of a node with respawn: true
+    Environment env(Vars{{"USV_RESPAWN_COUNT", "0"}});
+    EXPECT_EQ(usv::dds::transport_settings_from_environment().transports,
+              usv::dds::BuiltinTransports::kDefault);
+  }
+  {  // an explicit choice wins
+    Environment env(Vars{{"USV_RESPAWN_COUNT", "2"}, {"FASTDDS_BUILTIN_TRANSPORTS", "DEFAULT"}});
+    EXPECT_EQ(usv::dds::transport_settings_from_environment().transports,
+              usv::dds::BuiltinTransports::kDefault);
+  }
 }
 
 TEST(TransportEnvironment, UdpV4DropsSharedMemoryFromAParticipantWithTransportsOfItsOwn) {

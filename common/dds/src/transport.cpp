@@ -30,6 +30,12 @@ std::string env(const char* name) {
   return v ? v : "";
 }
 
+// USV_RESPAWN_COUNT, which the launcher sets to 1, 2, ... in a node it restarted.
+bool respawned() {
+  const std::string v = env("USV_RESPAWN_COUNT");
+  return !v.empty() && v != "0";
+}
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
   if (b == std::string::npos) return "";
@@ -74,6 +80,14 @@ TransportSettings transport_settings_from_environment() {
   } else if (!v.empty() && v != "DEFAULT") {
     throw std::invalid_argument("FASTDDS_BUILTIN_TRANSPORTS: expected DEFAULT or UDPv4, got \"" +
                                 v + "\"");
+  } else if (v.empty() && respawned()) {
+    // A node the launcher restarted after a crash stays off shared memory. Its dead
+    // predecessor's shared-memory port is a zombie, and the restarted node, taking the same
+    // participant id, would open that port again: Fast DDS 2.9 then recreates the port
+    // while the live nodes keep writing into the old one, so nothing reaches the new node
+    // (eProsima/Fast-DDS#4728, fixed after 2.9). Over UDP it gets everything, and its id's
+    // UDP port keeps any later participant off the zombie port too.
+    s.transports = BuiltinTransports::kUdpV4;
   }
   if (const std::string v = env("ROS_AUTOMATIC_DISCOVERY_RANGE"); v == "LOCALHOST") {
     s.range = DiscoveryRange::kLocalhost;

@@ -9,6 +9,9 @@
 //                               the static peers), OFF (the static peers only), SYSTEM_DEFAULT
 //                               (Fast DDS's own initial peers, untouched)
 // ROS_DISCOVERY_SERVER is read by Fast DDS 2.9 itself (README "Several hosts").
+// A node the launcher restarted (USV_RESPAWN_COUNT set and not 0) runs on UDPv4 alone unless
+// FASTDDS_BUILTIN_TRANSPORTS says otherwise: shared memory cannot reach a node that reopens
+// a crashed node's port in Fast DDS 2.9 (transport.cpp says why).
 #include <string>
 #include <vector>
 
