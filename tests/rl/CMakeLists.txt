@@ -9,6 +9,7 @@ add_executable(usv_rl_tests
   ppo_math_test.cpp
   sac_test.cpp
   train_config_test.cpp
+  training_warnings_test.cpp
   vec_env_test.cpp)
 target_link_libraries(usv_rl_tests PRIVATE usv_rl usv_chart_io usv_eval opencv_core opencv_imgcodecs GTest::gtest_main Threads::Threads)
 target_include_directories(usv_rl_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

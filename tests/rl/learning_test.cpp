@@ -28,11 +28,16 @@ class SmallRun : public ::testing::Test {
     return load_train_config(
         dir_.write("train.yaml", test::small_train_yaml(steps, mode, sensing, threads)));
   }
+  RunOptions out_only(const std::string& name = "out") const {
+    RunOptions o;
+    o.out_dir = dir_.path() / name;
+    return o;
+  }
   TempDir dir_;
 };
 
 TEST_F(SmallRun, PpoLearnsToReachTheGoalRoundAWall) {
-  const auto result = run_training(config(25000), {dir_.path() / "out", nullptr});
+  const auto result = run_training(config(25000), out_only());
   EXPECT_GE(result.summary["final_success_rate"].get<double>(), 0.9) << result.summary.dump(2);
 
   // The trained actor, run deterministically as a planner, reaches the goal too.
@@ -54,7 +59,7 @@ TEST_F(SmallRun, TrainsOnSeveralChartsAndReportsEachOne) {
   dir_.write("scenario.yaml",
              "charts: [small.yaml, mirrored.yaml]\nstep_limit: 40\nradar: {range_m: 150}\n"
              "start_goal: {mode: random, min_separation_m: 300}\n");
-  const auto result = run_training(config(2048), {dir_.path() / "out", nullptr});
+  const auto result = run_training(config(2048), out_only());
   const auto& charts = result.summary["charts"];
   ASSERT_EQ(charts.size(), 2u) << result.summary.dump(2);
   EXPECT_NE(charts[0]["chart"].get<std::string>().find("small.yaml"), std::string::npos);
@@ -71,7 +76,7 @@ TEST_F(SmallRun, RefusesChartsOfAnotherSizeForThePaperObservation) {
   test::write_chart(dir_, "wide", {"..........", "..........", "..........", ".........."});
   dir_.write("scenario.yaml", "charts: [small.yaml, wide.yaml]\nstep_limit: 40\nradar: {range_m: 150}\n");
   try {
-    run_training(config(600, 2, "paper"), {dir_.path() / "out", nullptr});
+    run_training(config(600, 2, "paper"), out_only());
     FAIL() << "no error";
   } catch (const ObservationSpecError& e) {
     EXPECT_NE(std::string(e.what()).find("wide.yaml: "), std::string::npos) << e.what();
@@ -80,7 +85,7 @@ TEST_F(SmallRun, RefusesChartsOfAnotherSizeForThePaperObservation) {
 }
 
 TEST_F(SmallRun, WritesEveryOutputFile) {
-  run_training(config(600), {dir_.path() / "out", nullptr});
+  run_training(config(600), out_only());
   for (const char* f :
        {"model.safetensors", "metrics.csv", "episodes.csv", "curve.png", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_.path() / "out" / f)) << f;
@@ -105,9 +110,9 @@ TEST_F(SmallRun, SameSeedGivesIdenticalModelAndMetricsWithOneThreadOrTwo) {
     }
     return out;
   };
-  run_training(config(1024, 2), {dir_.path() / "two_a", nullptr});
-  run_training(config(1024, 2), {dir_.path() / "two_b", nullptr});
-  run_training(config(1024, 1), {dir_.path() / "one", nullptr});
+  run_training(config(1024, 2), out_only("two_a"));
+  run_training(config(1024, 2), out_only("two_b"));
+  run_training(config(1024, 1), out_only("one"));
   const auto two_a = dir_.path() / "two_a";
   for (const auto& other : {dir_.path() / "two_b", dir_.path() / "one"}) {
     EXPECT_EQ(test::read_bytes(two_a / "episodes.csv"), test::read_bytes(other / "episodes.csv"))
@@ -131,7 +136,7 @@ TEST_F(SmallRun, SameSeedGivesIdenticalModelAndMetricsWithOneThreadOrTwo) {
 
 TEST_F(SmallRun, VanillaPpoTrainsWithoutAnImage) {
   const auto result =
-      run_training(config(512, 2, "paper", "false"), {dir_.path() / "out", nullptr});
+      run_training(config(512, 2, "paper", "false"), out_only());
   EXPECT_EQ(result.summary["observation_spec"]["image"], nullptr);
   PolicyPlanner planner(result.model_path.string(), true, 1);
   EXPECT_FALSE(planner.spec().sensing);
@@ -165,7 +170,7 @@ TEST_F(SmallRun, ExperimentWritesATableRowPerRunAndCombinedCurves) {
       "exp.yaml",
       "runs:\n  - {name: CNN-PPO, config: ego.yaml}\n  - {name: PPO, config: vanilla.yaml}\n"
       "seeds: [1, 2]\n");
-  const auto table = run_experiment(load_experiment(file), {dir_.path() / "exp", nullptr});
+  const auto table = run_experiment(load_experiment(file), out_only("exp"));
   EXPECT_NE(table.find("| CNN-PPO | 2 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| PPO | 2 |"), std::string::npos) << table;
   for (const char* f :

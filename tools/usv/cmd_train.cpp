@@ -125,6 +125,9 @@ int run_train(const Args& argv) {
     options.out_dir = *dir;
     options.resume = true;
   }
+  options.on_warning = [](const std::string& warning) {
+    std::cerr << "[WARN] " << warning << std::endl;
+  };
   std::string last_status;
   options.on_progress = [&](long long done, const std::string& status) {
     last_status = status;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "usv/chart_io/chart_loader.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/nn/model_file.hpp"
 #include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/curve.hpp"
@@ -161,6 +162,18 @@ TrainingCharts training_charts(const TrainConfig& config) {
 RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   check_writable_dir(options.out_dir);
   const TrainingCharts charts = training_charts(config);
+  if (options.on_warning) {
+    // Once per distinct warning: the knowledge modes repeat every chart, and generated
+    // archipelagos share one cell size.
+    std::vector<std::string> warned;
+    for (const auto& chart : charts) {
+      const std::string blind =
+          core::radar_coverage_warning(config.scenario.episode.radar, chart.grid->resolution());
+      if (blind.empty() || std::find(warned.begin(), warned.end(), blind) != warned.end()) continue;
+      warned.push_back(blind);
+      options.on_warning(config.file + " on " + chart.name + ": " + blind);
+    }
+  }
   const std::unique_ptr<Learner> learner = make_learner(config, charts);
   const auto checkpoint = (options.out_dir / "checkpoint.safetensors").string();
   if ((options.checkpoint_every > 0 || options.resume) && !learner->can_checkpoint()) {

@@ -38,6 +38,9 @@ struct RunOptions {
   // started with (total_steps and threads may differ); metrics.csv and episodes.csv
   // are appended to.
   bool resume = false;
+  // Called before training with each warning about the setup, e.g. a radar too short to see
+  // a diagonal move on some chart's cells (core::radar_coverage_warning), as usv eval warns.
+  std::function<void(const std::string& warning)> on_warning = nullptr;
 };
 
 struct RunResult {
