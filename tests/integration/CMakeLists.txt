@@ -29,10 +29,11 @@ set_tests_properties(cli.chart_import PROPERTIES LABELS integration)
 # SIGKILL of the respawnable nodes (planner, logger, chart) in a 200-episode run: every
 # episode logged once, as undisturbed; the slow variant kills through 1000 episodes.
 add_test(NAME launch.respawn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respawn_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 200 7)
-# Slow set for now: under load it outlasts its timeout (5 min 29 s beside two busy loops, all
-# checks passed): each logger kill holds the simulator for the dead reader's 10 s lease, each
-# planner kill for the respawned node's start-up (7-25 s there, near the 30 s step timeout).
-set_tests_properties(launch.respawn PROPERTIES LABELS "integration;slow" TIMEOUT 120)
+# In the default set since respawned nodes run over UDP (README "usv launch"): 13 of 13 runs
+# passed at load 4-9 in 26-42 s. Each logger kill holds the simulator for the dead reader's
+# 10 s lease, and under heavy load (two busy loops, load 13-70) a run once took 5.5 min, hence
+# the timeout.
+set_tests_properties(launch.respawn PROPERTIES LABELS integration TIMEOUT 600)
 add_test(NAME launch.respawn_long COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/respawn_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 1000 8 2 6)
 set_tests_properties(launch.respawn_long PROPERTIES LABELS "integration;slow" TIMEOUT 600)
 add_test(NAME launch.simulator_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulator_kill_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
