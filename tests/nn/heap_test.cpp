@@ -26,7 +26,7 @@ namespace {
 constexpr std::size_t kConvColumns = 8 << 20;  // a generalist conv's im2col buffer at 512
 
 std::size_t mapped_blocks_while_holding(std::size_t bytes) {
-  // volatile: the compiler may not drop a malloc whose result is only freed.
+  // volatile, so that the compiler cannot drop a malloc whose result is only freed.
   void* volatile block = std::malloc(bytes);
   static_cast<char*>(block)[0] = 1;
   const std::size_t mapped = mallinfo2().hblks;

@@ -10,8 +10,8 @@ namespace usv::nn {
 // the rollout's batch (n_envs columns) and the update's minibatch (a conv layer's im2col
 // matrix is 8 MB at 512 samples), and Eigen's products allocate their packing blocks per
 // call, so the same megabytes were unmapped and faulted in again, page by page, every
-// iteration: about 8,000 page faults per generalist iteration, 15-25 % of its update time
-// (common/rl/README.md, "Against PyTorch"). With a fixed 32 MiB threshold (glibc's largest)
+// iteration: about 8,000 page faults per generalist iteration, and the update ran 1.4-1.7x
+// faster without them (common/rl/README.md, "Against PyTorch"). With a fixed 32 MiB threshold (glibc's largest)
 // and no trimming, freed blocks stay in the heap and are reused. The cost is that the
 // process keeps its peak heap size until it exits, which a training run reaches anyway.
 //
