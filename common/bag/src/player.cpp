@@ -392,6 +392,10 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   dds::DomainParticipantQos pqos = dds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
   usv::dds::use_fast_discovery(pqos);
   usv::dds::apply_transport_environment(pqos);
+  if (const int port = usv::dds::keep_off_zombie_ports(m.options.domain_id, pqos); port != 0) {
+    std::cerr << "usv bag play: the shared-memory port " << port << " of a killed participant is "
+              << "still mapped by live ones; playing over UDP only (README \"Crashes\")\n";
+  }
   const usv::dds::SecurityOutcome security =
       usv::dds::add_security_properties(pqos, usv::dds::default_enclave("usv_bag_player"));
   m.listener = std::make_unique<Impl::DiscoveryListener>(m);

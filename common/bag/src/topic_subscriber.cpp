@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -17,6 +18,7 @@
 #include "usv/bag/idl_schemas.hpp"
 #include "usv/bag/recorder_qos.hpp"
 #include "usv/dds/topic_names.hpp"
+#include "usv/dds/transport.hpp"
 
 namespace usv::bag {
 
@@ -88,7 +90,11 @@ bool TopicFilter::wanted(const std::string& topic) const {
 
 TopicSubscriber::TopicSubscriber(int domain_id, TopicFilter filter, SampleSink& sink)
     : filter_(std::move(filter)), sink_(sink) {
-  const dds::DomainParticipantQos pqos = recorder_participant_qos("usv_bag_recorder");
+  dds::DomainParticipantQos pqos = recorder_participant_qos("usv_bag_recorder");
+  if (const int port = usv::dds::keep_off_zombie_ports(domain_id, pqos); port != 0) {
+    std::cerr << "usv bag record: the shared-memory port " << port << " of a killed participant is "
+              << "still mapped by live ones; recording over UDP only (README \"Crashes\")\n";
+  }
   // Created disabled so that no discovery callback is missed between creation and listener.
   dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantFactoryQos fqos;

@@ -1,5 +1,7 @@
 #include "usv/dds/node.hpp"
 
+#include <iostream>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -10,7 +12,7 @@
 
 #include "usv/dds/qos.hpp"
 #include "usv/dds/security.hpp"
-#include "usv/dds/stale_shared_memory.hpp"
+#include "usv/dds/transport.hpp"
 
 namespace usv::dds {
 
@@ -30,10 +32,13 @@ StatusMask data_mask(bool wakes_on_data) {
 
 DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std::string>& qos_file)
     : name_(name), domain_id_(domain_id) {
-  // Before this participant adds its own: what killed participants left in /dev/shm.
-  remove_stale_shared_memory();
   load_qos_profiles(qos_file);
   DomainParticipantQos qos = participant_qos(name);
+  // Before this participant adds its own: what killed participants left in /dev/shm.
+  if (const int port = keep_off_zombie_ports(domain_id, qos); port != 0) {
+    std::cerr << name << ": the shared-memory port " << port << " of a killed participant is still "
+              << "mapped by live ones; this node talks over UDP only (README \"Crashes\")\n";
+  }
   const SecurityOutcome security = add_security_properties(qos, default_enclave(name));
   participant_ = DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
   if (!participant_) {

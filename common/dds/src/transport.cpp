@@ -12,6 +12,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "usv/dds/stale_shared_memory.hpp"
+
 namespace usv::dds {
 
 namespace {
@@ -153,6 +155,24 @@ void apply_transport_settings(const TransportSettings& s,
 
 void apply_transport_environment(eprosima::fastdds::dds::DomainParticipantQos& qos) {
   apply_transport_settings(transport_settings_from_environment(), qos);
+}
+
+int keep_off_zombie_ports(int domain_id, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  remove_stale_shared_memory();
+  const ZombiePorts zombies = clean_zombie_ports();
+  const auto mine = std::find_if(zombies.still_mapped.begin(), zombies.still_mapped.end(),
+                                 [&](int port) { return is_port_of_domain(port, domain_id); });
+  if (mine == zombies.still_mapped.end()) return 0;
+  const auto& t = qos.transport();
+  const bool shared_memory =
+      t.use_builtin_transports || std::any_of(t.user_transports.begin(), t.user_transports.end(),
+                                              is<SharedMemTransportDescriptor>);
+  if (!shared_memory) return 0;
+  TransportSettings udp;
+  udp.transports = BuiltinTransports::kUdpV4;
+  udp.range = DiscoveryRange::kSystemDefault;  // the peers stay as the environment set them
+  apply_transport_settings(udp, qos);
+  return *mine;
 }
 
 }  // namespace usv::dds

@@ -48,4 +48,11 @@ void apply_transport_settings(const TransportSettings& settings,
 // participant of the project calls (participant_qos, the recorder, the player).
 void apply_transport_environment(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
+// What every participant of the project calls just before it is created on `domain_id`:
+// removes what killed participants left in /dev/shm (stale_shared_memory.hpp) and, when a
+// killed participant's port of this domain is still mapped by a live one, takes shared
+// memory out of `qos` (UDPv4 stays), so this participant cannot reopen that port and hear
+// nothing. Returns the port it kept away from, or 0.
+int keep_off_zombie_ports(int domain_id, eprosima::fastdds::dds::DomainParticipantQos& qos);
+
 }  // namespace usv::dds
