@@ -29,7 +29,12 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUSV_SANITIZE="$
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DUSV_BUILD_BENCHMARKS=OFF >/dev/null
 
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
+# new_delete_type_mismatch=0: Fast DDS 2.9 deletes every reader's and writer's statistics
+# block (StatisticsReaderAncillary, 64 bytes; the writer's, 88) through a unique_ptr to its base
+# StatisticsAncillary, which has no virtual destructor (fixed upstream after 2.9: Fast-DDS PR
+# #4459), so the first deleted DDS reader or writer of any process stopped it. Clang 14's ASan
+# cannot suppress this report by stack or library, so the check is off for every test.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:new_delete_type_mismatch=0"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
 # Open MPI under a sanitizer: no shared-memory transport probing of /dev/shm by other users.

@@ -22,6 +22,14 @@ set_tests_properties(dds.stale_shared_memory PROPERTIES LABELS integration TIMEO
 if(MPI_CXX_FOUND)
   add_test(NAME rl.data_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_parallel_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
   set_tests_properties(rl.data_parallel PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # Under ASan (tools/sanitize.sh asan) without the leak check: Open MPI 4.1 leaves ~120 kB of
+  # its components' allocations at MPI_Finalize and unloads them, so LeakSanitizer's stacks end
+  # in "<unknown module>" (no frame pointers past it) and no suppression can name them. ASan
+  # and UBSan still watch both ranks; our training code's leaks are checked by the rl tests.
+  if(USV_SANITIZE MATCHES "address")
+    set_tests_properties(rl.data_parallel PROPERTIES
+                         ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 endif()
 
 add_test(NAME cli.chart_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chart_import_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
