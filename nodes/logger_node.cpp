@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     if (auto v = args.get_optional("--vessels"))
       config.vessels = usv::graph::parse_vessel_list("--vessels", *v);
     usv::graph::LoggerApp app(config);
-    usv::dds::on_shutdown([&app] { app.stop(); });
+    const auto stop_on_signal = usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();
   });
 }

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     auto planner = usv::planning::make_planner(args.get_optional("--planner-config"),
                                                args.get_optional("--planner"));
     usv::graph::PlannerApp app(config, std::move(planner));
-    usv::dds::on_shutdown([&app] { app.stop(); });
+    const auto stop_on_signal = usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();
   });
 }

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     usv::graph::SimulatorApp app(config);
-    usv::dds::on_shutdown([&app] { app.stop(); });
+    const auto stop_on_signal = usv::dds::on_shutdown([&app] { app.stop(); });
     return app.run();
   });
 }

@@ -13,7 +13,8 @@ if(TARGET usv_fastdds_security_match_lock)
   gtest_discover_tests(dds_security_match_lock_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "dds." PROPERTIES LABELS unit)
 endif()
 
-add_executable(dds_tests checked_type_test.cpp node_test.cpp qos_test.cpp stale_shared_memory_test.cpp topic_names_test.cpp transport_test.cpp)
+add_executable(dds_tests checked_type_test.cpp node_test.cpp qos_test.cpp shutdown_test.cpp stale_shared_memory_test.cpp
+                         topic_names_test.cpp transport_test.cpp)
 target_link_libraries(dds_tests PRIVATE usv_dds usv_names GTest::gtest_main)
 target_include_directories(dds_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "dds." PROPERTIES LABELS unit)

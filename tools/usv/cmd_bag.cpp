@@ -167,7 +167,7 @@ int bag_record(const Args& argv) {
 
   dds::block_shutdown_signals();
   bag::Recorder recorder(o);
-  dds::on_shutdown([&recorder] { recorder.stop(); });
+  const auto stop_on_signal = dds::on_shutdown([&recorder] { recorder.stop(); });
   std::cout << "recording to " << o.output << " on domain " << o.domain_id << " (Ctrl-C to stop)"
             << std::endl;
   recorder.run();
@@ -232,7 +232,7 @@ int bag_play(const Args& argv) {
 
   dds::block_shutdown_signals();
   bag::Player player(o);
-  dds::on_shutdown([&player] { player.stop(); });
+  const auto stop_on_signal = dds::on_shutdown([&player] { player.stop(); });
   if (!player.run()) {
     std::cerr << "usv bag play: no subscriber matched the --wait-for-match topics within "
               << o.wait_timeout_s << " s\n";

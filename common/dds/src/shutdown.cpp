@@ -9,6 +9,7 @@
 namespace usv::dds {
 
 namespace {
+// Held while the handler runs, so ~ShutdownHandler cannot return during a call.
 std::mutex mutex;
 std::function<void()> handler;
 bool requested = false;
@@ -28,25 +29,23 @@ void block_shutdown_signals() {
     int sig = 0;
     // Every signal after the first repeats the request: stopping is idempotent.
     while (sigwait(&set, &sig) == 0) {
-      std::function<void()> h;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        requested = true;
-        h = handler;
-      }
-      if (h) h();
+      std::lock_guard<std::mutex> lock(mutex);
+      requested = true;
+      if (handler) handler();
     }
   }).detach();
 }
 
-void on_shutdown(std::function<void()> h) {
-  bool call_now;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    handler = h;
-    call_now = requested;
-  }
-  if (call_now && h) h();
+ShutdownHandler on_shutdown(std::function<void()> h) {
+  std::lock_guard<std::mutex> lock(mutex);
+  handler = std::move(h);
+  if (requested && handler) handler();
+  return {};
+}
+
+ShutdownHandler::~ShutdownHandler() {
+  std::lock_guard<std::mutex> lock(mutex);
+  handler = nullptr;
 }
 
 }  // namespace usv::dds
