@@ -40,7 +40,7 @@ ShutdownHandler on_shutdown(std::function<void()> h) {
   std::lock_guard<std::mutex> lock(mutex);
   handler = std::move(h);
   if (requested && handler) handler();
-  return {};
+  return ShutdownHandler();
 }
 
 ShutdownHandler::~ShutdownHandler() {

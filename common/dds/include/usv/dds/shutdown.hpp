@@ -10,19 +10,25 @@ namespace usv::dds {
 
 void block_shutdown_signals();
 
+class ShutdownHandler;
+
+// Registers the handler; one at a time, a second call replaces the first.
+[[nodiscard]] ShutdownHandler on_shutdown(std::function<void()> handler);
+
 // While it lives, a shutdown signal calls the handler. Its destructor removes the handler
 // and waits for a call in progress, so declare it after the object the handler stops: it
 // goes first. (A handler that outlived its object let a SIGTERM arriving while main
 // destroyed a node call stop() on it: ASan and UBSan in the secured fleet test.)
-class [[nodiscard]] ShutdownHandler {
+class ShutdownHandler {
  public:
-  ShutdownHandler() = default;
   ~ShutdownHandler();
   ShutdownHandler(const ShutdownHandler&) = delete;
   ShutdownHandler& operator=(const ShutdownHandler&) = delete;
-};
 
-// One handler at a time: a second call replaces the first.
-ShutdownHandler on_shutdown(std::function<void()> handler);
+ private:
+  // Only on_shutdown makes one: a stray registration would remove another's handler.
+  ShutdownHandler() = default;
+  friend ShutdownHandler on_shutdown(std::function<void()> handler);
+};
 
 }  // namespace usv::dds
