@@ -57,9 +57,15 @@ kill_log="$tmp/kills.txt"
 # on a node after 5 respawns within 60 s (a crash loop).
 last_kill_at=$(( episodes * 9 / 10 ))
 nodes=(planner logger chart)
+# The first three kills take each node once, in a seeded order, so that a run that ends
+# quickly (200 episodes take 9 s on an idle machine) has still killed all three; the rest
+# are drawn at random.
+first=(planner logger chart)
+for i in 2 1; do j=$(( RANDOM % (i + 1) )); t=${first[$i]}; first[$i]=${first[$j]}; first[$j]=$t; done
+done_kills=0
 while kill -0 "$launcher" 2>/dev/null; do
   gap=$(awk -v a="$min_gap" -v b="$max_gap" -v r=$RANDOM 'BEGIN { printf "%.3f", a + (b - a) * r / 32767 }')
-  victim=${nodes[$(( RANDOM % 3 ))]}
+  if [ "$done_kills" -lt 3 ]; then victim=${first[$done_kills]}; else victim=${nodes[$(( RANDOM % 3 ))]}; fi
   sleep "$gap"
   [ "$(episodes_done)" -ge 1 ] || continue
   [ "$(episodes_done)" -lt "$last_kill_at" ] || break
@@ -70,6 +76,7 @@ while kill -0 "$launcher" 2>/dev/null; do
   pid=$(pid_of "$victim") || continue
   kill -9 "$pid" 2>/dev/null || continue
   kills[$victim]=$(( ${kills[$victim]} + 1 ))
+  done_kills=$(( done_kills + 1 ))
   echo "$EPOCHREALTIME $victim $pid at episode $(episodes_done)" >> "$kill_log"
 done
 wait "$launcher"
