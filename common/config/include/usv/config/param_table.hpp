@@ -188,6 +188,7 @@ ParamTable<S>& ParamTable<S>::add_at(const std::string& name, std::function<T&(S
   Entry e;
   e.name = name;
   e.read = [name, get, range](const ConfigNode& node, S& s) {
+    (void)range;  // only numbers and lists of them check it; clang warns for the other types
     if constexpr (std::is_same_v<T, std::filesystem::path>) {
       get(s) = node.resolve_path(node.required<std::string>(name));
     } else {
