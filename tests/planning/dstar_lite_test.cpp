@@ -1,3 +1,5 @@
+#include "usv/planning/dstar_lite.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include "usv/core/components.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/core/rng.hpp"
-#include "usv/planning/dstar_lite.hpp"
 #include "usv/planning/grid_search.hpp"
 
 using namespace usv;
@@ -27,8 +28,10 @@ core::Grid outdated(const core::Grid& truth, core::Rng& rng) {
   auto occ = truth.occupancy();
   for (auto& v : occ) {
     const double u = rng.uniform01();
-    if (u < 0.15) v = v == core::kFree ? core::kOccupied : core::kFree;
-    else if (u < 0.30) v = core::kUnknown;
+    if (u < 0.15)
+      v = v == core::kFree ? core::kOccupied : core::kFree;
+    else if (u < 0.30)
+      v = core::kUnknown;
   }
   return core::Grid(truth.width(), truth.height(), truth.resolution(), occ);
 }
@@ -206,4 +209,133 @@ TEST(DStarLite, RepairedCostsMatchDijkstraOnLargerUnknownCharts) {
     EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
   }
   EXPECT_GT(steps, 150);
+}
+
+namespace {
+// Bellman-Ford towards the goal with RouteCosts::unseen_land = `c`: a cell weighs 1
+// (water, unknown, the goal), c (believed land no scan has shown) or is a wall (seen
+// land); an edge costs its length times the mean of its two cells' weights, a diagonal
+// needing both corners crossable unless corners may be cut.
+double weighted_brute_force_cost(const core::BeliefMap& belief, const core::MotionRules& rules,
+                                 double c, Cell from, Cell goal) {
+  const int w = belief.width(), h = belief.height();
+  auto weight = [&](Cell x) {
+    if (!belief.in_bounds(x)) return kInf;
+    if (x == goal || belief.passable(x)) return 1.0;
+    return belief.seen(x) ? kInf : c;
+  };
+  std::vector<double> d(static_cast<std::size_t>(w * h), kInf);
+  auto at = [&](Cell x) -> double& { return d[static_cast<std::size_t>(x.y * w + x.x)]; };
+  at(goal) = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const Cell u{x, y};
+        if (!std::isfinite(at(u))) continue;
+        for (int a = 0; a < core::kActionCount; ++a) {
+          const auto act = static_cast<core::Action>(a);
+          const auto dl = core::delta(act);
+          const Cell v{x + dl.dx, y + dl.dy};
+          if (!std::isfinite(weight(u)) || !std::isfinite(weight(v))) continue;
+          if (core::is_diagonal(act) && !rules.allow_corner_cutting &&
+              (!std::isfinite(weight({x + dl.dx, y})) || !std::isfinite(weight({x, y + dl.dy}))))
+            continue;
+          const double cost = at(u) + core::step_length_m(act, 1.0) * 0.5 * (weight(u) + weight(v));
+          if (cost < at(v) - 1e-12) {
+            at(v) = cost;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  return at(from);
+}
+}  // namespace
+
+// The same outdated-chart episodes with charted land a prior, not a wall: after every
+// repair the cost from the USV is the weighted brute force's, and the USV never runs
+// aground (the radar shows each cell before the USV enters it).
+TEST(DStarLite, WithACostForUnseenLandRepairedCostsMatchBruteForceAtEveryStep) {
+  int episodes = 0, steps = 0;
+  for (const double c : {1.0, 3.0, 32.0}) {
+    for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+      core::Rng rng(seed + 900);
+      const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
+      const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
+      for (bool corner : {false, true}) {
+        core::EpisodeConfig cfg;
+        cfg.motion.allow_corner_cutting = corner;
+        cfg.radar.range_m = 15.0;
+        cfg.step_limit = 200;
+        Cell s, g;
+        if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+        core::Episode ep(truth, cfg);
+        ep.reset(s, g);
+        planning::DStarLitePlanner planner(planning::RouteCosts{c});
+        planner.set_environment(believed, cfg);
+        ASSERT_TRUE(planner.begin_episode(s, g).ok());
+        ++episodes;
+        while (!ep.done()) {
+          const auto action = planner.next_action(ep.observation());
+          const Cell here = ep.position();
+          const double expect = weighted_brute_force_cost(planner.belief(), cfg.motion, c, here, g);
+          const double got = planner.search().cost_to_goal(here);
+          if (std::isinf(expect))
+            ASSERT_TRUE(std::isinf(got)) << "c " << c << " seed " << seed;
+          else
+            ASSERT_NEAR(got, expect, 1e-9)
+                << "c " << c << " seed " << seed << " step " << ep.steps();
+          ep.step(action);
+          ++steps;
+        }
+        EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "c " << c << " seed " << seed;
+      }
+    }
+  }
+  EXPECT_GT(episodes, 60);
+  EXPECT_GT(steps, 500);
+}
+
+// A strait the chart shows closed (an outdated chart) but open in truth. Trusting the
+// chart, the USV goes the long way round; with unseen land at a finite cost the route
+// tries the strait, the radar shows it open, and the path is the true shortest one.
+TEST(DStarLite, AnUnseenLandCostLetsTheRouteTryAStraitTheChartShowsClosed) {
+  // 21 x 15: a wall at x = 10 from y = 0 to y = 13, open at y = 14 (the long way), and a
+  // strait at y = 2 that is open in truth and land on the chart.
+  const int w = 21, h = 15;
+  std::vector<std::int8_t> truth_occ(static_cast<std::size_t>(w * h), core::kFree);
+  for (int y = 0; y < 14; ++y) truth_occ[static_cast<std::size_t>(y * w + 10)] = core::kOccupied;
+  auto chart_occ = truth_occ;
+  truth_occ[static_cast<std::size_t>(2 * w + 10)] = core::kFree;
+  const auto truth = std::make_shared<const core::Grid>(w, h, 10.0, truth_occ);
+  const auto chart = std::make_shared<const core::Grid>(w, h, 10.0, chart_occ);
+  core::EpisodeConfig cfg;
+  cfg.radar.range_m = 25.0;
+  cfg.step_limit = 200;
+  auto sail = [&](double c) {
+    planning::DStarLitePlanner planner(planning::RouteCosts{c});
+    planner.set_environment(chart, cfg);
+    core::Episode ep(truth, cfg);
+    ep.reset({2, 2}, {18, 2});
+    EXPECT_TRUE(planner.begin_episode({2, 2}, {18, 2}).ok());
+    while (!ep.done()) ep.step(planner.next_action(ep.observation()));
+    EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "c " << c;
+    return ep.steps();
+  };
+  EXPECT_EQ(sail(8.0), 16);  // straight through the strait
+  EXPECT_GE(sail(0.0), 24);  // round the end of the wall: 12 rows down and 12 up
+}
+
+TEST(DStarLite, RefusesAnUnseenLandCostBelowOne) {
+  core::BeliefMap belief;
+  belief.reset(core::Grid(3, 3, 10.0, std::vector<std::int8_t>(9, core::kFree)));
+  planning::DStarLite search;
+  for (const double c : {0.5, -1.0, kInf}) {
+    EXPECT_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{c}),
+                 std::invalid_argument)
+        << c;
+  }
+  EXPECT_NO_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{1.0}));
 }

@@ -9,16 +9,13 @@ using namespace usv;
 namespace {
 std::shared_ptr<const core::Grid> bay() {
   // A wall with one gap forces a detour: . water, # land (north row first).
-  const std::vector<std::string> rows = {
-      "..........",
-      "..........",
-      "#######...",
-      "..........",
-      ".........."};
+  const std::vector<std::string> rows = {"..........", "..........", "#######...", "..........",
+                                         ".........."};
   const int h = 5, w = 10;
   std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h));
   for (int r = 0; r < h; ++r) {
-    for (int x = 0; x < w; ++x) occ[static_cast<std::size_t>((h - 1 - r) * w + x)] = rows[r][x] == '#' ? 100 : 0;
+    for (int x = 0; x < w; ++x)
+      occ[static_cast<std::size_t>((h - 1 - r) * w + x)] = rows[r][x] == '#' ? 100 : 0;
   }
   return std::make_shared<const core::Grid>(w, h, 100.0, occ);
 }
@@ -60,10 +57,30 @@ TEST(Registry, RejectsParametersAPlannerDoesNotHave) {
 
 TEST(Registry, ListsEveryPlannersParameters) {
   const auto& registry = planning::builtin_registry();
-  for (const auto& type : {"astar", "dijkstra", "dstar_lite", "greedy"}) {
+  for (const auto& type : {"astar", "dijkstra", "greedy"}) {
     EXPECT_TRUE(registry.params(type).empty()) << type;
     EXPECT_FALSE(registry.description(type).empty()) << type;
   }
+  const auto& dstar = registry.params("dstar_lite");
+  ASSERT_EQ(dstar.size(), 1u);
+  EXPECT_EQ(dstar[0].key, "unseen_land_cost");
+  EXPECT_EQ(dstar[0].default_value, "0.0");
+  EXPECT_EQ(dstar[0].range, "0 (off) or 1..1000000");
+}
+
+TEST(Registry, RefusesAnUnseenLandCostBelowOneNamingTheFileAndKey) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write("d.yaml", "plugin: dstar_lite\nunseen_land_cost: 0.5\n");
+  try {
+    planning::make_planner(f.string(), std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.yaml: unseen_land_cost"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("1..1000000"), std::string::npos) << e.what();
+  }
+  const auto ok = dir.write("ok.yaml", "plugin: dstar_lite\nunseen_land_cost: 32\n");
+  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
 }
 
 TEST(Registry, NamesTheFileAndTheKnownKeysForAParameterAPlannerDoesNotHave) {
@@ -129,7 +146,8 @@ TEST(RoutePlanners, ReportNoPathBetweenSeparateBasins) {
 }
 
 TEST(GreedyPlanner, CrossesOpenWaterStraightToTheGoal) {
-  const auto g = std::make_shared<const core::Grid>(12, 12, 100.0, std::vector<std::int8_t>(144, 0));
+  const auto g =
+      std::make_shared<const core::Grid>(12, 12, 100.0, std::vector<std::int8_t>(144, 0));
   auto p = planning::make_planner(std::nullopt, std::string("greedy"));
   core::Episode env(g, {});
   p->set_environment(g, {});

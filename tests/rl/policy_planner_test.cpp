@@ -2,12 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
-#include "usv/nn/model_file.hpp"
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/rl/ppo.hpp"
 
@@ -105,7 +106,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 4u);
+  ASSERT_EQ(params.size(), 5u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -115,7 +116,79 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[2].default_value, "1");
   EXPECT_EQ(params[3].key, "shield");
   EXPECT_EQ(params[3].default_value, "false");
+  EXPECT_EQ(params[4].key, "route_unseen_land_cost");
+  EXPECT_EQ(params[4].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
+}
+
+// A route cost for a model that has no route on the chart would change nothing: the
+// config is wrong, and the error says which model and key.
+TEST(PolicyPlanner, RefusesARouteCostForAModelWithoutARouteOnTheChart) {
+  TempDir dir;
+  const auto grid = open_grid();
+  const auto ego = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
+  MemoryConfig pure;
+  pure.guided = true;
+  pure.chart_prior = false;
+  const auto pure_spec =
+      make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), pure);
+  register_policy_planner();
+  for (const auto& [name, spec] :
+       {std::pair{"ego.safetensors", ego}, std::pair{"pure.safetensors", pure_spec}}) {
+    write_model(dir, spec, 0, name);
+    const auto cfg = dir.write(
+        "p.yaml", std::string("plugin: policy\nmodel: ") + name + "\nroute_unseen_land_cost: 32\n");
+    try {
+      planning::make_planner(cfg.string(), std::nullopt);
+      FAIL() << name;
+    } catch (const nn::ModelFileError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("route_unseen_land_cost"), std::string::npos)
+          << e.what();
+    }
+  }
+  const auto bad = dir.write(
+      "bad.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_unseen_land_cost: 0.5\n");
+  try {
+    planning::make_planner(bad.string(), std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "bad.yaml: route_unseen_land_cost: must be 0 (off) or 1..1000000"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The config's cost replaces the model's for the route, and the route then crosses the
+// chart's land where the way round is long (the strait of the D* Lite test).
+TEST(PolicyPlanner, TheConfigsRouteCostReplacesTheModelsAndShapesTheRoute) {
+  TempDir dir;
+  const int w = 21, h = 15;
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h), core::kFree);
+  for (int y = 0; y < 14; ++y) occ[static_cast<std::size_t>(y * w + 10)] = core::kOccupied;
+  const auto chart = std::make_shared<const core::Grid>(w, h, 100.0, occ);
+  MemoryConfig guided;
+  guided.guided = true;
+  const auto spec =
+      make_observation_spec(ObservationMode::kBelief, true, *chart, radar(150), guided);
+  write_model(dir, spec, 0, "g.safetensors");
+  auto route_through_wall = [&](const std::string& extra) {
+    const auto cfg = dir.write("g.yaml", "plugin: policy\nmodel: g.safetensors\n" + extra);
+    auto planner = planning::make_planner(cfg.string(), std::nullopt);
+    planner->set_environment(chart, radar(150));
+    EXPECT_TRUE(planner->begin_episode({2, 2}, {18, 2}).ok());
+    core::Episode env(chart, radar(150));
+    env.reset({2, 2}, {18, 2});
+    planner->next_action(env.observation());
+    const auto route = planner->current_route();
+    return std::any_of(route.begin(), route.end(),
+                       [](core::Cell c) { return c.x == 10 && c.y < 14; });
+  };
+  register_policy_planner();
+  EXPECT_FALSE(route_through_wall(""));
+  EXPECT_TRUE(route_through_wall("route_unseen_land_cost: 8\n"));
+  EXPECT_FALSE(route_through_wall("route_unseen_land_cost: 0\n"));
 }
 
 TEST(PolicyPlanner, ReportsAMissingModelFile) {

@@ -47,12 +47,14 @@ TEST_F(TrainConfigFile, ShippedConfigsLoad) {
 
 TEST_F(TrainConfigFile, ShippedThreeChartConfigTrainsOnEveryChart) {
   // The charts must agree on the radar image size; a short run proves they do.
-  auto c = load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/cnn_ppo_three_charts.yaml");
+  auto c =
+      load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/cnn_ppo_three_charts.yaml");
   ASSERT_EQ(c.scenario.chart_paths.size(), 3u);
   c.total_steps = 1500;
   const auto result = run_training(c, {dir_.path() / "out", nullptr});
   ASSERT_EQ(result.summary["charts"].size(), 3u);
-  for (const auto& chart : result.summary["charts"]) EXPECT_GT(chart["episodes"].get<int>(), 0) << chart;
+  for (const auto& chart : result.summary["charts"])
+    EXPECT_GT(chart["episodes"].get<int>(), 0) << chart;
   EXPECT_EQ(result.summary["observation_spec"]["radar_half_size"], 2);
 }
 
@@ -85,6 +87,33 @@ TEST_F(TrainConfigFile, RejectsAnUnknownAlgorithm) {
 TEST_F(TrainConfigFile, RejectsAnUnknownObservationMode) {
   expect_error("algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: allocentric}\n",
                "observation.mode", "allocentric");
+}
+
+TEST_F(TrainConfigFile, TheRoutesUnseenLandCostIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "
+      "route_unseen_land_cost: 32}\n",
+      "observation.route_unseen_land_cost", "only for guided belief models");
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_unseen_land_cost: 0.5}\n",
+      "observation.route_unseen_land_cost", "0 (off) or 1..1000000");
+  const auto c =
+      load_train_config(dir_.write("train.yaml",
+                                   "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: "
+                                   "belief, guided: true, route_unseen_land_cost: 32}\n"));
+  EXPECT_DOUBLE_EQ(c.memory.route_unseen_land_cost, 32.0);
+  core::EpisodeConfig episode;
+  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto j = to_json(spec);
+  EXPECT_EQ(j.at("route_unseen_land_cost"), 32.0);
+  EXPECT_EQ(observation_spec_from_json(j), spec);
+  // Models made without it keep their bytes: the key is written only when set.
+  MemoryConfig plain;
+  plain.guided = true;
+  EXPECT_FALSE(to_json(make_observation_spec(ObservationMode::kBelief, true, grid, episode, plain))
+                   .contains("route_unseen_land_cost"));
 }
 
 TEST_F(TrainConfigFile, RejectsAKeyOfTheWrongType) {

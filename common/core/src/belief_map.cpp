@@ -20,7 +20,8 @@ void BeliefMap::forget_unseen() {
     if (!seen_[i]) cells_[i] = kUnknown;
 }
 
-void BeliefMap::observe(const RadarImage& radar, Cell centre, std::vector<Cell>* changed) {
+void BeliefMap::observe(const RadarImage& radar, Cell centre, std::vector<Cell>* changed,
+                        std::vector<Cell>* first_seen) {
   const int h = radar.half_size;
   for (int dy = -h; dy <= h; ++dy) {
     for (int dx = -h; dx <= h; ++dx) {
@@ -28,9 +29,14 @@ void BeliefMap::observe(const RadarImage& radar, Cell centre, std::vector<Cell>*
       if (seen == kUnknown) continue;  // beyond the radius
       const Cell c{centre.x + dx, centre.y + dy};
       if (!in_bounds(c)) continue;  // the edge is not part of the chart
-      seen_[index(c)] = 1;
+      std::uint8_t& was_seen = seen_[index(c)];
+      const bool first = was_seen == 0;
+      was_seen = 1;
       std::int8_t& belief = cells_[index(c)];
-      if (belief == seen) continue;
+      if (belief == seen) {
+        if (first && first_seen) first_seen->push_back(c);
+        continue;
+      }
       belief = seen;
       if (changed) changed->push_back(c);
     }

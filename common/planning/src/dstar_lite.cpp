@@ -10,22 +10,28 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 }
 
-void DStarLite::refresh_passable(core::Cell c) {
-  passable_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] =
-      c == goal_ || belief_->passable(c);
+void DStarLite::refresh_weight(core::Cell c) {
+  float w = 1.0f;
+  if (c != goal_ && !belief_->passable(c)) {
+    w = costs_.trusts_chart() || belief_->seen(c) ? kInfinityF
+                                                  : static_cast<float>(costs_.unseen_land);
+  }
+  weight_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] = w;
 }
 
 double DStarLite::edge_cost(core::Cell from, int action) const {
   const auto d = core::kActionDeltas[static_cast<std::size_t>(action)];
   const core::Cell to{from.x + d.dx, from.y + d.dy};
-  if (!passable(from) || !passable(to)) return kInfinity;
+  const float w_from = weight(from), w_to = weight(to);
+  if (w_from == kInfinityF || w_to == kInfinityF) return kInfinity;
+  const double w = 0.5 * (static_cast<double>(w_from) + static_cast<double>(w_to));
   const bool diagonal = action % 2 == 1;
-  if (!diagonal) return 1.0;
+  if (!diagonal) return w;
   if (!rules_.allow_corner_cutting &&
       (!passable({from.x + d.dx, from.y}) || !passable({from.x, from.y + d.dy}))) {
     return kInfinity;
   }
-  return kSqrt2;
+  return kSqrt2 * w;
 }
 
 // Octile distance in cells: admissible (and consistent) with or without the corner rule.
@@ -42,10 +48,17 @@ DStarLite::Key DStarLite::key_of(int index) const {
 }
 
 void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& rules,
-                      core::Cell start, core::Cell goal) {
+                      core::Cell start, core::Cell goal, const RouteCosts& costs) {
   if (!belief.in_bounds(start) || !belief.in_bounds(goal)) {
     throw std::invalid_argument("DStarLite: start or goal off the belief map");
   }
+  if (!(costs.unseen_land == 0.0 ||
+        (costs.unseen_land >= 1.0 && std::isfinite(costs.unseen_land)))) {
+    throw std::invalid_argument(
+        "DStarLite: the cost of unseen land must be 0 (a wall) or at least 1, not " +
+        std::to_string(costs.unseen_land));
+  }
+  costs_ = costs;
   belief_ = &belief;
   rules_ = rules;
   width_ = belief.width();
@@ -56,9 +69,10 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   g_.assign(n, kInfinity);
   rhs_.assign(n, kInfinity);
-  passable_.assign(static_cast<std::size_t>(width_ + 2) * static_cast<std::size_t>(height_ + 2), 0);
+  weight_.assign(static_cast<std::size_t>(width_ + 2) * static_cast<std::size_t>(height_ + 2),
+                 kInfinityF);
   for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) refresh_passable({x, y});
+    for (int x = 0; x < width_; ++x) refresh_weight({x, y});
   open_ = {};
   queued_.assign(n, Key{-1.0, 0.0});
   const int gi = index_of(goal);
@@ -81,7 +95,8 @@ void DStarLite::update_vertex(core::Cell c) {
       const double cost = edge_cost(c, a);
       if (cost == kInfinity) continue;
       const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
-      best = std::min(best, cost + g_[static_cast<std::size_t>(index_of({c.x + d.dx, c.y + d.dy}))]);
+      best =
+          std::min(best, cost + g_[static_cast<std::size_t>(index_of({c.x + d.dx, c.y + d.dy}))]);
     }
     rhs_[k] = best;
   }
@@ -108,7 +123,7 @@ void DStarLite::cells_changed(const std::vector<core::Cell>& cells) {
   km_ += heuristic(last_, start_);
   last_ = start_;
   for (const core::Cell& c : cells)
-    if (belief_->in_bounds(c)) refresh_passable(c);
+    if (belief_->in_bounds(c)) refresh_weight(c);
   // A changed cell alters the edges it ends and the diagonals it is a corner of; the
   // ends of all of them are the cell and its 8 neighbours.
   for (const core::Cell& c : cells) {
@@ -196,18 +211,24 @@ std::vector<core::Cell> DStarLite::route(int max_cells) const {
 // --- memory and route ----------------------------------------------------------------
 
 void BeliefRoute::begin(const core::Grid& believed, const core::MotionRules& rules,
-                        core::Cell start, core::Cell goal) {
+                        core::Cell start, core::Cell goal, const RouteCosts& costs) {
   rules_ = rules;
   goal_ = goal;
+  costs_ = costs;
   distrusted_ = false;
   belief_.reset(believed);
-  search_.reset(belief_, rules_, start, goal);
+  search_.reset(belief_, rules_, start, goal, costs_);
   search_.compute();
 }
 
 void BeliefRoute::observe(const core::Observation& observation) {
   changed_.clear();
-  belief_.observe(observation.radar, observation.position, &changed_);
+  first_seen_.clear();
+  belief_.observe(observation.radar, observation.position, &changed_,
+                  costs_.trusts_chart() ? nullptr : &first_seen_);
+  // Charted land the radar now shows for the first time turns from a prior into a wall.
+  for (const core::Cell& c : first_seen_)
+    if (!belief_.passable(c)) changed_.push_back(c);
   belief_.visit(observation.position);
   search_.move_to(observation.position);
   search_.cells_changed(changed_);
@@ -215,7 +236,7 @@ void BeliefRoute::observe(const core::Observation& observation) {
   if (!has_route() && !distrusted_) {
     distrusted_ = true;
     belief_.forget_unseen();
-    search_.reset(belief_, rules_, observation.position, goal_);
+    search_.reset(belief_, rules_, observation.position, goal_, costs_);
     search_.compute();
   }
 }
@@ -236,7 +257,7 @@ PlanStatus DStarLitePlanner::begin_episode(core::Cell start, core::Cell goal) {
   route_.clear();
   PlanStatus status = check_start_goal(*chart_, start, goal, /*need_water=*/false);
   if (!status.ok()) return status;
-  memory_.begin(*chart_, rules_, start, goal);
+  memory_.begin(*chart_, rules_, start, goal, costs_);
   started_ = true;
   route_ = memory_.route(chart_->width() * chart_->height());
   // A believed chart without a route is no failure here: the radar may still find one.
@@ -251,12 +272,13 @@ std::vector<core::Cell> DStarLitePlanner::current_route() const {
 core::Action DStarLitePlanner::next_action(const core::Observation& observation) {
   if (!started_) throw std::logic_error("dstar_lite: next_action before begin_episode");
   memory_.observe(observation);
-  if (const auto next = memory_.next_cell()) {
+  const core::BeliefMap& belief = memory_.belief();
+  if (const auto next = memory_.next_cell();
+      next && (belief.passable(*next) || *next == observation.goal)) {
     if (const auto a = core::action_between(observation.position, *next)) return *a;
   }
   // Nothing known leads to the goal: the free-looking move nearest to it; the episode
   // ends as the simulator decides.
-  const core::BeliefMap& belief = memory_.belief();
   core::Action best = core::Action::kEast;
   double best_distance = DStarLite::kInfinity;
   for (int i = 0; i < core::kActionCount; ++i) {

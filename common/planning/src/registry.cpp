@@ -45,10 +45,19 @@ void register_builtin_planners(PlannerRegistry& registry) {
                [] { return std::make_unique<RoutePlanner>("astar", 1.0); });
   registry.add("dijkstra", "Dijkstra on the known chart, then follows the route",
                [] { return std::make_unique<RoutePlanner>("dijkstra", 0.0); });
-  registry.add("dstar_lite",
-               "D* Lite on a belief map: the believed chart, corrected by every radar scan "
-               "(unknown cells assumed free), repaired and followed each step",
-               [] { return std::make_unique<DStarLitePlanner>(); });
+  config::ParamTable<RouteCosts> dstar_params;
+  dstar_params.add(
+      "unseen_land_cost", &RouteCosts::unseen_land,
+      "cost per cell of crossing charted land no radar scan has shown yet (water "
+      "costs 1): 0 trusts the chart's land as a wall; c lets the route try a channel an "
+      "outdated chart shows closed (README, \"Generalisation\")",
+      config::Range::between(1, 1e6).or_off(0));
+  registry.add<RouteCosts>(
+      "dstar_lite",
+      "D* Lite on a belief map: the believed chart, corrected by every radar scan "
+      "(unknown cells assumed free), repaired and followed each step",
+      dstar_params,
+      [](const RouteCosts& costs) { return std::make_unique<DStarLitePlanner>(costs); });
   registry.add("greedy", "reactive: the radar-free move closest to the goal, avoiding revisits",
                [] { return std::make_unique<GreedyPlanner>(); });
 }
@@ -79,11 +88,15 @@ std::unique_ptr<Planner> make_planner(const std::optional<std::string>& config_f
   config::ConfigNode params = config_file
                                   ? config::ConfigNode::load_file(*config_file)
                                   : config::ConfigNode(YAML::Node(YAML::NodeType::Map), "", "");
-  if (config_file && !params.is_map()) params.fail("", "a planner config must be a mapping with a plugin key");
+  if (config_file && !params.is_map())
+    params.fail("", "a planner config must be a mapping with a plugin key");
   std::string type;
-  if (type_override) type = *type_override;
-  else if (config_file) type = params.required<std::string>("plugin");
-  else throw UnknownPlannerError("no planner given: pass a planner type or a planner config file");
+  if (type_override)
+    type = *type_override;
+  else if (config_file)
+    type = params.required<std::string>("plugin");
+  else
+    throw UnknownPlannerError("no planner given: pass a planner type or a planner config file");
   try {
     return builtin_registry().create(type, params);
   } catch (const UnknownPlannerError& e) {

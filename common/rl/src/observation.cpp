@@ -12,13 +12,24 @@ namespace usv::rl {
 
 namespace {
 constexpr double kBeliefDistanceScaleCells = 100.0;
+
+// planning::DStarLite's own rule (0, or a finite cost of at least 1), said as the key.
+void check_route_unseen_land_cost(double c) {
+  if (!(c == 0.0 || (c >= 1.0 && c <= 1e6)))
+    throw std::invalid_argument(
+        "observation route_unseen_land_cost must be 0 (off) or 1..1000000, got " +
+        std::to_string(c));
 }
+}  // namespace
 
 const char* to_string(ObservationMode mode) {
   switch (mode) {
-    case ObservationMode::kPaper: return "paper";
-    case ObservationMode::kEgocentric: return "egocentric";
-    case ObservationMode::kBelief: return "belief";
+    case ObservationMode::kPaper:
+      return "paper";
+    case ObservationMode::kEgocentric:
+      return "egocentric";
+    case ObservationMode::kBelief:
+      return "belief";
   }
   return "?";
 }
@@ -36,7 +47,8 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          chart_width == o.chart_width && chart_height == o.chart_height &&
          distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
          guided == o.guided && route_lookahead == o.route_lookahead &&
-         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior;
+         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior &&
+         route_unseen_land_cost == o.route_unseen_land_cost;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -57,7 +69,9 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
                                       const MemoryConfig& memory) {
   ObservationSpec spec = make_observation_spec(mode, sensing, grid, episode);
   if (mode != ObservationMode::kBelief) return spec;
-  if (!sensing) throw std::invalid_argument("observation mode belief needs sensing: true (the belief map is built from radar scans)");
+  if (!sensing)
+    throw std::invalid_argument(
+        "observation mode belief needs sensing: true (the belief map is built from radar scans)");
   if (memory.crop_radius < 1 || memory.crop_radius > 32) {
     throw std::invalid_argument("observation crop_radius must be 1..32 cells, got " +
                                 std::to_string(memory.crop_radius));
@@ -75,6 +89,11 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   }
   spec.coarse_scale = memory.coarse_scale;
   spec.chart_prior = memory.chart_prior;
+  if (memory.route_unseen_land_cost != 0.0 && !memory.guided)
+    throw std::invalid_argument(
+        "observation route_unseen_land_cost needs guided: true (it is the route's)");
+  check_route_unseen_land_cost(memory.route_unseen_land_cost);
+  spec.route_unseen_land_cost = memory.route_unseen_land_cost;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -100,6 +119,8 @@ nlohmann::json to_json(const ObservationSpec& spec) {
     j["coarse_scale"] = spec.coarse_scale;
     // Written only when off, so the models made before the setting keep their bytes.
     if (!spec.chart_prior) j["chart_prior"] = false;
+    if (spec.route_unseen_land_cost != 0.0)
+      j["route_unseen_land_cost"] = spec.route_unseen_land_cost;
   }
   return j;
 }
@@ -133,9 +154,17 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     spec.route_lookahead = get<int>(json, "route_lookahead");
     spec.coarse_scale = get<int>(json, "coarse_scale");
     spec.chart_prior = json.contains("chart_prior") ? get<bool>(json, "chart_prior") : true;
+    spec.route_unseen_land_cost =
+        json.contains("route_unseen_land_cost") ? get<double>(json, "route_unseen_land_cost") : 0.0;
+    if (spec.route_unseen_land_cost != 0.0 && !spec.guided)
+      throw std::invalid_argument("observation spec: route_unseen_land_cost without guided in " +
+                                  json.dump());
+    check_route_unseen_land_cost(spec.route_unseen_land_cost);
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
-      throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " + json.dump());
-    if (spec.crop_radius < 1 || spec.crop_radius > 32 || spec.route_lookahead < 1 || !spec.sensing) {
+      throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " +
+                                  json.dump());
+    if (spec.crop_radius < 1 || spec.crop_radius > 32 || spec.route_lookahead < 1 ||
+        !spec.sensing) {
       throw std::invalid_argument("observation spec: out-of-range belief settings in " +
                                   json.dump());
     }
@@ -149,7 +178,8 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
 
 ObservationSpec observation_spec_of(const nn::SafetensorsFile& model, const std::string& path) {
   const auto it = model.metadata.find("observation_spec");
-  if (it == model.metadata.end()) throw nn::ModelFileError(path, "no observation_spec in the metadata");
+  if (it == model.metadata.end())
+    throw nn::ModelFileError(path, "no observation_spec in the metadata");
   try {
     return observation_spec_from_json(nlohmann::json::parse(it->second));
   } catch (const std::exception& e) {
@@ -209,7 +239,6 @@ void encode_observation(const ObservationSpec& spec, const core::Observation& ob
   }
 }
 
-
 // --- memory ------------------------------------------------------------------------
 
 // Unguided, the memory is a bare belief map; guided, the BeliefRoute's own map, so the
@@ -254,7 +283,7 @@ void ObservationEncoder::begin_episode(const core::Grid& believed, const core::M
     prior = &m.blank;
   }
   if (spec_.guided) {
-    m.route.begin(*prior, rules, start, goal);
+    m.route.begin(*prior, rules, start, goal, {spec_.route_unseen_land_cost});
   } else {
     m.belief.reset(*prior);
   }
@@ -284,8 +313,10 @@ void write_crop(const core::BeliefMap& belief, core::Cell centre, int r, int sca
             continue;
           }
           const std::int8_t v = belief.value(c);
-          if (v >= core::kWaterBelow) obs += per_cell;
-          else if (v < 0) unk += per_cell;
+          if (v >= core::kWaterBelow)
+            obs += per_cell;
+          else if (v < 0)
+            unk += per_cell;
           visits = std::max<int>(visits, belief.visits(c));
         }
       }

@@ -11,12 +11,20 @@
 
 namespace usv::rl {
 
-
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
-                             bool shield)
+                             bool shield, std::optional<double> route_unseen_land_cost)
     : path_(model_path), deterministic_(deterministic), seed_(seed), shield_(shield), rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   spec_ = observation_spec_of(file, model_path);
+  if (route_unseen_land_cost) {
+    // A cost that could not change the route is a mistake in the config, not a no-op.
+    if (!spec_.memory() || !spec_.guided || !spec_.chart_prior) {
+      throw nn::ModelFileError(model_path,
+                               "route_unseen_land_cost is set, but this model has no route on the "
+                               "chart (it needs a guided belief model with chart_prior true)");
+    }
+    spec_.route_unseen_land_cost = *route_unseen_land_cost;
+  }
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   // PPO runs its actor's logits; DQN its Q values (argmax: greedy; sampled: softmax).
@@ -96,6 +104,7 @@ struct PolicyParams {
   bool deterministic = true;
   std::uint64_t seed = 1;
   bool shield = false;
+  std::optional<double> route_unseen_land_cost;  // absent: the model's
 };
 
 config::ParamTable<PolicyParams> policy_params() {
@@ -106,7 +115,22 @@ config::ParamTable<PolicyParams> policy_params() {
            "argmax of the outputs; false: sample from their softmax")
       .add("seed", &PolicyParams::seed, "sampling stream (deterministic: false), reset per episode")
       .add("shield", &PolicyParams::shield,
-           "never move into what the radar shows as an obstacle (the likeliest safe move instead)");
+           "never move into what the radar shows as an obstacle (the likeliest safe move instead)")
+      .custom(
+          "route_unseen_land_cost", "number", "the model's",
+          [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
+            const double c = parent.required<double>(key);
+            if (!(c == 0.0 || (c >= 1.0 && c <= 1e6)))
+              parent.fail(key, "must be 0 (off) or 1..1000000, got " + config::format_number(c));
+            p.route_unseen_land_cost = c;
+          },
+          [](const PolicyParams& p) {
+            return p.route_unseen_land_cost ? nlohmann::json(*p.route_unseen_land_cost)
+                                            : nlohmann::json(nullptr);
+          },
+          "guided models: the route may cross charted land no scan has shown at this cost per "
+          "cell (0: round it), as dstar_lite's unseen_land_cost")
+      .written_if([](const PolicyParams& p) { return p.route_unseen_land_cost.has_value(); });
   return t;
 }
 }  // namespace
@@ -120,7 +144,7 @@ void register_policy_planner() {
                  "a trained network (PPO, ...) from a model file: argmax or sampled moves",
                  policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
                    return std::make_unique<PolicyPlanner>(p.model.string(), p.deterministic, p.seed,
-                                                          p.shield);
+                                                          p.shield, p.route_unseen_land_cost);
                  });
   });
 }

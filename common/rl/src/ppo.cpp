@@ -7,10 +7,10 @@
 #include <sstream>
 #include <thread>
 
-#include "usv/nn/clip.hpp"
-#include "usv/nn/model_file.hpp"
-#include "usv/nn/distributions.hpp"
 #include "usv/core/rng.hpp"
+#include "usv/nn/clip.hpp"
+#include "usv/nn/distributions.hpp"
+#include "usv/nn/model_file.hpp"
 #include "usv/parallel/data_parallel.hpp"
 #include "usv/rl/ppo_math.hpp"
 
@@ -87,9 +87,9 @@ PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
   const long long batch = p.batch();
   const long long per_rank_batches = (config_.total_steps + batch * ranks_ - 1) / (batch * ranks_);
   config_.total_steps = per_rank_batches * batch;
-  envs_ = std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal,
-                                   spec_, p.n_envs,
-                                   core::mix_seed(this_rank_seed(config_.seed), kEnvStream));
+  envs_ =
+      std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal, spec_,
+                               p.n_envs, core::mix_seed(this_rank_seed(config_.seed), kEnvStream));
   envs_->set_shaping(config_.shaping);
   nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
   const auto actor_arch = actor_architecture(config_.network, spec_);
@@ -349,7 +349,8 @@ void load_adam(const nn::SafetensorsFile& f, const std::string& name, nn::Adam& 
   std::vector<std::vector<float>> m, v;
   auto tensor = [&](const std::string& key) -> const std::vector<float>& {
     const auto it = f.tensors.find(key);
-    if (it == f.tensors.end()) throw nn::ModelFileError(f.path, "checkpoint has no tensor '" + key + "'");
+    if (it == f.tensors.end())
+      throw nn::ModelFileError(f.path, "checkpoint has no tensor '" + key + "'");
     return it->second.values;
   };
   for (std::size_t i = 0; i < count; ++i) {
@@ -392,8 +393,9 @@ void PpoLearner::resume(const std::string& path) {
   const std::string updates = meta_at(nets, "completed_updates");
   if (meta_at(opt, "completed_updates") != updates) {
     throw nn::ModelFileError(path, "the optimiser file '" + path + ".optimizer' is of update " +
-                                       meta_at(opt, "completed_updates") + ", the networks of update " +
-                                       updates + " (a checkpoint cut short)");
+                                       meta_at(opt, "completed_updates") +
+                                       ", the networks of update " + updates +
+                                       " (a checkpoint cut short)");
   }
   nn::load_parameters(nets, "actor", *actor_);
   nn::load_parameters(nets, "critic", *critic_);
@@ -408,9 +410,10 @@ void PpoLearner::resume(const std::string& path) {
   // first part's start/goal pairs.
   const auto& p = config_.ppo;
   const std::uint64_t seed = this_rank_seed(config_.seed);
-  envs_ = std::make_unique<VecEnv>(
-      *charts_, config_.scenario.episode, config_.scenario.start_goal, spec_, p.n_envs,
-      core::mix_seed(core::mix_seed(seed, kEnvStream), static_cast<std::uint64_t>(completed_updates_)));
+  envs_ = std::make_unique<VecEnv>(*charts_, config_.scenario.episode, config_.scenario.start_goal,
+                                   spec_, p.n_envs,
+                                   core::mix_seed(core::mix_seed(seed, kEnvStream),
+                                                  static_cast<std::uint64_t>(completed_updates_)));
   envs_->set_shaping(config_.shaping);
   envs_->set_total_steps(steps / ranks_);
   // The checkpoint holds rank 0's sampling stream; the other ranks start fresh ones.
@@ -422,10 +425,12 @@ void PpoLearner::resume(const std::string& path) {
 void PpoLearner::init_from(const std::string& path) {
   // observation_spec_for gave this learner the model's observation when the config
   // names it; a model given here directly must see what this learner sees.
-  // chart_prior only says how the memory starts: a model may continue with either.
+  // chart_prior and the route's costs are no network inputs: a model may continue with
+  // either.
   const auto model = nn::load_safetensors(path);
   ObservationSpec theirs = observation_spec_of(model, path);
   theirs.chart_prior = spec_.chart_prior;
+  theirs.route_unseen_land_cost = spec_.route_unseen_land_cost;
   if (!(theirs == spec_)) {
     throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
                                        ", this config's observation is " + to_json(spec_).dump());

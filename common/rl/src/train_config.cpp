@@ -138,6 +138,15 @@ ParamTable<TrainConfig> observation_params() {
           "only)")
       .only_when(belief, belief_only)
       .written_if([](const TrainConfig& c) { return !c.memory.chart_prior; })
+      .add_at<double>(
+          "route_unseen_land_cost",
+          [](TrainConfig& c) -> double& { return c.memory.route_unseen_land_cost; },
+          "guided: the route may cross charted land no scan has shown at this cost per cell; 0 "
+          "plans round it (planning::RouteCosts)",
+          Range::between(1, 1e6).or_off(0))
+      .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
+                 "only for guided belief models (it is the route's)")
+      .written_if([](const TrainConfig& c) { return c.memory.route_unseen_land_cost != 0.0; })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -160,9 +169,14 @@ nlohmann::json knowledge_json(const knowledge::KnowledgeConfig& k) {
           {"unknown_radius_cells", p.unknown_radius_cells}};
 }
 nlohmann::json archipelago_json(const archipelago::ArchipelagoConfig& a) {
-  return {{"width", a.width},         {"height", a.height},   {"resolution_m", a.resolution_m},
-          {"land_share", a.land_share}, {"feature_cells", a.feature_cells},
-          {"channels", a.channels},   {"bays", a.bays},       {"rocks", a.rocks},
+  return {{"width", a.width},
+          {"height", a.height},
+          {"resolution_m", a.resolution_m},
+          {"land_share", a.land_share},
+          {"feature_cells", a.feature_cells},
+          {"channels", a.channels},
+          {"bays", a.bays},
+          {"rocks", a.rocks},
           {"land_border", a.land_border}};
 }
 
@@ -296,17 +310,19 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   ObservationSpec model = model_observation_spec(config.init_from);
   auto layout = [](const ObservationSpec& s) {
     nlohmann::json j = to_json(s);
-    // chart_prior is how the memory starts, not a network input: this config's stands.
-    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior"})
+    // chart_prior and the route's costs are no network inputs: this config's stand.
+    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
+                          "route_unseen_land_cost"})
       j.erase(k);
     return j;
   };
   if (layout(model) != layout(spec)) {
-    throw nn::ModelFileError(config.init_from.string(),
-                             "the model sees " + to_json(model).dump() +
-                                 ", this config's observation is " + to_json(spec).dump());
+    throw nn::ModelFileError(config.init_from.string(), "the model sees " + to_json(model).dump() +
+                                                            ", this config's observation is " +
+                                                            to_json(spec).dump());
   }
   model.chart_prior = spec.chart_prior;
+  model.route_unseen_land_cost = spec.route_unseen_land_cost;
   return model;
 }
 

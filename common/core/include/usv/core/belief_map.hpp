@@ -23,8 +23,11 @@ class BeliefMap {
   void reset(const Grid& believed);
 
   // Writes a radar image centred on `centre` over the belief. Cells whose belief
-  // changed are appended to `changed` when it is given.
-  void observe(const RadarImage& radar, Cell centre, std::vector<Cell>* changed = nullptr);
+  // changed are appended to `changed` when it is given; cells seen for the first time
+  // that the belief already had right are appended to `first_seen` (it may be the same
+  // vector): a search that costs unseen cells apart from seen ones needs both.
+  void observe(const RadarImage& radar, Cell centre, std::vector<Cell>* changed = nullptr,
+               std::vector<Cell>* first_seen = nullptr);
 
   // Counts a visit of the USV to `cell` (saturating).
   void visit(Cell cell);

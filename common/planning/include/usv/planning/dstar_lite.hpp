@@ -8,7 +8,9 @@
 // Costs are in cells: 1 straight, sqrt(2) diagonal, with the corner rule of
 // core::MotionRules. A cell may be crossed when the belief says water or unknown
 // ("unknown is free": the optimistic assumption of the paper), and the goal is
-// always crossable (it is water by the episode's definition).
+// always crossable (it is water by the episode's definition). With
+// RouteCosts::unseen_land set, charted land that no scan has shown yet may be crossed
+// too, at that cost per cell: the chart's land is then a prior, not a wall.
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -21,14 +23,27 @@
 
 namespace usv::planning {
 
+// What the route may cross, and at what cost per cell (water and unknown: 1).
+struct RouteCosts {
+  // A cell the believed chart shows as land and no radar scan has shown yet. 0: a wall,
+  // the chart is trusted (the default, and the paper's planner). c >= 1: crossable at c
+  // per cell, so the route may try a channel that an outdated chart shows closed; as
+  // soon as the radar shows the cell, its truth stands (land is a wall again). The
+  // radar always sees the neighbours, so the USV itself never moves onto such a cell.
+  double unseen_land = 0.0;
+  bool trusts_chart() const { return unseen_land == 0.0; }
+};
+
 class DStarLite {
  public:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
   // Starts a search on `belief` (which must outlive the search and be the map that
   // cells_changed() reports on). Call compute() next.
+  // Throws std::invalid_argument for a cost in (0, 1) or negative: below 1 the octile
+  // heuristic would overestimate, and D* Lite would return routes that are not shortest.
   void reset(const core::BeliefMap& belief, const core::MotionRules& rules, core::Cell start,
-             core::Cell goal);
+             core::Cell goal, const RouteCosts& costs = {});
   // The USV is now at `start` (no search work until the map changes).
   void move_to(core::Cell start);
   // The belief of these cells changed: repairs the costs around them.
@@ -65,13 +80,17 @@ class DStarLite {
     }
   };
 
-  // passable_ holds the belief's passability with a one-cell border of "no" round the
-  // map, so the inner loops read one byte and test no bounds; cells_changed() keeps it
-  // in step with the belief.
-  bool passable(core::Cell c) const {
-    return passable_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] != 0;
+  // weight_ holds each cell's cost factor (1 water or unknown, RouteCosts::unseen_land,
+  // infinity for a wall) with a one-cell border of walls round the map, so the inner
+  // loops test no bounds; cells_changed() keeps it in step with the belief. An edge
+  // costs its length times the mean of its two cells' factors (exactly the length
+  // between two factors of 1).
+  float weight(core::Cell c) const {
+    return weight_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)];
   }
-  void refresh_passable(core::Cell c);
+  bool passable(core::Cell c) const { return weight(c) != kInfinityF; }
+  void refresh_weight(core::Cell c);
+  static constexpr float kInfinityF = std::numeric_limits<float>::infinity();
   double edge_cost(core::Cell from, int action) const;
   double heuristic(core::Cell a, core::Cell b) const;
   Key key_of(int index) const;
@@ -90,7 +109,8 @@ class DStarLite {
   double km_ = 0.0;
   std::vector<double> g_;
   std::vector<double> rhs_;
-  std::vector<std::uint8_t> passable_;
+  RouteCosts costs_;
+  std::vector<float> weight_;
   std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
   // The key of each cell's newest entry still in open_ (k1 < 0: none), so update_vertex
   // does not queue a cell again at the key it is already queued at: half the heap work
@@ -109,7 +129,7 @@ class DStarLite {
 class BeliefRoute {
  public:
   void begin(const core::Grid& believed, const core::MotionRules& rules, core::Cell start,
-             core::Cell goal);
+             core::Cell goal, const RouteCosts& costs = {});
   // Writes the scan into the belief, counts the visit and repairs the route.
   void observe(const core::Observation& observation);
 
@@ -124,15 +144,19 @@ class BeliefRoute {
   core::BeliefMap belief_;
   DStarLite search_;
   core::Cell goal_;
+  RouteCosts costs_;
   bool distrusted_ = false;
   std::vector<core::Cell> changed_;
+  std::vector<core::Cell> first_seen_;
 };
 
 // The replanning planner (`plugin: dstar_lite`): a BeliefRoute from the believed chart
-// it is given; takes the route's next move, and where there is none the move towards
-// the goal that the belief shows free.
+// it is given; takes the route's next move, and where there is none (or it is onto
+// land the radar has not shown, with a radar too short for the diagonals) the move
+// towards the goal that the belief shows free.
 class DStarLitePlanner : public Planner {
  public:
+  explicit DStarLitePlanner(const RouteCosts& costs = {}) : costs_(costs) {}
   std::string type() const override { return "dstar_lite"; }
   void set_environment(std::shared_ptr<const core::Grid> chart,
                        const core::EpisodeConfig& episode) override;
@@ -142,13 +166,16 @@ class DStarLitePlanner : public Planner {
 
   const core::BeliefMap& belief() const { return memory_.belief(); }
   const DStarLite& search() const { return memory_.search(); }
-  const core::BeliefMap* belief_map() const override { return started_ ? &memory_.belief() : nullptr; }
+  const core::BeliefMap* belief_map() const override {
+    return started_ ? &memory_.belief() : nullptr;
+  }
   // The repaired route from where the USV is now (global_plan() is the first one).
   std::vector<core::Cell> current_route() const override;
 
  private:
   std::shared_ptr<const core::Grid> chart_;
   core::MotionRules rules_;
+  RouteCosts costs_;
   BeliefRoute memory_;
   bool started_ = false;  // a search exists for this episode
   std::vector<core::Cell> route_;

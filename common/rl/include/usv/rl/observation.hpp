@@ -37,6 +37,10 @@
 // With chart_prior false the belief map starts all unknown: the chart the planner is
 // given is never read (its geometry only), so the route, guided, is planned on what
 // the radar has shown in this episode, unknown cells assumed free.
+// route_unseen_land_cost (guided) is planning::RouteCosts::unseen_land for the route:
+// 0 plans it round every charted land cell, c >= 1 lets it cross charted land no scan has
+// shown at c per cell. Like chart_prior it is no network input, only what the route says.
+
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -79,6 +83,7 @@ struct ObservationSpec {
   // false: the memory starts all unknown whatever chart the planner is given, so the
   // model plans on radar and memory only (the pure generalist); true: on the chart.
   bool chart_prior = true;
+  double route_unseen_land_cost = 0.0;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
@@ -109,6 +114,7 @@ struct MemoryConfig {
   int route_lookahead = 6;
   int coarse_scale = 0;
   bool chart_prior = true;
+  double route_unseen_land_cost = 0.0;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,
@@ -146,8 +152,8 @@ class ObservationEncoder {
 
   // A new episode: `believed` is what is known before the first scan (it must outlive
   // the episode).
-  void begin_episode(const core::Grid& believed, const core::MotionRules& rules,
-                     core::Cell start, core::Cell goal);
+  void begin_episode(const core::Grid& believed, const core::MotionRules& rules, core::Cell start,
+                     core::Cell goal);
   // Writes spec.input_dim() floats; in mode belief, first adds obs to the memory.
   void encode(const core::Observation& obs, float* out);
 

@@ -5,12 +5,14 @@
 //   plugin: policy
 //   model: ../../models/cnn_ppo_zhoushan.safetensors   # relative to this file
 //
-// Its parameters (model, deterministic, seed, shield) are declared once in
-// policy_planner.cpp; `usv planners policy` lists them with defaults and docs.
+// Its parameters (model, deterministic, seed, shield, route_unseen_land_cost) are
+// declared once in policy_planner.cpp; `usv planners policy` lists them with defaults
+// and docs.
 // The network run is the one the metadata key "policy_network" names ("actor" for PPO,
 // "q" for DQN), "actor" if absent.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "usv/nn/distributions.hpp"
@@ -23,9 +25,11 @@ namespace usv::rl {
 class PolicyPlanner : public planning::Planner {
  public:
   // Throws nn::ModelFileError for a missing, truncated or corrupt file, or one without
-  // an actor and an observation spec.
+  // an actor and an observation spec, and for a route cost given to a model without a
+  // route read from the chart. `route_unseen_land_cost`, when given, replaces the
+  // model's own (ObservationSpec::route_unseen_land_cost).
   PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
-                bool shield = false);
+                bool shield = false, std::optional<double> route_unseen_land_cost = std::nullopt);
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
@@ -37,7 +41,9 @@ class PolicyPlanner : public planning::Planner {
   const ObservationSpec& spec() const { return spec_; }
   const std::string& algorithm() const { return algorithm_; }
   // The memory of a belief-mode model and, guided, its D* Lite route (for pictures).
-  const core::BeliefMap* belief_map() const override { return encoder_ ? encoder_->belief() : nullptr; }
+  const core::BeliefMap* belief_map() const override {
+    return encoder_ ? encoder_->belief() : nullptr;
+  }
   std::vector<core::Cell> current_route() const override;
 
  private:

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Chooses the route's cost of charted land no scan has shown (`unseen_land_cost` of
+# dstar_lite, `route_unseen_land_cost` of the guided generalist) on the TRAINING charts,
+# so the held-out suite stays unseen by the choice:
+#
+#   tools/tune_unseen_land_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS]
+#
+# COSTS (default "0 4 8 16 32 64 128"; 0 = the chart's land is a wall) is tried for both
+# planners on the 16 charts of config/scenarios/generalist_train_wide.yaml, EPISODES
+# (default 50) random pairs per chart with the zero-shot suite's rules (2-8 km apart, step
+# limit 400, 500 m radar) and its known and partial knowledge blocks, suite seed 5 (the
+# zero-shot tables use 1 and 2). Prints success, mean path / optimum and timeouts per
+# planner and mode, pooled over the charts, and writes OUT_DIR/tune.md.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(realpath "${1:-$root/build}")"
+out="$(realpath -m "${2:-$root/runs/tune_unseen_land_cost}")"
+episodes="${3:-50}"
+costs="${4:-0 4 8 16 32 64 128}"
+usv="$build/bin/usv"
+[ -x "$usv" ] || { echo "tune_unseen_land_cost: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
+mkdir -p "$out/scenarios" "$out/planners"
+
+# One scenario per training chart: the held-out turku scenario's rules with its chart
+# swapped, so the rules are exactly the zero-shot suite's.
+charts=$(sed -n 's|^  - \.\./charts/\(.*\)\.yaml$|\1|p' "$root/config/scenarios/generalist_train_wide.yaml")
+[ -n "$charts" ] || { echo "tune_unseen_land_cost: no charts in generalist_train_wide.yaml" >&2; exit 1; }
+{
+  echo "episodes: $episodes"
+  echo "seed: 5"
+  echo "scenarios:"
+  for c in $charts; do
+    name="${c//\//_}"
+    sed -e "s|^chart: .*|chart: $root/config/charts/$c.yaml|" -e '/^# /d' \
+        "$root/config/scenarios/heldout/turku_random.yaml" > "$out/scenarios/$name.yaml"
+    echo "  - $out/scenarios/$name.yaml"
+  done
+  sed -n '/^knowledge:/,/^planners:/p' "$root/config/suites/zero_shot.yaml" | sed '/mode: unknown/d;/^planners:/d'
+  echo "planners:"
+  for w in $costs; do
+    printf 'plugin: dstar_lite\nunseen_land_cost: %s\n' "$w" > "$out/planners/dstar_lite_$w.yaml"
+    printf 'plugin: policy\nmodel: %s\ndeterministic: true\nshield: true\nroute_unseen_land_cost: %s\n' \
+      "$root/models/generalist_guided.safetensors" "$w" > "$out/planners/guided_$w.yaml"
+    echo "  dstar_lite_$w: $out/planners/dstar_lite_$w.yaml"
+    echo "  guided_$w: $out/planners/guided_$w.yaml"
+  done
+} > "$out/suite.yaml"
+"$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
+
+python3 - "$out" <<'PY' | tee "$out/tune.md"
+import json, sys
+out = sys.argv[1]
+rows = json.load(open(f"{out}/suite/results.json"))
+print("| planner | known: success / path ÷ opt (timeouts) | partial |")
+print("|---|---|---|")
+for p in dict.fromkeys(r["planner"] for r in rows):
+    cells = []
+    for mode in ("known", "partial"):
+        sel = [r for r in rows if r["planner"] == p and r["knowledge"] == mode]
+        n = sum(r["episodes"] for r in sel)
+        ok = sum(r["success_rate"] * r["episodes"] for r in sel)
+        path = sum(r["mean_path_length_ratio"] * r["success_rate"] * r["episodes"] for r in sel) / ok
+        cells.append(f"{100 * ok / n:.1f} % / {path:.3f} ({sum(r['timeouts'] for r in sel)})")
+    print(f"| {p} | {cells[0]} | {cells[1]} |")
+PY
