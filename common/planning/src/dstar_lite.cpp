@@ -85,25 +85,31 @@ void DStarLite::move_to(core::Cell start) {
   start_ = start;
 }
 
-void DStarLite::update_vertex(core::Cell c) {
+void DStarLite::recompute_rhs(core::Cell c) {
+  if (c == goal_) return;
+  double best = kInfinity;
+  // A cell that cannot be crossed has no edges (edge_cost would say so 8 times).
+  for (int a = 0; a < core::kActionCount && passable(c); ++a) {
+    const double cost = edge_cost(c, a);
+    if (cost == kInfinity) continue;
+    const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+    best = std::min(best, cost + g_[static_cast<std::size_t>(index_of({c.x + d.dx, c.y + d.dy}))]);
+  }
+  rhs_[static_cast<std::size_t>(index_of(c))] = best;
+}
+
+void DStarLite::queue_if_inconsistent(core::Cell c) {
   const int i = index_of(c);
   const auto k = static_cast<std::size_t>(i);
-  if (c != goal_) {
-    double best = kInfinity;
-    // A cell that cannot be crossed has no edges (edge_cost would say so 8 times).
-    for (int a = 0; a < core::kActionCount && passable(c); ++a) {
-      const double cost = edge_cost(c, a);
-      if (cost == kInfinity) continue;
-      const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
-      best =
-          std::min(best, cost + g_[static_cast<std::size_t>(index_of({c.x + d.dx, c.y + d.dy}))]);
-    }
-    rhs_[k] = best;
-  }
   if (g_[k] != rhs_[k]) {
     const Key key = key_of(i);
     if (!(queued_[k] == key)) push(i, key);
   }
+}
+
+void DStarLite::update_vertex(core::Cell c) {
+  recompute_rhs(c);
+  queue_if_inconsistent(c);
 }
 
 void DStarLite::pop() {
@@ -158,16 +164,32 @@ void DStarLite::compute() {
     pop();
     ++expanded_;
     const core::Cell c = cell_of(top.index);
-    if (g_[u] > rhs_[u]) {
+    // Only g(c) changes here, so a neighbour's rhs (its best edge plus g) can change only
+    // through its edge to c (the paper's Figure 4): when g(c) falls, that one edge decides;
+    // when it rises, the neighbour's rhs is searched again only if it came through c.
+    // Both give exactly the values a search of all eight edges would.
+    const bool lowered = g_[u] > rhs_[u];
+    const double g_old = g_[u];
+    if (lowered) {
       g_[u] = rhs_[u];
     } else {
       g_[u] = kInfinity;
-      update_vertex(c);
+      queue_if_inconsistent(c);  // rhs(c) stands: its own successors did not change
     }
     for (int a = 0; a < core::kActionCount; ++a) {
       const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
       const core::Cell p{c.x + d.dx, c.y + d.dy};
-      if (belief_->in_bounds(p)) update_vertex(p);
+      if (!belief_->in_bounds(p)) continue;
+      if (p != goal_) {
+        const auto pi = static_cast<std::size_t>(index_of(p));
+        const double edge = edge_cost(p, (a + core::kActionCount / 2) % core::kActionCount);
+        if (lowered) {
+          rhs_[pi] = std::min(rhs_[pi], edge + g_[u]);
+        } else if (rhs_[pi] == edge + g_old) {
+          recompute_rhs(p);
+        }
+      }
+      queue_if_inconsistent(p);
     }
   }
 }

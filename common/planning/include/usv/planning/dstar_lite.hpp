@@ -94,7 +94,9 @@ class DStarLite {
   double edge_cost(core::Cell from, int action) const;
   double heuristic(core::Cell a, core::Cell b) const;
   Key key_of(int index) const;
-  void update_vertex(core::Cell c);
+  void update_vertex(core::Cell c);  // recompute_rhs, then queue_if_inconsistent
+  void recompute_rhs(core::Cell c);  // rhs = the best of c's edges plus g (not the goal's)
+  void queue_if_inconsistent(core::Cell c);
   std::optional<core::Cell> best_successor(core::Cell c) const;
   int index_of(core::Cell c) const { return c.y * width_ + c.x; }
   core::Cell cell_of(int index) const { return {index % width_, index / width_}; }
