@@ -8,6 +8,7 @@
 
 #include "support/test_domain.hpp"
 #include "usv/dds/qos.hpp"
+#include "usv/dds/rosout.hpp"
 #include "usv_msgs/msg/MoveCommandPubSubTypes.h"
 
 using namespace std::chrono_literals;
@@ -110,4 +111,32 @@ TEST(DdsNode, WaitForMatchesCanKeepWaitingAfterStopForALastFlush) {
                                    DdsNode::OnStop::kKeepWaiting));
   seen.set_value();
   EXPECT_FALSE(sub.wait(10ms));  // still stopped
+}
+
+// At a graph's end the logger leaves first. A node's last flush of /rosout must not then
+// wait its whole budget for a reader that is gone: that kept secured nodes past the
+// launcher's grace period.
+TEST(RosoutLogger, DoesNotWaitOnItsWayOutForReadersThatHaveLeft) {
+  DdsNode node("node", domain());
+  usv::dds::RosoutLogger log(node);
+  {
+    DdsNode logger("logger", domain());
+    auto reader = logger.make_reader<rcl_interfaces::msg::LogPubSubType>(
+        usv::dds::topics::kRosout, usv::dds::profiles::kRosoutReader);
+    ASSERT_TRUE(logger.wait_for_matches([&] { return reader.matched() > 0; }, 10s));
+    log.info("hello");
+    log.flush(5s);  // matched: waits only for the acknowledgment
+  }
+  std::this_thread::sleep_for(1s);  // the reader's participant is gone: let the unmatch arrive
+  const auto t = Clock::now();
+  log.flush(5s);
+  EXPECT_LT(since(t), 1000ms);
+}
+
+TEST(RosoutLogger, WaitsForAReaderThatHasNotYetCome) {
+  DdsNode node("node", domain());
+  usv::dds::RosoutLogger log(node);
+  const auto t = Clock::now();
+  log.flush(700ms);  // nobody yet: the whole budget, for a late logger
+  EXPECT_GE(since(t), 650ms);
 }

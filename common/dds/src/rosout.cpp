@@ -45,6 +45,10 @@ std::chrono::milliseconds exit_flush_budget() {
 RosoutLogger::~RosoutLogger() { flush(exit_flush_budget()); }
 
 void RosoutLogger::flush(std::chrono::milliseconds max_wait) {
+  // Every reader that matched has left (at a graph's end the logger goes first): none is
+  // coming back in time, and waiting for one only kept a node past usv launch's grace
+  // period (5 s secured, Fleet.TwoSecuredVessels under ASan).
+  if (writer_.matched() == 0 && writer_.matched_total() > 0) return;
   using clock = std::chrono::steady_clock;
   const auto deadline = clock::now() + max_wait;
   node_.wait_for_matches([this] { return writer_.matched() > 0; }, max_wait,

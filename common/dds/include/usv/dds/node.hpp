@@ -54,6 +54,12 @@ class Writer {
     writer_->get_publication_matched_status(s);
     return s.current_count;
   }
+  // Readers matched since the writer was created, those gone included.
+  int matched_total() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus s;
+    writer_->get_publication_matched_status(s);
+    return s.total_count;
+  }
   // Blocks until every matched reliable reader has acknowledged what was written.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     const eprosima::fastrtps::Duration_t d(static_cast<double>(timeout.count()) / 1000.0);

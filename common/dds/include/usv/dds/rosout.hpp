@@ -29,7 +29,7 @@ class RosoutLogger {
   // line, even after the node's stop(). A node of a short run can end before the logger
   // has even discovered it, and the transient-local history that would reach a late
   // logger ends with the writer. With no reader anywhere it costs the whole wait, once,
-  // on the way out. On the node's own thread (it waits on the node's WaitSet). The destructor
+  // on the way out; when readers had matched and all have left, it returns at once. On the node's own thread (it waits on the node's WaitSet). The destructor
   // flushes with 1 s, or 5 s when ROS_SECURITY_ENABLE=true (the logger's handshake comes first).
   void flush(std::chrono::milliseconds max_wait = std::chrono::milliseconds(1000));
 
