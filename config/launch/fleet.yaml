@@ -10,7 +10,9 @@
 # The simulators are not required: each ends after its episodes while the others go on;
 # the logger ends the run once every vessel's last episode has ended
 # (--exit-after-last-episode), and its end stops the graph. A* by default: 8 learned planners
-# are 8 networks on a machine's cores.
+# are 8 networks on a machine's cores. Every node talks over UDP (transports:=DEFAULT for
+# shared memory too): with 18 participants on one host, Fast DDS 2.9's shared-memory transport
+# left a late node without the chart in 4 of 10 runs, UDP in none of 10.
 arguments:
   scenario:
     default: "$(share)/config/scenarios/zhoushan_random.yaml"
@@ -21,6 +23,9 @@ arguments:
   episodes:
     default: "3"
     description: episodes per vessel
+  transports:
+    default: "UDPv4"
+    description: "FASTDDS_BUILTIN_TRANSPORTS of every node: UDPv4, or DEFAULT (shared memory and UDP), with which a late node of the 18 missed the chart in 4 of 10 runs (README \"Several vessels in one domain\")"
   readers:
     default: "1"
     description: "readers each simulator topic and /usvK/cmd need before the first step (2 with usv bag record running)"
@@ -50,14 +55,17 @@ arguments:
     description: seed of vessel /usv8's start/goal sampling
 nodes:
   - name: chart
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     respawn: true
     respawn_delay: 0.5
     executable: usv_chart_node
     args: [--scenario, "$(arg scenario)"]
   - name: logger
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     executable: usv_logger_node
     args: [--out, "$(out)", --scenario, "$(arg scenario)", --vessels, "/usv1,/usv2,/usv3,/usv4,/usv5,/usv6,/usv7,/usv8", --exit-after-last-episode]
   - name: planner1
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv1
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -65,12 +73,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator1
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv1
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed1)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner2
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv2
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -78,12 +88,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator2
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv2
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed2)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner3
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv3
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -91,12 +103,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator3
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv3
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed3)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner4
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv4
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -104,12 +118,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator4
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv4
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed4)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner5
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv5
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -117,12 +133,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator5
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv5
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed5)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner6
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv6
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -130,12 +148,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator6
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv6
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed6)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner7
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv7
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -143,12 +163,14 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator7
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv7
     remap: [{from: chart, to: /usv/chart}]
     required: false
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed7)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]
   - name: planner8
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv8
     remap: [{from: chart, to: /usv/chart}]
     respawn: true
@@ -156,6 +178,7 @@ nodes:
     executable: usv_planner_node
     args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
   - name: simulator8
+    env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: "$(arg transports)"}]
     namespace: /usv8
     remap: [{from: chart, to: /usv/chart}]
     required: false

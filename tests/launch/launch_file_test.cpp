@@ -195,3 +195,34 @@ TEST(LaunchFile, AComplexKeyIsAConfigErrorNamingTheFile) {
         << e.what();
   }
 }
+
+TEST(LaunchFile, ReadsANodesEnvironmentAsRos2LaunchDoesWithSubstitutedValues) {
+  usv::testing::TempDir dir;
+  const auto f = dir.write(
+      "l.yaml",
+      "arguments:\n  t: {default: UDPv4}\nnodes:\n"
+      "  - {name: a, executable: x, env: [{name: FASTDDS_BUILTIN_TRANSPORTS, value: \"$(arg t)\"},\n"
+      "                                   {name: OUT, value: \"$(out)/x\"}]}\n"
+      "  - {name: b, executable: x}\n");
+  const auto d = launch::load_launch_file(f, ctx());
+  using Env = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(d.nodes[0].env, (Env{{"FASTDDS_BUILTIN_TRANSPORTS", "UDPv4"}, {"OUT", "/out/x"}}));
+  EXPECT_TRUE(d.nodes[1].env.empty());
+}
+
+TEST(LaunchFile, RejectsABadEnvironmentEntryNamingTheFileAndKey) {
+  usv::testing::TempDir dir;
+  const std::pair<const char*, const char*> cases[] = {
+      {"[{name: \"1X\", value: a}]", "env[0].name: \"1X\" is not an environment variable name"},
+      {"[{name: \"A-B\", value: a}]", "is not an environment variable name"},
+      {"[{name: ROS_DOMAIN_ID, value: \"3\"}]", "ROS_DOMAIN_ID is set by usv launch"},
+      {"[{name: A}]", "value: missing"},
+      {"[{name: A, value: b, vlaue: c}]", "vlaue: unknown key"},
+      {"{name: A, value: b}", "env"}};
+  for (const auto& [env, why] : cases) {
+    const auto f = dir.write("e.yaml", std::string("nodes:\n  - {name: a, executable: x, env: ") + env + "}\n");
+    const std::string e = error_of(f);
+    EXPECT_NE(e.find("e.yaml"), std::string::npos) << env << ": " << e;
+    EXPECT_NE(e.find(why), std::string::npos) << env << ": " << e;
+  }
+}

@@ -159,6 +159,17 @@ TEST(Launcher, RespawnsACrashedNodeAfterItsDelayAndTellsItTheCount) {
   EXPECT_EQ(text, "run 0\nrun 1\nrun 2\n");
 }
 
+TEST(Launcher, SetsANodesEnvironmentOnTopOfItsOwn) {
+  // a (required) waits, so b has printed before a's end stops the graph.
+  launch::NodeSpec n =
+      shell("a", "echo \"T=$FASTDDS_BUILTIN_TRANSPORTS D=$ROS_DOMAIN_ID\"; sleep 0.5", true);
+  n.env = {{"FASTDDS_BUILTIN_TRANSPORTS", "UDPv4"}};
+  const auto r = run({n, shell("b", "echo \"T=[$FASTDDS_BUILTIN_TRANSPORTS]\"", false)});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("[a] T=UDPv4 D="), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[b] T=[]"), std::string::npos) << r.output;
+}
+
 TEST(Launcher, RespawnsANodeThatExitsWellUnasked) {
   const usv::testing::TempDir dir;
   const std::string marks = (dir.path() / "marks").string();

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -94,7 +96,7 @@ LaunchDescription load_launch_file(const std::filesystem::path& path,
   std::set<std::string> names;
   for (const auto& n : doc.elements("nodes")) {
     n.allow_only({"name", "executable", "args", "required", "respawn", "respawn_delay", "namespace",
-                  "remap"});
+                  "remap", "env"});
     NodeSpec spec;
     spec.name = n.required<std::string>("name");
     if (spec.name.empty()) n.fail("name", "must not be empty");
@@ -140,6 +142,21 @@ LaunchDescription load_launch_file(const std::filesystem::path& path,
           }
         }
         spec.remaps.push_back(rule);
+      }
+    }
+    if (n.has("env")) {
+      for (const auto& e : n.elements("env")) {
+        e.allow_only({"name", "value"});
+        const std::string name = e.required<std::string>("name");
+        const bool valid = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+                           std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                             return std::isalnum(c) || c == '_';
+                           });
+        if (!valid) e.fail("name", "\"" + name + "\" is not an environment variable name (letters, digits, _)");
+        if (name == "ROS_DOMAIN_ID" || name == "USV_RESPAWN_COUNT")
+          e.fail("name", name + " is set by usv launch (--domain, respawns)");
+        spec.env.emplace_back(name, substitute(e.required<std::string>("value"), where + ".env",
+                                               simple, d.arguments));
       }
     }
     d.nodes.push_back(std::move(spec));

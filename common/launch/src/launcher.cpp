@@ -72,8 +72,9 @@ void emit_lines(Child& c, std::FILE* out, bool flush_partial) {
 process::Child spawn(const NodeSpec& spec, int domain_id, int respawn_count) {
   process::SpawnOptions o;
   o.output = process::SpawnOptions::Output::kPipe;
-  o.environment = {{"ROS_DOMAIN_ID", std::to_string(domain_id)},
-                   {"USV_RESPAWN_COUNT", std::to_string(respawn_count)}};
+  o.environment = spec.env;
+  o.environment.push_back({"ROS_DOMAIN_ID", std::to_string(domain_id)});
+  o.environment.push_back({"USV_RESPAWN_COUNT", std::to_string(respawn_count)});
   std::vector<std::string> argv{spec.executable};
   const auto rest = command_line(spec);
   argv.insert(argv.end(), rest.begin(), rest.end());

@@ -53,6 +53,9 @@ struct NodeSpec {
   std::chrono::milliseconds respawn_delay{0};
   std::string ns;  // "": not given (the node's default namespace)
   std::vector<std::pair<std::string, std::string>> remaps;  // from, to
+  // Environment variables set in the node's process (ros2 launch's `env`), on top of the
+  // launcher's own; ROS_DOMAIN_ID and USV_RESPAWN_COUNT are the launcher's to set.
+  std::vector<std::pair<std::string, std::string>> env;  // name, value
 };
 
 // The node's argv after the executable: its args, then --ros-args with the namespace and
