@@ -56,7 +56,7 @@ else
   nice -n 10 cmake --build "$build" -j2 --target "${tsan_targets[@]}"
   built=$(date +%s)
   nice -n 10 ctest --test-dir "$build" -j2 --timeout 1800 --output-on-failure -LE slow -R \
-    '^(bag\.(SampleQueue|SplitWriter|BagRecordProcess|RecordedDemo|PassthroughType)|Launch(er|File)\.|rl\.[A-Z])'
+    '^(bag\.(SampleQueue|SplitWriter|BagRecordProcess|Recorded(Belief)?Demo|PassthroughType)|Launch(er|File)\.|rl\.[A-Z])'
   # The demo graph with every process instrumented (launcher, chart, simulator, planner,
   # logger) and a recorder beside it; respawn off, so a node that TSan stops (exit 66) fails
   # the run instead of being restarted. Then a short PPO run with its two update threads.
