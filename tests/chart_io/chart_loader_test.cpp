@@ -172,3 +172,20 @@ TEST(ChartLoader, RefusesAnImageThatIsNotARegularFile) {
   const std::string err = error_of(dir.write("c.yaml", y));
   EXPECT_NE(err.find("/dev/zero is not a regular file"), std::string::npos) << err;
 }
+
+// Found by fuzz_chart: an image name longer than the file system allows (NAME_MAX, 255 bytes)
+// made std::filesystem::exists throw filesystem_error, which named neither the chart nor its key.
+TEST(ChartLoader, AnImageNameTooLongForTheFileSystemIsAChartErrorNamingTheFileAndKey) {
+  usv::testing::TempDir dir;
+  std::string y = kGoodYaml;
+  y.replace(y.find("c.png"), 5, std::string(300, 'i') + ".png");
+  const auto yaml = dir.write("c.yaml", y);
+  try {
+    chart_io::load_chart(yaml);
+    FAIL() << "a chart loaded with an image name of 304 bytes";
+  } catch (const chart_io::ChartError& e) {
+    const std::string err = e.what();
+    EXPECT_NE(err.find(yaml.string() + ": image: "), std::string::npos) << err;
+    EXPECT_NE(err.find("cannot be looked up: File name too long"), std::string::npos) << err;
+  }
+}

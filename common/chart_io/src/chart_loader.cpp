@@ -131,11 +131,18 @@ Chart load_chart(const std::filesystem::path& yaml_path) {
   chart.name = yaml_path.stem().string();
   const ChartMetadata& m = chart.metadata;
 
-  if (!std::filesystem::exists(m.image_path)) {
+  // The error_code overloads: a path the file system refuses (a name over NAME_MAX, a folder
+  // without search permission) would otherwise escape as filesystem_error, naming no chart.
+  std::error_code ec;
+  const bool image_exists = std::filesystem::exists(m.image_path, ec);
+  if (ec) {
+    throw ChartError(m.yaml_path + ": image: " + m.image_path +
+                     " cannot be looked up: " + ec.message());
+  }
+  if (!image_exists) {
     throw ChartError(m.yaml_path + ": image: file " + m.image_path + " does not exist");
   }
   // A FIFO or a device (/dev/zero) would block or never end: only regular files are read.
-  std::error_code ec;
   if (!std::filesystem::is_regular_file(m.image_path, ec)) {
     throw ChartError(m.yaml_path + ": image: " + m.image_path + " is not a regular file");
   }
