@@ -65,5 +65,11 @@ TEST(Architecture, RejectsBadFieldsNamingTheKey) {
   expect_rejected("{not json", "not valid JSON");
 }
 
+// The model file's architecture is JSON too: a number beyond a double's range (out_of_range in
+// nlohmann's parser, which fuzz_model_file found in the safetensors header) is invalid JSON.
+TEST(Architecture, RejectsANumberBeyondADoublesRangeAsNotValidJson) {
+  expect_rejected(R"({"scalar_dim": 3, "output_dim": 1e999})", "not valid JSON");
+}
+
 }  // namespace
 }  // namespace usv::nn

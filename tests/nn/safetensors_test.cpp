@@ -128,6 +128,15 @@ TEST(Safetensors, ReportsAHeaderThatIsNotJson) {
   test::expect_load_error(path, "not valid JSON");
 }
 
+// Found by fuzz_model_file: nlohmann's parser throws out_of_range, not parse_error, for a number
+// beyond a double's range, and that escaped load_safetensors as no ModelFileError.
+TEST(Safetensors, ReportsAHeaderNumberBeyondADoublesRangeAsNotValidJson) {
+  test::TempDir dir;
+  const std::string path = dir.file("overflow.safetensors");
+  test::write_raw(path, R"({"__metadata__": {"format_version": 51e409557603043}})", "");
+  test::expect_load_error(path, "not valid JSON");
+}
+
 TEST(Safetensors, ReportsAHeaderThatIsNotAnObject) {
   test::TempDir dir;
   const std::string path = dir.file("array.safetensors");

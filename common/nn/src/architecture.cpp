@@ -149,7 +149,8 @@ Architecture architecture_from_json_string(const std::string& text) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
+    // Not only parse_error: a number beyond a double's range (1e999) is out_of_range (406).
     throw std::invalid_argument(std::string("architecture: not valid JSON: ") + error.what());
   }
   return architecture_from_json(json);

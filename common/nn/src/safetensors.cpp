@@ -172,7 +172,8 @@ SafetensorsFile load_safetensors(const std::string& path) {
   try {
     header = nlohmann::json::parse(bytes.begin() + 8,
                                    bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_size));
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
+    // Not only parse_error: a number beyond a double's range (1e999) is out_of_range (406).
     throw ModelFileError(path, std::string("header is not valid JSON: ") + error.what());
   }
   if (!header.is_object()) throw ModelFileError(path, "header is not a JSON object");
