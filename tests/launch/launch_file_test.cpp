@@ -93,6 +93,27 @@ TEST(LaunchFile, NamesTheNodeWhoseExecutableIsMissing) {
   }
 }
 
+// Found after fuzz_chart's finding, by looking for the same call: an executable name longer
+// than NAME_MAX (255 bytes) made std::filesystem::is_regular_file throw filesystem_error, which
+// named neither the launch file nor the node. Both lookups (bin_dir, then PATH) must say
+// "not found" instead.
+TEST(LaunchFile, AnExecutableNameTooLongForTheFileSystemIsNotFoundNamingTheNode) {
+  usv::testing::TempDir dir;
+  const std::string name(300, 'x');
+  for (const std::string& executable : {name, dir.path().string() + "/" + name}) {
+    auto d = launch::load_launch_file(
+        dir.write("l.yaml", "nodes:\n  - {name: sim, executable: " + executable + "}\n"), ctx());
+    try {
+      launch::resolve_executables(d, dir.path().string());
+      FAIL() << "resolved an executable of " << executable.size() << " bytes";
+    } catch (const launch::LaunchError& e) {
+      EXPECT_NE(std::string(e.what()).find("node sim: executable \"" + executable + "\" not found"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(LaunchFile, ReadsRespawnAndItsDelayInSeconds) {
   usv::testing::TempDir dir;
   const auto d = launch::load_launch_file(

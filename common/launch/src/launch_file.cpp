@@ -158,13 +158,17 @@ std::vector<std::string> command_line(const NodeSpec& spec) {
 }
 
 void resolve_executables(LaunchDescription& description, const std::string& bin_dir) {
+  // The error_code overload: a path the file system refuses (a name over NAME_MAX) is not found,
+  // reported below with the node, instead of a filesystem_error naming neither.
+  const auto is_executable = [](const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec) && access(path.c_str(), X_OK) == 0;
+  };
   for (auto& node : description.nodes) {
     bool found = false;
     if (node.executable.find('/') != std::string::npos) {
-      found = std::filesystem::is_regular_file(node.executable) &&
-              access(node.executable.c_str(), X_OK) == 0;
-    } else if (const std::string local = bin_dir + "/" + node.executable;
-               std::filesystem::is_regular_file(local) && access(local.c_str(), X_OK) == 0) {
+      found = is_executable(node.executable);
+    } else if (const std::string local = bin_dir + "/" + node.executable; is_executable(local)) {
       node.executable = local;  // the build's own nodes before any on PATH
       found = true;
     } else if (const auto on_path = process::find_on_path(node.executable); !on_path.empty()) {

@@ -241,7 +241,10 @@ std::filesystem::path find_on_path(const std::string& name) {
     const auto dir = dirs.substr(start, end == std::string::npos ? std::string::npos : end - start);
     if (!dir.empty()) {
       const auto candidate = std::filesystem::path(dir) / name;
-      if (std::filesystem::is_regular_file(candidate) && access(candidate.c_str(), X_OK) == 0) return candidate;
+      std::error_code ec;  // a name over NAME_MAX is simply not on PATH
+      if (std::filesystem::is_regular_file(candidate, ec) && access(candidate.c_str(), X_OK) == 0) {
+        return candidate;
+      }
     }
     if (end == std::string::npos) break;
     start = end + 1;
