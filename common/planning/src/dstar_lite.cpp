@@ -52,11 +52,10 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   if (!belief.in_bounds(start) || !belief.in_bounds(goal)) {
     throw std::invalid_argument("DStarLite: start or goal off the belief map");
   }
-  if (!(costs.unseen_land == 0.0 ||
-        (costs.unseen_land >= 1.0 && std::isfinite(costs.unseen_land)))) {
-    throw std::invalid_argument(
-        "DStarLite: the cost of unseen land must be 0 (a wall) or at least 1, not " +
-        std::to_string(costs.unseen_land));
+  if (!RouteCosts::unseen_land_range().contains(costs.unseen_land)) {
+    throw std::invalid_argument("DStarLite: the cost of unseen land must be " +
+                                RouteCosts::unseen_land_range().text(false) + ", not " +
+                                std::to_string(costs.unseen_land));
   }
   costs_ = costs;
   belief_ = &belief;

@@ -51,7 +51,7 @@ void register_builtin_planners(PlannerRegistry& registry) {
       "cost per cell of crossing charted land no radar scan has shown yet (water "
       "costs 1): 0 trusts the chart's land as a wall; c lets the route try a channel an "
       "outdated chart shows closed (README, \"Generalisation\")",
-      config::Range::between(1, 1e6).or_off(0));
+      RouteCosts::unseen_land_range());
   registry.add<RouteCosts>(
       "dstar_lite",
       "D* Lite on a belief map: the believed chart, corrected by every radar scan "
@@ -91,12 +91,9 @@ std::unique_ptr<Planner> make_planner(const std::optional<std::string>& config_f
   if (config_file && !params.is_map())
     params.fail("", "a planner config must be a mapping with a plugin key");
   std::string type;
-  if (type_override)
-    type = *type_override;
-  else if (config_file)
-    type = params.required<std::string>("plugin");
-  else
-    throw UnknownPlannerError("no planner given: pass a planner type or a planner config file");
+  if (type_override) type = *type_override;
+  else if (config_file) type = params.required<std::string>("plugin");
+  else throw UnknownPlannerError("no planner given: pass a planner type or a planner config file");
   try {
     return builtin_registry().create(type, params);
   } catch (const UnknownPlannerError& e) {

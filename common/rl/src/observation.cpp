@@ -13,23 +13,20 @@ namespace usv::rl {
 namespace {
 constexpr double kBeliefDistanceScaleCells = 100.0;
 
-// planning::DStarLite's own rule (0, or a finite cost of at least 1), said as the key.
+// planning::RouteCosts' own rule, said as the key.
 void check_route_unseen_land_cost(double c) {
-  if (!(c == 0.0 || (c >= 1.0 && c <= 1e6)))
-    throw std::invalid_argument(
-        "observation route_unseen_land_cost must be 0 (off) or 1..1000000, got " +
-        std::to_string(c));
+  const auto range = planning::RouteCosts::unseen_land_range();
+  if (!range.contains(c))
+    throw std::invalid_argument("observation route_unseen_land_cost must be " + range.text(false) +
+                                ", got " + std::to_string(c));
 }
 }  // namespace
 
 const char* to_string(ObservationMode mode) {
   switch (mode) {
-    case ObservationMode::kPaper:
-      return "paper";
-    case ObservationMode::kEgocentric:
-      return "egocentric";
-    case ObservationMode::kBelief:
-      return "belief";
+    case ObservationMode::kPaper: return "paper";
+    case ObservationMode::kEgocentric: return "egocentric";
+    case ObservationMode::kBelief: return "belief";
   }
   return "?";
 }
@@ -313,10 +310,8 @@ void write_crop(const core::BeliefMap& belief, core::Cell centre, int r, int sca
             continue;
           }
           const std::int8_t v = belief.value(c);
-          if (v >= core::kWaterBelow)
-            obs += per_cell;
-          else if (v < 0)
-            unk += per_cell;
+          if (v >= core::kWaterBelow) obs += per_cell;
+          else if (v < 0) unk += per_cell;
           visits = std::max<int>(visits, belief.visits(c));
         }
       }

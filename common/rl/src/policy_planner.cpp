@@ -7,6 +7,7 @@
 #include "usv/config/param_table.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/nn/model_file.hpp"
+#include "usv/planning/dstar_lite.hpp"
 #include "usv/planning/registry.hpp"
 
 namespace usv::rl {
@@ -120,8 +121,9 @@ config::ParamTable<PolicyParams> policy_params() {
           "route_unseen_land_cost", "number", "the model's",
           [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
             const double c = parent.required<double>(key);
-            if (!(c == 0.0 || (c >= 1.0 && c <= 1e6)))
-              parent.fail(key, "must be 0 (off) or 1..1000000, got " + config::format_number(c));
+            const auto range = planning::RouteCosts::unseen_land_range();
+            if (!range.contains(c))
+              parent.fail(key, "must be " + range.text(false) + ", got " + config::format_number(c));
             p.route_unseen_land_cost = c;
           },
           [](const PolicyParams& p) {

@@ -4,6 +4,7 @@
 
 #include "usv/config/param_table.hpp"
 #include "usv/nn/safetensors.hpp"
+#include "usv/planning/dstar_lite.hpp"
 
 namespace usv::rl {
 
@@ -143,7 +144,7 @@ ParamTable<TrainConfig> observation_params() {
           [](TrainConfig& c) -> double& { return c.memory.route_unseen_land_cost; },
           "guided: the route may cross charted land no scan has shown at this cost per cell; 0 "
           "plans round it (planning::RouteCosts)",
-          Range::between(1, 1e6).or_off(0))
+          planning::RouteCosts::unseen_land_range())
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
       .written_if([](const TrainConfig& c) { return c.memory.route_unseen_land_cost != 0.0; })

@@ -17,6 +17,7 @@
 #include <queue>
 #include <vector>
 
+#include "usv/config/param_table.hpp"
 #include "usv/core/belief_map.hpp"
 #include "usv/core/motion.hpp"
 #include "usv/planning/planner.hpp"
@@ -32,6 +33,9 @@ struct RouteCosts {
   // radar always sees the neighbours, so the USV itself never moves onto such a cell.
   double unseen_land = 0.0;
   bool trusts_chart() const { return unseen_land == 0.0; }
+  // The values unseen_land may take, for every config that sets it: 0 (off) or 1..1e6
+  // (below 1 the octile heuristic would overestimate and routes would not be shortest).
+  static config::Range unseen_land_range() { return config::Range::between(1, 1e6).or_off(0); }
 };
 
 class DStarLite {
@@ -40,8 +44,7 @@ class DStarLite {
 
   // Starts a search on `belief` (which must outlive the search and be the map that
   // cells_changed() reports on). Call compute() next.
-  // Throws std::invalid_argument for a cost in (0, 1) or negative: below 1 the octile
-  // heuristic would overestimate, and D* Lite would return routes that are not shortest.
+  // Throws std::invalid_argument for a cost outside RouteCosts::unseen_land_range().
   void reset(const core::BeliefMap& belief, const core::MotionRules& rules, core::Cell start,
              core::Cell goal, const RouteCosts& costs = {});
   // The USV is now at `start` (no search work until the map changes).
