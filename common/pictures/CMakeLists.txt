@@ -3,4 +3,4 @@
 # usv_chart_io; this library only draws them.
 add_library(usv_pictures STATIC src/chart_render.cpp src/chart_draw.cpp src/episode_video.cpp src/knowledge_png.cpp)
 target_include_directories(usv_pictures PUBLIC include)
-target_link_libraries(usv_pictures PUBLIC usv_core usv_chart_io PRIVATE usv_knowledge opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+target_link_libraries(usv_pictures PUBLIC usv_core usv_chart_io PRIVATE usv_geo usv_knowledge opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

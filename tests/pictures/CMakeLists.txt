@@ -1,4 +1,4 @@
 add_executable(pictures_tests chart_render_test.cpp episode_video_test.cpp knowledge_png_test.cpp)
-target_link_libraries(pictures_tests PRIVATE usv_pictures usv_chart_io usv_knowledge usv_scenario opencv_core opencv_imgcodecs opencv_videoio GTest::gtest_main)
+target_link_libraries(pictures_tests PRIVATE usv_pictures usv_chart_io usv_geo usv_knowledge usv_scenario opencv_core opencv_imgcodecs opencv_videoio GTest::gtest_main)
 target_include_directories(pictures_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(pictures_tests DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} PROPERTIES LABELS unit)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "chart_draw.hpp"
+#include "usv/geo/geo_reference.hpp"
 
 namespace usv::pictures {
 
@@ -68,40 +69,62 @@ void draw_legend(cv::Mat& chart, const std::vector<DrawnPath>& paths) {
   }
 }
 
-// Ticks along the bottom (x) and left (y) margins; `to_value` maps a chart pixel to the
-// coordinate the tick names.
-void draw_edge_ticks(cv::Mat& img, cv::Rect chart, const chart_io::GeoBounds& geo, double resolution_m) {
-  double x0, x1, y0, y1;  // the chart's extent in tick units
-  std::string x_suffix, y_suffix;
-  if (geo.utm()) {
-    x0 = geo.x_min_m / 1000.0, x1 = (geo.x_min_m + geo.width * resolution_m) / 1000.0;
-    y0 = geo.y_min_m / 1000.0, y1 = (geo.y_min_m + geo.height * resolution_m) / 1000.0;
-    x_suffix = " kmE", y_suffix = " kmN";
-  } else {
-    x0 = geo.west, x1 = geo.east, y0 = geo.south, y1 = geo.north;
+// A tick label in degrees with the hemisphere, as many decimals as the step needs.
+std::string degree_label(double v, double step, bool is_longitude) {
+  char buf[40];
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  std::snprintf(buf, sizeof buf, "%.*f%s", decimals, std::abs(v),
+                is_longitude ? (v < 0 ? "W" : "E") : (v < 0 ? "S" : "N"));
+  return buf;
+}
+
+// Where the meridian `lon` crosses the southern edge, and the parallel `lat` the western
+// edge, in cells from the south-west corner. On a degree grid these are straight scalings;
+// on a UTM grid meridians and parallels are tilted against the grid (meridian convergence),
+// so the crossing is found by Newton steps on the projection: the edge's latitude (or
+// longitude) is corrected until the point lies on the edge, which takes two or three steps.
+double meridian_on_south_edge(const geo::GeoReference& ref, double lon, double resolution_m) {
+  double lat = ref.bounds().south;
+  for (int step = 0; step < 6; ++step) {
+    const auto [gx, gy] = ref.grid_position({lat, lon});
+    if (std::abs(gy) < 1e-6) return gx;
+    lat -= gy * resolution_m / 111195.0;  // cells to degrees of latitude, near enough to converge
   }
-  const auto label = [&](double v, double step, bool is_x) {
-    char buf[40];
-    const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-    if (geo.utm()) {
-      std::snprintf(buf, sizeof buf, "%.*f%s", decimals, v, is_x ? x_suffix.c_str() : y_suffix.c_str());
-    } else {
-      std::snprintf(buf, sizeof buf, "%.*f%s", decimals, std::abs(v), is_x ? (v < 0 ? "W" : "E") : (v < 0 ? "S" : "N"));
-    }
-    return std::string(buf);
-  };
-  const double xs = nice_below((x1 - x0) / 3.0), ys = nice_below((y1 - y0) / 3.0);
-  for (double v = std::ceil(x0 / xs) * xs; v <= x1 + 1e-12; v += xs) {
-    const int px = chart.x + static_cast<int>(std::lround((v - x0) / (x1 - x0) * chart.width));
+  return ref.grid_position({lat, lon}).first;
+}
+double parallel_on_west_edge(const geo::GeoReference& ref, double lat, double resolution_m) {
+  double lon = ref.bounds().west;
+  const double metres_per_degree = 111195.0 * std::max(0.05, std::cos(lat * M_PI / 180.0));
+  for (int step = 0; step < 6; ++step) {
+    const auto [gx, gy] = ref.grid_position({lat, lon});
+    if (std::abs(gx) < 1e-6) return gy;
+    lon -= gx * resolution_m / metres_per_degree;
+  }
+  return ref.grid_position({lat, lon}).second;
+}
+
+// Longitude ticks along the bottom margin and latitude ticks along the left one, on degree
+// and UTM grids alike: a chartplotter user reads positions in degrees whatever the grid.
+void draw_edge_ticks(cv::Mat& img, cv::Rect chart, const chart_io::GeoBounds& geo, double resolution_m) {
+  const geo::GeoReference ref(geo, resolution_m, "the chart");
+  const double xs = nice_below((geo.east - geo.west) / 3.0), ys = nice_below((geo.north - geo.south) / 3.0);
+  const double px_per_cell_x = static_cast<double>(chart.width) / geo.width;
+  const double px_per_cell_y = static_cast<double>(chart.height) / geo.height;
+  for (double v = std::ceil(geo.west / xs) * xs; v <= geo.east + 1e-12; v += xs) {
+    const double cells = meridian_on_south_edge(ref, v, resolution_m);
+    if (cells < 0 || cells > geo.width) continue;
+    const int px = chart.x + static_cast<int>(std::lround(cells * px_per_cell_x));
     cv::line(img, {px, chart.y + chart.height}, {px, chart.y + chart.height + 5}, kText, 1);
-    const auto t = label(v, xs, true);
+    const auto t = degree_label(v, xs, true);
     cv::putText(img, t, {px - 4 * static_cast<int>(t.size()), chart.y + chart.height + 20}, kFont, 0.4, kText, 1,
                 cv::LINE_AA);
   }
-  for (double v = std::ceil(y0 / ys) * ys; v <= y1 + 1e-12; v += ys) {
-    const int py = chart.y + chart.height - static_cast<int>(std::lround((v - y0) / (y1 - y0) * chart.height));
+  for (double v = std::ceil(geo.south / ys) * ys; v <= geo.north + 1e-12; v += ys) {
+    const double cells = parallel_on_west_edge(ref, v, resolution_m);
+    if (cells < 0 || cells > geo.height) continue;
+    const int py = chart.y + chart.height - static_cast<int>(std::lround(cells * px_per_cell_y));
     cv::line(img, {chart.x - 5, py}, {chart.x, py}, kText, 1);
-    const auto t = label(v, ys, false);
+    const auto t = degree_label(v, ys, false);
     cv::putText(img, t, {2, py + 4}, kFont, 0.4, kText, 1, cv::LINE_AA);
   }
 }

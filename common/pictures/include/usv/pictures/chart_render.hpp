@@ -27,8 +27,8 @@ struct DrawnPath {
 struct RenderOptions {
   int pixels_per_cell = 6;
   std::string title;
-  // A geo chart's place on Earth: ticks in degrees along the left and bottom edges
-  // (UTM charts: easting and northing in km). Without it, only the scale bar.
+  // A geo chart's place on Earth: ticks in degrees along the left and bottom edges, where
+  // the parallels and meridians cross them (on UTM grids too). Without it, only the scale bar.
   std::optional<chart_io::GeoBounds> geo;
 };
 
