@@ -2,17 +2,18 @@
 # Remakes every shipped chart that is on a degree grid (crs EPSG:4326) on the UTM grid of
 # its centre, with square cells of its nominal resolution, from the same GSHHG shoreline:
 #
-#   tools/remake_charts_utm.sh [BUILD_DIR] [OUT_DIR]     (default build, config/charts/utm)
+#   tools/remake_charts_utm.sh [BUILD_DIR] [OUT_DIR]     (default build, config/charts)
 #
-# OUT_DIR/NAME.yaml (+ .png) for config/charts/NAME.yaml and OUT_DIR/heldout/NAME.yaml for
-# the held-out ones, then `usv chart info` of the old and the new beside each other. Why
-# the experiments still use the degree charts: config/charts/README.md, "UTM remakes".
+# OUT_DIR/NAME.yaml (+ .png) for config/charts/degree/NAME.yaml and OUT_DIR/heldout/NAME.yaml
+# for config/charts/degree/heldout/NAME.yaml. This is how the shipped charts of config/charts/
+# were made; the degree grids stay for the models and figures made on them
+# (config/charts/README.md, "UTM charts and the degree grids before them").
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 usv="$(realpath "${1:-$root/build}")/bin/usv"
-out="$(realpath -m "${2:-$root/config/charts/utm}")"
+out="$(realpath -m "${2:-$root/config/charts}")"
 [ -x "$usv" ] || { echo "remake_charts_utm: $usv not found: build first" >&2; exit 1; }
-for chart in "$root"/config/charts/*.yaml "$root"/config/charts/heldout/*.yaml; do
+for chart in "$root"/config/charts/degree/*.yaml "$root"/config/charts/degree/heldout/*.yaml; do
   grep -q '^  crs: EPSG:4326' "$chart" || continue
   region=$(awk '/^  west:/{w=$2} /^  east:/{e=$2} /^  south:/{s=$2} /^  north:/{n=$2}
                 END{print w "/" e "/" s "/" n}' "$chart")

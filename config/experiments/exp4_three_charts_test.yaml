@@ -3,7 +3,8 @@
 # chart it did not train on. The paper tests as in Experiment 2 (a new goal on the Zhoushan
 # chart); at Zhoushan's 102 m cells this model's radar image would not fit, so the test is a
 # fixed pair on zhoushan_archipelago (300 m cells) with a 600 m radar, which gives the same
-# 5x5 image: A* 20.7 km, 54 moves, against 19.2 km in a straight line.
+# 5x5 image: A* 20.8 km, 54 moves. (29.905405 N 122.264063 E to 30.040541 N 122.389063 E;
+# (100, 20) -> (140, 70) on the degree grid.)
 #   tools/paper_experiments.sh 4
 chart: ../charts/zhoushan_archipelago.yaml
 episodes: 5
@@ -25,4 +26,4 @@ reward:
 start_goal:
   mode: fixed
   pairs:
-    - {start: [100, 20], goal: [140, 70]}
+    - {start: [101, 21], goal: [142, 71]}

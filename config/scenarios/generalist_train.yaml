@@ -3,10 +3,10 @@
 # here. The straight-line r1 is off (closer/not_closer 0): the trainer's potential-based
 # shaping on the true geodesic distance replaces it (common/rl/README.md).
 charts:
-  - ../charts/hongkong.yaml
-  - ../charts/stockholm.yaml
-  - ../charts/sanjuan.yaml
-  - ../charts/zhoushan_archipelago.yaml
+  - ../charts/degree/hongkong.yaml
+  - ../charts/degree/stockholm.yaml
+  - ../charts/degree/sanjuan.yaml
+  - ../charts/degree/zhoushan_archipelago.yaml
 episodes: 20
 seed: 11
 step_limit: 400

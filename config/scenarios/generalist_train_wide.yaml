@@ -5,10 +5,10 @@
 # checks that. The straight-line r1 is off: the trainer's potential-based shaping on the
 # true geodesic distance replaces it (common/rl/README.md).
 charts:
-  - ../charts/hongkong.yaml
-  - ../charts/stockholm.yaml
-  - ../charts/sanjuan.yaml
-  - ../charts/zhoushan_archipelago.yaml
+  - ../charts/degree/hongkong.yaml
+  - ../charts/degree/stockholm.yaml
+  - ../charts/degree/sanjuan.yaml
+  - ../charts/degree/zhoushan_archipelago.yaml
   - ../charts/train/aland.yaml
   - ../charts/train/alesund.yaml
   - ../charts/train/cyclades.yaml

@@ -1,11 +1,13 @@
 # The zero-shot suite: every planner on charts that no training config touches (kornati
-# and the held-out GSHHG coasts of config/charts/heldout/), in all three knowledge modes,
-# 100 seeded pairs 2-8 km apart per chart and mode, step limit 400.
+# and the held-out GSHHG coasts), in all three knowledge modes, 100 seeded pairs 2-8 km
+# apart per chart and mode, step limit 400. On the degree grids of these charts
+# (config/charts/degree/), where the README's zero-shot tables were made;
+# zero_shot_utm.yaml runs the same on the shipped UTM charts.
 #   usv suite --config config/suites/zero_shot.yaml --out runs/zero_shot
 episodes: 100
 seed: 1
 scenarios:
-  - ../scenarios/kornati_random.yaml
+  - ../scenarios/heldout/kornati_random.yaml
   - ../scenarios/heldout/turku_random.yaml
   - ../scenarios/heldout/sibenik_random.yaml
   - ../scenarios/heldout/firth_of_lorn_random.yaml

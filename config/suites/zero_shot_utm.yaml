@@ -1,5 +1,6 @@
-# The zero-shot suite on the UTM remakes of its charts (config/charts/utm/, made by
-# tools/remake_charts_utm.sh: square cells in metres, the same waters and cell sizes):
+# The zero-shot suite on the shipped UTM charts (config/charts/kornati.yaml and
+# config/charts/heldout/, remade from the degree grids by tools/remake_charts_utm.sh:
+# square cells in metres, the same waters and cell sizes):
 # the same planners, modes, pairs rule and step limit as config/suites/zero_shot.yaml.
 #   usv suite --config config/suites/zero_shot_utm.yaml --out runs/zero_shot_utm
 episodes: 100

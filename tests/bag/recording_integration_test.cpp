@@ -10,6 +10,7 @@
 #include "bag_test_util.hpp"
 #include "integration/recording_harness.hpp"
 #include "usv/chart_io/chart_loader.hpp"
+#include "usv/geo/geo_reference.hpp"
 #include "usv/graph/recorded_episodes.hpp"
 
 #include <opencv2/core.hpp>
@@ -102,17 +103,19 @@ TEST_F(RecordedDemo, RecordingShowsEveryGoalReachedInLockstepWithoutGapsOrLoss) 
   EXPECT_EQ(rec.count("/usv/goal"), static_cast<std::size_t>(kEpisodes));
   EXPECT_EQ(rec.count("/usv/plan"), static_cast<std::size_t>(kEpisodes));
   EXPECT_GE(rec.count("/rosout"), 4u);
-  // The chart has a geo block: a NavSatFix per state, at that state's cell centre (zhoushan.yaml:
-  // a degree grid, west 122.106833, east 122.286833, south 29.817667, north 29.893333, 170x82).
+  // The chart has a geo block: a NavSatFix per state, at that state's cell centre. zhoushan.yaml
+  // is a UTM zone 51N grid (EPSG:32651) whose western edge is at easting 413,610 m and southern
+  // edge at northing 3,298,782 m, 102 m cells: the centre's lat/lon straight from PROJ.
   ASSERT_EQ(rec.fixes.size(), rec.states.size());
+  std::vector<double> east, north;
+  for (const auto& s : rec.states) {
+    east.push_back(413610.0 + (s.cell_x() + 0.5) * 102.0);
+    north.push_back(3298782.0 + (s.cell_y() + 0.5) * 102.0);
+  }
+  usv::geo::UtmProjection(32651).to_lon_lat(east, north);
   for (std::size_t i = 0; i < rec.fixes.size(); ++i) {
-    const auto& s = rec.states[i];
-    EXPECT_NEAR(rec.fixes[i].latitude(),
-                29.817667 + (s.cell_y() + 0.5) * (29.893333 - 29.817667) / 82, 1e-9)
-        << "state " << i;
-    EXPECT_NEAR(rec.fixes[i].longitude(),
-                122.106833 + (s.cell_x() + 0.5) * (122.286833 - 122.106833) / 170, 1e-9)
-        << "state " << i;
+    EXPECT_NEAR(rec.fixes[i].latitude(), north[i], 1e-9) << "state " << i;
+    EXPECT_NEAR(rec.fixes[i].longitude(), east[i], 1e-9) << "state " << i;
   }
   EXPECT_TRUE(rec.events.back().last_episode());
   // Every topic decodes in ROS 2 and Foxglove: a ros2msg schema from idl/, named as ROS names it.
@@ -185,10 +188,12 @@ TEST_F(RecordedDemo, ChartRenderFromTheRecordingDrawsItsEpisodesAndAVideoWithAFr
       << out;
   const cv::Mat img = cv::imread(png.string());
   ASSERT_FALSE(img.empty()) << out;
-  // Each path ends in the green ring round its goal (zhoushan: 82 rows, 6 px a cell, a 24 px
-  // title, 78 px of tick margin on the left); the ring passes 9 px right of the centre.
+  // Each path ends in the green ring round its goal (6 px a cell, a 24 px title, 78 px of tick
+  // margin on the left); the ring passes 9 px right of the centre.
+  const auto chart = usv::chart_io::load_chart(kZhoushan);
+  const int w = chart.grid.width(), h = chart.grid.height();
   for (const auto& e : recorded.episodes) {
-    const cv::Vec3b px = img.at<cv::Vec3b>(24 + (82 - 1 - e.goal.y) * 6 + 3, 78 + e.goal.x * 6 + 3 + 9);
+    const cv::Vec3b px = img.at<cv::Vec3b>(24 + (h - 1 - e.goal.y) * 6 + 3, 78 + e.goal.x * 6 + 3 + 9);
     EXPECT_LT(px[2], 120) << "episode " << e.index << " ring " << px;
     EXPECT_GT(px[1], 120) << "episode " << e.index << " ring " << px;
   }
@@ -197,8 +202,8 @@ TEST_F(RecordedDemo, ChartRenderFromTheRecordingDrawsItsEpisodesAndAVideoWithAFr
   int read = 0;
   for (cv::Mat m; cap.read(m);) ++read;
   EXPECT_EQ(read, frames) << out;
-  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 170 * 6);
-  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 30 + 82 * 6);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), w * 6);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 30 + h * 6);
   EXPECT_NE(out.find(std::to_string(frames) + " frames"), std::string::npos) << out;
 }
 
@@ -316,11 +321,13 @@ TEST_F(RecordedBeliefDemo, VideoFromTheRecordingHasTheBeliefPanelAndTheRoute) {
       << out;
   cv::VideoCapture cap(mp4.string(), cv::CAP_FFMPEG);
   ASSERT_TRUE(cap.isOpened()) << out;
-  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 2 * 170 * 6 + 8);
-  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 30 + 82 * 6);
+  const auto chart = usv::chart_io::load_chart(kZhoushan);
+  const int w = chart.grid.width(), h = chart.grid.height();
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_WIDTH), 2 * w * 6 + 8);
+  EXPECT_EQ(cap.get(cv::CAP_PROP_FRAME_HEIGHT), 30 + h * 6);
   cv::Mat first;
   ASSERT_TRUE(cap.read(first));
-  const cv::Mat panel = first(cv::Rect(170 * 6 + 8, 30, 170 * 6, 82 * 6));
+  const cv::Mat panel = first(cv::Rect(w * 6 + 8, 30, w * 6, h * 6));
   // "no belief map" would be one flat grey; the belief has water and land.
   cv::Scalar mean, stddev;
   cv::meanStdDev(panel, mean, stddev);
@@ -340,7 +347,7 @@ TEST_F(RecordedBeliefDemo, VideoFromTheRecordingHasTheBeliefPanelAndTheRoute) {
                                       &probe),
             0)
       << probe;
-  EXPECT_EQ(probe, "2048,522\n");
+  EXPECT_EQ(probe, std::to_string(2 * w * 6 + 8) + "," + std::to_string(30 + h * 6) + "\n");
 }
 
 #ifdef USV_NODE_EXECUTABLE
@@ -355,9 +362,9 @@ TEST_F(RecordedBeliefDemo, Ros2ReadersDecodeTheBeliefWithTheChartsGeometry) {
   const auto chart = usv::chart_io::load_chart(kZhoushan);
   const auto& belief = decoded.at("belief");
   ASSERT_TRUE(belief.is_object()) << decoded.dump();
-  EXPECT_EQ(belief.at("width"), 170);
-  EXPECT_EQ(belief.at("height"), 82);
-  EXPECT_EQ(belief.at("cells"), 170 * 82);
+  EXPECT_EQ(belief.at("width"), chart.grid.width());
+  EXPECT_EQ(belief.at("height"), chart.grid.height());
+  EXPECT_EQ(belief.at("cells"), chart.grid.width() * chart.grid.height());
   EXPECT_EQ(belief.at("frame_id"), "map");
   EXPECT_NEAR(belief.at("resolution").get<double>(), chart.grid.resolution(), 1e-3);
   EXPECT_DOUBLE_EQ(belief.at("origin_x").get<double>(), chart.grid.origin_x());

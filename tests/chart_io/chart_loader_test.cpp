@@ -34,12 +34,20 @@ std::string error_of(const std::filesystem::path& yaml) {
 }  // namespace
 
 TEST(ChartLoader, LoadsThePapersZhoushanChart) {
+  // The shipped chart: the paper's region on the UTM grid of zone 51N, 102 m square cells.
   const auto chart = chart_io::load_chart(std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml");
-  EXPECT_EQ(chart.grid.width(), 170);
-  EXPECT_EQ(chart.grid.height(), 82);
+  EXPECT_EQ(chart.grid.width(), 172);
+  EXPECT_EQ(chart.grid.height(), 84);
   EXPECT_DOUBLE_EQ(chart.grid.resolution(), 102.0);
   EXPECT_GT(chart.grid.water_cell_count(), 5000);
-  EXPECT_LT(chart.grid.water_cell_count(), 170 * 82);
+  EXPECT_LT(chart.grid.water_cell_count(), 172 * 84);
+  EXPECT_EQ(chart.name, "zhoushan");
+}
+
+TEST(ChartLoader, LoadsTheDegreeGridTheZhoushanChartWasRemadeFrom) {
+  const auto chart = chart_io::load_chart(std::string(USV_SOURCE_DIR) + "/config/charts/degree/zhoushan.yaml");
+  EXPECT_EQ(chart.grid.width(), 170);
+  EXPECT_EQ(chart.grid.height(), 82);
   EXPECT_EQ(chart.name, "zhoushan");
 }
 

@@ -10,7 +10,9 @@
 
 namespace {
 
-const std::string kChart = std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml";
+// The degree grid the shipped zhoushan chart was remade from (config/charts/degree/): its cells
+// are equal steps of latitude and longitude, so the expected fix can be worked out by hand.
+const std::string kChart = std::string(USV_SOURCE_DIR) + "/config/charts/degree/zhoushan.yaml";
 
 TEST(NavSatFix, IsAtTheCellCentreInLatitudeAndLongitude) {
   const auto bounds = usv::chart_io::load_geo_bounds(kChart, 170, 82);
@@ -19,7 +21,7 @@ TEST(NavSatFix, IsAtTheCellCentreInLatitudeAndLongitude) {
   for (const usv::core::Cell cell :
        {usv::core::Cell{0, 0}, usv::core::Cell{169, 81}, usv::core::Cell{40, 17}}) {
     const auto fix = usv::graph::nav_sat_fix(geo, cell, 102.0);
-    // zhoushan.yaml: west 122.106833, east 122.286833, south 29.817667, north 29.893333, 170x82.
+    // degree/zhoushan.yaml: west 122.106833, east 122.286833, south 29.817667, north 29.893333, 170x82.
     const double lon = 122.106833 + (cell.x + 0.5) * (122.286833 - 122.106833) / 170;
     const double lat = 29.817667 + (cell.y + 0.5) * (29.893333 - 29.817667) / 82;
     EXPECT_NEAR(fix.latitude(), lat, 1e-9) << cell.x << "," << cell.y;

@@ -246,5 +246,5 @@ TEST(Graph, SimulatorRefusesABeliefOfAnotherChart) {
                      &out);
   EXPECT_NE(rc, 0) << out;
   EXPECT_NE(out.find("is not a belief of the scenario's chart"), std::string::npos) << out;
-  EXPECT_NE(out.find("170x82 cells"), std::string::npos) << out;
+  EXPECT_NE(out.find("172x84 cells"), std::string::npos) << out;  // zhoushan.yaml's size
 }

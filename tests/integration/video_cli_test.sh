@@ -13,14 +13,14 @@ out="$("$bin/usv" eval --planner dstar_lite --scenario "$share/config/scenarios/
   --episodes 3 --seed 4 --quiet --json "$tmp/run.json" --video "$tmp/run.mp4" --video-episodes 2 2>&1)" ||
   { echo "FAIL: usv eval --video: $out"; exit 1; }
 steps="$(python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["episodes"]; print(sum(x["steps"] + 1 + 10 for x in e[:2]))' "$tmp/run.json")"
-# zhoushan: 170x82 cells at 5 px, two panels 8 px apart, a 30 px caption line.
-expected="1708,440,$steps"
-grep -qF "wrote $tmp/run.mp4 ($steps frames, 1708x440," <<<"$out" || { echo "FAIL: expected $steps frames in: $out"; exit 1; }
+# zhoushan: 172x84 cells at 5 px, two panels 8 px apart, a 30 px caption line.
+expected="1728,450,$steps"
+grep -qF "wrote $tmp/run.mp4 ($steps frames, 1728x450," <<<"$out" || { echo "FAIL: expected $steps frames in: $out"; exit 1; }
 probe="$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=width,height,nb_read_frames -of csv=p=0 "$tmp/run.mp4")"
 [ "$probe" = "$expected" ] || { echo "FAIL: ffprobe says $probe, expected $expected"; exit 1; }
 # A planner without a memory: one panel.
 out="$("$bin/usv" eval --planner astar --scenario "$share/config/scenarios/zhoushan_random.yaml" \
   --episodes 1 --seed 4 --quiet --video "$tmp/astar.mp4" 2>&1)" || { echo "FAIL: astar video: $out"; exit 1; }
 probe="$(ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 "$tmp/astar.mp4")"
-[ "$probe" = "850,440" ] || { echo "FAIL: astar video is $probe, expected 850,440"; exit 1; }
-echo "ok: $steps frames, 1708x440, and a one-panel astar video"
+[ "$probe" = "860,450" ] || { echo "FAIL: astar video is $probe, expected 860,450"; exit 1; }
+echo "ok: $steps frames, 1728x450, and a one-panel astar video"

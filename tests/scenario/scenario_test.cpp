@@ -2,19 +2,39 @@
 
 #include "support/error_of.hpp"
 #include "support/temp_dir.hpp"
+#include <cstdio>
+#include <vector>
+
 #include "usv/chart_io/chart_loader.hpp"
+#include "usv/geo/geo_reference.hpp"
 #include "usv/scenario/episode_source.hpp"
 #include "usv/scenario/scenario.hpp"
 
 using namespace usv;
 
 namespace {
+// The shipped chart: UTM zone 51N (EPSG:32651), western edge at easting 413,610 m, southern edge
+// at northing 3,298,782 m, 172 x 84 cells of 102 m.
 const std::string kChart = std::string(USV_SOURCE_DIR) + "/config/charts/zhoushan.yaml";
+// The degree grid it was remade from: 122.106833-122.286833 E, 29.817667-29.893333 N in
+// 170 x 82 cells, equal steps of latitude and longitude, so positions can be worked out by hand.
+const std::string kDegreeChart = std::string(USV_SOURCE_DIR) + "/config/charts/degree/zhoushan.yaml";
 
 using usv::testing::error_of;
 
-scenario::Scenario load(const usv::testing::TempDir& dir, const std::string& text) {
-  return scenario::load_scenario(dir.write("s.yaml", "chart: " + kChart + "\n" + text));
+scenario::Scenario load(const usv::testing::TempDir& dir, const std::string& text,
+                        const std::string& chart = kChart) {
+  return scenario::load_scenario(dir.write("s.yaml", "chart: " + chart + "\n" + text));
+}
+
+// "{lat: .., lon: ..}" of a point of the shipped UTM chart, `east` and `north` metres from
+// its south-west corner, projected back by PROJ.
+std::string utm_lat_lon(double east, double north) {
+  std::vector<double> x{413610.0 + east}, y{3298782.0 + north};
+  geo::UtmProjection(32651).to_lon_lat(x, y);
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "{lat: %.9f, lon: %.9f}", y[0], x[0]);
+  return buf;
 }
 
 core::Cell first_land(const core::Grid& g) {
@@ -150,17 +170,31 @@ TEST(Scenario, NamesABadKnowledgeKeyAndValue) {
   }
 }
 
-TEST(Scenario, TakesAFixedStartOrGoalInLatLonOnAGeoChart) {
+TEST(Scenario, TakesAFixedStartOrGoalInLatLonOnADegreeGrid) {
   usv::testing::TempDir dir;
-  // zhoushan spans 122.106833-122.286833 E, 29.817667-29.893333 N in 170 x 82 cells.
   const auto s = load(dir,
                       "start_goal: {mode: fixed, pairs: [{start: {lat: 29.8181, lon: 122.1072}, "
-                      "goal: [150, 70]}]}\n");
+                      "goal: [150, 70]}]}\n",
+                      kDegreeChart);
   ASSERT_EQ(s.start_goal.pairs.size(), 1u);
   EXPECT_EQ(s.start_goal.pairs[0].start, (core::Cell{0, 0}));  // the south-west cell
   EXPECT_EQ(s.start_goal.pairs[0].goal, (core::Cell{150, 70}));
-  const auto ne = load(dir, "start_goal: {mode: fixed, pairs: [{start: [1, 1], goal: {lat: 29.8931, lon: 122.2866}}]}\n");
+  const auto ne = load(dir, "start_goal: {mode: fixed, pairs: [{start: [1, 1], goal: {lat: 29.8931, lon: 122.2866}}]}\n",
+                       kDegreeChart);
   EXPECT_EQ(ne.start_goal.pairs[0].goal, (core::Cell{169, 81}));
+}
+
+TEST(Scenario, TakesAFixedStartOrGoalInLatLonOnAUtmChart) {
+  usv::testing::TempDir dir;
+  // 20 m inside the south-west corner, and the centre of cell (150, 70).
+  const auto s = load(dir, "start_goal: {mode: fixed, pairs: [{start: " + utm_lat_lon(20, 20) +
+                               ", goal: " + utm_lat_lon(150.5 * 102, 70.5 * 102) + "}]}\n");
+  ASSERT_EQ(s.start_goal.pairs.size(), 1u);
+  EXPECT_EQ(s.start_goal.pairs[0].start, (core::Cell{0, 0}));
+  EXPECT_EQ(s.start_goal.pairs[0].goal, (core::Cell{150, 70}));
+  const auto ne = load(dir, "start_goal: {mode: fixed, pairs: [{start: [1, 1], goal: " +
+                                utm_lat_lon(172 * 102 - 20, 84 * 102 - 20) + "}]}\n");
+  EXPECT_EQ(ne.start_goal.pairs[0].goal, (core::Cell{171, 83}));  // the north-east cell
 }
 
 TEST(Scenario, NamesALatLonPositionOffTheChartOrOnAChartWithoutGeo) {
@@ -192,7 +226,8 @@ TEST(Scenario, NamesALatLonPositionOffTheChartOrOnAChartWithoutGeo) {
 
 namespace {
 // Cells 100..109 x 40..44 of zhoushan (102 m cells): as a rectangle in chart-frame metres
-// and in lat/lon (0.18° / 170 cells of longitude, 0.075666° / 82 cells of latitude).
+// and in lat/lon: on the degree grid 0.18° / 170 cells of longitude, 0.075666° / 82 cells of
+// latitude; on the UTM chart the rectangle's corners projected back by PROJ.
 const char* kZoneMetres =
     "no_go_zones:\n  - {name: anchorage, polygon: [[10200, 4080], [11220, 4080], [11220, 4590], "
     "[10200, 4590]]}\n";
@@ -204,6 +239,10 @@ std::string zone_lat_lon() {
   };
   return "no_go_zones:\n  - polygon: [" + v(100, 40) + ", " + v(110, 40) + ", " + v(110, 45) +
          ", " + v(100, 45) + "]\n";
+}
+std::string zone_lat_lon_utm() {
+  return "no_go_zones:\n  - polygon: [" + utm_lat_lon(10200, 4080) + ", " + utm_lat_lon(11220, 4080) + ", " +
+         utm_lat_lon(11220, 4590) + ", " + utm_lat_lon(10200, 4590) + "]\n";
 }
 }  // namespace
 
@@ -229,14 +268,25 @@ TEST(NoGoZones, BurnEveryCellWhoseCentreIsInsideAndNoOther) {
   EXPECT_EQ(burnt.water_cell_count(), chart.grid.water_cell_count() - inside_water);
 }
 
-TEST(NoGoZones, InLatLonBurnTheSameCellsAsInMetres) {
+TEST(NoGoZones, InLatLonBurnTheSameCellsAsInMetresOnADegreeGrid) {
+  usv::testing::TempDir dir;
+  const auto chart = chart_io::load_chart(kDegreeChart);
+  const auto metres = load(dir, kZoneMetres, kDegreeChart);
+  const auto lat_lon = load(dir, zone_lat_lon(), kDegreeChart);
+  EXPECT_TRUE(lat_lon.no_go_zones[0].lat_lon);
+  EXPECT_EQ(scenario::burn_no_go_zones(chart.grid, lat_lon.no_go_zones, kDegreeChart, "").occupancy(),
+            scenario::burn_no_go_zones(chart.grid, metres.no_go_zones, kDegreeChart, "").occupancy());
+}
+
+TEST(NoGoZones, InLatLonBurnTheSameCellsAsInMetresOnAUtmChart) {
   usv::testing::TempDir dir;
   const auto chart = chart_io::load_chart(kChart);
   const auto metres = load(dir, kZoneMetres);
-  const auto lat_lon = load(dir, zone_lat_lon());
+  const auto lat_lon = load(dir, zone_lat_lon_utm());
   EXPECT_TRUE(lat_lon.no_go_zones[0].lat_lon);
-  EXPECT_EQ(scenario::burn_no_go_zones(chart.grid, lat_lon.no_go_zones, kChart, "").occupancy(),
-            scenario::burn_no_go_zones(chart.grid, metres.no_go_zones, kChart, "").occupancy());
+  const auto burnt = scenario::burn_no_go_zones(chart.grid, lat_lon.no_go_zones, kChart, "");
+  EXPECT_EQ(burnt.occupancy(), scenario::burn_no_go_zones(chart.grid, metres.no_go_zones, kChart, "").occupancy());
+  EXPECT_LT(burnt.water_cell_count(), chart.grid.water_cell_count());  // it burnt something
 }
 
 // A vertex far beyond any chart is finite, but its cell index is beyond int: the conversion

@@ -1,7 +1,7 @@
 # HELD OUT (config/charts/heldout/README.md): for zero-shot evaluation only; no training
 # config may name this scenario or its chart. The rules and reward of kornati_random.yaml:
 # 250 m cells, where the 500 m radar gives a 5x5 image.
-chart: ../../charts/heldout/chiloe.yaml
+chart: ../../charts/degree/heldout/chiloe.yaml
 episodes: 20
 seed: 1
 step_limit: 400

@@ -1,7 +1,7 @@
 # The unseen chart of the zero-shot test (three_charts_random.yaml trains on hongkong,
 # stockholm and sanjuan): the Kornati islands at 200 m cells, where the same 500 m radar
 # also gives a 5x5 image. Same rules and reward as the training scenario.
-chart: ../../charts/utm/kornati.yaml
+chart: ../../charts/kornati.yaml
 episodes: 20
 seed: 1
 step_limit: 400        # straight-line 2-8 km apart, but round Kornati's long islands the
