@@ -68,6 +68,16 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
     EXPECT_DOUBLE_EQ(a.optimal_length_m, b.optimal_length_m);
   }
   EXPECT_TRUE(std::filesystem::file_size(dir.path() / "live" / "paths.png") > 1000);
+  // paths.png has the margins of lat/lon ticks, from the scenario's geo chart: 78 px left and
+  // 30 right of zhoushan's 172 x 84 cells at 6 px, a 24 px title above and 28 px below.
+  std::ifstream png(dir.path() / "live" / "paths.png", std::ios::binary);
+  unsigned char header[24] = {};
+  png.read(reinterpret_cast<char*>(header), sizeof header);
+  const auto be32 = [&](int at) {
+    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
+  };
+  EXPECT_EQ(be32(16), 78 + 172 * 6 + 30);  // IHDR width
+  EXPECT_EQ(be32(20), 24 + 84 * 6 + 28);   // IHDR height
   std::ifstream log(dir.path() / "live" / "log.txt");
   const std::string log_text((std::istreambuf_iterator<char>(log)), {});
   for (const char* node : {"[chart]", "[radar_simulator]", "[planner]", "[logger]"}) {

@@ -292,7 +292,21 @@ void LoggerApp::write_outputs(bool final) {
   pictures::RenderOptions options;
   options.title = report_.chart + ": " + std::to_string(report_.episodes.size()) + " episodes" +
                   (truth_ ? " (" + report_.knowledge + ", true chart)" : std::string());
+  look_up_geo();
+  options.geo = geo_;
   pictures::render_chart_png(*grid_, paths, out_.dir / "paths.png", options);
+}
+
+void LoggerApp::look_up_geo() {
+  if (geo_looked_up_ || !config_.scenario) return;
+  geo_looked_up_ = true;
+  // The chart on /usv/chart carries no geo reference (nav_msgs/OccupancyGrid has none); the
+  // scenario's chart YAML does, and it is the one drawn when the sizes agree.
+  try {
+    geo_ = chart_io::load_geo_bounds(config_.scenario->chart_path, grid_->width(), grid_->height());
+  } catch (const std::exception& e) {
+    log_.warn(std::string("paths.png without lat/lon ticks: ") + e.what());
+  }
 }
 
 void LoggerApp::name_chart() {

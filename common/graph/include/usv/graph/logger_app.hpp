@@ -36,6 +36,7 @@
 
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "rcl_interfaces/msg/LogPubSubTypes.h"
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/core/grid.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
@@ -113,6 +114,7 @@ class LoggerApp {
   // episodes.json; paths.png at most once a second (its drawing grows with the run) unless
   // `final`.
   void write_outputs(bool final);
+  void look_up_geo();
   void name_chart();
   bool run_is_over(std::chrono::steady_clock::time_point now);
   void finish();
@@ -130,6 +132,10 @@ class LoggerApp {
 
   // What has arrived so far.
   std::shared_ptr<const core::Grid> grid_;  // the truth, or (known mode) the chart once here
+  // Where grid_ is on Earth, for paths.png's degree ticks: the scenario's chart YAML's geo
+  // block, looked up once grid_ is here (none without a scenario or a geo block).
+  std::optional<chart_io::GeoBounds> geo_;
+  bool geo_looked_up_ = false;
   std::vector<Vessel> vessels_;
   eval::EvalReport report_;
   long long skipped_events_ = 0;              // of episodes already written
