@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
-# Makes one real chart from the GSHHG full-resolution shoreline, the way the charts in
-# config/charts/ were made (see config/charts/README.md):
+# Makes one real chart on a grid in degrees from the GSHHG full-resolution shoreline, the way
+# the degree grids of config/charts/degree/ were made (see config/charts/README.md). New charts
+# should be UTM ones, with square cells: `usv chart make` (this script stays for those grids).
 #
 #   tools/make_gshhg_chart.sh REGION CELL_M NAME OUTDIR
-#   tools/make_gshhg_chart.sh 5.6/6.2/56.35/56.65 250 mull config/charts/heldout   # west longitudes negative: -6.2/-5.6/...
+#   tools/make_gshhg_chart.sh 5.6/6.2/56.35/56.65 250 mull /tmp/charts   # west longitudes negative: -6.2/-5.6/...
 #
 # REGION is W/E/S/N in degrees (west and south negative). CELL_M is the cell size in metres
 # at the region's centre latitude: the increments given to GMT are in degrees, dy = CELL_M /
 # 111195 (a degree of latitude on the mean Earth sphere) and dx = dy / cos(centre latitude),
 # each then adjusted so that a whole number of cells fills the region exactly.
 # Writes OUTDIR/NAME.png (white = water, black = land, row 0 the northern edge) and
-# OUTDIR/NAME.yaml (map_server keys as in config/charts/kornati.yaml, plus a geo block),
+# OUTDIR/NAME.yaml (map_server keys as in config/charts/degree/kornati.yaml, plus a geo block),
 # and prints the grid size and the share of land.
 #
 # Needs the Debian packages gmt, gmt-gshhg-full and gdal-bin.
