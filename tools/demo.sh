@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on embedded defaults: installs, builds, then runs the demo graph
 # (chart, radar simulator, planner, logger as four DDS processes) on the shipped
-# Zhoushan chart. Results land in runs/demo/: episodes.csv/json, log.txt, paths.png.
+# Zhoushan chart. Results land in runs/demo/: episodes.csv/json, log.txt, paths.png and the
+# paths in lat/lon as paths.geojson and paths.gpx.
 # Extra arguments go to `usv launch`, e.g. planner:=$PWD/config/planners/astar.yaml
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

@@ -13,4 +13,4 @@ add_library(usv_graph STATIC
 target_include_directories(usv_graph PUBLIC include)
 target_link_libraries(usv_graph PUBLIC usv_names usv_dds usv_scenario usv_planning usv_eval usv_chart_io usv_knowledge usv_geo)
 # The recorded episodes (pictures from a recording) read MCAP files; the logger draws paths.png.
-target_link_libraries(usv_graph PRIVATE usv_bag usv_pictures)
+target_link_libraries(usv_graph PRIVATE usv_bag usv_pictures usv_route_export)

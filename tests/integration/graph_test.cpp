@@ -48,7 +48,8 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
                      &out);
   ASSERT_EQ(rc, 0) << out;
   ASSERT_EQ(run(kBin + "/usv eval --planner astar --quiet --episodes " + std::to_string(episodes) + " --seed " +
-                std::to_string(seed) + " --json " + (dir.path() / "eval.json").string()),
+                std::to_string(seed) + " --json " + (dir.path() / "eval.json").string() + " --geojson " +
+                (dir.path() / "eval.geojson").string() + " --gpx " + (dir.path() / "eval.gpx").string()),
             0);
   const auto live = read_json(dir.path() / "live" / "episodes.json");
   const auto eval = read_json(dir.path() / "eval.json");
@@ -78,6 +79,22 @@ TEST(Graph, ReachesEveryGoalAndMatchesInProcessEvaluationCellForCell) {
   };
   EXPECT_EQ(be32(16), 78 + 172 * 6 + 30);  // IHDR width
   EXPECT_EQ(be32(20), 24 + 84 * 6 + 28);   // IHDR height
+  // The logger writes the paths in lat/lon as usv eval does: the same GeoJSON lines and GPX
+  // route points, episode for episode.
+  const auto live_geo = read_json(dir.path() / "live" / "paths.geojson");
+  const auto eval_geo = read_json(dir.path() / "eval.geojson");
+  ASSERT_EQ(live_geo["features"].size(), static_cast<std::size_t>(episodes));
+  for (int i = 0; i < episodes; ++i)
+    EXPECT_EQ(live_geo["features"][i]["geometry"], eval_geo["features"][i]["geometry"]) << "episode " << i;
+  const auto route_points = [](const std::filesystem::path& gpx) {
+    std::ifstream in(gpx);
+    std::string line, points;
+    while (std::getline(in, line))
+      if (line.find("<rtept ") != std::string::npos) points += line + "\n";
+    return points;
+  };
+  EXPECT_FALSE(route_points(dir.path() / "live" / "paths.gpx").empty());
+  EXPECT_EQ(route_points(dir.path() / "live" / "paths.gpx"), route_points(dir.path() / "eval.gpx"));
   std::ifstream log(dir.path() / "live" / "log.txt");
   const std::string log_text((std::istreambuf_iterator<char>(log)), {});
   for (const char* node : {"[chart]", "[radar_simulator]", "[planner]", "[logger]"}) {

@@ -15,6 +15,7 @@
 #include "usv/dds/topic_names.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 #include "usv/pictures/chart_render.hpp"
+#include "usv/route_export/path_export.hpp"
 
 namespace usv::graph {
 
@@ -295,6 +296,10 @@ void LoggerApp::write_outputs(bool final) {
   look_up_geo();
   options.geo = geo_;
   pictures::render_chart_png(*grid_, paths, out_.dir / "paths.png", options);
+  if (geo_reference_) {  // the paths for chartplotters and GIS tools, as usv eval --geojson/--gpx
+    route_export::write_geojson(report_, *geo_reference_, out_.dir / "paths.geojson");
+    route_export::write_gpx(report_, *geo_reference_, out_.dir / "paths.gpx");
+  }
 }
 
 void LoggerApp::look_up_geo() {
@@ -304,13 +309,18 @@ void LoggerApp::look_up_geo() {
   // scenario's chart YAML does, and it is the one drawn when the sizes agree.
   try {
     geo_ = chart_io::load_geo_bounds(config_.scenario->chart_path, grid_->width(), grid_->height());
+    if (geo_) geo_reference_ = std::make_unique<geo::GeoReference>(*geo_, grid_->resolution(), report_.chart);
   } catch (const std::exception& e) {
-    log_.warn(std::string("paths.png without lat/lon ticks: ") + e.what());
+    geo_.reset();
+    log_.warn(std::string("no lat/lon for paths.png, paths.geojson and paths.gpx: ") + e.what());
   }
 }
 
 void LoggerApp::name_chart() {
-  report_.chart = "chart " + std::to_string(grid_->width()) + "x" + std::to_string(grid_->height());
+  // As usv eval names it (the chart YAML's stem) when the scenario says which chart it is;
+  // the chart on /usv/chart carries no name.
+  report_.chart = config_.scenario ? config_.scenario->chart_path.stem().string()
+                                   : "chart " + std::to_string(grid_->width()) + "x" + std::to_string(grid_->height());
 }
 
 bool LoggerApp::run_is_over(std::chrono::steady_clock::time_point now) {

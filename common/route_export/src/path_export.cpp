@@ -57,16 +57,15 @@ std::string geojson_text(const eval::EvalReport& report, const GeoReference& geo
     } else {
       geometry = {{"type", "Point"}, {"coordinates", position(points.front())}};  // a path that never moved
     }
-    features.push_back({{"type", "Feature"},
-                        {"properties",
-                         {{"episode", e.index},
-                          {"outcome", core::outcome_name(e.outcome)},
-                          {"steps", e.steps},
-                          {"path_length_m", e.path_length_m},
-                          {"optimal_length_m", e.optimal_length_m},
-                          {"start", position(geo.cell_centre(e.start))},
-                          {"goal", position(geo.cell_centre(e.goal))}}},
-                        {"geometry", geometry}});
+    nlohmann::json properties = {{"episode", e.index},
+                                 {"outcome", core::outcome_name(e.outcome)},
+                                 {"steps", e.steps},
+                                 {"path_length_m", e.path_length_m},
+                                 {"optimal_length_m", e.optimal_length_m},
+                                 {"start", position(geo.cell_centre(e.start))},
+                                 {"goal", position(geo.cell_centre(e.goal))}};
+    if (!e.vessel.empty()) properties["vessel"] = e.vessel;  // a fleet's logger
+    features.push_back({{"type", "Feature"}, {"properties", properties}, {"geometry", geometry}});
   }
   const nlohmann::json doc = {{"type", "FeatureCollection"},
                               {"name", report.chart + " " + report.planner},
@@ -83,12 +82,16 @@ std::string gpx_text(const eval::EvalReport& report, const GeoReference& geo) {
          "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
          "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 http://www.topografix.com/GPX/1/1/gpx.xsd\">\n"
       << "  <metadata><name>" << xml_escape(report.chart + " " + report.planner) << "</name>"
-      << "<desc>" << xml_escape("usv eval: planner " + report.planner + ", chart " + report.chart + ", knowledge " +
+      << "<desc>" << xml_escape("usv-planning: planner " + report.planner + ", chart " + report.chart + ", knowledge " +
                                 report.knowledge + ", seed " + std::to_string(report.seed))
       << "</desc></metadata>\n";
   char buf[96];
   for (const auto& e : report.episodes) {
-    out << "  <rte>\n    <name>episode " << e.index << "</name>\n"
+    // A fleet's logger has one episode 3 per vessel: the vessel names it apart.
+    const std::string label = (e.vessel.empty() ? "" : xml_escape(e.vessel) + " ") + "episode " + std::to_string(e.index);
+    const std::string point = (e.vessel.empty() ? "" : xml_escape(e.vessel.substr(e.vessel.rfind('/') + 1)) + "-") + "E" +
+                              std::to_string(e.index);
+    out << "  <rte>\n    <name>" << label << "</name>\n"
         << "    <desc>" << core::outcome_name(e.outcome) << " after " << e.steps << " steps, ";
     std::snprintf(buf, sizeof buf, "%.0f m", e.path_length_m);
     out << buf << "</desc>\n    <number>" << e.index << "</number>\n";
@@ -96,7 +99,7 @@ std::string gpx_text(const eval::EvalReport& report, const GeoReference& geo) {
     const auto points = geo.cell_centres(cells);
     for (std::size_t i = 0; i < points.size(); ++i) {
       std::snprintf(buf, sizeof buf, "    <rtept lat=\"%.7f\" lon=\"%.7f\"><name>", points[i].lat, points[i].lon);
-      out << buf << "E" << e.index << "-" << i << "</name></rtept>\n";
+      out << buf << point << "-" << i << "</name></rtept>\n";
     }
     out << "  </rte>\n";
   }

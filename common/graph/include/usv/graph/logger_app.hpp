@@ -37,6 +37,7 @@
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "rcl_interfaces/msg/LogPubSubTypes.h"
 #include "usv/chart_io/chart_info.hpp"
+#include "usv/geo/geo_reference.hpp"
 #include "usv/core/grid.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
@@ -132,9 +133,11 @@ class LoggerApp {
 
   // What has arrived so far.
   std::shared_ptr<const core::Grid> grid_;  // the truth, or (known mode) the chart once here
-  // Where grid_ is on Earth, for paths.png's degree ticks: the scenario's chart YAML's geo
-  // block, looked up once grid_ is here (none without a scenario or a geo block).
+  // Where grid_ is on Earth, for paths.png's degree ticks and the paths in lat/lon
+  // (paths.geojson, paths.gpx): the scenario's chart YAML's geo block, looked up once grid_
+  // is here (none without a scenario or a geo block).
   std::optional<chart_io::GeoBounds> geo_;
+  std::unique_ptr<geo::GeoReference> geo_reference_;
   bool geo_looked_up_ = false;
   std::vector<Vessel> vessels_;
   eval::EvalReport report_;
