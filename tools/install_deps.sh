@@ -16,6 +16,7 @@ packages=(
   gmt gmt-gshhg-full libgdal-dev
   libopenmpi-dev openmpi-bin
   iproute2 fastdds-tools
+  libxml2-utils  # xmllint checks the GPX routes against the GPX 1.1 schema (tests/integration/gpx_schema_test.sh)
 )
 
 missing=()
@@ -27,14 +28,29 @@ done
 # take Debian's only where the commands are missing.
 command -v node >/dev/null 2>&1 || missing+=(nodejs)
 command -v npm >/dev/null 2>&1 || missing+=(npm)
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install_deps: all ${#packages[@]} Debian packages present"
-  exit 0
-fi
-
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-echo "install_deps: installing ${missing[*]}"
-"${sudo_cmd[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-echo "install_deps: done"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} Debian packages present"
+else
+  echo "install_deps: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "install_deps: done"
+fi
+
+# The GPX 1.1 schema (Topografix) that the tests check our routes against. Debian ships it
+# only inside applications; this takes the one file from the pytrainer package, downloaded
+# and unpacked but not installed (none of its dependencies are needed).
+gpx_schema=/usr/local/share/usv-planning/gpx-1.1.xsd
+if [ ! -s "$gpx_schema" ]; then
+  tmp="$(mktemp -d)"
+  chmod 755 "$tmp"  # apt's download sandbox user must be able to write there
+  ( cd "$tmp" && { apt-get download -qq pytrainer 2>/dev/null ||
+                   { "${sudo_cmd[@]}" apt-get update -qq && apt-get download -qq pytrainer; }; } ) &&
+    dpkg-deb -x "$tmp"/pytrainer_*.deb "$tmp/x" &&
+    "${sudo_cmd[@]}" install -D -m 644 "$tmp/x/usr/share/pytrainer/schemas/Topografix_gpx11.xsd" "$gpx_schema" &&
+    echo "install_deps: GPX 1.1 schema in $gpx_schema"
+  rm -rf "$tmp"
+  [ -s "$gpx_schema" ] || { echo "install_deps: could not get the GPX 1.1 schema (package pytrainer)" >&2; exit 1; }
+fi

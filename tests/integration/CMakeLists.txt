@@ -102,6 +102,9 @@ set_tests_properties(Fleet.EightSecuredVesselsAreEachLoggedOnceAsOneVesselRunsOf
 add_test(NAME Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds
          COMMAND fleet_integration_test --gtest_filter=Fleet.EightVessels*)
 set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSeeds PROPERTIES LABELS "integration;slow" TIMEOUT 600)
+# usv eval --gpx against the GPX 1.1 schema (xmllint; tools/install_deps.sh fetches the schema).
+add_test(NAME cli.gpx_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpx_schema_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.gpx_schema PROPERTIES LABELS integration TIMEOUT 120)
 # usv eval --video, read back by ffprobe (skipped without ffmpeg).
 add_test(NAME cli.eval_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/video_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.eval_video PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
