@@ -14,6 +14,7 @@ packages=(
   libssl-dev  # DDS Security: keystores (common/keystore) and enclave checks (common/dds)
   libgtest-dev libgmock-dev
   gmt gmt-gshhg-full libgdal-dev
+  gdal-bin  # ogr2ogr writes the test charts of tests/integration/chart_import_cli_test.sh
   libopenmpi-dev openmpi-bin
   iproute2 fastdds-tools
   libxml2-utils  # xmllint checks the GPX routes against the GPX 1.1 schema (tests/integration/gpx_schema_test.sh)

@@ -78,6 +78,42 @@ TEST(BeliefObservation, CropShowsWhatTheRadarSawAndLeavesTheRestUnknown) {
   EXPECT_EQ(at(v, spec, 2, 1, 0), 0.25f);  // visited once
 }
 
+// The coarse planes at a scale that is no power of two, by the USV near a corner: each crop
+// cell is the share of its 5 x 5 block that is obstacle (off the chart counts), summed 1/25 at
+// a time as the models were trained on (k times 1/25 is not that sum for k = 6), checked
+// against that sum worked out here.
+TEST(BeliefObservation, CoarsePlanesGiveEachBlocksObstacleShareWithOffChartCellsAsObstacles) {
+  const auto truth = walled_grid();
+  const auto spec = belief_spec(*truth, 2, false, 5);
+  ASSERT_EQ(spec.image_channels(), 6);
+  core::Episode ep(truth, cfg(150));
+  const core::Cell at_cell{2, 8};
+  ep.reset(at_cell, {10, 3});
+  ObservationEncoder enc(spec);
+  enc.begin_episode(*truth, ep.config().motion, at_cell, {10, 3});  // the chart known
+  std::vector<float> v(static_cast<std::size_t>(spec.input_dim()));
+  enc.encode(ep.observation(), v.data());
+  int partly_off = 0;
+  for (int cy = -2; cy <= 2; ++cy) {
+    for (int cx = -2; cx <= 2; ++cx) {
+      float expected = 0.0f;
+      int off = 0;
+      for (int fy = 0; fy < 5; ++fy) {
+        for (int fx = 0; fx < 5; ++fx) {
+          const core::Cell c{at_cell.x + cx * 5 - 2 + fx, at_cell.y + cy * 5 - 2 + fy};
+          const bool off_chart = c.x < 0 || c.y < 0 || c.x >= truth->width() || c.y >= truth->height();
+          off += off_chart;
+          if (off_chart || !truth->is_water(c)) expected += 1.0f / 25.0f;
+        }
+      }
+      partly_off += off > 0 && off < 25;
+      EXPECT_EQ(at(v, spec, 3, cx, cy), expected) << cx << "," << cy;  // coarse obstacle plane
+      EXPECT_EQ(at(v, spec, 4, cx, cy), 0.0f) << cx << "," << cy;      // nothing unknown
+    }
+  }
+  EXPECT_GT(partly_off, 0);  // blocks cut by the chart's edge were among them
+}
+
 TEST(BeliefObservation, GuidedRouteChannelAndWaypointFollowTheDStarLiteRoute) {
   const auto truth = walled_grid();
   const auto spec = belief_spec(*truth, 7, true);
