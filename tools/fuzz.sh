@@ -43,7 +43,16 @@ if [[ "$target" == fuzz_mcap_reader ]]; then
 fi
 # 2 GB RSS and 512 MB per allocation: a loader that allocates more for a small file is a finding
 # (the limits are in README.md, "What is promised and how it is tested").
+# The fuzzer's input files go to a folder of this run (fuzz/support/fuzz_support.hpp): the
+# fuzzer removes its own when it ends normally, this script the rest after a crash or Ctrl-C.
+shm=/tmp
+[[ -d /dev/shm ]] && shm=/dev/shm
+USV_FUZZ_WORK_DIR="$(mktemp -d "$shm/usv_fuzz_run_XXXXXX")"
+export USV_FUZZ_WORK_DIR
+trap 'rm -rf "$USV_FUZZ_WORK_DIR"' EXIT
 cd "$build"
-exec nice -n 10 "$build/bin/$target" -max_total_time=$((minutes * 60)) -rss_limit_mb=2048 \
+status=0
+nice -n 10 "$build/bin/$target" -max_total_time=$((minutes * 60)) -rss_limit_mb=2048 \
   -malloc_limit_mb=512 -max_len=65536 -timeout=25 -print_final_stats=1 \
-  -artifact_prefix="$artifacts" "$corpus" "$seeds"
+  -artifact_prefix="$artifacts" "$corpus" "$seeds" || status=$?
+exit "$status"

@@ -13,15 +13,34 @@
 
 namespace usv::fuzz {
 
-// A folder of this process, made once; libFuzzer's -fork/-jobs children each get their own.
-inline const std::filesystem::path& work_dir() {
-  static const std::filesystem::path dir = [] {
-    const char* base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
-    std::string pattern = std::string(base) + "/usv_fuzz_XXXXXX";
+// A folder of this process, made at the first input and removed at exit; libFuzzer's
+// -fork/-jobs children each get their own. A run that ends normally (-max_total_time, -runs, a
+// replay) leaves by exit(), which runs the destructor; a crash, a timeout or Ctrl-C leaves by
+// _Exit, so the folder is made in USV_FUZZ_WORK_DIR when set, which tools/fuzz.sh removes.
+class WorkDir {
+ public:
+  WorkDir() {
+    std::string base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
+    if (const char* given = std::getenv("USV_FUZZ_WORK_DIR"); given && *given) base = given;
+    std::string pattern = base + "/usv_fuzz_XXXXXX";
     if (::mkdtemp(pattern.data()) == nullptr) std::abort();
-    return std::filesystem::path(pattern);
-  }();
-  return dir;
+    path_ = pattern;
+  }
+  ~WorkDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  WorkDir(const WorkDir&) = delete;
+  WorkDir& operator=(const WorkDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline const std::filesystem::path& work_dir() {
+  static const WorkDir dir;
+  return dir.path();
 }
 
 inline std::filesystem::path write_file(const std::string& name, std::string_view bytes) {
