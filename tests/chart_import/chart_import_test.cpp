@@ -340,6 +340,20 @@ TEST(ImportChart, NamesTheInputItCannotUse) {
             std::string::npos);
 }
 
+// std::filesystem::exists threw filesystem_error for a source name longer than NAME_MAX (255
+// bytes), which named no input. A path through a regular file is simply not there.
+TEST(ImportChart, ASourcePathTheFileSystemRefusesIsAnErrorNamingIt) {
+  usv::testing::TempDir dir;
+  const auto too_long = dir.file(std::string(300, 's') + ".tif");
+  EXPECT_EQ(error_of<chart_import::ChartImportError>(
+                [&] { chart_import::import_chart(options(too_long)); }),
+            too_long + ": cannot be looked up: File name too long");
+  const auto through_a_file = dir.write("notes.txt", "not a folder").string() + "/c.tif";
+  EXPECT_EQ(error_of<chart_import::ChartImportError>(
+                [&] { chart_import::import_chart(options(through_a_file)); }),
+            through_a_file + ": no such file");
+}
+
 TEST(ImportChart, RefusesDataAcrossTheAntimeridianWithoutABbox) {
   usv::testing::TempDir dir;
   const auto path = dir.write("dateline.geojson", R"({"type": "FeatureCollection", "features": [

@@ -28,7 +28,8 @@ expect_error() {  # expect_error "what it checks" "expected text" command...
   local out rc
   out="$(timeout 60 "$@" 2>&1)"
   rc=$?
-  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out"; then
+  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out" ||
+    grep -qF "terminate called" <<<"$out"; then
     echo "FAIL: $what (exit $rc): expected \"$text\" in:"
     echo "$out" | head -5
     fails=$((fails + 1))
@@ -103,6 +104,13 @@ expect_error "an empty grid" "(choose a smaller cell)" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --cell 5000 -o "$tmp/x.yaml"
 expect_error "a draft on a vector file" "--draft needs depth areas" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --draft 3 -o "$tmp/x.yaml"
+# Paths the file system refuses: a name over NAME_MAX (255 bytes) was an escaping
+# filesystem_error; a path through a file is not there.
+long_name="$(printf 's%.0s' $(seq 300)).tif"
+expect_error "a source name too long for the file system" "$tmp/$long_name: cannot be looked up: File name too long" \
+  "$bin/usv" chart import "$tmp/$long_name" -o "$tmp/x.yaml"
+expect_error "a source path through a file" "$tmp/junk.tif/c.tif: no such file" \
+  "$bin/usv" chart import "$tmp/junk.tif/c.tif" -o "$tmp/x.yaml"
 
 # A no-go zone over open water between the island and the wall (10.032-10.038 E).
 cat > "$tmp/zone.yaml" <<YAML

@@ -422,7 +422,11 @@ chart_make::LandMask import_s57(const ImportOptions& o, GDALDataset& src, Import
   for (int k = 1; k < 1000; ++k) {
     char ext[8];
     std::snprintf(ext, sizeof ext, ".%03d", k);
-    if (!std::filesystem::exists(stem + ext)) break;
+    // An update is NAME.001 beside NAME.000 (GDAL opens no other base), as long a name in the
+    // folder just looked up; the error_code overload keeps a folder changed since then from
+    // escaping as filesystem_error: there are no more updates.
+    std::error_code ec;
+    if (!std::filesystem::exists(stem + ext, ec)) break;
     ++summary.updates_applied;
   }
   auto* land = src.GetLayerByName("LNDARE");
@@ -551,7 +555,12 @@ chart_make::LandMask import_chart(const ImportOptions& o, ImportSummary* summary
   if (!(o.safety_depth_m >= 0 && std::isfinite(o.safety_depth_m))) {
     fail(o, "--safety-depth " + num(o.safety_depth_m) + ": must be a number of metres >= 0");
   }
-  if (!std::filesystem::exists(o.source)) fail(o, "no such file");
+  // The error_code overload: a path the file system refuses (a name over NAME_MAX, a folder
+  // without search permission) would otherwise escape as filesystem_error, naming no option.
+  std::error_code ec;
+  const bool source_exists = std::filesystem::exists(o.source, ec);
+  if (ec) fail(o, "cannot be looked up: " + ec.message());
+  if (!source_exists) fail(o, "no such file");
   GDALAllRegister();
   QuietGdal quiet;
   GDALDriverH driver =
