@@ -44,5 +44,20 @@ check "altered permissions: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc
 "$bin/usv" security create-enclave "$tmp/nokeystore" /usv/chart_node > /dev/null 2> "$tmp/err"
 rc=$?
 check "create-enclave outside a keystore: exit $rc, names the folder" '[ "$rc" -ne 0 ] && grep -q "$tmp/nokeystore: not a keystore" "$tmp/err"'
+# Paths the file system refuses (a name over NAME_MAX, 255 bytes) escaped as filesystem_error,
+# naming neither the keystore nor the variable; under either strategy they are an error now.
+long="$tmp/$(printf 'k%.0s' $(seq 300))"
+"$bin/usv" security create-keystore "$long" > /dev/null 2> "$tmp/err"
+rc=$?
+check "create-keystore in too long a name: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc" -lt 124 ] && grep -qF "$long/public/ca.cert.pem: cannot be looked up (File name too long)" "$tmp/err"'
+"$bin/usv" security create-enclave "$long" /usv/chart_node > /dev/null 2> "$tmp/err"
+rc=$?
+check "create-enclave in too long a name: exit $rc, names the file" '[ "$rc" -ne 0 ] && [ "$rc" -lt 124 ] && grep -qF "$long/public/ca.cert.pem: cannot be looked up (File name too long)" "$tmp/err"'
+echo "not a folder" > "$tmp/notes.txt"
+"$bin/usv" security create-keystore "$tmp/notes.txt/ks" > /dev/null 2> "$tmp/err"
+rc=$?
+check "create-keystore through a file: exit $rc, names the folder" '[ "$rc" -ne 0 ] && [ "$rc" -lt 124 ] && grep -qF "$tmp/notes.txt/ks/public: cannot create (Not a directory)" "$tmp/err"'
+chart ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$long"
+check "Permissive, keystore name too long: exit $rc, names the variable" '[ "$rc" -ne 0 ] && [ "$rc" -ne 124 ] && grep -qF "ROS_SECURITY_KEYSTORE=$long: cannot look up $long/enclaves (File name too long)" "$tmp/err" && ! grep -q "terminate called" "$tmp/err"'
 [ "$fails" -eq 0 ] || cat "$tmp/err"
 exit "$fails"

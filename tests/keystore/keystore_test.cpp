@@ -259,6 +259,69 @@ TEST(Keystore, AnEnclaveInAFolderThatIsNoKeystoreIsRefused) {
   EXPECT_NE(e.find(": not a keystore"), std::string::npos) << e;
 }
 
+// std::filesystem::exists threw filesystem_error for a keystore name longer than NAME_MAX
+// (255 bytes): `usv security` said neither which file it looked for nor why.
+TEST(Keystore, AKeystorePathTooLongForTheFileSystemIsAnErrorNamingIt) {
+  usv::testing::TempDir tmp;
+  const fs::path ks = tmp.path() / std::string(300, 'k');
+  const std::string looked_up =
+      (ks / "public" / "ca.cert.pem").string() + ": cannot be looked up (File name too long)";
+  EXPECT_EQ(error_of<usv::keystore::KeystoreError>([&] { usv::keystore::create_keystore(ks); }),
+            looked_up);
+  EXPECT_EQ(error_of<usv::keystore::KeystoreError>(
+                [&] { usv::keystore::create_enclave(ks, "/usv/chart_node"); }),
+            looked_up);
+}
+
+TEST(Keystore, AKeystorePathThroughARegularFileIsAnErrorNamingIt) {
+  usv::testing::TempDir tmp;
+  const fs::path ks = tmp.write("notes.txt", "not a folder") / "ks";
+  EXPECT_EQ(error_of<usv::keystore::KeystoreError>([&] { usv::keystore::create_keystore(ks); }),
+            (ks / "public").string() + ": cannot create (Not a directory)");
+  EXPECT_NE(error_of<usv::keystore::KeystoreError>([&] {
+              usv::keystore::create_enclave(ks, "/usv/chart_node");
+            }).find(ks.string() + ": not a keystore"),
+            std::string::npos);
+}
+
+// std::filesystem::is_directory threw filesystem_error for a keystore (ROS_SECURITY_KEYSTORE)
+// or an enclave name longer than NAME_MAX: the node died naming neither. It is an error under
+// either strategy, since the file system cannot say that the keystore is missing.
+TEST(Security, AKeystorePathTooLongForTheFileSystemIsAnErrorNamingItEvenWhenPermissive) {
+  usv::testing::TempDir tmp;
+  const fs::path ks = tmp.path() / std::string(300, 'k');
+  for (const auto strategy : {SecurityStrategy::kEnforce, SecurityStrategy::kPermissive}) {
+    SecuritySettings s = enforce(ks);
+    s.strategy = strategy;
+    eprosima::fastdds::dds::DomainParticipantQos qos;
+    EXPECT_EQ(error_of<SecurityError>(
+                  [&] { usv::dds::add_security_properties(qos, "/usv/chart_node", s); }),
+              "ROS_SECURITY_KEYSTORE=" + ks.string() + ": cannot look up " +
+                  (ks / "enclaves").string() + " (File name too long)");
+  }
+}
+
+TEST(Security, AKeystorePathThroughARegularFileIsNotFound) {
+  usv::testing::TempDir tmp;
+  const fs::path ks = tmp.write("notes.txt", "not a folder") / "ks";
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  EXPECT_NE(error_of<SecurityError>([&] {
+              usv::dds::add_security_properties(qos, "/usv/chart_node", enforce(ks));
+            }).find("keystore " + ks.string() + " not found"),
+            std::string::npos);
+}
+
+TEST_F(KeystoreTest, AnEnclaveNameTooLongForTheFileSystemIsAnErrorNamingIt) {
+  SecuritySettings s = enforce(ks_);
+  s.enclave_override = "/usv/" + std::string(300, 'e');
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  EXPECT_EQ(error_of<SecurityError>(
+                [&] { usv::dds::add_security_properties(qos, "/usv/chart_node", s); }),
+            "enclave " + s.enclave_override + ": cannot look up " +
+                fs::absolute(ks_ / "enclaves" / s.enclave_override.substr(1)).string() +
+                " (File name too long)");
+}
+
 TEST(Security, AnUnknownStrategyIsAnError) {
   setenv("ROS_SECURITY_STRATEGY", "enforce", 1);
   EXPECT_EQ(error_of<SecurityError>([] { SecuritySettings::from_environment(); }),

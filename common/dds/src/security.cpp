@@ -88,12 +88,30 @@ void check_signed_by(const fs::path& file, X509* ca, const fs::path& ca_file) {
   }
 }
 
+// The type of `path`, not_found when it or a folder on the way is missing. The error_code
+// overload: a path the file system refuses (a name over NAME_MAX, a folder without search
+// permission) is an error naming `what` and the path under either strategy (it is not known
+// to be missing), instead of an escaping filesystem_error that names neither.
+fs::file_type type_of(const fs::path& path, const std::string& what) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::none) {
+    throw SecurityError(what + ": cannot look up " + path.string() + " (" + ec.message() + ")");
+  }
+  return status.type();
+}
+
 // Every file of the enclave, in the order a reader would look at them.
 void check_enclave_files(const fs::path& dir) {
   namespace f = enclave_files;
   for (const char* name :
        {f::kIdentityCa, f::kCert, f::kKey, f::kPermissionsCa, f::kGovernance, f::kPermissions}) {
-    if (!fs::exists(dir / name)) {
+    std::error_code ec;
+    const bool found = fs::exists(dir / name, ec);
+    if (ec) {
+      throw SecurityError((dir / name).string() + ": cannot be looked up (" + ec.message() + ")");
+    }
+    if (!found) {
       throw SecurityError((dir / name).string() +
                           ": missing from the enclave (usv security create-enclave writes it)");
     }
@@ -211,7 +229,8 @@ SecurityOutcome add_security_properties(eprosima::fastdds::dds::DomainParticipan
     return missing(settings, "ROS_SECURITY_ENABLE=true but ROS_SECURITY_KEYSTORE is not set", out);
   }
   const fs::path keystore(settings.keystore);
-  if (!fs::is_directory(keystore / "enclaves")) {
+  if (type_of(keystore / "enclaves", "ROS_SECURITY_KEYSTORE=" + keystore.string()) !=
+      fs::file_type::directory) {
     return missing(settings,
                    "keystore " + keystore.string() +
                        " not found (no enclaves/ folder; usv security create-keystore makes one)",
@@ -223,7 +242,7 @@ SecurityOutcome add_security_properties(eprosima::fastdds::dds::DomainParticipan
   }
   const fs::path dir = fs::absolute(keystore / "enclaves" / out.enclave.substr(1));
   out.enclave_dir = dir.string();
-  if (!fs::is_directory(dir)) {
+  if (type_of(dir, "enclave " + out.enclave) != fs::file_type::directory) {
     return missing(settings,
                    "enclave " + out.enclave + " not found: no folder " + dir.string() +
                        " (usv security create-enclave " + keystore.string() + " " + out.enclave +

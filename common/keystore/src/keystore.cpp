@@ -95,12 +95,31 @@ X509Ptr make_certificate(const std::string& cn, EVP_PKEY* key, X509* issuer, EVP
   return cert;
 }
 
+// Whether `file` exists. The error_code overload: a path the file system refuses (a name over
+// NAME_MAX, a folder without search permission) is a KeystoreError naming it, not an escaping
+// filesystem_error.
+bool file_exists(const fs::path& file) {
+  std::error_code ec;
+  const bool found = fs::exists(file, ec);
+  if (ec) throw KeystoreError(file.string() + ": cannot be looked up (" + ec.message() + ")");
+  return found;
+}
+
+// Only the owner may read a key (or enter private/); a file or folder of another owner left in
+// the keystore cannot be changed so, and is an error naming it.
+void owner_only(const fs::path& path, fs::perms perms) {
+  std::error_code ec;
+  fs::permissions(path, perms, fs::perm_options::replace, ec);
+  if (ec) {
+    throw KeystoreError(path.string() + ": cannot make it private to its owner (" + ec.message() +
+                        ")");
+  }
+}
+
 BioPtr create_file(const fs::path& file, bool secret = false) {
   BioPtr bio(BIO_new_file(file.c_str(), "w"));
   if (!bio) fail(file.string() + ": cannot create");
-  if (secret)
-    fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write,
-                    fs::perm_options::replace);
+  if (secret) owner_only(file, fs::perms::owner_read | fs::perms::owner_write);
   return bio;
 }
 
@@ -222,7 +241,7 @@ std::string permissions_xml(const usv::dds::EnclavePolicy& policy, const std::st
 }
 
 void create_keystore(const fs::path& dir) {
-  if (fs::exists(dir / "public" / "ca.cert.pem")) {
+  if (file_exists(dir / "public" / "ca.cert.pem")) {
     throw KeystoreError(dir.string() + ": already a keystore (public/ca.cert.pem exists)");
   }
   for (const char* sub : {"public", "private", "enclaves"}) {
@@ -230,7 +249,7 @@ void create_keystore(const fs::path& dir) {
     fs::create_directories(dir / sub, ec);
     if (ec) throw KeystoreError((dir / sub).string() + ": cannot create (" + ec.message() + ")");
   }
-  fs::permissions(dir / "private", fs::perms::owner_all, fs::perm_options::replace);
+  owner_only(dir / "private", fs::perms::owner_all);
   const KeyPtr ca_key = make_key();
   const X509Ptr ca = make_certificate(kCaName, ca_key.get(), nullptr, ca_key.get());
   for (const char* name : {"ca", "identity_ca", "permissions_ca"}) {
@@ -249,8 +268,8 @@ void create_enclave(const fs::path& dir, const std::string& enclave) {
     for (const auto& p : usv::dds::enclave_policies()) known += " " + p.enclave;
     throw KeystoreError("enclave \"" + enclave + "\": not in the enclave table; known:" + known);
   }
-  if (!fs::exists(dir / "public" / "ca.cert.pem") ||
-      !fs::exists(dir / "enclaves" / "governance.p7s")) {
+  if (!file_exists(dir / "public" / "ca.cert.pem") ||
+      !file_exists(dir / "enclaves" / "governance.p7s")) {
     throw KeystoreError(
         dir.string() +
         ": not a keystore (no public/ca.cert.pem or enclaves/governance.p7s; usv security "
