@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "support/error_of.hpp"
 #include "support/temp_dir.hpp"
 #include "usv/chart_io/chart_info.hpp"
@@ -84,6 +86,26 @@ TEST(MakeLandMask, ZhoushanOnUtmHasTheLandOfTheDegreeChart) {
   // UTM's scale factor near the central meridian of zone 51 (123°E): ~0.04 %.
   EXPECT_LT(made.cell_size->worst_deviation, 0.001);
   EXPECT_NEAR(mask.land_share(), 1.0 - made.water_share, 1e-12);
+}
+
+// std::filesystem::temp_directory_path threw filesystem_error for a TMPDIR that is no folder
+// (a file, a name over NAME_MAX): `usv chart make` said neither where nor which variable.
+TEST(MakeLandMask, ATmpdirThatIsNoFolderIsAnErrorNamingIt) {
+  usv::testing::TempDir dir;
+  const char* before = std::getenv("TMPDIR");
+  const std::string kept = before ? before : "";
+  const auto grid = chart_make::plan_utm_grid(kZhoushan, 102);
+  for (const std::string& tmpdir :
+       {dir.write("notes.txt", "not a folder").string(), dir.file(std::string(300, 't'))}) {
+    setenv("TMPDIR", tmpdir.c_str(), 1);
+    const auto e = error_of<chart_make::ChartMakeError>([&] { chart_make::make_land_mask(kZhoushan, grid); });
+    EXPECT_EQ(e.rfind("no folder for GMT's temporary files: TMPDIR=" + tmpdir + ": ", 0), 0u) << e;
+  }
+  if (before) {
+    setenv("TMPDIR", kept.c_str(), 1);
+  } else {
+    unsetenv("TMPDIR");
+  }
 }
 
 TEST(WriteChart, RefusesAnOutputThatIsNotYaml) {

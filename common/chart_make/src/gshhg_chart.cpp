@@ -52,7 +52,16 @@ void box_boundary(double x0, double x1, double y0, double y1, int n, std::vector
 
 struct TempDir {
   TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "usv_chart_make_XXXXXX").string();
+    // The error_code overload: a TMPDIR that is no folder (or a name the file system refuses)
+    // would otherwise escape as filesystem_error, not saying where the folder was to be made.
+    std::error_code ec;
+    const auto tmp = std::filesystem::temp_directory_path(ec);
+    if (ec) {
+      const char* env = std::getenv("TMPDIR");
+      throw ChartMakeError("no folder for GMT's temporary files: TMPDIR=" + std::string(env ? env : "") + ": " +
+                           ec.message());
+    }
+    std::string tmpl = (tmp / "usv_chart_make_XXXXXX").string();
     if (!mkdtemp(tmpl.data())) throw ChartMakeError("cannot create a temporary folder in " + tmpl);
     path = tmpl;
   }
