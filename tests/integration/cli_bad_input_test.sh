@@ -15,7 +15,8 @@ expect_error() {  # expect_error "what it checks" "expected text" command...
   local out rc
   out="$(timeout 60 "$@" 2>&1)"
   rc=$?
-  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out"; then
+  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out" ||
+    grep -qF "terminate called" <<<"$out"; then
     echo "FAIL: $what (exit $rc): expected \"$text\" in:"
     echo "$out" | head -5
     fails=$((fails + 1))
@@ -79,7 +80,27 @@ printf 'image: %s/config/charts/zhoushan.png\nresolution: 102\norigin: [0, 0, 0]
 expect_error "eval --gpx on a chart without a geo block" 'nogeo.yaml: the chart has no geo block' "$bin/usv" eval --planner astar --chart "$tmp/nogeo.yaml" --episodes 1 --gpx "$tmp/p.gpx"
 expect_error "chart info of a missing file" 'cannot open file' "$bin/usv" chart info "$tmp/none.yaml"
 
-# A radar shorter than a diagonal move is a warning, not an error: the run goes on.
+# Paths the file system refuses, at every verb that takes a folder: a name over NAME_MAX (255
+# bytes), a path through a file, a file's path past PATH_MAX (4096 bytes) in a folder within it.
+# They escaped as filesystem_error, naming no option.
+long="$tmp/$(printf 'd%.0s' $(seq 300))"
+deep() {  # deep N: a folder path of N bytes under $tmp, each name within NAME_MAX
+  local p="$tmp"
+  while [ $(($1 - ${#p})) -gt 201 ]; do p="$p/$(printf 'd%.0s' $(seq 100))"; done
+  printf '%s/%s' "$p" "$(printf 'd%.0s' $(seq $(($1 - ${#p} - 1))))"
+}
+expect_error "logger --out too long a name" "--out $long: cannot create the output folder (File name too long)" "$bin/usv_logger_node" --out "$long"
+deep_logger="$(deep 4090)"  # deep_logger/episodes.json: 4104 bytes
+expect_error "logger --resume past PATH_MAX" "--out $deep_logger: cannot look up episodes.json to resume (File name too long)" "$bin/usv_logger_node" --out "$deep_logger" --resume
+expect_error "train --out too long a name" "output directory '$long' cannot be created: File name too long" "$bin/usv" train --config "$share/config/train/ppo_zhoushan.yaml" --out "$long"
+deep_train="$(deep 4073)"  # its write probe fits PATH_MAX, checkpoint.safetensors not
+expect_error "train --resume past PATH_MAX" "--resume: the checkpoint '$deep_train/checkpoint.safetensors' cannot be looked up: File name too long" "$bin/usv" train --config "$share/config/train/ppo_zhoushan.yaml" --resume "$deep_train"
+expect_error "suite --out too long a name" "--out $long: cannot create the output folder (File name too long)" "$bin/usv" suite --config "$share/config/suites/zero_shot.yaml" --out "$long"
+expect_error "suite --out through a file" "--out $tmp/planner.yaml/out: cannot create the output folder (Not a directory)" "$bin/usv" suite --config "$share/config/suites/zero_shot.yaml" --out "$tmp/planner.yaml/out"
+expect_error "chart-generate -o in too long a name" "-o $long/c.yaml: cannot create its folder (File name too long)" "$bin/usv" chart-generate --seed 1 -o "$long/c.yaml"
+expect_error "bag info of too long a name" "$long: cannot be looked up: File name too long" "$bin/usv" bag info "$long"
+expect_error "launch --out empty" '--out: expected a folder, got an empty path' "$bin/usv" launch "$tmp/launch.yaml" --out ""
+
 printf 'chart: %s/config/charts/zhoushan.yaml\nradar: {range_m: 120}\nepisodes: 1\n' "$share" > "$tmp/short_radar.yaml"
 out="$(timeout 60 "$bin/usv" eval --planner astar --scenario "$tmp/short_radar.yaml" --quiet 2>&1)"
 if [ $? -ne 0 ] || ! grep -qF 'radar range_m 120 is shorter than a diagonal move on cells of 102 m' <<<"$out"; then

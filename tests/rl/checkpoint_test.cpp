@@ -103,6 +103,27 @@ TEST_F(Checkpoint, RefusesAnotherConfigNamingTheKeyAndACheckpointCutShort) {
   EXPECT_THROW(run_training(config(512), fresh), std::runtime_error);
 }
 
+// std::filesystem::exists threw filesystem_error for a --resume folder that fits PATH_MAX
+// (4096 bytes with its end) when its checkpoint's path does not: the run died naming no option.
+TEST_F(Checkpoint, AResumeCheckpointPathTooLongForTheFileSystemIsAnErrorNamingIt) {
+  // 4073 bytes: DIR/.usv_train_write_test (the write probe) is 4095, within PATH_MAX;
+  // DIR/checkpoint.safetensors is 4096.
+  std::string dir = dir_.path().string();
+  while (4073 - dir.size() > 201) dir += "/" + std::string(100, 'd');
+  dir += "/" + std::string(4073 - dir.size() - 1, 'd');
+  RunOptions options;
+  options.out_dir = dir;
+  options.resume = true;
+  try {
+    run_training(config(512), options);
+    FAIL() << "resumed from a checkpoint path of 4096 bytes";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "--resume: the checkpoint '" + dir +
+                                         "/checkpoint.safetensors' cannot be looked up: File "
+                                         "name too long");
+  }
+}
+
 TEST_F(Checkpoint, InitFromOnAChartOfAnotherSizeKeepsTheModelsObservation) {
   RunOptions first;
   first.out_dir = dir_.path() / "first";

@@ -123,7 +123,16 @@ int run_chart_generate(const Args& argv) {
   archipelago::ArchipelagoStats stats;
   const core::Grid grid = archipelago::make_archipelago(config, seed, &stats);
 
-  if (yaml_path.has_parent_path()) std::filesystem::create_directories(yaml_path.parent_path());
+  // The error_code overload: a folder the file system refuses (a name over NAME_MAX, a path
+  // through a file) would otherwise escape as filesystem_error, naming no option.
+  if (yaml_path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(yaml_path.parent_path(), ec);
+    if (ec) {
+      throw std::runtime_error("-o " + yaml_path.string() + ": cannot create its folder (" +
+                               ec.message() + ")");
+    }
+  }
   const std::string image = yaml_path.stem().string() + ".png";
   write_chart_image(grid, yaml_path.parent_path() / image);
   write_chart_yaml(yaml_path, image, config, seed);

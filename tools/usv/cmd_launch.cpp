@@ -47,6 +47,8 @@ int run_launch(const Args& argv) {
   launch::SubstitutionContext ctx;
   ctx.share_dir = USV_SOURCE_DIR;
   ctx.bin_dir = own_bin_dir();
+  // std::filesystem::absolute throws filesystem_error for an empty path.
+  if (args.get("--out").empty()) args.fail("--out: expected a folder, got an empty path");
   ctx.out_dir = std::filesystem::absolute(args.get("--out")).string();
   ctx.domain_id = resolve_domain(args.get_optional("--domain"));
   for (const auto& kv : args.rest_values()) {

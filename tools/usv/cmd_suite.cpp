@@ -34,7 +34,14 @@ int run_suite(const Args& argv) {
   if (args.has("--episodes"))
     suite.episodes = static_cast<int>(args.get_int_at_least("--episodes", 1));
   const std::filesystem::path out = args.get("--out");
-  std::filesystem::create_directories(out / "runs");
+  // The error_code overload: a folder the file system refuses (a name over NAME_MAX, a path
+  // through a file) would otherwise escape as filesystem_error, naming no option.
+  std::error_code ec;
+  std::filesystem::create_directories(out / "runs", ec);
+  if (ec) {
+    throw std::runtime_error("--out " + out.string() + ": cannot create the output folder (" +
+                             ec.message() + ")");
+  }
 
   // Load everything first, so a bad scenario or planner fails before any work.
   struct Chart {

@@ -129,11 +129,18 @@ RecordSummary Recorder::summary() const {
 }
 
 std::vector<std::string> bag_files(const std::string& path) {
+  // The error_code overloads: a path the file system refuses (a name over NAME_MAX, a folder
+  // without read or search permission) is named with the reason, not called missing or left
+  // to escape as filesystem_error.
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw std::runtime_error(path + ": no such file or folder");
+  const bool exists = fs::exists(path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot be looked up: " + ec.message());
+  if (!exists) throw std::runtime_error(path + ": no such file or folder");
   if (!fs::is_directory(path, ec)) return {path};
   std::vector<std::pair<long long, std::string>> found;
-  for (const auto& entry : fs::directory_iterator(path)) {
+  fs::directory_iterator entries(path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot list the folder: " + ec.message());
+  for (const auto& entry : entries) {
     if (entry.path().extension() != ".mcap") continue;
     const std::string stem = entry.path().stem().string();
     const std::size_t underscore = stem.rfind('_');

@@ -133,7 +133,15 @@ LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir, bool resu
   Outputs out;
   out.dir = out_dir;
   const auto json_path = out.dir / "episodes.json";
-  resume = resume && std::filesystem::exists(json_path);
+  if (resume) {
+    // The error_code overload: a path the file system refuses (past PATH_MAX with the file's
+    // name, a folder without search permission) would otherwise escape as filesystem_error.
+    resume = std::filesystem::exists(json_path, ec);
+    if (ec) {
+      throw std::runtime_error("--out " + out_dir + ": cannot look up episodes.json to resume (" +
+                               ec.message() + ")");
+    }
+  }
   if (resume) {
     std::ifstream in(json_path);
     try {

@@ -59,7 +59,15 @@ nlohmann::json resumable_part(nlohmann::json j) {
 
 // Returns the env steps the checkpoint had taken.
 long long check_resumable(const std::string& checkpoint, const nlohmann::json& config) {
-  if (!std::filesystem::exists(checkpoint)) {
+  // The error_code overload: a path the file system refuses (past PATH_MAX, a folder without
+  // search permission) would otherwise escape as filesystem_error, naming no option.
+  std::error_code ec;
+  const bool found = std::filesystem::exists(checkpoint, ec);
+  if (ec) {
+    throw std::runtime_error("--resume: the checkpoint '" + checkpoint +
+                             "' cannot be looked up: " + ec.message());
+  }
+  if (!found) {
     throw std::runtime_error("--resume: no checkpoint '" + checkpoint +
                              "' (a run writes one with --checkpoint-every N)");
   }
