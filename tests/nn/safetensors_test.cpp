@@ -102,6 +102,15 @@ TEST(Safetensors, ReportsAMissingFile) {
   test::expect_load_error(dir.file("nowhere.safetensors"), "does not exist");
 }
 
+// A name over NAME_MAX (255 bytes) was reported as missing; a path through a file is missing.
+TEST(Safetensors, ReportsAPathTheFileSystemRefusesWithItsReason) {
+  test::TempDir dir;
+  test::expect_load_error(dir.file(std::string(300, 'm') + ".safetensors"),
+                          "cannot be looked up: File name too long");
+  test::expect_load_error(dir.write("notes.txt", "not a folder").string() + "/m.safetensors",
+                          "does not exist");
+}
+
 // /dev/zero would be read forever: only regular files are read.
 TEST(Safetensors, RefusesAPathThatIsNotARegularFile) {
   test::expect_load_error("/dev/zero", "not a regular file");

@@ -135,8 +135,12 @@ void save_safetensors(const std::string& path, const TensorMap& tensors, const M
 
 SafetensorsFile load_safetensors(const std::string& path) {
   if (!host_is_little_endian()) throw ModelFileError(path, "big-endian hosts are not supported");
+  // A path the file system refuses (a name over NAME_MAX, a folder without search permission)
+  // is said so, not called missing.
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw ModelFileError(path, "file does not exist");
+  const bool exists = std::filesystem::exists(path, ec);
+  if (ec) throw ModelFileError(path, "cannot be looked up: " + ec.message());
+  if (!exists) throw ModelFileError(path, "file does not exist");
   if (!std::filesystem::is_regular_file(path, ec)) throw ModelFileError(path, "not a regular file");
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
   if (!ec && file_bytes > kMaxModelFileBytes) {
