@@ -70,9 +70,10 @@ struct SecurityOutcome {
 // `qos` when `settings` enable security. Checks every file first, so a problem is named by
 // its file: a certificate or key that is not PEM, a cert not issued by the identity CA or
 // not matching its key, a governance or permissions document that is not S/MIME signed by
-// the permissions CA. Throws SecurityError for those, and for a missing keystore or enclave
-// under Enforce; under Permissive a missing one is a warning on stderr and `qos` stays as it
-// was.
+// the permissions CA. Throws SecurityError for those, for a keystore or enclave path the file
+// system cannot look up (a name over NAME_MAX, a folder without search permission), and for a
+// missing keystore or enclave under Enforce; under Permissive a missing one is a warning on
+// stderr and `qos` stays as it was.
 SecurityOutcome add_security_properties(eprosima::fastdds::dds::DomainParticipantQos& qos,
                                         const std::string& enclave,
                                         const SecuritySettings& settings);
