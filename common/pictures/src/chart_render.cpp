@@ -125,7 +125,8 @@ void draw_edge_ticks(cv::Mat& img, cv::Rect chart, const chart_io::GeoBounds& ge
     const int py = chart.y + chart.height - static_cast<int>(std::lround(cells * px_per_cell_y));
     cv::line(img, {chart.x - 5, py}, {chart.x, py}, kText, 1);
     const auto t = degree_label(v, ys, false);
-    cv::putText(img, t, {2, py + 4}, kFont, 0.4, kText, 1, cv::LINE_AA);
+    // A parallel on the chart's top edge: its label below the title line, not on it.
+    cv::putText(img, t, {2, std::max(py + 4, chart.y + 10)}, kFont, 0.4, kText, 1, cv::LINE_AA);
   }
 }
 
