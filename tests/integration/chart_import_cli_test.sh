@@ -8,30 +8,14 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-fails=0
-pass=0
+. "$(dirname "$0")/lib.sh"  # expect_error, and $fails and $pass at 0
 
+# Here a check runs a command (lib.sh's check evaluates a condition).
 check() {  # check "what" command...: must exit 0
   local what="$1"
   shift
   if ! out="$(timeout 60 "$@" 2>&1)"; then
     echo "FAIL: $what: $out" | head -5
-    fails=$((fails + 1))
-  else
-    pass=$((pass + 1))
-  fi
-}
-
-expect_error() {  # expect_error "what it checks" "expected text" command...
-  local what="$1" text="$2"
-  shift 2
-  local out rc
-  out="$(timeout 60 "$@" 2>&1)"
-  rc=$?
-  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out" ||
-    grep -qF "terminate called" <<<"$out"; then
-    echo "FAIL: $what (exit $rc): expected \"$text\" in:"
-    echo "$out" | head -5
     fails=$((fails + 1))
   else
     pass=$((pass + 1))

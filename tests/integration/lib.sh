@@ -21,6 +21,26 @@ take_test_domain() {
 fails=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 
+# expect_error WHAT TEXT COMMAND...: COMMAND must fail cleanly within 60 s (a non-zero exit
+# below 124, so no timeout or signal) with TEXT in its output, and no "terminate called" (an
+# exception that escaped). Counts $fails and $pass; prints the output of a failure.
+pass=0
+expect_error() {
+  local what="$1" text="$2"
+  shift 2
+  local out rc
+  out="$(timeout 60 "$@" 2>&1)"
+  rc=$?
+  if [ "$rc" -eq 0 ] || [ "$rc" -ge 124 ] || ! grep -qF -- "$text" <<<"$out" ||
+    grep -qF "terminate called" <<<"$out"; then
+    echo "FAIL: $what (exit $rc): expected \"$text\" in:"
+    echo "$out" | head -5
+    fails=$((fails + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+
 # launch_demo_with_greedy OUT_DIR LOG: starts `usv launch` of the demo graph (greedy planner,
 # episodes without end) in the background on $domain; sets $launcher to its pid.
 launch_demo_with_greedy() {
