@@ -45,8 +45,7 @@ fi
 # and unpacked but not installed (none of its dependencies are needed).
 gpx_schema=/usr/local/share/usv-planning/gpx-1.1.xsd
 if [ ! -s "$gpx_schema" ]; then
-  tmp="$(mktemp -d)"
-  chmod 755 "$tmp"  # apt's download sandbox user must be able to write there
+  tmp="$(mktemp -d)"  # as root, apt downloads into it unsandboxed (its warning is silenced)
   ( cd "$tmp" && { apt-get download -qq pytrainer 2>/dev/null ||
                    { "${sudo_cmd[@]}" apt-get update -qq && apt-get download -qq pytrainer; }; } ) &&
     dpkg-deb -x "$tmp"/pytrainer_*.deb "$tmp/x" &&
