@@ -302,7 +302,7 @@ void LoggerApp::write_outputs(bool final) {
   options.title = report_.chart + ": " + std::to_string(report_.episodes.size()) + " episodes" +
                   (truth_ ? " (" + report_.knowledge + ", true chart)" : std::string());
   look_up_geo();
-  options.geo = geo_;
+  if (geo_reference_) options.geo = geo_reference_->bounds();
   pictures::render_chart_png(*grid_, paths, out_.dir / "paths.png", options);
   if (geo_reference_) {  // the paths for chartplotters and GIS tools, as usv eval --geojson/--gpx
     route_export::write_geojson(report_, *geo_reference_, out_.dir / "paths.geojson");
@@ -316,10 +316,9 @@ void LoggerApp::look_up_geo() {
   // The chart on /usv/chart carries no geo reference (nav_msgs/OccupancyGrid has none); the
   // scenario's chart YAML does, and it is the one drawn when the sizes agree.
   try {
-    geo_ = chart_io::load_geo_bounds(config_.scenario->chart_path, grid_->width(), grid_->height());
-    if (geo_) geo_reference_ = std::make_unique<geo::GeoReference>(*geo_, grid_->resolution(), report_.chart);
+    const auto bounds = chart_io::load_geo_bounds(config_.scenario->chart_path, grid_->width(), grid_->height());
+    if (bounds) geo_reference_ = std::make_unique<geo::GeoReference>(*bounds, grid_->resolution(), report_.chart);
   } catch (const std::exception& e) {
-    geo_.reset();
     log_.warn(std::string("no lat/lon for paths.png, paths.geojson and paths.gpx: ") + e.what());
   }
 }

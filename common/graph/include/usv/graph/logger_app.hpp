@@ -36,7 +36,6 @@
 
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "rcl_interfaces/msg/LogPubSubTypes.h"
-#include "usv/chart_io/chart_info.hpp"
 #include "usv/core/grid.hpp"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
@@ -136,7 +135,6 @@ class LoggerApp {
   // Where grid_ is on Earth, for paths.png's degree ticks and the paths in lat/lon
   // (paths.geojson, paths.gpx): the scenario's chart YAML's geo block, looked up once grid_
   // is here (none without a scenario or a geo block).
-  std::optional<chart_io::GeoBounds> geo_;
   std::unique_ptr<geo::GeoReference> geo_reference_;
   bool geo_looked_up_ = false;
   std::vector<Vessel> vessels_;
