@@ -10,6 +10,7 @@
 #include "support/temp_dir.hpp"
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
+#include "usv/geo/geo_reference.hpp"
 
 using namespace usv;
 
@@ -30,7 +31,11 @@ TEST(ParseRegion, ReadsWestEastSouthNorth) {
 }
 
 TEST(ParseRegion, RejectsWhatAUtmGridCannotHold) {
-  EXPECT_NE(error_of([] { chart_make::parse_region("179/-179/50/51"); }).find("antimeridian"), std::string::npos);
+  // West east of east is a region across the antimeridian only if that makes it at most
+  // 180° wide; 20/10 is a slip, not 350° of longitude.
+  EXPECT_NE(error_of([] { chart_make::parse_region("20/10/50/51"); })
+                .find("west (20) must be less than east (10); a region across the antimeridian is written"),
+            std::string::npos);
   EXPECT_NE(error_of([] { chart_make::parse_region("10/20/80/86"); }).find("UTM covers 80°S to 84°N"), std::string::npos);
   EXPECT_NE(error_of([] { chart_make::parse_region("10/20/-85/-81"); }).find("UTM covers"), std::string::npos);
   EXPECT_NE(error_of([] { chart_make::parse_region("10/20/51/50"); }).find("south (51) must be less than north (50)"),
@@ -38,7 +43,35 @@ TEST(ParseRegion, RejectsWhatAUtmGridCannotHold) {
   EXPECT_NE(error_of([] { chart_make::parse_region("10/20/50"); }).find("expected four numbers W/E/S/N"), std::string::npos);
   EXPECT_NE(error_of([] { chart_make::parse_region("10/20/50/51/52"); }).find("expected four numbers"), std::string::npos);
   EXPECT_NE(error_of([] { chart_make::parse_region("10/2x/50/51"); }).find("\"2x\" is not a number"), std::string::npos);
-  EXPECT_NE(error_of([] { chart_make::parse_region("-190/20/50/51"); }).find("[-180, 180]"), std::string::npos);
+  EXPECT_NE(error_of([] { chart_make::parse_region("-190/20/50/51"); }).find("longitude -190 is outside [-180, 360]"),
+            std::string::npos);
+}
+
+// Taveuni (Fiji) lies across the 180th meridian: GMT writes such a region 179.7/180.3, and
+// people also write 179.7/-179.7; both are one region with east past 180.
+TEST(ParseRegion, TakesARegionAcrossTheAntimeridianEitherWay) {
+  for (const char* text : {"179.7/180.3/-17.1/-16.6", "179.7/-179.7/-17.1/-16.6"}) {
+    const auto r = chart_make::parse_region(text);
+    EXPECT_DOUBLE_EQ(r.west, 179.7) << text;
+    EXPECT_DOUBLE_EQ(r.east, 180.3) << text;
+  }
+  const auto pacific = chart_make::parse_region("185/190/50/51");  // 0-360 longitudes
+  EXPECT_DOUBLE_EQ(pacific.west, -175);
+  EXPECT_DOUBLE_EQ(pacific.east, -170);
+}
+
+// UTM is the same in every zone, so a region 3° west of its zone's central meridian has
+// the same grid in zone 1 (across the antimeridian, -177° central) as in zone 32 (9°).
+TEST(PlanUtmGrid, ARegionAcrossTheAntimeridianHasTheGridOfTheSameRegionInAnotherZone) {
+  const auto across = chart_make::plan_utm_grid(chart_make::parse_region("179.9/-179.9/-17.1/-16.9"), 100);
+  const auto same = chart_make::plan_utm_grid(chart_make::parse_region("5.9/6.1/-17.1/-16.9"), 100);
+  EXPECT_EQ(across.zone, 1);
+  EXPECT_EQ(across.epsg, 32701);
+  EXPECT_EQ(same.zone, 32);
+  EXPECT_EQ(across.width, same.width);
+  EXPECT_EQ(across.height, same.height);
+  EXPECT_DOUBLE_EQ(across.x_min_m, same.x_min_m);
+  EXPECT_DOUBLE_EQ(across.y_min_m, same.y_min_m);
 }
 
 TEST(PlanUtmGrid, TakesTheZoneOfTheCentreAndSquareWholeCells) {
@@ -86,6 +119,33 @@ TEST(MakeLandMask, ZhoushanOnUtmHasTheLandOfTheDegreeChart) {
   // UTM's scale factor near the central meridian of zone 51 (123°E): ~0.04 %.
   EXPECT_LT(made.cell_size->worst_deviation, 0.001);
   EXPECT_NEAR(mask.land_share(), 1.0 - made.water_share, 1e-12);
+}
+
+// Before, a region across the antimeridian was refused; the fine mask's lat/lon box must be
+// one interval across 180 (PROJ's longitudes jump from 180 to -180 there).
+TEST(MakeLandMask, TaveuniAcrossTheAntimeridianIsOneIslandOnBothSides) {
+  usv::testing::TempDir dir;
+  const auto region = chart_make::parse_region("179.7/-179.7/-17.1/-16.6");
+  const auto grid = chart_make::plan_utm_grid(region, 200);
+  const auto mask = chart_make::make_land_mask(region, grid);
+  // The grid's easting of the 180th meridian at the island's latitude.
+  const geo::UtmProjection utm(grid.epsg);
+  std::vector<double> x{180.0}, y{-16.85};
+  utm.to_utm(x, y);
+  const int col_180 = static_cast<int>((x[0] - grid.x_min_m) / grid.cell_m);
+  const int row = grid.height - 1 - static_cast<int>((y[0] - grid.y_min_m) / grid.cell_m);
+  ASSERT_GT(col_180, 10);
+  ASSERT_LT(col_180, grid.width - 10);
+  // Taveuni's spine runs across 180° at about 16.85°S: land 1 km either side of it.
+  const auto land = [&](int col) { return mask.land[static_cast<std::size_t>(row) * grid.width + col]; };
+  EXPECT_EQ(land(col_180 - 5), 1);
+  EXPECT_EQ(land(col_180 + 5), 1);
+  EXPECT_GT(mask.land_share(), 0.1);
+  EXPECT_LT(mask.land_share(), 0.4);
+  const auto yaml = dir.path() / "taveuni.yaml";
+  chart_make::write_chart(mask, yaml, "usv chart make --region 179.7/-179.7/-17.1/-16.6 --cell 200 -o taveuni.yaml");
+  const auto info = chart_io::format_chart_info(chart_io::describe_chart(yaml));
+  EXPECT_NE(info.find("179.7°E to 179.7°W"), std::string::npos) << info;
 }
 
 // std::filesystem::temp_directory_path threw filesystem_error for a TMPDIR that is no folder

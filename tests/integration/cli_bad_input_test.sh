@@ -47,7 +47,7 @@ expect_error "logger with more islands than the chart has" 'knowledge_fit.yaml: 
 expect_error "chart node with neither chart nor scenario" 'give --chart FILE.yaml, --scenario FILE.yaml or both' "$bin/usv_chart_node" --domain 231
 expect_error "simulator with an unknown scenario key" 'unknown key' "$bin/usv_radar_sim_node" --scenario <(printf 'chart: x.yaml\nspeed: 9\n')
 
-expect_error "chart make across the antimeridian" 'a region across the antimeridian is not supported' "$bin/usv" chart make --region 179/-179/50/51 --cell 100 -o "$tmp/c.yaml"
+expect_error "chart make with west east of east" 'west (20) must be less than east (10); a region across the antimeridian is written 179.5/-179.5 or 179.5/180.5' "$bin/usv" chart make --region 20/10/50/51 --cell 100 -o "$tmp/c.yaml"
 expect_error "chart make near a pole" 'UTM covers 80°S to 84°N' "$bin/usv" chart make --region 10/20/80/86 --cell 100 -o "$tmp/c.yaml"
 expect_error "chart make with a malformed region" '"x" is not a number of degrees' "$bin/usv" chart make --region 10/x/50/51 --cell 100 -o "$tmp/c.yaml"
 expect_error "chart make with a huge grid" 'a chart must have 2 to 4096 cells a side (choose a larger cell)' "$bin/usv" chart make --region 0/10/40/50 --cell 10 -o "$tmp/c.yaml"

@@ -107,3 +107,40 @@ TEST(GeoJson, GdalReadsOneLineStringPerEpisodeInLonLat) {
   EXPECT_EQ(wkbFlatten(second->GetGeometryRef()->getGeometryType()), wkbPoint);  // never moved
   EXPECT_STREQ(second->GetFieldAsString("outcome"), "collision");
 }
+
+// RFC 7946 3.1.9: a line across the antimeridian is cut there. Before, its segment from
+// 179.995 to -179.995 ran the long way round the Earth in every GIS tool.
+TEST(GeoJson, APathAcrossTheAntimeridianIsCutThereIntoTwoLines) {
+  usv::testing::TempDir dir;
+  chart_io::GeoBounds across;
+  across.crs = "EPSG:4326";
+  across.west = 179.9, across.east = 180.1, across.south = -17.0, across.north = -16.9;
+  across.width = 20, across.height = 10;
+  const geo::GeoReference geo(across, 1000, "taveuni");
+  auto report = report_of_two_episodes();
+  report.episodes.resize(1);
+  report.episodes[0].path.clear();
+  for (int x = 5; x <= 15; ++x) report.episodes[0].path.push_back({x, x / 2});  // crosses 180 between 9 and 10
+  const auto out = dir.path() / "run.geojson";
+  route_export::write_geojson(report, geo, out);
+  OgrDataset json(out);
+  ASSERT_TRUE(json.ds);
+  OGRLayer* layer = json.ds->GetLayer(0);
+  layer->ResetReading();
+  std::unique_ptr<OGRFeature> f(layer->GetNextFeature());
+  ASSERT_EQ(wkbFlatten(f->GetGeometryRef()->getGeometryType()), wkbMultiLineString);
+  const auto* lines = f->GetGeometryRef()->toMultiLineString();
+  ASSERT_EQ(lines->getNumGeometries(), 2);
+  const auto* west = lines->getGeometryRef(0)->toLineString();
+  const auto* east = lines->getGeometryRef(1)->toLineString();
+  ASSERT_EQ(west->getNumPoints(), 6);  // cells 5..9 and the cut
+  ASSERT_EQ(east->getNumPoints(), 7);  // the cut and cells 10..15
+  EXPECT_DOUBLE_EQ(west->getX(5), 180.0);
+  EXPECT_DOUBLE_EQ(east->getX(0), -180.0);
+  EXPECT_DOUBLE_EQ(west->getY(5), east->getY(0));
+  // Halfway between the centres of cells 9 and 10 (rows 4 and 5): the cut's latitude.
+  const auto a = geo.cell_centre({9, 4}), b = geo.cell_centre({10, 5});
+  EXPECT_NEAR(west->getY(5), 0.5 * (a.lat + b.lat), 1e-7);
+  for (int i = 0; i < 6; ++i) EXPECT_GT(west->getX(i), 179.9) << i;
+  for (int i = 0; i < 7; ++i) EXPECT_LT(east->getX(i), -179.8) << i;
+}

@@ -48,7 +48,7 @@ int make(const Args& argv) {
       "usv chart make",
       "Makes a chart of any coast from the GSHHG full-resolution shoreline (Debian gmt + "
       "gmt-gshhg-full), on the UTM grid of the region's centre with square cells.");
-  args.option("--region", "W/E/S/N", "degrees, west and south negative (GMT's -R order)",
+  args.option("--region", "W/E/S/N", "degrees, west and south negative (GMT's -R order); across the antimeridian 179.5/-179.5 or 179.5/180.5",
               std::nullopt, true);
   args.option("--cell", "M", "cell size in metres", std::nullopt, true);
   args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt,

@@ -38,7 +38,11 @@ std::string fmt(const char* format, double v) {
 }
 
 std::string latitude_text(double lat) { return fmt("%.6g", std::abs(lat)) + (lat < 0 ? "°S" : "°N"); }
-std::string longitude_text(double lon) { return fmt("%.6g", std::abs(lon)) + (lon < 0 ? "°W" : "°E"); }
+// East past 180 (a chart across the antimeridian) is written as west: 180.5 is 179.5°W.
+std::string longitude_text(double lon) {
+  if (lon > 180.0) lon -= 360.0;
+  return fmt("%.6g", std::abs(lon)) + (lon < 0 ? "°W" : "°E");
+}
 
 }  // namespace
 

@@ -79,6 +79,19 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
+// The region's central longitude in [-180, 180), also for a region whose east passes 180.
+double centre_longitude(const Region& r) {
+  const double c = 0.5 * (r.west + r.east);
+  return c >= 180 ? c - 360 : c;
+}
+
+// PROJ gives longitudes in [-180, 180]; near the antimeridian a grid's points then jump
+// from 180 to -180. Each is taken within 180° of the region's centre, so that a region
+// across the antimeridian stays one interval (east past 180), the form GMT's -R takes.
+void unwrap_longitudes(std::vector<double>& lons, double centre) {
+  for (double& lon : lons) lon = centre + std::remainder(lon - centre, 360.0);
+}
+
 }  // namespace
 
 Region parse_region(const std::string& text) {
@@ -99,12 +112,21 @@ Region parse_region(const std::string& text) {
     }
     *fields[n] = v;
   }
-  if (r.west < -180 || r.east > 180 || r.west > 180 || r.east < -180) {
-    throw ChartMakeError("--region " + text + ": longitudes must be in [-180, 180]");
+  // Longitudes as GMT takes them: -180..180, or 0..360 for the Pacific. A region across
+  // the antimeridian is written either way, 179.5/-179.5 or 179.5/180.5; it is kept as
+  // west in [-180, 180) and east = west + its width, so east may pass 180 (the chart YAML's
+  // geo block takes that form too).
+  for (const double v : {r.west, r.east}) {
+    if (!(v >= -180 && v <= 360)) {
+      throw ChartMakeError("--region " + text + ": longitude " + num(v) + " is outside [-180, 360] (expected W/E/S/N, "
+                           "west and south negative, or 0-360 east)");
+    }
   }
+  if (r.west >= 180) r.west -= 360, r.east -= 360;
+  if (r.west > r.east && r.east + 360 - r.west <= 180) r.east += 360;  // across the antimeridian
   if (r.west >= r.east) {
     throw ChartMakeError("--region " + text + ": west (" + num(r.west) + ") must be less than east (" + num(r.east) +
-                         "); a region across the antimeridian is not supported: make one chart each side of it");
+                         "); a region across the antimeridian is written 179.5/-179.5 or 179.5/180.5");
   }
   if (r.south >= r.north) {
     throw ChartMakeError("--region " + text + ": south (" + num(r.south) + ") must be less than north (" + num(r.north) + ")");
@@ -118,7 +140,7 @@ Region parse_region(const std::string& text) {
 
 UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_side) {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) throw ChartMakeError("--cell " + num(cell_m) + ": must be a positive number of metres");
-  const double lon_c = 0.5 * (region.west + region.east);
+  const double lon_c = centre_longitude(region);
   const double lat_c = 0.5 * (region.south + region.north);
   UtmGrid g;
   g.zone = std::clamp(static_cast<int>(std::floor((lon_c + 180.0) / 6.0)) + 1, 1, 60);
@@ -159,6 +181,8 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
   box_boundary(grid.x_min_m, grid.x_min_m + grid.width * grid.cell_m, grid.y_min_m,
                grid.y_min_m + grid.height * grid.cell_m, 64, xs, ys);
   utm.to_lon_lat(xs, ys);
+  const double lon_c = 0.5 * (region.west + region.east);  // east of 180 for a region across it
+  unwrap_longitudes(xs, lon_c);
   double west = *std::min_element(xs.begin(), xs.end()), east = *std::max_element(xs.begin(), xs.end());
   double south = *std::min_element(ys.begin(), ys.end()), north = *std::max_element(ys.begin(), ys.end());
   const double dlat = grid.cell_m / kOversampling / kMetresPerDegreeLatitude;
@@ -210,6 +234,7 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
       cy.push_back(y);
     }
     utm.to_lon_lat(cx, cy);
+    unwrap_longitudes(cx, lon_c);
     for (int col = 0; col < grid.width; ++col) {
       const int fx = static_cast<int>(std::floor((cx[col] - gt[0]) / gt[1]));
       const int fy = static_cast<int>(std::floor((cy[col] - gt[3]) / gt[5]));

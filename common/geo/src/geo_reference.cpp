@@ -70,7 +70,7 @@ std::vector<LatLon> GeoReference::cell_centres(const std::vector<core::Cell>& ce
   if (utm_) utm_->to_lon_lat(x, y);
   std::vector<LatLon> out;
   out.reserve(cells.size());
-  for (std::size_t i = 0; i < x.size(); ++i) out.push_back({y[i], x[i] > 180.0 ? x[i] - 360.0 : x[i]});
+  for (std::size_t i = 0; i < x.size(); ++i) out.push_back({y[i], x[i] >= 180.0 ? x[i] - 360.0 : x[i]});  // [-180, 180), as GPX requires
   return out;
 }
 

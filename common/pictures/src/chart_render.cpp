@@ -69,9 +69,11 @@ void draw_legend(cv::Mat& chart, const std::vector<DrawnPath>& paths) {
   }
 }
 
-// A tick label in degrees with the hemisphere, as many decimals as the step needs.
+// A tick label in degrees with the hemisphere, as many decimals as the step needs. A chart
+// across the antimeridian has longitudes past 180 east: 180.5 is labelled 179.5W.
 std::string degree_label(double v, double step, bool is_longitude) {
   char buf[40];
+  if (is_longitude && v > 180.0 + 1e-9) v -= 360.0;
   const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
   std::snprintf(buf, sizeof buf, "%.*f%s", decimals, std::abs(v),
                 is_longitude ? (v < 0 ? "W" : "E") : (v < 0 ? "S" : "N"));

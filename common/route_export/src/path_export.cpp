@@ -29,6 +29,34 @@ std::string xml_escape(const std::string& s) {
   return out;
 }
 
+// A path's geometry. RFC 7946 (3.1.9) asks that a line across the antimeridian be cut
+// there, so that no segment runs the long way round the Earth in a GIS tool: such a path
+// becomes a MultiLineString whose parts meet at +-180, the latitude interpolated there.
+nlohmann::json line_geometry(const std::vector<LatLon>& points) {
+  std::vector<std::vector<LatLon>> parts(1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0 && std::abs(points[i].lon - points[i - 1].lon) > 180.0) {
+      const LatLon a = points[i - 1], b = points[i];
+      const double edge = a.lon > 0 ? 180.0 : -180.0;                       // the side a is on
+      const double b_lon = b.lon + (a.lon > 0 ? 360.0 : -360.0);             // b beyond it
+      const double t = (edge - a.lon) / (b_lon - a.lon);
+      const double lat = a.lat + t * (b.lat - a.lat);
+      parts.back().push_back({lat, edge});
+      parts.push_back({{lat, -edge}});
+    }
+    parts.back().push_back(points[i]);
+  }
+  const auto line = [](const std::vector<LatLon>& part) {
+    nlohmann::json coords = nlohmann::json::array();
+    for (const auto& p : part) coords.push_back(position(p));
+    return coords;
+  };
+  if (parts.size() == 1) return {{"type", "LineString"}, {"coordinates", line(parts.front())}};
+  nlohmann::json lines = nlohmann::json::array();
+  for (const auto& part : parts) lines.push_back(line(part));
+  return {{"type", "MultiLineString"}, {"coordinates", lines}};
+}
+
 }  // namespace
 
 std::vector<core::Cell> turning_points(const std::vector<core::Cell>& path) {
@@ -51,9 +79,7 @@ std::string geojson_text(const eval::EvalReport& report, const GeoReference& geo
     const auto points = geo.cell_centres(e.path.empty() ? std::vector<core::Cell>{e.start} : e.path);
     nlohmann::json geometry;
     if (points.size() >= 2) {
-      nlohmann::json coords = nlohmann::json::array();
-      for (const auto& p : points) coords.push_back(position(p));
-      geometry = {{"type", "LineString"}, {"coordinates", coords}};
+      geometry = line_geometry(points);
     } else {
       geometry = {{"type", "Point"}, {"coordinates", position(points.front())}};  // a path that never moved
     }

@@ -30,8 +30,9 @@ struct Region {
   double west = 0.0, east = 0.0, south = 0.0, north = 0.0;  // degrees, west/south negative
 };
 
-// Parses "W/E/S/N" (GMT's -R order). Rejects a region that crosses the antimeridian
-// (W > E), a pole, or lies beyond UTM's 80°S–84°N.
+// Parses "W/E/S/N" (GMT's -R order), longitudes in -180..180 or 0..360. A region across
+// the antimeridian (179.5/-179.5 or 179.5/180.5) comes back with east past 180, west in
+// [-180, 180). Rejects a pole, or a region beyond UTM's 80°S–84°N.
 Region parse_region(const std::string& text);
 
 struct UtmGrid {

@@ -46,6 +46,7 @@ class GeoReference {
   ~GeoReference();
   GeoReference(GeoReference&&) noexcept;
 
+  // Longitudes in [-180, 180), also on a chart across the antimeridian.
   LatLon cell_centre(core::Cell cell) const;
   std::vector<LatLon> cell_centres(const std::vector<core::Cell>& cells) const;
   // The cell holding `position`; throws GeoError naming it and the chart's bounds if it

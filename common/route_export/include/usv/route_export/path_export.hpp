@@ -2,6 +2,7 @@
 // Paths of a `usv eval` run in the files mariners' and GIS tools open:
 //   GeoJSON (RFC 7946): a FeatureCollection, one LineString per episode ([lon, lat]
 //     positions, every cell centre of the path), its outcome and lengths as properties;
+//     a path across the antimeridian is a MultiLineString cut at +-180 (RFC 7946, 3.1.9);
 //   GPX 1.1: one route (<rte>) per episode, as OpenCPN and chartplotters import routes,
 //     with a route point at the start, the end and every turn (straight runs of cells
 //     need no points between).
