@@ -2,7 +2,8 @@
 # Data-parallel PPO over Open MPI (common/parallel): `mpirun -np 2 usv train` runs two
 # ranks whose averaged gradients keep one model; the same seed and rank count give the
 # same bytes; one rank under mpirun gives the bytes of a plain run; rank 1 leaves no
-# files behind; a learner without data-parallel training, and an experiment, are refused by name.
+# files behind; a learner without data-parallel training, and an experiment, are refused by name;
+# an error on either rank ends both (no hang), naming the rank.
 set -u
 bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -49,4 +50,23 @@ grep -q "only PPO trains data-parallel" "$tmp/dqn.log" || { cat "$tmp/dqn.log"; 
 TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --experiment "$share/config/experiments/exp5.yaml" \
   --out "$tmp/exp" > "$tmp/exp.log" 2>&1 && fail "an experiment over 2 ranks was not refused"
 grep -q "start it without mpirun" "$tmp/exp.log" || { cat "$tmp/exp.log"; fail "no message naming the refusal"; }
+
+# One rank's error ends every rank: before, the other waited in its next all-reduce for ever.
+echo "not a folder" > "$tmp/file"
+for case in "rank 0:output directory '$tmp/file/out' cannot be created:" \
+            "rank 1:data-parallel rank 1: no folder for its scratch files: TMPDIR=$tmp/file"; do
+  rank="${case%%:*}" message="${case#*:}"
+  if [ "$rank" = "rank 0" ]; then
+    TMPDIR="$tmp" timeout 60 mpirun -np 2 "$bin/usv" train --config "$config" --steps 6000 --out "$tmp/file/out" \
+      > "$tmp/fail.log" 2>&1
+  else  # only the ranks see the bad TMPDIR, not mpirun
+    TMPDIR="$tmp" timeout 60 mpirun -np 2 env TMPDIR="$tmp/file" "$bin/usv" train --config "$config" --steps 6000 \
+      --out "$tmp/bad_tmpdir" > "$tmp/fail.log" 2>&1
+  fi
+  code=$?
+  [ "$code" -ne 124 ] || { cat "$tmp/fail.log"; fail "an error on $rank left the run hanging"; }
+  [ "$code" -ne 0 ] || fail "an error on $rank did not fail the run"
+  grep -qF "$message" "$tmp/fail.log" || { cat "$tmp/fail.log"; fail "no message naming the error on $rank"; }
+  grep -qF "($rank of 2; ending every rank)" "$tmp/fail.log" || { cat "$tmp/fail.log"; fail "the error does not name $rank"; }
+done
 echo "PASS"

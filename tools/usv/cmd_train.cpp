@@ -2,7 +2,9 @@
 // curve and summary (layout: common/rl/include/usv/rl/training_run.hpp).
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <iostream>
 
 #include "commands.hpp"
@@ -19,19 +21,86 @@ namespace {
 // A data-parallel rank other than 0 trains beside rank 0 (its envs, the same averaged
 // steps) and keeps quiet: its files go to a scratch folder that is removed afterwards.
 int run_train_follower(const rl::TrainConfig& config, const parallel::World& world) {
+  // The error_code overload: a TMPDIR that is no folder would otherwise escape as a bare
+  // filesystem_error from this rank, naming neither the variable nor the rank.
+  std::error_code ec;
+  const auto tmp = std::filesystem::temp_directory_path(ec);
+  if (ec) {
+    const char* env = std::getenv("TMPDIR");
+    throw std::runtime_error("data-parallel rank " + std::to_string(world.rank()) +
+                             ": no folder for its scratch files: TMPDIR=" + (env ? env : "") + ": " + ec.message());
+  }
   rl::RunOptions options;
-  options.out_dir = std::filesystem::temp_directory_path() /
-                    ("usv-train-rank" + std::to_string(world.rank()) + "-" +
-                     std::to_string(static_cast<long long>(::getpid())));
+  options.out_dir = tmp / ("usv-train-rank" + std::to_string(world.rank()) + "-" +
+                           std::to_string(static_cast<long long>(::getpid())));
   try {
     rl::run_training(config, options);
   } catch (...) {
-    std::filesystem::remove_all(options.out_dir);
+    std::filesystem::remove_all(options.out_dir, ec);
     throw;
   }
-  std::filesystem::remove_all(options.out_dir);
+  std::filesystem::remove_all(options.out_dir, ec);
   return 0;
 }
+
+// On a data-parallel run an error on one rank ends every rank, after saying what it was:
+// the others would otherwise wait for it in their next all-reduce, for ever.
+template <class Body>
+int on_every_rank_or_none(const parallel::World& world, Body&& body) {
+  if (!world.parallel()) return body();
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::cerr << "usv train: error: " << e.what() << " (" << world.describe() << "; ending every rank)" << std::endl;
+    world.abort_all(1);
+  }
+}
+
+// Rank 0 (or the only process): trains with the progress bar and writes the run.
+int run_train_leader(const cli::ArgParser& args, const rl::TrainConfig& config, const parallel::World& world) {
+  const long long batch = config.ppo.batch() * world.size();
+  const long long steps = (config.total_steps + batch - 1) / batch * batch;
+  std::cout << "training " << config.algorithm << " (" << rl::to_string(config.observation_mode)
+            << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps
+            << " steps, seed " << config.seed << ", "
+            << (config.algorithm == "ppo" && !world.parallel() ? config.threads : 1) << " thread(s)"
+            << (world.parallel() ? ", " + std::to_string(world.size()) + " ranks" : "") << " -> "
+            << args.get_optional("--resume").value_or(args.get("--out")) << std::endl;
+
+  cli::ProgressBar progress(steps, "steps");
+  rl::RunOptions options;
+  options.out_dir = args.get("--out");
+  if (args.has("--checkpoint-every"))
+    options.checkpoint_every = args.get_int_at_least("--checkpoint-every", 1);
+  if (auto dir = args.get_optional("--resume")) {
+    if (args.get("--out") != "runs/train" && args.get("--out") != *dir)
+      args.fail("--resume DIR continues the run in DIR: leave out --out or give the same folder");
+    options.out_dir = *dir;
+    options.resume = true;
+  }
+  options.on_warning = [](const std::string& warning) {
+    std::cerr << "[WARN] " << warning << std::endl;
+  };
+  std::string last_status;
+  options.on_progress = [&](long long done, const std::string& status) {
+    last_status = status;
+    progress.update(done, status);
+  };
+  const rl::RunResult result = rl::run_training(config, options);
+  progress.finish(last_status);
+  const auto& s = result.summary;
+  std::cout << "final mean return " << s["final_mean_return"].get<double>() << ", success rate "
+            << s["final_success_rate"].get<double>() << " (last "
+            << s["final_window_episodes"].get<std::size_t>() << " episodes), convergence step "
+            << s["convergence_step"].get<long long>() << "\n"
+            << "wall " << s["wall_seconds"].get<double>() << " s, "
+            << s["steps_per_second"].get<double>() << " steps/s (rollout alone "
+            << s["rollout_steps_per_second"].get<double>() << " steps/s)\n"
+            << "wrote " << result.model_path.string()
+            << ", metrics.csv, episodes.csv, curve.png, summary.json\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_train(const Args& argv) {
@@ -104,48 +173,8 @@ int run_train(const Args& argv) {
     args.fail("--resume: a data-parallel run cannot resume yet; resume it as one process");
   nn::keep_freed_buffers_in_heap();
   // Rank 0 writes the run; the others train beside it and write into a scratch folder.
-  if (world.rank() > 0) return run_train_follower(config, world);
-  const long long batch = config.ppo.batch() * world.size();
-  const long long steps = (config.total_steps + batch - 1) / batch * batch;
-  std::cout << "training " << config.algorithm << " (" << rl::to_string(config.observation_mode)
-            << (config.sensing ? ", radar image" : ", no sensing") << ") for " << steps
-            << " steps, seed " << config.seed << ", "
-            << (config.algorithm == "ppo" && !world.parallel() ? config.threads : 1) << " thread(s)"
-            << (world.parallel() ? ", " + std::to_string(world.size()) + " ranks" : "") << " -> "
-            << args.get_optional("--resume").value_or(args.get("--out")) << std::endl;
-
-  cli::ProgressBar progress(steps, "steps");
-  rl::RunOptions options;
-  options.out_dir = args.get("--out");
-  if (args.has("--checkpoint-every"))
-    options.checkpoint_every = args.get_int_at_least("--checkpoint-every", 1);
-  if (auto dir = args.get_optional("--resume")) {
-    if (args.get("--out") != "runs/train" && args.get("--out") != *dir)
-      args.fail("--resume DIR continues the run in DIR: leave out --out or give the same folder");
-    options.out_dir = *dir;
-    options.resume = true;
-  }
-  options.on_warning = [](const std::string& warning) {
-    std::cerr << "[WARN] " << warning << std::endl;
-  };
-  std::string last_status;
-  options.on_progress = [&](long long done, const std::string& status) {
-    last_status = status;
-    progress.update(done, status);
-  };
-  const rl::RunResult result = rl::run_training(config, options);
-  progress.finish(last_status);
-  const auto& s = result.summary;
-  std::cout << "final mean return " << s["final_mean_return"].get<double>() << ", success rate "
-            << s["final_success_rate"].get<double>() << " (last "
-            << s["final_window_episodes"].get<std::size_t>() << " episodes), convergence step "
-            << s["convergence_step"].get<long long>() << "\n"
-            << "wall " << s["wall_seconds"].get<double>() << " s, "
-            << s["steps_per_second"].get<double>() << " steps/s (rollout alone "
-            << s["rollout_steps_per_second"].get<double>() << " steps/s)\n"
-            << "wrote " << result.model_path.string()
-            << ", metrics.csv, episodes.csv, curve.png, summary.json\n";
-  return 0;
+  if (world.rank() > 0) return on_every_rank_or_none(world, [&] { return run_train_follower(config, world); });
+  return on_every_rank_or_none(world, [&] { return run_train_leader(args, config, world); });
 }
 
 }  // namespace usv::tools

@@ -1,6 +1,7 @@
 #include "usv/parallel/data_parallel.hpp"
 
 #include <cstdlib>
+#include <iostream>
 #include <stdexcept>
 #include <vector>
 
@@ -65,6 +66,15 @@ World::~World() {
   MPI_Finalized(&finalised);
   if (initialised_ && !finalised) MPI_Finalize();
 #endif
+}
+
+void World::abort_all(int code) const {
+  std::cout.flush();
+  std::cerr.flush();
+#ifdef USV_WITH_MPI
+  if (initialised_ || size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  std::_Exit(code);
 }
 
 std::string World::describe() const {

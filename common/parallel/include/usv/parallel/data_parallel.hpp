@@ -35,6 +35,9 @@ class World {
   long long sum(long long value);
   // The lowest value any rank gives (true on every rank if all passed true). Collective.
   bool all(bool value);
+  // Ends every rank with `code` (MPI_Abort). A rank that fails alone must take the others
+  // with it: they would wait for it in the next collective call, and the run would hang.
+  [[noreturn]] void abort_all(int code) const;
 
   World(const World&) = delete;
   World& operator=(const World&) = delete;
