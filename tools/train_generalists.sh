@@ -12,6 +12,8 @@
 # it stopped when run again. --install copies 2 and 4 (model, summary, curve) into models/.
 # The same seed, thread count and instruction set give the same bytes (README,
 # "Reproducible"). USV_TRAIN_STEPS=N gives every stage N steps instead (a smoke run).
+# USV_TRAIN_SEED=S trains every stage with seed S instead of the configs' 1 (the README's
+# 3-seed tables: seeds 2 and 3 into their own OUT_DIR, without --install).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -27,6 +29,7 @@ stage() {  # NAME CONFIG [INIT_FROM]
   local resume=()
   [ -f "$dir/checkpoint.safetensors" ] && resume=(--resume "$dir")
   "$usv" train --config "$root/$2" ${3:+--init-from "$3"} --checkpoint-every 500000 \
+    ${USV_TRAIN_SEED:+--seed "$USV_TRAIN_SEED"} \
     ${USV_TRAIN_STEPS:+--steps "$USV_TRAIN_STEPS"} \
     --out "$dir" "${resume[@]}"
 }
