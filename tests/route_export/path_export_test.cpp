@@ -131,8 +131,8 @@ TEST(GeoJson, APathAcrossTheAntimeridianIsCutThereIntoTwoLines) {
   ASSERT_EQ(wkbFlatten(f->GetGeometryRef()->getGeometryType()), wkbMultiLineString);
   const auto* lines = f->GetGeometryRef()->toMultiLineString();
   ASSERT_EQ(lines->getNumGeometries(), 2);
-  const auto* west = lines->getGeometryRef(0)->toLineString();
-  const auto* east = lines->getGeometryRef(1)->toLineString();
+  const OGRLineString* west = lines->getGeometryRef(0);
+  const OGRLineString* east = lines->getGeometryRef(1);
   ASSERT_EQ(west->getNumPoints(), 6);  // cells 5..9 and the cut
   ASSERT_EQ(east->getNumPoints(), 7);  // the cut and cells 10..15
   EXPECT_DOUBLE_EQ(west->getX(5), 180.0);
