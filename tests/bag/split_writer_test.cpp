@@ -187,6 +187,24 @@ TEST_F(SplitWriter, OpensTheFirstFileAndWritesMetadataAtConstruction) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "rec" / "metadata.yaml"));
 }
 
+// The metadata is written beside and renamed over metadata.yaml. Before, a rename that
+// failed escaped as a bare filesystem_error; now the error names the file and the reason.
+TEST_F(SplitWriter, AMetadataFileItCannotReplaceIsAnErrorNamingIt) {
+  bag::SplitWriter w(options(), files.opener(), stats_source(), clock.clock());
+  const auto metadata = dir.path() / "rec" / "metadata.yaml";
+  std::filesystem::remove(metadata);
+  std::filesystem::create_directories(metadata / "in_the_way");  // a folder, not empty
+  try {
+    w.close();
+    FAIL() << "no error";
+  } catch (const std::filesystem::filesystem_error& e) {
+    FAIL() << "escaped as filesystem_error: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(metadata.string() + ": cannot replace the recording's metadata: ", 0), 0u)
+        << e.what();
+  }
+}
+
 TEST_F(SplitWriter, RefusesAFolderThatExists) {
   std::filesystem::create_directories(dir.path() / "rec");
   try {

@@ -1,5 +1,7 @@
 #include "split_writer.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -212,7 +214,9 @@ void SplitWriter::rewrite_metadata() {
 
 void SplitWriter::write_metadata(const std::vector<TopicRecordStats>& topics) const {
   const fs::path path = fs::path(options_.folder) / "metadata.yaml";
-  std::ofstream out(path.string() + ".tmp");
+  const std::string tmp = path.string() + ".tmp";
+  std::ofstream out(tmp);
+  if (!out) throw std::runtime_error(tmp + ": cannot write the recording's metadata: " + std::strerror(errno));
   std::vector<Rosbag2File> rosbag2_files;
   for (const File& f : files_) {
     rosbag2_files.push_back(
@@ -241,7 +245,12 @@ void SplitWriter::write_metadata(const std::vector<TopicRecordStats>& topics) co
         << "\n    message_count: " << t.messages << "\n    lost: " << t.missing() << "\n";
   }
   out.close();
-  fs::rename(path.string() + ".tmp", path);
+  if (!out) throw std::runtime_error(tmp + ": writing the recording's metadata failed (disk full?)");
+  // Written beside and renamed over, so a reader never sees half a metadata.yaml; the
+  // error_code overload, so a failure names the file rather than escaping as filesystem_error.
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot replace the recording's metadata: " + ec.message());
 }
 
 }  // namespace usv::bag
