@@ -2,7 +2,7 @@
 # A learned planner over 3 training seeds on the held-out zero-shot suite, beside the
 # classical planners on the same pairs:
 #
-#   tools/zero_shot_seeds.sh [BUILD_DIR] [OUT_DIR] [STEPS] [TRAIN_CONFIG] [PLANNER_KEYS]
+#   tools/zero_shot_seeds.sh [BUILD_DIR] [OUT_DIR] [STEPS] [TRAIN_CONFIG] [PLANNER_KEYS] [SUITE]
 #
 # Trains TRAIN_CONFIG (default config/train/generalist_guided.yaml) with seeds 1, 2, 3 for
 # STEPS env steps each (default: the config's; a seed whose OUT_DIR/seedS/model.safetensors
@@ -14,6 +14,11 @@
 # "route_unseen_land_cost: 32" (what config/planners/generalist_guided.yaml sets) for the
 # guided models; the suites then go to OUT_DIR/seedS/suite_KEY and the table to
 # OUT_DIR/seeds_KEY.md (KEY: the line's first word).
+# SUITE (default config/suites/zero_shot.yaml; also zero_shot_utm.yaml) names the suite, and
+# SUITE_SEED=N in the environment replaces its pair seed (the README's "new pairs": 2); the
+# suites and the table then carry the suite's name and seed (suite_KEY_utm_seed2, ...).
+# Models trained elsewhere go in OUT_DIR/seedS/model.safetensors first (the generalists:
+# models/ for seed 1, USV_TRAIN_SEED=S tools/train_generalists.sh for seeds 2 and 3).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -21,7 +26,11 @@ out="$(realpath -m "${2:-$root/runs/zero_shot_seeds}")"
 steps="${3:-}"
 config="$(realpath "${4:-$root/config/train/generalist_guided.yaml}")"
 keys="${5:-}"
+suite_file="$(realpath "${6:-$root/config/suites/zero_shot.yaml}")"
 tag="${keys%%:*}"
+suite_name="$(basename "$suite_file" .yaml)"
+suite_name="${suite_name#zero_shot}"                       # "" or "_utm"
+tag_suffix="${tag:+_$tag}${suite_name}${SUITE_SEED:+_seed$SUITE_SEED}"
 usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "zero_shot_seeds: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$out"
@@ -36,13 +45,14 @@ for seed in 1 2 3; do
   sed -e "s|^  - \.\./|  - $root/config/|" -e "s|: \.\./planners/|: $root/config/planners/|" \
       -e '/^  generalist: /d' -e '/^  generalist_guided_trust_chart: /d' \
       -e "s|^  generalist_guided: .*|  learned: $planner|" \
-      -e 's|^picture: .*|picture: learned|' "$root/config/suites/zero_shot.yaml" > "$dir/suite${tag:+_$tag}.yaml"
-  "$usv" suite --config "$dir/suite${tag:+_$tag}.yaml" --out "$dir/suite${tag:+_$tag}" > /dev/null
+      -e 's|^picture: .*|picture: learned|' ${SUITE_SEED:+-e "s|^seed: .*|seed: $SUITE_SEED|"} \
+      "$suite_file" > "$dir/suite$tag_suffix.yaml"
+  "$usv" suite --config "$dir/suite$tag_suffix.yaml" --out "$dir/suite$tag_suffix" > /dev/null
 done
-python3 - "$out" "$config" "$tag" "$keys" <<'PY' | tee "$out/seeds${tag:+_$tag}.md"
+python3 - "$out" "$config" "$tag_suffix" "$keys" "$suite_file" "${SUITE_SEED:-}" <<'PY' | tee "$out/seeds$tag_suffix.md"
 import json, statistics, sys
-out, config, tag, keys = sys.argv[1:5]
-suite = "suite_" + tag if tag else "suite"
+out, config, tag_suffix, keys, suite_file, suite_seed = sys.argv[1:7]
+suite = "suite" + tag_suffix
 runs = [json.load(open(f"{out}/seed{s}/{suite}/results.json")) for s in (1, 2, 3)]
 def pooled(rows, mode, planner):
     sel = [r for r in rows if r["knowledge"] == mode and r["planner"] == planner]
@@ -54,7 +64,8 @@ def ms(xs):
     return f"{statistics.mean(xs):.1f} ± {statistics.stdev(xs):.1f}" if len(xs) > 1 else f"{xs[0]:.1f}"
 def ms3(xs):
     return f"{statistics.mean(xs):.3f} ± {statistics.stdev(xs):.3f}"
-print(f"Learned planner: {config}, seeds 1-3{', with ' + keys if keys else ''}; held-out charts of config/suites/zero_shot.yaml\n")
+pairs = f", pair seed {suite_seed}" if suite_seed else ""
+print(f"Learned planner: {config}, seeds 1-3{', with ' + keys if keys else ''}; held-out charts of {suite_file}{pairs}\n")
 print("| knowledge | planner | success % | mean path / optimum | collisions | timeouts |")
 print("|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The shipped generalists over 3 training seeds on the held-out zero-shot suite, the
+# README's 3-seed tables in one command (~15 min on an idle machine):
+#
+#   tools/generalist_seeds.sh [BUILD_DIR] [OUT_DIR]
+#
+# Seed 1 is the shipped model (models/generalist_guided.safetensors, models/generalist.safetensors);
+# seeds 2 and 3 are models/seeds/*_seed{2,3}.safetensors, made by the same four stages with
+# another seed:
+#
+#   USV_TRAIN_SEED=2 tools/train_generalists.sh build runs/generalists_seed2   # ~1.5 h on an idle core
+#
+# Each model goes to OUT_DIR/{guided,pure}/seedS/model.safetensors, and tools/zero_shot_seeds.sh
+# (which trains nothing when the models are there) runs it on three sets of pairs: the suite's
+# (seed 1), new pairs on the same charts (SUITE_SEED=2), and the UTM grids
+# (config/suites/zero_shot_utm.yaml); the guided model as shipped (route_unseen_land_cost: 32)
+# and trusting the chart. Tables: OUT_DIR/{guided,pure}/seeds*.md.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(realpath "${1:-$root/build}")"
+out="$(realpath -m "${2:-$root/runs/generalist_seeds}")"
+[ -x "$build/bin/usv" ] || { echo "generalist_seeds: $build/bin/usv not found: build first (tools/build.sh)" >&2; exit 1; }
+
+place() {  # KIND SHIPPED_NAME: seed 1 from models/, seeds 2 and 3 from models/seeds/
+  local kind="$1" name="$2"
+  for seed in 1 2 3; do
+    local model="$root/models/$name.safetensors"
+    [ "$seed" = 1 ] || model="$root/models/seeds/${name}_seed$seed.safetensors"
+    [ -f "$model" ] || { echo "generalist_seeds: $model not found" >&2; exit 1; }
+    mkdir -p "$out/$kind/seed$seed"
+    cp "$model" "$out/$kind/seed$seed/model.safetensors"
+  done
+}
+
+suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]
+  local dir="$out/$1" config="$root/$2" keys="${3:-}"
+  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
+  SUITE_SEED=2 "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
+  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_utm.yaml"
+}
+
+place guided generalist_guided
+place pure generalist
+suites guided config/train/generalist_guided_long.yaml "route_unseen_land_cost: 32"
+suites guided config/train/generalist_guided_long.yaml
+suites pure config/train/generalist_long.yaml
+echo "generalist_seeds: tables in $out/guided/seeds*.md and $out/pure/seeds*.md"
