@@ -112,10 +112,20 @@ TEST(ParseBbox, ReadsWestSouthEastNorth) {
   EXPECT_DOUBLE_EQ(r.north, 59.02);
 }
 
-TEST(ParseBbox, RefusesABoxAcrossTheAntimeridianOrAtAPole) {
-  EXPECT_NE(
-      error_of([] { chart_import::parse_bbox("179,50,-179,51"); }).find("across the antimeridian"),
-      std::string::npos);
+TEST(ParseBbox, TakesABoxAcrossTheAntimeridianEitherWay) {
+  for (const char* text : {"179.7,-17.1,-179.7,-16.6", "179.7,-17.1,180.3,-16.6"}) {
+    const auto r = chart_import::parse_bbox(text);
+    EXPECT_DOUBLE_EQ(r.west, 179.7) << text;
+    EXPECT_DOUBLE_EQ(r.east, 180.3) << text;
+  }
+}
+
+TEST(ParseBbox, RefusesAnEmptyBoxOrOneAtAPole) {
+  EXPECT_NE(error_of([] { chart_import::parse_bbox("20,50,10,51"); })
+                .find("west (20) must be less than east (10); a box across the antimeridian is written"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { chart_import::parse_bbox("-190,50,10,51"); }).find("longitude -190 is outside [-180, 360]"),
+            std::string::npos);
   EXPECT_NE(
       error_of([] { chart_import::parse_bbox("10,80,20,86"); }).find("UTM covers 80°S to 84°N"),
       std::string::npos);
@@ -365,4 +375,34 @@ TEST(ImportChart, RefusesDataAcrossTheAntimeridianWithoutABbox) {
       e.find("dateline.geojson: the data spans longitudes -180 to 180, across the antimeridian"),
       std::string::npos)
       << e;
+}
+
+// With a box across the antimeridian the two halves of the data, written at 179.9..180 and
+// -180..-179.9 as RFC 7946 asks, are one piece of land on one UTM grid. Before, the box
+// was refused; and a box that lies east of 180 must still overlap data written at -180.
+TEST(ImportChart, ABboxAcrossTheAntimeridianTakesTheLandOnBothSides) {
+  usv::testing::TempDir dir;
+  const auto path = dir.write("dateline.geojson", R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPolygon", "coordinates": [
+      [[[179.9, -17.0], [180.0, -17.0], [180.0, -16.9], [179.9, -16.9], [179.9, -17.0]]],
+      [[[-180.0, -17.0], [-179.9, -17.0], [-179.9, -16.9], [-180.0, -16.9], [-180.0, -17.0]]]]}}]})");
+  for (const char* box : {"179.8,-17.1,-179.8,-16.8", "179.8,-17.1,180.2,-16.8"}) {
+    auto o = options(path);
+    o.bbox = chart_import::parse_bbox(box);
+    o.cell_m = 500;
+    const auto made = chart_import::import_chart(o);
+    const auto& g = made.grid;
+    EXPECT_EQ(g.zone, 1) << box;  // the zone of 180° (centre -180 after the turn)
+    // Land is the square 0.2° x 0.1° (~21 x 11 km) of the two halves: ~1 of 6 of the box.
+    EXPECT_NEAR(made.land_share(), 0.21 * 0.1 / (0.4 * 0.3), 0.03) << box;
+    // Both halves: land in the row through the square's middle, 5 km either side of 180°.
+    const geo::UtmProjection utm(g.epsg);
+    std::vector<double> x{179.95, -179.95}, y{-16.95, -16.95};
+    utm.to_utm(x, y);
+    for (int i = 0; i < 2; ++i) {
+      const int col = static_cast<int>((x[i] - g.x_min_m) / g.cell_m);
+      const int row = g.height - 1 - static_cast<int>((y[i] - g.y_min_m) / g.cell_m);
+      EXPECT_EQ(made.land[static_cast<std::size_t>(row) * g.width + col], 1) << box << " side " << i;
+    }
+  }
 }

@@ -78,8 +78,10 @@ expect_error "a layer that does not exist" 'coast.gpkg: no layer named "harbour"
   "$bin/usv" chart import "$tmp/coast.gpkg" --layer harbour -o "$tmp/x.yaml"
 expect_error "a bbox outside the data" "coast.gpkg: --bbox 20,59,21,60 lies outside the data" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 20,59,21,60 -o "$tmp/x.yaml"
-expect_error "a bbox across the antimeridian" "a box across the antimeridian is not supported" \
+expect_error "a bbox across the antimeridian, far from the data" "coast.gpkg: --bbox 179,59,181,60 lies outside the data" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 179,59,-179,60 -o "$tmp/x.yaml"
+expect_error "a bbox with west east of east" "west (20) must be less than east (10); a box across the antimeridian is written" \
+  "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 20,59,10,60 -o "$tmp/x.yaml"
 expect_error "a bbox at a pole" "UTM covers 80°S to 84°N" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 10,85,11,90 -o "$tmp/x.yaml"
 expect_error "a huge grid" "cells a side (choose a larger cell)" \

@@ -111,7 +111,13 @@ chart_make::Region choose_region(const ImportOptions& o, const chart_make::Regio
     fail(o, "the data has no extent in latitude/longitude");
   if (o.bbox) {
     const auto& b = *o.bbox;
-    if (b.west >= data.east || b.east <= data.west || b.south >= data.north ||
+    // A box across the antimeridian (east past 180) overlaps data at -180..-179 too, and
+    // data in 0-360 longitudes a box west of 180: compared as they are and a turn either way.
+    const auto overlaps_in_longitude = [&](double shift) {
+      return b.west < data.east + shift && b.east > data.west + shift;
+    };
+    if (!(overlaps_in_longitude(0) || overlaps_in_longitude(360) || overlaps_in_longitude(-360)) ||
+        b.south >= data.north ||
         b.north <= data.south) {
       fail(o, "--bbox " + box_text(b) + " lies outside the data, which spans " + box_text(data) +
                   " (W,S,E,N)");
@@ -120,8 +126,8 @@ chart_make::Region choose_region(const ImportOptions& o, const chart_make::Regio
   }
   if (data.west < -180 || data.east > 180 || data.east - data.west > 180) {
     fail(o, "the data spans longitudes " + num(data.west) + " to " + num(data.east) +
-                ", across the antimeridian or too wide for one UTM grid: give a --bbox on one side "
-                "of it");
+                ", across the antimeridian or too wide for one UTM grid: give a --bbox (across the "
+                "antimeridian: 179.5,S,-179.5,N)");
   }
   if (data.south < -80 || data.north > 84) {
     fail(o, "the data reaches latitude " + num(data.south < -80 ? data.south : data.north) +
@@ -528,13 +534,17 @@ chart_make::Region parse_bbox(const std::string& text) {
                              "\" is not a number of degrees (expected W,S,E,N)");
     }
   }
-  const chart_make::Region r{v[0], v[2], v[1], v[3]};
-  if (r.west < -180 || r.east > 180)
-    throw ChartImportError("--bbox " + text + ": longitudes must be in [-180, 180]");
+  chart_make::Region r{v[0], v[2], v[1], v[3]};
+  for (const double lon : {r.west, r.east}) {
+    if (!(lon >= -180 && lon <= 360))
+      throw ChartImportError("--bbox " + text + ": longitude " + num(lon) +
+                             " is outside [-180, 360] (expected W,S,E,N, west and south negative, or 0-360 east)");
+  }
+  chart_make::normalise_longitude_span(r.west, r.east);  // a box across 180 keeps east past it
   if (r.west >= r.east) {
     throw ChartImportError(
         "--bbox " + text + ": west (" + num(r.west) + ") must be less than east (" + num(r.east) +
-        "); a box across the antimeridian is not supported: import each side of it");
+        "); a box across the antimeridian is written 179.5,S,-179.5,N or 179.5,S,180.5,N");
   }
   if (r.south >= r.north) {
     throw ChartImportError("--bbox " + text + ": south (" + num(r.south) +

@@ -94,6 +94,11 @@ void unwrap_longitudes(std::vector<double>& lons, double centre) {
 
 }  // namespace
 
+void normalise_longitude_span(double& west, double& east) {
+  if (west >= 180) west -= 360, east -= 360;
+  if (west > east && east + 360 - west <= 180) east += 360;  // across the antimeridian
+}
+
 Region parse_region(const std::string& text) {
   Region r;
   double* fields[] = {&r.west, &r.east, &r.south, &r.north};
@@ -122,8 +127,7 @@ Region parse_region(const std::string& text) {
                            "west and south negative, or 0-360 east)");
     }
   }
-  if (r.west >= 180) r.west -= 360, r.east -= 360;
-  if (r.west > r.east && r.east + 360 - r.west <= 180) r.east += 360;  // across the antimeridian
+  normalise_longitude_span(r.west, r.east);
   if (r.west >= r.east) {
     throw ChartMakeError("--region " + text + ": west (" + num(r.west) + ") must be less than east (" + num(r.east) +
                          "); a region across the antimeridian is written 179.5/-179.5 or 179.5/180.5");

@@ -35,8 +35,10 @@ class ChartImportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Parses "W,S,E,N" in degrees (GDAL's -spat / ogr2ogr order). Rejects a box across the
-// antimeridian (W > E), reaching a pole or beyond UTM's 80°S–84°N.
+// Parses "W,S,E,N" in degrees (GDAL's -spat / ogr2ogr order), longitudes in -180..180 or
+// 0..360. A box across the antimeridian (179.5,S,-179.5,N or 179.5,S,180.5,N) comes back
+// with east past 180, as chart_make::parse_region gives it. Rejects a box reaching a pole
+// or beyond UTM's 80°S–84°N.
 chart_make::Region parse_bbox(const std::string& text);
 
 struct ImportOptions {

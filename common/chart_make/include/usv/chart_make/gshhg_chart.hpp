@@ -35,6 +35,12 @@ struct Region {
 // [-180, 180). Rejects a pole, or a region beyond UTM's 80°S–84°N.
 Region parse_region(const std::string& text);
 
+// West and east (each already in [-180, 360]) as a Region keeps them: 0-360 longitudes
+// west of 180 are moved to -180..180, and west east of east is taken as a span across the
+// antimeridian when that span is at most 180° (east then passes 180). A span that is still
+// empty (west >= east) is left for the caller to refuse.
+void normalise_longitude_span(double& west, double& east);
+
 struct UtmGrid {
   int zone = 0;          // 1..60
   bool north = true;     // hemisphere of the region's centre
