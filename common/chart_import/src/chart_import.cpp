@@ -117,8 +117,7 @@ chart_make::Region choose_region(const ImportOptions& o, const chart_make::Regio
       return b.west < data.east + shift && b.east > data.west + shift;
     };
     if (!(overlaps_in_longitude(0) || overlaps_in_longitude(360) || overlaps_in_longitude(-360)) ||
-        b.south >= data.north ||
-        b.north <= data.south) {
+        b.south >= data.north || b.north <= data.south) {
       fail(o, "--bbox " + box_text(b) + " lies outside the data, which spans " + box_text(data) +
                   " (W,S,E,N)");
     }
