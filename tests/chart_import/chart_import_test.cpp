@@ -364,12 +364,15 @@ TEST(ImportChart, ASourcePathTheFileSystemRefusesIsAnErrorNamingIt) {
             through_a_file + ": no such file");
 }
 
-TEST(ImportChart, RefusesDataAcrossTheAntimeridianWithoutABbox) {
-  usv::testing::TempDir dir;
-  const auto path = dir.write("dateline.geojson", R"({"type": "FeatureCollection", "features": [
+// A square of land 0.2° x 0.1° across 180°, cut there into two polygons as RFC 7946 asks.
+constexpr const char* kSquareAcrossTheAntimeridian = R"({"type": "FeatureCollection", "features": [
     {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPolygon", "coordinates": [
       [[[179.9, -17.0], [180.0, -17.0], [180.0, -16.9], [179.9, -16.9], [179.9, -17.0]]],
-      [[[-180.0, -17.0], [-179.9, -17.0], [-179.9, -16.9], [-180.0, -16.9], [-180.0, -17.0]]]]}}]})");
+      [[[-180.0, -17.0], [-179.9, -17.0], [-179.9, -16.9], [-180.0, -16.9], [-180.0, -17.0]]]]}}]})";
+
+TEST(ImportChart, RefusesDataAcrossTheAntimeridianWithoutABbox) {
+  usv::testing::TempDir dir;
+  const auto path = dir.write("dateline.geojson", kSquareAcrossTheAntimeridian);
   const auto e = error_of([&] { chart_import::import_chart(options(path)); });
   EXPECT_NE(
       e.find("dateline.geojson: the data spans longitudes -180 to 180, across the antimeridian"),
@@ -382,10 +385,7 @@ TEST(ImportChart, RefusesDataAcrossTheAntimeridianWithoutABbox) {
 // was refused; and a box that lies east of 180 must still overlap data written at -180.
 TEST(ImportChart, ABboxAcrossTheAntimeridianTakesTheLandOnBothSides) {
   usv::testing::TempDir dir;
-  const auto path = dir.write("dateline.geojson", R"({"type": "FeatureCollection", "features": [
-    {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPolygon", "coordinates": [
-      [[[179.9, -17.0], [180.0, -17.0], [180.0, -16.9], [179.9, -16.9], [179.9, -17.0]]],
-      [[[-180.0, -17.0], [-179.9, -17.0], [-179.9, -16.9], [-180.0, -16.9], [-180.0, -17.0]]]]}}]})");
+  const auto path = dir.write("dateline.geojson", kSquareAcrossTheAntimeridian);
   for (const char* box : {"179.8,-17.1,-179.8,-16.8", "179.8,-17.1,180.2,-16.8"}) {
     auto o = options(path);
     o.bbox = chart_import::parse_bbox(box);
