@@ -4,8 +4,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 #include <iostream>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "usv/cli/args.hpp"
