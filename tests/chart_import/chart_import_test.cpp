@@ -406,3 +406,60 @@ TEST(ImportChart, ABboxAcrossTheAntimeridianTakesTheLandOnBothSides) {
     }
   }
 }
+
+// A geographic raster of the Pacific in 0-360 longitudes, 179.8..180.2 E at 0.01°, with a
+// land square 179.9..180.1 x -17.0..-16.9 across 180. Before, the cells east of 180 came
+// out of PROJ at -179.x, off the raster's columns, so they were obstacles of no data; and
+// without a --bbox the raster's extent (east 180.2) was refused as across the antimeridian.
+void write_raster_across_the_antimeridian(const std::string& path) {
+  constexpr int w = 40, h = 30;
+  std::vector<float> v(w * h, 0);
+  for (int r = 10; r < 20; ++r) {
+    for (int c = 10; c < 30; ++c) v[r * w + c] = 1;
+  }
+  write_geotiff(path, 4326, 179.8, -16.8, 0.01, w, h, v);
+}
+
+TEST(ImportRaster, ARasterInPacificLongitudesTakesTheLandOnBothSidesOfTheAntimeridian) {
+  usv::testing::TempDir dir;
+  write_raster_across_the_antimeridian(dir.file("pacific.tif"));
+  struct Case {
+    std::optional<std::string> bbox;
+    double east;  // the chart's, past 180
+  };
+  for (const Case& c : {Case{std::nullopt, 180.2}, Case{"179.8,-17.1,-179.8,-16.8", 180.2},
+                        Case{"179.85,-17.05,180.15,-16.85", 180.15}}) {
+    auto o = options(dir.file("pacific.tif"), 250);
+    if (c.bbox) o.bbox = chart_import::parse_bbox(*c.bbox);
+    const std::string label = c.bbox.value_or("no --bbox");
+    const auto m = chart_import::import_chart(o);
+    EXPECT_EQ(m.grid.zone, 1) << label;
+    EXPECT_NEAR(m.region.east, c.east, 1e-9) << label;
+    for (const double lon : {179.95, -179.95, 180.05}) {
+      EXPECT_EQ(at(m, lon, -16.95), 1) << label << ", lon " << lon;  // the square, both sides
+      EXPECT_EQ(at(m, lon, -16.87), 0) << label << ", lon " << lon;  // water north of it
+    }
+  }
+}
+
+// A raster wholly east of 180 in 0-360 longitudes (199.8..200.2, i.e. 160.2..159.8 W): its
+// extent, or a box written either way, is the same place at -160.
+TEST(ImportRaster, ARasterEastOf180InPacificLongitudesIsReadAtMinus160) {
+  usv::testing::TempDir dir;
+  constexpr int w = 20, h = 10;
+  std::vector<float> v(w * h, 0);
+  for (int c = 0; c < 10; ++c) v[5 * w + c] = 1;  // a strip of land in the raster's west half
+  write_geotiff(dir.file("east.tif"), 4326, 199.8, -16.8, 0.02, w, h, v);
+  for (const std::optional<std::string>& box :
+       {std::optional<std::string>{}, std::optional<std::string>{"-160.2,-17.0,-159.8,-16.6"},
+        std::optional<std::string>{"199.8,-17.0,200.2,-16.6"}}) {
+    auto o = options(dir.file("east.tif"), 250);
+    if (box) o.bbox = chart_import::parse_bbox(*box);
+    const std::string label = box.value_or("no --bbox");
+    const auto m = chart_import::import_chart(o);
+    EXPECT_NEAR(m.region.west, -160.2, 1e-9) << label;
+    EXPECT_EQ(at(m, -160.1, -16.91), 1) << label;
+    EXPECT_EQ(at(m, -159.9, -16.91), 0) << label;
+    EXPECT_EQ(at(m, -160.1, -16.85), 0) << label;
+  }
+}

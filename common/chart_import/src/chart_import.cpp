@@ -123,18 +123,24 @@ chart_make::Region choose_region(const ImportOptions& o, const chart_make::Regio
     }
     return b;
   }
-  if (data.west < -180 || data.east > 180 || data.east - data.west > 180) {
+  // Data in 0-360 longitudes (as rasters of the Pacific often are) is the same place at
+  // -180..180, and data in that form just across 180 is a region across the antimeridian,
+  // kept with east past 180 as usv chart make keeps one. Data written at -180..180 on both
+  // sides of the antimeridian spans the whole circle here, and needs the --bbox.
+  chart_make::Region region = data;
+  chart_make::normalise_longitude_span(region.west, region.east);
+  if (region.west < -180 || region.east > 360 || region.east - region.west > 180) {
     fail(o, "the data spans longitudes " + num(data.west) + " to " + num(data.east) +
                 ", across the antimeridian or too wide for one UTM grid: give a --bbox (across the "
                 "antimeridian: 179.5,S,-179.5,N)");
   }
-  if (data.south < -80 || data.north > 84) {
-    fail(o, "the data reaches latitude " + num(data.south < -80 ? data.south : data.north) +
+  if (region.south < -80 || region.north > 84) {
+    fail(o, "the data reaches latitude " + num(region.south < -80 ? region.south : region.north) +
                 "; UTM covers 80°S to 84°N: give a --bbox away from the pole");
   }
-  if (data.west == data.east || data.south == data.north)
+  if (region.west == region.east || region.south == region.north)
     fail(o, "the data's extent is a line or a point");
-  return data;
+  return region;
 }
 
 chart_make::UtmGrid plan_grid(const ImportOptions& o, const chart_make::Region& region,
@@ -285,12 +291,20 @@ chart_make::LandMask import_raster(const ImportOptions& o, GDALDataset& src,
   }
   std::vector<int> ok(n);
   to_src->Transform(static_cast<int>(n), cx.data(), cy.data(), nullptr, ok.data());
+  // PROJ gives longitudes in -180..180; a geographic raster in 0-360 longitudes, or a
+  // cell east of 180 on a raster across it, holds the cell a full turn away.
+  const double turn = src_srs.IsGeographic() ? 2 * kPi / src_srs.GetAngularUnits() : 0.0;
   std::vector<long long> pixel(n, -1);  // py * sw + px, or -1 off the raster
   int x0 = sw, y0 = sh, x1 = -1, y1 = -1;
   for (std::size_t i = 0; i < n; ++i) {
     if (!ok[i]) continue;
-    const double fx = inv[0] + cx[i] * inv[1] + cy[i] * inv[2];
-    const double fy = inv[3] + cx[i] * inv[4] + cy[i] * inv[5];
+    double fx = -1, fy = -1;
+    for (const double shift : {0.0, turn, -turn}) {
+      fx = inv[0] + (cx[i] + shift) * inv[1] + cy[i] * inv[2];
+      fy = inv[3] + (cx[i] + shift) * inv[4] + cy[i] * inv[5];
+      if (fx >= 0 && fy >= 0 && fx < sw && fy < sh) break;
+      if (turn == 0.0) break;
+    }
     if (!(fx >= 0 && fy >= 0 && fx < sw && fy < sh)) continue;
     const int px = static_cast<int>(fx), py = static_cast<int>(fy);
     pixel[i] = static_cast<long long>(py) * sw + px;
