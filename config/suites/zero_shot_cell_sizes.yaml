@@ -31,3 +31,4 @@ planners:
   generalist_guided: ../planners/generalist_guided.yaml
   generalist_guided_trust_chart: ../planners/generalist_guided_trust_chart.yaml
 picture: generalist_guided
+baseline: dstar_lite   # every other planner against it, pair by pair (McNemar, path difference)

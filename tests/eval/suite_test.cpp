@@ -39,6 +39,8 @@ TEST(SuiteConfig, NamesTheFileAndKeyOfEveryBadSetting) {
       {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {}\n", "planners"},
       {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\npicture: b\n",
        "picture"},
+      {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\nbaseline: b\n",
+       "baseline"},
       {"scenarios: [a.yaml]\nknowledge: [{mode: known}]\nplanners: {a: a.yaml}\nplaners: 1\n",
        "planers"},
       {"- just a list\n", "mapping"},
@@ -76,6 +78,43 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
   EXPECT_NE(md.find("| 1.100 |"), std::string::npos) << md;  // (10 x 1.0 + 5 x 1.3) / 15
   EXPECT_NE(md.find("| x | 100 % | 50 % |"), std::string::npos) << md;
   EXPECT_EQ(to_json(rows).size(), 2u);
+}
+
+// Against a baseline, the pairs of every chart are compared one by one: here x reaches
+// what the baseline misses on chart a, and the baseline what x misses on b.
+TEST(SuiteMarkdown, ComparesEveryPlannerWithTheBaselinePairByPairOverAllCharts) {
+  auto row = [](const std::string& chart, const std::string& planner,
+                std::vector<EpisodeResult> results) {
+    SuiteRow r;
+    r.chart = chart;
+    r.knowledge = "unknown";
+    r.planner = planner;
+    r.summary.episodes = static_cast<int>(results.size());
+    r.results = std::move(results);
+    return r;
+  };
+  const std::vector<SuiteRow> rows = {
+      row("a", "base", {{true, 1.0}, {false, 0}, {false, 0}}),
+      row("a", "x", {{true, 1.1}, {true, 1.2}, {true, 1.3}}),
+      row("b", "base", {{true, 1.0}, {true, 1.0}}),
+      row("b", "x", {{true, 1.1}, {false, 0}})};
+  const auto md = suite_markdown(rows, "base");
+  EXPECT_NE(md.find("Paired against base"), std::string::npos) << md;
+  // 5 pairs, 2 both reached, 2 only x, 1 only base, p = 2 x (1 + 3) / 8 capped at 1; paths
+  // +0.1 on both pairs both reached (sd 0: no interval).
+  EXPECT_NE(md.find("| x | 5 | 2 | 2 | 1 | 1.000 | +0.100 ± 0.000 |"), std::string::npos) << md;
+  const auto paired = md.substr(md.find("Paired against"));
+  EXPECT_EQ(paired.find("| base |"), std::string::npos) << md;  // not against itself
+  EXPECT_EQ(suite_markdown(rows).find("Paired against"), std::string::npos);
+
+  const auto json = to_json(rows, "base");
+  ASSERT_EQ(json.size(), 4u);
+  EXPECT_FALSE(json[0].contains("vs_baseline"));
+  EXPECT_EQ(json[1]["vs_baseline"]["only_this_reached"], 2);
+  EXPECT_EQ(json[1]["vs_baseline"]["only_baseline_reached"], 0);
+  EXPECT_NEAR(json[1]["vs_baseline"]["mcnemar_p"].get<double>(), 0.5, 1e-12);
+  EXPECT_EQ(json[3]["vs_baseline"]["only_baseline_reached"], 1);
+  EXPECT_FALSE(to_json(rows)[1].contains("vs_baseline"));
 }
 
 // The WGS 84 box of a chart's geo block (the region asked for), if it has one.

@@ -99,7 +99,7 @@ int run_suite(const Args& argv) {
     }
   }
   progress.finish();
-  const std::string md = eval::suite_markdown(rows);
+  const std::string md = eval::suite_markdown(rows, suite.baseline);
   {
     std::ofstream f(out / "results.md");
     f << "# Zero-shot suite: " << suite.file << "\n\n"
@@ -107,7 +107,7 @@ int run_suite(const Args& argv) {
     for (std::size_t i = 0; i < charts.size(); ++i) f << (i ? ", " : "") << charts[i].chart.name;
     f << ".\n\n" << md;
   }
-  eval::write_json_file(out / "results.json", eval::to_json(rows));
+  eval::write_json_file(out / "results.json", eval::to_json(rows, suite.baseline));
   std::cout << md << "wrote " << (out / "results.md").string() << ", results.json, runs/*.json";
   if (!suite.picture.empty()) std::cout << " and a PNG per chart and mode";
   std::cout << "\n";

@@ -1,6 +1,7 @@
 #include "usv/eval/suite.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -14,7 +15,7 @@ namespace usv::eval {
 SuiteConfig load_suite_config(const std::filesystem::path& path) {
   const auto node = config::ConfigNode::load_file(path);
   if (!node.is_map()) node.fail("", "a suite must be a mapping (episodes, seed, scenarios, knowledge, planners)");
-  node.allow_only({"episodes", "seed", "scenarios", "knowledge", "planners", "picture"});
+  node.allow_only({"episodes", "seed", "scenarios", "knowledge", "planners", "picture", "baseline"});
   SuiteConfig c;
   c.file = path.string();
   c.episodes = node.optional<int>("episodes", c.episodes);
@@ -29,35 +30,70 @@ SuiteConfig load_suite_config(const std::filesystem::path& path) {
   for (const auto& name : planners.keys())
     c.planners.push_back({name, planners.resolve_path(planners.required<std::string>(name))});
   if (c.planners.empty()) node.fail("planners", "must name at least one planner");
-  c.picture = node.optional<std::string>("picture", "");
-  if (!c.picture.empty() &&
-      std::none_of(c.planners.begin(), c.planners.end(),
-                   [&](const SuitePlanner& p) { return p.name == c.picture; })) {
-    node.fail("picture", "\"" + c.picture + "\" is not one of the suite's planners");
-  }
+  const auto one_of_the_planners = [&](const char* key) {
+    const auto name = node.optional<std::string>(key, "");
+    if (!name.empty() && std::none_of(c.planners.begin(), c.planners.end(),
+                                      [&](const SuitePlanner& p) { return p.name == name; })) {
+      node.fail(key, "\"" + name + "\" is not one of the suite's planners");
+    }
+    return name;
+  };
+  c.picture = one_of_the_planners("picture");
+  c.baseline = one_of_the_planners("baseline");
   return c;
 }
 
 SuiteRow make_suite_row(const std::string& planner, const EvalReport& report) {
-  return {report.chart, report.knowledge, planner, summarise(report.episodes),
-          report.decision_us_mean, report.decision_us_p99};
+  return {report.chart,
+          report.knowledge,
+          planner,
+          summarise(report.episodes),
+          report.decision_us_mean,
+          report.decision_us_p99,
+          episode_results(report.episodes)};
 }
 
-nlohmann::json to_json(const std::vector<SuiteRow>& rows) {
+namespace {
+const SuiteRow* find_row(const std::vector<SuiteRow>& rows, const std::string& chart,
+                         const std::string& mode, const std::string& planner) {
+  const auto it = std::find_if(rows.begin(), rows.end(), [&](const SuiteRow& r) {
+    return r.chart == chart && r.knowledge == mode && r.planner == planner;
+  });
+  return it == rows.end() ? nullptr : &*it;
+}
+
+nlohmann::json to_json(const PairedComparison& c, const std::string& baseline) {
+  return {{"baseline", baseline},
+          {"pairs", c.pairs},
+          {"both_reached", c.both_reached},
+          {"only_this_reached", c.only_first},
+          {"only_baseline_reached", c.only_second},
+          {"mcnemar_p", c.mcnemar_p},
+          {"path_ratio_difference", c.ratio_difference},
+          {"path_ratio_difference_ci95", c.ratio_difference_ci95}};
+}
+}  // namespace
+
+nlohmann::json to_json(const std::vector<SuiteRow>& rows, const std::string& baseline) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : rows) {
     const auto& s = r.summary;
-    out.push_back({{"chart", r.chart},
-                   {"knowledge", r.knowledge},
-                   {"planner", r.planner},
-                   {"episodes", s.episodes},
-                   {"success_rate", s.success_rate},
-                   {"collisions", s.collisions},
-                   {"out_of_bounds", s.out_of_bounds},
-                   {"timeouts", s.timeouts},
-                   {"mean_path_length_ratio", s.mean_path_length_ratio},
-                   {"decision_us_mean", r.decision_us_mean},
-                   {"decision_us_p99", r.decision_us_p99}});
+    nlohmann::json row = {{"chart", r.chart},
+                          {"knowledge", r.knowledge},
+                          {"planner", r.planner},
+                          {"episodes", s.episodes},
+                          {"success_rate", s.success_rate},
+                          {"collisions", s.collisions},
+                          {"out_of_bounds", s.out_of_bounds},
+                          {"timeouts", s.timeouts},
+                          {"mean_path_length_ratio", s.mean_path_length_ratio},
+                          {"decision_us_mean", r.decision_us_mean},
+                          {"decision_us_p99", r.decision_us_p99}};
+    if (!baseline.empty() && r.planner != baseline) {
+      if (const SuiteRow* base = find_row(rows, r.chart, r.knowledge, baseline))
+        row["vs_baseline"] = to_json(compare_paired(r.results, base->results), baseline);
+    }
+    out.push_back(std::move(row));
   }
   return out;
 }
@@ -68,6 +104,11 @@ std::string fmt(const char* f, double v) {
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
+// So that a difference of -1e-17 reads +0.000, not -0.000.
+double rounded_to_thousandths(double v) {
+  const double r = std::round(v * 1000.0) / 1000.0;
+  return r == 0.0 ? 0.0 : r;
+}
 // Names in first-seen order.
 std::vector<std::string> ordered(const std::vector<SuiteRow>& rows, std::string SuiteRow::*field) {
   std::vector<std::string> out;
@@ -75,9 +116,42 @@ std::vector<std::string> ordered(const std::vector<SuiteRow>& rows, std::string 
     if (std::find(out.begin(), out.end(), r.*field) == out.end()) out.push_back(r.*field);
   return out;
 }
+
+// Every other planner against the baseline, its episodes and the baseline's of each chart
+// side by side, so episode i is the same pair in both.
+void paired_table(std::ostringstream& md, const std::vector<SuiteRow>& rows,
+                  const std::string& mode, const std::vector<std::string>& planners,
+                  const std::vector<std::string>& charts, const std::string& baseline) {
+  md << "Paired against " << baseline << " (the same pairs; McNemar's exact test on the pairs "
+     << "only one reached; path difference over the pairs both reached, 95 % CI):\n\n"
+     << "| planner | pairs | both reached | only it | only " << baseline
+     << " | McNemar p | path / optimum minus " << baseline << "'s |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const auto& p : planners) {
+    if (p == baseline) continue;
+    std::vector<EpisodeResult> mine, theirs;
+    for (const auto& c : charts) {
+      const SuiteRow* a = find_row(rows, c, mode, p);
+      const SuiteRow* b = find_row(rows, c, mode, baseline);
+      if (!a || !b || a->results.size() != b->results.size()) continue;
+      mine.insert(mine.end(), a->results.begin(), a->results.end());
+      theirs.insert(theirs.end(), b->results.begin(), b->results.end());
+    }
+    if (mine.empty()) continue;
+    const auto c = compare_paired(mine, theirs);
+    md << "| " << p << " | " << c.pairs << " | " << c.both_reached << " | " << c.only_first
+       << " | " << c.only_second << " | "
+       << (c.mcnemar_p < 0.001 ? std::string("< 0.001") : fmt("%.3f", c.mcnemar_p)) << " | "
+       << (c.both_reached ? fmt("%+.3f", rounded_to_thousandths(c.ratio_difference)) + " ± " +
+                                fmt("%.3f", c.ratio_difference_ci95)
+                          : std::string("–"))
+       << " |\n";
+  }
+  md << "\n";
+}
 }  // namespace
 
-std::string suite_markdown(const std::vector<SuiteRow>& rows) {
+std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string& baseline) {
   std::ostringstream md;
   const auto modes = ordered(rows, &SuiteRow::knowledge);
   const auto planners = ordered(rows, &SuiteRow::planner);
@@ -125,6 +199,7 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows) {
       md << "\n";
     }
     md << "\n";
+    if (!baseline.empty()) paired_table(md, rows, mode, planners, charts, baseline);
   }
   return md.str();
 }

@@ -13,12 +13,15 @@
 //   planners:                          # name: planner config (relative to this file)
 //     astar: ../planners/astar.yaml
 //   picture: astar                     # whose paths each chart's picture shows (optional)
+//   baseline: astar                    # every other planner compared pair by pair with it
+//                                      # (optional; paired_comparison.hpp)
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "usv/eval/episode_record.hpp"
+#include "usv/eval/paired_comparison.hpp"
 #include "usv/knowledge/knowledge.hpp"
 
 namespace usv::eval {
@@ -35,7 +38,8 @@ struct SuiteConfig {
   std::vector<std::filesystem::path> scenarios;
   std::vector<knowledge::KnowledgeConfig> knowledge;
   std::vector<SuitePlanner> planners;
-  std::string picture;  // a planner's name, or empty
+  std::string picture;   // a planner's name, or empty
+  std::string baseline;  // a planner's name, or empty
 };
 
 // Throws config::ConfigError naming file, key and value.
@@ -49,13 +53,17 @@ struct SuiteRow {
   Summary summary;
   double decision_us_mean = 0.0;
   double decision_us_p99 = 0.0;
+  std::vector<EpisodeResult> results;  // per episode, for paired comparisons
 };
 
 SuiteRow make_suite_row(const std::string& planner, const EvalReport& report);
 
-nlohmann::json to_json(const std::vector<SuiteRow>& rows);
+// With a baseline, each other planner's row also holds "vs_baseline": its paired
+// comparison with the baseline's row of the same chart and mode.
+nlohmann::json to_json(const std::vector<SuiteRow>& rows, const std::string& baseline = "");
 // Per knowledge mode: a table over all charts (episodes pooled) and a table of success
-// per chart, planners in the suite's order.
-std::string suite_markdown(const std::vector<SuiteRow>& rows);
+// per chart, planners in the suite's order; with a baseline, a table of every other
+// planner against it, pair by pair over all charts.
+std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string& baseline = "");
 
 }  // namespace usv::eval
