@@ -50,7 +50,7 @@ for seed in 1 2 3; do
   "$usv" suite --config "$dir/suite$tag_suffix.yaml" --out "$dir/suite$tag_suffix" > /dev/null
 done
 python3 - "$out" "$config" "$tag_suffix" "$keys" "$suite_file" "${SUITE_SEED:-}" <<'PY' | tee "$out/seeds$tag_suffix.md"
-import json, statistics, sys
+import json, math, statistics, sys
 out, config, tag_suffix, keys, suite_file, suite_seed = sys.argv[1:7]
 suite = "suite" + tag_suffix
 runs = [json.load(open(f"{out}/seed{s}/{suite}/results.json")) for s in (1, 2, 3)]
@@ -75,4 +75,37 @@ for mode in ("known", "partial", "unknown"):
     stats = [pooled(rows, mode, "learned") for rows in runs]
     print(f"| {mode} | **learned (3 seeds)** | {ms([x[0] for x in stats])} | {ms3([x[1] for x in stats])} "
           f"| {'/'.join(str(x[2]) for x in stats)} | {'/'.join(str(x[3]) for x in stats)} |")
+
+# Pair by pair against D* Lite (as usv suite's baseline table): the pairs only one reached,
+# McNemar's exact p, and the mean path / optimum difference where both reached (95 % CI).
+# "3 seeds" pools the seeds' episodes, each seed's paired with D* Lite's on the same pair.
+def results(seed, mode, planner):
+    out = []
+    for chart in sorted({r["chart"] for r in runs[0]}):
+        run = json.load(open(f"{out_dir}/seed{seed}/{suite}/runs/{chart}_{mode}_{planner}.json"))
+        out += [(e["outcome"] == "goal" and e["optimal_length_m"] > 0,
+                 e["path_length_m"] / e["optimal_length_m"] if e["optimal_length_m"] > 0 else 0.0)
+                for e in run["episodes"]]
+    return out
+def mcnemar(b, c):
+    n, k = b + c, min(b, c)
+    return 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+def paired(mine, theirs):
+    only_mine = sum(a and not b for (a, _), (b, _) in zip(mine, theirs))
+    only_theirs = sum(b and not a for (a, _), (b, _) in zip(mine, theirs))
+    d = [x - y for (a, x), (b, y) in zip(mine, theirs) if a and b]
+    ci = 1.96 * statistics.stdev(d) / math.sqrt(len(d)) if len(d) > 1 else 0.0
+    p = mcnemar(only_mine, only_theirs)
+    return f"{only_mine}/{only_theirs}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'}, {statistics.mean(d):+.3f} ± {ci:.3f}"
+out_dir = out
+print("\nLearned against D* Lite, pair by pair: pairs only the learned / only D* Lite reached, "
+      "McNemar's exact p, path / optimum difference where both reached (95 % CI)\n")
+print("| knowledge | against | seed 1 | seed 2 | seed 3 | 3 seeds pooled |")
+print("|---|---|---|---|---|---|")
+for mode in ("known", "partial", "unknown"):
+    for base in ("dstar_lite", "dstar_lite_soft_chart"):
+        theirs = results(1, mode, base)
+        per_seed = [results(s, mode, "learned") for s in (1, 2, 3)]
+        pooled_pairs = paired(sum(per_seed, []), theirs * 3)
+        print(f"| {mode} | {base} | " + " | ".join(paired(m, theirs) for m in per_seed) + f" | {pooled_pairs} |")
 PY
