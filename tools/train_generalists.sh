@@ -3,15 +3,15 @@
 #
 #   tools/train_generalists.sh [BUILD_DIR] [OUT_DIR] [--install]
 #
-#   1. config/train/generalist_guided.yaml       from scratch, 4e6 steps (~50 min on an idle core)
-#   2. config/train/generalist_guided_long.yaml  from 1, 3e6 steps       (~23 min): the guided one
-#   3. config/train/generalist.yaml              from 1, 1e6 steps       (~8 min)
-#   4. config/train/generalist_long.yaml         from 3, 1e7 steps       (~75 min): the pure one
+#   1. config/train/generalist_guided.yaml       from scratch, 4e6 steps (~18 min on an idle core, Dec 22)
+#   2. config/train/generalist_guided_long.yaml  from 1, 3e6 steps       (~14 min): the guided one
+#   3. config/train/generalist.yaml              from 1, 1e6 steps       (~5 min)
+#   4. config/train/generalist_long.yaml         from 3, 1e7 steps       (~45 min): the pure one
 # into OUT_DIR/{guided_4e6,guided,pure_1e6,pure} (default runs/generalists). A stage whose model exists
 # is not trained again, and each writes checkpoints, so an interrupted run continues where
 # it stopped when run again. --install copies 2 and 4 (model, summary, curve) into models/.
 # The same seed, thread count and instruction set give the same bytes (README,
-# "Reproducible"). USV_TRAIN_STEPS=N gives every stage N steps instead (a smoke run).
+# "Learners: usv train"). USV_TRAIN_STEPS=N gives every stage N steps instead (a smoke run).
 # USV_TRAIN_SEED=S trains every stage with seed S instead of the configs' 1 (the README's
 # 3-seed tables: seeds 2 and 3 into their own OUT_DIR, without --install).
 set -euo pipefail

@@ -2,7 +2,7 @@
 # The 1e6-step model of config/train/generalist.yaml (itself continued from the 4e6-step
 # guided generalist) continued for 1e7 env steps on the 16 real charts of the wide scenario and 24
 # generated archipelagos, with both step sizes decayed linearly to 0 so that the last
-# updates settle instead of wandering. ~75 min on an idle core (2,300 steps/s).
+# updates settle instead of wandering. ~45 min on an idle core (3,700 steps/s, Dec 22).
 # tools/train_generalists.sh runs the four stages in order and passes each the model of
 # the one before (--init-from); by hand:
 #   usv train --config config/train/generalist_long.yaml --init-from runs/generalists/pure_1e6/model.safetensors \
