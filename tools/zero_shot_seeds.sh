@@ -79,14 +79,14 @@ for mode in ("known", "partial", "unknown"):
 # Pair by pair against D* Lite (as usv suite's baseline table): the pairs only one reached,
 # McNemar's exact p, and the mean path / optimum difference where both reached (95 % CI).
 # "3 seeds" pools the seeds' episodes, each seed's paired with D* Lite's on the same pair.
-def results(seed, mode, planner):
-    out = []
+def results(seed, mode, planner):  # (reached, path / optimum) per episode, charts in one order
+    episodes = []
     for chart in sorted({r["chart"] for r in runs[0]}):
-        run = json.load(open(f"{out_dir}/seed{seed}/{suite}/runs/{chart}_{mode}_{planner}.json"))
-        out += [(e["outcome"] == "goal" and e["optimal_length_m"] > 0,
-                 e["path_length_m"] / e["optimal_length_m"] if e["optimal_length_m"] > 0 else 0.0)
-                for e in run["episodes"]]
-    return out
+        run = json.load(open(f"{out}/seed{seed}/{suite}/runs/{chart}_{mode}_{planner}.json"))
+        episodes += [(e["outcome"] == "goal" and e["optimal_length_m"] > 0,
+                      e["path_length_m"] / e["optimal_length_m"] if e["optimal_length_m"] > 0 else 0.0)
+                     for e in run["episodes"]]
+    return episodes
 def mcnemar(b, c):
     n, k = b + c, min(b, c)
     return 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
@@ -96,8 +96,8 @@ def paired(mine, theirs):
     d = [x - y for (a, x), (b, y) in zip(mine, theirs) if a and b]
     ci = 1.96 * statistics.stdev(d) / math.sqrt(len(d)) if len(d) > 1 else 0.0
     p = mcnemar(only_mine, only_theirs)
-    return f"{only_mine}/{only_theirs}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'}, {statistics.mean(d):+.3f} ± {ci:.3f}"
-out_dir = out
+    path = f"{statistics.mean(d):+.3f} ± {ci:.3f}" if d else "–"
+    return f"{only_mine}/{only_theirs}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'}, {path}"
 print("\nLearned against D* Lite, pair by pair: pairs only the learned / only D* Lite reached, "
       "McNemar's exact p, path / optimum difference where both reached (95 % CI)\n")
 print("| knowledge | against | seed 1 | seed 2 | seed 3 | 3 seeds pooled |")

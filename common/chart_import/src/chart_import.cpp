@@ -293,19 +293,24 @@ chart_make::LandMask import_raster(const ImportOptions& o, GDALDataset& src,
   to_src->Transform(static_cast<int>(n), cx.data(), cy.data(), nullptr, ok.data());
   // PROJ gives longitudes in -180..180; a geographic raster in 0-360 longitudes, or a
   // cell east of 180 on a raster across it, holds the cell a full turn away.
-  const double turn = src_srs.IsGeographic() ? 2 * kPi / src_srs.GetAngularUnits() : 0.0;
+  const bool geographic = src_srs.IsGeographic();
+  const double turn = geographic ? 2 * kPi / src_srs.GetAngularUnits() : 0.0;
+  // The pixel (fx, fy) under source coordinates (x, y), if it is on the raster.
+  const auto on_raster = [&](double x, double y, double& fx, double& fy) {
+    fx = inv[0] + x * inv[1] + y * inv[2];
+    fy = inv[3] + x * inv[4] + y * inv[5];
+    return fx >= 0 && fy >= 0 && fx < sw && fy < sh;
+  };
   std::vector<long long> pixel(n, -1);  // py * sw + px, or -1 off the raster
   int x0 = sw, y0 = sh, x1 = -1, y1 = -1;
   for (std::size_t i = 0; i < n; ++i) {
     if (!ok[i]) continue;
-    double fx = -1, fy = -1;
-    for (const double shift : {0.0, turn, -turn}) {
-      fx = inv[0] + (cx[i] + shift) * inv[1] + cy[i] * inv[2];
-      fy = inv[3] + (cx[i] + shift) * inv[4] + cy[i] * inv[5];
-      if (fx >= 0 && fy >= 0 && fx < sw && fy < sh) break;
-      if (turn == 0.0) break;
+    double fx = 0, fy = 0;
+    if (!on_raster(cx[i], cy[i], fx, fy) &&
+        !(geographic && (on_raster(cx[i] + turn, cy[i], fx, fy) ||
+                         on_raster(cx[i] - turn, cy[i], fx, fy)))) {
+      continue;
     }
-    if (!(fx >= 0 && fy >= 0 && fx < sw && fy < sh)) continue;
     const int px = static_cast<int>(fx), py = static_cast<int>(fy);
     pixel[i] = static_cast<long long>(py) * sw + px;
     x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
