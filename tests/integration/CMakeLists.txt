@@ -106,6 +106,8 @@ set_tests_properties(Fleet.EightVesselsAreEachLoggedOnceAsOneVesselRunsOfTheirSe
 add_test(NAME cli.gpx_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpx_schema_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.gpx_schema PROPERTIES LABELS integration TIMEOUT 120)
 # usv eval --video, read back by ffprobe (skipped without ffmpeg).
+add_test(NAME rl.training_trajectory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/training_trajectory_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(rl.training_trajectory PROPERTIES LABELS "integration;slow" TIMEOUT 900 SKIP_RETURN_CODE 77)
 add_test(NAME cli.suite COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.suite PROPERTIES LABELS integration TIMEOUT 120)
 add_test(NAME cli.eval_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/video_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
