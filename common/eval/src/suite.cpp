@@ -191,10 +191,8 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
     for (const auto& p : planners) {
       md << "| " << p << " |";
       for (const auto& c : charts) {
-        const auto it = std::find_if(rows.begin(), rows.end(), [&](const SuiteRow& r) {
-          return r.knowledge == mode && r.planner == p && r.chart == c;
-        });
-        md << " " << (it == rows.end() ? std::string("–") : fmt("%.0f %%", 100.0 * it->summary.success_rate)) << " |";
+        const SuiteRow* row = find_row(rows, c, mode, p);
+        md << " " << (row ? fmt("%.0f %%", 100.0 * row->summary.success_rate) : std::string("–")) << " |";
       }
       md << "\n";
     }
