@@ -3,20 +3,24 @@
 # dstar_lite, `route_unseen_land_cost` of the guided generalist) on the TRAINING charts,
 # so the held-out suite stays unseen by the choice:
 #
-#   tools/tune_unseen_land_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS]
+#   tools/tune_unseen_land_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS] [PRIOR_CELLS]
 #
 # COSTS (default "0 4 8 16 32 64 128"; 0 = the chart's land is a wall) is tried for both
 # planners on the 16 charts of config/scenarios/generalist_train_wide.yaml, EPISODES
 # (default 50) random pairs per chart with the zero-shot suite's rules (2-8 km apart, step
 # limit 400, 500 m radar) and its known and partial knowledge blocks, suite seed 5 (the
-# zero-shot tables use 1 and 2). Prints success, mean path / optimum and timeouts per
-# planner and mode, pooled over the charts, and writes OUT_DIR/tune.md.
+# zero-shot tables use 1 and 2). PRIOR_CELLS (default none; the README's "8" and
+# "2 4 8 16 32 64") adds, per N, both planners at c = 32 learning the cost from the scans
+# (`unseen_land_prior_cells: N`, `route_unseen_land_prior_cells: N`). Prints success, mean
+# path / optimum and timeouts per planner and mode, pooled over the charts, and writes
+# OUT_DIR/tune.md.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
 out="$(realpath -m "${2:-$root/runs/tune_unseen_land_cost}")"
 episodes="${3:-50}"
 costs="${4:-0 4 8 16 32 64 128}"
+prior_cells="${5:-}"
 usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "tune_unseen_land_cost: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$out/scenarios" "$out/planners"
@@ -43,6 +47,14 @@ charts=$(sed -n 's|^  - \.\./charts/\(.*\)\.yaml$|\1|p' "$root/config/scenarios/
       "$root/models/generalist_guided.safetensors" "$w" > "$out/planners/guided_$w.yaml"
     echo "  dstar_lite_$w: $out/planners/dstar_lite_$w.yaml"
     echo "  guided_$w: $out/planners/guided_$w.yaml"
+  done
+  for n in $prior_cells; do
+    printf 'plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: %s\n' "$n" \
+      > "$out/planners/dstar_lite_32_learned_$n.yaml"
+    printf 'plugin: policy\nmodel: %s\ndeterministic: true\nshield: true\nroute_unseen_land_cost: 32\nroute_unseen_land_prior_cells: %s\n' \
+      "$root/models/generalist_guided.safetensors" "$n" > "$out/planners/guided_32_learned_$n.yaml"
+    echo "  dstar_lite_32_learned_$n: $out/planners/dstar_lite_32_learned_$n.yaml"
+    echo "  guided_32_learned_$n: $out/planners/guided_32_learned_$n.yaml"
   done
 } > "$out/suite.yaml"
 "$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null

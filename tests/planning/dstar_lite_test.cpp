@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "usv/core/belief_map.hpp"
@@ -216,13 +217,16 @@ namespace {
 // (water, unknown, the goal), c (believed land no scan has shown) or is a wall (seen
 // land); an edge costs its length times the mean of its two cells' weights, a diagonal
 // needing both corners crossable unless corners may be cut.
+// `land_cost(x)` prices the unseen land cell x (default: c everywhere).
 double weighted_brute_force_cost(const core::BeliefMap& belief, const core::MotionRules& rules,
-                                 double c, Cell from, Cell goal) {
+                                 double c, Cell from, Cell goal,
+                                 const std::function<double(Cell)>& land_cost = {}) {
   const int w = belief.width(), h = belief.height();
   auto weight = [&](Cell x) {
     if (!belief.in_bounds(x)) return kInf;
     if (x == goal || belief.passable(x)) return 1.0;
-    return belief.seen(x) ? kInf : c;
+    if (belief.seen(x)) return kInf;
+    return land_cost ? land_cost(x) : c;
   };
   std::vector<double> d(static_cast<std::size_t>(w * h), kInf);
   auto at = [&](Cell x) -> double& { return d[static_cast<std::size_t>(x.y * w + x.x)]; };
@@ -338,4 +342,102 @@ TEST(DStarLite, RefusesAnUnseenLandCostBelowOne) {
         << c;
   }
   EXPECT_NO_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{1.0}));
+}
+
+// With the cost of unseen land learned from the scans (unseen_land_prior_cells), each
+// class of charted land is repriced as the evidence comes in, and only round the cells
+// the search has reached: after every step the cost from the USV is still the brute
+// force's with each unseen land cell at its class's current price.
+TEST(DStarLite, WithALearnedUnseenLandCostRepairedCostsMatchBruteForceAtEveryStep) {
+  int episodes = 0, steps = 0, repriced = 0;
+  for (const double prior_cells : {2.0, 8.0}) {
+    for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+      core::Rng rng(seed + 1700);
+      const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
+      const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
+      core::EpisodeConfig cfg;
+      cfg.radar.range_m = 15.0;
+      cfg.step_limit = 200;
+      Cell s, g;
+      if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+      core::Episode ep(truth, cfg);
+      ep.reset(s, g);
+      planning::DStarLitePlanner planner(planning::RouteCosts{32.0, prior_cells});
+      planner.set_environment(believed, cfg);
+      ASSERT_TRUE(planner.begin_episode(s, g).ok());
+      ++episodes;
+      while (!ep.done()) {
+        const auto action = planner.next_action(ep.observation());
+        const Cell here = ep.position();
+        const auto& memory = planner.memory();
+        const double expect =
+            weighted_brute_force_cost(planner.belief(), cfg.motion, 32.0, here, g,
+                                      [&](Cell x) { return memory.unseen_land_cost(x); });
+        const double got = planner.search().cost_to_goal(here);
+        if (std::isinf(expect))
+          ASSERT_TRUE(std::isinf(got)) << "seed " << seed;
+        else
+          ASSERT_NEAR(got, expect, 1e-9) << "seed " << seed << " step " << ep.steps();
+        for (int x = 0; x < believed->width(); ++x)
+          if (believed->value({x, 0}) >= core::kWaterBelow && memory.unseen_land_cost({x, 0}) < 32)
+            ++repriced;
+        ep.step(action);
+        ++steps;
+      }
+      EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(episodes, 20);
+  EXPECT_GT(steps, 200);
+  EXPECT_GT(repriced, 0);  // the charts are 15 % wrong: the prices did fall
+}
+
+// The strait of the test above, shut on the chart, at a prior of 32 per cell: the long
+// way round is cheaper. Where the radar first shows a phantom island off the start
+// (charted land that is water), the route learns that this chart's coastlines are wrong,
+// the strait's price falls, and the USV takes it. Where the chart's land proves right,
+// the price stays and the route is the fixed cost's.
+TEST(DStarLite, ALearnedUnseenLandCostTakesTheStraitOnlyWhereTheChartProvesWrong) {
+  const int w = 21, h = 15;
+  std::vector<std::int8_t> truth_occ(static_cast<std::size_t>(w * h), core::kFree);
+  for (int y = 0; y < 14; ++y) truth_occ[static_cast<std::size_t>(y * w + 10)] = core::kOccupied;
+  auto right_elsewhere = truth_occ;  // only the strait is wrong
+  truth_occ[static_cast<std::size_t>(2 * w + 10)] = core::kFree;
+  auto phantom_island = right_elsewhere;
+  for (int y = 3; y <= 5; ++y)
+    for (int x = 3; x <= 5; ++x)
+      phantom_island[static_cast<std::size_t>(y * w + x)] = core::kOccupied;
+  const auto truth = std::make_shared<const core::Grid>(w, h, 10.0, truth_occ);
+  core::EpisodeConfig cfg;
+  cfg.radar.range_m = 25.0;
+  cfg.step_limit = 200;
+  auto sail = [&](const std::vector<std::int8_t>& chart_occ, planning::RouteCosts costs) {
+    planning::DStarLitePlanner planner(costs);
+    planner.set_environment(std::make_shared<const core::Grid>(w, h, 10.0, chart_occ), cfg);
+    core::Episode ep(truth, cfg);
+    ep.reset({2, 2}, {18, 2});
+    EXPECT_TRUE(planner.begin_episode({2, 2}, {18, 2}).ok());
+    while (!ep.done()) ep.step(planner.next_action(ep.observation()));
+    EXPECT_EQ(ep.outcome(), core::Outcome::kGoal);
+    return ep.steps();
+  };
+  const planning::RouteCosts fixed{32.0}, learned{32.0, 8.0};
+  EXPECT_EQ(sail(phantom_island, learned), 16);  // straight through the strait
+  EXPECT_GE(sail(phantom_island, fixed), 24);    // round the end of the wall
+  EXPECT_EQ(sail(right_elsewhere, learned), sail(right_elsewhere, fixed));
+  EXPECT_GE(sail(right_elsewhere, learned), 24);
+}
+
+TEST(DStarLite, RefusesALearnedUnseenLandCostWithoutACostOrBelowOneCell) {
+  core::BeliefMap belief;
+  belief.reset(core::Grid(3, 3, 10.0, std::vector<std::int8_t>(9, core::kFree)));
+  planning::DStarLite search;
+  EXPECT_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{0.0, 8.0}),
+               std::invalid_argument);  // nothing to learn: the chart is trusted
+  for (const double n : {0.5, -1.0, kInf}) {
+    EXPECT_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{32.0, n}),
+                 std::invalid_argument)
+        << n;
+  }
+  EXPECT_NO_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{32.0, 1.0}));
 }

@@ -62,10 +62,35 @@ TEST(Registry, ListsEveryPlannersParameters) {
     EXPECT_FALSE(registry.description(type).empty()) << type;
   }
   const auto& dstar = registry.params("dstar_lite");
-  ASSERT_EQ(dstar.size(), 1u);
+  ASSERT_EQ(dstar.size(), 2u);
   EXPECT_EQ(dstar[0].key, "unseen_land_cost");
   EXPECT_EQ(dstar[0].default_value, "0.0");
   EXPECT_EQ(dstar[0].range, "0 (off) or 1..1000000");
+  EXPECT_EQ(dstar[1].key, "unseen_land_prior_cells");
+  EXPECT_EQ(dstar[1].default_value, "0.0");
+  EXPECT_EQ(dstar[1].range, "0 (off) or 1..1000000");
+}
+
+// Learning the cost of unseen land needs a cost to learn: alone, or out of range, the
+// key is an error naming the file.
+TEST(Registry, RefusesALearnedUnseenLandCostWithoutACostNamingTheFile) {
+  usv::testing::TempDir dir;
+  for (const char* body :
+       {"unseen_land_prior_cells: 8\n", "unseen_land_cost: 0\nunseen_land_prior_cells: 8\n",
+        "unseen_land_cost: 32\nunseen_land_prior_cells: 0.5\n"}) {
+    const auto f = dir.write("d.yaml", std::string("plugin: dstar_lite\n") + body);
+    try {
+      planning::make_planner(f.string(), std::nullopt);
+      FAIL() << body;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("d.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("unseen_land_prior_cells"), std::string::npos)
+          << e.what();
+    }
+  }
+  const auto ok = dir.write(
+      "ok.yaml", "plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: 8\n");
+  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
 }
 
 TEST(Registry, RefusesAnUnseenLandCostBelowOneNamingTheFileAndKey) {

@@ -106,7 +106,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 5u);
+  ASSERT_EQ(params.size(), 6u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -118,6 +118,8 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[3].default_value, "false");
   EXPECT_EQ(params[4].key, "route_unseen_land_cost");
   EXPECT_EQ(params[4].default_value, "the model's");
+  EXPECT_EQ(params[5].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[5].default_value, "0.0");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -155,6 +157,50 @@ TEST(PolicyPlanner, RefusesARouteCostForAModelWithoutARouteOnTheChart) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(
                   "bad.yaml: route_unseen_land_cost: must be 0 (off) or 1..1000000"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Learning the route's land cost needs a route that may cross the chart's land: on a
+// model without a route on the chart, or with the chart's land a wall, it is an error.
+TEST(PolicyPlanner, RefusesALearnedRouteCostWhereTheRouteCannotCrossLand) {
+  TempDir dir;
+  const auto grid = open_grid();
+  MemoryConfig pure, guided;
+  pure.guided = guided.guided = true;
+  pure.chart_prior = false;
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), pure),
+              0, "pure.safetensors");
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided),
+              0, "guided.safetensors");
+  for (const char* body : {"model: pure.safetensors\nroute_unseen_land_cost: 32\n",
+                           "model: guided.safetensors\n",  // its own cost: 0, a wall
+                           "model: guided.safetensors\nroute_unseen_land_cost: 0\n"}) {
+    const auto cfg = dir.write(
+        "p.yaml", std::string("plugin: policy\n") + body + "route_unseen_land_prior_cells: 8\n");
+    try {
+      planning::make_planner(cfg.string(), std::nullopt);
+      FAIL() << body;
+    } catch (const nn::ModelFileError& e) {
+      EXPECT_NE(std::string(e.what()).find("route_unseen_land_prior_cells"), std::string::npos)
+          << e.what();
+    }
+  }
+  const auto ok = dir.write("ok.yaml",
+                            "plugin: policy\nmodel: guided.safetensors\nroute_unseen_land_cost: "
+                            "32\nroute_unseen_land_prior_cells: 8\n");
+  EXPECT_NO_THROW(planning::make_planner(ok.string(), std::nullopt));
+  const auto bad = dir.write("bad.yaml",
+                             "plugin: policy\nmodel: guided.safetensors\nroute_unseen_land_cost: "
+                             "32\nroute_unseen_land_prior_cells: 0.5\n");
+  try {
+    planning::make_planner(bad.string(), std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml: route_unseen_land_prior_cells: must be 0 "
+                                         "(off) or 1..1000000"),
               std::string::npos)
         << e.what();
   }

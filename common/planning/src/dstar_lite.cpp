@@ -13,8 +13,13 @@ constexpr double kSqrt2 = 1.4142135623730951;
 void DStarLite::refresh_weight(core::Cell c) {
   float w = 1.0f;
   if (c != goal_ && !belief_->passable(c)) {
-    w = costs_.trusts_chart() || belief_->seen(c) ? kInfinityF
-                                                  : static_cast<float>(costs_.unseen_land);
+    if (costs_.trusts_chart() || belief_->seen(c)) {
+      w = kInfinityF;
+    } else if (land_classes_) {
+      w = class_costs_[(*land_classes_)[static_cast<std::size_t>(index_of(c))]];
+    } else {
+      w = static_cast<float>(costs_.unseen_land);
+    }
   }
   weight_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] = w;
 }
@@ -57,7 +62,15 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
                                 RouteCosts::unseen_land_range().text(false) + ", not " +
                                 std::to_string(costs.unseen_land));
   }
+  if (!RouteCosts::prior_cells_range().contains(costs.unseen_land_prior_cells) ||
+      (costs.unseen_land_prior_cells != 0.0 && costs.trusts_chart())) {
+    throw std::invalid_argument("DStarLite: unseen_land_prior_cells must be 0, or " +
+                                RouteCosts::prior_cells_range().text(false) +
+                                " with an unseen_land cost, not " +
+                                std::to_string(costs.unseen_land_prior_cells));
+  }
   costs_ = costs;
+  land_classes_ = nullptr;
   belief_ = &belief;
   rules_ = rules;
   width_ = belief.width();
@@ -77,6 +90,41 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   const int gi = index_of(goal);
   rhs_[static_cast<std::size_t>(gi)] = 0.0;
   push(gi, key_of(gi));
+}
+
+void DStarLite::price_land_by_class(const std::vector<std::uint8_t>* classes,
+                                    const std::array<double, kLandClasses>& class_costs) {
+  land_classes_ = classes;
+  for (std::size_t k = 0; k < class_costs.size(); ++k)
+    class_costs_[k] = static_cast<float>(class_costs[k]);
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) refresh_weight({x, y});
+}
+
+void DStarLite::repriced(const std::vector<core::Cell>& cells) {
+  if (cells.empty()) return;
+  km_ += heuristic(last_, start_);
+  last_ = start_;
+  std::vector<core::Cell> touched;
+  for (const core::Cell& c : cells) {
+    refresh_weight(c);
+    // A price is only a price: with no finite g at the cell or round it, no rhs can
+    // change (every edge through it leads to or from infinity), so most charted land,
+    // far from anything the search reached, needs no repair.
+    bool reached = false;
+    for (int dy = -1; dy <= 1 && !reached; ++dy)
+      for (int dx = -1; dx <= 1 && !reached; ++dx) {
+        const core::Cell u{c.x + dx, c.y + dy};
+        reached = belief_->in_bounds(u) && g_[static_cast<std::size_t>(index_of(u))] != kInfinity;
+      }
+    if (reached) touched.push_back(c);
+  }
+  for (const core::Cell& c : touched)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const core::Cell u{c.x + dx, c.y + dy};
+        if (belief_->in_bounds(u)) update_vertex(u);
+      }
 }
 
 void DStarLite::move_to(core::Cell start) {
@@ -237,9 +285,100 @@ void BeliefRoute::begin(const core::Grid& believed, const core::MotionRules& rul
   goal_ = goal;
   costs_ = costs;
   distrusted_ = false;
+  land_class_.clear();
   belief_.reset(believed);
   search_.reset(belief_, rules_, start, goal, costs_);
+  if (costs_.learns_unseen_land()) {
+    classify_charted_land(believed);
+    search_.price_land_by_class(&land_class_, class_cost_);
+  }
   search_.compute();
+}
+
+namespace {
+// Chessboard distance of each charted land cell to the nearest charted water or unknown
+// cell, capped at 3 (0 for a cell that is not land): a breadth-first search from them.
+void chessboard_depth(const core::Grid& chart, std::vector<std::uint8_t>& depth) {
+  const int w = chart.width(), h = chart.height();
+  depth.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+  std::vector<int> frontier, next;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (chart.value({x, y}) >= core::kWaterBelow)
+        depth[static_cast<std::size_t>(y * w + x)] = 255;  // land, depth not yet known
+      else
+        frontier.push_back(y * w + x);
+    }
+  for (std::uint8_t d = 1; d <= 3 && !frontier.empty(); ++d) {
+    next.clear();
+    for (int i : frontier) {
+      const int x = i % w, y = i / w;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          auto& v = depth[static_cast<std::size_t>(ny * w + nx)];
+          if (v == 255) {
+            v = d;
+            next.push_back(ny * w + nx);
+          }
+        }
+    }
+    frontier.swap(next);
+  }
+  for (auto& v : depth)
+    if (v == 255) v = 3;
+}
+}  // namespace
+
+void BeliefRoute::classify_charted_land(const core::Grid& believed) {
+  chessboard_depth(believed, land_class_);
+  for (auto& cells : class_cells_) cells.clear();
+  for (int y = 0; y < believed.height(); ++y)
+    for (int x = 0; x < believed.width(); ++x) {
+      const auto k = land_class_[static_cast<std::size_t>(y * believed.width() + x)];
+      if (k > 0) class_cells_[k].push_back({x, y});
+    }
+  land_seen_.fill(0);
+  water_seen_.fill(0);
+  class_cost_.fill(costs_.unseen_land);
+}
+
+double BeliefRoute::unseen_land_cost(core::Cell c) const {
+  if (land_class_.empty()) return costs_.unseen_land;
+  return class_cost_[land_class_[static_cast<std::size_t>(c.y * belief_.width() + c.x)]];
+}
+
+void BeliefRoute::learn_from_first_sight(const std::vector<core::Cell>& cells) {
+  for (const core::Cell& c : cells) {
+    const auto k = land_class_[static_cast<std::size_t>(c.y * belief_.width() + c.x)];
+    if (k == 0) continue;
+    ++land_seen_[k];
+    if (belief_.passable(c)) ++water_seen_[k];
+  }
+}
+
+// Per class, the cost that makes crossing a cell as dear as the odds against its being
+// water: 1 / P(water), P the posterior mean under a Beta prior of mean 1 / c0 (c0 the
+// configured unseen_land) that weighs as N cells (unseen_land_prior_cells):
+// (seen + N) / (water + N / c0). Rounded to a power of two, so that the route is
+// repaired only when the estimate has moved by about a factor of two, and kept within
+// [1, c0]: a chart that proves right keeps the prior (raising it made no route shorter on
+// the training charts, and every repair costs a search).
+void BeliefRoute::reprice_land_classes() {
+  for (int k = 1; k < DStarLite::kLandClasses; ++k) {
+    const double prior = costs_.unseen_land_prior_cells;
+    const double estimate = (land_seen_[k] + prior) / (water_seen_[k] + prior / costs_.unseen_land);
+    const double cost =
+        std::clamp(std::exp2(std::round(std::log2(estimate))), 1.0, costs_.unseen_land);
+    if (cost == class_cost_[k]) continue;
+    class_cost_[k] = cost;
+    search_.set_class_cost(k, cost);
+    repriced_.clear();
+    for (const core::Cell& c : class_cells_[k])
+      if (!belief_.seen(c)) repriced_.push_back(c);
+    search_.repriced(repriced_);
+  }
 }
 
 void BeliefRoute::observe(const core::Observation& observation) {
@@ -247,16 +386,22 @@ void BeliefRoute::observe(const core::Observation& observation) {
   first_seen_.clear();
   belief_.observe(observation.radar, observation.position, &changed_,
                   costs_.trusts_chart() ? nullptr : &first_seen_);
+  if (!land_class_.empty()) {
+    learn_from_first_sight(changed_);
+    learn_from_first_sight(first_seen_);
+  }
   // Charted land the radar now shows for the first time turns from a prior into a wall.
   for (const core::Cell& c : first_seen_)
     if (!belief_.passable(c)) changed_.push_back(c);
   belief_.visit(observation.position);
   search_.move_to(observation.position);
   search_.cells_changed(changed_);
+  if (!land_class_.empty()) reprice_land_classes();
   search_.compute();
   if (!has_route() && !distrusted_) {
     distrusted_ = true;
     belief_.forget_unseen();
+    land_class_.clear();  // no unseen charted land is left to price
     search_.reset(belief_, rules_, observation.position, goal_, costs_);
     search_.compute();
   }

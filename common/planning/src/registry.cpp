@@ -52,12 +52,24 @@ void register_builtin_planners(PlannerRegistry& registry) {
       "costs 1): 0 trusts the chart's land as a wall; c lets the route try a channel an "
       "outdated chart shows closed (README, \"Generalisation\")",
       RouteCosts::unseen_land_range());
+  dstar_params.add(
+      "unseen_land_prior_cells", &RouteCosts::unseen_land_prior_cells,
+      "0: unseen_land_cost stays fixed; N: it is learned from what the episode's scans show "
+      "of the chart's land (its edge, the ring inside and its interior apart), "
+      "unseen_land_cost the prior weighing as N cells seen, and falls where the chart "
+      "proves wrong (README, \"Learning the chart's trust\")",
+      RouteCosts::prior_cells_range());
   registry.add<RouteCosts>(
       "dstar_lite",
       "D* Lite on a belief map: the believed chart, corrected by every radar scan "
       "(unknown cells assumed free), repaired and followed each step",
-      dstar_params,
-      [](const RouteCosts& costs) { return std::make_unique<DStarLitePlanner>(costs); });
+      dstar_params, [](const RouteCosts& costs) {
+        if (costs.unseen_land_prior_cells != 0.0 && costs.trusts_chart())
+          throw std::invalid_argument(
+              "unseen_land_prior_cells learns unseen_land_cost, which is 0 (the chart "
+              "trusted): set unseen_land_cost too, or leave unseen_land_prior_cells out");
+        return std::make_unique<DStarLitePlanner>(costs);
+      });
   registry.add("greedy", "reactive: the radar-free move closest to the goal, avoiding revisits",
                [] { return std::make_unique<GreedyPlanner>(); });
 }

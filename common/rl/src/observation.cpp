@@ -280,7 +280,8 @@ void ObservationEncoder::begin_episode(const core::Grid& believed, const core::M
     prior = &m.blank;
   }
   if (spec_.guided) {
-    m.route.begin(*prior, rules, start, goal, {spec_.route_unseen_land_cost});
+    m.route.begin(*prior, rules, start, goal,
+                  {spec_.route_unseen_land_cost, spec_.route_unseen_land_prior_cells});
   } else {
     m.belief.reset(*prior);
   }

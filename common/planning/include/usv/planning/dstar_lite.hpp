@@ -11,6 +11,7 @@
 // always crossable (it is water by the episode's definition). With
 // RouteCosts::unseen_land set, charted land that no scan has shown yet may be crossed
 // too, at that cost per cell: the chart's land is then a prior, not a wall.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -32,10 +33,18 @@ struct RouteCosts {
   // soon as the radar shows the cell, its truth stands (land is a wall again). The
   // radar always sees the neighbours, so the USV itself never moves onto such a cell.
   double unseen_land = 0.0;
+  // 0: unseen_land stays as set. N >= 1 (with unseen_land set): the cost is learned from
+  // what the episode's scans show of the chart's land, for its edge, the ring inside and
+  // its interior apart (BeliefRoute, below): unseen_land is the prior, weighing as N
+  // charted land cells seen, and the cost only falls below it, as far as 1, where the
+  // chart proves wrong. An outdated chart's errors are mostly at its coastlines.
+  double unseen_land_prior_cells = 0.0;
   bool trusts_chart() const { return unseen_land == 0.0; }
+  bool learns_unseen_land() const { return !trusts_chart() && unseen_land_prior_cells > 0.0; }
   // The values unseen_land may take, for every config that sets it: 0 (off) or 1..1e6
   // (below 1 the octile heuristic would overestimate and routes would not be shortest).
   static config::Range unseen_land_range() { return config::Range::between(1, 1e6).or_off(0); }
+  static config::Range prior_cells_range() { return config::Range::between(1, 1e6).or_off(0); }
 };
 
 class DStarLite {
@@ -64,6 +73,20 @@ class DStarLite {
   core::Cell start() const { return start_; }
   core::Cell goal() const { return goal_; }
   long expanded() const { return expanded_; }  // cells popped and processed, all calls
+
+  // Prices unseen charted land by class instead of one RouteCosts::unseen_land: `classes`
+  // (one per cell, outliving the search; 0 for a cell that is not charted land) picks a
+  // cost from `class_costs`. Call after reset(), then report the cells whose class cost
+  // changes to cells_changed() after set_class_cost().
+  static constexpr int kLandClasses = 4;
+  void price_land_by_class(const std::vector<std::uint8_t>* classes,
+                           const std::array<double, kLandClasses>& class_costs);
+  void set_class_cost(int land_class, double cost) {
+    class_costs_[static_cast<std::size_t>(land_class)] = static_cast<float>(cost);
+  }
+  // As cells_changed(), for cells whose belief stands but whose price changed (a class
+  // cost): repairs only round those the search has reached.
+  void repriced(const std::vector<core::Cell>& cells);
 
  private:
   struct Key {
@@ -115,6 +138,8 @@ class DStarLite {
   std::vector<double> g_;
   std::vector<double> rhs_;
   RouteCosts costs_;
+  const std::vector<std::uint8_t>* land_classes_ = nullptr;
+  std::array<float, kLandClasses> class_costs_{};
   std::vector<float> weight_;
   std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
   // The key of each cell's newest entry still in open_ (k1 < 0: none), so update_vertex
@@ -143,6 +168,9 @@ class BeliefRoute {
   bool has_route() const { return search_.cost_to_goal(search_.start()) != DStarLite::kInfinity; }
   std::optional<core::Cell> next_cell() const { return search_.next_cell(); }
   std::vector<core::Cell> route(int max_cells) const { return search_.route(max_cells); }
+  // What the route pays now per cell of charted land at `c` that no scan has shown:
+  // RouteCosts::unseen_land, or with unseen_land_prior_cells its class's learned cost.
+  double unseen_land_cost(core::Cell c) const;
 
  private:
   core::MotionRules rules_;
@@ -153,6 +181,19 @@ class BeliefRoute {
   bool distrusted_ = false;
   std::vector<core::Cell> changed_;
   std::vector<core::Cell> first_seen_;
+
+  // RouteCosts::unseen_land_prior_cells: each charted land cell's class (1 its edge, next to
+  // charted water or unknown; 2 the ring inside; 3 deeper; 0 not charted land), and per
+  // class the charted land cells the radar has shown and how many of them were water.
+  void classify_charted_land(const core::Grid& believed);
+  void learn_from_first_sight(const std::vector<core::Cell>& cells);
+  void reprice_land_classes();
+  std::vector<std::uint8_t> land_class_;
+  std::array<std::vector<core::Cell>, DStarLite::kLandClasses> class_cells_;
+  std::array<int, DStarLite::kLandClasses> land_seen_{};
+  std::array<int, DStarLite::kLandClasses> water_seen_{};
+  std::array<double, DStarLite::kLandClasses> class_cost_{};
+  std::vector<core::Cell> repriced_;
 };
 
 // The replanning planner (`plugin: dstar_lite`): a BeliefRoute from the believed chart
@@ -171,6 +212,7 @@ class DStarLitePlanner : public Planner {
 
   const core::BeliefMap& belief() const { return memory_.belief(); }
   const DStarLite& search() const { return memory_.search(); }
+  const BeliefRoute& memory() const { return memory_; }
   const core::BeliefMap* belief_map() const override {
     return started_ ? &memory_.belief() : nullptr;
   }

@@ -48,8 +48,15 @@ class PlannerRegistry {
     Entry e;
     e.description = std::move(description);
     e.params = params.list();
-    e.factory = [params, make](const config::ConfigNode& node) {
-      return make(params.read(node, {"plugin"}));
+    e.factory = [params, make](const config::ConfigNode& node) -> std::unique_ptr<Planner> {
+      const Params values = params.read(node, {"plugin"});
+      // A factory refuses values that are each in range but wrong together: the error
+      // names the config file like a bad key's.
+      try {
+        return make(values);
+      } catch (const std::invalid_argument& e) {
+        node.fail("", e.what());
+      }
     };
     entries_[type] = std::move(e);
   }

@@ -84,6 +84,9 @@ struct ObservationSpec {
   // model plans on radar and memory only (the pure generalist); true: on the chart.
   bool chart_prior = true;
   double route_unseen_land_cost = 0.0;
+  // planning::RouteCosts::unseen_land_prior_cells for the route: set by a planner config
+  // (route_unseen_land_prior_cells), never by training, so it is not in a model's file.
+  double route_unseen_land_prior_cells = 0.0;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
