@@ -11,10 +11,11 @@
 #   USV_TRAIN_SEED=2 tools/train_generalists.sh build runs/generalists_seed2   # ~1.5 h on an idle core
 #
 # Each model goes to OUT_DIR/{guided,pure}/seedS/model.safetensors, and tools/zero_shot_seeds.sh
-# (which trains nothing when the models are there) runs it on three sets of pairs: the suite's
-# (seed 1), new pairs on the same charts (SUITE_SEED=2), and the UTM grids
-# (config/suites/zero_shot_utm.yaml); the guided model as shipped (route_unseen_land_cost: 32)
-# and trusting the chart. Tables: OUT_DIR/{guided,pure}/seeds*.md.
+# (which trains nothing when the models are there) runs it on four sets of pairs: the suite's
+# (seed 1), new pairs on the same charts (SUITE_SEED=2), the UTM grids
+# (config/suites/zero_shot_utm.yaml) and the fresh coasts (zero_shot_fresh.yaml); the guided
+# model as shipped (route_unseen_land_cost: 32), with the route learning the chart's trust
+# (route_unseen_land_prior_cells: 8) and trusting the chart. Tables: OUT_DIR/{guided,pure}/seeds*.md.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -37,11 +38,13 @@ suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]
   "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
   SUITE_SEED=2 "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
   "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_utm.yaml"
+  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_fresh.yaml"
 }
 
 place guided generalist_guided
 place pure generalist
 suites guided config/train/generalist_guided_long.yaml "route_unseen_land_cost: 32"
+suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8'
 suites guided config/train/generalist_guided_long.yaml
 suites pure config/train/generalist_long.yaml
 echo "generalist_seeds: tables in $out/guided/seeds*.md and $out/pure/seeds*.md"

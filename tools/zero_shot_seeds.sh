@@ -10,10 +10,9 @@
 # place of the generalists, and prints per knowledge mode the learned planner's success
 # and mean path / optimum as mean ± sample std over the seeds, with A*, D* Lite and greedy
 # (deterministic: the same for every seed) beside them. Writes OUT_DIR/seeds.md.
-# PLANNER_KEYS, a YAML line, is added to each model's planner config: for example
-# "route_unseen_land_cost: 32" (what config/planners/generalist_guided.yaml sets) for the
-# guided models; the suites then go to OUT_DIR/seedS/suite_KEY and the table to
-# OUT_DIR/seeds_KEY.md (KEY: the line's first word).
+# PLANNER_KEYS, YAML lines, are added to each model's planner config: for example
+# "route_unseen_land_cost: 32" for the guided models; the suites then go to
+# OUT_DIR/seedS/suite_KEY and the table to OUT_DIR/seeds_KEY.md (KEY: the last line's key).
 # SUITE (default config/suites/zero_shot.yaml; also zero_shot_utm.yaml) names the suite, and
 # SUITE_SEED=N in the environment replaces its pair seed (the README's "new pairs": 2); the
 # suites and the table then carry the suite's name and seed (suite_KEY_utm_seed2, ...).
@@ -27,7 +26,7 @@ steps="${3:-}"
 config="$(realpath "${4:-$root/config/train/generalist_guided.yaml}")"
 keys="${5:-}"
 suite_file="$(realpath "${6:-$root/config/suites/zero_shot.yaml}")"
-tag="${keys%%:*}"
+tag="${keys##*$'\n'}"; tag="${tag%%:*}"                  # the last key's name
 suite_name="$(basename "$suite_file" .yaml)"
 suite_name="${suite_name#zero_shot}"                       # "" or "_utm"
 tag_suffix="${tag:+_$tag}${suite_name}${SUITE_SEED:+_seed$SUITE_SEED}"
@@ -44,6 +43,7 @@ for seed in 1 2 3; do
   # The shipped suite with this model as its only learned planner.
   sed -e "s|^  - \.\./|  - $root/config/|" -e "s|: \.\./planners/|: $root/config/planners/|" \
       -e '/^  generalist: /d' -e '/^  generalist_guided_trust_chart: /d' \
+      -e '/^  generalist_guided_learned_chart: /d' \
       -e "s|^  generalist_guided: .*|  learned: $planner|" \
       -e 's|^picture: .*|picture: learned|' ${SUITE_SEED:+-e "s|^seed: .*|seed: $SUITE_SEED|"} \
       "$suite_file" > "$dir/suite$tag_suffix.yaml"
@@ -69,7 +69,7 @@ print(f"Learned planner: {config}, seeds 1-3{', with ' + keys if keys else ''}; 
 print("| knowledge | planner | success % | mean path / optimum | collisions | timeouts |")
 print("|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
-    for planner in ("astar", "dstar_lite", "dstar_lite_soft_chart", "greedy"):
+    for planner in ("astar", "dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart", "greedy"):
         s, r, c, t = pooled(runs[0], mode, planner)
         print(f"| {mode} | {planner} | {s:.1f} | {r:.3f} | {c} | {t} |")
     stats = [pooled(rows, mode, "learned") for rows in runs]
@@ -103,7 +103,7 @@ print("\nLearned against D* Lite, pair by pair: pairs only the learned / only D*
 print("| knowledge | against | seed 1 | seed 2 | seed 3 | 3 seeds pooled |")
 print("|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
-    for base in ("dstar_lite", "dstar_lite_soft_chart"):
+    for base in ("dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart"):
         theirs = results(1, mode, base)
         per_seed = [results(s, mode, "learned") for s in (1, 2, 3)]
         pooled_pairs = paired(sum(per_seed, []), theirs * 3)

@@ -22,9 +22,11 @@ planners:
   astar: ../planners/astar.yaml
   dstar_lite: ../planners/dstar_lite.yaml
   dstar_lite_soft_chart: ../planners/dstar_lite_soft_chart.yaml
+  dstar_lite_learned_chart: ../planners/dstar_lite_learned_chart.yaml
   greedy: ../planners/greedy.yaml
   generalist: ../planners/generalist.yaml
   generalist_guided: ../planners/generalist_guided.yaml
   generalist_guided_trust_chart: ../planners/generalist_guided_trust_chart.yaml
+  generalist_guided_learned_chart: ../planners/generalist_guided_learned_chart.yaml
 picture: generalist_guided
 baseline: dstar_lite   # every other planner against it, pair by pair (McNemar, path difference)

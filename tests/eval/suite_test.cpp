@@ -135,7 +135,9 @@ bool overlap(const GeoBox& a, const GeoBox& b) {
 TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChartNorItsWaters) {
   // The held-out promise: no chart of the suite is a chart the generalists train on,
   // nor a chart of the same waters under another name.
-  for (const char* suite_file : {"zero_shot.yaml", "zero_shot_utm.yaml"}) {
+  const std::pair<const char*, int> suites[] = {
+      {"zero_shot.yaml", 7}, {"zero_shot_utm.yaml", 7}, {"zero_shot_fresh.yaml", 6}};
+  for (const auto& [suite_file, charts] : suites) {
     const auto suite =
         load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/" + suite_file);
     int compared = 0;
@@ -158,7 +160,7 @@ TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChartNorItsWaters) {
         }
       }
     }
-    EXPECT_EQ(compared, 7 * (4 + 16)) << suite_file;
+    EXPECT_EQ(compared, charts * (4 + 16)) << suite_file;
   }
 }
 
