@@ -76,8 +76,8 @@ class DStarLite {
 
   // Prices unseen charted land by class instead of one RouteCosts::unseen_land: `classes`
   // (one per cell, outliving the search; 0 for a cell that is not charted land) picks a
-  // cost from `class_costs`. Call after reset(), then report the cells whose class cost
-  // changes to cells_changed() after set_class_cost().
+  // cost from `class_costs`. Call after reset(); when a class's cost changes, set it with
+  // set_class_cost() and pass that class's unseen cells to repriced().
   static constexpr int kLandClasses = 4;
   void price_land_by_class(const std::vector<std::uint8_t>* classes,
                            const std::array<double, kLandClasses>& class_costs);
