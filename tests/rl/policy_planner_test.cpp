@@ -119,7 +119,7 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[4].key, "route_unseen_land_cost");
   EXPECT_EQ(params[4].default_value, "the model's");
   EXPECT_EQ(params[5].key, "route_unseen_land_prior_cells");
-  EXPECT_EQ(params[5].default_value, "0.0");
+  EXPECT_EQ(params[5].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -204,6 +204,30 @@ TEST(PolicyPlanner, RefusesALearnedRouteCostWhereTheRouteCannotCrossLand) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A model trained with the route learning its cost keeps that unless the planner config
+// says otherwise: a count of its own, 0 to keep the cost fixed, or the chart's land a wall.
+TEST(PolicyPlanner, TheConfigsLearnedRouteCostReplacesTheModels) {
+  TempDir dir;
+  const auto grid = open_grid();
+  MemoryConfig learned;
+  learned.guided = true;
+  learned.route_unseen_land_cost = 32;
+  learned.route_unseen_land_prior_cells = 8;
+  const auto path = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
+      "learned.safetensors");
+  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route_unseen_land_prior_cells, 8.0);
+  EXPECT_EQ(
+      PolicyPlanner(path, true, 1, false, std::nullopt, 2.0).spec().route_unseen_land_prior_cells,
+      2.0);
+  EXPECT_EQ(
+      PolicyPlanner(path, true, 1, false, std::nullopt, 0.0).spec().route_unseen_land_prior_cells,
+      0.0);
+  const PolicyPlanner wall(path, true, 1, false, 0.0);
+  EXPECT_EQ(wall.spec().route_unseen_land_cost, 0.0);
+  EXPECT_EQ(wall.spec().route_unseen_land_prior_cells, 0.0);
 }
 
 // The config's cost replaces the model's for the route, and the route then crosses the

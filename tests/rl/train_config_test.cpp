@@ -116,6 +116,38 @@ TEST_F(TrainConfigFile, TheRoutesUnseenLandCostIsForGuidedModelsOnlyAndRecordedI
                    .contains("route_unseen_land_cost"));
 }
 
+TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec) {
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "
+      "route_unseen_land_prior_cells: 8}\n",
+      "observation.route_unseen_land_prior_cells", "only for guided belief models");
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 0.5}\n",
+      "observation.route_unseen_land_prior_cells", "0 (off) or 1..1000000");
+  core::EpisodeConfig episode;
+  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
+  MemoryConfig no_cost;
+  no_cost.guided = true;
+  no_cost.route_unseen_land_prior_cells = 8;  // nothing to learn: the chart's land is a wall
+  EXPECT_THROW(make_observation_spec(ObservationMode::kBelief, true, grid, episode, no_cost),
+               std::invalid_argument);
+  const auto c = load_train_config(
+      dir_.write("train.yaml",
+                 "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: "
+                 "true, route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8}\n"));
+  EXPECT_DOUBLE_EQ(c.memory.route_unseen_land_prior_cells, 8.0);
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto j = to_json(spec);
+  EXPECT_EQ(j.at("route_unseen_land_prior_cells"), 8.0);
+  EXPECT_EQ(observation_spec_from_json(j), spec);
+  MemoryConfig plain;
+  plain.guided = true;
+  plain.route_unseen_land_cost = 32;
+  EXPECT_FALSE(to_json(make_observation_spec(ObservationMode::kBelief, true, grid, episode, plain))
+                   .contains("route_unseen_land_prior_cells"));
+}
+
 TEST_F(TrainConfigFile, RejectsAKeyOfTheWrongType) {
   expect_error("algorithm: ppo\nscenario: scenario.yaml\nppo: {n_envs: many}\n", "ppo.n_envs",
                "an integer");

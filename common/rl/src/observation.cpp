@@ -20,6 +20,17 @@ void check_route_unseen_land_cost(double c) {
     throw std::invalid_argument("observation route_unseen_land_cost must be " + range.text(false) +
                                 ", got " + std::to_string(c));
 }
+
+// planning::RouteCosts' rule for learning the cost: off, or a count with a cost to learn.
+void check_route_prior_cells(double n, double cost) {
+  const auto range = planning::RouteCosts::prior_cells_range();
+  if (!range.contains(n))
+    throw std::invalid_argument("observation route_unseen_land_prior_cells must be " +
+                                range.text(false) + ", got " + std::to_string(n));
+  if (n != 0.0 && cost == 0.0)
+    throw std::invalid_argument(
+        "observation route_unseen_land_prior_cells needs a route_unseen_land_cost to learn");
+}
 }  // namespace
 
 const char* to_string(ObservationMode mode) {
@@ -45,7 +56,8 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
          guided == o.guided && route_lookahead == o.route_lookahead &&
          coarse_scale == o.coarse_scale && chart_prior == o.chart_prior &&
-         route_unseen_land_cost == o.route_unseen_land_cost;
+         route_unseen_land_cost == o.route_unseen_land_cost &&
+         route_unseen_land_prior_cells == o.route_unseen_land_prior_cells;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -91,6 +103,8 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
         "observation route_unseen_land_cost needs guided: true (it is the route's)");
   check_route_unseen_land_cost(memory.route_unseen_land_cost);
   spec.route_unseen_land_cost = memory.route_unseen_land_cost;
+  check_route_prior_cells(memory.route_unseen_land_prior_cells, memory.route_unseen_land_cost);
+  spec.route_unseen_land_prior_cells = memory.route_unseen_land_prior_cells;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -118,6 +132,8 @@ nlohmann::json to_json(const ObservationSpec& spec) {
     if (!spec.chart_prior) j["chart_prior"] = false;
     if (spec.route_unseen_land_cost != 0.0)
       j["route_unseen_land_cost"] = spec.route_unseen_land_cost;
+    if (spec.route_unseen_land_prior_cells != 0.0)
+      j["route_unseen_land_prior_cells"] = spec.route_unseen_land_prior_cells;
   }
   return j;
 }
@@ -157,6 +173,10 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
       throw std::invalid_argument("observation spec: route_unseen_land_cost without guided in " +
                                   json.dump());
     check_route_unseen_land_cost(spec.route_unseen_land_cost);
+    spec.route_unseen_land_prior_cells = json.contains("route_unseen_land_prior_cells")
+                                             ? get<double>(json, "route_unseen_land_prior_cells")
+                                             : 0.0;
+    check_route_prior_cells(spec.route_unseen_land_prior_cells, spec.route_unseen_land_cost);
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
       throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " +
                                   json.dump());

@@ -14,20 +14,23 @@ namespace usv::rl {
 
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                              bool shield, std::optional<double> route_unseen_land_cost,
-                             double route_unseen_land_prior_cells)
+                             std::optional<double> route_unseen_land_prior_cells)
     : path_(model_path), deterministic_(deterministic), seed_(seed), shield_(shield), rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   spec_ = observation_spec_of(file, model_path);
-  if (route_unseen_land_prior_cells != 0.0) {
-    const double cost = route_unseen_land_cost.value_or(spec_.route_unseen_land_cost);
+  const double cost = route_unseen_land_cost.value_or(spec_.route_unseen_land_cost);
+  if (route_unseen_land_prior_cells && *route_unseen_land_prior_cells != 0.0) {
     if (!spec_.memory() || !spec_.guided || !spec_.chart_prior || cost == 0.0) {
       throw nn::ModelFileError(model_path,
                                "route_unseen_land_prior_cells is set, but this model's route does "
                                "not cross charted land (it needs a guided belief model with "
                                "chart_prior true and a route_unseen_land_cost)");
     }
-    spec_.route_unseen_land_prior_cells = route_unseen_land_prior_cells;
   }
+  if (route_unseen_land_prior_cells)
+    spec_.route_unseen_land_prior_cells = *route_unseen_land_prior_cells;
+  // A model trained to learn its route's cost, run with the chart's land a wall: nothing to learn.
+  if (cost == 0.0) spec_.route_unseen_land_prior_cells = 0.0;
   if (route_unseen_land_cost) {
     // A cost that could not change the route is a mistake in the config, not a no-op.
     if (!spec_.memory() || !spec_.guided || !spec_.chart_prior) {
@@ -117,7 +120,7 @@ struct PolicyParams {
   std::uint64_t seed = 1;
   bool shield = false;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
-  double route_unseen_land_prior_cells = 0.0;
+  std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
 };
 
 config::ParamTable<PolicyParams> policy_params() {
@@ -145,11 +148,26 @@ config::ParamTable<PolicyParams> policy_params() {
           "guided models: the route may cross charted land no scan has shown at this cost per "
           "cell (0: round it), as dstar_lite's unseen_land_cost")
       .written_if([](const PolicyParams& p) { return p.route_unseen_land_cost.has_value(); })
-      .add("route_unseen_land_prior_cells", &PolicyParams::route_unseen_land_prior_cells,
-           "guided models: 0 keeps the route's cost of unseen charted land fixed; N learns it "
-           "from the scans, the cost the prior weighing as N cells, as dstar_lite's "
-           "unseen_land_prior_cells",
-           planning::RouteCosts::prior_cells_range());
+      .custom(
+          "route_unseen_land_prior_cells", "number", "the model's",
+          [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
+            const double n = parent.required<double>(key);
+            const auto range = planning::RouteCosts::prior_cells_range();
+            if (!range.contains(n))
+              parent.fail(key,
+                          "must be " + range.text(false) + ", got " + config::format_number(n));
+            p.route_unseen_land_prior_cells = n;
+          },
+          [](const PolicyParams& p) {
+            return p.route_unseen_land_prior_cells
+                       ? nlohmann::json(*p.route_unseen_land_prior_cells)
+                       : nlohmann::json(nullptr);
+          },
+          "guided models: 0 keeps the route's cost of unseen charted land fixed; N learns it "
+          "from the scans, the cost the prior weighing as N cells, as dstar_lite's "
+          "unseen_land_prior_cells")
+      .written_if(
+          [](const PolicyParams& p) { return p.route_unseen_land_prior_cells.has_value(); });
   return t;
 }
 }  // namespace

@@ -148,6 +148,17 @@ ParamTable<TrainConfig> observation_params() {
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
       .written_if([](const TrainConfig& c) { return c.memory.route_unseen_land_cost != 0.0; })
+      .add_at<double>(
+          "route_unseen_land_prior_cells",
+          [](TrainConfig& c) -> double& { return c.memory.route_unseen_land_prior_cells; },
+          "guided, with route_unseen_land_cost: learn that cost from the episode's scans, the "
+          "configured one the prior weighing as this many cells; 0 keeps it fixed "
+          "(planning::RouteCosts)",
+          planning::RouteCosts::prior_cells_range())
+      .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
+                 "only for guided belief models (it is the route's)")
+      .written_if(
+          [](const TrainConfig& c) { return c.memory.route_unseen_land_prior_cells != 0.0; })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -313,7 +324,7 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
     nlohmann::json j = to_json(s);
     // chart_prior and the route's costs are no network inputs: this config's stand.
     for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
-                          "route_unseen_land_cost"})
+                          "route_unseen_land_cost", "route_unseen_land_prior_cells"})
       j.erase(k);
     return j;
   };
@@ -324,6 +335,7 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   }
   model.chart_prior = spec.chart_prior;
   model.route_unseen_land_cost = spec.route_unseen_land_cost;
+  model.route_unseen_land_prior_cells = spec.route_unseen_land_prior_cells;
   return model;
 }
 

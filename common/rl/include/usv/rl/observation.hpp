@@ -39,7 +39,9 @@
 // the radar has shown in this episode, unknown cells assumed free.
 // route_unseen_land_cost (guided) is planning::RouteCosts::unseen_land for the route:
 // 0 plans it round every charted land cell, c >= 1 lets it cross charted land no scan has
-// shown at c per cell. Like chart_prior it is no network input, only what the route says.
+// shown at c per cell; route_unseen_land_prior_cells (N) lets the route learn c from the
+// episode's scans (planning::RouteCosts). Like chart_prior they are no network inputs, only
+// what the route says.
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -84,8 +86,7 @@ struct ObservationSpec {
   // model plans on radar and memory only (the pure generalist); true: on the chart.
   bool chart_prior = true;
   double route_unseen_land_cost = 0.0;
-  // planning::RouteCosts::unseen_land_prior_cells for the route: set by a planner config
-  // (route_unseen_land_prior_cells), never by training, so it is not in a model's file.
+  // planning::RouteCosts::unseen_land_prior_cells for the route (0: the cost stays fixed).
   double route_unseen_land_prior_cells = 0.0;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
@@ -118,6 +119,7 @@ struct MemoryConfig {
   int coarse_scale = 0;
   bool chart_prior = true;
   double route_unseen_land_cost = 0.0;
+  double route_unseen_land_prior_cells = 0.0;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,

@@ -27,11 +27,12 @@ class PolicyPlanner : public planning::Planner {
   // Throws nn::ModelFileError for a missing, truncated or corrupt file, or one without
   // an actor and an observation spec, and for a route cost given to a model without a
   // route read from the chart. `route_unseen_land_cost`, when given, replaces the
-  // model's own (ObservationSpec::route_unseen_land_cost); `route_unseen_land_prior_cells`
-  // (0: off) lets the route learn it from the scans (planning::RouteCosts).
+  // model's own (ObservationSpec::route_unseen_land_cost); `route_unseen_land_prior_cells`,
+  // when given, replaces the model's count (0: the cost stays fixed; N: the route learns it
+  // from the scans, planning::RouteCosts).
   PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                 bool shield = false, std::optional<double> route_unseen_land_cost = std::nullopt,
-                double route_unseen_land_prior_cells = 0.0);
+                std::optional<double> route_unseen_land_prior_cells = std::nullopt);
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
