@@ -141,6 +141,13 @@ TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec
   const auto j = to_json(spec);
   EXPECT_EQ(j.at("route_unseen_land_prior_cells"), 8.0);
   EXPECT_EQ(observation_spec_from_json(j), spec);
+  // A model file's spec that breaks the rule is refused as the config would be.
+  auto bad = j;
+  bad["route_unseen_land_prior_cells"] = 0.5;
+  EXPECT_THROW(observation_spec_from_json(bad), std::invalid_argument);
+  bad = j;
+  bad.erase("route_unseen_land_cost");
+  EXPECT_THROW(observation_spec_from_json(bad), std::invalid_argument);
   MemoryConfig plain;
   plain.guided = true;
   plain.route_unseen_land_cost = 32;
