@@ -2,6 +2,7 @@
 # learns how far to trust the chart, as config/planners/generalist_guided_learned_chart.yaml
 # runs it (observation.route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8; README
 # "Learning the chart's trust"), so that the network trains on the routes it will be shown.
+# Over 3 seeds it did no better than the shipped model run with that route (README).
 # The shipped guided generalist's recipe otherwise: the 4e6-step model of
 # config/train/generalist_guided.yaml continued for 3e6 steps on the 16 real charts of the
 # wide scenario and the 24 archipelagos, every knowledge mode. ~14 min on an idle core; by hand:
