@@ -123,6 +123,26 @@ struct PolicyParams {
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
 };
 
+// A route setting that overrides the model's: absent, the model's stands; given, it must
+// lie in `range` (planning::RouteCosts' own rule, said as the key).
+void add_route_override(config::ParamTable<PolicyParams>& t, const std::string& name,
+                        std::optional<double> PolicyParams::*field, config::Range range,
+                        std::string doc) {
+  t.custom(
+       name, "number", "the model's",
+       [field, range](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
+         const double v = parent.required<double>(key);
+         if (!range.contains(v))
+           parent.fail(key, "must be " + range.text(false) + ", got " + config::format_number(v));
+         p.*field = v;
+       },
+       [field](const PolicyParams& p) {
+         return p.*field ? nlohmann::json(*(p.*field)) : nlohmann::json(nullptr);
+       },
+       std::move(doc))
+      .written_if([field](const PolicyParams& p) { return (p.*field).has_value(); });
+}
+
 config::ParamTable<PolicyParams> policy_params() {
   config::ParamTable<PolicyParams> t;
   t.add("model", &PolicyParams::model, "model file (.safetensors), relative to the planner config")
@@ -131,43 +151,17 @@ config::ParamTable<PolicyParams> policy_params() {
            "argmax of the outputs; false: sample from their softmax")
       .add("seed", &PolicyParams::seed, "sampling stream (deterministic: false), reset per episode")
       .add("shield", &PolicyParams::shield,
-           "never move into what the radar shows as an obstacle (the likeliest safe move instead)")
-      .custom(
-          "route_unseen_land_cost", "number", "the model's",
-          [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
-            const double c = parent.required<double>(key);
-            const auto range = planning::RouteCosts::unseen_land_range();
-            if (!range.contains(c))
-              parent.fail(key, "must be " + range.text(false) + ", got " + config::format_number(c));
-            p.route_unseen_land_cost = c;
-          },
-          [](const PolicyParams& p) {
-            return p.route_unseen_land_cost ? nlohmann::json(*p.route_unseen_land_cost)
-                                            : nlohmann::json(nullptr);
-          },
-          "guided models: the route may cross charted land no scan has shown at this cost per "
-          "cell (0: round it), as dstar_lite's unseen_land_cost")
-      .written_if([](const PolicyParams& p) { return p.route_unseen_land_cost.has_value(); })
-      .custom(
-          "route_unseen_land_prior_cells", "number", "the model's",
-          [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
-            const double n = parent.required<double>(key);
-            const auto range = planning::RouteCosts::prior_cells_range();
-            if (!range.contains(n))
-              parent.fail(key,
-                          "must be " + range.text(false) + ", got " + config::format_number(n));
-            p.route_unseen_land_prior_cells = n;
-          },
-          [](const PolicyParams& p) {
-            return p.route_unseen_land_prior_cells
-                       ? nlohmann::json(*p.route_unseen_land_prior_cells)
-                       : nlohmann::json(nullptr);
-          },
-          "guided models: 0 keeps the route's cost of unseen charted land fixed; N learns it "
-          "from the scans, the cost the prior weighing as N cells, as dstar_lite's "
-          "unseen_land_prior_cells")
-      .written_if(
-          [](const PolicyParams& p) { return p.route_unseen_land_prior_cells.has_value(); });
+           "never move into what the radar shows as an obstacle (the likeliest safe move instead)");
+  add_route_override(t, "route_unseen_land_cost", &PolicyParams::route_unseen_land_cost,
+                     planning::RouteCosts::unseen_land_range(),
+                     "guided models: the route may cross charted land no scan has shown at this "
+                     "cost per cell (0: round it), as dstar_lite's unseen_land_cost");
+  add_route_override(t, "route_unseen_land_prior_cells",
+                     &PolicyParams::route_unseen_land_prior_cells,
+                     planning::RouteCosts::prior_cells_range(),
+                     "guided models: 0 keeps the route's cost of unseen charted land fixed; N "
+                     "learns it from the scans, the cost the prior weighing as N cells, as "
+                     "dstar_lite's unseen_land_prior_cells");
   return t;
 }
 }  // namespace
