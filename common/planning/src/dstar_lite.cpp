@@ -10,6 +10,24 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 }
 
+void RouteCosts::check() const {
+  if (!unseen_land_range().contains(unseen_land)) {
+    throw std::invalid_argument("the cost of unseen land must be " +
+                                unseen_land_range().text(false) + ", not " +
+                                std::to_string(unseen_land));
+  }
+  if (!prior_cells_range().contains(unseen_land_prior_cells)) {
+    throw std::invalid_argument("unseen_land_prior_cells must be " +
+                                prior_cells_range().text(false) + ", not " +
+                                std::to_string(unseen_land_prior_cells));
+  }
+  if (unseen_land_prior_cells != 0.0 && trusts_chart()) {
+    throw std::invalid_argument(
+        "unseen_land_prior_cells learns unseen_land_cost, which is 0 (the chart trusted): set "
+        "unseen_land_cost too, or leave unseen_land_prior_cells out");
+  }
+}
+
 void DStarLite::refresh_weight(core::Cell c) {
   float w = 1.0f;
   if (c != goal_ && !belief_->passable(c)) {
@@ -57,18 +75,7 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   if (!belief.in_bounds(start) || !belief.in_bounds(goal)) {
     throw std::invalid_argument("DStarLite: start or goal off the belief map");
   }
-  if (!RouteCosts::unseen_land_range().contains(costs.unseen_land)) {
-    throw std::invalid_argument("DStarLite: the cost of unseen land must be " +
-                                RouteCosts::unseen_land_range().text(false) + ", not " +
-                                std::to_string(costs.unseen_land));
-  }
-  if (!RouteCosts::prior_cells_range().contains(costs.unseen_land_prior_cells) ||
-      (costs.unseen_land_prior_cells != 0.0 && costs.trusts_chart())) {
-    throw std::invalid_argument("DStarLite: unseen_land_prior_cells must be 0, or " +
-                                RouteCosts::prior_cells_range().text(false) +
-                                " with an unseen_land cost, not " +
-                                std::to_string(costs.unseen_land_prior_cells));
-  }
+  costs.check();
   costs_ = costs;
   land_classes_ = nullptr;
   belief_ = &belief;
@@ -97,8 +104,9 @@ void DStarLite::price_land_by_class(const std::vector<std::uint8_t>* classes,
   land_classes_ = classes;
   for (std::size_t k = 0; k < class_costs.size(); ++k)
     class_costs_[k] = static_cast<float>(class_costs[k]);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) refresh_weight({x, y});
+  // reset() weighed every cell already; only charted land takes its class's price.
+  for (int i = 0; i < width_ * height_; ++i)
+    if ((*classes)[static_cast<std::size_t>(i)] != 0) refresh_weight(cell_of(i));
 }
 
 void DStarLite::repriced(const std::vector<core::Cell>& cells) {

@@ -63,13 +63,8 @@ void register_builtin_planners(PlannerRegistry& registry) {
       "dstar_lite",
       "D* Lite on a belief map: the believed chart, corrected by every radar scan "
       "(unknown cells assumed free), repaired and followed each step",
-      dstar_params, [](const RouteCosts& costs) {
-        if (costs.unseen_land_prior_cells != 0.0 && costs.trusts_chart())
-          throw std::invalid_argument(
-              "unseen_land_prior_cells learns unseen_land_cost, which is 0 (the chart "
-              "trusted): set unseen_land_cost too, or leave unseen_land_prior_cells out");
-        return std::make_unique<DStarLitePlanner>(costs);
-      });
+      dstar_params,
+      [](const RouteCosts& costs) { return std::make_unique<DStarLitePlanner>(costs); });
   registry.add("greedy", "reactive: the radar-free move closest to the goal, avoiding revisits",
                [] { return std::make_unique<GreedyPlanner>(); });
 }

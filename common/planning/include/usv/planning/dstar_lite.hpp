@@ -45,6 +45,8 @@ struct RouteCosts {
   // (below 1 the octile heuristic would overestimate and routes would not be shortest).
   static config::Range unseen_land_range() { return config::Range::between(1, 1e6).or_off(0); }
   static config::Range prior_cells_range() { return config::Range::between(1, 1e6).or_off(0); }
+  // Throws std::invalid_argument for a value out of its range, or a count with no cost to learn.
+  void check() const;
 };
 
 class DStarLite {
@@ -53,7 +55,7 @@ class DStarLite {
 
   // Starts a search on `belief` (which must outlive the search and be the map that
   // cells_changed() reports on). Call compute() next.
-  // Throws std::invalid_argument for a cost outside RouteCosts::unseen_land_range().
+  // Throws std::invalid_argument for costs that RouteCosts::check() refuses.
   void reset(const core::BeliefMap& belief, const core::MotionRules& rules, core::Cell start,
              core::Cell goal, const RouteCosts& costs = {});
   // The USV is now at `start` (no search work until the map changes).
@@ -202,7 +204,8 @@ class BeliefRoute {
 // towards the goal that the belief shows free.
 class DStarLitePlanner : public Planner {
  public:
-  explicit DStarLitePlanner(const RouteCosts& costs = {}) : costs_(costs) {}
+  // Throws std::invalid_argument for costs that RouteCosts::check() refuses.
+  explicit DStarLitePlanner(const RouteCosts& costs = {}) : costs_(costs) { costs_.check(); }
   std::string type() const override { return "dstar_lite"; }
   void set_environment(std::shared_ptr<const core::Grid> chart,
                        const core::EpisodeConfig& episode) override;
