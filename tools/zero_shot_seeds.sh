@@ -9,7 +9,8 @@
 # exists is not trained again), runs config/suites/zero_shot.yaml with each model in the
 # place of the generalists, and prints per knowledge mode the learned planner's success
 # and mean path / optimum as mean ± sample std over the seeds, with A*, D* Lite and greedy
-# (deterministic: the same for every seed) beside them. Writes OUT_DIR/seeds.md.
+# (deterministic: the same for every seed) beside them, and SPL (success weighted by path
+# length) of each. Writes OUT_DIR/seeds.md.
 # PLANNER_KEYS, YAML lines, are added to each model's planner config: for example
 # "route_unseen_land_cost: 32" for the guided models; the suites then go to
 # OUT_DIR/seedS/suite_KEY and the table to OUT_DIR/seeds_KEY.md (KEY: the last line's key).
@@ -59,47 +60,54 @@ def pooled(rows, mode, planner):
     n = sum(r["episodes"] for r in sel)
     goals = sum(round(r["success_rate"] * r["episodes"]) for r in sel)
     ratio = sum(r["mean_path_length_ratio"] * round(r["success_rate"] * r["episodes"]) for r in sel)
-    return 100.0 * goals / n, (ratio / goals if goals else float("nan")), sum(r["collisions"] for r in sel), sum(r["timeouts"] for r in sel)
+    spl = sum(r["spl"] * r["episodes"] for r in sel) / n
+    return (100.0 * goals / n, (ratio / goals if goals else float("nan")), sum(r["collisions"] for r in sel),
+            sum(r["timeouts"] for r in sel), spl)
 def ms(xs):
     return f"{statistics.mean(xs):.1f} ± {statistics.stdev(xs):.1f}" if len(xs) > 1 else f"{xs[0]:.1f}"
 def ms3(xs):
     return f"{statistics.mean(xs):.3f} ± {statistics.stdev(xs):.3f}"
 pairs = f", pair seed {suite_seed}" if suite_seed else ""
 print(f"Learned planner: {config}, seeds 1-3{', with ' + keys if keys else ''}; held-out charts of {suite_file}{pairs}\n")
-print("| knowledge | planner | success % | mean path / optimum | collisions | timeouts |")
-print("|---|---|---|---|---|---|")
+print("| knowledge | planner | success % | mean path / optimum | SPL | collisions | timeouts |")
+print("|---|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
     for planner in ("astar", "dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart", "greedy"):
-        s, r, c, t = pooled(runs[0], mode, planner)
-        print(f"| {mode} | {planner} | {s:.1f} | {r:.3f} | {c} | {t} |")
+        s, r, c, t, spl = pooled(runs[0], mode, planner)
+        print(f"| {mode} | {planner} | {s:.1f} | {r:.3f} | {spl:.3f} | {c} | {t} |")
     stats = [pooled(rows, mode, "learned") for rows in runs]
     print(f"| {mode} | **learned (3 seeds)** | {ms([x[0] for x in stats])} | {ms3([x[1] for x in stats])} "
-          f"| {'/'.join(str(x[2]) for x in stats)} | {'/'.join(str(x[3]) for x in stats)} |")
+          f"| {ms3([x[4] for x in stats])} | {'/'.join(str(x[2]) for x in stats)} | {'/'.join(str(x[3]) for x in stats)} |")
 
 # Pair by pair against D* Lite (as usv suite's baseline table): the pairs only one reached,
-# McNemar's exact p, and the mean path / optimum difference where both reached (95 % CI).
+# McNemar's exact p, the mean path / optimum difference where both reached, and the mean SPL
+# difference over all pairs (95 % CIs).
 # "3 seeds" pools the seeds' episodes, each seed's paired with D* Lite's on the same pair.
-def results(seed, mode, planner):  # (reached, path / optimum) per episode, charts in one order
+def results(seed, mode, planner):  # (reached, path / optimum, SPL term) per episode, charts in one order
     episodes = []
     for chart in sorted({r["chart"] for r in runs[0]}):
         run = json.load(open(f"{out}/seed{seed}/{suite}/runs/{chart}_{mode}_{planner}.json"))
-        episodes += [(e["outcome"] == "goal" and e["optimal_length_m"] > 0,
-                      e["path_length_m"] / e["optimal_length_m"] if e["optimal_length_m"] > 0 else 0.0)
-                     for e in run["episodes"]]
+        for e in run["episodes"]:
+            reached = e["outcome"] == "goal" and e["optimal_length_m"] > 0
+            episodes.append((reached, e["path_length_m"] / e["optimal_length_m"] if reached else 0.0,
+                             e["optimal_length_m"] / max(e["path_length_m"], e["optimal_length_m"]) if reached else 0.0))
     return episodes
 def mcnemar(b, c):
     n, k = b + c, min(b, c)
     return 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
 def paired(mine, theirs):
-    only_mine = sum(a and not b for (a, _), (b, _) in zip(mine, theirs))
-    only_theirs = sum(b and not a for (a, _), (b, _) in zip(mine, theirs))
-    d = [x - y for (a, x), (b, y) in zip(mine, theirs) if a and b]
-    ci = 1.96 * statistics.stdev(d) / math.sqrt(len(d)) if len(d) > 1 else 0.0
+    only_mine = sum(a and not b for (a, _, _), (b, _, _) in zip(mine, theirs))
+    only_theirs = sum(b and not a for (a, _, _), (b, _, _) in zip(mine, theirs))
+    def mean_ci(d):
+        ci = 1.96 * statistics.stdev(d) / math.sqrt(len(d)) if len(d) > 1 else 0.0
+        return f"{statistics.mean(d):+.3f} ± {ci:.3f}" if d else "–"
+    path = mean_ci([x - y for (a, x, _), (b, y, _) in zip(mine, theirs) if a and b])
+    spl = mean_ci([x - y for (_, _, x), (_, _, y) in zip(mine, theirs)])
     p = mcnemar(only_mine, only_theirs)
-    path = f"{statistics.mean(d):+.3f} ± {ci:.3f}" if d else "–"
-    return f"{only_mine}/{only_theirs}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'}, {path}"
+    return f"{only_mine}/{only_theirs}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'}, {path}, SPL {spl}"
 print("\nLearned against D* Lite, pair by pair: pairs only the learned / only D* Lite reached, "
-      "McNemar's exact p, path / optimum difference where both reached (95 % CI)\n")
+      "McNemar's exact p, path / optimum difference where both reached, SPL difference over all pairs "
+      "(95 % CIs)\n")
 print("| knowledge | against | seed 1 | seed 2 | seed 3 | 3 seeds pooled |")
 print("|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace usv::eval {
@@ -36,6 +37,18 @@ TEST(PairedComparison, CountsThePairsOnlyOneReachedAndDiffersPathsWhereBothDid) 
   EXPECT_THROW(compare_paired(a, {{true, 1.0}}), std::invalid_argument);
 }
 
+// SPL is compared over every pair: one planner that reaches a pair the other misses gains
+// that pair's whole term, and shorter paths gain a little on every pair.
+TEST(PairedComparison, DiffersSplOverEveryPair) {
+  const std::vector<EpisodeResult> a = {{true, 1.25, 0.8}, {true, 1.0, 1.0}, {false, 0, 0}};
+  const std::vector<EpisodeResult> b = {{true, 1.0, 1.0}, {false, 0, 0}, {false, 0, 0}};
+  const auto c = compare_paired(a, b);
+  EXPECT_NEAR(c.spl_difference, (-0.2 + 1.0 + 0.0) / 3, 1e-12);
+  // Sample sd of {-0.2, 1, 0}: sqrt(((-0.4667)^2 + 0.7333^2 + 0.2667^2) / 2) = 0.6429.
+  EXPECT_NEAR(c.spl_difference_ci95, 1.96 * 0.642910050732864 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(compare_paired(b, a).spl_difference, -c.spl_difference, 1e-12);
+}
+
 TEST(PairedComparison, EpisodeResultsTakeThePathRatioOfTheGoalsOnly) {
   EpisodeRecord goal, timeout;
   goal.outcome = core::Outcome::kGoal;
@@ -48,7 +61,9 @@ TEST(PairedComparison, EpisodeResultsTakeThePathRatioOfTheGoalsOnly) {
   ASSERT_EQ(r.size(), 2u);
   EXPECT_TRUE(r[0].reached);
   EXPECT_DOUBLE_EQ(r[0].path_ratio, 1.5);
+  EXPECT_DOUBLE_EQ(r[0].spl, 1000.0 / 1500.0);
   EXPECT_FALSE(r[1].reached);
+  EXPECT_EQ(r[1].spl, 0.0);
 }
 
 }  // namespace

@@ -68,6 +68,7 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
     r.summary.goals = goals;
     r.summary.success_rate = static_cast<double>(goals) / episodes;
     r.summary.mean_path_length_ratio = ratio;
+    r.summary.spl = goals == episodes ? 0.9 : 0.4;
     return r;
   };
   const std::vector<SuiteRow> rows = {row("a", "known", "x", 10, 10, 1.0),
@@ -75,7 +76,7 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
   const auto md = suite_markdown(rows);
   EXPECT_NE(md.find("### knowledge: known"), std::string::npos) << md;
   EXPECT_NE(md.find("| x | 20 | 75.0 % |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 1.100 |"), std::string::npos) << md;  // (10 x 1.0 + 5 x 1.3) / 15
+  EXPECT_NE(md.find("| 1.100 | 0.650 |"), std::string::npos) << md;  // (10 x 1.0 + 5 x 1.3) / 15; SPL (9 + 4) / 20
   EXPECT_NE(md.find("| x | 100 % | 50 % |"), std::string::npos) << md;
   EXPECT_EQ(to_json(rows).size(), 2u);
 }
@@ -94,15 +95,17 @@ TEST(SuiteMarkdown, ComparesEveryPlannerWithTheBaselinePairByPairOverAllCharts) 
     return r;
   };
   const std::vector<SuiteRow> rows = {
-      row("a", "base", {{true, 1.0}, {false, 0}, {false, 0}}),
-      row("a", "x", {{true, 1.1}, {true, 1.2}, {true, 1.3}}),
-      row("b", "base", {{true, 1.0}, {true, 1.0}}),
-      row("b", "x", {{true, 1.1}, {false, 0}})};
+      row("a", "base", {{true, 1.0, 1.0}, {false, 0}, {false, 0}}),
+      row("a", "x", {{true, 1.1, 0.9}, {true, 1.2, 0.8}, {true, 1.3, 0.7}}),
+      row("b", "base", {{true, 1.0, 1.0}, {true, 1.0, 1.0}}),
+      row("b", "x", {{true, 1.1, 0.9}, {false, 0}})};
   const auto md = suite_markdown(rows, "base");
   EXPECT_NE(md.find("Paired against base"), std::string::npos) << md;
   // 5 pairs, 2 both reached, 2 only x, 1 only base, p = 2 x (1 + 3) / 8 capped at 1; paths
   // +0.1 on both pairs both reached (sd 0: no interval).
-  EXPECT_NE(md.find("| x | 5 | 2 | 2 | 1 | 1.000 | +0.100 ± 0.000 |"), std::string::npos) << md;
+  // SPL: -0.1, +0.8, +0.7, -0.1, -1.0 over the 5 pairs, mean +0.060.
+  EXPECT_NE(md.find("| x | 5 | 2 | 2 | 1 | 1.000 | +0.100 ± 0.000 | +0.060 ± "), std::string::npos)
+      << md;
   const auto paired = md.substr(md.find("Paired against"));
   EXPECT_EQ(paired.find("| base |"), std::string::npos) << md;  // not against itself
   EXPECT_EQ(suite_markdown(rows).find("Paired against"), std::string::npos);
@@ -114,6 +117,7 @@ TEST(SuiteMarkdown, ComparesEveryPlannerWithTheBaselinePairByPairOverAllCharts) 
   EXPECT_EQ(json[1]["vs_baseline"]["only_baseline_reached"], 0);
   EXPECT_NEAR(json[1]["vs_baseline"]["mcnemar_p"].get<double>(), 0.5, 1e-12);
   EXPECT_EQ(json[3]["vs_baseline"]["only_baseline_reached"], 1);
+  EXPECT_NEAR(json[1]["vs_baseline"]["spl_difference"].get<double>(), (-0.1 + 0.8 + 0.7) / 3, 1e-12);
   EXPECT_FALSE(to_json(rows)[1].contains("vs_baseline"));
 }
 

@@ -1,16 +1,22 @@
 #include "usv/eval/episode_record.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
 namespace usv::eval {
 
+double success_length_weight(const EpisodeRecord& e) {
+  if (e.outcome != core::Outcome::kGoal) return 0.0;
+  return e.optimal_length_m / std::max(e.path_length_m, e.optimal_length_m);
+}
+
 Summary summarise(const std::vector<EpisodeRecord>& episodes) {
   Summary s;
   s.episodes = static_cast<int>(episodes.size());
-  double ratio_sum = 0.0;
-  int ratio_n = 0;
+  double ratio_sum = 0.0, spl_sum = 0.0;
+  int ratio_n = 0, spl_n = 0;
   double ret = 0.0;
   double steps = 0.0;
   for (const auto& e : episodes) {
@@ -25,6 +31,10 @@ Summary summarise(const std::vector<EpisodeRecord>& episodes) {
       ratio_sum += e.path_length_m / e.optimal_length_m;
       ++ratio_n;
     }
+    if (e.optimal_length_m > 0) {
+      spl_sum += success_length_weight(e);
+      ++spl_n;
+    }
     ret += e.episode_return;
     steps += e.steps;
   }
@@ -34,6 +44,7 @@ Summary summarise(const std::vector<EpisodeRecord>& episodes) {
     s.mean_steps = steps / s.episodes;
   }
   s.mean_path_length_ratio = ratio_n > 0 ? ratio_sum / ratio_n : 0.0;
+  s.spl = spl_n > 0 ? spl_sum / spl_n : 0.0;
   return s;
 }
 
@@ -105,6 +116,7 @@ nlohmann::json to_json(const EvalReport& report) {
            {{"episodes", s.episodes},
             {"success_rate", s.success_rate},
             {"mean_path_length_ratio", s.mean_path_length_ratio},
+            {"spl", s.spl},
             {"goals", s.goals},
             {"collisions", s.collisions},
             {"out_of_bounds", s.out_of_bounds},
@@ -152,9 +164,9 @@ std::string format_summary(const Summary& s) {
   char buf[240];
   std::snprintf(buf, sizeof buf,
                 "episodes %d  success %.1f%%  mean length ratio %.3f  collisions %d  "
-                "out_of_bounds %d  timeouts %d  mean return %.2f",
+                "out_of_bounds %d  timeouts %d  mean return %.2f  SPL %.3f",
                 s.episodes, 100.0 * s.success_rate, s.mean_path_length_ratio, s.collisions,
-                s.out_of_bounds, s.timeouts, s.mean_return);
+                s.out_of_bounds, s.timeouts, s.mean_return, s.spl);
   return buf;
 }
 

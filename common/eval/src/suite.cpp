@@ -70,7 +70,9 @@ nlohmann::json to_json(const PairedComparison& c, const std::string& baseline) {
           {"only_baseline_reached", c.only_second},
           {"mcnemar_p", c.mcnemar_p},
           {"path_ratio_difference", c.ratio_difference},
-          {"path_ratio_difference_ci95", c.ratio_difference_ci95}};
+          {"path_ratio_difference_ci95", c.ratio_difference_ci95},
+          {"spl_difference", c.spl_difference},
+          {"spl_difference_ci95", c.spl_difference_ci95}};
 }
 }  // namespace
 
@@ -87,6 +89,7 @@ nlohmann::json to_json(const std::vector<SuiteRow>& rows, const std::string& bas
                           {"out_of_bounds", s.out_of_bounds},
                           {"timeouts", s.timeouts},
                           {"mean_path_length_ratio", s.mean_path_length_ratio},
+                          {"spl", s.spl},
                           {"decision_us_mean", r.decision_us_mean},
                           {"decision_us_p99", r.decision_us_p99}};
     if (!baseline.empty() && r.planner != baseline) {
@@ -123,10 +126,12 @@ void paired_table(std::ostringstream& md, const std::vector<SuiteRow>& rows,
                   const std::string& mode, const std::vector<std::string>& planners,
                   const std::vector<std::string>& charts, const std::string& baseline) {
   md << "Paired against " << baseline << " (the same pairs; McNemar's exact test on the pairs "
-     << "only one reached; path difference over the pairs both reached, 95 % CI):\n\n"
+     << "only one reached; path difference over the pairs both reached, SPL difference over all "
+     << "pairs, 95 % CIs):\n\n"
      << "| planner | pairs | both reached | only it | only " << baseline
-     << " | McNemar p | path / optimum minus " << baseline << "'s |\n"
-     << "|---|---|---|---|---|---|---|\n";
+     << " | McNemar p | path / optimum minus " << baseline << "'s | SPL minus " << baseline
+     << "'s |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : planners) {
     if (p == baseline) continue;
     std::vector<EpisodeResult> mine, theirs;
@@ -145,6 +150,9 @@ void paired_table(std::ostringstream& md, const std::vector<SuiteRow>& rows,
        << (c.both_reached ? fmt("%+.3f", rounded_to_thousandths(c.ratio_difference)) + " ± " +
                                 fmt("%.3f", c.ratio_difference_ci95)
                           : std::string("–"))
+       << " | "
+       << fmt("%+.3f", rounded_to_thousandths(c.spl_difference)) + " ± " +
+              fmt("%.3f", c.spl_difference_ci95)
        << " |\n";
   }
   md << "\n";
@@ -158,11 +166,11 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
   const auto charts = ordered(rows, &SuiteRow::chart);
   for (const auto& mode : modes) {
     md << "### knowledge: " << mode << "\n\n";
-    md << "| planner | episodes | success | collisions | out of bounds | timeouts | mean path / optimum | decision µs mean / p99 |\n";
-    md << "|---|---|---|---|---|---|---|---|\n";
+    md << "| planner | episodes | success | collisions | out of bounds | timeouts | mean path / optimum | SPL | decision µs mean / p99 |\n";
+    md << "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : planners) {
       int n = 0, goals = 0, coll = 0, oob = 0, to = 0;
-      double ratio_sum = 0.0, dec_sum = 0.0, dec_p99 = 0.0;
+      double ratio_sum = 0.0, spl_sum = 0.0, dec_sum = 0.0, dec_p99 = 0.0;
       int cells = 0;
       for (const auto& r : rows) {
         if (r.knowledge != mode || r.planner != p) continue;
@@ -173,6 +181,7 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
         oob += s.out_of_bounds;
         to += s.timeouts;
         ratio_sum += s.mean_path_length_ratio * s.goals;  // pooled over successful episodes
+        spl_sum += s.spl * s.episodes;                     // and over all (a suite's pairs all have an optimum)
         dec_sum += r.decision_us_mean;
         dec_p99 = std::max(dec_p99, r.decision_us_p99);
         ++cells;
@@ -181,7 +190,7 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
       md << "| " << p << " | " << n << " | " << fmt("%.1f %%", n ? 100.0 * goals / n : 0.0) << " | "
          << coll << " | " << oob << " | " << to << " | "
          << (goals ? fmt("%.3f", ratio_sum / goals) : std::string("–")) << " | "
-         << fmt("%.1f", dec_sum / cells) << " / " << fmt("%.1f", dec_p99) << " |\n";
+         << fmt("%.3f", n ? spl_sum / n : 0.0) << " | " << fmt("%.1f", dec_sum / cells) << " / " << fmt("%.1f", dec_p99) << " |\n";
     }
     md << "\nSuccess per chart:\n\n| planner |";
     for (const auto& c : charts) md << " " << c << " |";

@@ -10,9 +10,13 @@
 //    "message": "no water route from (3, 4) to (9, 9) on the planner's 40x30 chart"};
 //    and, from a logger of several vessels: "vessel": "/usv1")
 //  "summary": {"episodes": 5, "success_rate": 1.0, "mean_path_length_ratio": 1.0,
-//              "collisions": 0, "out_of_bounds": 0, "timeouts": 0, "mean_return": ...}}
+//              "spl": 1.0, "collisions": 0, "out_of_bounds": 0, "timeouts": 0,
+//              "mean_return": ...}}
 //
 // mean_path_length_ratio is over successful episodes: path_length_m / optimal_length_m.
+// spl is success weighted by path length (Anderson et al., "On Evaluation of Embodied
+// Navigation Agents", 2018), the mean over the episodes of success_length_weight(): one
+// figure that a planner can raise neither by reaching less nor by longer paths.
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -41,10 +45,15 @@ struct EpisodeRecord {
   std::string vessel;
 };
 
+// An episode's term of SPL: optimal / max(path, optimal) when it reached the goal, else 0.
+// Only defined for an episode with an optimum (optimal_length_m > 0).
+double success_length_weight(const EpisodeRecord& e);
+
 struct Summary {
   int episodes = 0;
   double success_rate = 0.0;
   double mean_path_length_ratio = 0.0;
+  double spl = 0.0;  // over the episodes with an optimum (optimal_length_m > 0)
   int goals = 0;
   int collisions = 0;
   int out_of_bounds = 0;
