@@ -14,8 +14,10 @@
 # (which trains nothing when the models are there) runs it on four sets of pairs: the suite's
 # (seed 1), new pairs on the same charts (SUITE_SEED=2), the UTM grids
 # (config/suites/zero_shot_utm.yaml) and the fresh coasts (zero_shot_fresh.yaml); the guided
-# model as shipped (route_unseen_land_cost: 32), with the route learning the chart's trust
-# (route_unseen_land_prior_cells: 8) and trusting the chart. Tables: OUT_DIR/{guided,pure}/seeds*.md.
+# model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
+# generalist_guided_fixed_price.yaml config), as shipped with the route learning the chart's
+# trust (route_unseen_land_prior_cells: 8, generalist_guided.yaml) and trusting the chart.
+# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_unseen_land_prior_cells*.md).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"

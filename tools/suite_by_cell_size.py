@@ -27,7 +27,8 @@ for f in glob.glob(sys.argv[1]+'/runs/*.json'):
             a[0]+=1; a[2].append(e['path_length_m']/e['optimal_length_m'])
 print('| planner | mode | 125 m cells | 250 m cells | 500 m cells |\n|---|---|---|---|---|')
 for mode in ('known','partial','unknown'):
-  for planner in ['dstar_lite','dstar_lite_soft_chart','greedy','generalist','generalist_guided','generalist_guided_trust_chart']:
+  for planner in ['dstar_lite','dstar_lite_soft_chart','dstar_lite_learned_chart','greedy','generalist','generalist_guided',
+                  'generalist_guided_trust_chart','generalist_guided_fixed_price']:
     cells=[]
     for size in ('125 m','250 m','500 m'):
         s,n,r=agg[(planner,mode,size)]

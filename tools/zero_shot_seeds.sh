@@ -44,7 +44,7 @@ for seed in 1 2 3; do
   # The shipped suite with this model as its only learned planner.
   sed -e "s|^  - \.\./|  - $root/config/|" -e "s|: \.\./planners/|: $root/config/planners/|" \
       -e '/^  generalist: /d' -e '/^  generalist_guided_trust_chart: /d' \
-      -e '/^  generalist_guided_learned_chart: /d' \
+      -e '/^  generalist_guided_fixed_price: /d' \
       -e "s|^  generalist_guided: .*|  learned: $planner|" \
       -e 's|^picture: .*|picture: learned|' ${SUITE_SEED:+-e "s|^seed: .*|seed: $SUITE_SEED|"} \
       "$suite_file" > "$dir/suite$tag_suffix.yaml"

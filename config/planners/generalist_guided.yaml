@@ -5,7 +5,13 @@ plugin: policy
 model: ../../models/generalist_guided.safetensors
 deterministic: true
 shield: true   # never a move into what the radar shows as land (common/rl/README.md)
-# Its route treats charted land that no scan has shown as a prior, not a wall (32 per
-# cell, as config/planners/dstar_lite_soft_chart.yaml): charts are often outdated. On a
-# chart known to be right, generalist_guided_trust_chart.yaml sails ~2 % shorter.
+# Its route treats charted land that no scan has shown as a prior, not a wall: charts are
+# often outdated. The prior is 32 per cell (as config/planners/dstar_lite_soft_chart.yaml),
+# and each episode's scans show how often the chart's land is wrong, for its edge, the ring
+# inside and its interior apart: the cost falls there (to 1 at the least) as the evidence
+# comes in, the 32 weighing as 8 cells seen (dstar_lite_learned_chart.yaml; README
+# "Generalisation", "Learning the chart's trust"; 8 chosen on the training charts). On a
+# chart that proves right the cost stays 32, so known mode is generalist_guided_fixed_price.yaml's;
+# on a chart known to be right, generalist_guided_trust_chart.yaml sails ~2 % shorter.
 route_unseen_land_cost: 32
+route_unseen_land_prior_cells: 8

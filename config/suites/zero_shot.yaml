@@ -28,6 +28,6 @@ planners:
   generalist: ../planners/generalist.yaml
   generalist_guided: ../planners/generalist_guided.yaml
   generalist_guided_trust_chart: ../planners/generalist_guided_trust_chart.yaml
-  generalist_guided_learned_chart: ../planners/generalist_guided_learned_chart.yaml
+  generalist_guided_fixed_price: ../planners/generalist_guided_fixed_price.yaml
 picture: generalist_guided
 baseline: dstar_lite   # every other planner against it, pair by pair (McNemar, path difference)

@@ -1,0 +1,9 @@
+# The guided generalist (generalist_guided.yaml) with a fixed price for charted land that no
+# scan has shown: 32 per cell, whatever the scans show of the chart (the shipped config
+# until Dec 22; README "Generalisation"). It reaches a pair or two more of kornati's long
+# pairs in partial mode, by routes 0.02-0.09 of the optimum longer.
+plugin: policy
+model: ../../models/generalist_guided.safetensors
+deterministic: true
+shield: true   # never a move into what the radar shows as land (common/rl/README.md)
+route_unseen_land_cost: 32
