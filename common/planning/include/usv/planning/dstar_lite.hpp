@@ -143,6 +143,10 @@ class DStarLite {
   const std::vector<std::uint8_t>* land_classes_ = nullptr;
   std::array<float, kLandClasses> class_costs_{};
   std::vector<float> weight_;
+  // update_around(): the vertices to update, each once, and a mark per cell of being one.
+  std::vector<core::Cell> repair_;
+  std::vector<std::uint8_t> to_update_;
+  void update_around(const std::vector<core::Cell>& cells);
   std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
   // The key of each cell's newest entry still in open_ (k1 < 0: none), so update_vertex
   // does not queue a cell again at the key it is already queued at: half the heap work
