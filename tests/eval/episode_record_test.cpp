@@ -43,12 +43,12 @@ TEST(Summarise, CountsOutcomesAndAveragesThePathRatioOverSuccessesOnly) {
 // every episode with an optimum. A failure costs a whole episode however short its path.
 TEST(Summarise, SplWeighsEachGoalByItsPathAndCountsEveryFailureAsZero) {
   const Summary s = summarise({
-      record(core::Outcome::kGoal, 125, 100),      // 0.8
-      record(core::Outcome::kGoal, 100, 100),      // 1.0
-      record(core::Outcome::kGoal, 90, 100),       // shorter than the optimum (a diagonal's
-                                                   // rounding): capped at 1
-      record(core::Outcome::kTimeout, 100, 100),   // 0, though as long as the optimum
-      record(core::Outcome::kGoal, 100, 0),        // no optimum: not counted
+      record(core::Outcome::kGoal, 125, 100),     // 0.8
+      record(core::Outcome::kGoal, 100, 100),     // 1.0
+      record(core::Outcome::kGoal, 90, 100),      // shorter than the optimum (a diagonal's
+                                                  // rounding): capped at 1
+      record(core::Outcome::kTimeout, 100, 100),  // 0, though as long as the optimum
+      record(core::Outcome::kGoal, 100, 0),       // no optimum: not counted
   });
   EXPECT_DOUBLE_EQ(s.spl, (0.8 + 1.0 + 1.0 + 0.0) / 4);
   EXPECT_DOUBLE_EQ(summarise({}).spl, 0.0);

@@ -76,7 +76,8 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
   const auto md = suite_markdown(rows);
   EXPECT_NE(md.find("### knowledge: known"), std::string::npos) << md;
   EXPECT_NE(md.find("| x | 20 | 75.0 % |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 1.100 | 0.650 |"), std::string::npos) << md;  // (10 x 1.0 + 5 x 1.3) / 15; SPL (9 + 4) / 20
+  EXPECT_NE(md.find("| 1.100 | 0.650 |"), std::string::npos)
+      << md;  // (10 x 1.0 + 5 x 1.3) / 15; SPL (9 + 4) / 20
   EXPECT_NE(md.find("| x | 100 % | 50 % |"), std::string::npos) << md;
   EXPECT_EQ(to_json(rows).size(), 2u);
 }
@@ -117,7 +118,8 @@ TEST(SuiteMarkdown, ComparesEveryPlannerWithTheBaselinePairByPairOverAllCharts) 
   EXPECT_EQ(json[1]["vs_baseline"]["only_baseline_reached"], 0);
   EXPECT_NEAR(json[1]["vs_baseline"]["mcnemar_p"].get<double>(), 0.5, 1e-12);
   EXPECT_EQ(json[3]["vs_baseline"]["only_baseline_reached"], 1);
-  EXPECT_NEAR(json[1]["vs_baseline"]["spl_difference"].get<double>(), (-0.1 + 0.8 + 0.7) / 3, 1e-12);
+  EXPECT_NEAR(json[1]["vs_baseline"]["spl_difference"].get<double>(), (-0.1 + 0.8 + 0.7) / 3,
+              1e-12);
   EXPECT_FALSE(to_json(rows)[1].contains("vs_baseline"));
 }
 

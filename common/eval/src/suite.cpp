@@ -144,8 +144,8 @@ void paired_table(std::ostringstream& md, const std::vector<SuiteRow>& rows,
     }
     if (mine.empty()) continue;
     const auto c = compare_paired(mine, theirs);
-    md << "| " << p << " | " << c.pairs << " | " << c.both_reached << " | " << c.only_first
-       << " | " << c.only_second << " | "
+    md << "| " << p << " | " << c.pairs << " | " << c.both_reached << " | " << c.only_first << " | "
+       << c.only_second << " | "
        << (c.mcnemar_p < 0.001 ? std::string("< 0.001") : fmt("%.3f", c.mcnemar_p)) << " | "
        << (c.both_reached ? fmt("%+.3f", rounded_to_thousandths(c.ratio_difference)) + " ± " +
                                 fmt("%.3f", c.ratio_difference_ci95)
@@ -166,7 +166,8 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
   const auto charts = ordered(rows, &SuiteRow::chart);
   for (const auto& mode : modes) {
     md << "### knowledge: " << mode << "\n\n";
-    md << "| planner | episodes | success | collisions | out of bounds | timeouts | mean path / optimum | SPL | decision µs mean / p99 |\n";
+    md << "| planner | episodes | success | collisions | out of bounds | timeouts | "
+          "mean path / optimum | SPL | decision µs mean / p99 |\n";
     md << "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : planners) {
       int n = 0, goals = 0, coll = 0, oob = 0, to = 0;
@@ -181,7 +182,7 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
         oob += s.out_of_bounds;
         to += s.timeouts;
         ratio_sum += s.mean_path_length_ratio * s.goals;  // pooled over successful episodes
-        spl_sum += s.spl * s.episodes;                     // and over all (a suite's pairs all have an optimum)
+        spl_sum += s.spl * s.episodes;  // and over all (a suite's pairs all have an optimum)
         dec_sum += r.decision_us_mean;
         dec_p99 = std::max(dec_p99, r.decision_us_p99);
         ++cells;
@@ -190,7 +191,8 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
       md << "| " << p << " | " << n << " | " << fmt("%.1f %%", n ? 100.0 * goals / n : 0.0) << " | "
          << coll << " | " << oob << " | " << to << " | "
          << (goals ? fmt("%.3f", ratio_sum / goals) : std::string("–")) << " | "
-         << fmt("%.3f", n ? spl_sum / n : 0.0) << " | " << fmt("%.1f", dec_sum / cells) << " / " << fmt("%.1f", dec_p99) << " |\n";
+         << fmt("%.3f", n ? spl_sum / n : 0.0) << " | " << fmt("%.1f", dec_sum / cells) << " / "
+         << fmt("%.1f", dec_p99) << " |\n";
     }
     md << "\nSuccess per chart:\n\n| planner |";
     for (const auto& c : charts) md << " " << c << " |";
