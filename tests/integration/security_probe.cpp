@@ -1,7 +1,11 @@
 // An outsider on the domain, for tests/integration/security_test.sh: a participant with the
 // security of its environment (none, or an enclave through ROS_SECURITY_ENCLAVE_OVERRIDE)
 // that counts what it discovers and tries to command the USV on rt/usv/cmd.
-//   security_probe DOMAIN SECONDS [write]
+//   security_probe DOMAIN SECONDS [write | until-matched]
+// until-matched: stop as soon as an endpoint was discovered and its /usv/cmd writer matched a
+// reader, SECONDS being only the cap. The unsecured run of the test uses it, so a loaded
+// machine that starts the graph slowly cannot make that positive control miss (it did once
+// with a fixed 6 s window).
 // Prints, when SECONDS are over:
 //   participants=N      remote participants discovered (their announcements: Fast DDS reports
 //                       them before authentication)
@@ -94,12 +98,19 @@ struct Counter : fdds::DomainParticipantListener {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: security_probe DOMAIN SECONDS [write]\n");
+    std::fprintf(stderr, "usage: security_probe DOMAIN SECONDS [write | until-matched]\n");
     return 2;
   }
   const int domain = std::stoi(argv[1]);
   const double seconds = std::stod(argv[2]);
-  const bool write = argc > 3 && std::string(argv[3]) == "write";
+  const std::string mode = argc > 3 ? argv[3] : "";
+  if (!mode.empty() && mode != "write" && mode != "until-matched") {
+    std::fprintf(stderr, "security_probe: mode '%s': expected write or until-matched\n",
+                 mode.c_str());
+    return 2;
+  }
+  const bool write = mode == "write";
+  const bool until_matched = mode == "until-matched";
   try {
     fdds::DomainParticipantQos qos = usv::dds::participant_qos("security_probe");
     usv::dds::add_security_properties(qos, "/usv/security_probe");
@@ -132,6 +143,7 @@ int main(int argc, char** argv) {
         fdds::PublicationMatchedStatus s;
         writer->get_publication_matched_status(s);
         matched = std::max(matched, s.current_count);
+        if (until_matched && matched >= 1 && counter.endpoints.load() > 0) break;
         if (write) {
           // The first steps of the first episodes: what a live simulator waits for.
           cmd.episode(static_cast<uint32_t>(written % 3));

@@ -42,8 +42,8 @@ run_graph() {  # OUT READERS [env...]
     > "$out.log" 2>&1
 }
 
-# Unsecured, with a probe that only looks.
-"$bin/security_probe" "$domain" 6 > "$tmp/probe_plain.txt" 2>&1 &
+# Unsecured, with a probe that only looks, until it has seen the graph (at most 60 s).
+"$bin/security_probe" "$domain" 60 until-matched > "$tmp/probe_plain.txt" 2>&1 &
 probe=$!
 sleep 0.5
 run_graph "$tmp/plain" 1 env
