@@ -7,6 +7,7 @@
 
 #include "support/temp_dir.hpp"
 #include "usv/config/config_node.hpp"
+#include "usv/eval/episode_record.hpp"
 
 namespace usv::eval {
 namespace {
@@ -68,7 +69,9 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
     r.summary.goals = goals;
     r.summary.success_rate = static_cast<double>(goals) / episodes;
     r.summary.mean_path_length_ratio = ratio;
+    r.summary.ratio_episodes = goals;
     r.summary.spl = goals == episodes ? 0.9 : 0.4;
+    r.summary.spl_episodes = episodes;
     return r;
   };
   const std::vector<SuiteRow> rows = {row("a", "known", "x", 10, 10, 1.0),
@@ -80,6 +83,38 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
       << md;  // (10 x 1.0 + 5 x 1.3) / 15; SPL (9 + 4) / 20
   EXPECT_NE(md.find("| x | 100 % | 50 % |"), std::string::npos) << md;
   EXPECT_EQ(to_json(rows).size(), 2u);
+}
+
+// A pair without an optimum (start and goal in one cell, or no water path on the truth) has
+// no path ratio and no SPL: the pooled means are over the episodes that have them, as one
+// summary of all the episodes would be.
+TEST(SuiteMarkdown, PoolsRatioAndSplOnlyOverTheEpisodesThatHaveAnOptimum) {
+  auto episode = [](core::Outcome outcome, double path_m, double optimal_m) {
+    EpisodeRecord e;
+    e.outcome = outcome;
+    e.path_length_m = path_m;
+    e.optimal_length_m = optimal_m;
+    return e;
+  };
+  using core::Outcome;
+  const std::vector<EpisodeRecord> a = {episode(Outcome::kGoal, 100, 100),
+                                        episode(Outcome::kGoal, 0, 0)};
+  const std::vector<EpisodeRecord> b = {episode(Outcome::kGoal, 200, 100),
+                                        episode(Outcome::kTimeout, 300, 100)};
+  std::vector<SuiteRow> rows(2);
+  rows[0].chart = "a";
+  rows[1].chart = "b";
+  for (auto& r : rows) r.knowledge = "known", r.planner = "x";
+  rows[0].summary = summarise(a);
+  rows[1].summary = summarise(b);
+  std::vector<EpisodeRecord> all = a;
+  all.insert(all.end(), b.begin(), b.end());
+  const Summary pooled = summarise(all);  // ratio (1 + 2) / 2, SPL (1 + 0.5 + 0) / 3
+  ASSERT_NEAR(pooled.mean_path_length_ratio, 1.5, 1e-12);
+  ASSERT_NEAR(pooled.spl, 0.5, 1e-12);
+  const auto md = suite_markdown(rows);
+  EXPECT_NE(md.find("| x | 4 | 75.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1.500 | 0.500 |"), std::string::npos) << md;
 }
 
 // Against a baseline, the pairs of every chart are compared one by one: here x reaches

@@ -45,6 +45,8 @@ Summary summarise(const std::vector<EpisodeRecord>& episodes) {
   }
   s.mean_path_length_ratio = ratio_n > 0 ? ratio_sum / ratio_n : 0.0;
   s.spl = spl_n > 0 ? spl_sum / spl_n : 0.0;
+  s.ratio_episodes = ratio_n;
+  s.spl_episodes = spl_n;
   return s;
 }
 

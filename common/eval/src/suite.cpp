@@ -170,7 +170,7 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
           "mean path / optimum | SPL | decision µs mean / p99 |\n";
     md << "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : planners) {
-      int n = 0, goals = 0, coll = 0, oob = 0, to = 0;
+      int n = 0, goals = 0, coll = 0, oob = 0, to = 0, ratio_n = 0, spl_n = 0;
       double ratio_sum = 0.0, spl_sum = 0.0, dec_sum = 0.0, dec_p99 = 0.0;
       int cells = 0;
       for (const auto& r : rows) {
@@ -181,8 +181,12 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
         coll += s.collisions;
         oob += s.out_of_bounds;
         to += s.timeouts;
-        ratio_sum += s.mean_path_length_ratio * s.goals;  // pooled over successful episodes
-        spl_sum += s.spl * s.episodes;  // and over all (a suite's pairs all have an optimum)
+        // Each mean weighed by the episodes it is over, so the pooled mean is the mean over
+        // all of them (a pair without an optimum counts in neither).
+        ratio_sum += s.mean_path_length_ratio * s.ratio_episodes;
+        ratio_n += s.ratio_episodes;
+        spl_sum += s.spl * s.spl_episodes;
+        spl_n += s.spl_episodes;
         dec_sum += r.decision_us_mean;
         dec_p99 = std::max(dec_p99, r.decision_us_p99);
         ++cells;
@@ -190,9 +194,9 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
       if (cells == 0) continue;
       md << "| " << p << " | " << n << " | " << fmt("%.1f %%", n ? 100.0 * goals / n : 0.0) << " | "
          << coll << " | " << oob << " | " << to << " | "
-         << (goals ? fmt("%.3f", ratio_sum / goals) : std::string("–")) << " | "
-         << fmt("%.3f", n ? spl_sum / n : 0.0) << " | " << fmt("%.1f", dec_sum / cells) << " / "
-         << fmt("%.1f", dec_p99) << " |\n";
+         << (ratio_n ? fmt("%.3f", ratio_sum / ratio_n) : std::string("–")) << " | "
+         << (spl_n ? fmt("%.3f", spl_sum / spl_n) : std::string("–")) << " | "
+         << fmt("%.1f", dec_sum / cells) << " / " << fmt("%.1f", dec_p99) << " |\n";
     }
     md << "\nSuccess per chart:\n\n| planner |";
     for (const auto& c : charts) md << " " << c << " |";

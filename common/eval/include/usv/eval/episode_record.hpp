@@ -54,6 +54,10 @@ struct Summary {
   double success_rate = 0.0;
   double mean_path_length_ratio = 0.0;
   double spl = 0.0;  // over the episodes with an optimum (optimal_length_m > 0)
+  // How many episodes each mean is over, so that means of several summaries pool exactly:
+  // mean_path_length_ratio over the goals with an optimum, spl over the episodes with one.
+  int ratio_episodes = 0;
+  int spl_episodes = 0;
   int goals = 0;
   int collisions = 0;
   int out_of_bounds = 0;
