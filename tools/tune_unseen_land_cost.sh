@@ -23,22 +23,14 @@ costs="${4:-0 4 8 16 32 64 128}"
 prior_cells="${5:-}"
 usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "tune_unseen_land_cost: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
-mkdir -p "$out/scenarios" "$out/planners"
+mkdir -p "$out/planners"
 
-# One scenario per training chart: the held-out turku scenario's rules with its chart
-# swapped, so the rules are exactly the zero-shot suite's.
-charts=$(sed -n 's|^  - \.\./charts/\(.*\)\.yaml$|\1|p' "$root/config/scenarios/generalist_train_wide.yaml")
-[ -n "$charts" ] || { echo "tune_unseen_land_cost: no charts in generalist_train_wide.yaml" >&2; exit 1; }
+. "$root/tools/training_chart_scenarios.sh"
+scenarios="$(training_chart_scenarios "$root" "$out")"
 {
   echo "episodes: $episodes"
   echo "seed: 5"
-  echo "scenarios:"
-  for c in $charts; do
-    name="${c//\//_}"
-    sed -e "s|^chart: .*|chart: $root/config/charts/$c.yaml|" -e '/^# /d' \
-        "$root/config/scenarios/heldout/turku_random.yaml" > "$out/scenarios/$name.yaml"
-    echo "  - $out/scenarios/$name.yaml"
-  done
+  echo "$scenarios"
   sed -n '/^knowledge:/,/^planners:/p' "$root/config/suites/zero_shot.yaml" | sed '/mode: unknown/d;/^planners:/d'
   echo "planners:"
   for w in $costs; do

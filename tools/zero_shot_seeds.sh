@@ -13,7 +13,8 @@
 # length) of each. Writes OUT_DIR/seeds.md.
 # PLANNER_KEYS, YAML lines, are added to each model's planner config: for example
 # "route_unseen_land_cost: 32" for the guided models; the suites then go to
-# OUT_DIR/seedS/suite_KEY and the table to OUT_DIR/seeds_KEY.md (KEY: the last line's key).
+# OUT_DIR/seedS/suite_KEY and the table to OUT_DIR/seeds_KEY.md (KEY: the last line's key,
+# or SEEDS_TAG from the environment when set, "" for none).
 # SUITE (default config/suites/zero_shot.yaml; also zero_shot_utm.yaml) names the suite, and
 # SUITE_SEED=N in the environment replaces its pair seed (the README's "new pairs": 2); the
 # suites and the table then carry the suite's name and seed (suite_KEY_utm_seed2, ...).
@@ -28,6 +29,7 @@ config="$(realpath "${4:-$root/config/train/generalist_guided.yaml}")"
 keys="${5:-}"
 suite_file="$(realpath "${6:-$root/config/suites/zero_shot.yaml}")"
 tag="${keys##*$'\n'}"; tag="${tag%%:*}"                  # the last key's name
+tag="${SEEDS_TAG-$tag}"
 suite_name="$(basename "$suite_file" .yaml)"
 suite_name="${suite_name#zero_shot}"                       # "" or "_utm"
 tag_suffix="${tag:+_$tag}${suite_name}${SUITE_SEED:+_seed$SUITE_SEED}"

@@ -106,7 +106,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 6u);
+  ASSERT_EQ(params.size(), 7u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -116,10 +116,12 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[2].default_value, "1");
   EXPECT_EQ(params[3].key, "shield");
   EXPECT_EQ(params[3].default_value, "false");
-  EXPECT_EQ(params[4].key, "route_unseen_land_cost");
-  EXPECT_EQ(params[4].default_value, "the model's");
-  EXPECT_EQ(params[5].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[4].key, "revisit_limit");
+  EXPECT_EQ(params[4].default_value, "0");
+  EXPECT_EQ(params[5].key, "route_unseen_land_cost");
   EXPECT_EQ(params[5].default_value, "the model's");
+  EXPECT_EQ(params[6].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[6].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -259,6 +261,78 @@ TEST(PolicyPlanner, TheConfigsRouteCostReplacesTheModelsAndShapesTheRoute) {
   EXPECT_FALSE(route_through_wall(""));
   EXPECT_TRUE(route_through_wall("route_unseen_land_cost: 8\n"));
   EXPECT_FALSE(route_through_wall("route_unseen_land_cost: 0\n"));
+}
+
+// A deterministic policy can fall into a cycle its memory does not break. This one prefers
+// east, then west: at a wall the shield turns it west, and one cell west east is free again,
+// so it goes back and forth until the step limit. With revisit_limit the route takes the
+// cells visited more than the limit, and the USV goes round the wall to the goal.
+TEST(PolicyPlanner, TheRevisitLimitHandsACycleToTheRoute) {
+  TempDir dir;
+  const int w = 21, h = 16;
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h), core::kFree);
+  for (int y = 0; y < 14; ++y) occ[static_cast<std::size_t>(y * w + 10)] = core::kOccupied;
+  const auto chart = std::make_shared<const core::Grid>(w, h, 100.0, occ);
+  core::EpisodeConfig episode = radar(150);
+  episode.step_limit = 400;
+  MemoryConfig guided;
+  guided.guided = true;
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, *chart, episode, guided);
+  const NetworkConfig net{{4}, {16}, nn::Activation::tanh};
+  nn::Rng rng(1);
+  nn::Network actor(actor_architecture(net, spec), rng, {std::sqrt(2.0), 0.01});
+  nn::Network critic(critic_architecture(net, spec), rng);
+  for (const auto& p : actor.parameters()) {
+    if (p.name != "head.bias") continue;
+    (*p.value)(static_cast<int>(core::Action::kEast), 0) = 5.0f;
+    (*p.value)(static_cast<int>(core::Action::kWest), 0) = 4.0f;
+  }
+  const auto path = (dir.path() / "east_then_west.safetensors").string();
+  nn::save_networks(path, {{"actor", &actor}, {"critic", &critic}},
+                    {{"algorithm", "ppo"}, {"observation_spec", to_json(spec).dump()}});
+
+  auto run = [&](int revisit_limit, int* takeovers) {
+    PolicyPlanner planner(path, true, 1, /*shield=*/true, std::nullopt, std::nullopt,
+                          revisit_limit);
+    planner.set_environment(chart, episode);
+    core::Episode env(chart, episode);
+    env.reset({9, 2}, {18, 2});
+    EXPECT_TRUE(planner.begin_episode({9, 2}, {18, 2}).ok());
+    while (!env.done()) env.step(planner.next_action(env.observation()));
+    *takeovers = planner.route_takeovers();
+    return env.outcome();
+  };
+  int takeovers = 0;
+  EXPECT_EQ(run(0, &takeovers), core::Outcome::kTimeout);
+  EXPECT_EQ(takeovers, 0);
+  EXPECT_EQ(run(2, &takeovers), core::Outcome::kGoal);
+  EXPECT_GT(takeovers, 0);
+}
+
+// The limit needs a route to hand a cell to, and cannot be negative.
+TEST(PolicyPlanner, RefusesARevisitLimitWithoutARouteOrBelowZero) {
+  TempDir dir;
+  const auto grid = open_grid();
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100)), 0,
+              "ego.safetensors");
+  const auto cfg =
+      dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nrevisit_limit: 3\n");
+  try {
+    planning::make_planner(cfg.string(), std::nullopt);
+    FAIL();
+  } catch (const nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("ego.safetensors"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("revisit_limit"), std::string::npos) << e.what();
+  }
+  const auto neg =
+      dir.write("n.yaml", "plugin: policy\nmodel: ego.safetensors\nrevisit_limit: -1\n");
+  try {
+    planning::make_planner(neg.string(), std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("n.yaml: revisit_limit"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PolicyPlanner, ReportsAMissingModelFile) {

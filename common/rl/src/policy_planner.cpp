@@ -14,10 +14,23 @@ namespace usv::rl {
 
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                              bool shield, std::optional<double> route_unseen_land_cost,
-                             std::optional<double> route_unseen_land_prior_cells)
-    : path_(model_path), deterministic_(deterministic), seed_(seed), shield_(shield), rng_(seed) {
+                             std::optional<double> route_unseen_land_prior_cells, int revisit_limit)
+    : path_(model_path),
+      deterministic_(deterministic),
+      seed_(seed),
+      shield_(shield),
+      revisit_limit_(revisit_limit),
+      rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   spec_ = observation_spec_of(file, model_path);
+  if (revisit_limit_ < 0)
+    throw nn::ModelFileError(model_path,
+                             "revisit_limit must be >= 0, got " + std::to_string(revisit_limit_));
+  if (revisit_limit_ > 0 && (!spec_.memory() || !spec_.guided)) {
+    throw nn::ModelFileError(model_path,
+                             "revisit_limit is set, but this model has no route to hand a "
+                             "revisited cell to (it needs a guided belief model)");
+  }
   const double cost = route_unseen_land_cost.value_or(spec_.route_unseen_land_cost);
   if (route_unseen_land_prior_cells && *route_unseen_land_prior_cells != 0.0) {
     if (!spec_.memory() || !spec_.guided || !spec_.chart_prior || cost == 0.0) {
@@ -74,6 +87,7 @@ planning::PlanStatus PolicyPlanner::begin_episode(core::Cell start, core::Cell g
   if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
   // Each episode its own sampling stream, so episode k does not depend on earlier ones.
   rng_.seed(core::mix_seed(seed_, episode_count_++));
+  route_takeovers_ = 0;
   planning::PlanStatus status =
       planning::check_start_goal(*chart_, start, goal, /*need_water=*/false);
   if (!status.ok()) return status;
@@ -86,9 +100,27 @@ std::vector<core::Cell> PolicyPlanner::current_route() const {
   return encoder_->route(chart_->width() * chart_->height());
 }
 
+std::optional<core::Action> PolicyPlanner::route_move_if_revisited(
+    const core::Observation& observation) const {
+  if (revisit_limit_ <= 0) return std::nullopt;
+  const core::BeliefMap* belief = encoder_->belief();
+  // The memory has counted this visit already (encode).
+  if (!belief || belief->visits(observation.position) <= revisit_limit_) return std::nullopt;
+  // The route from the USV's cell: that cell, then the next one.
+  const std::vector<core::Cell> route = encoder_->route(1);
+  if (route.size() < 2) return std::nullopt;  // no way to the goal on the belief map
+  const auto a = core::action_between(observation.position, route[1]);
+  if (!a || !observation.allowed[static_cast<std::size_t>(*a)]) return std::nullopt;
+  return a;
+}
+
 core::Action PolicyPlanner::next_action(const core::Observation& observation) {
   if (!environment_set_) throw std::logic_error("PolicyPlanner: set_environment was not called");
   encoder_->encode(observation, input_.data());
+  if (const auto route_move = route_move_if_revisited(observation)) {
+    ++route_takeovers_;
+    return *route_move;
+  }
   if (!shield_) {
     dist_.set_logits(actor_->forward(input_));
     const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
@@ -119,6 +151,7 @@ struct PolicyParams {
   bool deterministic = true;
   std::uint64_t seed = 1;
   bool shield = false;
+  int revisit_limit = 0;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
 };
@@ -151,7 +184,11 @@ config::ParamTable<PolicyParams> policy_params() {
            "argmax of the outputs; false: sample from their softmax")
       .add("seed", &PolicyParams::seed, "sampling stream (deterministic: false), reset per episode")
       .add("shield", &PolicyParams::shield,
-           "never move into what the radar shows as an obstacle (the likeliest safe move instead)");
+           "never move into what the radar shows as an obstacle (the likeliest safe move instead)")
+      .add("revisit_limit", &PolicyParams::revisit_limit,
+           "guided models: at a cell visited more than this many times this episode, take the "
+           "route's next move (0: never); breaks the cycles a deterministic policy can fall into",
+           config::Range::non_negative());
   add_route_override(t, "route_unseen_land_cost", &PolicyParams::route_unseen_land_cost,
                      planning::RouteCosts::unseen_land_range(),
                      "guided models: the route may cross charted land no scan has shown at this "
@@ -174,9 +211,9 @@ void register_policy_planner() {
     registry.add("policy",
                  "a trained network (PPO, ...) from a model file: argmax or sampled moves",
                  policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
-                   return std::make_unique<PolicyPlanner>(p.model.string(), p.deterministic, p.seed,
-                                                          p.shield, p.route_unseen_land_cost,
-                                                          p.route_unseen_land_prior_cells);
+                   return std::make_unique<PolicyPlanner>(
+                       p.model.string(), p.deterministic, p.seed, p.shield,
+                       p.route_unseen_land_cost, p.route_unseen_land_prior_cells, p.revisit_limit);
                  });
   });
 }

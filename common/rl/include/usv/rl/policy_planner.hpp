@@ -5,9 +5,16 @@
 //   plugin: policy
 //   model: ../../models/cnn_ppo_zhoushan.safetensors   # relative to this file
 //
-// Its parameters (model, deterministic, seed, shield, route_unseen_land_cost) are
-// declared once in policy_planner.cpp; `usv planners policy` lists them with defaults
-// and docs.
+// Its parameters (model, deterministic, seed, shield, revisit_limit, route_unseen_land_cost,
+// route_unseen_land_prior_cells) are declared once in policy_planner.cpp; `usv planners
+// policy` lists them with defaults and docs.
+//
+// revisit_limit: K: at a cell the USV has been at more than K times this episode, the move
+// is the route's next one, not the network's. A deterministic policy can fall into a cycle
+// (most often two cells, back and forth, until the step limit) that the visit channel of
+// its memory does not break; the route, D* Lite on the belief map, is complete, so a cell
+// handed to it stays handed, and every cycle ends after at most K rounds per cell. It needs
+// a model with a route (guided belief models).
 // The network run is the one the metadata key "policy_network" names ("actor" for PPO,
 // "q" for DQN), "actor" if absent.
 #include <cstdint>
@@ -32,7 +39,8 @@ class PolicyPlanner : public planning::Planner {
   // from the scans, planning::RouteCosts).
   PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                 bool shield = false, std::optional<double> route_unseen_land_cost = std::nullopt,
-                std::optional<double> route_unseen_land_prior_cells = std::nullopt);
+                std::optional<double> route_unseen_land_prior_cells = std::nullopt,
+                int revisit_limit = 0);
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
@@ -48,12 +56,19 @@ class PolicyPlanner : public planning::Planner {
     return encoder_ ? encoder_->belief() : nullptr;
   }
   std::vector<core::Cell> current_route() const override;
+  // Moves of this episode the revisit limit gave to the route (0 without one).
+  int route_takeovers() const { return route_takeovers_; }
 
  private:
+  // The route's next move when the revisit limit hands this cell to the route.
+  std::optional<core::Action> route_move_if_revisited(const core::Observation& observation) const;
+
   std::string path_;
   bool deterministic_;
   std::uint64_t seed_;
   bool shield_ = false;
+  int revisit_limit_ = 0;
+  int route_takeovers_ = 0;
   std::uint64_t episode_count_ = 0;
   std::unique_ptr<nn::Network> actor_;
   ObservationSpec spec_;

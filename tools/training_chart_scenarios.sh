@@ -1,0 +1,22 @@
+# Sourced by the tuning tools (tune_unseen_land_cost.sh, tune_revisit_limit.sh), which choose
+# planner settings on the TRAINING charts so that the held-out suites stay unseen by the choice.
+#
+#   training_chart_scenarios ROOT OUT_DIR
+#
+# Writes one scenario per chart of config/scenarios/generalist_train_wide.yaml (the 16 charts
+# the generalists' second stages train on) into OUT_DIR/scenarios/: the held-out turku
+# scenario's rules (2-8 km pairs, step limit 400, 500 m radar) with its chart swapped, so the
+# rules are exactly the zero-shot suite's. Prints the suite's `scenarios:` block.
+training_chart_scenarios() {
+  local root="$1" out="$2" charts c name
+  charts=$(sed -n 's|^  - \.\./charts/\(.*\)\.yaml$|\1|p' "$root/config/scenarios/generalist_train_wide.yaml")
+  [ -n "$charts" ] || { echo "training_chart_scenarios: no charts in generalist_train_wide.yaml" >&2; return 1; }
+  mkdir -p "$out/scenarios"
+  echo "scenarios:"
+  for c in $charts; do
+    name="${c//\//_}"
+    sed -e "s|^chart: .*|chart: $root/config/charts/$c.yaml|" -e '/^# /d' \
+        "$root/config/scenarios/heldout/turku_random.yaml" > "$out/scenarios/$name.yaml"
+    echo "  - $out/scenarios/$name.yaml"
+  done
+}
