@@ -106,7 +106,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 7u);
+  ASSERT_EQ(params.size(), 8u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -118,10 +118,12 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[3].default_value, "false");
   EXPECT_EQ(params[4].key, "revisit_limit");
   EXPECT_EQ(params[4].default_value, "0");
-  EXPECT_EQ(params[5].key, "route_unseen_land_cost");
-  EXPECT_EQ(params[5].default_value, "the model's");
-  EXPECT_EQ(params[6].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[5].key, "ensemble");
+  EXPECT_EQ(params[5].default_value, "none");
+  EXPECT_EQ(params[6].key, "route_unseen_land_cost");
   EXPECT_EQ(params[6].default_value, "the model's");
+  EXPECT_EQ(params[7].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[7].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -333,6 +335,63 @@ TEST(PolicyPlanner, RefusesARevisitLimitWithoutARouteOrBelowZero) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("n.yaml: revisit_limit"), std::string::npos) << e.what();
   }
+}
+
+// An ensemble averages its members' outputs with the model's: 5 for north from the model and
+// 7 for north-west from the member make north-west the argmax (2.5 against 3.5).
+TEST(PolicyPlanner, AnEnsembleAveragesTheOutputsOfItsModels) {
+  TempDir dir;
+  const auto grid = open_grid();
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
+  write_model(dir, spec, static_cast<int>(core::Action::kNorth), "a.safetensors");
+  {
+    const NetworkConfig net{{4}, {16}, nn::Activation::tanh};
+    nn::Rng rng(2);
+    nn::Network actor(actor_architecture(net, spec), rng, {std::sqrt(2.0), 0.01});
+    nn::Network critic(critic_architecture(net, spec), rng);
+    for (const auto& p : actor.parameters())
+      if (p.name == "head.bias") (*p.value)(static_cast<int>(core::Action::kNorthWest), 0) = 7.0f;
+    nn::save_networks((dir.path() / "b.safetensors").string(),
+                      {{"actor", &actor}, {"critic", &critic}},
+                      {{"algorithm", "ppo"}, {"observation_spec", to_json(spec).dump()}});
+  }
+  register_policy_planner();
+  auto first_move = [&](const std::string& body) {
+    const auto cfg = dir.write("e.yaml", "plugin: policy\nmodel: a.safetensors\n" + body);
+    auto planner = planning::make_planner(cfg.string(), std::nullopt);
+    planner->set_environment(grid, radar(100));
+    core::Episode env(grid, radar(100));
+    env.reset({2, 2}, {6, 6});
+    EXPECT_TRUE(planner->begin_episode({2, 2}, {6, 6}).ok());
+    return planner->next_action(env.observation());
+  };
+  EXPECT_EQ(first_move(""), core::Action::kNorth);
+  EXPECT_EQ(first_move("ensemble: [b.safetensors]\n"), core::Action::kNorthWest);
+}
+
+// Members must see what the model sees: one memory and route serve them all.
+TEST(PolicyPlanner, RefusesAnEnsembleMemberOfAnotherObservation) {
+  TempDir dir;
+  const auto grid = open_grid();
+  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100)), 0,
+              "a.safetensors");
+  MemoryConfig guided;
+  guided.guided = true;
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided),
+              0, "other.safetensors");
+  register_policy_planner();
+  const auto cfg =
+      dir.write("e.yaml", "plugin: policy\nmodel: a.safetensors\nensemble: [other.safetensors]\n");
+  try {
+    planning::make_planner(cfg.string(), std::nullopt);
+    FAIL();
+  } catch (const nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("other.safetensors"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("another observation"), std::string::npos) << e.what();
+  }
+  const auto missing =
+      dir.write("m.yaml", "plugin: policy\nmodel: a.safetensors\nensemble: [gone.safetensors]\n");
+  EXPECT_THROW(planning::make_planner(missing.string(), std::nullopt), nn::ModelFileError);
 }
 
 TEST(PolicyPlanner, ReportsAMissingModelFile) {

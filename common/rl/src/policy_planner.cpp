@@ -12,9 +12,30 @@
 
 namespace usv::rl {
 
+namespace {
+// PPO runs its actor's logits; DQN its Q values (argmax: greedy; sampled: softmax).
+std::unique_ptr<nn::Network> load_policy_network(const nn::SafetensorsFile& file,
+                                                 const std::string& path,
+                                                 const ObservationSpec& spec) {
+  const auto net = file.metadata.find("policy_network");
+  const std::string network = net == file.metadata.end() ? "actor" : net->second;
+  auto actor = std::make_unique<nn::Network>(nn::load_network(file, network));
+  const auto& arch = actor->architecture();
+  if (arch.observation_dim() != spec.input_dim() || arch.output_dim != core::kActionCount) {
+    throw nn::ModelFileError(path, "network '" + network + "' takes " +
+                                       std::to_string(arch.observation_dim()) +
+                                       " inputs and gives " + std::to_string(arch.output_dim) +
+                                       " outputs; the observation spec needs " +
+                                       std::to_string(spec.input_dim()) + " inputs and 8 actions");
+  }
+  return actor;
+}
+}  // namespace
+
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                              bool shield, std::optional<double> route_unseen_land_cost,
-                             std::optional<double> route_unseen_land_prior_cells, int revisit_limit)
+                             std::optional<double> route_unseen_land_prior_cells, int revisit_limit,
+                             const std::vector<std::string>& ensemble)
     : path_(model_path),
       deterministic_(deterministic),
       seed_(seed),
@@ -55,17 +76,15 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   }
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
-  // PPO runs its actor's logits; DQN its Q values (argmax: greedy; sampled: softmax).
-  const auto net = file.metadata.find("policy_network");
-  const std::string network = net == file.metadata.end() ? "actor" : net->second;
-  actor_ = std::make_unique<nn::Network>(nn::load_network(file, network));
-  const auto& arch = actor_->architecture();
-  if (arch.observation_dim() != spec_.input_dim() || arch.output_dim != core::kActionCount) {
-    throw nn::ModelFileError(
-        model_path, "network '" + network + "' takes " + std::to_string(arch.observation_dim()) +
-                        " inputs and gives " + std::to_string(arch.output_dim) +
-                        " outputs; the observation spec needs " +
-                        std::to_string(spec_.input_dim()) + " inputs and 8 actions");
+  actor_ = load_policy_network(file, model_path, spec_);
+  const ObservationSpec own_spec = observation_spec_of(file, model_path);
+  for (const auto& member : ensemble) {
+    const nn::SafetensorsFile other = nn::load_safetensors(member);
+    if (!(observation_spec_of(other, member) == own_spec)) {
+      throw nn::ModelFileError(member, "ensemble member sees another observation than " +
+                                           model_path + " (its observation_spec differs)");
+    }
+    ensemble_.push_back(load_policy_network(other, member, spec_));
   }
   input_.resize(spec_.input_dim(), 1);
   encoder_ = std::make_unique<ObservationEncoder>(spec_);
@@ -100,6 +119,14 @@ std::vector<core::Cell> PolicyPlanner::current_route() const {
   return encoder_->route(chart_->width() * chart_->height());
 }
 
+nn::Matrix PolicyPlanner::outputs() {
+  nn::Matrix out = actor_->forward(input_);
+  if (ensemble_.empty()) return out;
+  for (const auto& member : ensemble_) out += member->forward(input_);
+  out /= static_cast<float>(ensemble_.size() + 1);
+  return out;
+}
+
 std::optional<core::Action> PolicyPlanner::route_move_if_revisited(
     const core::Observation& observation) const {
   if (revisit_limit_ <= 0) return std::nullopt;
@@ -122,11 +149,11 @@ core::Action PolicyPlanner::next_action(const core::Observation& observation) {
     return *route_move;
   }
   if (!shield_) {
-    dist_.set_logits(actor_->forward(input_));
+    dist_.set_logits(outputs());
     const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
     return core::action_from_int(a);
   }
-  nn::Matrix logits = actor_->forward(input_);
+  nn::Matrix logits = outputs();
   bool any_safe = false;
   std::array<bool, core::kActionCount> safe{};
   for (int i = 0; i < core::kActionCount; ++i) {
@@ -152,6 +179,7 @@ struct PolicyParams {
   std::uint64_t seed = 1;
   bool shield = false;
   int revisit_limit = 0;
+  std::vector<std::filesystem::path> ensemble;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
 };
@@ -176,6 +204,12 @@ void add_route_override(config::ParamTable<PolicyParams>& t, const std::string& 
       .written_if([field](const PolicyParams& p) { return (p.*field).has_value(); });
 }
 
+std::vector<std::string> ensemble_paths(const PolicyParams& p) {
+  std::vector<std::string> paths;
+  for (const auto& e : p.ensemble) paths.push_back(e.string());
+  return paths;
+}
+
 config::ParamTable<PolicyParams> policy_params() {
   config::ParamTable<PolicyParams> t;
   t.add("model", &PolicyParams::model, "model file (.safetensors), relative to the planner config")
@@ -188,7 +222,21 @@ config::ParamTable<PolicyParams> policy_params() {
       .add("revisit_limit", &PolicyParams::revisit_limit,
            "guided models: at a cell visited more than this many times this episode, take the "
            "route's next move (0: never); breaks the cycles a deterministic policy can fall into",
-           config::Range::non_negative());
+           config::Range::non_negative())
+      .custom(
+          "ensemble", "list of paths", "none",
+          [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
+            for (const auto& e : parent.elements(key))
+              p.ensemble.push_back(parent.resolve_path(e.as<std::string>()));
+          },
+          [](const PolicyParams& p) {
+            nlohmann::json j = nlohmann::json::array();
+            for (const auto& e : p.ensemble) j.push_back(e.string());
+            return j;
+          },
+          "more model files of the same observation (relative to the planner config), their "
+          "outputs averaged with the model's")
+      .written_if([](const PolicyParams& p) { return !p.ensemble.empty(); });
   add_route_override(t, "route_unseen_land_cost", &PolicyParams::route_unseen_land_cost,
                      planning::RouteCosts::unseen_land_range(),
                      "guided models: the route may cross charted land no scan has shown at this "
@@ -208,13 +256,13 @@ void register_policy_planner() {
   if (registered) return;
   registered = true;
   planning::add_planner_registration([](planning::PlannerRegistry& registry) {
-    registry.add("policy",
-                 "a trained network (PPO, ...) from a model file: argmax or sampled moves",
-                 policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
-                   return std::make_unique<PolicyPlanner>(
-                       p.model.string(), p.deterministic, p.seed, p.shield,
-                       p.route_unseen_land_cost, p.route_unseen_land_prior_cells, p.revisit_limit);
-                 });
+    registry.add(
+        "policy", "a trained network (PPO, ...) from a model file: argmax or sampled moves",
+        policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
+          return std::make_unique<PolicyPlanner>(
+              p.model.string(), p.deterministic, p.seed, p.shield, p.route_unseen_land_cost,
+              p.route_unseen_land_prior_cells, p.revisit_limit, ensemble_paths(p));
+        });
   });
 }
 

@@ -15,12 +15,17 @@
 // its memory does not break; the route, D* Lite on the belief map, is complete, so a cell
 // handed to it stays handed, and every cycle ends after at most K rounds per cell. It needs
 // a model with a route (guided belief models).
+//
+// ensemble: [more models]: models of the same observation (the same spec, e.g. the other
+// training seeds) whose outputs are averaged with the model's before the argmax or the
+// sample: one memory and route, one forward per model.
 // The network run is the one the metadata key "policy_network" names ("actor" for PPO,
 // "q" for DQN), "actor" if absent.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "usv/nn/distributions.hpp"
 #include "usv/nn/network.hpp"
@@ -40,7 +45,7 @@ class PolicyPlanner : public planning::Planner {
   PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
                 bool shield = false, std::optional<double> route_unseen_land_cost = std::nullopt,
                 std::optional<double> route_unseen_land_prior_cells = std::nullopt,
-                int revisit_limit = 0);
+                int revisit_limit = 0, const std::vector<std::string>& ensemble = {});
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
@@ -60,6 +65,8 @@ class PolicyPlanner : public planning::Planner {
   int route_takeovers() const { return route_takeovers_; }
 
  private:
+  // The policy network's outputs for input_ (the ensemble's mean when there is one).
+  nn::Matrix outputs();
   // The route's next move when the revisit limit hands this cell to the route.
   std::optional<core::Action> route_move_if_revisited(const core::Observation& observation) const;
 
@@ -71,6 +78,7 @@ class PolicyPlanner : public planning::Planner {
   int route_takeovers_ = 0;
   std::uint64_t episode_count_ = 0;
   std::unique_ptr<nn::Network> actor_;
+  std::vector<std::unique_ptr<nn::Network>> ensemble_;  // averaged with actor_
   ObservationSpec spec_;
   std::string algorithm_;
   bool environment_set_ = false;
