@@ -17,6 +17,8 @@
 # model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
 # generalist_guided_fixed_price.yaml config), as shipped with the route learning the chart's
 # trust (route_unseen_land_prior_cells: 8, generalist_guided.yaml) and trusting the chart.
+# Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
+# the environment runs them without, as the tables before Dec 22 did).
 # Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_unseen_land_prior_cells*.md).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -35,8 +37,15 @@ place() {  # KIND SHIPPED_NAME: seed 1 from models/, seeds 2 and 3 from models/s
   done
 }
 
-suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]
-  local dir="$out/$1" config="$root/$2" keys="${3:-}"
+# The shipped generalist configs' revisit limit (config/planners/generalist*.yaml).
+limit="${REVISIT_LIMIT:-$(sed -n 's/^revisit_limit: *\([0-9]*\).*/\1/p' "$root/config/planners/generalist_guided.yaml")}"
+[ -n "$limit" ] || { echo "generalist_seeds: no revisit_limit in config/planners/generalist_guided.yaml" >&2; exit 1; }
+
+suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]; tables named by the last key, as before the limit
+  local dir="$out/$1" config="$root/$2" keys="${3:-}" tag
+  tag="${keys##*$'\n'}"; tag="${tag%%:*}"
+  keys="revisit_limit: $limit${keys:+$'\n'$keys}"
+  export SEEDS_TAG="$tag"
   "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
   SUITE_SEED=2 "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
   "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_utm.yaml"

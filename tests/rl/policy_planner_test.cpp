@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include "rl_test_support.hpp"
@@ -476,6 +477,30 @@ TEST(ShippedModel, ReachesTheGoalOfExperimentOneThroughItsPlannerConfig) {
   const auto report = eval::run_evaluation(std::make_shared<const core::Grid>(chart.grid),
                                            chart.name, scenario, *planner, options);
   EXPECT_EQ(report.episodes[0].outcome, core::Outcome::kGoal);
+}
+
+// Every planner config the project ships loads: its keys, its model files (an ensemble's
+// members too) and their observations agree. A config of a model that a documented command
+// trains into runs/ (not shipped) may name a file that is not there yet.
+TEST(ShippedPlannerConfigs, EveryOneLoads) {
+  register_policy_planner();
+  const std::filesystem::path dir = std::filesystem::path(USV_SOURCE_DIR) / "config/planners";
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    try {
+      planning::make_planner(entry.path().string(), std::nullopt);
+      ++loaded;
+    } catch (const nn::ModelFileError& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("/runs/") != std::string::npos &&
+                  what.find("does not exist") != std::string::npos)
+          << entry.path() << ": " << what;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << entry.path() << ": " << e.what();
+    }
+  }
+  EXPECT_GE(loaded, 10);
 }
 
 }  // namespace
