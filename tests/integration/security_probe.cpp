@@ -3,10 +3,11 @@
 // that counts what it discovers and tries to command the USV on rt/usv/cmd.
 //   security_probe DOMAIN SECONDS [write | until-matched]
 // until-matched: stop as soon as an endpoint was discovered and its /usv/cmd writer matched a
-// reader, SECONDS being only the cap. The unsecured run of the test uses it, so a loaded
-// machine that starts the graph slowly cannot make that positive control miss (it did once
-// with a fixed 6 s window).
-// Prints, when SECONDS are over:
+// reader (or access control refused the writer), SECONDS being only the cap. SIGINT or SIGTERM
+// stops it early too, printing as at the end. The test uses both, so that a loaded machine,
+// which starts the graph slowly, cannot end a probe's look before the graph has run (a fixed
+// window of 6 s failed that way once).
+// Prints, when it stops:
 //   participants=N      remote participants discovered (their announcements: Fast DDS reports
 //                       them before authentication)
 //   authenticated=N     remote participants authenticated (0 when unsecured)
@@ -26,6 +27,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -50,6 +52,9 @@ namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
+
+volatile std::sig_atomic_t stop_requested = 0;
+void request_stop(int) { stop_requested = 1; }
 
 // Fast DDS reports the participant's own endpoints too: those are not counted.
 struct Counter : fdds::DomainParticipantListener {
@@ -111,6 +116,8 @@ int main(int argc, char** argv) {
   }
   const bool write = mode == "write";
   const bool until_matched = mode == "until-matched";
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   try {
     fdds::DomainParticipantQos qos = usv::dds::participant_qos("security_probe");
     usv::dds::add_security_properties(qos, "/usv/security_probe");
@@ -138,12 +145,12 @@ int main(int argc, char** argv) {
     int written = 0;
     usv_msgs::msg::MoveCommand cmd;
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
+    while (std::chrono::steady_clock::now() < end && !stop_requested) {
+      if (until_matched && counter.endpoints.load() > 0 && (!writer || matched >= 1)) break;
       if (writer) {
         fdds::PublicationMatchedStatus s;
         writer->get_publication_matched_status(s);
         matched = std::max(matched, s.current_count);
-        if (until_matched && matched >= 1 && counter.endpoints.load() > 0) break;
         if (write) {
           // The first steps of the first episodes: what a live simulator waits for.
           cmd.episode(static_cast<uint32_t>(written % 3));

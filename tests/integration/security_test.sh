@@ -58,9 +58,11 @@ check "on the unsecured graph the probe discovers endpoints ($(value endpoints "
 "${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag" --domain "$domain" > "$tmp/record.log" 2>&1 &
 recorder=$!
 pids+=("$recorder")
-"$bin/security_probe" "$domain" 12 write > "$tmp/probe_outsider.txt" 2>&1 &
+# The outsider writes until the graph has ended (SIGINT); the insider looks until it has
+# authenticated and seen the graph's endpoints (its writer is refused). 120 s caps both.
+"$bin/security_probe" "$domain" 120 write > "$tmp/probe_outsider.txt" 2>&1 &
 outsider=$!
-"${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 12 write \
+"${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 120 until-matched \
   > "$tmp/probe_chart.txt" 2>&1 &
 insider=$!
 sleep 0.5
@@ -68,6 +70,7 @@ start=$EPOCHREALTIME
 run_graph "$tmp/secure" 2 "${secure[@]}"
 secure_rc=$?
 echo "secured graph: $episodes episodes in $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }') s"
+kill -INT "$outsider" 2>/dev/null
 wait "$outsider" "$insider"
 sleep 1
 kill -INT "$recorder"
