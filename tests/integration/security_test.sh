@@ -37,7 +37,8 @@ secure=(env ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$ks" ROS_SECURITY_ST
 run_graph() {  # OUT READERS [env...]
   local out="$1" readers="$2"
   shift 2
-  "$@" "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$out" \
+  # A graph whose discovery never completes fails here, with its log, not at ctest's timeout.
+  timeout -k 10 -s INT 60 "$@" "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$out" \
     planner:="$share/config/planners/astar.yaml" episodes:="$episodes" seed:="$seed" readers:="$readers" \
     > "$out.log" 2>&1
 }
@@ -59,7 +60,7 @@ check "on the unsecured graph the probe discovers endpoints ($(value endpoints "
 recorder=$!
 pids+=("$recorder")
 # The outsider writes until the graph has ended (SIGINT); the insider looks until it has
-# authenticated and seen the graph's endpoints (its writer is refused). 120 s caps both.
+# authenticated and seen the graph's endpoints (its writer is refused), or the graph has ended.
 "$bin/security_probe" "$domain" 120 write > "$tmp/probe_outsider.txt" 2>&1 &
 outsider=$!
 "${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 120 until-matched \
@@ -70,7 +71,7 @@ start=$EPOCHREALTIME
 run_graph "$tmp/secure" 2 "${secure[@]}"
 secure_rc=$?
 echo "secured graph: $episodes episodes in $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }') s"
-kill -INT "$outsider" 2>/dev/null
+kill -INT "$outsider" "$insider" 2>/dev/null
 wait "$outsider" "$insider"
 sleep 1
 kill -INT "$recorder"
@@ -130,5 +131,5 @@ pids=()
 recorded() { sed -n 's/^recorded \([0-9]*\) messages.*/\1/p' "$1"; }
 check "the player (its enclave) replays every recorded message into a secured recorder (play exit $play_rc; $(recorded "$tmp/record.log") recorded, $(recorded "$tmp/record2.log") re-recorded)" \
   '[ "$play_rc" -eq 0 ] && [ -n "$(recorded "$tmp/record.log")" ] && [ "$(recorded "$tmp/record2.log")" = "$(recorded "$tmp/record.log")" ]'
-[ "$fails" -eq 0 ] || { echo "--- logs"; tail -20 "$tmp/secure.log" "$tmp/record.log" "$tmp"/probe_*.txt "$tmp/info.txt"; }
+[ "$fails" -eq 0 ] || { echo "--- logs"; tail -20 "$tmp/plain.log" "$tmp/secure.log" "$tmp/record.log" "$tmp"/probe_*.txt "$tmp/info.txt"; }
 exit "$fails"
