@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 #include "usv/config/param_table.hpp"
 #include "usv/core/rng.hpp"
@@ -44,9 +45,9 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
       rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   spec_ = observation_spec_of(file, model_path);
-  if (revisit_limit_ < 0)
-    throw nn::ModelFileError(model_path,
-                             "revisit_limit must be >= 0, got " + std::to_string(revisit_limit_));
+  if (revisit_limit_ < 0)  // a config's value is checked where it is read (its file and key)
+    throw std::invalid_argument("PolicyPlanner: revisit_limit must be >= 0, got " +
+                                std::to_string(revisit_limit_));
   if (revisit_limit_ > 0 && (!spec_.memory() || !spec_.guided)) {
     throw nn::ModelFileError(model_path,
                              "revisit_limit is set, but this model has no route to hand a "
