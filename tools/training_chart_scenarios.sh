@@ -1,17 +1,22 @@
 # Sourced by the tuning tools (tune_unseen_land_cost.sh, tune_revisit_limit.sh), which choose
 # planner settings on the TRAINING charts so that the held-out suites stay unseen by the choice.
 #
-#   training_chart_scenarios ROOT OUT_DIR
+#   training_chart_suite_head ROOT OUT_DIR EPISODES [MODES]
 #
 # Writes one scenario per chart of config/scenarios/generalist_train_wide.yaml (the 16 charts
 # the generalists' second stages train on) into OUT_DIR/scenarios/: the held-out turku
 # scenario's rules (2-8 km pairs, step limit 400, 500 m radar) with its chart swapped, so the
-# rules are exactly the zero-shot suite's. Prints the suite's `scenarios:` block.
-training_chart_scenarios() {
-  local root="$1" out="$2" charts c name
+# rules are exactly the zero-shot suite's. Prints the head of a suite over them, up to its
+# `planners:`: EPISODES pairs per chart, suite seed 5 (the zero-shot tables use 1 and 2), and
+# the zero-shot suite's knowledge blocks (MODES "known partial" leaves out unknown mode;
+# default: all three).
+training_chart_suite_head() {
+  local root="$1" out="$2" episodes="$3" modes="${4:-known partial unknown}" charts c name
   charts=$(sed -n 's|^  - \.\./charts/\(.*\)\.yaml$|\1|p' "$root/config/scenarios/generalist_train_wide.yaml")
-  [ -n "$charts" ] || { echo "training_chart_scenarios: no charts in generalist_train_wide.yaml" >&2; return 1; }
+  [ -n "$charts" ] || { echo "training_chart_suite_head: no charts in generalist_train_wide.yaml" >&2; return 1; }
   mkdir -p "$out/scenarios"
+  echo "episodes: $episodes"
+  echo "seed: 5"
   echo "scenarios:"
   for c in $charts; do
     name="${c//\//_}"
@@ -19,4 +24,8 @@ training_chart_scenarios() {
         "$root/config/scenarios/heldout/turku_random.yaml" > "$out/scenarios/$name.yaml"
     echo "  - $out/scenarios/$name.yaml"
   done
+  local block
+  block=$(sed -n '/^knowledge:/,/^planners:/p' "$root/config/suites/zero_shot.yaml" | sed '/^planners:/d')
+  case " $modes " in *" unknown "*) ;; *) block=$(sed '/mode: unknown/d' <<< "$block") ;; esac
+  echo "$block"
 }

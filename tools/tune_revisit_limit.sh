@@ -25,12 +25,9 @@ usv="$build/bin/usv"
 mkdir -p "$out/planners"
 
 . "$root/tools/training_chart_scenarios.sh"
-scenarios="$(training_chart_scenarios "$root" "$out")"
+head="$(training_chart_suite_head "$root" "$out" "$episodes")"
 {
-  echo "episodes: $episodes"
-  echo "seed: 5"
-  echo "$scenarios"
-  sed -n '/^knowledge:/,/^planners:/p' "$root/config/suites/zero_shot.yaml" | sed '/^planners:/d'
+  echo "$head"
   echo "planners:"
   echo "  dstar_lite: $root/config/planners/dstar_lite.yaml"
   for k in $limits; do

@@ -26,12 +26,9 @@ usv="$build/bin/usv"
 mkdir -p "$out/planners"
 
 . "$root/tools/training_chart_scenarios.sh"
-scenarios="$(training_chart_scenarios "$root" "$out")"
+head="$(training_chart_suite_head "$root" "$out" "$episodes" "known partial")"
 {
-  echo "episodes: $episodes"
-  echo "seed: 5"
-  echo "$scenarios"
-  sed -n '/^knowledge:/,/^planners:/p' "$root/config/suites/zero_shot.yaml" | sed '/mode: unknown/d;/^planners:/d'
+  echo "$head"
   echo "planners:"
   for w in $costs; do
     printf 'plugin: dstar_lite\nunseen_land_cost: %s\n' "$w" > "$out/planners/dstar_lite_$w.yaml"
