@@ -29,20 +29,29 @@ core::EpisodeConfig radar(double range_m) {
   return c;
 }
 
-// A model with an untrained actor whose head bias makes action `favourite` the argmax.
-std::string write_model(const TempDir& dir, const ObservationSpec& spec, int favourite = 2,
-                        const std::string& name = "model.safetensors") {
+// A model with an untrained actor whose head biases are set to the given (action, value)
+// pairs, so that the outputs, nearly input-independent, rank the actions by them.
+std::string write_model_with_biases(const TempDir& dir, const ObservationSpec& spec,
+                                    const std::vector<std::pair<core::Action, float>>& biases,
+                                    const std::string& name) {
   const NetworkConfig net{{4}, {16}, nn::Activation::tanh};
   nn::Rng rng(1);
   nn::Network actor(actor_architecture(net, spec), rng, {std::sqrt(2.0), 0.01});
   nn::Network critic(critic_architecture(net, spec), rng);
   for (const auto& p : actor.parameters()) {
-    if (p.name == "head.bias") (*p.value)(favourite, 0) = 5.0f;
+    if (p.name != "head.bias") continue;
+    for (const auto& [action, value] : biases) (*p.value)(static_cast<int>(action), 0) = value;
   }
   const auto path = (dir.path() / name).string();
   nn::save_networks(path, {{"actor", &actor}, {"critic", &critic}},
                     {{"algorithm", "ppo"}, {"observation_spec", to_json(spec).dump()}});
   return path;
+}
+
+// A model whose head bias makes action `favourite` the argmax.
+std::string write_model(const TempDir& dir, const ObservationSpec& spec, int favourite = 2,
+                        const std::string& name = "model.safetensors") {
+  return write_model_with_biases(dir, spec, {{core::action_from_int(favourite), 5.0f}}, name);
 }
 
 TEST(PolicyPlanner, ChoosesTheArgmaxOfTheActor) {
@@ -281,18 +290,9 @@ TEST(PolicyPlanner, TheRevisitLimitHandsACycleToTheRoute) {
   MemoryConfig guided;
   guided.guided = true;
   const auto spec = make_observation_spec(ObservationMode::kBelief, true, *chart, episode, guided);
-  const NetworkConfig net{{4}, {16}, nn::Activation::tanh};
-  nn::Rng rng(1);
-  nn::Network actor(actor_architecture(net, spec), rng, {std::sqrt(2.0), 0.01});
-  nn::Network critic(critic_architecture(net, spec), rng);
-  for (const auto& p : actor.parameters()) {
-    if (p.name != "head.bias") continue;
-    (*p.value)(static_cast<int>(core::Action::kEast), 0) = 5.0f;
-    (*p.value)(static_cast<int>(core::Action::kWest), 0) = 4.0f;
-  }
-  const auto path = (dir.path() / "east_then_west.safetensors").string();
-  nn::save_networks(path, {{"actor", &actor}, {"critic", &critic}},
-                    {{"algorithm", "ppo"}, {"observation_spec", to_json(spec).dump()}});
+  const auto path =
+      write_model_with_biases(dir, spec, {{core::Action::kEast, 5.0f}, {core::Action::kWest, 4.0f}},
+                              "east_then_west.safetensors");
 
   auto run = [&](int revisit_limit, int* takeovers) {
     PolicyPlanner planner(path, true, 1, /*shield=*/true, std::nullopt, std::nullopt,
@@ -345,17 +345,7 @@ TEST(PolicyPlanner, AnEnsembleAveragesTheOutputsOfItsModels) {
   const auto grid = open_grid();
   const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100));
   write_model(dir, spec, static_cast<int>(core::Action::kNorth), "a.safetensors");
-  {
-    const NetworkConfig net{{4}, {16}, nn::Activation::tanh};
-    nn::Rng rng(2);
-    nn::Network actor(actor_architecture(net, spec), rng, {std::sqrt(2.0), 0.01});
-    nn::Network critic(critic_architecture(net, spec), rng);
-    for (const auto& p : actor.parameters())
-      if (p.name == "head.bias") (*p.value)(static_cast<int>(core::Action::kNorthWest), 0) = 7.0f;
-    nn::save_networks((dir.path() / "b.safetensors").string(),
-                      {{"actor", &actor}, {"critic", &critic}},
-                      {{"algorithm", "ppo"}, {"observation_spec", to_json(spec).dump()}});
-  }
+  write_model_with_biases(dir, spec, {{core::Action::kNorthWest, 7.0f}}, "b.safetensors");
   register_policy_planner();
   auto first_move = [&](const std::string& body) {
     const auto cfg = dir.write("e.yaml", "plugin: policy\nmodel: a.safetensors\n" + body);

@@ -44,7 +44,8 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
       revisit_limit_(revisit_limit),
       rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
-  spec_ = observation_spec_of(file, model_path);
+  const ObservationSpec file_spec = observation_spec_of(file, model_path);  // before overrides
+  spec_ = file_spec;
   if (revisit_limit_ < 0)  // a config's value is checked where it is read (its file and key)
     throw std::invalid_argument("PolicyPlanner: revisit_limit must be >= 0, got " +
                                 std::to_string(revisit_limit_));
@@ -78,10 +79,9 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   actor_ = load_policy_network(file, model_path, spec_);
-  const ObservationSpec own_spec = observation_spec_of(file, model_path);
   for (const auto& member : ensemble) {
     const nn::SafetensorsFile other = nn::load_safetensors(member);
-    if (!(observation_spec_of(other, member) == own_spec)) {
+    if (!(observation_spec_of(other, member) == file_spec)) {
       throw nn::ModelFileError(member, "ensemble member sees another observation than " +
                                            model_path + " (its observation_spec differs)");
     }
