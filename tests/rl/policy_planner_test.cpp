@@ -116,7 +116,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 8u);
+  ASSERT_EQ(params.size(), 9u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -128,12 +128,14 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[3].default_value, "false");
   EXPECT_EQ(params[4].key, "revisit_limit");
   EXPECT_EQ(params[4].default_value, "0");
-  EXPECT_EQ(params[5].key, "ensemble");
-  EXPECT_EQ(params[5].default_value, "none");
-  EXPECT_EQ(params[6].key, "route_unseen_land_cost");
-  EXPECT_EQ(params[6].default_value, "the model's");
-  EXPECT_EQ(params[7].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[5].key, "route_margin");
+  EXPECT_EQ(params[5].default_value, "0.0");
+  EXPECT_EQ(params[6].key, "ensemble");
+  EXPECT_EQ(params[6].default_value, "none");
+  EXPECT_EQ(params[7].key, "route_unseen_land_cost");
   EXPECT_EQ(params[7].default_value, "the model's");
+  EXPECT_EQ(params[8].key, "route_unseen_land_prior_cells");
+  EXPECT_EQ(params[8].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -233,13 +235,13 @@ TEST(PolicyPlanner, TheConfigsLearnedRouteCostReplacesTheModels) {
       dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
       "learned.safetensors");
   EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route_unseen_land_prior_cells, 8.0);
-  EXPECT_EQ(
-      PolicyPlanner(path, true, 1, false, std::nullopt, 2.0).spec().route_unseen_land_prior_cells,
-      2.0);
-  EXPECT_EQ(
-      PolicyPlanner(path, true, 1, false, std::nullopt, 0.0).spec().route_unseen_land_prior_cells,
-      0.0);
-  const PolicyPlanner wall(path, true, 1, false, 0.0);
+  PolicyOptions two, zero, wall_options;
+  two.route_unseen_land_prior_cells = 2.0;
+  zero.route_unseen_land_prior_cells = 0.0;
+  wall_options.route_unseen_land_cost = 0.0;
+  EXPECT_EQ(PolicyPlanner(path, true, 1, two).spec().route_unseen_land_prior_cells, 2.0);
+  EXPECT_EQ(PolicyPlanner(path, true, 1, zero).spec().route_unseen_land_prior_cells, 0.0);
+  const PolicyPlanner wall(path, true, 1, wall_options);
   EXPECT_EQ(wall.spec().route_unseen_land_cost, 0.0);
   EXPECT_EQ(wall.spec().route_unseen_land_prior_cells, 0.0);
 }
@@ -294,9 +296,12 @@ TEST(PolicyPlanner, TheRevisitLimitHandsACycleToTheRoute) {
       write_model_with_biases(dir, spec, {{core::Action::kEast, 5.0f}, {core::Action::kWest, 4.0f}},
                               "east_then_west.safetensors");
 
-  auto run = [&](int revisit_limit, int* takeovers) {
-    PolicyPlanner planner(path, true, 1, /*shield=*/true, std::nullopt, std::nullopt,
-                          revisit_limit);
+  auto run = [&](int revisit_limit, int* takeovers, double route_margin = 0.0) {
+    PolicyOptions options;
+    options.shield = true;
+    options.revisit_limit = revisit_limit;
+    options.route_margin = route_margin;
+    PolicyPlanner planner(path, true, 1, options);
     planner.set_environment(chart, episode);
     core::Episode env(chart, episode);
     env.reset({9, 2}, {18, 2});
@@ -310,6 +315,48 @@ TEST(PolicyPlanner, TheRevisitLimitHandsACycleToTheRoute) {
   EXPECT_EQ(takeovers, 0);
   EXPECT_EQ(run(2, &takeovers), core::Outcome::kGoal);
   EXPECT_GT(takeovers, 0);
+  // A route margin above the biases (east 5 nats above the route's move) follows the route
+  // from the first move; one below them leaves the network's cycle as it was.
+  EXPECT_EQ(run(0, &takeovers, 10.0), core::Outcome::kGoal);
+  EXPECT_GT(takeovers, 0);
+  EXPECT_EQ(run(0, &takeovers, 1.0), core::Outcome::kTimeout);
+}
+
+// The margin needs a route, argmax moves, and cannot be negative.
+TEST(PolicyPlanner, RefusesARouteMarginWithoutARouteOnSampledMovesOrBelowZero) {
+  TempDir dir;
+  const auto grid = open_grid();
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100)), 0,
+              "ego.safetensors");
+  MemoryConfig guided;
+  guided.guided = true;
+  const auto route_model = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided), 0,
+      "guided.safetensors");
+  try {
+    planning::make_planner(
+        dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_margin: 2\n").string(),
+        std::nullopt);
+    FAIL();
+  } catch (const nn::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("ego.safetensors"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("route_margin"), std::string::npos) << e.what();
+  }
+  try {
+    planning::make_planner(
+        dir.write("q.yaml", "plugin: policy\nmodel: guided.safetensors\nroute_margin: -1\n")
+            .string(),
+        std::nullopt);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("q.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("route_margin"), std::string::npos) << e.what();
+  }
+  PolicyOptions sampled;
+  sampled.route_margin = 2.0;
+  EXPECT_THROW(PolicyPlanner(route_model, false, 1, sampled), std::invalid_argument);
+  EXPECT_NO_THROW(PolicyPlanner(route_model, true, 1, sampled));
 }
 
 // The limit needs a route to hand a cell to, and cannot be negative.

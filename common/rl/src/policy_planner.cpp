@@ -34,15 +34,16 @@ std::unique_ptr<nn::Network> load_policy_network(const nn::SafetensorsFile& file
 }  // namespace
 
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
-                             bool shield, std::optional<double> route_unseen_land_cost,
-                             std::optional<double> route_unseen_land_prior_cells, int revisit_limit,
-                             const std::vector<std::string>& ensemble)
+                             const PolicyOptions& options)
     : path_(model_path),
       deterministic_(deterministic),
       seed_(seed),
-      shield_(shield),
-      revisit_limit_(revisit_limit),
+      shield_(options.shield),
+      revisit_limit_(options.revisit_limit),
+      route_margin_(options.route_margin),
       rng_(seed) {
+  const auto& route_unseen_land_cost = options.route_unseen_land_cost;
+  const auto& route_unseen_land_prior_cells = options.route_unseen_land_prior_cells;
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   const ObservationSpec file_spec = observation_spec_of(file, model_path);  // before overrides
   spec_ = file_spec;
@@ -53,6 +54,18 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
     throw nn::ModelFileError(model_path,
                              "revisit_limit is set, but this model has no route to hand a "
                              "revisited cell to (it needs a guided belief model)");
+  }
+  if (!(route_margin_ >= 0.0))
+    throw std::invalid_argument("PolicyPlanner: route_margin must be >= 0, got " +
+                                std::to_string(route_margin_));
+  if (route_margin_ > 0.0 && !deterministic_)
+    throw std::invalid_argument(
+        "PolicyPlanner: route_margin needs deterministic moves (it compares the argmax with "
+        "the route's move)");
+  if (route_margin_ > 0.0 && (!spec_.memory() || !spec_.guided)) {
+    throw nn::ModelFileError(model_path,
+                             "route_margin is set, but this model has no route to prefer "
+                             "(it needs a guided belief model)");
   }
   const double cost = route_unseen_land_cost.value_or(spec_.route_unseen_land_cost);
   if (route_unseen_land_prior_cells && *route_unseen_land_prior_cells != 0.0) {
@@ -79,7 +92,7 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   actor_ = load_policy_network(file, model_path, spec_);
-  for (const auto& member : ensemble) {
+  for (const auto& member : options.ensemble) {
     const nn::SafetensorsFile other = nn::load_safetensors(member);
     if (!(observation_spec_of(other, member) == file_spec)) {
       throw nn::ModelFileError(member, "ensemble member sees another observation than " +
@@ -128,18 +141,36 @@ nn::Matrix PolicyPlanner::outputs() {
   return out;
 }
 
-std::optional<core::Action> PolicyPlanner::route_move_if_revisited(
-    const core::Observation& observation) const {
-  if (revisit_limit_ <= 0) return std::nullopt;
-  const core::BeliefMap* belief = encoder_->belief();
-  // The memory has counted this visit already (encode).
-  if (!belief || belief->visits(observation.position) <= revisit_limit_) return std::nullopt;
+std::optional<core::Action> PolicyPlanner::route_move(const core::Observation& observation) const {
   // The route from the USV's cell: that cell, then the next one.
   const std::vector<core::Cell> route = encoder_->route(1);
   if (route.size() < 2) return std::nullopt;  // no way to the goal on the belief map
   const auto a = core::action_between(observation.position, route[1]);
   if (!a || !observation.allowed[static_cast<std::size_t>(*a)]) return std::nullopt;
   return a;
+}
+
+std::optional<core::Action> PolicyPlanner::route_move_if_revisited(
+    const core::Observation& observation) const {
+  if (revisit_limit_ <= 0) return std::nullopt;
+  const core::BeliefMap* belief = encoder_->belief();
+  // The memory has counted this visit already (encode).
+  if (!belief || belief->visits(observation.position) <= revisit_limit_) return std::nullopt;
+  return route_move(observation);
+}
+
+core::Action PolicyPlanner::argmax_or_route(const nn::Matrix& logits,
+                                            const core::Observation& observation) {
+  dist_.set_logits(logits);
+  const int best = dist_.argmax()[0];
+  if (route_margin_ <= 0.0) return core::action_from_int(best);
+  // A move the shield masked has a logit of -1e9: never within the margin.
+  if (const auto r = route_move(observation);
+      r && logits(best, 0) - logits(static_cast<int>(*r), 0) <= route_margin_) {
+    if (static_cast<int>(*r) != best) ++route_takeovers_;
+    return *r;
+  }
+  return core::action_from_int(best);
 }
 
 core::Action PolicyPlanner::next_action(const core::Observation& observation) {
@@ -150,9 +181,9 @@ core::Action PolicyPlanner::next_action(const core::Observation& observation) {
     return *route_move;
   }
   if (!shield_) {
+    if (deterministic_) return argmax_or_route(outputs(), observation);
     dist_.set_logits(outputs());
-    const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
-    return core::action_from_int(a);
+    return core::action_from_int(dist_.sample(rng_)[0]);
   }
   nn::Matrix logits = outputs();
   bool any_safe = false;
@@ -168,9 +199,9 @@ core::Action PolicyPlanner::next_action(const core::Observation& observation) {
     for (int i = 0; i < core::kActionCount; ++i)
       if (!safe[static_cast<std::size_t>(i)]) logits(i, 0) = -1e9f;
   }
+  if (deterministic_) return argmax_or_route(logits, observation);
   dist_.set_logits(logits);
-  const int a = deterministic_ ? dist_.argmax()[0] : dist_.sample(rng_)[0];
-  return core::action_from_int(a);
+  return core::action_from_int(dist_.sample(rng_)[0]);
 }
 
 namespace {
@@ -180,6 +211,7 @@ struct PolicyParams {
   std::uint64_t seed = 1;
   bool shield = false;
   int revisit_limit = 0;
+  double route_margin = 0.0;
   std::vector<std::filesystem::path> ensemble;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
@@ -205,10 +237,15 @@ void add_route_override(config::ParamTable<PolicyParams>& t, const std::string& 
       .written_if([field](const PolicyParams& p) { return (p.*field).has_value(); });
 }
 
-std::vector<std::string> ensemble_paths(const PolicyParams& p) {
-  std::vector<std::string> paths;
-  for (const auto& e : p.ensemble) paths.push_back(e.string());
-  return paths;
+PolicyOptions options_of(const PolicyParams& p) {
+  PolicyOptions o;
+  o.shield = p.shield;
+  o.route_unseen_land_cost = p.route_unseen_land_cost;
+  o.route_unseen_land_prior_cells = p.route_unseen_land_prior_cells;
+  o.revisit_limit = p.revisit_limit;
+  o.route_margin = p.route_margin;
+  for (const auto& e : p.ensemble) o.ensemble.push_back(e.string());
+  return o;
 }
 
 config::ParamTable<PolicyParams> policy_params() {
@@ -223,6 +260,11 @@ config::ParamTable<PolicyParams> policy_params() {
       .add("revisit_limit", &PolicyParams::revisit_limit,
            "guided models: at a cell visited more than this many times this episode, take the "
            "route's next move (0: never); breaks the cycles a deterministic policy can fall into",
+           config::Range::non_negative())
+      .add("route_margin", &PolicyParams::route_margin,
+           "guided models, deterministic: take the route's next move unless the network's "
+           "most probable move beats it by more than this many nats of logit (0: the network "
+           "decides; README, \"What the network adds\")",
            config::Range::non_negative())
       .custom(
           "ensemble", "list of paths", "none",
@@ -257,13 +299,12 @@ void register_policy_planner() {
   if (registered) return;
   registered = true;
   planning::add_planner_registration([](planning::PlannerRegistry& registry) {
-    registry.add(
-        "policy", "a trained network (PPO, ...) from a model file: argmax or sampled moves",
-        policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
-          return std::make_unique<PolicyPlanner>(
-              p.model.string(), p.deterministic, p.seed, p.shield, p.route_unseen_land_cost,
-              p.route_unseen_land_prior_cells, p.revisit_limit, ensemble_paths(p));
-        });
+    registry.add("policy",
+                 "a trained network (PPO, ...) from a model file: argmax or sampled moves",
+                 policy_params(), [](const PolicyParams& p) -> std::unique_ptr<planning::Planner> {
+                   return std::make_unique<PolicyPlanner>(p.model.string(), p.deterministic, p.seed,
+                                                          options_of(p));
+                 });
   });
 }
 

@@ -34,18 +34,33 @@
 
 namespace usv::rl {
 
+// How a PolicyPlanner runs its model, beyond the model file (the `policy` config's keys).
+struct PolicyOptions {
+  // Never a move into what the radar shows as land (the likeliest safe move instead).
+  bool shield = false;
+  // When given, replaces the model's own (ObservationSpec::route_unseen_land_cost).
+  std::optional<double> route_unseen_land_cost;
+  // When given, replaces the model's count (0: the cost stays fixed; N: the route learns it
+  // from the scans, planning::RouteCosts).
+  std::optional<double> route_unseen_land_prior_cells;
+  // Guided models: at a cell visited more than this many times, the route's next move (0: never).
+  int revisit_limit = 0;
+  // Guided models, deterministic: the route's next move unless the network's most probable
+  // move beats it by more than this many nats of logit (0: the network decides).
+  double route_margin = 0.0;
+  // More model files of the same observation, their outputs averaged with the model's.
+  std::vector<std::string> ensemble;
+};
+
 class PolicyPlanner : public planning::Planner {
  public:
   // Throws nn::ModelFileError for a missing, truncated or corrupt file, or one without
-  // an actor and an observation spec, and for a route cost given to a model without a
-  // route read from the chart. `route_unseen_land_cost`, when given, replaces the
-  // model's own (ObservationSpec::route_unseen_land_cost); `route_unseen_land_prior_cells`,
-  // when given, replaces the model's count (0: the cost stays fixed; N: the route learns it
-  // from the scans, planning::RouteCosts).
+  // an actor and an observation spec, for a route cost given to a model without a route
+  // read from the chart, and for a revisit limit or route margin given to a model without
+  // a route; std::invalid_argument for a negative limit or margin, or a margin on sampled
+  // moves.
   PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
-                bool shield = false, std::optional<double> route_unseen_land_cost = std::nullopt,
-                std::optional<double> route_unseen_land_prior_cells = std::nullopt,
-                int revisit_limit = 0, const std::vector<std::string>& ensemble = {});
+                const PolicyOptions& options = {});
 
   std::string type() const override { return "policy"; }
   // Throws ObservationSpecError when the model cannot see these episodes.
@@ -61,20 +76,25 @@ class PolicyPlanner : public planning::Planner {
     return encoder_ ? encoder_->belief() : nullptr;
   }
   std::vector<core::Cell> current_route() const override;
-  // Moves of this episode the revisit limit gave to the route (0 without one).
+  // Moves of this episode the revisit limit or the route margin gave to the route.
   int route_takeovers() const { return route_takeovers_; }
 
  private:
   // The policy network's outputs for input_ (the ensemble's mean when there is one).
   nn::Matrix outputs();
+  // The route's next move from the USV's cell, when there is one it may take.
+  std::optional<core::Action> route_move(const core::Observation& observation) const;
   // The route's next move when the revisit limit hands this cell to the route.
   std::optional<core::Action> route_move_if_revisited(const core::Observation& observation) const;
+  // The move among `logits` (the most probable), or the route's when it is within route_margin.
+  core::Action argmax_or_route(const nn::Matrix& logits, const core::Observation& observation);
 
   std::string path_;
   bool deterministic_;
   std::uint64_t seed_;
   bool shield_ = false;
   int revisit_limit_ = 0;
+  double route_margin_ = 0.0;
   int route_takeovers_ = 0;
   std::uint64_t episode_count_ = 0;
   std::unique_ptr<nn::Network> actor_;

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Sweeps one setting of the `policy` planner (config/planners/generalist*.yaml) on the
+# TRAINING charts, so that the held-out suites stay unseen by the choice:
+#
+#   tools/tune_policy_setting.sh [BUILD_DIR] [OUT_DIR] [EPISODES] KEY "VALUES" [GUIDED_MODEL PURE_MODEL]
+#
+# Each value of KEY (revisit_limit, route_margin, ...) replaces the shipped configs' own
+# for the guided and the pure generalist, beside dstar_lite, on the 16 charts of
+# config/scenarios/generalist_train_wide.yaml, EPISODES (default 50) random pairs per chart
+# with the zero-shot suite's rules and all three of its knowledge blocks, suite seed 5 (the
+# zero-shot tables use 1 and 2; tools/training_chart_scenarios.sh). Prints success, mean
+# path / optimum, SPL and timeouts per planner and mode, pooled over the charts, and writes
+# OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
+# training seeds, models/seeds/).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(realpath "${1:-$root/build}")"
+out="$(realpath -m "${2:-$root/runs/tune_policy_setting}")"
+episodes="${3:-50}"
+key="${4:?tune_policy_setting: give the KEY to sweep (revisit_limit, route_margin, ...)}"
+values="${5:?tune_policy_setting: give the VALUES of $key to try}"
+declare -A model=([generalist_guided]="${6:-}" [generalist]="${7:-}")
+usv="$build/bin/usv"
+[ -x "$usv" ] || { echo "tune_policy_setting: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
+mkdir -p "$out/planners"
+
+. "$root/tools/training_chart_scenarios.sh"
+head="$(training_chart_suite_head "$root" "$out" "$episodes")"
+{
+  echo "$head"
+  echo "planners:"
+  echo "  dstar_lite: $root/config/planners/dstar_lite.yaml"
+  for v in $values; do
+    for g in generalist_guided generalist; do
+      # The shipped config with its model path made absolute and the setting replaced.
+      grep -v "^$key:" "$root/config/planners/$g.yaml" \
+        | sed "s|^model: \.\./\.\./|model: $root/|" > "$out/planners/${g}_$v.yaml"
+      [ -z "${model[$g]}" ] || sed -i "s|^model: .*|model: $(realpath "${model[$g]}")|" "$out/planners/${g}_$v.yaml"
+      echo "$key: $v" >> "$out/planners/${g}_$v.yaml"
+      echo "  ${g}_$v: $out/planners/${g}_$v.yaml"
+    done
+  done
+} > "$out/suite.yaml"
+"$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
+
+python3 - "$out" <<'PY' | tee "$out/tune.md"
+import json, sys
+out = sys.argv[1]
+rows = json.load(open(f"{out}/suite/results.json"))
+modes = list(dict.fromkeys(r["knowledge"] for r in rows))
+print("| planner | " + " | ".join(f"{m}: success / path ÷ opt / SPL (timeouts)" for m in modes) + " |")
+print("|---|" + "---|" * len(modes))
+for p in dict.fromkeys(r["planner"] for r in rows):
+    cells = []
+    for mode in modes:
+        sel = [r for r in rows if r["planner"] == p and r["knowledge"] == mode]
+        n = sum(r["episodes"] for r in sel)
+        ok = sum(r["success_rate"] * r["episodes"] for r in sel)
+        path = sum(r["mean_path_length_ratio"] * r["success_rate"] * r["episodes"] for r in sel) / ok
+        spl = sum(r["spl"] * r["episodes"] for r in sel) / n
+        cells.append(f"{100 * ok / n:.1f} % / {path:.3f} / {spl:.4f} ({sum(r['timeouts'] for r in sel)})")
+    print(f"| {p} | " + " | ".join(cells) + " |")
+PY
