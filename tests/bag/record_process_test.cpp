@@ -49,6 +49,15 @@ std::unique_ptr<ChildProcess> start_recorder(const TempDir& dir, int domain,
   return p;
 }
 
+// Messages in a file being written (0 while not even its first chunk is readable).
+std::uint64_t on_disk(const std::string& file) {
+  try {
+    return usv::bag::info(file).message_count;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 template <class W>
 void wait_matched(W& writer) {
   for (int i = 0; i < 500 && writer.matched() == 0; ++i) std::this_thread::sleep_for(10ms);
@@ -148,23 +157,33 @@ TEST(BagRecordProcess, AfterSigkillInfoAndPlayReadTheFileAndRecoverCompletesIt) 
   TempDir dir;
   const int domain = usv::testing::unique_domain(32);
   auto recorder = start_recorder(dir, domain, {"--chunk-size", "4096"});
+  const std::string recorded = dir.file("rec/rec_0.mcap");
+  std::uint64_t killed_with = 0;
   {
     usv::dds::DdsNode node("publisher", domain);
     auto writer = node.make_writer<StateType>("rt/test/state", usv::dds::profiles::kEventsWriter);
     wait_matched(writer);
     for (std::uint32_t i = 0; i < 3000; ++i) ASSERT_TRUE(writer.write(state(i)));
     ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms));
-    std::this_thread::sleep_for(200ms);
+    // The recorder has every sample (acknowledged); it writes them out from its queue as
+    // fast as the machine lets it. Kill it once all but the chunk being filled (4 KiB of
+    // ~100-byte records) are in the file: a fixed sleep here lost 100 queued samples on a
+    // busy machine, which says nothing about the file.
+    for (int i = 0; i < 500 && on_disk(recorded) <= 3000u - 60u; ++i)
+      std::this_thread::sleep_for(20ms);
+    ASSERT_GT(on_disk(recorded), 3000u - 60u) << "the recorder did not write its samples in 10 s";
+    const std::uint64_t before_kill = on_disk(recorded);
     recorder->kill_group();
     EXPECT_EQ(recorder->wait(5s), 128 + SIGKILL);
+    killed_with = before_kill;
   }
-  const std::string file = dir.file("rec/rec_0.mcap");
+  const std::string file = recorded;
   std::string out;
   ASSERT_EQ(run_command({kUsv, "bag", "info", file}, &out), 0) << out;
   EXPECT_NE(out.find("Complete:          no"), std::string::npos) << out;
   const auto info = usv::bag::info(file);
-  // At most the chunk being filled is lost: 4 KiB of ~100-byte records.
-  EXPECT_GT(info.message_count, 3000u - 60u);
+  // Nothing the file held when the recorder was killed is lost.
+  EXPECT_GE(info.message_count, killed_with);
   EXPECT_LE(info.message_count, 3000u);
 
   out.clear();
