@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <map>
+#include <sstream>
 
-#include "usv/nn/safetensors.hpp"
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
+#include "usv/nn/safetensors.hpp"
 #include "usv/rl/policy_planner.hpp"
 #include "usv/rl/summary.hpp"
 #include "usv/rl/training_run.hpp"
@@ -132,6 +134,40 @@ TEST_F(SmallRun, SameSeedGivesIdenticalModelAndMetricsWithOneThreadOrTwo) {
     EXPECT_EQ(tensor.shape, one.tensors.at(name).shape) << name;
     EXPECT_TRUE(tensor.values == one.tensors.at(name).values) << name << " differs";
   }
+}
+
+TEST_F(SmallRun, ImitationOfTheOracleIsLearnedAndLogged) {
+  // With ppo.imitation_coef, metrics.csv gains the imitation loss and how often the
+  // policy's most probable move is one of the oracle's. PPO alone learns some of the
+  // oracle's moves too (it learns to reach the goal), so the yardstick is the same run
+  // with a weight too small to matter.
+  auto last_row = [&](double coef, const std::string& name) {
+    std::string yaml = test::small_train_yaml(8192);
+    yaml.replace(yaml.find("critic_lr: 0.001}"), 17,
+                 "critic_lr: 0.001, imitation_coef: " + std::to_string(coef) + "}");
+    run_training(load_train_config(dir_.write("train.yaml", yaml)), out_only(name));
+    std::istringstream csv(test::read_bytes(dir_.path() / name / "metrics.csv"));
+    std::string header, line, last;
+    std::getline(csv, header);
+    while (std::getline(csv, line)) last = line;
+    std::map<std::string, double> row;
+    std::istringstream h(header), r(last);
+    for (std::string key, value; std::getline(h, key, ',') && std::getline(r, value, ',');)
+      row[key] = std::stod(value);
+    return row;
+  };
+  const auto imitating = last_row(1.0, "imitating");
+  const auto barely = last_row(1e-6, "barely");
+  ASSERT_TRUE(imitating.count("oracle_agreement") && imitating.count("imitation_loss"));
+  EXPECT_GT(imitating.at("oracle_agreement"), barely.at("oracle_agreement"));
+  EXPECT_GT(imitating.at("oracle_agreement"), 0.8);
+  EXPECT_LT(imitating.at("imitation_loss"), barely.at("imitation_loss"));
+  // This observation has no route channel to compare with the oracle.
+  EXPECT_EQ(imitating.at("route_oracle_agreement"), 0.0);
+  // Without it, no such columns.
+  run_training(config(512), out_only("plain"));
+  EXPECT_EQ(test::read_bytes(dir_.path() / "plain" / "metrics.csv").find("oracle_agreement"),
+            std::string::npos);
 }
 
 TEST_F(SmallRun, VanillaPpoTrainsWithoutAnImage) {

@@ -108,5 +108,57 @@ TEST(ExplainedVariance, IsOneForPerfectValuesAndZeroForAConstant) {
   EXPECT_TRUE(std::isnan(explained_variance({1, 1}, {4, 4})));
 }
 
+namespace {
+// Softmax of each column, as nn::Categorical computes it.
+nn::Matrix softmax(const nn::Matrix& logits) {
+  nn::Matrix p = logits;
+  for (Eigen::Index b = 0; b < p.cols(); ++b) {
+    p.col(b) = (p.col(b).array() - p.col(b).maxCoeff()).exp();
+    p.col(b) /= p.col(b).sum();
+  }
+  return p;
+}
+}  // namespace
+
+TEST(OracleSetLoss, IsMinusTheLogOfTheSetsProbabilityAndCountsTheArgmaxInIt) {
+  nn::Matrix probs(3, 3);
+  probs << 0.5f, 0.2f, 0.1f,  //
+      0.3f, 0.2f, 0.3f,       //
+      0.2f, 0.6f, 0.6f;
+  // Sample 0: moves {0, 1}, P = 0.8, its argmax (0) in the set; sample 1: {0}, P = 0.2,
+  // its argmax (2) outside; sample 2: no move, adds nothing.
+  const ImitationLoss l = oracle_set_loss(probs, {0b011, 0b001, 0}, 0.5);
+  EXPECT_NEAR(l.loss, -std::log(0.8) - std::log(0.2), 1e-6);
+  EXPECT_EQ(l.argmax_in_set, 1);
+  // weight (p - q): sample 0's q = (0.625, 0.375, 0).
+  EXPECT_NEAR(l.grad(0, 0), 0.5 * (0.5 - 0.625), 1e-6);
+  EXPECT_NEAR(l.grad(1, 0), 0.5 * (0.3 - 0.375), 1e-6);
+  EXPECT_NEAR(l.grad(2, 0), 0.5 * 0.2, 1e-6);
+  EXPECT_EQ(l.grad.col(2).squaredNorm(), 0.0f);
+  EXPECT_THROW(oracle_set_loss(probs, {1, 1}, 1.0), std::invalid_argument);
+}
+
+TEST(OracleSetLoss, GradientAgreesWithFiniteDifferencesOfTheLogits) {
+  nn::Matrix logits(4, 2);
+  logits << 0.3f, -1.0f,  //
+      -0.7f, 0.4f,        //
+      1.1f, 0.0f,         //
+      0.2f, -0.5f;
+  const std::vector<std::uint8_t> moves{0b0110, 0b1001};
+  const double w = 0.7;
+  const ImitationLoss l = oracle_set_loss(softmax(logits), moves, w);
+  for (Eigen::Index b = 0; b < logits.cols(); ++b)
+    for (Eigen::Index a = 0; a < logits.rows(); ++a) {
+      nn::Matrix up = logits, down = logits;
+      up(a, b) += 1e-3f;
+      down(a, b) -= 1e-3f;
+      const double fd = w *
+                        (oracle_set_loss(softmax(up), moves, 1.0).loss -
+                         oracle_set_loss(softmax(down), moves, 1.0).loss) /
+                        2e-3;
+      EXPECT_NEAR(l.grad(a, b), fd, 1e-3) << "action " << a << ", sample " << b;
+    }
+}
+
 }  // namespace
 }  // namespace usv::rl

@@ -45,6 +45,19 @@ TEST_F(TrainConfigFile, ShippedConfigsLoad) {
   }
 }
 
+TEST_F(TrainConfigFile, TheImitationExperimentLoadsAndABadImitationWeightIsNamed) {
+  const auto c =
+      load_train_config(std::string(USV_SOURCE_DIR) + "/config/train/generalist_imitation.yaml");
+  EXPECT_DOUBLE_EQ(c.ppo.imitation_coef, 1.0);
+  EXPECT_FALSE(c.init_from.empty());
+  for (const char* bad : {"-1", "101", "lots"}) {
+    std::string yaml = test::small_train_yaml(1000);
+    yaml.replace(yaml.find("critic_lr: 0.001}"), 17,
+                 std::string("critic_lr: 0.001, imitation_coef: ") + bad + "}");
+    test::expect_train_config_error(dir_, yaml, "imitation_coef", bad);
+  }
+}
+
 TEST_F(TrainConfigFile, ShippedThreeChartConfigTrainsOnEveryChart) {
   // The charts must agree on the radar image size; a short run proves they do.
   auto c =

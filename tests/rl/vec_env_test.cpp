@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "usv/core/motion.hpp"
+#include "usv/planning/grid_search.hpp"
+
 namespace usv::rl {
 namespace {
 
@@ -139,6 +144,52 @@ TEST(VecEnv, NamesTheChartOnWhichAFixedStartIsLand) {
     EXPECT_NE(std::string(e.what()).find("chart island.yaml: "), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("on land"), std::string::npos) << e.what();
   }
+}
+
+TEST(VecEnv, TheOracleMovesAlongAShortestRouteOnTheTrueChartRoundAWall) {
+  // A wall from the top to row 4 at x = 3: from (1, 1) to (5, 1) the shortest route goes
+  // down round its foot; the oracle's every move must shorten the true distance by the
+  // move's own length, and its moves must reach the goal in the optimum's number of moves.
+  std::vector<std::int8_t> occ(36, core::kFree);
+  for (int y = 0; y <= 4; ++y) occ[static_cast<std::size_t>(y * 6 + 3)] = core::kOccupied;
+  const auto grid = std::make_shared<const core::Grid>(6, 6, 100.0, occ);
+  core::EpisodeConfig cfg;
+  cfg.radar.range_m = 100;
+  const auto spec = make_observation_spec(ObservationMode::kEgocentric, true, *grid, cfg);
+  VecEnv envs(grid, cfg, fixed_pair({1, 1}, {5, 1}), spec, 1, 3);
+  EXPECT_THROW(envs.oracle_moves(0), std::logic_error);
+  envs.enable_oracle();
+  const auto field = planning::distance_field_cells(*grid, cfg.motion, {5, 1});
+  int moves = 0;
+  while (envs.dones()[0] == 0.0f || moves == 0) {
+    const core::Cell at = envs.env(0).position();
+    const std::uint8_t set = envs.oracle_moves(0);
+    ASSERT_NE(set, 0) << "no oracle move at (" << at.x << ", " << at.y << ")";
+    for (int m = 0; m < core::kActionCount; ++m) {  // exactly the moves on a shortest route
+      const auto move = core::action_from_int(m);
+      const bool shortest =
+          core::can_move(*grid, at, move, cfg.motion) &&
+          std::abs(field[static_cast<std::size_t>(grid->index(at))] -
+                   field[static_cast<std::size_t>(grid->index(core::apply(at, move)))] -
+                   (core::is_diagonal(move) ? std::sqrt(2.0) : 1.0)) < 1e-9;
+      EXPECT_EQ((set >> m) & 1u, shortest ? 1u : 0u)
+          << "move " << m << " at (" << at.x << ", " << at.y << ")";
+    }
+    int a = 0;
+    while (!(set & (1u << a))) ++a;  // the lowest of the oracle's equal moves
+    const core::Cell next = core::apply(at, core::action_from_int(a));
+    const double length = core::is_diagonal(core::action_from_int(a)) ? std::sqrt(2.0) : 1.0;
+    EXPECT_NEAR(field[static_cast<std::size_t>(grid->index(at))] -
+                    field[static_cast<std::size_t>(grid->index(next))],
+                length, 1e-9)
+        << "move " << moves << " from (" << at.x << ", " << at.y << ")";
+    envs.step({a});
+    ASSERT_LT(++moves, 20) << "the oracle did not reach the goal";
+  }
+  EXPECT_EQ(envs.finished().back().outcome, core::Outcome::kGoal);
+  // Down to (2, 5) in 4 moves, through the gap at (3, 5) in 2 (the corner rule forbids
+  // the diagonals past the wall's foot), up to the goal in 4.
+  EXPECT_EQ(moves, 10);
 }
 
 }  // namespace

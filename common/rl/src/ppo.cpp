@@ -61,6 +61,7 @@ nn::Architecture critic_architecture(const NetworkConfig& net, const Observation
 // What the actor's and the critic's passes over one update add up (sums over minibatches).
 struct PpoLearner::ActorTotals {
   double policy_loss = 0, entropy = 0, approx_kl = 0, clip_frac = 0, last_grad_norm = 0;
+  double imitation_loss = 0, oracle_agreement = 0;
 };
 struct PpoLearner::CriticTotals {
   double value_loss = 0, last_grad_norm = 0;
@@ -91,6 +92,7 @@ PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
       std::make_unique<VecEnv>(charts, config_.scenario.episode, config_.scenario.start_goal, spec_,
                                p.n_envs, core::mix_seed(this_rank_seed(config_.seed), kEnvStream));
   envs_->set_shaping(config_.shaping);
+  if (imitates()) envs_->enable_oracle();
   nn::Rng init_rng(core::mix_seed(config_.seed, kInitStream));
   const auto actor_arch = actor_architecture(config_.network, spec_);
   const auto critic_arch = critic_architecture(config_.network, spec_);
@@ -109,6 +111,7 @@ PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
   const auto batch_size = static_cast<Eigen::Index>(batch);
   obs_.resize(spec_.input_dim(), batch_size);
   actions_.assign(static_cast<std::size_t>(batch), 0);
+  if (imitates()) oracle_moves_.assign(static_cast<std::size_t>(batch), 0);
   logp_.assign(static_cast<std::size_t>(batch), 0.0f);
   values_ = rewards_ = dones_ = logp_;
 }
@@ -127,6 +130,7 @@ long long PpoLearner::planned_steps() const {
 void PpoLearner::rollout() {
   const auto t0 = Clock::now();
   const int n = envs_->size();
+  route_agrees_ = 0;
   nn::Network& actor = *actor_;
   nn::Network& critic = *critic_;
   nn::Categorical dist;
@@ -141,6 +145,11 @@ void PpoLearner::rollout() {
       actions_[base + e] = actions[static_cast<std::size_t>(e)];
       logp_[base + e] = logp[e];
       values_[base + e] = value(0, e);
+      if (imitates()) {
+        oracle_moves_[base + e] = envs_->oracle_moves(e);
+        const int r = envs_->route_move(e);
+        route_agrees_ += r >= 0 && (oracle_moves_[base + e] >> r) & 1u ? 1 : 0;
+      }
     }
     envs_->step(actions);
     for (int e = 0; e < n; ++e) {
@@ -189,6 +198,7 @@ void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& total
   const int mb_size = p.minibatch_size();
   nn::Matrix obs;
   std::vector<int> actions(static_cast<std::size_t>(mb_size));
+  std::vector<std::uint8_t> oracle(imitates() ? static_cast<std::size_t>(mb_size) : 0);
   nn::Vector old_logp(mb_size);
   std::vector<float> adv(static_cast<std::size_t>(mb_size));
   nn::Categorical dist;
@@ -202,13 +212,21 @@ void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& total
       actions[static_cast<std::size_t>(j)] = actions_[i];
       old_logp[j] = logp_[i];
       adv[static_cast<std::size_t>(j)] = advantages_[i];
+      if (imitates()) oracle[static_cast<std::size_t>(j)] = oracle_moves_[i];
     }
     if (p.normalize_advantages) normalize_advantages(adv);
     actor_->zero_grad();
     dist.set_logits(actor_->forward(obs));
     const nn::Vector new_logp = dist.log_prob(actions);
     const ClippedLoss cl = clipped_policy_loss(new_logp, old_logp, adv, p.clip, mb_size);
-    actor_->backward(dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight));
+    nn::Matrix grad = dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight);
+    if (imitates()) {
+      const ImitationLoss il = oracle_set_loss(dist.probs(), oracle, p.imitation_coef / mb_size);
+      grad += il.grad;
+      totals.imitation_loss += il.loss / mb_size;
+      totals.oracle_agreement += static_cast<double>(il.argmax_in_set) / mb_size;
+    }
+    actor_->backward(grad);
     parallel::World::get().average_gradients(actor_->parameters());
     totals.last_grad_norm = nn::clip_grad_norm(actor_->parameters(), p.max_grad_norm);
     actor_opt_->step();
@@ -301,6 +319,12 @@ MetricsRow PpoLearner::update() {
               {"explained_var", explained_variance(values_, returns_)},
               {"actor_grad_norm", actor_totals.last_grad_norm},
               {"critic_grad_norm", critic_totals.last_grad_norm}};
+  if (imitates()) {
+    m.values.push_back({"imitation_loss", actor_totals.imitation_loss / minibatch_count});
+    m.values.push_back({"oracle_agreement", actor_totals.oracle_agreement / minibatch_count});
+    // The same share for the route channel's next move (0 without a route), over the rollout.
+    m.values.push_back({"route_oracle_agreement", static_cast<double>(route_agrees_) / batch});
+  }
   m.rollout_seconds = rollout_seconds_;
   m.update_seconds = seconds_since(t0);
   m.steps_per_second = batch / std::max(1e-9, m.rollout_seconds + m.update_seconds);
@@ -415,6 +439,7 @@ void PpoLearner::resume(const std::string& path) {
                                    core::mix_seed(core::mix_seed(seed, kEnvStream),
                                                   static_cast<std::uint64_t>(completed_updates_)));
   envs_->set_shaping(config_.shaping);
+  if (imitates()) envs_->enable_oracle();
   envs_->set_total_steps(steps / ranks_);
   // The checkpoint holds rank 0's sampling stream; the other ranks start fresh ones.
   if (parallel::World::get().rank() > 0)

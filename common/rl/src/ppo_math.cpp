@@ -91,4 +91,31 @@ double explained_variance(const std::vector<float>& values, const std::vector<fl
   return 1.0 - var_diff / var_y;
 }
 
+ImitationLoss oracle_set_loss(const nn::Matrix& probs, const std::vector<std::uint8_t>& moves,
+                              double weight) {
+  if (static_cast<Eigen::Index>(moves.size()) != probs.cols())
+    throw std::invalid_argument("oracle_set_loss: sizes differ");
+  ImitationLoss out;
+  out.grad = nn::Matrix::Zero(probs.rows(), probs.cols());
+  for (Eigen::Index b = 0; b < probs.cols(); ++b) {
+    const unsigned set = moves[static_cast<std::size_t>(b)];
+    if (set == 0) continue;
+    double in_set = 0.0;
+    Eigen::Index best = 0;
+    for (Eigen::Index a = 0; a < probs.rows(); ++a) {
+      if (set & (1u << a)) in_set += probs(a, b);
+      if (probs(a, b) > probs(best, b)) best = a;
+    }
+    in_set = std::max(in_set, 1e-30);
+    out.loss -= std::log(in_set);
+    if (set & (1u << best)) ++out.argmax_in_set;
+    for (Eigen::Index a = 0; a < probs.rows(); ++a) {
+      const double p = probs(a, b);
+      const double q = (set & (1u << a)) ? p / in_set : 0.0;
+      out.grad(a, b) = static_cast<float>(weight * (p - q));
+    }
+  }
+  return out;
+}
+
 }  // namespace usv::rl

@@ -35,6 +35,11 @@ ParamTable<PpoConfig> ppo_params() {
       .add("critic_lr", &PpoConfig::critic_lr, "critic Adam step size (Table 2)", Range::positive())
       .add("anneal_lr", &PpoConfig::anneal_lr, "linear decay of both step sizes to 0 over the run")
       .add("normalize_advantages", &PpoConfig::normalize_advantages, "per minibatch, as CleanRL")
+      .add("imitation_coef", &PpoConfig::imitation_coef,
+           "weight of a cross-entropy term towards the move of a shortest route on the true "
+           "chart (which the learner never sees), on the states its rollouts reach; 0: off "
+           "(common/rl/README.md, \"Imitating the oracle\")",
+           Range::between(0, 100))
       .add("reward_scale", &PpoConfig::reward_scale,
            "the learner sees reward x reward_scale (logs and returns stay unscaled)",
            Range::positive())

@@ -1,8 +1,12 @@
 #include "usv/rl/vec_env.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
+#include "usv/core/motion.hpp"
 #include "usv/core/rng.hpp"
 #include "usv/planning/grid_search.hpp"
 
@@ -77,7 +81,7 @@ void VecEnv::reset_env(int i) {
   envs_[s].reset(pair.start, pair.goal);
   encoders_[k].begin_episode(*believed_[static_cast<std::size_t>(chart)],
                              envs_[s].config().motion, pair.start, pair.goal);
-  if (shaping_.geodesic_per_cell != 0.0) compute_distance_field(i);
+  if (keeps_distance_fields()) compute_distance_field(i);
   encode(i);
 }
 
@@ -88,9 +92,51 @@ void VecEnv::compute_distance_field(int i) {
 }
 
 void VecEnv::set_shaping(const RewardShaping& shaping) {
+  const bool had_fields = keeps_distance_fields();
   shaping_ = shaping;
-  if (shaping_.geodesic_per_cell != 0.0)
+  if (keeps_distance_fields() && !had_fields)
     for (int i = 0; i < size(); ++i) compute_distance_field(i);
+}
+
+void VecEnv::enable_oracle() {
+  if (oracle_) return;
+  const bool had_fields = keeps_distance_fields();
+  oracle_ = true;
+  if (!had_fields)
+    for (int i = 0; i < size(); ++i) compute_distance_field(i);
+}
+
+std::uint8_t VecEnv::oracle_moves(int i) const {
+  if (!oracle_) throw std::logic_error("VecEnv::oracle_moves before enable_oracle");
+  const auto& env = current(i);
+  const auto& g = env.grid();
+  const auto& field = distance_fields_[static_cast<std::size_t>(i)];
+  const core::Cell at = env.position();
+  std::array<double, core::kActionCount> cost;
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < core::kActionCount; ++a) {
+    const auto action = core::action_from_int(a);
+    auto& c = cost[static_cast<std::size_t>(a)];
+    c = std::numeric_limits<double>::infinity();
+    if (!core::can_move(g, at, action, env.config().motion)) continue;
+    c = (core::is_diagonal(action) ? std::sqrt(2.0) : 1.0) +
+        field[static_cast<std::size_t>(g.index(core::apply(at, action)))];
+    best = std::min(best, c);
+  }
+  std::uint8_t moves = 0;
+  // Equal routes differ by rounding only (sums of 1 and sqrt 2 in another order).
+  for (int a = 0; a < core::kActionCount; ++a)
+    if (cost[static_cast<std::size_t>(a)] <= best + 1e-9)
+      moves |= static_cast<std::uint8_t>(1u << a);
+  return moves;
+}
+
+int VecEnv::route_move(int i) const {
+  const auto& env = current(i);
+  const std::vector<core::Cell> route = encoders_[static_cast<std::size_t>(i)].route(1);
+  if (route.size() < 2) return -1;
+  const auto a = core::action_between(env.position(), route[1]);
+  return a ? static_cast<int>(*a) : -1;
 }
 
 void VecEnv::encode(int i) {

@@ -81,6 +81,9 @@ class PpoLearner : public Learner {
   // Rollout buffers, index t * n_envs + e (observations: one column each).
   nn::Matrix obs_;
   std::vector<int> actions_;
+  std::vector<std::uint8_t> oracle_moves_;  // PpoConfig::imitation_coef: VecEnv::oracle_moves
+  bool imitates() const { return config_.ppo.imitation_coef > 0.0; }
+  long long route_agrees_ = 0;  // this rollout's states where the route's move is an oracle's
   std::vector<float> logp_, values_, rewards_, dones_, advantages_, returns_;
   double rollout_seconds_ = 0.0;
   std::function<void(const EpisodeStats&)> on_episode_;

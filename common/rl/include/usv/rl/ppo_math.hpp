@@ -2,6 +2,7 @@
 // The arithmetic of a PPO update, as free functions so that tests can check each one
 // against hand-computed numbers: a slip such as `a - mean / std` for `(a - mean) / std`
 // trains, only worse, and nothing but a hand-computed number catches it.
+#include <cstdint>
 #include <vector>
 
 #include "usv/nn/tensor.hpp"
@@ -36,6 +37,21 @@ struct ClippedLoss {
 ClippedLoss clipped_policy_loss(const nn::Vector& new_logp, const nn::Vector& old_logp,
                                 const std::vector<float>& advantages, double clip_eps,
                                 double normaliser);
+
+// Imitation of an oracle that may have several best moves (PpoConfig::imitation_coef):
+//   L = -sum_b weight log P_b(S_b),  P_b(S_b) = sum_{a in S_b} p_b(a),
+// S_b the set bits of moves[b]: any of the oracle's equal moves is right, so which one
+// the policy takes is left to it (a single label, the lowest index, would teach an
+// arbitrary order of equal moves). dL/dlogits_b = weight (p_b - q_b), q_b = p_b on S_b
+// renormalised, 0 elsewhere. `probs` is actions x batch. A sample with no set bit adds
+// nothing.
+struct ImitationLoss {
+  double loss = 0.0;      // sum_b -log P_b(S_b), unweighted
+  nn::Matrix grad;        // dL / dlogits
+  int argmax_in_set = 0;  // samples whose most probable move is one of the oracle's
+};
+ImitationLoss oracle_set_loss(const nn::Matrix& probs, const std::vector<std::uint8_t>& moves,
+                              double weight);
 
 // 1 - Var(returns - values) / Var(returns); NaN when Var(returns) is 0 (as CleanRL).
 double explained_variance(const std::vector<float>& values, const std::vector<float>& returns);

@@ -45,6 +45,11 @@ struct PpoConfig {
   // rewards reach +-300 per episode; at Table 2's critic lr the value head would take
   // most of a run just to reach that scale (explained variance < 0.1 for 1e5 steps).
   double reward_scale = 1.0;
+  // Weight of a cross-entropy term towards the oracle's move (the first move of a shortest
+  // route on the TRUE chart, which the trainer knows and the learner never sees), on the
+  // states the learner's own rollouts reach: on-policy imitation of a privileged teacher
+  // (DAgger's aggregation, the learner's own states), beside the PPO surrogate. 0: off.
+  double imitation_coef = 0.0;
   int batch() const { return n_envs * n_steps; }
   int minibatch_size() const { return batch() / minibatches; }
 };

@@ -69,6 +69,16 @@ class VecEnv {
   // it; episode returns in the logs stay the scenario's.
   void set_shaping(const RewardShaping& shaping);
 
+  // The oracle's moves in env i: bit a is set when action a is the first move of a
+  // shortest route to the goal on the TRUE chart (on a grid several often are), for a
+  // learner that imitates it (PpoConfig::imitation_coef). Call enable_oracle() first: it
+  // keeps each episode's distance field, as geodesic shaping does.
+  void enable_oracle();
+  std::uint8_t oracle_moves(int i) const;
+  // The next move of env i's route channel (guided observations), -1 without one: what
+  // the learner is shown, for comparing its agreement with the oracle's.
+  int route_move(int i) const;
+
   const std::vector<float>& rewards() const { return rewards_; }
   const std::vector<float>& dones() const { return dones_; }
   std::vector<EpisodeStats>& finished() { return finished_; }
@@ -89,6 +99,8 @@ class VecEnv {
   }
 
   void compute_distance_field(int i);
+  bool keeps_distance_fields() const { return oracle_ || shaping_.geodesic_per_cell != 0.0; }
+  bool oracle_ = false;
 
   ObservationSpec spec_;
   int n_charts_ = 1;
