@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "bag_test_util.hpp"
@@ -47,6 +48,11 @@ std::unique_ptr<ChildProcess> start_recorder(const TempDir& dir, int domain,
   for (int i = 0; i < 500 && !fs::exists(dir.file("rec/rec_0.mcap")); ++i)
     std::this_thread::sleep_for(10ms);
   return p;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // Messages in a file being written (0 while not even its first chunk is readable).
@@ -163,15 +169,22 @@ TEST(BagRecordProcess, AfterSigkillInfoAndPlayReadTheFileAndRecoverCompletesIt) 
     usv::dds::DdsNode node("publisher", domain);
     auto writer = node.make_writer<StateType>("rt/test/state", usv::dds::profiles::kEventsWriter);
     wait_matched(writer);
-    for (std::uint32_t i = 0; i < 3000; ++i) ASSERT_TRUE(writer.write(state(i)));
-    ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms));
+    // The events writer keeps its last 2000 samples (config/qos/usv_qos.xml): written in one
+    // burst, 3000 samples would lose their first ones on a busy machine before the recorder
+    // acknowledged them, the publisher's loss, not the recorder's. So in acknowledged batches.
+    for (std::uint32_t i = 0; i < 3000; ++i) {
+      ASSERT_TRUE(writer.write(state(i)));
+      if ((i + 1) % 500 == 0) ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms)) << i;
+    }
     // The recorder has every sample (acknowledged); it writes them out from its queue as
     // fast as the machine lets it. Kill it once all but the chunk being filled (4 KiB of
     // ~100-byte records) are in the file: a fixed sleep here lost 100 queued samples on a
     // busy machine, which says nothing about the file.
     for (int i = 0; i < 500 && on_disk(recorded) <= 3000u - 60u; ++i)
       std::this_thread::sleep_for(20ms);
-    ASSERT_GT(on_disk(recorded), 3000u - 60u) << "the recorder did not write its samples in 10 s";
+    ASSERT_GT(on_disk(recorded), 3000u - 60u)
+        << "the recorder did not write its samples in 10 s; its log:\n"
+        << read_file(dir.file("record.log"));
     const std::uint64_t before_kill = on_disk(recorded);
     recorder->kill_group();
     EXPECT_EQ(recorder->wait(5s), 128 + SIGKILL);
