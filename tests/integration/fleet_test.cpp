@@ -147,7 +147,9 @@ std::map<std::string, std::vector<usv::eval::EpisodeRecord>> run_fleet(
   for (int k = 1; k <= vessels; ++k) {
     for (const std::string node : {"radar_simulator", "planner"}) {
       const std::string name = "[usv" + std::to_string(k) + "." + node + "]";
-      EXPECT_NE(log.find(name), std::string::npos) << name << " missing from log.txt";
+      EXPECT_NE(log.find(name), std::string::npos) << name << " missing from log.txt:\n"
+                                                   << log << "\nusv launch said:\n"
+                                                   << out;
     }
   }
   return by_vessel;

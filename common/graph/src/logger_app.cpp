@@ -12,6 +12,7 @@
 
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
+#include "usv/dds/security.hpp"
 #include "usv/dds/topic_names.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 #include "usv/pictures/chart_render.hpp"
@@ -55,12 +56,25 @@ std::shared_ptr<const core::Grid> truth_of(const LoggerAppConfig& config) {
   return world_from_scenario(*config.scenario).world.truth;
 }
 
-// After the last episode, wait this long at most for a chart still missing.
-constexpr auto kChartGrace = std::chrono::seconds(2);
-// ... and until /rosout has been quiet this long: a node of a short run may be discovered
-// only now, and its transient-local log lines then arrive (seen under load: a planner's
-// lines missing from a run that ended 0.5 s after the logger started).
-constexpr auto kRosoutQuiet = 300ms;
+// After the last episode the logger waits, at most `grace`, for a chart still missing and
+// until /rosout has been quiet for `rosout_quiet`: a node of a short run may be matched only
+// now, and its transient-local log lines then arrive (seen under load: a planner's lines
+// missing from a run that ended 0.5 s after the logger started). A secured node must first
+// finish a PKI-DH handshake with the logger, and on a loaded machine one took longer than a
+// whole 1.5 s fleet run: with 300 ms, Fleet.TwoSecuredVessels... lost a planner's lines in 3
+// of 16 runs (two at a time). So both are longer when the node is secured.
+struct EndWaits {
+  std::chrono::milliseconds grace;
+  std::chrono::milliseconds rosout_quiet;
+};
+EndWaits end_waits() {
+  bool secured = false;
+  try {
+    secured = dds::SecuritySettings::from_environment().enabled;
+  } catch (const std::exception&) {  // the node refused a bad environment before this
+  }
+  return secured ? EndWaits{5000ms, 2500ms} : EndWaits{2000ms, 300ms};
+}
 
 // "usv1:3" for episode 3 of /usv1 in a fleet's paths.png; "3" for one vessel.
 std::string path_label(const eval::EpisodeRecord& e) {
@@ -100,6 +114,9 @@ LoggerApp::LoggerApp(const LoggerAppConfig& config)
           config.names.dds_topic(dds::relative_topics::kChart), dds::profiles::kLatchedReader)),
       log_(node_),
       grid_(truth_) {
+  const EndWaits waits = end_waits();
+  end_grace_ = waits.grace;
+  rosout_quiet_ = waits.rosout_quiet;
   report_.planner = "dds";
   report_.knowledge = knowledge::to_string(mode_);
   auto add_vessel = [&](const std::string& label, const names::NameResolver& names) {
@@ -333,8 +350,8 @@ void LoggerApp::name_chart() {
 bool LoggerApp::run_is_over(std::chrono::steady_clock::time_point now) {
   if (last_seen_ && !last_seen_at_) last_seen_at_ = now;
   if (!last_seen_ || !config_.exit_after_last_episode) return false;
-  const bool waited_enough = now - *last_seen_at_ > kChartGrace;
-  const bool rosout_quiet = now - std::max(last_rosout_at_, *last_seen_at_) > kRosoutQuiet;
+  const bool waited_enough = now - *last_seen_at_ > end_grace_;
+  const bool rosout_quiet = now - std::max(last_rosout_at_, *last_seen_at_) > rosout_quiet_;
   return waited_enough || (pending_.empty() && rosout_quiet);
 }
 

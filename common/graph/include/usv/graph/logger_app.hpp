@@ -144,6 +144,10 @@ class LoggerApp {
   bool last_seen_ = false;                    // every vessel's last episode has ended
   std::optional<std::chrono::steady_clock::time_point> last_seen_at_;
   std::chrono::steady_clock::time_point last_rosout_at_{};
+  // After the last episode: the longest wait, and the /rosout quiet that ends it sooner
+  // (longer for a secured node; logger_app.cpp says why).
+  std::chrono::milliseconds end_grace_{};
+  std::chrono::milliseconds rosout_quiet_{};
   bool header_printed_ = false;
   std::chrono::steady_clock::time_point png_written_at_{};
   bool final_pass_ = false;
