@@ -148,7 +148,8 @@ void PpoLearner::rollout() {
       if (imitates()) {
         oracle_moves_[base + e] = envs_->oracle_moves(e);
         const int r = envs_->route_move(e);
-        route_agrees_ += r >= 0 && (oracle_moves_[base + e] >> r) & 1u ? 1 : 0;
+        const bool route_is_an_oracle_move = r >= 0 && ((oracle_moves_[base + e] >> r) & 1u) != 0;
+        if (route_is_an_oracle_move) ++route_agrees_;
       }
     }
     envs_->step(actions);
