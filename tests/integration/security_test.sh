@@ -3,8 +3,8 @@
 #  1. a secured graph (Enforce, an enclave per node) runs the same episodes as an unsecured
 #     one of the same seed;
 #  2. an unauthenticated participant on the domain discovers none of the secured graph's
-#     endpoints and its /usv/cmd writer matches no reader (on the unsecured graph the same
-#     probe sees them: the check can fail);
+#     endpoints and its /usv/cmd writer matches no reader (an unsecured simulator's it sees
+#     and matches: the check can fail);
 #  3. a participant with the chart node's valid credentials cannot create a /usv/cmd writer;
 #  4. `usv bag record -a` with the recorder's enclave records the secured graph, and
 #     `usv bag play` with the player's replays it into another secured recorder.
@@ -43,16 +43,23 @@ run_graph() {  # OUT READERS [env...]
     > "$out.log" 2>&1
 }
 
-# Unsecured, with a probe that only looks, until it has seen the graph (at most 60 s).
-"$bin/security_probe" "$domain" 60 until-matched > "$tmp/probe_plain.txt" 2>&1 &
-probe=$!
-sleep 0.5
+# Unsecured, a probe that only looks, until it has seen the simulator's endpoints and matched
+# its /usv/cmd reader (at most 60 s). Against a lone unsecured simulator, which waits for a chart
+# that never comes, so its reader lives until the probe has matched it: beside the whole graph,
+# whose six episodes take about a second, the probe on a busy machine matched after the graph
+# had gone (2 of 3 runs beside other tests, Dec 22), a race that said nothing about security.
+"$bin/usv_radar_sim_node" --scenario "$share/config/scenarios/zhoushan_random.yaml" --domain "$domain" \
+  > "$tmp/plain_simulator.log" 2>&1 &
+plain_simulator=$!
+pids+=("$plain_simulator")
+"$bin/security_probe" "$domain" 60 until-matched > "$tmp/probe_plain.txt" 2>&1
+kill -INT "$plain_simulator" 2>/dev/null
+wait "$plain_simulator"
+check "an unsecured simulator's endpoints are discovered by the probe ($(value endpoints "$tmp/probe_plain.txt")) and its /usv/cmd reader matched ($(value cmd_matched "$tmp/probe_plain.txt"))" \
+  '[ "$(value endpoints "$tmp/probe_plain.txt")" -gt 0 ] && [ "$(value cmd_matched "$tmp/probe_plain.txt")" -ge 1 ]'
 run_graph "$tmp/plain" 1 env
 plain_rc=$?
-wait "$probe"
 check "unsecured graph exits 0 (got $plain_rc)" '[ "$plain_rc" -eq 0 ]'
-check "on the unsecured graph the probe discovers endpoints ($(value endpoints "$tmp/probe_plain.txt")) and matches the simulator's /usv/cmd reader ($(value cmd_matched "$tmp/probe_plain.txt"))" \
-  '[ "$(value endpoints "$tmp/probe_plain.txt")" -gt 0 ] && [ "$(value cmd_matched "$tmp/probe_plain.txt")" -ge 1 ]'
 
 # Secured: the recorder (its own enclave), an unauthenticated probe that writes commands, and
 # the chart node's credentials trying to write /usv/cmd, all running while the graph runs.
@@ -131,5 +138,5 @@ pids=()
 recorded() { sed -n 's/^recorded \([0-9]*\) messages.*/\1/p' "$1"; }
 check "the player (its enclave) replays every recorded message into a secured recorder (play exit $play_rc; $(recorded "$tmp/record.log") recorded, $(recorded "$tmp/record2.log") re-recorded)" \
   '[ "$play_rc" -eq 0 ] && [ -n "$(recorded "$tmp/record.log")" ] && [ "$(recorded "$tmp/record2.log")" = "$(recorded "$tmp/record.log")" ]'
-[ "$fails" -eq 0 ] || { echo "--- logs"; tail -20 "$tmp/plain.log" "$tmp/secure.log" "$tmp/record.log" "$tmp"/probe_*.txt "$tmp/info.txt"; }
+[ "$fails" -eq 0 ] || { echo "--- logs"; tail -20 "$tmp/plain_simulator.log" "$tmp/plain.log" "$tmp/secure.log" "$tmp/record.log" "$tmp"/probe_*.txt "$tmp/info.txt"; }
 exit "$fails"
