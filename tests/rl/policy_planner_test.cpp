@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "rl_test_support.hpp"
 #include "usv/chart_io/chart_loader.hpp"
@@ -52,6 +54,18 @@ std::string write_model_with_biases(const TempDir& dir, const ObservationSpec& s
 std::string write_model(const TempDir& dir, const ObservationSpec& spec, int favourite = 2,
                         const std::string& name = "model.safetensors") {
   return write_model_with_biases(dir, spec, {{core::action_from_int(favourite), 5.0f}}, name);
+}
+
+// make_planner(config) must refuse with an E whose message holds every one of `needles`.
+template <class E>
+void expect_refused(const std::filesystem::path& config, const std::vector<std::string>& needles) {
+  try {
+    planning::make_planner(config.string(), std::nullopt);
+    ADD_FAILURE() << "no error for " << config;
+  } catch (const E& e) {
+    for (const auto& needle : needles)
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
 }
 
 TEST(PolicyPlanner, ChoosesTheArgmaxOfTheActor) {
@@ -103,14 +117,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
   const auto cfg =
       dir.write("policy.yaml", "plugin: policy\nmodel: m.safetensors\nshield: sometimes\n");
   register_policy_planner();
-  try {
-    planning::make_planner(cfg.string(), std::nullopt);
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("policy.yaml: shield: expected a boolean"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_refused<config::ConfigError>(cfg, {"policy.yaml: shield: expected a boolean"});
 }
 
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
@@ -156,26 +163,12 @@ TEST(PolicyPlanner, RefusesARouteCostForAModelWithoutARouteOnTheChart) {
     write_model(dir, spec, 0, name);
     const auto cfg = dir.write(
         "p.yaml", std::string("plugin: policy\nmodel: ") + name + "\nroute_unseen_land_cost: 32\n");
-    try {
-      planning::make_planner(cfg.string(), std::nullopt);
-      FAIL() << name;
-    } catch (const nn::ModelFileError& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("route_unseen_land_cost"), std::string::npos)
-          << e.what();
-    }
+    expect_refused<nn::ModelFileError>(cfg, {name, "route_unseen_land_cost"});
   }
   const auto bad = dir.write(
       "bad.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_unseen_land_cost: 0.5\n");
-  try {
-    planning::make_planner(bad.string(), std::nullopt);
-    FAIL();
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(
-                  "bad.yaml: route_unseen_land_cost: must be 0 (off) or 1..1000000"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_refused<config::ConfigError>(
+      bad, {"bad.yaml: route_unseen_land_cost: must be 0 (off) or 1..1000000"});
 }
 
 // Learning the route's land cost needs a route that may cross the chart's land: on a
@@ -196,13 +189,7 @@ TEST(PolicyPlanner, RefusesALearnedRouteCostWhereTheRouteCannotCrossLand) {
                            "model: guided.safetensors\nroute_unseen_land_cost: 0\n"}) {
     const auto cfg = dir.write(
         "p.yaml", std::string("plugin: policy\n") + body + "route_unseen_land_prior_cells: 8\n");
-    try {
-      planning::make_planner(cfg.string(), std::nullopt);
-      FAIL() << body;
-    } catch (const nn::ModelFileError& e) {
-      EXPECT_NE(std::string(e.what()).find("route_unseen_land_prior_cells"), std::string::npos)
-          << e.what();
-    }
+    expect_refused<nn::ModelFileError>(cfg, {"route_unseen_land_prior_cells"});
   }
   const auto ok = dir.write("ok.yaml",
                             "plugin: policy\nmodel: guided.safetensors\nroute_unseen_land_cost: "
@@ -211,15 +198,8 @@ TEST(PolicyPlanner, RefusesALearnedRouteCostWhereTheRouteCannotCrossLand) {
   const auto bad = dir.write("bad.yaml",
                              "plugin: policy\nmodel: guided.safetensors\nroute_unseen_land_cost: "
                              "32\nroute_unseen_land_prior_cells: 0.5\n");
-  try {
-    planning::make_planner(bad.string(), std::nullopt);
-    FAIL();
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml: route_unseen_land_prior_cells: must be 0 "
-                                         "(off) or 1..1000000"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_refused<config::ConfigError>(
+      bad, {"bad.yaml: route_unseen_land_prior_cells: must be 0 (off) or 1..1000000"});
 }
 
 // A model trained with the route learning its cost keeps that unless the planner config
@@ -334,25 +314,12 @@ TEST(PolicyPlanner, RefusesARouteMarginWithoutARouteOnSampledMovesOrBelowZero) {
   const auto route_model = write_model(
       dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided), 0,
       "guided.safetensors");
-  try {
-    planning::make_planner(
-        dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_margin: 2\n").string(),
-        std::nullopt);
-    FAIL();
-  } catch (const nn::ModelFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("ego.safetensors"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("route_margin"), std::string::npos) << e.what();
-  }
-  try {
-    planning::make_planner(
-        dir.write("q.yaml", "plugin: policy\nmodel: guided.safetensors\nroute_margin: -1\n")
-            .string(),
-        std::nullopt);
-    FAIL();
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("q.yaml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("route_margin"), std::string::npos) << e.what();
-  }
+  expect_refused<nn::ModelFileError>(
+      dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_margin: 2\n"),
+      {"ego.safetensors", "route_margin"});
+  expect_refused<config::ConfigError>(
+      dir.write("q.yaml", "plugin: policy\nmodel: guided.safetensors\nroute_margin: -1\n"),
+      {"q.yaml", "route_margin"});
   PolicyOptions sampled;
   sampled.route_margin = 2.0;
   EXPECT_THROW(PolicyPlanner(route_model, false, 1, sampled), std::invalid_argument);
@@ -368,21 +335,10 @@ TEST(PolicyPlanner, RefusesARevisitLimitWithoutARouteOrBelowZero) {
               "ego.safetensors");
   const auto cfg =
       dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nrevisit_limit: 3\n");
-  try {
-    planning::make_planner(cfg.string(), std::nullopt);
-    FAIL();
-  } catch (const nn::ModelFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("ego.safetensors"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("revisit_limit"), std::string::npos) << e.what();
-  }
+  expect_refused<nn::ModelFileError>(cfg, {"ego.safetensors", "revisit_limit"});
   const auto neg =
       dir.write("n.yaml", "plugin: policy\nmodel: ego.safetensors\nrevisit_limit: -1\n");
-  try {
-    planning::make_planner(neg.string(), std::nullopt);
-    FAIL();
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n.yaml: revisit_limit"), std::string::npos) << e.what();
-  }
+  expect_refused<config::ConfigError>(neg, {"n.yaml: revisit_limit"});
 }
 
 // An ensemble averages its members' outputs with the model's: 5 for north from the model and
@@ -420,13 +376,7 @@ TEST(PolicyPlanner, RefusesAnEnsembleMemberOfAnotherObservation) {
   register_policy_planner();
   const auto cfg =
       dir.write("e.yaml", "plugin: policy\nmodel: a.safetensors\nensemble: [other.safetensors]\n");
-  try {
-    planning::make_planner(cfg.string(), std::nullopt);
-    FAIL();
-  } catch (const nn::ModelFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("other.safetensors"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("another observation"), std::string::npos) << e.what();
-  }
+  expect_refused<nn::ModelFileError>(cfg, {"other.safetensors", "another observation"});
   const auto missing =
       dir.write("m.yaml", "plugin: policy\nmodel: a.safetensors\nensemble: [gone.safetensors]\n");
   EXPECT_THROW(planning::make_planner(missing.string(), std::nullopt), nn::ModelFileError);
