@@ -288,6 +288,13 @@ std::vector<core::Cell> ObservationEncoder::route(int max_cells) const {
   return memory_->route.route(max_cells);
 }
 
+std::optional<core::Action> ObservationEncoder::route_move(core::Cell from) const {
+  // The route from the USV's cell: that cell, then the next one.
+  const std::vector<core::Cell> r = route(1);
+  if (r.size() < 2) return std::nullopt;  // no way to the goal on the belief map
+  return core::action_between(from, r[1]);
+}
+
 void ObservationEncoder::begin_episode(const core::Grid& believed, const core::MotionRules& rules,
                                        core::Cell start, core::Cell goal) {
   if (!memory_) return;

@@ -142,10 +142,7 @@ nn::Matrix PolicyPlanner::outputs() {
 }
 
 std::optional<core::Action> PolicyPlanner::route_move(const core::Observation& observation) const {
-  // The route from the USV's cell: that cell, then the next one.
-  const std::vector<core::Cell> route = encoder_->route(1);
-  if (route.size() < 2) return std::nullopt;  // no way to the goal on the belief map
-  const auto a = core::action_between(observation.position, route[1]);
+  const auto a = encoder_->route_move(observation.position);
   if (!a || !observation.allowed[static_cast<std::size_t>(*a)]) return std::nullopt;
   return a;
 }

@@ -132,10 +132,7 @@ std::uint8_t VecEnv::oracle_moves(int i) const {
 }
 
 int VecEnv::route_move(int i) const {
-  const auto& env = current(i);
-  const std::vector<core::Cell> route = encoders_[static_cast<std::size_t>(i)].route(1);
-  if (route.size() < 2) return -1;
-  const auto a = core::action_between(env.position(), route[1]);
+  const auto a = encoders_[static_cast<std::size_t>(i)].route_move(current(i).position());
   return a ? static_cast<int>(*a) : -1;
 }
 

@@ -45,9 +45,11 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "usv/core/actions.hpp"
 #include "usv/core/belief_map.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/core/grid.hpp"
@@ -168,6 +170,8 @@ class ObservationEncoder {
   // Mode belief, guided: the D* Lite route from the USV's cell, at most `max_cells` cells
   // after it (for pictures); empty otherwise.
   std::vector<core::Cell> route(int max_cells) const;
+  // The route's first move from `from` (the USV's cell), nullopt without a route.
+  std::optional<core::Action> route_move(core::Cell from) const;
 
  private:
   struct Memory;
