@@ -58,6 +58,30 @@ TEST_F(TrainConfigFile, TheImitationExperimentLoadsAndABadImitationWeightIsNamed
   }
 }
 
+// The architecture measurement (README "Architectures") compares networks, so its configs
+// must be the shipped stages' in everything but the network, or the comparison says nothing.
+TEST_F(TrainConfigFile, TheArchitectureConfigsDifferFromTheShippedStagesOnlyInTheirNetwork) {
+  const std::string train = std::string(USV_SOURCE_DIR) + "/config/train/";
+  for (const char* variant : {"wide", "deep"}) {
+    for (const std::string stage : {"generalist_guided", "generalist"}) {
+      const auto shipped = load_train_config(train + stage + ".yaml");
+      const auto measured =
+          load_train_config(train + "architecture/" + stage + "_" + variant + ".yaml");
+      EXPECT_NE(measured.network.conv_channels, shipped.network.conv_channels)
+          << stage << " " << variant;
+      auto a = to_json(shipped), b = to_json(measured);
+      for (auto* j : {&a, &b}) {  // what may differ: the network, and how paths are spelt
+        j->erase("network");
+        j->erase("init_from");
+        j->erase("file");
+        (*j)["scenario"] =
+            std::filesystem::weakly_canonical(j->at("scenario").get<std::string>()).string();
+      }
+      EXPECT_EQ(a, b) << stage << " " << variant << ": " << a.dump() << "\n" << b.dump();
+    }
+  }
+}
+
 TEST_F(TrainConfigFile, ShippedThreeChartConfigTrainsOnEveryChart) {
   // The charts must agree on the radar image size; a short run proves they do.
   auto c =
