@@ -58,20 +58,30 @@ TEST_F(TrainConfigFile, TheImitationExperimentLoadsAndABadImitationWeightIsNamed
   }
 }
 
-// The architecture measurement (README "Architectures") compares networks, so its configs
-// must be the shipped stages' in everything but the network, or the comparison says nothing.
-TEST_F(TrainConfigFile, TheArchitectureConfigsDifferFromTheShippedStagesOnlyInTheirNetwork) {
+// The architecture measurement (README "Architectures") compares networks and crop sizes, so
+// its configs must be the shipped stages' in everything but the one thing measured, or the
+// comparison says nothing.
+TEST_F(TrainConfigFile, TheArchitectureConfigsDifferFromTheShippedStagesOnlyInWhatTheyMeasure) {
   const std::string train = std::string(USV_SOURCE_DIR) + "/config/train/";
-  for (const char* variant : {"wide", "deep"}) {
+  for (const char* variant : {"wide", "deep", "crop"}) {
+    const bool crop = std::string(variant) == "crop";
     for (const std::string stage : {"generalist_guided", "generalist"}) {
       const auto shipped = load_train_config(train + stage + ".yaml");
       const auto measured =
           load_train_config(train + "architecture/" + stage + "_" + variant + ".yaml");
-      EXPECT_NE(measured.network.conv_channels, shipped.network.conv_channels)
-          << stage << " " << variant;
+      if (crop) {
+        EXPECT_NE(measured.memory.crop_radius, shipped.memory.crop_radius) << stage;
+      } else {
+        EXPECT_NE(measured.network.conv_channels, shipped.network.conv_channels)
+            << stage << " " << variant;
+      }
       auto a = to_json(shipped), b = to_json(measured);
-      for (auto* j : {&a, &b}) {  // what may differ: the network, and how paths are spelt
-        j->erase("network");
+      for (auto* j : {&a, &b}) {  // what may differ: the one measured, and how paths are spelt
+        if (crop) {
+          j->at("observation").erase("crop_radius");
+        } else {
+          j->erase("network");
+        }
         j->erase("init_from");
         j->erase("file");
         (*j)["scenario"] =

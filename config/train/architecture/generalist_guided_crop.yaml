@@ -1,0 +1,50 @@
+# Architecture measurement (README "Generalisation", "Architectures"): the guided generalist's first stage,
+# config/train/generalist_guided.yaml, with every setting the same but a LARGER memory crop: 23 x 23 cells
+# instead of 15 x 15 (the coarse planes then cover 92 x 92 cells), the same network (about 2.2x the multiply-adds).
+#   usv train --config config/train/architecture/generalist_guided_crop.yaml --out runs/architecture/crop/guided_4e6
+algorithm: ppo
+scenario: ../../scenarios/generalist_train.yaml
+seed: 1
+total_steps: 4000000
+threads: 1
+observation:
+  mode: belief          # egocentric crop of the episode's belief map (common/rl/README.md)
+  sensing: true
+  crop_radius: 11       # 23 x 23 cells
+  guided: true
+  route_lookahead: 6
+  coarse_scale: 4      # and the same memory in 4x4-cell blocks: 60 x 60 cells
+network:
+  conv_channels: [16, 32]
+  conv_stride: 2        # 23x23 -> 12x12 -> 6x6
+  hidden: [64, 64]
+  activation: tanh
+shaping:
+  geodesic_per_cell: 1.0   # potential-based, on the true geodesic distance (cannot be gamed by loops)
+  path_length_per_cell: 1.0  # and a cost per cell sailed: a move off the shortest path costs what it adds
+knowledge:
+  - {mode: known}
+  - {mode: partial, seed: 5, phantom_land: 4, uncharted_islands: 3, uncharted_rocks: 15,
+     coastline_shift_cells: 1, unknown_regions: 2}
+  - {mode: unknown}
+generated:
+  count: 24
+  seed: 100
+  chart: {width: 140, height: 110, resolution_m: 250, land_share: 0.3, channels: 3, bays: 4, rocks: 20}
+ppo:
+  n_envs: 16
+  n_steps: 128
+  epochs: 4
+  minibatches: 4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip: 0.2
+  entropy_coef: 0.01
+  value_coef: 0.5
+  max_grad_norm: 0.5
+  actor_lr: 3.0e-4
+  critic_lr: 1.0e-3
+  reward_scale: 0.02
+convergence:
+  window: 200
+  band: 0.1
