@@ -174,7 +174,9 @@ TEST(BagRecordProcess, AfterSigkillInfoAndPlayReadTheFileAndRecoverCompletesIt) 
     // acknowledged them, the publisher's loss, not the recorder's. So in acknowledged batches.
     for (std::uint32_t i = 0; i < 3000; ++i) {
       ASSERT_TRUE(writer.write(state(i)));
-      if ((i + 1) % 500 == 0) ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms)) << i;
+      if ((i + 1) % 500 == 0) {
+        ASSERT_TRUE(writer.wait_for_acknowledgments(10000ms)) << i;
+      }
     }
     // The recorder has every sample (acknowledged); it writes them out from its queue as
     // fast as the machine lets it. Kill it once all but the chunk being filled (4 KiB of
