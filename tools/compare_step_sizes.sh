@@ -31,14 +31,11 @@ seeds=("$@")
 usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "compare_step_sizes: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 
+. "$root/tools/train_stage.sh"
 stage() {  # DIR SEED CONFIG [INIT_FROM] [--steps N]
   local dir="$1" seed="$2" config="$3" init="${4:-}"
   shift $(( $# < 4 ? $# : 4 ))
-  if [ -f "$dir/model.safetensors" ]; then echo "compare_step_sizes: $dir is done"; return; fi
-  local resume=()
-  [ -f "$dir/checkpoint.safetensors" ] && resume=(--resume "$dir")
-  "$usv" train --config "$root/$config" ${init:+--init-from "$init"} --seed "$seed" \
-    --checkpoint-every 500000 --out "$dir" "$@" "${resume[@]}"
+  train_stage "$usv" compare_step_sizes "$dir" "$root/$config" "$init" --seed "$seed" "$@"
 }
 tune() {  # DIR GUIDED_MODEL PURE_MODEL
   [ -f "$1/tune.md" ] && { echo "compare_step_sizes: $1/tune.md is done"; return; }

@@ -26,13 +26,9 @@ variants=("$@")
 usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "train_architectures: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 
+. "$root/tools/train_stage.sh"
 stage() {  # DIR CONFIG [INIT_FROM]
-  local dir="$1"
-  if [ -f "$dir/model.safetensors" ]; then echo "train_architectures: $dir is done"; return; fi
-  local resume=()
-  [ -f "$dir/checkpoint.safetensors" ] && resume=(--resume "$dir")
-  "$usv" train --config "$2" ${3:+--init-from "$3"} --checkpoint-every 500000 \
-    ${USV_TRAIN_SEED:+--seed "$USV_TRAIN_SEED"} --out "$dir" "${resume[@]}"
+  train_stage "$usv" train_architectures "$1" "$2" "${3:-}" ${USV_TRAIN_SEED:+--seed "$USV_TRAIN_SEED"}
 }
 tune() {  # NAME GUIDED_MODEL PURE_MODEL
   [ -f "$out/$1/tune/tune.md" ] && { echo "train_architectures: $out/$1/tune/tune.md is done"; return; }

@@ -23,15 +23,10 @@ usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "train_generalists: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$out"
 
+. "$root/tools/train_stage.sh"
 stage() {  # NAME CONFIG [INIT_FROM]
-  local dir="$out/$1"
-  if [ -f "$dir/model.safetensors" ]; then echo "train_generalists: $dir is done"; return; fi
-  local resume=()
-  [ -f "$dir/checkpoint.safetensors" ] && resume=(--resume "$dir")
-  "$usv" train --config "$root/$2" ${3:+--init-from "$3"} --checkpoint-every 500000 \
-    ${USV_TRAIN_SEED:+--seed "$USV_TRAIN_SEED"} \
-    ${USV_TRAIN_STEPS:+--steps "$USV_TRAIN_STEPS"} \
-    --out "$dir" "${resume[@]}"
+  train_stage "$usv" train_generalists "$out/$1" "$root/$2" "${3:-}" \
+    ${USV_TRAIN_SEED:+--seed "$USV_TRAIN_SEED"} ${USV_TRAIN_STEPS:+--steps "$USV_TRAIN_STEPS"}
 }
 stage guided_4e6 config/train/generalist_guided.yaml
 stage guided config/train/generalist_guided_long.yaml "$out/guided_4e6/model.safetensors"
