@@ -57,6 +57,60 @@ TEST_F(Checkpoint, AResumedRunContinuesFromTheStepItStoppedAt) {
   EXPECT_EQ(nn::load_safetensors(ckpt.string()).metadata.at("completed_updates"), "4");
 }
 
+// A run killed after its last checkpoint has appended rows the resumed run writes again,
+// the last one perhaps torn mid-line (seen: --resume refused such an episodes.csv, and would
+// have kept the rows twice). Resuming cuts them back: the files end as if never killed.
+TEST_F(Checkpoint, AResumeAfterAKillDropsTheRowsWrittenSinceTheCheckpoint) {
+  const auto run = [&](const std::string& name, bool killed) {
+    RunOptions options;
+    options.out_dir = dir_.path() / name;
+    options.checkpoint_every = 256;
+    run_training(config(512), options);
+    if (killed) {
+      for (const char* csv : {"metrics.csv", "episodes.csv"}) {
+        std::ofstream(options.out_dir / csv, std::ios::app) << "600,1,12.5,30,goal,0\n601,2,9";
+      }
+    }
+    options.resume = true;
+    run_training(config(1024), options);
+    return options.out_dir;
+  };
+  // metrics.csv without its last three columns, the wall times of each update.
+  const auto without_times = [](const std::filesystem::path& csv) {
+    std::ifstream f(csv);
+    std::string line, out;
+    while (std::getline(f, line)) {
+      for (int i = 0; i < 3; ++i) line.erase(line.rfind(','));
+      out += line + "\n";
+    }
+    return out;
+  };
+  const auto clean = run("clean", false), killed = run("killed", true);
+  EXPECT_EQ(test::read_bytes(killed / "episodes.csv"), test::read_bytes(clean / "episodes.csv"));
+  EXPECT_EQ(without_times(killed / "metrics.csv"), without_times(clean / "metrics.csv"));
+}
+
+TEST_F(Checkpoint, AResumeRefusesACsvShorterThanAtTheCheckpointNamingIt) {
+  RunOptions options;
+  options.out_dir = dir_.path() / "run";
+  options.checkpoint_every = 256;
+  run_training(config(512), options);
+  const auto episodes = options.out_dir / "episodes.csv";
+  const auto size = std::filesystem::file_size(episodes);
+  std::filesystem::resize_file(episodes, size - 10);
+  options.resume = true;
+  try {
+    run_training(config(1024), options);
+    FAIL() << "resumed with rows lost from episodes.csv";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "--resume: '" + episodes.string() + "' has " +
+                                         std::to_string(size - 10) + " bytes, fewer than the " +
+                                         std::to_string(size) +
+                                         " it had at the checkpoint: rows were lost since");
+  }
+  EXPECT_EQ(std::filesystem::file_size(episodes), size - 10);  // left as it was
+}
+
 TEST_F(Checkpoint, ACheckpointRecordingEveryLearnersSectionStillResumes) {
   RunOptions options;
   options.out_dir = dir_.path() / "run";

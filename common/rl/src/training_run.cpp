@@ -8,6 +8,8 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/core/radar.hpp"
@@ -57,8 +59,40 @@ nlohmann::json resumable_part(nlohmann::json j) {
   return j;
 }
 
-// Returns the env steps the checkpoint had taken.
-long long check_resumable(const std::string& checkpoint, const nlohmann::json& config) {
+// The CSVs a run appends to, and the checkpoint metadata key that records each one's size
+// when the checkpoint was taken.
+constexpr std::pair<const char*, const char*> kRunCsvs[] = {{"metrics.csv", "metrics_csv_bytes"},
+                                                            {"episodes.csv", "episodes_csv_bytes"}};
+
+// A run killed after its last checkpoint has appended rows that the resumed run will write
+// again (its steps restart at the checkpoint's), the last one perhaps torn mid-line; cut each
+// CSV back to its size at the checkpoint. One shorter than that has lost rows: refused.
+// Checkpoints written before the sizes were recorded are left as they are.
+void cut_csvs_back_to_checkpoint(const nn::Metadata& checkpoint, const std::filesystem::path& dir) {
+  for (const auto& [name, key] : kRunCsvs) {
+    const auto it = checkpoint.find(key);
+    if (it == checkpoint.end()) continue;
+    const auto path = dir / name;
+    const std::uintmax_t at_checkpoint = std::stoull(it->second);
+    std::error_code ec;
+    const std::uintmax_t now = std::filesystem::file_size(path, ec);
+    if (ec)
+      throw std::runtime_error("--resume: cannot read '" + path.string() + "': " + ec.message());
+    if (now < at_checkpoint) {
+      throw std::runtime_error("--resume: '" + path.string() + "' has " + std::to_string(now) +
+                               " bytes, fewer than the " + std::to_string(at_checkpoint) +
+                               " it had at the checkpoint: rows were lost since");
+    }
+    if (now > at_checkpoint) std::filesystem::resize_file(path, at_checkpoint);
+  }
+}
+
+// A checkpoint that --resume may continue: the env steps it had taken, and its metadata.
+struct ResumePoint {
+  long long global_step = 0;
+  nn::Metadata metadata;
+};
+ResumePoint check_resumable(const std::string& checkpoint, const nlohmann::json& config) {
   // The error_code overload: a path the file system refuses (past PATH_MAX, a folder without
   // search permission) would otherwise escape as filesystem_error, naming no option.
   std::error_code ec;
@@ -81,7 +115,7 @@ long long check_resumable(const std::string& checkpoint, const nlohmann::json& c
     const auto steps = file.metadata.find("global_step");
     if (steps == file.metadata.end())
       throw nn::ModelFileError(checkpoint, "no global_step in the metadata");
-    return std::stoll(steps->second);
+    return {std::stoll(steps->second), file.metadata};
   }
   // Name the first top-level key that differs.
   std::string key = "?";
@@ -192,8 +226,10 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   std::vector<EpisodeStats> episodes;
   long long resumed_at = 0;  // env steps done before this process started
   if (options.resume) {
-    resumed_at = check_resumable(checkpoint, cfg_json);
-    learner->resume(checkpoint);
+    const ResumePoint point = check_resumable(checkpoint, cfg_json);
+    resumed_at = point.global_step;
+    learner->resume(checkpoint);  // before the cut: a checkpoint it refuses leaves the CSVs be
+    cut_csvs_back_to_checkpoint(point.metadata, options.out_dir);
     episodes = read_episodes_csv(options.out_dir / "episodes.csv", "--resume");
   } else if (!config.init_from.empty()) {
     learner->init_from(config.init_from.string());
@@ -209,6 +245,12 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
                                         {"observation_spec", to_json(learner->spec()).dump()},
                                         {"training_config", cfg_json.dump()},
                                         {"seed", std::to_string(config.seed)}};
+  auto save_checkpoint = [&] {  // with the CSVs' sizes, for a resume after a kill
+    nn::Metadata meta = checkpoint_meta;
+    for (const auto& [name, key] : kRunCsvs)
+      meta[key] = std::to_string(std::filesystem::file_size(options.out_dir / name));
+    learner->save_checkpoint(checkpoint, meta);
+  };
   const auto t0 = std::chrono::steady_clock::now();
   double update_seconds = 0.0, rollout_seconds = 0.0;
   bool header_written = options.resume;
@@ -229,7 +271,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
         if (options.checkpoint_every > 0 && m.global_step >= next_checkpoint) {
           metrics.flush();
           episodes_csv.flush();
-          learner->save_checkpoint(checkpoint, checkpoint_meta);
+          save_checkpoint();
           while (next_checkpoint <= m.global_step) next_checkpoint += options.checkpoint_every;
         }
         if (options.on_progress) {
@@ -257,8 +299,7 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   if (!metrics || !episodes_csv)
     throw std::runtime_error("writing the CSV files in '" + options.out_dir.string() + "' failed");
 
-  if (options.checkpoint_every > 0 || options.resume)
-    learner->save_checkpoint(checkpoint, checkpoint_meta);
+  if (options.checkpoint_every > 0 || options.resume) save_checkpoint();
   const long long steps = learner->planned_steps();
   RunResult result;
   result.model_path = options.out_dir / "model.safetensors";
