@@ -13,6 +13,10 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS integration)
 add_test(NAME launch.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_interrupt_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.interrupt PROPERTIES LABELS integration)
 
+# A graph that cannot start says which match it lacks (12 s: the first report is at 10 s).
+add_test(NAME launch.stall_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stall_report_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(launch.stall_report PROPERTIES LABELS integration TIMEOUT 60)
+
 add_test(NAME cli.listings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_listing_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.listings PROPERTIES LABELS integration)
 # SIGKILL leaves a Fast DDS segment in /dev/shm; the next node's start removes it.

@@ -87,6 +87,15 @@ record_rc=$?
 pids=()
 
 check "secured graph exits 0 (got $secure_rc)" '[ "$secure_rc" -eq 0 ]'
+# A stall's cause first, where a CI excerpt around the FAIL line shows it: the nodes'
+# reports of the match they were still waiting for, and what the probes had authenticated.
+if [ "$secure_rc" -ne 0 ]; then
+  grep -E "still waiting|stopped (before|while)|ERROR|exited" "$tmp/secure.log" | tail -n 12
+  for f in "$tmp/probe_outsider.txt" "$tmp/probe_chart.txt"; do
+    echo "$(basename "$f"): $(grep -E '^(participants|authenticated|endpoints|cmd_matched)=' "$f" | tr '\n' ' ')"
+  done
+  tail -n 3 "$tmp/record.log"
+fi
 check "the secured nodes ran secured (no 'running unsecured' warning)" '! grep -q "running unsecured" "$tmp/secure.log"'
 compare=$(python3 - "$tmp/plain/episodes.json" "$tmp/secure/episodes.json" "$episodes" <<'EOF'
 import json, sys

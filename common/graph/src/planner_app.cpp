@@ -117,11 +117,18 @@ bool PlannerApp::step_complete() const {
 
 bool PlannerApp::enough_cmd_readers() {
   const auto enough = [this] { return cmd_writer_.matched() >= config_.wait_for_readers; };
-  if (enough()) return true;
-  if (!told_waiting_) {
-    log_.info("waiting for " + std::to_string(config_.wait_for_readers) + " readers on " +
-              config_.names.resolve(dds::relative_topics::kCmd));
-    told_waiting_ = true;
+  if (enough()) {
+    waiting_for_readers_.reset();
+    return true;
+  }
+  const std::string what = std::to_string(config_.wait_for_readers) + " readers on " +
+                           config_.names.resolve(dds::relative_topics::kCmd);
+  if (!waiting_for_readers_) {
+    log_.info("waiting for " + what);
+    waiting_for_readers_.emplace();
+  } else if (const auto waited = waiting_for_readers_->due()) {
+    log_.warn("still waiting after " + std::to_string(*waited) + " s for " + what + ": " +
+              std::to_string(cmd_writer_.matched()) + " matched");
   }
   // Back to the loop now and then: a newer step or chart may have come meanwhile.
   return node_.wait_for_matches(enough, 500ms);

@@ -11,6 +11,7 @@
 #include "usv/dds/ros_time.hpp"
 #include "usv/dds/topic_names.hpp"
 #include "usv/graph/nav_sat_fix.hpp"
+#include "usv/graph/still_waiting.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 
 namespace usv::graph {
@@ -102,9 +103,23 @@ bool SimulatorApp::events_acknowledged(std::chrono::milliseconds timeout) {
 SimulatorApp::Next SimulatorApp::receive_chart() {
   // The chart comes from the chart node, latched.
   nav_msgs::msg::OccupancyGrid chart_msg;
-  log_.info("waiting for the chart on " + config_.names.resolve(dds::relative_topics::kChart));
+  const std::string chart_topic = config_.names.resolve(dds::relative_topics::kChart);
+  log_.info("waiting for the chart on " + chart_topic);
+  // A chart writer matched but no chart is a durability mismatch; none matched, a chart node
+  // missing from the domain or (secured) a pair that never authenticated.
+  const auto chart_status = [&] {
+    return std::to_string(chart_reader_.matched()) + " chart writers matched on " + chart_topic;
+  };
+  StillWaiting still_waiting;
   while (!chart_reader_.take(chart_msg)) {
-    if (node_.stopping()) return Next::kStop;
+    if (node_.stopping()) {
+      log_.warn("stopped while waiting for the chart: " + chart_status());
+      return Next::kStop;
+    }
+    if (const auto waited = still_waiting.due()) {
+      log_.warn("still waiting for the chart after " + std::to_string(*waited) +
+                " s: " + chart_status());
+    }
     node_.wait(500ms);
   }
   node_.stop_waking_on(chart_reader_);  // read once; a later sample is not taken
@@ -158,6 +173,20 @@ SimulatorApp::Next SimulatorApp::wait_for_planner_and_logger() {
            radar_writer_.matched() >= readers &&
            (!config_.wait_for_logger || event_writer_.matched() >= readers);
   };
+  // Which of the matches is missing: what a user (or a test's log) needs when a graph stalls.
+  const auto status = [&] {
+    const auto of = [&](int matched, const char* topic) {
+      return config_.names.resolve(topic) + " " + std::to_string(matched) + " of " +
+             std::to_string(readers);
+    };
+    std::string s = "planners on " + config_.names.resolve(dds::relative_topics::kCmd) + " " +
+                    std::to_string(cmd_reader_.matched()) + " of 1; readers on " +
+                    of(state_writer_.matched(), dds::relative_topics::kState) + ", " +
+                    of(radar_writer_.matched(), dds::relative_topics::kRadar);
+    if (config_.wait_for_logger)
+      s += ", " + of(event_writer_.matched(), dds::relative_topics::kEpisode);
+    return s;
+  };
   if (!ready()) {
     if (node_.stopping()) return Next::kStop;
     log_.info(
@@ -165,8 +194,14 @@ SimulatorApp::Next SimulatorApp::wait_for_planner_and_logger() {
             ? "waiting for a planner on " + config_.names.resolve(dds::relative_topics::kCmd) +
                   " and a logger on " + config_.names.resolve(dds::relative_topics::kEpisode)
             : "waiting for a planner on " + config_.names.resolve(dds::relative_topics::kCmd));
+    StillWaiting still_waiting;
     while (!node_.wait_for_matches(ready, 1000ms)) {
-      if (node_.stopping()) return Next::kStop;
+      if (node_.stopping()) {
+        log_.warn("stopped before the first step: " + status());
+        return Next::kStop;
+      }
+      if (const auto waited = still_waiting.due())
+        log_.warn("still waiting after " + std::to_string(*waited) + " s: " + status());
     }
   }
   log_.info("running " + std::to_string(episodes_) + " episodes, seed " + std::to_string(seed_));

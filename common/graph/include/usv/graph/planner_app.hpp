@@ -19,6 +19,7 @@
 // newest one seen are ignored: a planner serves one simulator run.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "nav_msgs/msg/PathPubSubTypes.h"
 #include "usv/dds/node.hpp"
 #include "usv/dds/rosout.hpp"
+#include "usv/graph/still_waiting.hpp"
 #include "usv/names/names.hpp"
 #include "usv/planning/planner.hpp"
 #include "usv/scenario/scenario.hpp"
@@ -100,7 +102,7 @@ class PlannerApp {
   usv_msgs::msg::MoveCommand cmd_;
   long long current_episode_ = -1;  // the episode begin_episode() was called for
   StepSample discard_;              // where samples of older episodes go
-  bool told_waiting_ = false;
+  std::optional<StillWaiting> waiting_for_readers_;  // set while too few /usv/cmd readers
   std::vector<double> decision_us_;
   std::vector<double> publish_us_;  // publish_belief() per step, with print_stats
   // The chart's message minus its cells: the belief goes out with its frame and geometry.

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# A graph that cannot start names what is missing: a node waiting for a peer says every 10 s
+# which match it still lacks, and again when it is stopped (what a user, or a test's log,
+# needs when a graph stalls). Three incomplete graphs, each in its own namespace of one domain:
+#   /a: chart, planner and a simulator that wants a logger and two readers per topic;
+#   /b: a simulator with no chart node;
+#   /c: chart, simulator and a planner that wants two /usv/cmd readers (a recorder's) first.
+#   stall_report_test.sh BIN
+set -u
+bin="$1"
+share="$(cd "$(dirname "$0")/../.." && pwd)"
+scenario="$share/config/scenarios/zhoushan_random.yaml"
+tmp="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+. "$(dirname "$0")/lib.sh"
+take_test_domain   # sets $domain, held until this script exits
+
+start() {  # LOG COMMAND...
+  local log="$1"
+  shift
+  "$@" --domain "$domain" > "$log" 2>&1 &
+  pids+=($!)
+}
+start "$tmp/a_chart.log" "$bin/usv_chart_node" --scenario "$scenario" --namespace /a
+start "$tmp/a_planner.log" "$bin/usv_planner_node" --scenario "$scenario" --planner astar --namespace /a
+start "$tmp/a_sim.log" "$bin/usv_radar_sim_node" --scenario "$scenario" --namespace /a \
+  --wait-for-logger --wait-for-readers 2
+start "$tmp/b_sim.log" "$bin/usv_radar_sim_node" --scenario "$scenario" --namespace /b
+start "$tmp/c_chart.log" "$bin/usv_chart_node" --scenario "$scenario" --namespace /c
+start "$tmp/c_planner.log" "$bin/usv_planner_node" --scenario "$scenario" --planner astar --namespace /c \
+  --wait-for-readers 2
+start "$tmp/c_sim.log" "$bin/usv_radar_sim_node" --scenario "$scenario" --namespace /c --step-timeout-ms 60000
+sleep 12
+for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
+wait
+pids=()
+
+a="planners on /a/cmd 1 of 1; readers on /a/state 1 of 2, /a/radar 1 of 2, /a/episode 0 of 2"
+check "a simulator missing its logger and a reader per topic says which, after 10 s ($a)" \
+  'grep -qF "still waiting after 10 s: $a" "$tmp/a_sim.log"'
+check "... and again when stopped" 'grep -qF "stopped before the first step: $a" "$tmp/a_sim.log"'
+check "a simulator with no chart node says no chart writer matched, after 10 s" \
+  'grep -qF "still waiting for the chart after 10 s: 0 chart writers matched on /b/chart" "$tmp/b_sim.log"'
+check "... and again when stopped" \
+  'grep -qF "stopped while waiting for the chart: 0 chart writers matched on /b/chart" "$tmp/b_sim.log"'
+check "a planner short of /usv/cmd readers says how many matched, after 10 s" \
+  'grep -qF "still waiting after 10 s for 2 readers on /c/cmd: 1 matched" "$tmp/c_planner.log"'
+check "a complete part of a graph reports no wait (the /a planner)" '! grep -q "still waiting" "$tmp/a_planner.log"'
+[ "$fails" -eq 0 ] || tail -n 5 "$tmp"/*.log
+exit "$fails"
