@@ -257,7 +257,8 @@ TEST_F(TrainConfigFile, TheRecordedConfigReadsBackAsTheSameConfig) {
 }
 
 TEST(TrainConfigKeys, ListsEveryKeyWithItsDefaultRangeAndDoc) {
-  const auto rows = train_config_params().list();
+  const TrainConfig defaults;  // named: GCC 12 warns on the default argument's temporary
+  const auto rows = train_config_params().list(defaults);
   auto row = [&](const std::string& key) {
     for (const auto& r : rows)
       if (r.key == key) return r;

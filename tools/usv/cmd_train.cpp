@@ -128,8 +128,11 @@ int run_train(const Args& argv) {
             "list every key of a training config (type, default, range, doc) and exit");
   args.parse(argv);
   if (args.flag_set("--list-keys")) {
+    // A named default config, not list()'s default argument: GCC 12 takes the temporary's
+    // inlined destructor for a read of uninitialised memory (-Wmaybe-uninitialized).
+    const rl::TrainConfig defaults;
     std::cout << "keys of a training config (--config FILE.yaml):\n"
-              << config::format_params(rl::train_config_params().list(), "  ");
+              << config::format_params(rl::train_config_params().list(defaults), "  ");
     return 0;
   }
   if (auto dir = args.get_optional("--redraw-curve")) {
