@@ -11,9 +11,10 @@
 #   USV_TRAIN_SEED=2 tools/train_generalists.sh build runs/generalists_seed2   # ~1.5 h on an idle core
 #
 # Each model goes to OUT_DIR/{guided,pure}/seedS/model.safetensors, and tools/zero_shot_seeds.sh
-# (which trains nothing when the models are there) runs it on four sets of pairs: the suite's
+# (which trains nothing when the models are there) runs it on five sets of pairs: the suite's
 # (seed 1), new pairs on the same charts (SUITE_SEED=2), the UTM grids
-# (config/suites/zero_shot_utm.yaml) and the fresh coasts (zero_shot_fresh.yaml); the guided
+# (config/suites/zero_shot_utm.yaml), the fresh coasts (zero_shot_fresh.yaml) and the outside
+# check's coasts (zero_shot_outside.yaml, Dec 24); the guided
 # model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
 # generalist_guided_fixed_price.yaml config), as shipped with the route learning the chart's
 # trust (route_unseen_land_prior_cells: 8, generalist_guided.yaml) and trusting the chart.
@@ -50,6 +51,7 @@ suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]; tables named by the last key, as
   SUITE_SEED=2 "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
   "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_utm.yaml"
   "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_fresh.yaml"
+  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_outside.yaml"
 }
 
 place guided generalist_guided

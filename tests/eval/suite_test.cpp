@@ -176,8 +176,10 @@ bool overlap(const GeoBox& a, const GeoBox& b) {
 TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChartNorItsWaters) {
   // The held-out promise: no chart of the suite is a chart the generalists train on,
   // nor a chart of the same waters under another name.
-  const std::pair<const char*, int> suites[] = {
-      {"zero_shot.yaml", 7}, {"zero_shot_utm.yaml", 7}, {"zero_shot_fresh.yaml", 6}};
+  const std::pair<const char*, int> suites[] = {{"zero_shot.yaml", 7},
+                                                {"zero_shot_utm.yaml", 7},
+                                                {"zero_shot_fresh.yaml", 6},
+                                                {"zero_shot_outside.yaml", 4}};
   for (const auto& [suite_file, charts] : suites) {
     const auto suite =
         load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/" + suite_file);
