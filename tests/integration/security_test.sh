@@ -63,39 +63,54 @@ check "unsecured graph exits 0 (got $plain_rc)" '[ "$plain_rc" -eq 0 ]'
 
 # Secured: the recorder (its own enclave), an unauthenticated probe that writes commands, and
 # the chart node's credentials trying to write /usv/cmd, all running while the graph runs.
-"${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag" --domain "$domain" > "$tmp/record.log" 2>&1 &
-recorder=$!
-pids+=("$recorder")
-# The outsider writes until the graph has ended (SIGINT); the insider looks until it has
-# authenticated and seen the graph's endpoints (its writer is refused), or the graph has ended.
-"$bin/security_probe" "$domain" 120 write > "$tmp/probe_outsider.txt" 2>&1 &
-outsider=$!
-"${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 120 until-matched \
-  > "$tmp/probe_chart.txt" 2>&1 &
-insider=$!
-sleep 0.5
-start=$EPOCHREALTIME
-run_graph "$tmp/secure" 2 "${secure[@]}"
-secure_rc=$?
-echo "secured graph: $episodes episodes in $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }') s"
-kill -INT "$outsider" "$insider" 2>/dev/null
-wait "$outsider" "$insider"
-sleep 1
-kill -INT "$recorder"
-wait "$recorder"
-record_rc=$?
-pids=()
-
-check "secured graph exits 0 (got $secure_rc)" '[ "$secure_rc" -eq 0 ]'
-# A stall's cause first, where a CI excerpt around the FAIL line shows it: the nodes'
-# reports of the match they were still waiting for, and what the probes had authenticated.
-if [ "$secure_rc" -ne 0 ]; then
+secured_attempt() {
+  "${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag" --domain "$domain" > "$tmp/record.log" 2>&1 &
+  recorder=$!
+  pids+=("$recorder")
+  # The outsider writes until the graph has ended (SIGINT); the insider looks until it has
+  # authenticated and seen the graph's endpoints (its writer is refused), or the graph has ended.
+  "$bin/security_probe" "$domain" 120 write > "$tmp/probe_outsider.txt" 2>&1 &
+  outsider=$!
+  "${secure[@]}" ROS_SECURITY_ENCLAVE_OVERRIDE=/usv/chart_node "$bin/security_probe" "$domain" 120 until-matched \
+    > "$tmp/probe_chart.txt" 2>&1 &
+  insider=$!
+  sleep 0.5
+  start=$EPOCHREALTIME
+  run_graph "$tmp/secure" 2 "${secure[@]}"
+  secure_rc=$?
+  echo "secured graph: $episodes episodes in $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }') s (exit $secure_rc)"
+  kill -INT "$outsider" "$insider" 2>/dev/null
+  wait "$outsider" "$insider"
+  sleep 1
+  kill -INT "$recorder"
+  wait "$recorder"
+  record_rc=$?
+  pids=()
+}
+# A stall's cause, where a CI excerpt around it shows it: the nodes' reports of the match they
+# were still waiting for, and what the probes had authenticated.
+stall_report() {
   grep -E "still waiting|stopped (before|while)|ERROR|exited" "$tmp/secure.log" | tail -n 12
   for f in "$tmp/probe_outsider.txt" "$tmp/probe_chart.txt"; do
     echo "$(basename "$f"): $(grep -E '^(participants|authenticated|endpoints|cmd_matched)=' "$f" | tr '\n' ' ')"
   done
   tail -n 3 "$tmp/record.log"
+}
+secured_attempt
+# About 1 secured start in 50 under load stalls with a node that never authenticated one peer,
+# a Fast DDS 2.9 race the match lock does not cover (README, "Why the secured graph stalled"):
+# the simulator then names the match it lacks. Such a stall, and only that, gets one more try,
+# after its reports; every check below is made on the second try, which must pass.
+if [ "$secure_rc" -eq 124 ] && grep -q "still waiting after" "$tmp/secure.log"; then
+  echo "the secured graph stalled at its start; its reports, then one more try:"
+  stall_report
+  mv "$tmp/secure.log" "$tmp/secure_stalled.log"
+  rm -rf "$tmp/secure" "$tmp/bag"
+  secured_attempt
 fi
+
+check "secured graph exits 0 (got $secure_rc)" '[ "$secure_rc" -eq 0 ]'
+[ "$secure_rc" -eq 0 ] || stall_report
 check "the secured nodes ran secured (no 'running unsecured' warning)" '! grep -q "running unsecured" "$tmp/secure.log"'
 compare=$(python3 - "$tmp/plain/episodes.json" "$tmp/secure/episodes.json" "$episodes" <<'EOF'
 import json, sys
