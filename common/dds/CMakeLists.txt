@@ -18,6 +18,7 @@ add_library(usv_dds STATIC
   src/stale_shared_memory.cpp
   src/transport.cpp
   src/security.cpp
+  src/peer_watch.cpp
   "${qos_cpp}")
 target_include_directories(usv_dds PUBLIC include)
 # libcrypto checks an enclave's files before Fast DDS reads them (security.cpp).

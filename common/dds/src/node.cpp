@@ -40,7 +40,11 @@ DdsNode::DdsNode(const std::string& name, int domain_id, const std::optional<std
               << "mapped by live ones; this node talks over UDP only (README \"Crashes\")\n";
   }
   const SecurityOutcome security = add_security_properties(qos, default_enclave(name));
-  participant_ = DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
+  secured_ = security.secured;
+  // No status in the mask: the listener hears discovery and authentication only, and every
+  // reader's and writer's status stays with the WaitSet.
+  participant_ = DomainParticipantFactory::get_instance()->create_participant(
+      domain_id, qos, &peers_, StatusMask::none());
   if (!participant_) {
     throw DdsError(name + ": cannot create a participant on domain " + std::to_string(domain_id) +
                    (security.secured ? " with the security enclave " + security.enclave + " (" +

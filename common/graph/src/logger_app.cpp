@@ -14,6 +14,7 @@
 #include "usv/dds/qos.hpp"
 #include "usv/dds/security.hpp"
 #include "usv/dds/topic_names.hpp"
+#include "usv/graph/still_waiting.hpp"
 #include "usv/graph/world_from_scenario.hpp"
 #include "usv/pictures/chart_render.hpp"
 #include "usv/route_export/path_export.hpp"
@@ -122,6 +123,7 @@ LoggerApp::LoggerApp(const LoggerAppConfig& config)
   auto add_vessel = [&](const std::string& label, const names::NameResolver& names) {
     Vessel v;
     v.label = label;
+    v.topic = names.resolve(dds::relative_topics::kEpisode);
     v.reader = node_.make_reader<usv_msgs::msg::EpisodeEventPubSubType>(
         names.dds_topic(dds::relative_topics::kEpisode), dds::profiles::kEventsReader);
     vessels_.push_back(std::move(v));
@@ -186,10 +188,12 @@ LoggerApp::Outputs LoggerApp::open_outputs(const std::string& out_dir, bool resu
 
 int LoggerApp::run() {
   log_.info("logging to " + config_.out_dir);
+  StillWaiting still_waiting;
   while (!node_.stopping()) {
     node_.wait(pending_.empty() && !last_seen_ ? 500ms : 50ms);
     drain();
     if (run_is_over(std::chrono::steady_clock::now())) break;
+    if (const auto waited = still_waiting.due()) report_silent_vessels(*waited);
   }
   final_pass_ = true;
   drain();
@@ -198,6 +202,19 @@ int LoggerApp::run() {
     if (v.lost) return 1;
   }
   return 0;
+}
+
+void LoggerApp::report_silent_vessels(long long waited_s) {
+  // Only before a vessel's first event: a long episode later on is no stall.
+  std::string silent;
+  for (const auto& v : vessels_) {
+    if (v.heard) continue;
+    silent += (silent.empty() ? "" : ", ") + v.topic + " " + std::to_string(v.reader.matched()) +
+              " simulators matched";
+  }
+  if (silent.empty()) return;
+  log_.warn("still waiting for episode events after " + std::to_string(waited_s) + " s: " + silent +
+            "; " + node_.peer_report());
 }
 
 void LoggerApp::drain() {
@@ -253,6 +270,7 @@ void LoggerApp::take_events() {
 void LoggerApp::take_events(Vessel& v) {
   usv_msgs::msg::EpisodeEvent ev;
   while (v.reader.take(ev)) {
+    v.heard = true;
     v.last_seen = v.last_seen || ev.last_episode();
     // Resumed, or the simulator's history brings an episode again: written once only.
     if (v.written.count(ev.episode())) {

@@ -128,7 +128,7 @@ bool PlannerApp::enough_cmd_readers() {
     waiting_for_readers_.emplace();
   } else if (const auto waited = waiting_for_readers_->due()) {
     log_.warn("still waiting after " + std::to_string(*waited) + " s for " + what + ": " +
-              std::to_string(cmd_writer_.matched()) + " matched");
+              std::to_string(cmd_writer_.matched()) + " matched; " + node_.peer_report());
   }
   // Back to the loop now and then: a newer step or chart may have come meanwhile.
   return node_.wait_for_matches(enough, 500ms);

@@ -108,7 +108,8 @@ SimulatorApp::Next SimulatorApp::receive_chart() {
   // A chart writer matched but no chart is a durability mismatch; none matched, a chart node
   // missing from the domain or (secured) a pair that never authenticated.
   const auto chart_status = [&] {
-    return std::to_string(chart_reader_.matched()) + " chart writers matched on " + chart_topic;
+    return std::to_string(chart_reader_.matched()) + " chart writers matched on " + chart_topic +
+           "; " + node_.peer_report();
   };
   StillWaiting still_waiting;
   while (!chart_reader_.take(chart_msg)) {
@@ -185,7 +186,7 @@ SimulatorApp::Next SimulatorApp::wait_for_planner_and_logger() {
                     of(radar_writer_.matched(), dds::relative_topics::kRadar);
     if (config_.wait_for_logger)
       s += ", " + of(event_writer_.matched(), dds::relative_topics::kEpisode);
-    return s;
+    return s + "; " + node_.peer_report();
   };
   if (!ready()) {
     if (node_.stopping()) return Next::kStop;

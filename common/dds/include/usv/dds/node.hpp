@@ -10,6 +10,8 @@
 // DDS's WaitsetSubscriberApp). What wakes it: data on a reader (wait()), or a reader or
 // writer matching or losing a peer (wait_for_matches()); stop() wakes either. No listener
 // threads do work.
+#include <atomic>
+#include <chrono>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -21,9 +23,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
-#include <atomic>
-#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -33,6 +32,7 @@
 #include <vector>
 
 #include "usv/dds/checked_type.hpp"
+#include "usv/dds/peer_watch.hpp"
 
 namespace usv::dds {
 
@@ -154,6 +154,11 @@ class DdsNode {
   std::vector<std::string> wait_for_all_acknowledgments(std::chrono::milliseconds timeout);
   static constexpr std::chrono::milliseconds kFinalAcknowledgmentWait{3000};
 
+  // The peers this node heard announce themselves and, secured, which it authenticated
+  // (PeerWatch::report): what a node waiting for a match adds to its report.
+  std::string peer_report() const { return peers_.report(secured_); }
+  bool secured() const { return secured_; }
+
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
@@ -191,6 +196,8 @@ class DdsNode {
 
   std::string name_;
   int domain_id_;
+  bool secured_ = false;
+  PeerWatch peers_;  // the participant's listener: declared first, destroyed after it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

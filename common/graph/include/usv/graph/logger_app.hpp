@@ -95,6 +95,7 @@ class LoggerApp {
   // One vessel's episode events, and what the logger knows of its episodes.
   struct Vessel {
     std::string label;  // its namespace; "" with one vessel (no vessel column)
+    std::string topic;  // its /usv/episode, resolved
     dds::Reader<usv_msgs::msg::EpisodeEventPubSubType> reader;
     EpisodeAssembler assembler;
     // Episodes whose step 0 arrived: a logger that joins mid-episode cannot rebuild that
@@ -102,10 +103,14 @@ class LoggerApp {
     std::set<std::uint32_t> begun;
     std::set<std::uint32_t> joined_mid_episode;
     std::set<std::uint32_t> written;  // episode indices in the files
+    bool heard = false;               // an event of it has come
     bool last_seen = false;           // the simulator's last episode has ended
     bool lost = false;                // its simulator left before that (a fleet: an error)
   };
   void take_events(Vessel& vessel);
+  // Every StillWaiting::kEvery until each vessel has sent an event: which are silent, how many
+  // simulators each has matched, and the peers (secured: which are not authenticated).
+  void report_silent_vessels(long long waited_s);
   bool fleet() const { return !config_.vessels.empty(); }
   // An episode's optimal length needs the chart, which can reach a logger that started
   // late after the first episodes: they wait in pending_ until it is here (or the end).
