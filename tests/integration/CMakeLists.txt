@@ -13,7 +13,7 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS integration)
 add_test(NAME launch.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_interrupt_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.interrupt PROPERTIES LABELS integration)
 
-# A graph that cannot start says which match it lacks (12 s: the first report is at 10 s).
+# A graph that cannot start says which match it lacks (15 s: the first report is at 10 s).
 add_test(NAME launch.stall_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stall_report_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(launch.stall_report PROPERTIES LABELS integration TIMEOUT 60)
 

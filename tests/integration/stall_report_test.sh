@@ -47,7 +47,9 @@ secure=(env ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE="$ks" ROS_SECURITY_ST
 start "$tmp/e_chart.log" "${secure[@]}" "$bin/usv_chart_node" --scenario "$scenario" --namespace /e
 start "$tmp/e_sim.log" "${secure[@]}" "$bin/usv_radar_sim_node" --scenario "$scenario" --namespace /e
 start "$tmp/e_planner.log" "$bin/usv_planner_node" --scenario "$scenario" --planner astar --namespace /e
-sleep 12
+# Past 10 s from the latest wait's start (a secured simulator waits for its planner only once its
+# chart has come, after the handshakes), before the 20 s reports.
+sleep 15
 for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
 wait
 pids=()
