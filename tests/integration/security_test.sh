@@ -96,15 +96,23 @@ stall_report() {
   done
   tail -n 3 "$tmp/record.log"
 }
+# A pair of participants that never authenticated: a node still waiting for a match, or a graph
+# node the recorder heard but did not authenticate (its summary's last line).
+unauthenticated_pair() {
+  grep -q "still waiting" "$tmp/secure.log" ||
+    grep -qE "not authenticated: (.*, )?(chart|planner|radar_simulator|logger) \(" "$tmp/record.log"
+}
 secured_attempt
-# About 1 secured start in 50 under load stalls with a node that never authenticated one peer,
-# a Fast DDS 2.9 race the match lock does not cover (README, "Why the secured graph stalled"):
-# the simulator then names the match it lacks. Such a stall, and only that, gets one more try,
-# after its reports; every check below is made on the second try, which must pass.
-if [ "$secure_rc" -eq 124 ] && grep -q "still waiting after" "$tmp/secure.log"; then
-  echo "the secured graph stalled at its start; its reports, then one more try:"
+# About 1 secured run in 25 under load has a pair of participants that never authenticated, a
+# Fast DDS 2.9 race the match lock does not cover (README, "Why the secured graph stalled"): the
+# graph stalls, its waiting node naming the match it lacks, or the recorder misses a node's
+# topics, its summary naming the node. Such a run, and only that, gets one more try, after its
+# reports; every check below is made on the second try, which must pass.
+if unauthenticated_pair; then
+  echo "a pair of the secured run never authenticated; its reports, then one more try:"
   stall_report
-  mv "$tmp/secure.log" "$tmp/secure_stalled.log"
+  mv "$tmp/secure.log" "$tmp/secure_first.log"
+  mv "$tmp/record.log" "$tmp/record_first.log"
   rm -rf "$tmp/secure" "$tmp/bag"
   secured_attempt
 fi
@@ -148,6 +156,9 @@ check "recorder exits 0 (got $record_rc)" '[ "$record_rc" -eq 0 ]'
 check "the recording holds every step on /usv/state, /usv/cmd and /usv/episode ($(count /usv/state), $(count /usv/cmd), $(count /usv/episode); $steps steps)" \
   '[ -n "$steps" ] && [ "$(count /usv/state)" = "$steps" ] && [ "$(count /usv/cmd)" = "$steps" ] && [ "$(count /usv/episode)" = "$steps" ]'
 check "the recording holds the chart" '[ "$(count /usv/chart)" = 1 ]'
+peers_line=$(tail -n 1 "$tmp/record.log")
+check "the recorder's summary names the unauthenticated probe among its peers ($peers_line)" \
+  '[[ "$peers_line" == "peers "*" authenticated; not authenticated: "*"security_probe ("* ]]'
 
 "${secure[@]}" "$bin/usv" bag record -a -o "$tmp/bag2" --domain "$domain" > "$tmp/record2.log" 2>&1 &
 recorder=$!

@@ -3,7 +3,7 @@
 # which match it still lacks, and again when it is stopped (what a user, or a test's log,
 # needs when a graph stalls). Three incomplete graphs, each in its own namespace of one domain:
 #   /a: chart, planner and a simulator that wants a logger and two readers per topic;
-#   /b: a simulator with no chart node;
+#   /b: a simulator and a planner with no chart node;
 #   /c: chart, simulator and a planner that wants two /usv/cmd readers (a recorder's) first;
 #   /d: a logger with no simulator;
 #   /e: a secured chart node and simulator, and an unsecured planner they cannot authenticate.
@@ -35,6 +35,7 @@ start "$tmp/a_planner.log" "$bin/usv_planner_node" --scenario "$scenario" --plan
 start "$tmp/a_sim.log" "$bin/usv_radar_sim_node" --scenario "$scenario" --namespace /a \
   --wait-for-logger --wait-for-readers 2
 start "$tmp/b_sim.log" "$bin/usv_radar_sim_node" --scenario "$scenario" --namespace /b
+start "$tmp/b_planner.log" "$bin/usv_planner_node" --scenario "$scenario" --planner astar --namespace /b
 start "$tmp/c_chart.log" "$bin/usv_chart_node" --scenario "$scenario" --namespace /c
 start "$tmp/c_planner.log" "$bin/usv_planner_node" --scenario "$scenario" --planner astar --namespace /c \
   --wait-for-readers 2
@@ -62,6 +63,8 @@ check "a simulator with no chart node says no chart writer matched, after 10 s" 
   'grep -qF "still waiting for the chart after 10 s: 0 chart writers matched on /b/chart" "$tmp/b_sim.log"'
 check "... and again when stopped" \
   'grep -qF "stopped while waiting for the chart: 0 chart writers matched on /b/chart" "$tmp/b_sim.log"'
+check "a planner with no chart node says so, after 10 s" \
+  'grep -qF "still waiting for the chart after 10 s: 0 chart writers matched on /b/chart; peers " "$tmp/b_planner.log"'
 check "a planner short of /usv/cmd readers says how many matched, after 10 s" \
   'grep -qF "still waiting after 10 s for 2 readers on /c/cmd: 1 matched" "$tmp/c_planner.log"'
 check "a logger that no simulator reaches says so, after 10 s" \

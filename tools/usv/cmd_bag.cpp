@@ -179,6 +179,7 @@ int bag_record(const Args& argv) {
               << "] " << t.messages << " msgs, " << format_bytes(t.bytes) << ", lost " << t.lost
               << ", rejected " << t.rejected << ", sequence gaps " << t.sequence_gaps << "\n";
   }
+  std::cout << s.peers << "\n";
   return 0;
 }
 

@@ -121,6 +121,7 @@ RecordSummary Recorder::summary() const {
   RecordSummary s;
   s.files = impl_->writer->files();
   s.topics = impl_->subscriber->topics();
+  s.peers = impl_->subscriber->peer_report();
   for (const TopicRecordStats& t : s.topics) {
     s.messages += t.messages;
     s.lost += t.missing();

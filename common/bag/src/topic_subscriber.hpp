@@ -26,6 +26,7 @@
 #include "recording_types.hpp"
 #include "usv/bag/passthrough_type.hpp"
 #include "usv/bag/recorder.hpp"
+#include "usv/dds/peer_watch.hpp"
 
 namespace usv::bag {
 
@@ -89,6 +90,8 @@ class TopicSubscriber : private eprosima::fastdds::dds::DomainParticipantListene
 
   // What was seen on each topic subscribed to, by name. Thread-safe.
   std::vector<TopicRecordStats> topics() const;
+  // dds::PeerWatch::report of the recorder's participant.
+  std::string peer_report() const { return peers_.report(secured_); }
 
  private:
   struct Discovery {
@@ -105,6 +108,20 @@ class TopicSubscriber : private eprosima::fastdds::dds::DomainParticipantListene
     std::map<eprosima::fastrtps::rtps::GUID_t, std::int64_t> last_sequence;  // per writer
   };
 
+  // Heard and (secured) authenticated peers, for the summary: a secured recording that lacks a
+  // node's topics names the node whose handshake never finished.
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    peers_.on_participant_discovery(participant, std::move(info));
+  }
+#if HAVE_SECURITY
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    peers_.onParticipantAuthentication(participant, std::move(info));
+  }
+#endif
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
   void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
@@ -118,6 +135,8 @@ class TopicSubscriber : private eprosima::fastdds::dds::DomainParticipantListene
 
   const TopicFilter filter_;
   SampleSink& sink_;
+  usv::dds::PeerWatch peers_;  // declared before participant_: it outlives the participant
+  bool secured_ = false;
 
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastrtps::rtps::GuidPrefix_t participant_prefix_;

@@ -23,13 +23,16 @@ void PeerWatch::on_participant_discovery(eprosima::fastdds::dds::DomainParticipa
     case Status::DISCOVERED_PARTICIPANT: {
       Peer& p = peers_[key];
       p.name = info.info.m_participantName.to_string();
+      p.gone = false;
       if (p.announced == std::chrono::steady_clock::time_point{})
         p.announced = std::chrono::steady_clock::now();
       break;
     }
     case Status::REMOVED_PARTICIPANT:
     case Status::DROPPED_PARTICIPANT:
-      peers_.erase(key);
+      // Kept: a recorder's summary, made after the graph has left, still says who it heard and
+      // whether each one authenticated while it was there.
+      if (auto it = peers_.find(key); it != peers_.end()) it->second.gone = true;
       break;
     default:
       break;
@@ -66,7 +69,7 @@ std::string PeerWatch::report(bool secured) const {
     }
     const auto waited = std::chrono::duration_cast<std::chrono::seconds>(now - p.announced).count();
     missing += (missing.empty() ? "" : ", ") + (p.name.empty() ? prefix : p.name) + " (" +
-               std::to_string(waited) + " s)";
+               (p.gone ? std::string("gone") : std::to_string(waited) + " s") + ")";
   }
   out << ", " << authenticated << " authenticated";
   if (!missing.empty()) out << "; not authenticated: " << missing;

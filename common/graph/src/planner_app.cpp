@@ -53,8 +53,16 @@ PlannerApp::PlannerApp(const PlannerAppConfig& config, std::unique_ptr<planning:
 int PlannerApp::run() {
   log_.info("planner " + planner_->type() + " ready, waiting for the chart on " +
             config_.names.resolve(dds::relative_topics::kChart));
+  StillWaiting chart_wait;
   while (!node_.stopping()) {
     take_chart();
+    if (!grid_) {
+      if (const auto waited = chart_wait.due()) {
+        log_.warn("still waiting for the chart after " + std::to_string(*waited) +
+                  " s: " + std::to_string(chart_reader_.matched()) + " chart writers matched on " +
+                  config_.names.resolve(dds::relative_topics::kChart) + "; " + node_.peer_report());
+      }
+    }
     take_step();
     if (!step_complete()) {
       node_.wait(500ms);

@@ -71,6 +71,7 @@ struct RecordSummary {
   std::vector<TopicRecordStats> topics;  // by topic name
   std::uint64_t messages = 0;
   std::uint64_t lost = 0;  // TopicRecordStats::missing() over all topics
+  std::string peers;       // dds::PeerWatch::report: peers heard, (secured) authenticated
 };
 
 // Records DDS topics into split MCAP files, like `ros2 bag record`.

@@ -24,7 +24,8 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
 #endif
 
   // "peers 5 announced" or, secured, "peers 5 announced, 4 authenticated; not authenticated:
-  // usv/logger (12 s)", naming each peer by its participant name (or GUID prefix).
+  // logger (12 s)", naming each peer by its participant name (or GUID prefix); every peer heard
+  // since the start counts, those gone since too ("logger (gone)").
   std::string report(bool secured) const;
 
  private:
@@ -32,6 +33,7 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
     std::string name;
     std::chrono::steady_clock::time_point announced;
     bool authenticated = false;
+    bool gone = false;  // removed or dropped since: still counted and, unauthenticated, named
   };
   mutable std::mutex mutex_;
   std::map<std::string, Peer> peers_;  // by GUID prefix
