@@ -58,7 +58,9 @@ pids=()
 a="planners on /a/cmd 1 of 1; readers on /a/state 1 of 2, /a/radar 1 of 2, /a/episode 0 of 2"
 check "a simulator missing its logger and a reader per topic says which, after 10 s ($a)" \
   'grep -qF "still waiting after 10 s: $a" "$tmp/a_sim.log"'
-check "... and again when stopped" 'grep -qF "stopped before the first step: $a" "$tmp/a_sim.log"'
+# Every node is stopped at once: the /a planner may have left first, taking its matches.
+check "... and again when stopped" \
+  'grep -qE "stopped before the first step: planners on /a/cmd [01] of 1; readers on /a/state [01] of 2, /a/radar [01] of 2, /a/episode 0 of 2; peers " "$tmp/a_sim.log"'
 check "a simulator with no chart node says no chart writer matched, after 10 s" \
   'grep -qF "still waiting for the chart after 10 s: 0 chart writers matched on /b/chart" "$tmp/b_sim.log"'
 check "... and again when stopped" \
