@@ -10,8 +10,6 @@
 // DDS's WaitsetSubscriberApp). What wakes it: data on a reader (wait()), or a reader or
 // writer matching or losing a peer (wait_for_matches()); stop() wakes either. No listener
 // threads do work.
-#include <atomic>
-#include <chrono>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -23,6 +21,9 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -157,7 +158,6 @@ class DdsNode {
   // The peers this node heard announce themselves and, secured, which it authenticated
   // (PeerWatch::report): what a node waiting for a match adds to its report.
   std::string peer_report() const { return peers_.report(secured_); }
-  bool secured() const { return secured_; }
 
   const std::string& name() const { return name_; }
   int domain_id() const { return domain_id_; }
