@@ -96,17 +96,22 @@ stall_report() {
   done
   tail -n 3 "$tmp/record.log"
 }
-# A pair of participants that never authenticated: a node still waiting for a match, or a graph
-# node the recorder heard but did not authenticate (its summary's last line).
+# A pair of participants that never authenticated, by what it breaks: a node still waiting for a
+# match after 10 s, or a recording without the chart whose recorder names the chart node as not
+# authenticated (its summary's last line). A pair merely slow to authenticate, which the summary
+# also names when the graph ended first (a quarter of the runs here: most often the logger, whose
+# topics the recorder does not need), breaks nothing and is not retried.
 unauthenticated_pair() {
-  grep -q "still waiting" "$tmp/secure.log" ||
-    grep -qE "not authenticated: (.*, )?(chart|planner|radar_simulator|logger) \(" "$tmp/record.log"
+  grep -q "still waiting after" "$tmp/secure.log" && return 0
+  "$bin/usv" bag info "$tmp/bag" > "$tmp/info_first.txt" 2>&1
+  ! grep -qE "^ *Topic: /usv/chart \|.*\| Count: 1 \|" "$tmp/info_first.txt" &&
+    grep -qE "not authenticated: (.*, )?chart \(" "$tmp/record.log"
 }
 secured_attempt
-# About 1 secured run in 25 under load has a pair of participants that never authenticated, a
+# About 1 secured run in 50 under load has a pair of participants that never authenticated, a
 # Fast DDS 2.9 race the match lock does not cover (README, "Why the secured graph stalled"): the
-# graph stalls, its waiting node naming the match it lacks, or the recorder misses a node's
-# topics, its summary naming the node. Such a run, and only that, gets one more try, after its
+# graph stalls, its waiting node naming the match it lacks, or the recorder misses the chart, its
+# summary naming the chart node. Such a run, and only that, gets one more try, after its
 # reports; every check below is made on the second try, which must pass.
 if unauthenticated_pair; then
   echo "a pair of the secured run never authenticated; its reports, then one more try:"
