@@ -102,7 +102,7 @@ stall_report() {
 # also names when the graph ended first (a quarter of the runs here: most often the logger, whose
 # topics the recorder does not need), breaks nothing and is not retried.
 unauthenticated_pair() {
-  grep -q "still waiting after" "$tmp/secure.log" && return 0
+  grep -qE "still waiting (for .* )?after" "$tmp/secure.log" && return 0
   "$bin/usv" bag info "$tmp/bag" > "$tmp/info_first.txt" 2>&1
   ! grep -qE "^ *Topic: /usv/chart \|.*\| Count: 1 \|" "$tmp/info_first.txt" &&
     grep -qE "not authenticated: (.*, )?chart \(" "$tmp/record.log"
