@@ -16,6 +16,21 @@ take_test_domain() {
   exit 1
 }
 
+# kill_domain_leftovers: SIGKILL to every process of this user whose environment says it runs in
+# $domain (usv launch passes ROS_DOMAIN_ID). A node hung inside Fast DDS, deaf to SIGINT, outlives a
+# launch that `timeout -k` killed, and would otherwise sit in a domain the next test may take.
+kill_domain_leftovers() {
+  local e p
+  for e in /proc/[0-9]*/environ; do
+    p="${e#/proc/}"; p="${p%/environ}"
+    [ "$p" = "$$" ] && continue
+    if { tr '\0' '\n' < "$e"; } 2>/dev/null | grep -qx "ROS_DOMAIN_ID=$domain"; then
+      echo "killing process $p left in domain $domain: $(tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | cut -c1-100)"
+      kill -9 "$p" 2>/dev/null
+    fi
+  done
+}
+
 # check WHAT CONDITION: evaluates CONDITION, prints "ok: WHAT" or "FAIL: WHAT" and counts the
 # failures in $fails, so a script reports every broken promise before it exits non-zero.
 fails=0

@@ -41,6 +41,10 @@ run_graph() {  # OUT READERS [env...]
   timeout -k 10 -s INT 60 "$@" "$bin/usv" launch "$share/config/launch/demo.yaml" --domain "$domain" --out "$out" \
     planner:="$share/config/planners/astar.yaml" episodes:="$episodes" seed:="$seed" readers:="$readers" \
     > "$out.log" 2>&1
+  local rc=$?
+  # Killed (137): a node hung in its participant's deletion (seen once) is still there.
+  [ "$rc" -ne 137 ] || kill_domain_leftovers
+  return "$rc"
 }
 
 # Unsecured, a probe that only looks, until it has seen the simulator's endpoints and matched
