@@ -20,13 +20,22 @@ take_test_domain() {
 # $domain (usv launch passes ROS_DOMAIN_ID). A node hung inside Fast DDS, deaf to SIGINT, outlives a
 # launch that `timeout -k` killed, and would otherwise sit in a domain the next test may take.
 kill_domain_leftovers() {
+  local p
+  for p in $(domain_processes); do
+    echo "killing process $p left in domain $domain: $(tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | cut -c1-100)"
+    kill -9 "$p" 2>/dev/null
+  done
+}
+
+# domain_processes: the pids of this user's processes whose environment says they run in
+# $domain (ROS_DOMAIN_ID, which usv launch passes to its nodes), this script excluded.
+domain_processes() {
   local e p
   for e in /proc/[0-9]*/environ; do
     p="${e#/proc/}"; p="${p%/environ}"
     [ "$p" = "$$" ] && continue
     if { tr '\0' '\n' < "$e"; } 2>/dev/null | grep -qx "ROS_DOMAIN_ID=$domain"; then
-      echo "killing process $p left in domain $domain: $(tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | cut -c1-100)"
-      kill -9 "$p" 2>/dev/null
+      echo "$p"
     fi
   done
 }

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "support/temp_dir.hpp"
@@ -34,7 +37,61 @@ std::string read_file(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// Forks a go-between that spawns `sleep 30` with `options` and waits; kills the go-between
+// with SIGKILL (nothing of it runs after that) and returns how the sleep ended: reaped here,
+// the test process its subreaper, within `patience` (nullopt: still running, then killed).
+std::optional<int> sleep_after_its_parent_is_killed(const SpawnOptions& options,
+                                                    std::chrono::milliseconds patience) {
+  prctl(PR_SET_CHILD_SUBREAPER, 1);
+  int fds[2];
+  if (pipe(fds) != 0) return std::nullopt;
+  const pid_t between = fork();
+  if (between == 0) {
+    close(fds[0]);
+    Child sleeper = spawn({"/bin/sleep", "30"}, options);
+    const pid_t pid = sleeper.pid();
+    (void)!write(fds[1], &pid, sizeof pid);
+    pause();
+    _exit(0);
+  }
+  close(fds[1]);
+  pid_t sleeper = -1;
+  const bool got = read(fds[0], &sleeper, sizeof sleeper) == sizeof sleeper;
+  close(fds[0]);
+  kill(between, SIGKILL);
+  waitpid(between, nullptr, 0);
+  std::optional<int> ended;
+  for (auto waited = 0ms; got && waited < patience && !ended; waited += 10ms) {
+    int status = 0;
+    if (waitpid(sleeper, &status, WNOHANG) == sleeper)
+      ended = WIFSIGNALED(status) ? WTERMSIG(status) : 1000 + WEXITSTATUS(status);
+    else
+      usleep(10000);
+  }
+  if (got && !ended) {
+    kill(sleeper, SIGKILL);
+    waitpid(sleeper, nullptr, 0);
+  }
+  prctl(PR_SET_CHILD_SUBREAPER, 0);
+  return ended;
+}
+
 }  // namespace
+
+// A parent killed outright cannot stop its children: the kernel sends them the parent-death
+// signal (SIGTERM unless set), so no child outlives it (usv launch sends its nodes SIGINT).
+TEST(Spawn, SignalsTheChildWhenItsParentIsKilled) {
+  EXPECT_EQ(sleep_after_its_parent_is_killed({}, 5000ms), SIGTERM);
+  SpawnOptions interrupt;
+  interrupt.parent_death_signal = SIGINT;
+  EXPECT_EQ(sleep_after_its_parent_is_killed(interrupt, 5000ms), SIGINT);
+}
+
+TEST(Spawn, LeavesTheChildRunningWhenAskedToSendNothingOnTheParentsDeath) {
+  SpawnOptions none;
+  none.parent_death_signal = 0;
+  EXPECT_EQ(sleep_after_its_parent_is_killed(none, 300ms), std::nullopt);
+}
 
 TEST(Spawn, ReportsTheExitCodeOfTheChild) {
   auto child = shell("exit 3");

@@ -67,11 +67,14 @@ void emit_lines(Child& c, std::FILE* out, bool flush_partial) {
 }
 
 // A node in a process group of its own (a terminal's Ctrl-C reaches only the launcher, which
-// forwards it), its output into a pipe.
+// forwards it), its output into a pipe. A launcher killed outright (SIGKILL, a test's
+// timeout -k) cannot stop its nodes, so each is sent SIGINT by the kernel when the launcher
+// dies, as if the launcher had forwarded a Ctrl-C: the logger closes its files.
 // USV_RESPAWN_COUNT tells a restarted node that it is one (the logger resumes its files).
 process::Child spawn(const NodeSpec& spec, int domain_id, int respawn_count) {
   process::SpawnOptions o;
   o.output = process::SpawnOptions::Output::kPipe;
+  o.parent_death_signal = SIGINT;
   o.environment = spec.env;
   o.environment.push_back({"ROS_DOMAIN_ID", std::to_string(domain_id)});
   o.environment.push_back({"USV_RESPAWN_COUNT", std::to_string(respawn_count)});

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -99,6 +100,7 @@ Child spawn(const std::vector<std::string>& argv_in, const SpawnOptions& options
     throw SpawnError("pipe: " + errno_text(errno));
   }
 
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     const int err = errno;
@@ -115,6 +117,11 @@ Child spawn(const std::vector<std::string>& argv_in, const SpawnOptions& options
     sigprocmask(SIG_SETMASK, &none, nullptr);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    if (options.parent_death_signal != 0) {
+      prctl(PR_SET_PDEATHSIG, options.parent_death_signal);
+      // The parent may have died between fork and prctl: then no signal will come.
+      if (getppid() != parent) raise(options.parent_death_signal);
+    }
     if (out_write >= 0) {
       dup2(out_write, STDOUT_FILENO);
       dup2(out_write, STDERR_FILENO);

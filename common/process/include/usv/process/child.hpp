@@ -4,6 +4,7 @@
 // leader of a process group of its own, with its stdout and stderr in a pipe or a file. A
 // failure to execute is reported by spawn() itself, as a SpawnError naming the file, not by
 // an exit status the caller has to decode.
+#include <signal.h>
 #include <sys/types.h>
 
 #include <chrono>
@@ -45,6 +46,11 @@ struct SpawnOptions {
   // The child's working directory (empty: the parent's). A relative argv[0] is found from
   // there. Tools that litter their working folder (GMT's gmt.history) get a temporary one.
   std::filesystem::path working_directory;
+  // Sent to the child when the thread that spawned it ends, however it ends (SIGKILL
+  // included), so no child outlives a parent that could not stop it; 0: none. Linux's
+  // PR_SET_PDEATHSIG: the parent is the spawning *thread*, so spawn from one that lives as
+  // long as the child should. A parent already gone when the child starts is caught too.
+  int parent_death_signal = SIGTERM;
 };
 
 class Child {
