@@ -213,19 +213,23 @@ TEST(DStarLite, RepairedCostsMatchDijkstraOnLargerUnknownCharts) {
 }
 
 namespace {
-// Bellman-Ford towards the goal with RouteCosts::unseen_land = `c`: a cell weighs 1
+// Bellman-Ford towards the goal with RouteCosts::unseen_land = `c` (0: a wall): a cell weighs 1
 // (water, unknown, the goal), c (believed land no scan has shown) or is a wall (seen
 // land); an edge costs its length times the mean of its two cells' weights, a diagonal
 // needing both corners crossable unless corners may be cut.
-// `land_cost(x)` prices the unseen land cell x (default: c everywhere).
+// `land_cost(x)` prices the unseen land cell x (default: c everywhere), `unknown_cost(x)`
+// the unknown cell x (default: 1).
 double weighted_brute_force_cost(const core::BeliefMap& belief, const core::MotionRules& rules,
                                  double c, Cell from, Cell goal,
-                                 const std::function<double(Cell)>& land_cost = {}) {
+                                 const std::function<double(Cell)>& land_cost = {},
+                                 const std::function<double(Cell)>& unknown_cost = {}) {
   const int w = belief.width(), h = belief.height();
   auto weight = [&](Cell x) {
     if (!belief.in_bounds(x)) return kInf;
-    if (x == goal || belief.passable(x)) return 1.0;
-    if (belief.seen(x)) return kInf;
+    if (x == goal) return 1.0;
+    if (unknown_cost && belief.is_unknown(x)) return unknown_cost(x);
+    if (belief.passable(x)) return 1.0;
+    if (belief.seen(x) || (c == 0.0 && !land_cost)) return kInf;  // c = 0: the chart trusted
     return land_cost ? land_cost(x) : c;
   };
   std::vector<double> d(static_cast<std::size_t>(w * h), kInf);
@@ -330,6 +334,100 @@ TEST(DStarLite, AnUnseenLandCostLetsTheRouteTryAStraitTheChartShowsClosed) {
   };
   EXPECT_EQ(sail(8.0), 16);  // straight through the strait
   EXPECT_GE(sail(0.0), 24);  // round the end of the wall: 12 rows down and 12 up
+}
+
+// RouteCosts::unknown: a cell nothing has shown costs u. After every step the cost from
+// the USV is still the brute force's, on outdated charts (some cells unknown) and on charts
+// with every cell unknown, with the chart's land a wall or a prior.
+TEST(DStarLite, WithACostForUnknownCellsRepairedCostsMatchBruteForceAtEveryStep) {
+  int episodes = 0, steps = 0;
+  struct Prices {
+    double unknown, unseen_land;
+  };
+  for (const Prices p : {Prices{2.0, 0.0}, Prices{1.5, 0.0}, Prices{3.0, 32.0}}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      core::Rng rng(seed + 1700);
+      const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
+      for (bool blank : {false, true}) {
+        const auto believed =
+            blank ? all_unknown(*truth) : std::make_shared<const core::Grid>(outdated(*truth, rng));
+        core::EpisodeConfig cfg;
+        cfg.motion.allow_corner_cutting = seed % 2 == 0;
+        cfg.radar.range_m = seed % 3 == 0 ? 25.0 : 15.0;
+        cfg.step_limit = 200;
+        Cell s, g;
+        if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+        core::Episode ep(truth, cfg);
+        ep.reset(s, g);
+        planning::RouteCosts costs;
+        costs.unseen_land = p.unseen_land;
+        costs.unknown = p.unknown;
+        planning::DStarLitePlanner planner(costs);
+        planner.set_environment(believed, cfg);
+        ASSERT_TRUE(planner.begin_episode(s, g).ok());
+        ++episodes;
+        while (!ep.done()) {
+          const auto action = planner.next_action(ep.observation());
+          const Cell here = ep.position();
+          const double expect =
+              weighted_brute_force_cost(planner.belief(), cfg.motion, p.unseen_land, here, g, {},
+                                        [&](Cell) { return p.unknown; });
+          const double got = planner.search().cost_to_goal(here);
+          if (std::isinf(expect))
+            ASSERT_TRUE(std::isinf(got)) << "u " << p.unknown << " seed " << seed;
+          else
+            ASSERT_NEAR(got, expect, 1e-9) << "u " << p.unknown << " seed " << seed << " step "
+                                           << ep.steps() << (blank ? " all unknown" : " outdated");
+          ep.step(action);
+          ++steps;
+        }
+        EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "u " << p.unknown << " seed " << seed;
+      }
+    }
+  }
+  EXPECT_GT(episodes, 60);
+  EXPECT_GT(steps, 600);
+}
+
+// A cost for unknown cells makes the route prefer water the radar has shown: round a wall
+// whose two ends are equally far, the route takes the end the radar has seen open.
+TEST(DStarLite, AnUnknownCostMakesTheRoutePreferWaterTheRadarHasShown) {
+  // 21 x 21, all unknown but seen water in the south, y = 12..20; start and goal two rows
+  // north of it, 20 cells apart.
+  const int w = 21, h = 21;
+  core::BeliefMap belief;
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h), core::kUnknown);
+  for (int y = 12; y < h; ++y)
+    for (int x = 0; x < w; ++x) occ[static_cast<std::size_t>(y * w + x)] = core::kFree;
+  belief.reset(core::Grid(w, h, 10.0, occ));
+  auto first_step_y = [&](double u) {
+    planning::DStarLite search;
+    planning::RouteCosts costs;
+    costs.unknown = u;
+    search.reset(belief, {}, {0, 10}, {20, 10}, costs);
+    search.compute();
+    // The route's lowest row: 10 straight across when unknown is free (20 against about
+    // 24 through the seen water), the seen water when unknown is dear (80 against about 36).
+    int lowest = 0;
+    for (const Cell c : search.route(100)) lowest = std::max(lowest, c.y);
+    return lowest;
+  };
+  EXPECT_EQ(first_step_y(1.0), 10);
+  EXPECT_GE(first_step_y(4.0), 12);
+}
+
+TEST(DStarLite, RefusesAnUnknownCostBelowOne) {
+  core::BeliefMap belief;
+  belief.reset(core::Grid(3, 3, 10.0, std::vector<std::int8_t>(9, core::kUnknown)));
+  planning::DStarLite search;
+  for (const double u : {0.0, 0.5, -1.0, kInf}) {
+    planning::RouteCosts costs;
+    costs.unknown = u;
+    EXPECT_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, costs), std::invalid_argument) << u;
+  }
+  planning::RouteCosts costs;
+  costs.unknown = 2.0;
+  EXPECT_NO_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, costs));
 }
 
 TEST(DStarLite, RefusesAnUnseenLandCostBelowOne) {

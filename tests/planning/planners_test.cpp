@@ -62,13 +62,16 @@ TEST(Registry, ListsEveryPlannersParameters) {
     EXPECT_FALSE(registry.description(type).empty()) << type;
   }
   const auto& dstar = registry.params("dstar_lite");
-  ASSERT_EQ(dstar.size(), 2u);
+  ASSERT_EQ(dstar.size(), 3u);
   EXPECT_EQ(dstar[0].key, "unseen_land_cost");
   EXPECT_EQ(dstar[0].default_value, "0.0");
   EXPECT_EQ(dstar[0].range, "0 (off) or 1..1000000");
   EXPECT_EQ(dstar[1].key, "unseen_land_prior_cells");
   EXPECT_EQ(dstar[1].default_value, "0.0");
   EXPECT_EQ(dstar[1].range, "0 (off) or 1..1000000");
+  EXPECT_EQ(dstar[2].key, "unknown_cost");
+  EXPECT_EQ(dstar[2].default_value, "1.0");
+  EXPECT_EQ(dstar[2].range, "1..1000000");
 }
 
 // Learning the cost of unseen land needs a cost to learn: alone, or out of range, the

@@ -21,6 +21,10 @@ void RouteCosts::check() const {
                                 prior_cells_range().text(false) + ", not " +
                                 std::to_string(unseen_land_prior_cells));
   }
+  if (!unknown_range().contains(unknown)) {
+    throw std::invalid_argument("the cost of unknown cells must be " + unknown_range().text(false) +
+                                ", not " + std::to_string(unknown));
+  }
   if (unseen_land_prior_cells != 0.0 && trusts_chart()) {
     throw std::invalid_argument(
         "unseen_land_prior_cells learns unseen_land_cost, which is 0 (the chart trusted): set "
@@ -38,6 +42,8 @@ void DStarLite::refresh_weight(core::Cell c) {
     } else {
       w = static_cast<float>(costs_.unseen_land);
     }
+  } else if (c != goal_ && belief_->is_unknown(c)) {
+    w = static_cast<float>(costs_.unknown);
   }
   weight_[static_cast<std::size_t>((c.y + 1) * (width_ + 2) + c.x + 1)] = w;
 }

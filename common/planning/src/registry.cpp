@@ -59,6 +59,11 @@ void register_builtin_planners(PlannerRegistry& registry) {
       "unseen_land_cost the prior weighing as N cells seen, and falls where the chart "
       "proves wrong (README, \"Learning the chart's trust\")",
       RouteCosts::prior_cells_range());
+  dstar_params.add("unknown_cost", &RouteCosts::unknown,
+                   "cost per cell of a cell neither the chart nor a scan has shown (water "
+                   "costs 1; 1 is the paper's \"unknown is free\"); above 1 the route prefers "
+                   "water the radar has shown",
+                   RouteCosts::unknown_range());
   registry.add<RouteCosts>(
       "dstar_lite",
       "D* Lite on a belief map: the believed chart, corrected by every radar scan "

@@ -39,12 +39,16 @@ struct RouteCosts {
   // charted land cells seen, and the cost only falls below it, as far as 1, where the
   // chart proves wrong. An outdated chart's errors are mostly at its coastlines.
   double unseen_land_prior_cells = 0.0;
+  // A cell no scan has shown and the believed chart does not know (-1): 1 is the paper's
+  // "unknown is free"; u > 1 makes the route prefer water the radar has shown.
+  double unknown = 1.0;
   bool trusts_chart() const { return unseen_land == 0.0; }
   bool learns_unseen_land() const { return !trusts_chart() && unseen_land_prior_cells > 0.0; }
   // The values unseen_land may take, for every config that sets it: 0 (off) or 1..1e6
   // (below 1 the octile heuristic would overestimate and routes would not be shortest).
   static config::Range unseen_land_range() { return config::Range::between(1, 1e6).or_off(0); }
   static config::Range prior_cells_range() { return config::Range::between(1, 1e6).or_off(0); }
+  static config::Range unknown_range() { return config::Range::between(1, 1e6); }
   // Throws std::invalid_argument for a value out of its range, or a count with no cost to learn.
   void check() const;
 };
