@@ -123,7 +123,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 9u);
+  ASSERT_EQ(params.size(), 10u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -143,6 +143,8 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[7].default_value, "the model's");
   EXPECT_EQ(params[8].key, "route_unseen_land_prior_cells");
   EXPECT_EQ(params[8].default_value, "the model's");
+  EXPECT_EQ(params[9].key, "route_unknown_cost");
+  EXPECT_EQ(params[9].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -224,6 +226,43 @@ TEST(PolicyPlanner, TheConfigsLearnedRouteCostReplacesTheModels) {
   const PolicyPlanner wall(path, true, 1, wall_options);
   EXPECT_EQ(wall.spec().route_unseen_land_cost, 0.0);
   EXPECT_EQ(wall.spec().route_unseen_land_prior_cells, 0.0);
+}
+
+// The route's price of unknown cells: any guided model's route has one, with or without
+// the chart (the pure generalist's is all unknown at the start); a model without a route,
+// or a price below 1, is refused naming the model or the file and key. Given, it replaces
+// the model's; absent, the model's (1 unless trained with another) stands.
+TEST(PolicyPlanner, TheConfigsUnknownCostReplacesTheModelsForAnyGuidedModel) {
+  TempDir dir;
+  const auto grid = open_grid();
+  MemoryConfig pure, unguided;
+  pure.guided = true;
+  pure.chart_prior = false;
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), pure),
+              0, "pure.safetensors");
+  write_model(dir,
+              make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), unguided), 0,
+              "unguided.safetensors");
+  const auto refused =
+      dir.write("p.yaml", "plugin: policy\nmodel: unguided.safetensors\nroute_unknown_cost: 2\n");
+  expect_refused<nn::ModelFileError>(refused, {"unguided.safetensors", "route_unknown_cost"});
+  const auto bad =
+      dir.write("bad.yaml", "plugin: policy\nmodel: pure.safetensors\nroute_unknown_cost: 0.5\n");
+  expect_refused<config::ConfigError>(bad, {"bad.yaml: route_unknown_cost: must be 1..1000000"});
+  const std::string path = (dir.path() / "pure.safetensors").string();
+  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route_unknown_cost, 1.0);
+  PolicyOptions two;
+  two.route_unknown_cost = 2.0;
+  EXPECT_EQ(PolicyPlanner(path, true, 1, two).spec().route_unknown_cost, 2.0);
+  // A model trained with the price keeps it, and says so in its file.
+  pure.route_unknown_cost = 3.0;
+  const auto priced = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), pure), 0,
+      "priced.safetensors");
+  EXPECT_EQ(PolicyPlanner(priced, true, 1).spec().route_unknown_cost, 3.0);
+  EXPECT_EQ(to_json(PolicyPlanner(priced, true, 1).spec()).at("route_unknown_cost"), 3.0);
+  EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec()).contains("route_unknown_cost"));
 }
 
 // The config's cost replaces the model's for the route, and the route then crosses the

@@ -163,6 +163,35 @@ TEST_F(TrainConfigFile, TheRoutesUnseenLandCostIsForGuidedModelsOnlyAndRecordedI
                    .contains("route_unseen_land_cost"));
 }
 
+TEST_F(TrainConfigFile, TheRoutesUnknownCostIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "
+      "route_unknown_cost: 2}\n",
+      "observation.route_unknown_cost", "only for guided belief models");
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_unknown_cost: 0.5}\n",
+      "observation.route_unknown_cost", "1..1000000");
+  const auto c = load_train_config(
+      dir_.write("train.yaml",
+                 "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: "
+                 "true, chart_prior: false, route_unknown_cost: 2}\n"));
+  EXPECT_DOUBLE_EQ(c.memory.route_unknown_cost, 2.0);
+  core::EpisodeConfig episode;
+  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto j = to_json(spec);
+  EXPECT_EQ(j.at("route_unknown_cost"), 2.0);
+  EXPECT_EQ(observation_spec_from_json(j), spec);
+  // A spec read from a file is checked as a config is.
+  auto bad = j;
+  bad["route_unknown_cost"] = 0.5;
+  EXPECT_THROW(observation_spec_from_json(bad), std::invalid_argument);
+  bad["route_unknown_cost"] = 2.0;
+  bad["guided"] = false;
+  EXPECT_THROW(observation_spec_from_json(bad), std::invalid_argument);
+}
+
 TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec) {
   expect_error(
       "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "

@@ -31,6 +31,14 @@ void check_route_prior_cells(double n, double cost) {
     throw std::invalid_argument(
         "observation route_unseen_land_prior_cells needs a route_unseen_land_cost to learn");
 }
+
+// planning::RouteCosts' rule for the cost of unknown cells.
+void check_route_unknown_cost(double u) {
+  const auto range = planning::RouteCosts::unknown_range();
+  if (!range.contains(u))
+    throw std::invalid_argument("observation route_unknown_cost must be " + range.text(false) +
+                                ", got " + std::to_string(u));
+}
 }  // namespace
 
 const char* to_string(ObservationMode mode) {
@@ -57,7 +65,8 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          guided == o.guided && route_lookahead == o.route_lookahead &&
          coarse_scale == o.coarse_scale && chart_prior == o.chart_prior &&
          route_unseen_land_cost == o.route_unseen_land_cost &&
-         route_unseen_land_prior_cells == o.route_unseen_land_prior_cells;
+         route_unseen_land_prior_cells == o.route_unseen_land_prior_cells &&
+         route_unknown_cost == o.route_unknown_cost;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -105,6 +114,11 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   spec.route_unseen_land_cost = memory.route_unseen_land_cost;
   check_route_prior_cells(memory.route_unseen_land_prior_cells, memory.route_unseen_land_cost);
   spec.route_unseen_land_prior_cells = memory.route_unseen_land_prior_cells;
+  if (memory.route_unknown_cost != 1.0 && !memory.guided)
+    throw std::invalid_argument(
+        "observation route_unknown_cost needs guided: true (it is the route's)");
+  check_route_unknown_cost(memory.route_unknown_cost);
+  spec.route_unknown_cost = memory.route_unknown_cost;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -134,6 +148,7 @@ nlohmann::json to_json(const ObservationSpec& spec) {
       j["route_unseen_land_cost"] = spec.route_unseen_land_cost;
     if (spec.route_unseen_land_prior_cells != 0.0)
       j["route_unseen_land_prior_cells"] = spec.route_unseen_land_prior_cells;
+    if (spec.route_unknown_cost != 1.0) j["route_unknown_cost"] = spec.route_unknown_cost;
   }
   return j;
 }
@@ -177,6 +192,12 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
                                              ? get<double>(json, "route_unseen_land_prior_cells")
                                              : 0.0;
     check_route_prior_cells(spec.route_unseen_land_prior_cells, spec.route_unseen_land_cost);
+    spec.route_unknown_cost =
+        json.contains("route_unknown_cost") ? get<double>(json, "route_unknown_cost") : 1.0;
+    if (spec.route_unknown_cost != 1.0 && !spec.guided)
+      throw std::invalid_argument("observation spec: route_unknown_cost without guided in " +
+                                  json.dump());
+    check_route_unknown_cost(spec.route_unknown_cost);
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
       throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " +
                                   json.dump());
@@ -307,8 +328,11 @@ void ObservationEncoder::begin_episode(const core::Grid& believed, const core::M
     prior = &m.blank;
   }
   if (spec_.guided) {
-    m.route.begin(*prior, rules, start, goal,
-                  {spec_.route_unseen_land_cost, spec_.route_unseen_land_prior_cells});
+    planning::RouteCosts costs;
+    costs.unseen_land = spec_.route_unseen_land_cost;
+    costs.unseen_land_prior_cells = spec_.route_unseen_land_prior_cells;
+    costs.unknown = spec_.route_unknown_cost;
+    m.route.begin(*prior, rules, start, goal, costs);
   } else {
     m.belief.reset(*prior);
   }

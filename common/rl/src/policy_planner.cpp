@@ -89,6 +89,14 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
     }
     spec_.route_unseen_land_cost = *route_unseen_land_cost;
   }
+  if (options.route_unknown_cost) {
+    if (!spec_.memory() || !spec_.guided) {
+      throw nn::ModelFileError(model_path,
+                               "route_unknown_cost is set, but this model has no route (it "
+                               "needs a guided belief model)");
+    }
+    spec_.route_unknown_cost = *options.route_unknown_cost;
+  }
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   actor_ = load_policy_network(file, model_path, spec_);
@@ -212,6 +220,7 @@ struct PolicyParams {
   std::vector<std::filesystem::path> ensemble;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
+  std::optional<double> route_unknown_cost;             // absent: the model's
 };
 
 // A route setting that overrides the model's: absent, the model's stands; given, it must
@@ -239,6 +248,7 @@ PolicyOptions options_of(const PolicyParams& p) {
   o.shield = p.shield;
   o.route_unseen_land_cost = p.route_unseen_land_cost;
   o.route_unseen_land_prior_cells = p.route_unseen_land_prior_cells;
+  o.route_unknown_cost = p.route_unknown_cost;
   o.revisit_limit = p.revisit_limit;
   o.route_margin = p.route_margin;
   for (const auto& e : p.ensemble) o.ensemble.push_back(e.string());
@@ -287,6 +297,10 @@ config::ParamTable<PolicyParams> policy_params() {
                      "guided models: 0 keeps the route's cost of unseen charted land fixed; N "
                      "learns it from the scans, the cost the prior weighing as N cells, as "
                      "dstar_lite's unseen_land_prior_cells");
+  add_route_override(t, "route_unknown_cost", &PolicyParams::route_unknown_cost,
+                     planning::RouteCosts::unknown_range(),
+                     "guided models: the route's cost per cell of a cell neither the chart nor a "
+                     "scan has shown (1: free), as dstar_lite's unknown_cost");
   return t;
 }
 }  // namespace

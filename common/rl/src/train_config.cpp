@@ -164,6 +164,15 @@ ParamTable<TrainConfig> observation_params() {
                  "only for guided belief models (it is the route's)")
       .written_if(
           [](const TrainConfig& c) { return c.memory.route_unseen_land_prior_cells != 0.0; })
+      .add_at<double>(
+          "route_unknown_cost",
+          [](TrainConfig& c) -> double& { return c.memory.route_unknown_cost; },
+          "guided: the route's cost per cell of a cell neither the chart nor a scan has shown; 1 "
+          "assumes it free like water (planning::RouteCosts)",
+          planning::RouteCosts::unknown_range())
+      .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
+                 "only for guided belief models (it is the route's)")
+      .written_if([](const TrainConfig& c) { return c.memory.route_unknown_cost != 1.0; })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -328,8 +337,9 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   auto layout = [](const ObservationSpec& s) {
     nlohmann::json j = to_json(s);
     // chart_prior and the route's costs are no network inputs: this config's stand.
-    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
-                          "route_unseen_land_cost", "route_unseen_land_prior_cells"})
+    for (const char* k :
+         {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
+          "route_unseen_land_cost", "route_unseen_land_prior_cells", "route_unknown_cost"})
       j.erase(k);
     return j;
   };
@@ -341,6 +351,7 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   model.chart_prior = spec.chart_prior;
   model.route_unseen_land_cost = spec.route_unseen_land_cost;
   model.route_unseen_land_prior_cells = spec.route_unseen_land_prior_cells;
+  model.route_unknown_cost = spec.route_unknown_cost;
   return model;
 }
 

@@ -40,8 +40,9 @@
 // route_unseen_land_cost (guided) is planning::RouteCosts::unseen_land for the route:
 // 0 plans it round every charted land cell, c >= 1 lets it cross charted land no scan has
 // shown at c per cell; route_unseen_land_prior_cells (N) lets the route learn c from the
-// episode's scans (planning::RouteCosts). Like chart_prior they are no network inputs, only
-// what the route says.
+// episode's scans (planning::RouteCosts); route_unknown_cost (u >= 1) is RouteCosts::unknown,
+// the route's cost of a cell neither the chart nor a scan has shown. Like chart_prior they
+// are no network inputs, only what the route says.
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -90,6 +91,8 @@ struct ObservationSpec {
   double route_unseen_land_cost = 0.0;
   // planning::RouteCosts::unseen_land_prior_cells for the route (0: the cost stays fixed).
   double route_unseen_land_prior_cells = 0.0;
+  // planning::RouteCosts::unknown for the route (1: unknown is free, the paper's assumption).
+  double route_unknown_cost = 1.0;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
@@ -122,6 +125,7 @@ struct MemoryConfig {
   bool chart_prior = true;
   double route_unseen_land_cost = 0.0;
   double route_unseen_land_prior_cells = 0.0;
+  double route_unknown_cost = 1.0;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,

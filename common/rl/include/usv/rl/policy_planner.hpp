@@ -43,6 +43,8 @@ struct PolicyOptions {
   // When given, replaces the model's count (0: the cost stays fixed; N: the route learns it
   // from the scans, planning::RouteCosts).
   std::optional<double> route_unseen_land_prior_cells;
+  // When given, replaces the model's ObservationSpec::route_unknown_cost.
+  std::optional<double> route_unknown_cost;
   // Guided models: at a cell visited more than this many times, the route's next move (0: never).
   int revisit_limit = 0;
   // Guided models, deterministic: the route's next move unless the network's most probable
