@@ -8,8 +8,8 @@
 # scenario's rules (2-8 km pairs, step limit 400, 500 m radar) with its chart swapped, so the
 # rules are exactly the zero-shot suite's. Prints the head of a suite over them, up to its
 # `planners:`: EPISODES pairs per chart, suite seed 5 (the zero-shot tables use 1 and 2), and
-# the zero-shot suite's knowledge blocks (MODES "known partial" leaves out unknown mode;
-# default: all three).
+# the zero-shot suite's knowledge blocks, those MODES names (default "known partial unknown";
+# "known partial" leaves out unknown mode).
 training_chart_suite_head() {
   local root="$1" out="$2" episodes="$3" modes="${4:-known partial unknown}" charts c name
   charts=$(sed -n 's|^  - \.\./charts/\(.*\)\.yaml$|\1|p' "$root/config/scenarios/generalist_train_wide.yaml")
@@ -26,6 +26,8 @@ training_chart_suite_head() {
   done
   local block
   block=$(sed -n '/^knowledge:/,/^planners:/p' "$root/config/suites/zero_shot.yaml" | sed '/^planners:/d')
+  case " $modes " in *" known "*) ;; *) block=$(sed '/mode: known}/d' <<< "$block") ;; esac
+  case " $modes " in *" partial "*) ;; *) block=$(sed '/mode: partial/,/}/d' <<< "$block") ;; esac
   case " $modes " in *" unknown "*) ;; *) block=$(sed '/mode: unknown/d' <<< "$block") ;; esac
   echo "$block"
 }

@@ -15,6 +15,8 @@
 # "route_unseen_land_cost: 32" for the guided models; the suites then go to
 # OUT_DIR/seedS/suite_KEY and the table to OUT_DIR/seeds_KEY.md (KEY: the last line's key,
 # or SEEDS_TAG from the environment when set, "" for none).
+# EXTRA_PLANNERS="NAME=CONFIG ..." in the environment adds classical planners to the suite,
+# their rows to the tables and their pairs to the pair-by-pair comparison.
 # SUITE (default config/suites/zero_shot.yaml; also zero_shot_utm.yaml) names the suite, and
 # SUITE_SEED=N in the environment replaces its pair seed (the README's "new pairs": 2); the
 # suites and the table then carry the suite's name and seed (suite_KEY_utm_seed2, ...).
@@ -50,11 +52,18 @@ for seed in 1 2 3; do
       -e "s|^  generalist_guided: .*|  learned: $planner|" \
       -e 's|^picture: .*|picture: learned|' ${SUITE_SEED:+-e "s|^seed: .*|seed: $SUITE_SEED|"} \
       "$suite_file" > "$dir/suite$tag_suffix.yaml"
+  # EXTRA_PLANNERS: more classical planners beside the suite's ("NAME=CONFIG ...").
+  for extra in ${EXTRA_PLANNERS:-}; do
+    sed -i "/^planners:/a\\  ${extra%%=*}: $(realpath "${extra#*=}")" "$dir/suite$tag_suffix.yaml"
+  done
   "$usv" suite --config "$dir/suite$tag_suffix.yaml" --out "$dir/suite$tag_suffix" > /dev/null
 done
-python3 - "$out" "$config" "$tag_suffix" "$keys" "$suite_file" "${SUITE_SEED:-}" <<'PY' | tee "$out/seeds$tag_suffix.md"
+extra_names=""
+for extra in ${EXTRA_PLANNERS:-}; do extra_names+="${extra%%=*} "; done
+python3 - "$out" "$config" "$tag_suffix" "$keys" "$suite_file" "${SUITE_SEED:-}" "$extra_names" <<'PY' | tee "$out/seeds$tag_suffix.md"
 import json, math, statistics, sys
-out, config, tag_suffix, keys, suite_file, suite_seed = sys.argv[1:7]
+out, config, tag_suffix, keys, suite_file, suite_seed, extra_names = sys.argv[1:8]
+extra = tuple(extra_names.split())
 suite = "suite" + tag_suffix
 runs = [json.load(open(f"{out}/seed{s}/{suite}/results.json")) for s in (1, 2, 3)]
 def pooled(rows, mode, planner):
@@ -74,7 +83,7 @@ print(f"Learned planner: {config}, seeds 1-3{', with ' + keys if keys else ''}; 
 print("| knowledge | planner | success % | mean path / optimum | SPL | collisions | timeouts |")
 print("|---|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
-    for planner in ("astar", "dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart", "greedy"):
+    for planner in ("astar", "dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart", "greedy") + extra:
         s, r, c, t, spl = pooled(runs[0], mode, planner)
         print(f"| {mode} | {planner} | {s:.1f} | {r:.3f} | {spl:.3f} | {c} | {t} |")
     stats = [pooled(rows, mode, "learned") for rows in runs]
@@ -113,7 +122,7 @@ print("\nLearned against D* Lite, pair by pair: pairs only the learned / only D*
 print("| knowledge | against | seed 1 | seed 2 | seed 3 | 3 seeds pooled |")
 print("|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
-    for base in ("dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart"):
+    for base in ("dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart") + extra:
         theirs = results(1, mode, base)
         per_seed = [results(s, mode, "learned") for s in (1, 2, 3)]
         pooled_pairs = paired(sum(per_seed, []), theirs * 3)

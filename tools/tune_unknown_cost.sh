@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Chooses the route's cost of a cell neither the chart nor a scan has shown (`unknown_cost`
+# of dstar_lite, `route_unknown_cost` of the pure generalist) on the TRAINING charts, so
+# the held-out suites stay unseen by the choice:
+#
+#   tools/tune_unknown_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS]
+#
+# COSTS (default "1 1.5 2 3 4"; 1 = unknown is free, the paper's assumption) is tried for
+# D* Lite and for the pure generalist (models/generalist.safetensors with its shipped
+# settings) on the 16 charts of config/scenarios/generalist_train_wide.yaml, EPISODES
+# (default 200) random pairs per chart with the zero-shot suite's rules (2-8 km apart, step
+# limit 400, 500 m radar), unknown mode, suite seed 5 (the zero-shot tables use 1 and 2).
+# Prints success, mean path / optimum, SPL and timeouts per planner, pooled over the charts,
+# and writes OUT_DIR/tune.md. ~40 s for 200 pairs on an idle core.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(realpath "${1:-$root/build}")"
+out="$(realpath -m "${2:-$root/runs/tune_unknown_cost}")"
+episodes="${3:-200}"
+costs="${4:-1 1.5 2 3 4}"
+usv="$build/bin/usv"
+[ -x "$usv" ] || { echo "tune_unknown_cost: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
+mkdir -p "$out/planners"
+
+. "$root/tools/training_chart_scenarios.sh"
+head="$(training_chart_suite_head "$root" "$out" "$episodes" "unknown")"
+# The shipped pure generalist's config, its model's path made absolute, its route's price swept.
+pure_config() {
+  grep -v -e '^#' -e '^route_unknown_cost:' "$root/config/planners/generalist.yaml" |
+    sed "s|^model: .*|model: $root/models/generalist.safetensors|"
+}
+{
+  echo "$head"
+  echo "planners:"
+  for u in $costs; do
+    printf 'plugin: dstar_lite\nunknown_cost: %s\n' "$u" > "$out/planners/dstar_lite_$u.yaml"
+    { pure_config; echo "route_unknown_cost: $u"; } > "$out/planners/pure_$u.yaml"
+    echo "  dstar_lite_$u: $out/planners/dstar_lite_$u.yaml"
+    echo "  pure_$u: $out/planners/pure_$u.yaml"
+  done
+} > "$out/suite.yaml"
+"$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
+
+python3 - "$out" <<'PY' | tee "$out/tune.md"
+import json, sys
+out = sys.argv[1]
+rows = json.load(open(f"{out}/suite/results.json"))
+print("| planner (unknown mode) | success | path ÷ opt | SPL | timeouts |")
+print("|---|---|---|---|---|")
+for p in dict.fromkeys(r["planner"] for r in rows):
+    sel = [r for r in rows if r["planner"] == p]
+    n = sum(r["episodes"] for r in sel)
+    ok = sum(r["success_rate"] * r["episodes"] for r in sel)
+    path = sum(r["mean_path_length_ratio"] * r["success_rate"] * r["episodes"] for r in sel) / ok
+    spl = sum(r["spl"] * r["episodes"] for r in sel) / n
+    print(f"| {p} | {100 * ok / n:.1f} % | {path:.3f} | {spl:.4f} | {sum(r['timeouts'] for r in sel)} |")
+PY
