@@ -5,7 +5,8 @@
 # generalists (guided: with the D* Lite route in the observation, its route cost of unseen
 # charted land as shipped; guided_trust: the chart trusted) are the shipped models; the
 # other learners get a short training run first (latency does not depend on how
-# well a network is trained, only on its shape).
+# well a network is trained, only on its shape). Then the D* Lite and guided variants in
+# partial mode on the held-out Broughton chart, where the route's repairs are largest.
 #   benchmarks/rl/bench_decision_latency.sh [BUILD_DIR] [EPISODES]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -44,4 +45,26 @@ for name in astar dstar_lite cnn_ppo generalist guided guided_trust ppo dqn sac;
   line=$(grep decision_stats "$work/$name.out")
   f() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p" <<<"$line"; }
   printf '%-8s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)"
+done
+kill -INT "${pids[0]}"; wait "${pids[0]}" || true; pids=()
+
+# The same in partial mode on a held-out chart (Broughton, 250 m cells, the outside check's
+# perturbations): where an outdated chart proves wrong, the guided route learning the chart's
+# trust reprices whole classes of charted land, and each repricing repairs much of the route.
+partial="$work/broughton_partial.yaml"
+sed "s|^chart: \.\./\.\./|chart: $root/config/|" "$root/config/scenarios/heldout_utm/broughton_random.yaml" > "$partial"
+sed -n '/mode: partial/,/}/p' "$root/config/suites/zero_shot_outside.yaml" | sed '1s/^  - /knowledge: /' >> "$partial"
+planner[guided_fixed]="$root/config/planners/generalist_guided_fixed_price.yaml"
+planner[dstar_learned]="$root/config/planners/dstar_lite_learned_chart.yaml"
+"$bin/usv_chart_node" --scenario "$partial" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
+echo "partial mode, held-out Broughton:"
+for name in dstar_lite dstar_learned guided guided_fixed guided_trust; do
+  "$bin/usv_planner_node" --planner-config "${planner[$name]}" --scenario "$partial" --stats --domain "$domain" \
+    > "$work/$name.partial.out" 2>/dev/null &
+  p=$!
+  "$bin/usv_radar_sim_node" --scenario "$partial" --episodes "$episodes" --domain "$domain" >/dev/null 2>&1
+  kill -INT "$p"
+  wait "$p" || true
+  line=$(grep decision_stats "$work/$name.partial.out")
+  printf '%-13s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)"
 done
