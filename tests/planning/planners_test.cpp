@@ -96,6 +96,22 @@ TEST(Registry, RefusesALearnedUnseenLandCostWithoutACostNamingTheFile) {
   EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
 }
 
+TEST(Registry, RefusesAnUnknownCostBelowOneNamingTheFileAndKey) {
+  usv::testing::TempDir dir;
+  for (const char* value : {"0.5", "0", "-2", "free"}) {
+    const auto f =
+        dir.write("d.yaml", std::string("plugin: dstar_lite\nunknown_cost: ") + value + "\n");
+    try {
+      planning::make_planner(f.string(), std::nullopt);
+      FAIL() << value;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("d.yaml: unknown_cost"), std::string::npos) << e.what();
+    }
+  }
+  const auto ok = dir.write("ok.yaml", "plugin: dstar_lite\nunknown_cost: 2\n");
+  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
+}
+
 TEST(Registry, RefusesAnUnseenLandCostBelowOneNamingTheFileAndKey) {
   usv::testing::TempDir dir;
   const auto f = dir.write("d.yaml", "plugin: dstar_lite\nunseen_land_cost: 0.5\n");
