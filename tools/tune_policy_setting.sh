@@ -9,8 +9,8 @@
 # config/scenarios/generalist_train_wide.yaml, EPISODES (default 50) random pairs per chart
 # with the zero-shot suite's rules and all three of its knowledge blocks, suite seed 5 (the
 # zero-shot tables use 1 and 2; tools/training_chart_scenarios.sh). Prints success, mean
-# path / optimum, SPL and timeouts per planner and mode, pooled over the charts, and writes
-# OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
+# path / optimum, SPL and timeouts per planner and mode, pooled over the charts
+# (tools/pooled_table.py), and writes OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
 # training seeds, models/seeds/).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -43,21 +43,4 @@ head="$(training_chart_suite_head "$root" "$out" "$episodes")"
 } > "$out/suite.yaml"
 "$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
 
-python3 - "$out" <<'PY' | tee "$out/tune.md"
-import json, sys
-out = sys.argv[1]
-rows = json.load(open(f"{out}/suite/results.json"))
-modes = list(dict.fromkeys(r["knowledge"] for r in rows))
-print("| planner | " + " | ".join(f"{m}: success / path ÷ opt / SPL (timeouts)" for m in modes) + " |")
-print("|---|" + "---|" * len(modes))
-for p in dict.fromkeys(r["planner"] for r in rows):
-    cells = []
-    for mode in modes:
-        sel = [r for r in rows if r["planner"] == p and r["knowledge"] == mode]
-        n = sum(r["episodes"] for r in sel)
-        ok = sum(r["success_rate"] * r["episodes"] for r in sel)
-        path = sum(r["mean_path_length_ratio"] * r["success_rate"] * r["episodes"] for r in sel) / ok
-        spl = sum(r["spl"] * r["episodes"] for r in sel) / n
-        cells.append(f"{100 * ok / n:.1f} % / {path:.3f} / {spl:.4f} ({sum(r['timeouts'] for r in sel)})")
-    print(f"| {p} | " + " | ".join(cells) + " |")
-PY
+"$root/tools/pooled_table.py" "$out/suite/results.json" | tee "$out/tune.md"

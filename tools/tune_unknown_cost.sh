@@ -10,8 +10,8 @@
 # settings) on the 16 charts of config/scenarios/generalist_train_wide.yaml, EPISODES
 # (default 200) random pairs per chart with the zero-shot suite's rules (2-8 km apart, step
 # limit 400, 500 m radar), unknown mode, suite seed 5 (the zero-shot tables use 1 and 2).
-# Prints success, mean path / optimum, SPL and timeouts per planner, pooled over the charts,
-# and writes OUT_DIR/tune.md. ~40 s for 200 pairs on an idle core.
+# Prints success, mean path / optimum, SPL and timeouts per planner, pooled over the charts
+# (tools/pooled_table.py), and writes OUT_DIR/tune.md. ~40 s for 200 pairs on an idle core.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -41,17 +41,4 @@ pure_config() {
 } > "$out/suite.yaml"
 "$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
 
-python3 - "$out" <<'PY' | tee "$out/tune.md"
-import json, sys
-out = sys.argv[1]
-rows = json.load(open(f"{out}/suite/results.json"))
-print("| planner (unknown mode) | success | path ÷ opt | SPL | timeouts |")
-print("|---|---|---|---|---|")
-for p in dict.fromkeys(r["planner"] for r in rows):
-    sel = [r for r in rows if r["planner"] == p]
-    n = sum(r["episodes"] for r in sel)
-    ok = sum(r["success_rate"] * r["episodes"] for r in sel)
-    path = sum(r["mean_path_length_ratio"] * r["success_rate"] * r["episodes"] for r in sel) / ok
-    spl = sum(r["spl"] * r["episodes"] for r in sel) / n
-    print(f"| {p} | {100 * ok / n:.1f} % | {path:.3f} | {spl:.4f} | {sum(r['timeouts'] for r in sel)} |")
-PY
+"$root/tools/pooled_table.py" "$out/suite/results.json" | tee "$out/tune.md"

@@ -12,8 +12,8 @@
 # zero-shot tables use 1 and 2). PRIOR_CELLS (default none; the README's "8" and
 # "2 4 8 16 32 64") adds, per N, both planners at c = 32 learning the cost from the scans
 # (`unseen_land_prior_cells: N`, `route_unseen_land_prior_cells: N`). Prints success, mean
-# path / optimum and timeouts per planner and mode, pooled over the charts, and writes
-# OUT_DIR/tune.md.
+# path / optimum, SPL and timeouts per planner and mode, pooled over the charts
+# (tools/pooled_table.py), and writes OUT_DIR/tune.md.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -48,19 +48,4 @@ head="$(training_chart_suite_head "$root" "$out" "$episodes" "known partial")"
 } > "$out/suite.yaml"
 "$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
 
-python3 - "$out" <<'PY' | tee "$out/tune.md"
-import json, sys
-out = sys.argv[1]
-rows = json.load(open(f"{out}/suite/results.json"))
-print("| planner | known: success / path ÷ opt (timeouts) | partial |")
-print("|---|---|---|")
-for p in dict.fromkeys(r["planner"] for r in rows):
-    cells = []
-    for mode in ("known", "partial"):
-        sel = [r for r in rows if r["planner"] == p and r["knowledge"] == mode]
-        n = sum(r["episodes"] for r in sel)
-        ok = sum(r["success_rate"] * r["episodes"] for r in sel)
-        path = sum(r["mean_path_length_ratio"] * r["success_rate"] * r["episodes"] for r in sel) / ok
-        cells.append(f"{100 * ok / n:.1f} % / {path:.3f} ({sum(r['timeouts'] for r in sel)})")
-    print(f"| {p} | {cells[0]} | {cells[1]} |")
-PY
+"$root/tools/pooled_table.py" "$out/suite/results.json" | tee "$out/tune.md"

@@ -33,18 +33,25 @@ for learner in ppo dqn sac; do
 done
 
 domain=$(( 150 + $$ % 80 ))
-"$bin/usv_chart_node" --chart "$root/config/charts/zhoushan.yaml" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
-printf '%-8s %10s %10s %10s\n' learner decisions p50_us p99_us
-for name in astar dstar_lite cnn_ppo generalist guided guided_trust ppo dqn sac; do
-  "$bin/usv_planner_node" --planner-config "${planner[$name]}" --scenario "$scenario" --stats --domain "$domain" \
-    > "$work/$name.out" 2>/dev/null &
+# measure NAME SCENARIO TAG: the planner NAME in the graph of SCENARIO (its chart node already
+# up), one line of decisions, p50 and p99 from the planner node's --stats.
+measure() {
+  local name="$1" scn="$2" out="$work/$1.$3.out" p line
+  "$bin/usv_planner_node" --planner-config "${planner[$name]}" --scenario "$scn" --stats --domain "$domain" \
+    > "$out" 2>/dev/null &
   p=$!
-  "$bin/usv_radar_sim_node" --scenario "$scenario" --episodes "$episodes" --domain "$domain" >/dev/null 2>&1
+  "$bin/usv_radar_sim_node" --scenario "$scn" --episodes "$episodes" --domain "$domain" >/dev/null 2>&1
   kill -INT "$p"
   wait "$p" || true
-  line=$(grep decision_stats "$work/$name.out")
+  line=$(grep decision_stats "$out")
   f() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p" <<<"$line"; }
-  printf '%-8s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)"
+  printf '%-13s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)"
+}
+
+"$bin/usv_chart_node" --chart "$root/config/charts/zhoushan.yaml" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
+printf '%-13s %10s %10s %10s\n' learner decisions p50_us p99_us
+for name in astar dstar_lite cnn_ppo generalist guided guided_trust ppo dqn sac; do
+  measure "$name" "$scenario" known
 done
 kill -INT "${pids[0]}"; wait "${pids[0]}" || true; pids=()
 
@@ -59,12 +66,5 @@ planner[dstar_learned]="$root/config/planners/dstar_lite_learned_chart.yaml"
 "$bin/usv_chart_node" --scenario "$partial" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
 echo "partial mode, held-out Broughton:"
 for name in dstar_lite dstar_learned guided guided_fixed guided_trust; do
-  "$bin/usv_planner_node" --planner-config "${planner[$name]}" --scenario "$partial" --stats --domain "$domain" \
-    > "$work/$name.partial.out" 2>/dev/null &
-  p=$!
-  "$bin/usv_radar_sim_node" --scenario "$partial" --episodes "$episodes" --domain "$domain" >/dev/null 2>&1
-  kill -INT "$p"
-  wait "$p" || true
-  line=$(grep decision_stats "$work/$name.partial.out")
-  printf '%-13s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)"
+  measure "$name" "$partial" partial
 done

@@ -23,7 +23,9 @@ check "launcher exits 0 after Ctrl-C (got $rc)" '[ "$rc" -eq 0 ]'
 check "graph stops within 10 s (took $took s)" '[ "$took" -le 10 ]'
 check "every node stopped cleanly" '[ "$(grep -c "exited with status 0" "$tmp/out.txt")" -eq 4 ]'
 check "logger kept the finished episodes" 'grep -q "\"outcome\"" "$tmp/run/episodes.json"'
-check "no node process is left" '! pgrep -f "domain $domain" >/dev/null && ! pgrep -f "$tmp/run" >/dev/null'
+# By the nodes' environment (usv launch passes ROS_DOMAIN_ID): "--domain $domain" in a command line
+# would also match another test's --domain 1$domain.
+check "no node process is left" '[ -z "$(domain_processes)" ] && ! pgrep -f "$tmp/run" >/dev/null'
 [ "$fails" -eq 0 ] || { cat "$tmp/out.txt" | tail -20; }
 
 launch_demo_with_greedy "$tmp/killed" "$tmp/killed.txt"
