@@ -38,6 +38,8 @@ place() {  # KIND SHIPPED_NAME: seed 1 from models/, seeds 2 and 3 from models/s
   done
 }
 
+. "$root/tools/held_out_pair_sets.sh"
+
 # The shipped generalist configs' revisit limit (config/planners/generalist*.yaml).
 limit="${REVISIT_LIMIT:-$(sed -n 's/^revisit_limit: *\([0-9]*\).*/\1/p' "$root/config/planners/generalist_guided.yaml")}"
 [ -n "$limit" ] || { echo "generalist_seeds: no revisit_limit in config/planners/generalist_guided.yaml" >&2; exit 1; }
@@ -47,11 +49,7 @@ suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]; tables named by the last key, as
   tag="${keys##*$'\n'}"; tag="${tag%%:*}"
   keys="revisit_limit: $limit${keys:+$'\n'$keys}"
   export SEEDS_TAG="$tag"
-  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
-  SUITE_SEED=2 "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
-  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_utm.yaml"
-  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_fresh.yaml"
-  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_outside.yaml"
+  on_held_out_pair_sets "$root" "$build" "$dir" "$config" "$keys"
 }
 
 place guided generalist_guided

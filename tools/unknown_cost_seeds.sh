@@ -30,13 +30,9 @@ shipped() {  # SEED: the shipped pure model of that training seed
   if [ "$1" = 1 ]; then echo "$root/models/generalist.safetensors"
   else echo "$root/models/seeds/generalist_seed$1.safetensors"; fi
 }
+. "$root/tools/held_out_pair_sets.sh"
 five_sets() {  # DIR KEYS
-  local dir="$1" keys="$2" config="$root/config/train/generalist_long.yaml" s
-  "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
-  SUITE_SEED=2 "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys"
-  for s in utm fresh outside; do
-    "$root/tools/zero_shot_seeds.sh" "$build" "$dir" "" "$config" "$keys" "$root/config/suites/zero_shot_$s.yaml"
-  done
+  on_held_out_pair_sets "$root" "$build" "$1" "$root/config/train/generalist_long.yaml" "$2"
 }
 
 for seed in 1 2 3; do

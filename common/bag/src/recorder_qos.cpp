@@ -13,13 +13,14 @@ namespace usv::bag {
 
 namespace dds = eprosima::fastdds::dds;
 
-dds::DomainParticipantQos recorder_participant_qos(const std::string& name) {
+dds::DomainParticipantQos recorder_participant_qos(const std::string& name, bool* secured) {
   dds::DomainParticipantQos pqos = dds::PARTICIPANT_QOS_DEFAULT;
   pqos.name(name);
   // A recorder usually joins a running graph: it must find every participant within a short
   // run, and they it.
   usv::dds::use_fast_discovery(pqos);
-  usv::dds::add_security_properties(pqos, usv::dds::default_enclave(name));
+  const auto security = usv::dds::add_security_properties(pqos, usv::dds::default_enclave(name));
+  if (secured) *secured = security.secured;
   // A recorder takes samples in bursts from many writers: a deep shared-memory port queue keeps
   // a burst from overflowing it (a dropped datagram costs a NACK/repair round trip), and UDP
   // stays for other hosts.

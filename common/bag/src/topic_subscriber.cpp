@@ -90,9 +90,7 @@ bool TopicFilter::wanted(const std::string& topic) const {
 
 TopicSubscriber::TopicSubscriber(int domain_id, TopicFilter filter, SampleSink& sink)
     : filter_(std::move(filter)), sink_(sink) {
-  dds::DomainParticipantQos pqos = recorder_participant_qos("usv_bag_recorder");
-  for (const auto& property : pqos.properties().properties())
-    secured_ = secured_ || property.name() == "dds.sec.auth.plugin";
+  dds::DomainParticipantQos pqos = recorder_participant_qos("usv_bag_recorder", &secured_);
   if (const int port = usv::dds::keep_off_zombie_ports(domain_id, pqos); port != 0) {
     std::cerr << "usv bag record: the shared-memory port " << port << " of a killed participant is "
               << "still mapped by live ones; recording over UDP only (README \"Crashes\")\n";

@@ -10,8 +10,10 @@
 namespace usv::bag {
 
 // Participant named `name`: shared-memory transport with a large segment and a deep port queue
-// (a recorder takes bursts from many writers), plus UDPv4 for other hosts.
-eprosima::fastdds::dds::DomainParticipantQos recorder_participant_qos(const std::string& name);
+// (a recorder takes bursts from many writers), plus UDPv4 for other hosts; secured as the
+// environment says (`*secured`, when given, says whether it is).
+eprosima::fastdds::dds::DomainParticipantQos recorder_participant_qos(const std::string& name,
+                                                                      bool* secured = nullptr);
 
 // The reader for one topic: the writer's reliability and durability (transient and persistent
 // are requested as transient local), KEEP_ALL, and the reliable-reader timings.
