@@ -539,3 +539,132 @@ TEST(DStarLite, RefusesALearnedUnseenLandCostWithoutACostOrBelowOneCell) {
   }
   EXPECT_NO_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, planning::RouteCosts{32.0, 1.0}));
 }
+
+// RouteCosts::defer_repricing: the price a scan teaches applies from the next scan on. At
+// every step of outdated-chart episodes, the deferred route's prices are the exact route's
+// of one scan before (both fed the same scans), its cost from the USV is still the brute
+// force's at those prices, and after_action() brings it level with the exact route.
+TEST(DStarLite, DeferredRepricingIsExactAtThePricesOfTheScanBefore) {
+  int steps = 0, lagging = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    core::Rng rng(seed + 2300);
+    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
+    const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
+    core::EpisodeConfig cfg;
+    cfg.radar.range_m = 15.0;
+    cfg.step_limit = 200;
+    Cell s, g;
+    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+    core::Episode ep(truth, cfg);
+    ep.reset(s, g);
+    planning::RouteCosts exact_costs{32.0, 4.0};
+    planning::RouteCosts deferred_costs = exact_costs;
+    deferred_costs.defer_repricing = true;
+    planning::DStarLitePlanner exact(exact_costs), deferred(deferred_costs);
+    for (auto* p : {&exact, &deferred}) {
+      p->set_environment(believed, cfg);
+      ASSERT_TRUE(p->begin_episode(s, g).ok());
+    }
+    auto prices = [&](const planning::DStarLitePlanner& p) {
+      std::vector<double> out;
+      for (int y = 0; y < believed->height(); ++y)
+        for (int x = 0; x < believed->width(); ++x)
+          if (believed->value({x, y}) >= core::kWaterBelow)
+            out.push_back(p.memory().unseen_land_cost({x, y}));
+      return out;
+    };
+    auto exact_cost_at_its_prices = [&](const planning::DStarLitePlanner& p, Cell here) {
+      return weighted_brute_force_cost(p.belief(), cfg.motion, 32.0, here, g,
+                                       [&](Cell x) { return p.memory().unseen_land_cost(x); });
+    };
+    std::vector<double> exact_before = prices(exact);
+    while (!ep.done()) {
+      const Cell here = ep.position();
+      const auto action = deferred.next_action(ep.observation());
+      exact.next_action(ep.observation());
+      ASSERT_EQ(prices(deferred), exact_before) << "seed " << seed << " step " << ep.steps();
+      const double expect = exact_cost_at_its_prices(deferred, here);
+      if (std::isinf(expect))
+        ASSERT_TRUE(std::isinf(deferred.search().cost_to_goal(here)));
+      else
+        ASSERT_NEAR(deferred.search().cost_to_goal(here), expect, 1e-9) << "seed " << seed;
+      exact_before = prices(exact);
+      if (prices(deferred) != exact_before) ++lagging;
+      deferred.after_action();
+      ASSERT_EQ(prices(deferred), exact_before) << "seed " << seed << " step " << ep.steps();
+      const double level = exact_cost_at_its_prices(deferred, here);
+      if (std::isinf(level))
+        ASSERT_TRUE(std::isinf(deferred.search().cost_to_goal(here)));
+      else
+        ASSERT_NEAR(deferred.search().cost_to_goal(here), level, 1e-9) << "seed " << seed;
+      ep.step(action);
+      ++steps;
+    }
+  }
+  EXPECT_GT(steps, 200);
+  EXPECT_GT(lagging, 10);  // the charts are 15 % wrong: prices did fall, a scan late
+}
+
+// Planner::after_action() only moves the work: a deferred route whose planner is never
+// given it reprices at its next decision instead, and every move, route cost and price is
+// the same.
+TEST(DStarLite, DeferredRepricingGivesTheSameMovesWithOrWithoutAfterAction) {
+  int episodes = 0, repricings = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    core::Rng rng(seed + 2400);
+    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 20, 14, 0.25));
+    const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
+    core::EpisodeConfig cfg;
+    cfg.radar.range_m = 15.0;
+    cfg.step_limit = 200;
+    Cell s, g;
+    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+    auto sail = [&](bool call_after_action) {
+      planning::RouteCosts costs{32.0, 4.0};
+      costs.defer_repricing = true;
+      planning::DStarLitePlanner planner(costs);
+      planner.set_environment(believed, cfg);
+      EXPECT_TRUE(planner.begin_episode(s, g).ok());
+      core::Episode ep(truth, cfg);
+      ep.reset(s, g);
+      auto price_sum = [&] {  // over the chart's land
+        double sum = 0.0;
+        for (int i = 0; i < believed->width() * believed->height(); ++i)
+          if (believed->value(believed->cell_at(i)) >= core::kWaterBelow)
+            sum += planner.memory().unseen_land_cost(believed->cell_at(i));
+        return sum;
+      };
+      std::vector<double> at_decisions;  // route cost and prices
+      while (!ep.done()) {
+        const Cell here = ep.position();
+        ep.step(planner.next_action(ep.observation()));
+        at_decisions.push_back(planner.search().cost_to_goal(here));
+        at_decisions.push_back(price_sum());
+        if (!call_after_action) continue;
+        const double before = price_sum();
+        planner.after_action();
+        if (price_sum() != before) ++repricings;
+      }
+      return std::make_pair(ep.path(), at_decisions);
+    };
+    EXPECT_EQ(sail(true), sail(false)) << "seed " << seed;
+    ++episodes;
+  }
+  EXPECT_GT(episodes, 5);
+  EXPECT_GT(repricings, 10);  // after_action() did reprice
+}
+
+TEST(DStarLite, RefusesDeferredRepricingWithNothingLearned) {
+  core::BeliefMap belief;
+  belief.reset(core::Grid(3, 3, 10.0, std::vector<std::int8_t>(9, core::kFree)));
+  planning::DStarLite search;
+  for (const planning::RouteCosts base : {planning::RouteCosts{}, planning::RouteCosts{32.0}}) {
+    planning::RouteCosts costs = base;
+    costs.defer_repricing = true;
+    EXPECT_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, costs), std::invalid_argument);
+    EXPECT_THROW(planning::DStarLitePlanner{costs}, std::invalid_argument);
+  }
+  planning::RouteCosts learned{32.0, 8.0};
+  learned.defer_repricing = true;
+  EXPECT_NO_THROW(search.reset(belief, {}, {0, 0}, {2, 2}, learned));
+}

@@ -62,7 +62,7 @@ TEST(Registry, ListsEveryPlannersParameters) {
     EXPECT_FALSE(registry.description(type).empty()) << type;
   }
   const auto& dstar = registry.params("dstar_lite");
-  ASSERT_EQ(dstar.size(), 3u);
+  ASSERT_EQ(dstar.size(), 4u);
   EXPECT_EQ(dstar[0].key, "unseen_land_cost");
   EXPECT_EQ(dstar[0].default_value, "0.0");
   EXPECT_EQ(dstar[0].range, "0 (off) or 1..1000000");
@@ -72,6 +72,30 @@ TEST(Registry, ListsEveryPlannersParameters) {
   EXPECT_EQ(dstar[2].key, "unknown_cost");
   EXPECT_EQ(dstar[2].default_value, "1.0");
   EXPECT_EQ(dstar[2].range, "1..1000000");
+  EXPECT_EQ(dstar[3].key, "defer_repricing");
+  EXPECT_EQ(dstar[3].default_value, "false");
+}
+
+// Deferring the repricing of a cost that is not learned would change nothing: the config
+// is wrong, and the error names the file and the key.
+TEST(Registry, RefusesDeferredRepricingWithNothingLearnedNamingTheFileAndKey) {
+  usv::testing::TempDir dir;
+  for (const char* body :
+       {"defer_repricing: true\n", "unseen_land_cost: 32\ndefer_repricing: true\n",
+        "unseen_land_cost: 32\nunseen_land_prior_cells: 8\ndefer_repricing: 2\n"}) {
+    const auto f = dir.write("d.yaml", std::string("plugin: dstar_lite\n") + body);
+    try {
+      planning::make_planner(f.string(), std::nullopt);
+      FAIL() << body;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("d.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("defer_repricing"), std::string::npos) << e.what();
+    }
+  }
+  const auto ok = dir.write("ok.yaml",
+                            "plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: "
+                            "8\ndefer_repricing: true\n");
+  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
 }
 
 // Learning the cost of unseen land needs a cost to learn: alone, or out of range, the

@@ -25,6 +25,12 @@ void RouteCosts::check() const {
     throw std::invalid_argument("the cost of unknown cells must be " + unknown_range().text(false) +
                                 ", not " + std::to_string(unknown));
   }
+  if (defer_repricing && !learns_unseen_land()) {
+    throw std::invalid_argument(
+        "defer_repricing defers the repricing of a learned unseen_land_cost, which is not "
+        "learned here: set unseen_land_cost and unseen_land_prior_cells too, or leave "
+        "defer_repricing out");
+  }
   if (unseen_land_prior_cells != 0.0 && trusts_chart()) {
     throw std::invalid_argument(
         "unseen_land_prior_cells learns unseen_land_cost, which is 0 (the chart trusted): set "
@@ -309,6 +315,7 @@ void BeliefRoute::begin(const core::Grid& believed, const core::MotionRules& rul
   goal_ = goal;
   costs_ = costs;
   distrusted_ = false;
+  repricing_due_ = false;
   land_class_.clear();
   belief_.reset(believed);
   search_.reset(belief_, rules_, start, goal, costs_);
@@ -405,7 +412,16 @@ void BeliefRoute::reprice_land_classes() {
   }
 }
 
+void BeliefRoute::learn() {
+  if (!repricing_due_) return;
+  repricing_due_ = false;
+  if (land_class_.empty()) return;  // distrusted since: no unseen charted land to price
+  reprice_land_classes();
+  search_.compute();
+}
+
 void BeliefRoute::observe(const core::Observation& observation) {
+  learn();
   changed_.clear();
   first_seen_.clear();
   belief_.observe(observation.radar, observation.position, &changed_,
@@ -420,7 +436,12 @@ void BeliefRoute::observe(const core::Observation& observation) {
   belief_.visit(observation.position);
   search_.move_to(observation.position);
   search_.cells_changed(changed_);
-  if (!land_class_.empty()) reprice_land_classes();
+  if (!land_class_.empty()) {
+    if (costs_.defer_repricing)
+      repricing_due_ = true;
+    else
+      reprice_land_classes();
+  }
   search_.compute();
   if (!has_route() && !distrusted_) {
     distrusted_ = true;

@@ -64,6 +64,11 @@ void register_builtin_planners(PlannerRegistry& registry) {
                    "costs 1; 1 is the paper's \"unknown is free\"); above 1 the route prefers "
                    "water the radar has shown",
                    RouteCosts::unknown_range());
+  dstar_params.add("defer_repricing", &RouteCosts::defer_repricing,
+                   "with unseen_land_prior_cells: what a scan shows of the chart's land "
+                   "reprices the route from the next scan on, the repair done after the move "
+                   "is decided: no decision waits for a repricing, each acts one scan late on "
+                   "the chart's trust (README, \"Deciding before learning\")");
   registry.add<RouteCosts>(
       "dstar_lite",
       "D* Lite on a belief map: the believed chart, corrected by every radar scan "

@@ -42,6 +42,12 @@ struct RouteCosts {
   // A cell no scan has shown and the believed chart does not know (-1): 1 is the paper's
   // "unknown is free"; u > 1 makes the route prefer water the radar has shown.
   double unknown = 1.0;
+  // With unseen_land_prior_cells: what a scan shows of the chart's land reprices the route
+  // from the next scan on, and the repair that costs (much of the route, when a class's
+  // price falls) runs once the move is decided (BeliefRoute::learn(), Planner::after_action())
+  // instead of before it. The move waits for no repricing, at the price of acting one scan
+  // late on the chart's trust (README, "Deciding before learning").
+  bool defer_repricing = false;
   bool trusts_chart() const { return unseen_land == 0.0; }
   bool learns_unseen_land() const { return !trusts_chart() && unseen_land_prior_cells > 0.0; }
   // The values unseen_land may take, for every config that sets it: 0 (off) or 1..1e6
@@ -170,8 +176,15 @@ class BeliefRoute {
  public:
   void begin(const core::Grid& believed, const core::MotionRules& rules, core::Cell start,
              core::Cell goal, const RouteCosts& costs = {});
-  // Writes the scan into the belief, counts the visit and repairs the route.
+  // Writes the scan into the belief, counts the visit and repairs the route. With
+  // RouteCosts::defer_repricing, first learn()s what the scan before showed, if that is
+  // still to do.
   void observe(const core::Observation& observation);
+  // RouteCosts::defer_repricing: reprices the route for what the last scan showed of the
+  // chart's land and repairs it; a no-op when nothing is left to learn. The same route comes
+  // out whether it runs now or at the next observe(): calling it between decisions only
+  // moves the work out of the next one.
+  void learn();
 
   const core::BeliefMap& belief() const { return belief_; }
   const DStarLite& search() const { return search_; }
@@ -189,6 +202,8 @@ class BeliefRoute {
   core::Cell goal_;
   RouteCosts costs_;
   bool distrusted_ = false;
+  bool repricing_due_ =
+      false;  // defer_repricing: observe() has counted a scan learn() has not priced
   std::vector<core::Cell> changed_;
   std::vector<core::Cell> first_seen_;
 
@@ -219,6 +234,9 @@ class DStarLitePlanner : public Planner {
                        const core::EpisodeConfig& episode) override;
   PlanStatus begin_episode(core::Cell start, core::Cell goal) override;
   core::Action next_action(const core::Observation& observation) override;
+  void after_action() override {
+    if (started_) memory_.learn();
+  }
   const std::vector<core::Cell>& global_plan() const override { return route_; }
 
   const core::BeliefMap& belief() const { return memory_.belief(); }

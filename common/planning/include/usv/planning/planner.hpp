@@ -70,6 +70,11 @@ class Planner {
   // The move to make now. Must return one of the 8 actions even when nothing good is
   // left (the episode then ends as the simulator decides).
   virtual core::Action next_action(const core::Observation& observation) = 0;
+  // Once the move of next_action() is out, before the next observation: work the next
+  // decision needs and this one did not (a route repriced by what the scan showed, under
+  // RouteCosts::defer_repricing), done while the vessel moves. A planner must give the same
+  // moves whether or not this is called: uncalled, the work falls to its next decision.
+  virtual void after_action() {}
 
   // The route found by begin_episode, start to goal; empty for reactive planners.
   virtual const std::vector<core::Cell>& global_plan() const;
