@@ -123,7 +123,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 10u);
+  ASSERT_EQ(params.size(), 11u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -145,6 +145,8 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[8].default_value, "the model's");
   EXPECT_EQ(params[9].key, "route_unknown_cost");
   EXPECT_EQ(params[9].default_value, "the model's");
+  EXPECT_EQ(params[10].key, "route_defer_repricing");
+  EXPECT_EQ(params[10].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -263,6 +265,51 @@ TEST(PolicyPlanner, TheConfigsUnknownCostReplacesTheModelsForAnyGuidedModel) {
   EXPECT_EQ(PolicyPlanner(priced, true, 1).spec().route_unknown_cost, 3.0);
   EXPECT_EQ(to_json(PolicyPlanner(priced, true, 1).spec()).at("route_unknown_cost"), 3.0);
   EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec()).contains("route_unknown_cost"));
+}
+
+// Deferring the route's repricing (planning::RouteCosts::defer_repricing) needs a route
+// that learns its price: for any other model the config is refused naming the model and
+// key. Given, it replaces the model's; a model trained with it says so in its spec, and a
+// spec that defers with nothing learned is refused.
+TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
+  TempDir dir;
+  const auto grid = open_grid();
+  MemoryConfig fixed, learned;
+  fixed.guided = learned.guided = true;
+  fixed.route_unseen_land_cost = learned.route_unseen_land_cost = 32;
+  learned.route_unseen_land_prior_cells = 8;
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed),
+              0, "fixed.safetensors");
+  const auto path = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
+      "learned.safetensors");
+  const auto refused = dir.write(
+      "p.yaml", "plugin: policy\nmodel: fixed.safetensors\nroute_defer_repricing: true\n");
+  expect_refused<nn::ModelFileError>(refused, {"fixed.safetensors", "route_defer_repricing"});
+  const auto bad = dir.write(
+      "bad.yaml", "plugin: policy\nmodel: learned.safetensors\nroute_defer_repricing: 1\n");
+  expect_refused<config::ConfigError>(bad, {"bad.yaml: route_defer_repricing"});
+  EXPECT_FALSE(PolicyPlanner(path, true, 1).spec().route_defer_repricing);
+  PolicyOptions defer;
+  defer.route_defer_repricing = true;
+  const PolicyPlanner deferred(path, true, 1, defer);
+  EXPECT_TRUE(deferred.spec().route_defer_repricing);
+  EXPECT_EQ(to_json(deferred.spec()).at("route_defer_repricing"), true);
+  EXPECT_EQ(observation_spec_from_json(to_json(deferred.spec())), deferred.spec());
+  EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec()).contains("route_defer_repricing"));
+  // The chart's land a wall: nothing is learned, so nothing is deferred.
+  PolicyOptions wall = defer;
+  wall.route_unseen_land_cost = 0.0;
+  EXPECT_THROW(PolicyPlanner(path, true, 1, wall), nn::ModelFileError);
+  auto j = to_json(make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed));
+  j["route_defer_repricing"] = true;
+  EXPECT_THROW(observation_spec_from_json(j), std::invalid_argument);
+  MemoryConfig deferred_fixed = fixed;
+  deferred_fixed.route_defer_repricing = true;
+  EXPECT_THROW(
+      make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), deferred_fixed),
+      std::invalid_argument);
 }
 
 // The config's cost replaces the model's for the route, and the route then crosses the

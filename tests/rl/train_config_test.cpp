@@ -163,6 +163,27 @@ TEST_F(TrainConfigFile, TheRoutesUnseenLandCostIsForGuidedModelsOnlyAndRecordedI
                    .contains("route_unseen_land_cost"));
 }
 
+TEST_F(TrainConfigFile, TheRoutesDeferredRepricingIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "
+      "route_defer_repricing: true}\n",
+      "observation.route_defer_repricing", "only for guided belief models");
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_defer_repricing: yes please}\n",
+      "observation.route_defer_repricing", "boolean");
+  const auto c = load_train_config(dir_.write(
+      "train.yaml",
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8, route_defer_repricing: "
+      "true}\n"));
+  EXPECT_TRUE(c.memory.route_defer_repricing);
+  core::EpisodeConfig episode;
+  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  EXPECT_EQ(to_json(spec).at("route_defer_repricing"), true);
+}
+
 TEST_F(TrainConfigFile, TheRoutesUnknownCostIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
   expect_error(
       "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "

@@ -32,6 +32,14 @@ void check_route_prior_cells(double n, double cost) {
         "observation route_unseen_land_prior_cells needs a route_unseen_land_cost to learn");
 }
 
+// planning::RouteCosts' rule for deferring: only a learned cost is repriced.
+void check_route_defer_repricing(bool defer, double prior_cells) {
+  if (defer && prior_cells == 0.0)
+    throw std::invalid_argument(
+        "observation route_defer_repricing needs a learned route cost "
+        "(route_unseen_land_prior_cells)");
+}
+
 // planning::RouteCosts' rule for the cost of unknown cells.
 void check_route_unknown_cost(double u) {
   const auto range = planning::RouteCosts::unknown_range();
@@ -66,7 +74,8 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          coarse_scale == o.coarse_scale && chart_prior == o.chart_prior &&
          route_unseen_land_cost == o.route_unseen_land_cost &&
          route_unseen_land_prior_cells == o.route_unseen_land_prior_cells &&
-         route_unknown_cost == o.route_unknown_cost;
+         route_unknown_cost == o.route_unknown_cost &&
+         route_defer_repricing == o.route_defer_repricing;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -119,6 +128,8 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
         "observation route_unknown_cost needs guided: true (it is the route's)");
   check_route_unknown_cost(memory.route_unknown_cost);
   spec.route_unknown_cost = memory.route_unknown_cost;
+  check_route_defer_repricing(memory.route_defer_repricing, memory.route_unseen_land_prior_cells);
+  spec.route_defer_repricing = memory.route_defer_repricing;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -149,6 +160,7 @@ nlohmann::json to_json(const ObservationSpec& spec) {
     if (spec.route_unseen_land_prior_cells != 0.0)
       j["route_unseen_land_prior_cells"] = spec.route_unseen_land_prior_cells;
     if (spec.route_unknown_cost != 1.0) j["route_unknown_cost"] = spec.route_unknown_cost;
+    if (spec.route_defer_repricing) j["route_defer_repricing"] = true;
   }
   return j;
 }
@@ -198,6 +210,9 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
       throw std::invalid_argument("observation spec: route_unknown_cost without guided in " +
                                   json.dump());
     check_route_unknown_cost(spec.route_unknown_cost);
+    spec.route_defer_repricing =
+        json.contains("route_defer_repricing") ? get<bool>(json, "route_defer_repricing") : false;
+    check_route_defer_repricing(spec.route_defer_repricing, spec.route_unseen_land_prior_cells);
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
       throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " +
                                   json.dump());
@@ -332,6 +347,7 @@ void ObservationEncoder::begin_episode(const core::Grid& believed, const core::M
     costs.unseen_land = spec_.route_unseen_land_cost;
     costs.unseen_land_prior_cells = spec_.route_unseen_land_prior_cells;
     costs.unknown = spec_.route_unknown_cost;
+    costs.defer_repricing = spec_.route_defer_repricing;
     m.route.begin(*prior, rules, start, goal, costs);
   } else {
     m.belief.reset(*prior);
@@ -374,6 +390,10 @@ void write_crop(const core::BeliefMap& belief, core::Cell centre, int r, int sca
   }
 }
 }  // namespace
+
+void ObservationEncoder::after_action() {
+  if (memory_ && memory_->started && memory_->guided) memory_->route.learn();
+}
 
 void ObservationEncoder::encode(const core::Observation& obs, float* out) {
   if (!memory_) {

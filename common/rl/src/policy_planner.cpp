@@ -97,6 +97,17 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
     }
     spec_.route_unknown_cost = *options.route_unknown_cost;
   }
+  if (options.route_defer_repricing) spec_.route_defer_repricing = *options.route_defer_repricing;
+  // Nothing learned (the cost fixed, or the chart's land a wall): nothing to reprice.
+  if (spec_.route_unseen_land_prior_cells == 0.0) {
+    if (options.route_defer_repricing.value_or(false)) {
+      throw nn::ModelFileError(model_path,
+                               "route_defer_repricing is set, but this model's route does not "
+                               "learn its cost of unseen charted land (set "
+                               "route_unseen_land_prior_cells too)");
+    }
+    spec_.route_defer_repricing = false;
+  }
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   actor_ = load_policy_network(file, model_path, spec_);
@@ -221,6 +232,7 @@ struct PolicyParams {
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
   std::optional<double> route_unknown_cost;             // absent: the model's
+  std::optional<bool> route_defer_repricing;            // absent: the model's
 };
 
 // A route setting that overrides the model's: absent, the model's stands; given, it must
@@ -249,6 +261,7 @@ PolicyOptions options_of(const PolicyParams& p) {
   o.route_unseen_land_cost = p.route_unseen_land_cost;
   o.route_unseen_land_prior_cells = p.route_unseen_land_prior_cells;
   o.route_unknown_cost = p.route_unknown_cost;
+  o.route_defer_repricing = p.route_defer_repricing;
   o.revisit_limit = p.revisit_limit;
   o.route_margin = p.route_margin;
   for (const auto& e : p.ensemble) o.ensemble.push_back(e.string());
@@ -301,6 +314,19 @@ config::ParamTable<PolicyParams> policy_params() {
                      planning::RouteCosts::unknown_range(),
                      "guided models: the route's cost per cell of a cell neither the chart nor a "
                      "scan has shown (1: free), as dstar_lite's unknown_cost");
+  t.custom(
+       "route_defer_repricing", "bool", "the model's",
+       [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
+         p.route_defer_repricing = parent.required<bool>(key);
+       },
+       [](const PolicyParams& p) {
+         return p.route_defer_repricing ? nlohmann::json(*p.route_defer_repricing)
+                                        : nlohmann::json(nullptr);
+       },
+       "guided models with route_unseen_land_prior_cells: the route is repriced by what a "
+       "scan shows of the chart's land after the move is decided, as dstar_lite's "
+       "defer_repricing")
+      .written_if([](const PolicyParams& p) { return p.route_defer_repricing.has_value(); });
   return t;
 }
 }  // namespace

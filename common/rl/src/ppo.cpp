@@ -459,6 +459,7 @@ void PpoLearner::init_from(const std::string& path) {
   theirs.route_unseen_land_cost = spec_.route_unseen_land_cost;
   theirs.route_unseen_land_prior_cells = spec_.route_unseen_land_prior_cells;
   theirs.route_unknown_cost = spec_.route_unknown_cost;
+  theirs.route_defer_repricing = spec_.route_defer_repricing;
   if (!(theirs == spec_)) {
     throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
                                        ", this config's observation is " + to_json(spec_).dump());

@@ -173,6 +173,14 @@ ParamTable<TrainConfig> observation_params() {
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
       .written_if([](const TrainConfig& c) { return c.memory.route_unknown_cost != 1.0; })
+      .add_at<bool>(
+          "route_defer_repricing",
+          [](TrainConfig& c) -> bool& { return c.memory.route_defer_repricing; },
+          "guided, with route_unseen_land_prior_cells: what a scan shows of the chart's land "
+          "reprices the route from the next scan on (planning::RouteCosts::defer_repricing)")
+      .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
+                 "only for guided belief models (it is the route's)")
+      .written_if([](const TrainConfig& c) { return c.memory.route_defer_repricing; })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -337,9 +345,9 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   auto layout = [](const ObservationSpec& s) {
     nlohmann::json j = to_json(s);
     // chart_prior and the route's costs are no network inputs: this config's stand.
-    for (const char* k :
-         {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
-          "route_unseen_land_cost", "route_unseen_land_prior_cells", "route_unknown_cost"})
+    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
+                          "route_unseen_land_cost", "route_unseen_land_prior_cells",
+                          "route_unknown_cost", "route_defer_repricing"})
       j.erase(k);
     return j;
   };
@@ -352,6 +360,7 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   model.route_unseen_land_cost = spec.route_unseen_land_cost;
   model.route_unseen_land_prior_cells = spec.route_unseen_land_prior_cells;
   model.route_unknown_cost = spec.route_unknown_cost;
+  model.route_defer_repricing = spec.route_defer_repricing;
   return model;
 }
 

@@ -93,6 +93,9 @@ struct ObservationSpec {
   double route_unseen_land_prior_cells = 0.0;
   // planning::RouteCosts::unknown for the route (1: unknown is free, the paper's assumption).
   double route_unknown_cost = 1.0;
+  // planning::RouteCosts::defer_repricing for the route's learned cost (false: repriced
+  // before the move that scan decides).
+  bool route_defer_repricing = false;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
@@ -126,6 +129,7 @@ struct MemoryConfig {
   double route_unseen_land_cost = 0.0;
   double route_unseen_land_prior_cells = 0.0;
   double route_unknown_cost = 1.0;
+  bool route_defer_repricing = false;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,
@@ -167,6 +171,9 @@ class ObservationEncoder {
                      core::Cell goal);
   // Writes spec.input_dim() floats; in mode belief, first adds obs to the memory.
   void encode(const core::Observation& obs, float* out);
+  // Guided, with route_defer_repricing: the route's repricing for the last observation
+  // encoded (planning::BeliefRoute::learn()); the next encode() does it when this is not called.
+  void after_action();
 
   const ObservationSpec& spec() const { return spec_; }
   // Mode belief: the memory (for pictures and tests); null otherwise.

@@ -6,7 +6,7 @@
 //   model: ../../models/cnn_ppo_zhoushan.safetensors   # relative to this file
 //
 // Its parameters (model, deterministic, seed, shield, revisit_limit, route_unseen_land_cost,
-// route_unseen_land_prior_cells) are declared once in policy_planner.cpp; `usv planners
+// route_unseen_land_prior_cells, ...) are declared once in policy_planner.cpp; `usv planners
 // policy` lists them with defaults and docs.
 //
 // revisit_limit: K: at a cell the USV has been at more than K times this episode, the move
@@ -45,6 +45,8 @@ struct PolicyOptions {
   std::optional<double> route_unseen_land_prior_cells;
   // When given, replaces the model's ObservationSpec::route_unknown_cost.
   std::optional<double> route_unknown_cost;
+  // When given, replaces the model's ObservationSpec::route_defer_repricing.
+  std::optional<bool> route_defer_repricing;
   // Guided models: at a cell visited more than this many times, the route's next move (0: never).
   int revisit_limit = 0;
   // Guided models, deterministic: the route's next move unless the network's most probable
@@ -70,6 +72,9 @@ class PolicyPlanner : public planning::Planner {
                        const core::EpisodeConfig& episode) override;
   planning::PlanStatus begin_episode(core::Cell start, core::Cell goal) override;
   core::Action next_action(const core::Observation& observation) override;
+  void after_action() override {
+    if (encoder_) encoder_->after_action();
+  }
 
   const ObservationSpec& spec() const { return spec_; }
   const std::string& algorithm() const { return algorithm_; }
