@@ -7,6 +7,8 @@
 # other learners get a short training run first (latency does not depend on how
 # well a network is trained, only on its shape). Then the D* Lite and guided variants in
 # partial mode on the held-out Broughton chart, where the route's repairs are largest.
+# after_us: p99 of Planner::after_action() (the route's deferred repricing), which no
+# decision waits for as long as scans come further apart than the two together.
 #   benchmarks/rl/bench_decision_latency.sh [BUILD_DIR] [EPISODES]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -36,7 +38,7 @@ domain=$(( 150 + $$ % 80 ))
 # measure NAME SCENARIO TAG: the planner NAME in the graph of SCENARIO (its chart node already
 # up), one line of decisions, p50 and p99 from the planner node's --stats.
 measure() {
-  local name="$1" scn="$2" out="$work/$1.$3.out" p line
+  local name="$1" scn="$2" out="$work/$1.$3.out" p line after
   "$bin/usv_planner_node" --planner-config "${planner[$name]}" --scenario "$scn" --stats --domain "$domain" \
     > "$out" 2>/dev/null &
   p=$!
@@ -44,12 +46,14 @@ measure() {
   kill -INT "$p"
   wait "$p" || true
   line=$(grep decision_stats "$out")
+  after=$(grep after_action_stats "$out")
   f() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p" <<<"$line"; }
-  printf '%-13s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)"
+  printf '%-15s %10s %10s %10s %10s\n' "$name" "$(f decisions)" "$(f p50_us)" "$(f p99_us)" \
+    "$(line=$after f p99_us)"
 }
 
 "$bin/usv_chart_node" --chart "$root/config/charts/zhoushan.yaml" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
-printf '%-13s %10s %10s %10s\n' learner decisions p50_us p99_us
+printf '%-15s %10s %10s %10s %10s\n' learner decisions p50_us p99_us after_us
 for name in astar dstar_lite cnn_ppo generalist guided guided_trust ppo dqn sac; do
   measure "$name" "$scenario" known
 done
@@ -63,8 +67,15 @@ sed "s|^chart: \.\./\.\./|chart: $root/config/|" "$root/config/scenarios/heldout
 sed -n '/mode: partial/,/}/p' "$root/config/suites/zero_shot_outside.yaml" | sed '1s/^  - /knowledge: /' >> "$partial"
 planner[guided_fixed]="$root/config/planners/generalist_guided_fixed_price.yaml"
 planner[dstar_learned]="$root/config/planners/dstar_lite_learned_chart.yaml"
+# The same two with the repricing before the move (guided_exact) or after it (dstar_deferred):
+# route_defer_repricing / defer_repricing, README "Deciding before learning".
+sed "s|^model: \.\./\.\./|model: $root/|" "${planner[guided]}" | grep -v '^route_defer_repricing:' > "$work/guided_exact.yaml"
+echo "route_defer_repricing: false" >> "$work/guided_exact.yaml"
+planner[guided_exact]="$work/guided_exact.yaml"
+{ cat "${planner[dstar_learned]}"; echo "defer_repricing: true"; } > "$work/dstar_deferred.yaml"
+planner[dstar_deferred]="$work/dstar_deferred.yaml"
 "$bin/usv_chart_node" --scenario "$partial" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
-echo "partial mode, held-out Broughton:"
-for name in dstar_lite dstar_learned guided guided_fixed guided_trust; do
+echo "partial mode, held-out Broughton (after_us: the p99 of the work each planner does once its move is out):"
+for name in dstar_lite dstar_learned dstar_deferred guided guided_exact guided_fixed guided_trust; do
   measure "$name" "$partial" partial
 done

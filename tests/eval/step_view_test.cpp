@@ -61,3 +61,35 @@ TEST(RunEpisodeSteps, AStarHasNoBeliefAndItsRouteIsTheGlobalPlan) {
   });
   EXPECT_GT(calls, 15);
 }
+
+// After each move is out, and after the step callback has seen it, the planner gets
+// after_action() (its deferred work, timed apart from the decision), once per step.
+TEST(RunEpisodeSteps, GivesThePlannerAfterActionOncePerStepAfterTheCallbackSawTheMove) {
+  struct Counting : planning::DStarLitePlanner {
+    int after_actions = 0;
+    void after_action() override {
+      ++after_actions;
+      DStarLitePlanner::after_action();
+    }
+  };
+  const auto grid = grid_with_wall();
+  core::EpisodeConfig config;
+  core::Episode env(grid, config);
+  Counting planner;
+  planner.set_environment(grid, config);
+  std::vector<double> decision_us, after_action_us;
+  int seen_before = 0;
+  const auto record = eval::run_episode(
+      env, planner, {{2, 2}, {17, 2}}, 0, &decision_us,
+      [&](const eval::StepView& v) {
+        if (v.action) {
+          EXPECT_EQ(planner.after_actions, v.env.steps()) << "not yet for this move";
+        }
+        ++seen_before;
+      },
+      &after_action_us);
+  EXPECT_EQ(planner.after_actions, record.steps);
+  EXPECT_EQ(after_action_us.size(), static_cast<std::size_t>(record.steps));
+  EXPECT_EQ(decision_us.size(), static_cast<std::size_t>(record.steps));
+  EXPECT_EQ(seen_before, record.steps + 1);
+}

@@ -113,6 +113,7 @@ nlohmann::json to_json(const EvalReport& report) {
           {"seed", report.seed},
           {"knowledge", report.knowledge},
           {"decision_us", {{"mean", report.decision_us_mean}, {"p99", report.decision_us_p99}}},
+          {"after_action_us", {{"p99", report.after_action_us_p99}}},
           {"episodes", episodes},
           {"summary",
            {{"episodes", s.episodes},

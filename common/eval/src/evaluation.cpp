@@ -16,8 +16,8 @@ double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, 
 }
 
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
-                          int index, std::vector<double>* decision_us,
-                          const StepCallback& on_step) {
+                          int index, std::vector<double>* decision_us, const StepCallback& on_step,
+                          std::vector<double>* after_action_us) {
   env.reset(pair.start, pair.goal);
   planning::PlanStatus plan_status = planner.begin_episode(pair.start, pair.goal);
   using Clock = std::chrono::steady_clock;
@@ -29,6 +29,14 @@ EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::
           std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     }
     if (on_step) on_step(StepView{index, env, planner, a});
+    // What the planner does once its move is out (Planner::after_action()), timed apart:
+    // no decision waits for it when the scans come slower than it runs.
+    const auto t1 = Clock::now();
+    planner.after_action();
+    if (after_action_us) {
+      after_action_us->push_back(
+          std::chrono::duration<double, std::micro>(Clock::now() - t1).count());
+    }
     env.step(a);
   }
   if (on_step) on_step(StepView{index, env, planner, std::nullopt});
@@ -65,10 +73,11 @@ EvalReport run_evaluation(const knowledge::World& world, knowledge::KnowledgeMod
   report.planner = planner.type();
   report.seed = options.seed;
   report.knowledge = knowledge::to_string(mode);
-  std::vector<double> times;
+  std::vector<double> times, after_times;
   for (int i = 0; i < options.episodes; ++i) {
-    report.episodes.push_back(run_episode(env, planner, source.episode(i), i, &times,
-                                          i < options.step_episodes ? options.on_step : StepCallback{}));
+    report.episodes.push_back(
+        run_episode(env, planner, source.episode(i), i, &times,
+                    i < options.step_episodes ? options.on_step : StepCallback{}, &after_times));
     if (options.on_episode) options.on_episode(report.episodes.back());
   }
   if (!times.empty()) {
@@ -77,6 +86,7 @@ EvalReport run_evaluation(const knowledge::World& world, knowledge::KnowledgeMod
     report.decision_us_mean = sum / static_cast<double>(times.size());
     report.decision_us_p99 = core::percentile(times, 0.99);
   }
+  if (!after_times.empty()) report.after_action_us_p99 = core::percentile(after_times, 0.99);
   return report;
 }
 

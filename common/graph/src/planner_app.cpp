@@ -204,6 +204,14 @@ void PlannerApp::answer_step() {
   }
   cmd_writer_.write(cmd_);
   answered_step_ = newest_step_;
+  // The move is out: what the next decision needs and this one did not is done now, while
+  // the simulator steps (Planner::after_action()), so that decision does not wait for it.
+  const auto a0 = std::chrono::steady_clock::now();
+  planner_->after_action();
+  if (config_.print_stats) {
+    after_action_us_.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a0).count());
+  }
 }
 
 void PlannerApp::publish_belief(const usv_msgs::msg::UsvState& state) {
@@ -249,6 +257,10 @@ void PlannerApp::print_decision_stats() {
                p99 = core::percentile(decision_us_, 0.99);
   std::printf("decision_stats planner=%s decisions=%zu p50_us=%.2f p99_us=%.2f\n",
               planner_->type().c_str(), n, p50, p99);
+  // The work after each move (Planner::after_action()): scans must come further apart than
+  // decision plus this for no decision to wait.
+  std::printf("after_action_stats steps=%zu p50_us=%.2f p99_us=%.2f\n", after_action_us_.size(),
+              core::percentile(after_action_us_, 0.5), core::percentile(after_action_us_, 0.99));
   if (!publish_us_.empty()) {
     // What --publish-belief adds to each step: copying, comparing and writing belief and route.
     std::printf("publish_stats steps=%zu p50_us=%.2f p99_us=%.2f\n", publish_us_.size(),

@@ -75,6 +75,8 @@ struct EvalReport {
   // Wall time of next_action over every step of the run, microseconds (0: not measured).
   double decision_us_mean = 0.0;
   double decision_us_p99 = 0.0;
+  // The same of Planner::after_action (the work done once a move is out), p99.
+  double after_action_us_p99 = 0.0;
 };
 
 Summary summarise(const std::vector<EpisodeRecord>& episodes);

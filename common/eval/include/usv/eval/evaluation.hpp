@@ -31,10 +31,12 @@ using StepCallback = std::function<void(const StepView&)>;
 
 // Runs one episode to its end. The planner has had set_environment() already. With
 // `decision_us`, the wall time of each next_action call is appended to it; `on_step`
-// (outside the timing) sees every step.
+// (outside the timing) sees every step; with `after_action_us`, the wall time of each
+// after_action call, made once on_step has seen the move.
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,
                           int index, std::vector<double>* decision_us = nullptr,
-                          const StepCallback& on_step = {});
+                          const StepCallback& on_step = {},
+                          std::vector<double>* after_action_us = nullptr);
 
 struct EvaluationOptions {
   int episodes = 5;

@@ -104,6 +104,7 @@ class PlannerApp {
   StepSample discard_;              // where samples of older episodes go
   std::optional<StillWaiting> waiting_for_readers_;  // set while too few /usv/cmd readers
   std::vector<double> decision_us_;
+  std::vector<double> after_action_us_;
   std::vector<double> publish_us_;  // publish_belief() per step, with print_stats
   // The chart's message minus its cells: the belief goes out with its frame and geometry.
   nav_msgs::msg::OccupancyGrid belief_msg_;
