@@ -16,11 +16,13 @@
 # (config/suites/zero_shot_utm.yaml), the fresh coasts (zero_shot_fresh.yaml) and the outside
 # check's coasts (zero_shot_outside.yaml, Dec 24); the guided
 # model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
-# generalist_guided_fixed_price.yaml config), as shipped with the route learning the chart's
-# trust (route_unseen_land_prior_cells: 8, generalist_guided.yaml) and trusting the chart.
+# generalist_guided_fixed_price.yaml config), with the route learning the chart's trust
+# (route_unseen_land_prior_cells: 8) repriced before each move and, as shipped
+# (generalist_guided.yaml since Dec 24), after it (route_defer_repricing: true), and trusting
+# the chart.
 # Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
 # the environment runs them without, as the tables before Dec 22 did).
-# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_unseen_land_prior_cells*.md).
+# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_defer_repricing*.md).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -56,6 +58,7 @@ place guided generalist_guided
 place pure generalist
 suites guided config/train/generalist_guided_long.yaml "route_unseen_land_cost: 32"
 suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8'
+suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8\nroute_defer_repricing: true'
 suites guided config/train/generalist_guided_long.yaml
 suites pure config/train/generalist_long.yaml
 echo "generalist_seeds: tables in $out/guided/seeds*.md and $out/pure/seeds*.md"

@@ -11,7 +11,8 @@
 # zero-shot tables use 1 and 2; tools/training_chart_scenarios.sh). Prints success, mean
 # path / optimum, SPL and timeouts per planner and mode, pooled over the charts
 # (tools/pooled_table.py), and writes OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
-# training seeds, models/seeds/).
+# training seeds, models/seeds/). GENERALISTS="generalist_guided" in the environment sweeps
+# only that config (for a key the other does not take, e.g. route_defer_repricing).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -31,7 +32,7 @@ head="$(training_chart_suite_head "$root" "$out" "$episodes")"
   echo "planners:"
   echo "  dstar_lite: $root/config/planners/dstar_lite.yaml"
   for v in $values; do
-    for g in generalist_guided generalist; do
+    for g in ${GENERALISTS:-generalist_guided generalist}; do
       # The shipped config with its model path made absolute and the setting replaced.
       grep -v "^$key:" "$root/config/planners/$g.yaml" \
         | sed "s|^model: \.\./\.\./|model: $root/|" > "$out/planners/${g}_$v.yaml"
