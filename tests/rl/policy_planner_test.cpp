@@ -213,21 +213,21 @@ TEST(PolicyPlanner, TheConfigsLearnedRouteCostReplacesTheModels) {
   const auto grid = open_grid();
   MemoryConfig learned;
   learned.guided = true;
-  learned.route_unseen_land_cost = 32;
-  learned.route_unseen_land_prior_cells = 8;
+  learned.route.unseen_land = 32;
+  learned.route.unseen_land_prior_cells = 8;
   const auto path = write_model(
       dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
       "learned.safetensors");
-  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route_unseen_land_prior_cells, 8.0);
+  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route.unseen_land_prior_cells, 8.0);
   PolicyOptions two, zero, wall_options;
   two.route_unseen_land_prior_cells = 2.0;
   zero.route_unseen_land_prior_cells = 0.0;
   wall_options.route_unseen_land_cost = 0.0;
-  EXPECT_EQ(PolicyPlanner(path, true, 1, two).spec().route_unseen_land_prior_cells, 2.0);
-  EXPECT_EQ(PolicyPlanner(path, true, 1, zero).spec().route_unseen_land_prior_cells, 0.0);
+  EXPECT_EQ(PolicyPlanner(path, true, 1, two).spec().route.unseen_land_prior_cells, 2.0);
+  EXPECT_EQ(PolicyPlanner(path, true, 1, zero).spec().route.unseen_land_prior_cells, 0.0);
   const PolicyPlanner wall(path, true, 1, wall_options);
-  EXPECT_EQ(wall.spec().route_unseen_land_cost, 0.0);
-  EXPECT_EQ(wall.spec().route_unseen_land_prior_cells, 0.0);
+  EXPECT_EQ(wall.spec().route.unseen_land, 0.0);
+  EXPECT_EQ(wall.spec().route.unseen_land_prior_cells, 0.0);
 }
 
 // The route's price of unknown cells: any guided model's route has one, with or without
@@ -253,16 +253,16 @@ TEST(PolicyPlanner, TheConfigsUnknownCostReplacesTheModelsForAnyGuidedModel) {
       dir.write("bad.yaml", "plugin: policy\nmodel: pure.safetensors\nroute_unknown_cost: 0.5\n");
   expect_refused<config::ConfigError>(bad, {"bad.yaml: route_unknown_cost: must be 1..1000000"});
   const std::string path = (dir.path() / "pure.safetensors").string();
-  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route_unknown_cost, 1.0);
+  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route.unknown, 1.0);
   PolicyOptions two;
   two.route_unknown_cost = 2.0;
-  EXPECT_EQ(PolicyPlanner(path, true, 1, two).spec().route_unknown_cost, 2.0);
+  EXPECT_EQ(PolicyPlanner(path, true, 1, two).spec().route.unknown, 2.0);
   // A model trained with the price keeps it, and says so in its file.
-  pure.route_unknown_cost = 3.0;
+  pure.route.unknown = 3.0;
   const auto priced = write_model(
       dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), pure), 0,
       "priced.safetensors");
-  EXPECT_EQ(PolicyPlanner(priced, true, 1).spec().route_unknown_cost, 3.0);
+  EXPECT_EQ(PolicyPlanner(priced, true, 1).spec().route.unknown, 3.0);
   EXPECT_EQ(to_json(PolicyPlanner(priced, true, 1).spec()).at("route_unknown_cost"), 3.0);
   EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec()).contains("route_unknown_cost"));
 }
@@ -276,8 +276,8 @@ TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
   const auto grid = open_grid();
   MemoryConfig fixed, learned;
   fixed.guided = learned.guided = true;
-  fixed.route_unseen_land_cost = learned.route_unseen_land_cost = 32;
-  learned.route_unseen_land_prior_cells = 8;
+  fixed.route.unseen_land = learned.route.unseen_land = 32;
+  learned.route.unseen_land_prior_cells = 8;
   register_policy_planner();
   write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed),
               0, "fixed.safetensors");
@@ -290,11 +290,11 @@ TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
   const auto bad = dir.write(
       "bad.yaml", "plugin: policy\nmodel: learned.safetensors\nroute_defer_repricing: 1\n");
   expect_refused<config::ConfigError>(bad, {"bad.yaml: route_defer_repricing"});
-  EXPECT_FALSE(PolicyPlanner(path, true, 1).spec().route_defer_repricing);
+  EXPECT_FALSE(PolicyPlanner(path, true, 1).spec().route.defer_repricing);
   PolicyOptions defer;
   defer.route_defer_repricing = true;
   const PolicyPlanner deferred(path, true, 1, defer);
-  EXPECT_TRUE(deferred.spec().route_defer_repricing);
+  EXPECT_TRUE(deferred.spec().route.defer_repricing);
   EXPECT_EQ(to_json(deferred.spec()).at("route_defer_repricing"), true);
   EXPECT_EQ(observation_spec_from_json(to_json(deferred.spec())), deferred.spec());
   EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec()).contains("route_defer_repricing"));
@@ -306,7 +306,7 @@ TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
   j["route_defer_repricing"] = true;
   EXPECT_THROW(observation_spec_from_json(j), std::invalid_argument);
   MemoryConfig deferred_fixed = fixed;
-  deferred_fixed.route_defer_repricing = true;
+  deferred_fixed.route.defer_repricing = true;
   EXPECT_THROW(
       make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), deferred_fixed),
       std::invalid_argument);

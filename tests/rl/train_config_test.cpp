@@ -149,7 +149,7 @@ TEST_F(TrainConfigFile, TheRoutesUnseenLandCostIsForGuidedModelsOnlyAndRecordedI
       load_train_config(dir_.write("train.yaml",
                                    "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: "
                                    "belief, guided: true, route_unseen_land_cost: 32}\n"));
-  EXPECT_DOUBLE_EQ(c.memory.route_unseen_land_cost, 32.0);
+  EXPECT_DOUBLE_EQ(c.memory.route.unseen_land, 32.0);
   core::EpisodeConfig episode;
   const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
   const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
@@ -177,7 +177,7 @@ TEST_F(TrainConfigFile, TheRoutesDeferredRepricingIsForGuidedModelsOnlyAndRecord
       "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
       "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8, route_defer_repricing: "
       "true}\n"));
-  EXPECT_TRUE(c.memory.route_defer_repricing);
+  EXPECT_TRUE(c.memory.route.defer_repricing);
   core::EpisodeConfig episode;
   const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
   const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
@@ -197,7 +197,7 @@ TEST_F(TrainConfigFile, TheRoutesUnknownCostIsForGuidedModelsOnlyAndRecordedInTh
       dir_.write("train.yaml",
                  "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: "
                  "true, chart_prior: false, route_unknown_cost: 2}\n"));
-  EXPECT_DOUBLE_EQ(c.memory.route_unknown_cost, 2.0);
+  EXPECT_DOUBLE_EQ(c.memory.route.unknown, 2.0);
   core::EpisodeConfig episode;
   const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
   const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
@@ -226,14 +226,14 @@ TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec
   const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
   MemoryConfig no_cost;
   no_cost.guided = true;
-  no_cost.route_unseen_land_prior_cells = 8;  // nothing to learn: the chart's land is a wall
+  no_cost.route.unseen_land_prior_cells = 8;  // nothing to learn: the chart's land is a wall
   EXPECT_THROW(make_observation_spec(ObservationMode::kBelief, true, grid, episode, no_cost),
                std::invalid_argument);
   const auto c = load_train_config(
       dir_.write("train.yaml",
                  "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: "
                  "true, route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8}\n"));
-  EXPECT_DOUBLE_EQ(c.memory.route_unseen_land_prior_cells, 8.0);
+  EXPECT_DOUBLE_EQ(c.memory.route.unseen_land_prior_cells, 8.0);
   const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
   const auto j = to_json(spec);
   EXPECT_EQ(j.at("route_unseen_land_prior_cells"), 8.0);
@@ -247,7 +247,7 @@ TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec
   EXPECT_THROW(observation_spec_from_json(bad), std::invalid_argument);
   MemoryConfig plain;
   plain.guided = true;
-  plain.route_unseen_land_cost = 32;
+  plain.route.unseen_land = 32;
   EXPECT_FALSE(to_json(make_observation_spec(ObservationMode::kBelief, true, grid, episode, plain))
                    .contains("route_unseen_land_prior_cells"));
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "usv/core/radar.hpp"
 #include "usv/nn/model_file.hpp"
@@ -13,39 +15,38 @@ namespace usv::rl {
 namespace {
 constexpr double kBeliefDistanceScaleCells = 100.0;
 
-// planning::RouteCosts' own rule, said as the key.
-void check_route_unseen_land_cost(double c) {
-  const auto range = planning::RouteCosts::unseen_land_range();
-  if (!range.contains(c))
-    throw std::invalid_argument("observation route_unseen_land_cost must be " + range.text(false) +
-                                ", got " + std::to_string(c));
-}
-
-// planning::RouteCosts' rule for learning the cost: off, or a count with a cost to learn.
-void check_route_prior_cells(double n, double cost) {
-  const auto range = planning::RouteCosts::prior_cells_range();
-  if (!range.contains(n))
-    throw std::invalid_argument("observation route_unseen_land_prior_cells must be " +
-                                range.text(false) + ", got " + std::to_string(n));
-  if (n != 0.0 && cost == 0.0)
-    throw std::invalid_argument(
-        "observation route_unseen_land_prior_cells needs a route_unseen_land_cost to learn");
-}
-
-// planning::RouteCosts' rule for deferring: only a learned cost is repriced.
-void check_route_defer_repricing(bool defer, double prior_cells) {
-  if (defer && prior_cells == 0.0)
-    throw std::invalid_argument(
-        "observation route_defer_repricing needs a learned route cost "
-        "(route_unseen_land_prior_cells)");
-}
-
-// planning::RouteCosts' rule for the cost of unknown cells.
-void check_route_unknown_cost(double u) {
-  const auto range = planning::RouteCosts::unknown_range();
-  if (!range.contains(u))
-    throw std::invalid_argument("observation route_unknown_cost must be " + range.text(false) +
-                                ", got " + std::to_string(u));
+// The route's costs, said as the spec's keys: each in planning::RouteCosts' range, none but
+// the defaults without guided, a learned or deferred price only with one to learn. `where`
+// begins each error ("observation" in a config, "observation spec" in a model file).
+void check_route(const planning::RouteCosts& route, bool guided, const std::string& where) {
+  using planning::RouteCosts;
+  const auto in_range = [&](const char* key, const config::Range& range, double v) {
+    if (!range.contains(v))
+      throw std::invalid_argument(where + " " + key + " must be " + range.text(false) + ", got " +
+                                  std::to_string(v));
+  };
+  in_range("route_unseen_land_cost", RouteCosts::unseen_land_range(), route.unseen_land);
+  in_range("route_unseen_land_prior_cells", RouteCosts::prior_cells_range(),
+           route.unseen_land_prior_cells);
+  in_range("route_unknown_cost", RouteCosts::unknown_range(), route.unknown);
+  const RouteCosts defaults;
+  const std::pair<const char*, bool> set[] = {
+      {"route_unseen_land_cost", route.unseen_land != defaults.unseen_land},
+      {"route_unseen_land_prior_cells",
+       route.unseen_land_prior_cells != defaults.unseen_land_prior_cells},
+      {"route_unknown_cost", route.unknown != defaults.unknown},
+      {"route_defer_repricing", route.defer_repricing != defaults.defer_repricing}};
+  for (const auto& [key, is_set] : set)
+    if (is_set && !guided)
+      throw std::invalid_argument(where + " " + key + " needs guided: true (it is the route's)");
+  if (route.unseen_land_prior_cells != 0.0 && route.trusts_chart())
+    throw std::invalid_argument(where +
+                                " route_unseen_land_prior_cells needs a route_unseen_land_cost to "
+                                "learn");
+  if (route.defer_repricing && !route.learns_unseen_land())
+    throw std::invalid_argument(where +
+                                " route_defer_repricing needs a learned route cost "
+                                "(route_unseen_land_prior_cells)");
 }
 }  // namespace
 
@@ -71,11 +72,7 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          chart_width == o.chart_width && chart_height == o.chart_height &&
          distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
          guided == o.guided && route_lookahead == o.route_lookahead &&
-         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior &&
-         route_unseen_land_cost == o.route_unseen_land_cost &&
-         route_unseen_land_prior_cells == o.route_unseen_land_prior_cells &&
-         route_unknown_cost == o.route_unknown_cost &&
-         route_defer_repricing == o.route_defer_repricing;
+         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior && route == o.route;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -116,20 +113,8 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   }
   spec.coarse_scale = memory.coarse_scale;
   spec.chart_prior = memory.chart_prior;
-  if (memory.route_unseen_land_cost != 0.0 && !memory.guided)
-    throw std::invalid_argument(
-        "observation route_unseen_land_cost needs guided: true (it is the route's)");
-  check_route_unseen_land_cost(memory.route_unseen_land_cost);
-  spec.route_unseen_land_cost = memory.route_unseen_land_cost;
-  check_route_prior_cells(memory.route_unseen_land_prior_cells, memory.route_unseen_land_cost);
-  spec.route_unseen_land_prior_cells = memory.route_unseen_land_prior_cells;
-  if (memory.route_unknown_cost != 1.0 && !memory.guided)
-    throw std::invalid_argument(
-        "observation route_unknown_cost needs guided: true (it is the route's)");
-  check_route_unknown_cost(memory.route_unknown_cost);
-  spec.route_unknown_cost = memory.route_unknown_cost;
-  check_route_defer_repricing(memory.route_defer_repricing, memory.route_unseen_land_prior_cells);
-  spec.route_defer_repricing = memory.route_defer_repricing;
+  check_route(memory.route, memory.guided, "observation");
+  spec.route = memory.route;
   // One scale for every chart: the goal distance means the same cells everywhere.
   spec.distance_scale_cells = kBeliefDistanceScaleCells;
   return spec;
@@ -155,12 +140,13 @@ nlohmann::json to_json(const ObservationSpec& spec) {
     j["coarse_scale"] = spec.coarse_scale;
     // Written only when off, so the models made before the setting keep their bytes.
     if (!spec.chart_prior) j["chart_prior"] = false;
-    if (spec.route_unseen_land_cost != 0.0)
-      j["route_unseen_land_cost"] = spec.route_unseen_land_cost;
-    if (spec.route_unseen_land_prior_cells != 0.0)
-      j["route_unseen_land_prior_cells"] = spec.route_unseen_land_prior_cells;
-    if (spec.route_unknown_cost != 1.0) j["route_unknown_cost"] = spec.route_unknown_cost;
-    if (spec.route_defer_repricing) j["route_defer_repricing"] = true;
+    const planning::RouteCosts defaults;
+    if (spec.route.unseen_land != defaults.unseen_land)
+      j["route_unseen_land_cost"] = spec.route.unseen_land;
+    if (spec.route.unseen_land_prior_cells != defaults.unseen_land_prior_cells)
+      j["route_unseen_land_prior_cells"] = spec.route.unseen_land_prior_cells;
+    if (spec.route.unknown != defaults.unknown) j["route_unknown_cost"] = spec.route.unknown;
+    if (spec.route.defer_repricing) j["route_defer_repricing"] = true;
   }
   return j;
 }
@@ -194,25 +180,18 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     spec.route_lookahead = get<int>(json, "route_lookahead");
     spec.coarse_scale = get<int>(json, "coarse_scale");
     spec.chart_prior = json.contains("chart_prior") ? get<bool>(json, "chart_prior") : true;
-    spec.route_unseen_land_cost =
-        json.contains("route_unseen_land_cost") ? get<double>(json, "route_unseen_land_cost") : 0.0;
-    if (spec.route_unseen_land_cost != 0.0 && !spec.guided)
-      throw std::invalid_argument("observation spec: route_unseen_land_cost without guided in " +
-                                  json.dump());
-    check_route_unseen_land_cost(spec.route_unseen_land_cost);
-    spec.route_unseen_land_prior_cells = json.contains("route_unseen_land_prior_cells")
-                                             ? get<double>(json, "route_unseen_land_prior_cells")
-                                             : 0.0;
-    check_route_prior_cells(spec.route_unseen_land_prior_cells, spec.route_unseen_land_cost);
-    spec.route_unknown_cost =
-        json.contains("route_unknown_cost") ? get<double>(json, "route_unknown_cost") : 1.0;
-    if (spec.route_unknown_cost != 1.0 && !spec.guided)
-      throw std::invalid_argument("observation spec: route_unknown_cost without guided in " +
-                                  json.dump());
-    check_route_unknown_cost(spec.route_unknown_cost);
-    spec.route_defer_repricing =
-        json.contains("route_defer_repricing") ? get<bool>(json, "route_defer_repricing") : false;
-    check_route_defer_repricing(spec.route_defer_repricing, spec.route_unseen_land_prior_cells);
+    // Each key absent in the models made before it: its default.
+    const auto number_or = [&](const char* key, double fallback) {
+      return json.contains(key) ? get<double>(json, key) : fallback;
+    };
+    planning::RouteCosts& route = spec.route;
+    route.unseen_land = number_or("route_unseen_land_cost", route.unseen_land);
+    route.unseen_land_prior_cells =
+        number_or("route_unseen_land_prior_cells", route.unseen_land_prior_cells);
+    route.unknown = number_or("route_unknown_cost", route.unknown);
+    if (json.contains("route_defer_repricing"))
+      route.defer_repricing = get<bool>(json, "route_defer_repricing");
+    check_route(route, spec.guided, "observation spec:");
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
       throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " +
                                   json.dump());
@@ -343,12 +322,7 @@ void ObservationEncoder::begin_episode(const core::Grid& believed, const core::M
     prior = &m.blank;
   }
   if (spec_.guided) {
-    planning::RouteCosts costs;
-    costs.unseen_land = spec_.route_unseen_land_cost;
-    costs.unseen_land_prior_cells = spec_.route_unseen_land_prior_cells;
-    costs.unknown = spec_.route_unknown_cost;
-    costs.defer_repricing = spec_.route_defer_repricing;
-    m.route.begin(*prior, rules, start, goal, costs);
+    m.route.begin(*prior, rules, start, goal, spec_.route);
   } else {
     m.belief.reset(*prior);
   }

@@ -31,6 +31,53 @@ std::unique_ptr<nn::Network> load_policy_network(const nn::SafetensorsFile& file
   }
   return actor;
 }
+// The config's route settings (PolicyOptions' route_*) over the model's own, each refused
+// naming the model when its route could not use it: a setting that could not change the
+// route is a mistake in the config, not a no-op.
+void override_route(ObservationSpec& spec, const PolicyOptions& options,
+                    const std::string& model_path) {
+  planning::RouteCosts& route = spec.route;
+  const bool guided = spec.memory() && spec.guided;
+  const bool on_chart = guided && spec.chart_prior;
+  const double cost = options.route_unseen_land_cost.value_or(route.unseen_land);
+  if (options.route_unseen_land_prior_cells.value_or(0.0) != 0.0 && (!on_chart || cost == 0.0)) {
+    throw nn::ModelFileError(model_path,
+                             "route_unseen_land_prior_cells is set, but this model's route does "
+                             "not cross charted land (it needs a guided belief model with "
+                             "chart_prior true and a route_unseen_land_cost)");
+  }
+  if (options.route_unseen_land_prior_cells)
+    route.unseen_land_prior_cells = *options.route_unseen_land_prior_cells;
+  // A model trained to learn its route's cost, run with the chart's land a wall: nothing to learn.
+  if (cost == 0.0) route.unseen_land_prior_cells = 0.0;
+  if (options.route_unseen_land_cost) {
+    if (!on_chart) {
+      throw nn::ModelFileError(model_path,
+                               "route_unseen_land_cost is set, but this model has no route on the "
+                               "chart (it needs a guided belief model with chart_prior true)");
+    }
+    route.unseen_land = *options.route_unseen_land_cost;
+  }
+  if (options.route_unknown_cost) {
+    if (!guided) {
+      throw nn::ModelFileError(model_path,
+                               "route_unknown_cost is set, but this model has no route (it "
+                               "needs a guided belief model)");
+    }
+    route.unknown = *options.route_unknown_cost;
+  }
+  if (options.route_defer_repricing) route.defer_repricing = *options.route_defer_repricing;
+  // Nothing learned (the cost fixed, or the chart's land a wall): nothing to reprice.
+  if (!route.learns_unseen_land()) {
+    if (options.route_defer_repricing.value_or(false)) {
+      throw nn::ModelFileError(model_path,
+                               "route_defer_repricing is set, but this model's route does not "
+                               "learn its cost of unseen charted land (set "
+                               "route_unseen_land_prior_cells too)");
+    }
+    route.defer_repricing = false;
+  }
+}
 }  // namespace
 
 PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, std::uint64_t seed,
@@ -42,8 +89,6 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
       revisit_limit_(options.revisit_limit),
       route_margin_(options.route_margin),
       rng_(seed) {
-  const auto& route_unseen_land_cost = options.route_unseen_land_cost;
-  const auto& route_unseen_land_prior_cells = options.route_unseen_land_prior_cells;
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   const ObservationSpec file_spec = observation_spec_of(file, model_path);  // before overrides
   spec_ = file_spec;
@@ -67,47 +112,7 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
                              "route_margin is set, but this model has no route to prefer "
                              "(it needs a guided belief model)");
   }
-  const double cost = route_unseen_land_cost.value_or(spec_.route_unseen_land_cost);
-  if (route_unseen_land_prior_cells && *route_unseen_land_prior_cells != 0.0) {
-    if (!spec_.memory() || !spec_.guided || !spec_.chart_prior || cost == 0.0) {
-      throw nn::ModelFileError(model_path,
-                               "route_unseen_land_prior_cells is set, but this model's route does "
-                               "not cross charted land (it needs a guided belief model with "
-                               "chart_prior true and a route_unseen_land_cost)");
-    }
-  }
-  if (route_unseen_land_prior_cells)
-    spec_.route_unseen_land_prior_cells = *route_unseen_land_prior_cells;
-  // A model trained to learn its route's cost, run with the chart's land a wall: nothing to learn.
-  if (cost == 0.0) spec_.route_unseen_land_prior_cells = 0.0;
-  if (route_unseen_land_cost) {
-    // A cost that could not change the route is a mistake in the config, not a no-op.
-    if (!spec_.memory() || !spec_.guided || !spec_.chart_prior) {
-      throw nn::ModelFileError(model_path,
-                               "route_unseen_land_cost is set, but this model has no route on the "
-                               "chart (it needs a guided belief model with chart_prior true)");
-    }
-    spec_.route_unseen_land_cost = *route_unseen_land_cost;
-  }
-  if (options.route_unknown_cost) {
-    if (!spec_.memory() || !spec_.guided) {
-      throw nn::ModelFileError(model_path,
-                               "route_unknown_cost is set, but this model has no route (it "
-                               "needs a guided belief model)");
-    }
-    spec_.route_unknown_cost = *options.route_unknown_cost;
-  }
-  if (options.route_defer_repricing) spec_.route_defer_repricing = *options.route_defer_repricing;
-  // Nothing learned (the cost fixed, or the chart's land a wall): nothing to reprice.
-  if (spec_.route_unseen_land_prior_cells == 0.0) {
-    if (options.route_defer_repricing.value_or(false)) {
-      throw nn::ModelFileError(model_path,
-                               "route_defer_repricing is set, but this model's route does not "
-                               "learn its cost of unseen charted land (set "
-                               "route_unseen_land_prior_cells too)");
-    }
-    spec_.route_defer_repricing = false;
-  }
+  override_route(spec_, options, model_path);
   const auto alg = file.metadata.find("algorithm");
   algorithm_ = alg == file.metadata.end() ? "" : alg->second;
   actor_ = load_policy_network(file, model_path, spec_);

@@ -456,10 +456,7 @@ void PpoLearner::init_from(const std::string& path) {
   const auto model = nn::load_safetensors(path);
   ObservationSpec theirs = observation_spec_of(model, path);
   theirs.chart_prior = spec_.chart_prior;
-  theirs.route_unseen_land_cost = spec_.route_unseen_land_cost;
-  theirs.route_unseen_land_prior_cells = spec_.route_unseen_land_prior_cells;
-  theirs.route_unknown_cost = spec_.route_unknown_cost;
-  theirs.route_defer_repricing = spec_.route_defer_repricing;
+  theirs.route = spec_.route;
   if (!(theirs == spec_)) {
     throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
                                        ", this config's observation is " + to_json(spec_).dump());

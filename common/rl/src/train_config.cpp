@@ -146,16 +146,16 @@ ParamTable<TrainConfig> observation_params() {
       .written_if([](const TrainConfig& c) { return !c.memory.chart_prior; })
       .add_at<double>(
           "route_unseen_land_cost",
-          [](TrainConfig& c) -> double& { return c.memory.route_unseen_land_cost; },
+          [](TrainConfig& c) -> double& { return c.memory.route.unseen_land; },
           "guided: the route may cross charted land no scan has shown at this cost per cell; 0 "
           "plans round it (planning::RouteCosts)",
           planning::RouteCosts::unseen_land_range())
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
-      .written_if([](const TrainConfig& c) { return c.memory.route_unseen_land_cost != 0.0; })
+      .written_if([](const TrainConfig& c) { return c.memory.route.unseen_land != 0.0; })
       .add_at<double>(
           "route_unseen_land_prior_cells",
-          [](TrainConfig& c) -> double& { return c.memory.route_unseen_land_prior_cells; },
+          [](TrainConfig& c) -> double& { return c.memory.route.unseen_land_prior_cells; },
           "guided, with route_unseen_land_cost: learn that cost from the episode's scans, the "
           "configured one the prior weighing as this many cells; 0 keeps it fixed "
           "(planning::RouteCosts)",
@@ -163,24 +163,23 @@ ParamTable<TrainConfig> observation_params() {
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
       .written_if(
-          [](const TrainConfig& c) { return c.memory.route_unseen_land_prior_cells != 0.0; })
+          [](const TrainConfig& c) { return c.memory.route.unseen_land_prior_cells != 0.0; })
       .add_at<double>(
-          "route_unknown_cost",
-          [](TrainConfig& c) -> double& { return c.memory.route_unknown_cost; },
+          "route_unknown_cost", [](TrainConfig& c) -> double& { return c.memory.route.unknown; },
           "guided: the route's cost per cell of a cell neither the chart nor a scan has shown; 1 "
           "assumes it free like water (planning::RouteCosts)",
           planning::RouteCosts::unknown_range())
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
-      .written_if([](const TrainConfig& c) { return c.memory.route_unknown_cost != 1.0; })
+      .written_if([](const TrainConfig& c) { return c.memory.route.unknown != 1.0; })
       .add_at<bool>(
           "route_defer_repricing",
-          [](TrainConfig& c) -> bool& { return c.memory.route_defer_repricing; },
+          [](TrainConfig& c) -> bool& { return c.memory.route.defer_repricing; },
           "guided, with route_unseen_land_prior_cells: what a scan shows of the chart's land "
           "reprices the route from the next scan on (planning::RouteCosts::defer_repricing)")
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
-      .written_if([](const TrainConfig& c) { return c.memory.route_defer_repricing; })
+      .written_if([](const TrainConfig& c) { return c.memory.route.defer_repricing; })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -357,10 +356,7 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
                                                             to_json(spec).dump());
   }
   model.chart_prior = spec.chart_prior;
-  model.route_unseen_land_cost = spec.route_unseen_land_cost;
-  model.route_unseen_land_prior_cells = spec.route_unseen_land_prior_cells;
-  model.route_unknown_cost = spec.route_unknown_cost;
-  model.route_defer_repricing = spec.route_defer_repricing;
+  model.route = spec.route;
   return model;
 }
 

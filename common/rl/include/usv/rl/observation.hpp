@@ -37,12 +37,14 @@
 // With chart_prior false the belief map starts all unknown: the chart the planner is
 // given is never read (its geometry only), so the route, guided, is planned on what
 // the radar has shown in this episode, unknown cells assumed free.
-// route_unseen_land_cost (guided) is planning::RouteCosts::unseen_land for the route:
-// 0 plans it round every charted land cell, c >= 1 lets it cross charted land no scan has
-// shown at c per cell; route_unseen_land_prior_cells (N) lets the route learn c from the
-// episode's scans (planning::RouteCosts); route_unknown_cost (u >= 1) is RouteCosts::unknown,
-// the route's cost of a cell neither the chart nor a scan has shown. Like chart_prior they
-// are no network inputs, only what the route says.
+// The route's costs (guided; ObservationSpec::route, planning::RouteCosts) are written to
+// the spec as route_unseen_land_cost (RouteCosts::unseen_land: 0 plans the route round every
+// charted land cell, c >= 1 lets it cross charted land no scan has shown at c per cell),
+// route_unseen_land_prior_cells (N: the route learns c from the episode's scans),
+// route_defer_repricing (what a scan teaches of c applies from the next scan on) and
+// route_unknown_cost (u >= 1, the cost of a cell neither the chart nor a scan has shown),
+// each only when not its default. Like chart_prior they are no network inputs, only what
+// the route says.
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -54,6 +56,7 @@
 #include "usv/core/belief_map.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/core/grid.hpp"
+#include "usv/planning/route_costs.hpp"
 
 namespace usv::nn {
 struct SafetensorsFile;
@@ -88,14 +91,9 @@ struct ObservationSpec {
   // false: the memory starts all unknown whatever chart the planner is given, so the
   // model plans on radar and memory only (the pure generalist); true: on the chart.
   bool chart_prior = true;
-  double route_unseen_land_cost = 0.0;
-  // planning::RouteCosts::unseen_land_prior_cells for the route (0: the cost stays fixed).
-  double route_unseen_land_prior_cells = 0.0;
-  // planning::RouteCosts::unknown for the route (1: unknown is free, the paper's assumption).
-  double route_unknown_cost = 1.0;
-  // planning::RouteCosts::defer_repricing for the route's learned cost (false: repriced
-  // before the move that scan decides).
-  bool route_defer_repricing = false;
+  // Guided: what the route may cross and at what cost (the defaults: the chart's land a
+  // wall, unknown free, the paper's assumptions).
+  planning::RouteCosts route;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
@@ -126,10 +124,7 @@ struct MemoryConfig {
   int route_lookahead = 6;
   int coarse_scale = 0;
   bool chart_prior = true;
-  double route_unseen_land_cost = 0.0;
-  double route_unseen_land_prior_cells = 0.0;
-  double route_unknown_cost = 1.0;
-  bool route_defer_repricing = false;
+  planning::RouteCosts route;
 };
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,
