@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "usv/core/belief_map.hpp"
 #include "usv/core/components.hpp"
@@ -87,6 +88,36 @@ bool pick_pair(const core::Grid& truth, const core::MotionRules& rules, core::Rn
   }
   return false;
 }
+
+// Sails `planner` from `s` to `g` on `truth`, its chart `believed`, calling
+// check(observation, action) after every decision and before the move (the observation's
+// position is the USV's cell), and stops at the first fatal failure. Returns the steps
+// sailed; `outcome` (when given) gets the episode's.
+int sail(planning::Planner& planner, const std::shared_ptr<const core::Grid>& truth,
+         const std::shared_ptr<const core::Grid>& believed, const core::EpisodeConfig& cfg, Cell s,
+         Cell g,
+         const std::function<void(const core::Observation& seen, core::Action action)>& check,
+         core::Outcome* outcome = nullptr) {
+  core::Episode ep(truth, cfg);
+  ep.reset(s, g);
+  planner.set_environment(believed, cfg);
+  EXPECT_TRUE(planner.begin_episode(s, g).ok());
+  while (!ep.done() && !::testing::Test::HasFatalFailure()) {
+    const auto action = planner.next_action(ep.observation());
+    check(ep.observation(), action);
+    ep.step(action);
+  }
+  if (outcome) *outcome = ep.outcome();
+  return ep.steps();
+}
+
+// D* Lite's cost from the USV against a brute force's: both infinite, or equal.
+void expect_cost(double got, double expect, const std::string& where) {
+  if (std::isinf(expect))
+    ASSERT_TRUE(std::isinf(got)) << where;
+  else
+    ASSERT_NEAR(got, expect, 1e-9) << where;
+}
 }  // namespace
 
 // Every step of real episodes on outdated charts: after the repair, D* Lite's cost from
@@ -105,32 +136,26 @@ TEST(DStarLite, RepairedCostsMatchBruteForceAtEveryStepOfOutdatedChartEpisodes) 
       cfg.step_limit = 200;
       Cell s, g;
       if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-      core::Episode ep(truth, cfg);
-      ep.reset(s, g);
       planning::DStarLitePlanner planner;
-      planner.set_environment(believed, cfg);
-      ASSERT_TRUE(planner.begin_episode(s, g).ok());
+      core::Outcome outcome;
       ++episodes;
-      while (!ep.done()) {
-        const auto action = planner.next_action(ep.observation());
-        const Cell here = ep.position();
-        const double expect = brute_force_cost(planner.belief(), cfg.motion, here, g);
-        const double got = planner.search().cost_to_goal(here);
-        if (std::isinf(expect)) {
-          ASSERT_TRUE(std::isinf(got)) << "seed " << seed << " step " << ep.steps();
-        } else {
-          ASSERT_NEAR(got, expect, 1e-9) << "seed " << seed << " step " << ep.steps();
-          const Cell next = core::apply(here, action);
-          const double via = brute_force_cost(planner.belief(), cfg.motion, next, g);
-          ASSERT_NEAR(core::step_length_m(action, 1.0) + via, expect, 1e-9)
-              << "seed " << seed << " step " << ep.steps();
-        }
-        ep.step(action);
-        ++steps;
-      }
+      steps += sail(
+          planner, truth, believed, cfg, s, g,
+          [&](const core::Observation& seen, core::Action action) {
+            const Cell here = seen.position;
+            const std::string where = "seed " + std::to_string(seed);
+            const double expect = brute_force_cost(planner.belief(), cfg.motion, here, g);
+            expect_cost(planner.search().cost_to_goal(here), expect, where);
+            if (std::isinf(expect)) return;
+            // The move lies on a shortest route.
+            const double via =
+                brute_force_cost(planner.belief(), cfg.motion, core::apply(here, action), g);
+            ASSERT_NEAR(core::step_length_m(action, 1.0) + via, expect, 1e-9) << where;
+          },
+          &outcome);
       // Unknown is free and the truth is connected: an optimist always gets there.
-      EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
-      goals += ep.outcome() == core::Outcome::kGoal;
+      EXPECT_EQ(outcome, core::Outcome::kGoal) << "seed " << seed;
+      goals += outcome == core::Outcome::kGoal;
     }
   }
   EXPECT_GT(episodes, 40);
@@ -279,26 +304,19 @@ TEST(DStarLite, WithACostForUnseenLandRepairedCostsMatchBruteForceAtEveryStep) {
         cfg.step_limit = 200;
         Cell s, g;
         if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-        core::Episode ep(truth, cfg);
-        ep.reset(s, g);
         planning::DStarLitePlanner planner(planning::RouteCosts{c});
-        planner.set_environment(believed, cfg);
-        ASSERT_TRUE(planner.begin_episode(s, g).ok());
+        core::Outcome outcome;
         ++episodes;
-        while (!ep.done()) {
-          const auto action = planner.next_action(ep.observation());
-          const Cell here = ep.position();
-          const double expect = weighted_brute_force_cost(planner.belief(), cfg.motion, c, here, g);
-          const double got = planner.search().cost_to_goal(here);
-          if (std::isinf(expect))
-            ASSERT_TRUE(std::isinf(got)) << "c " << c << " seed " << seed;
-          else
-            ASSERT_NEAR(got, expect, 1e-9)
-                << "c " << c << " seed " << seed << " step " << ep.steps();
-          ep.step(action);
-          ++steps;
-        }
-        EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "c " << c << " seed " << seed;
+        steps += sail(
+            planner, truth, believed, cfg, s, g,
+            [&](const core::Observation& seen, core::Action) {
+              const Cell here = seen.position;
+              expect_cost(planner.search().cost_to_goal(here),
+                          weighted_brute_force_cost(planner.belief(), cfg.motion, c, here, g),
+                          "c " + std::to_string(c) + " seed " + std::to_string(seed));
+            },
+            &outcome);
+        EXPECT_EQ(outcome, core::Outcome::kGoal) << "c " << c << " seed " << seed;
       }
     }
   }
@@ -357,31 +375,24 @@ TEST(DStarLite, WithACostForUnknownCellsRepairedCostsMatchBruteForceAtEveryStep)
         cfg.step_limit = 200;
         Cell s, g;
         if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-        core::Episode ep(truth, cfg);
-        ep.reset(s, g);
         planning::RouteCosts costs;
         costs.unseen_land = p.unseen_land;
         costs.unknown = p.unknown;
         planning::DStarLitePlanner planner(costs);
-        planner.set_environment(believed, cfg);
-        ASSERT_TRUE(planner.begin_episode(s, g).ok());
+        core::Outcome outcome;
         ++episodes;
-        while (!ep.done()) {
-          const auto action = planner.next_action(ep.observation());
-          const Cell here = ep.position();
-          const double expect =
-              weighted_brute_force_cost(planner.belief(), cfg.motion, p.unseen_land, here, g, {},
-                                        [&](Cell) { return p.unknown; });
-          const double got = planner.search().cost_to_goal(here);
-          if (std::isinf(expect))
-            ASSERT_TRUE(std::isinf(got)) << "u " << p.unknown << " seed " << seed;
-          else
-            ASSERT_NEAR(got, expect, 1e-9) << "u " << p.unknown << " seed " << seed << " step "
-                                           << ep.steps() << (blank ? " all unknown" : " outdated");
-          ep.step(action);
-          ++steps;
-        }
-        EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "u " << p.unknown << " seed " << seed;
+        steps += sail(
+            planner, truth, believed, cfg, s, g,
+            [&](const core::Observation& seen, core::Action) {
+              const Cell here = seen.position;
+              expect_cost(planner.search().cost_to_goal(here),
+                          weighted_brute_force_cost(planner.belief(), cfg.motion, p.unseen_land,
+                                                    here, g, {}, [&](Cell) { return p.unknown; }),
+                          "u " + std::to_string(p.unknown) + " seed " + std::to_string(seed) +
+                              (blank ? " all unknown" : " outdated"));
+            },
+            &outcome);
+        EXPECT_EQ(outcome, core::Outcome::kGoal) << "u " << p.unknown << " seed " << seed;
       }
     }
   }
@@ -458,31 +469,26 @@ TEST(DStarLite, WithALearnedUnseenLandCostRepairedCostsMatchBruteForceAtEverySte
       cfg.step_limit = 200;
       Cell s, g;
       if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-      core::Episode ep(truth, cfg);
-      ep.reset(s, g);
       planning::DStarLitePlanner planner(planning::RouteCosts{32.0, prior_cells});
-      planner.set_environment(believed, cfg);
-      ASSERT_TRUE(planner.begin_episode(s, g).ok());
+      core::Outcome outcome;
       ++episodes;
-      while (!ep.done()) {
-        const auto action = planner.next_action(ep.observation());
-        const Cell here = ep.position();
-        const auto& memory = planner.memory();
-        const double expect =
-            weighted_brute_force_cost(planner.belief(), cfg.motion, 32.0, here, g,
-                                      [&](Cell x) { return memory.unseen_land_cost(x); });
-        const double got = planner.search().cost_to_goal(here);
-        if (std::isinf(expect))
-          ASSERT_TRUE(std::isinf(got)) << "seed " << seed;
-        else
-          ASSERT_NEAR(got, expect, 1e-9) << "seed " << seed << " step " << ep.steps();
-        for (int x = 0; x < believed->width(); ++x)
-          if (believed->value({x, 0}) >= core::kWaterBelow && memory.unseen_land_cost({x, 0}) < 32)
-            ++repriced;
-        ep.step(action);
-        ++steps;
-      }
-      EXPECT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
+      steps += sail(
+          planner, truth, believed, cfg, s, g,
+          [&](const core::Observation& seen, core::Action) {
+            const Cell here = seen.position;
+            const auto& memory = planner.memory();
+            expect_cost(
+                planner.search().cost_to_goal(here),
+                weighted_brute_force_cost(planner.belief(), cfg.motion, 32.0, here, g,
+                                          [&](Cell x) { return memory.unseen_land_cost(x); }),
+                "seed " + std::to_string(seed));
+            for (int x = 0; x < believed->width(); ++x)
+              if (believed->value({x, 0}) >= core::kWaterBelow &&
+                  memory.unseen_land_cost({x, 0}) < 32)
+                ++repriced;
+          },
+          &outcome);
+      EXPECT_EQ(outcome, core::Outcome::kGoal) << "seed " << seed;
     }
   }
   EXPECT_GT(episodes, 20);
@@ -555,51 +561,40 @@ TEST(DStarLite, DeferredRepricingIsExactAtThePricesOfTheScanBefore) {
     cfg.step_limit = 200;
     Cell s, g;
     if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-    core::Episode ep(truth, cfg);
-    ep.reset(s, g);
-    planning::RouteCosts exact_costs{32.0, 4.0};
+    const planning::RouteCosts exact_costs{32.0, 4.0};
     planning::RouteCosts deferred_costs = exact_costs;
     deferred_costs.defer_repricing = true;
     planning::DStarLitePlanner exact(exact_costs), deferred(deferred_costs);
-    for (auto* p : {&exact, &deferred}) {
-      p->set_environment(believed, cfg);
-      ASSERT_TRUE(p->begin_episode(s, g).ok());
-    }
+    exact.set_environment(believed, cfg);
+    ASSERT_TRUE(exact.begin_episode(s, g).ok());
     auto prices = [&](const planning::DStarLitePlanner& p) {
       std::vector<double> out;
-      for (int y = 0; y < believed->height(); ++y)
-        for (int x = 0; x < believed->width(); ++x)
-          if (believed->value({x, y}) >= core::kWaterBelow)
-            out.push_back(p.memory().unseen_land_cost({x, y}));
+      for (int i = 0; i < believed->width() * believed->height(); ++i)
+        if (believed->value(believed->cell_at(i)) >= core::kWaterBelow)
+          out.push_back(p.memory().unseen_land_cost(believed->cell_at(i)));
       return out;
     };
-    auto exact_cost_at_its_prices = [&](const planning::DStarLitePlanner& p, Cell here) {
-      return weighted_brute_force_cost(p.belief(), cfg.motion, 32.0, here, g,
-                                       [&](Cell x) { return p.memory().unseen_land_cost(x); });
+    // The deferred route's cost from `here`, against the brute force at its own prices.
+    auto expect_exact_at_its_prices = [&](Cell here, const std::string& where) {
+      expect_cost(
+          deferred.search().cost_to_goal(here),
+          weighted_brute_force_cost(deferred.belief(), cfg.motion, 32.0, here, g,
+                                    [&](Cell x) { return deferred.memory().unseen_land_cost(x); }),
+          where);
     };
     std::vector<double> exact_before = prices(exact);
-    while (!ep.done()) {
-      const Cell here = ep.position();
-      const auto action = deferred.next_action(ep.observation());
-      exact.next_action(ep.observation());
-      ASSERT_EQ(prices(deferred), exact_before) << "seed " << seed << " step " << ep.steps();
-      const double expect = exact_cost_at_its_prices(deferred, here);
-      if (std::isinf(expect))
-        ASSERT_TRUE(std::isinf(deferred.search().cost_to_goal(here)));
-      else
-        ASSERT_NEAR(deferred.search().cost_to_goal(here), expect, 1e-9) << "seed " << seed;
-      exact_before = prices(exact);
-      if (prices(deferred) != exact_before) ++lagging;
-      deferred.after_action();
-      ASSERT_EQ(prices(deferred), exact_before) << "seed " << seed << " step " << ep.steps();
-      const double level = exact_cost_at_its_prices(deferred, here);
-      if (std::isinf(level))
-        ASSERT_TRUE(std::isinf(deferred.search().cost_to_goal(here)));
-      else
-        ASSERT_NEAR(deferred.search().cost_to_goal(here), level, 1e-9) << "seed " << seed;
-      ep.step(action);
-      ++steps;
-    }
+    steps += sail(deferred, truth, believed, cfg, s, g,
+                  [&](const core::Observation& seen, core::Action) {
+                    const std::string where = "seed " + std::to_string(seed);
+                    exact.next_action(seen);  // the same scan
+                    ASSERT_EQ(prices(deferred), exact_before) << where << ": a scan late";
+                    expect_exact_at_its_prices(seen.position, where);
+                    exact_before = prices(exact);
+                    if (prices(deferred) != exact_before) ++lagging;
+                    deferred.after_action();
+                    ASSERT_EQ(prices(deferred), exact_before) << where << ": level again";
+                    expect_exact_at_its_prices(seen.position, where + ", after the move");
+                  });
   }
   EXPECT_GT(steps, 200);
   EXPECT_GT(lagging, 10);  // the charts are 15 % wrong: prices did fall, a scan late
@@ -619,35 +614,31 @@ TEST(DStarLite, DeferredRepricingGivesTheSameMovesWithOrWithoutAfterAction) {
     cfg.step_limit = 200;
     Cell s, g;
     if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-    auto sail = [&](bool call_after_action) {
+    // Per decision: the USV's cell, the route's cost from it and the sum of the land's prices.
+    auto decisions = [&](bool call_after_action) {
       planning::RouteCosts costs{32.0, 4.0};
       costs.defer_repricing = true;
       planning::DStarLitePlanner planner(costs);
-      planner.set_environment(believed, cfg);
-      EXPECT_TRUE(planner.begin_episode(s, g).ok());
-      core::Episode ep(truth, cfg);
-      ep.reset(s, g);
-      auto price_sum = [&] {  // over the chart's land
+      auto price_sum = [&] {
         double sum = 0.0;
         for (int i = 0; i < believed->width() * believed->height(); ++i)
           if (believed->value(believed->cell_at(i)) >= core::kWaterBelow)
             sum += planner.memory().unseen_land_cost(believed->cell_at(i));
         return sum;
       };
-      std::vector<double> at_decisions;  // route cost and prices
-      while (!ep.done()) {
-        const Cell here = ep.position();
-        ep.step(planner.next_action(ep.observation()));
-        at_decisions.push_back(planner.search().cost_to_goal(here));
-        at_decisions.push_back(price_sum());
-        if (!call_after_action) continue;
+      std::vector<double> out;
+      sail(planner, truth, believed, cfg, s, g, [&](const core::Observation& seen, core::Action) {
+        out.insert(out.end(),
+                   {static_cast<double>(seen.position.x), static_cast<double>(seen.position.y),
+                    planner.search().cost_to_goal(seen.position), price_sum()});
+        if (!call_after_action) return;
         const double before = price_sum();
         planner.after_action();
         if (price_sum() != before) ++repricings;
-      }
-      return std::make_pair(ep.path(), at_decisions);
+      });
+      return out;
     };
-    EXPECT_EQ(sail(true), sail(false)) << "seed " << seed;
+    EXPECT_EQ(decisions(true), decisions(false)) << "seed " << seed;
     ++episodes;
   }
   EXPECT_GT(episodes, 5);
