@@ -6,7 +6,7 @@
 # charted land as shipped; guided_trust: the chart trusted) are the shipped models; the
 # other learners get a short training run first (latency does not depend on how
 # well a network is trained, only on its shape). Then the D* Lite and guided variants in
-# partial mode on the held-out Broughton chart, where the route's repairs are largest.
+# partial mode on the held-out Broughton and kornati charts, where the route's repairs are largest.
 # after_us: p99 of Planner::after_action() (the route's deferred repricing), which no
 # decision waits for as long as scans come further apart than the two together.
 #   benchmarks/rl/bench_decision_latency.sh [BUILD_DIR] [EPISODES]
@@ -78,4 +78,15 @@ planner[dstar_deferred]="$work/dstar_deferred.yaml"
 echo "partial mode, held-out Broughton (after_us: the p99 of the work each planner does once its move is out):"
 for name in dstar_lite dstar_learned dstar_deferred guided guided_exact guided_fixed guided_trust; do
   measure "$name" "$partial" partial
+done
+kill -INT "${pids[0]}"; wait "${pids[0]}" || true; pids=()
+
+# And on kornati's maze (held-out, config/scenarios/kornati_partial.yaml), where the learned
+# price sends routes through more unseen charted land, and each scan that shows it land
+# repairs them before the move.
+kornati="$root/config/scenarios/kornati_partial.yaml"
+"$bin/usv_chart_node" --scenario "$kornati" --domain "$domain" >/dev/null 2>&1 & pids+=($!)
+echo "partial mode, held-out kornati:"
+for name in dstar_lite dstar_learned dstar_deferred guided guided_exact guided_fixed guided_trust; do
+  measure "$name" "$kornati" partial_kornati
 done

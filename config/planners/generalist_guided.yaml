@@ -19,7 +19,8 @@ route_unseen_land_cost: 32
 route_unseen_land_prior_cells: 8
 # Once a scan shows a class of charted land wrong, its price falls and D* Lite repairs much
 # of the route: that repair runs after the move is decided, so the decision waits for none
-# (planner node p99 on the held-out Broughton chart below 100 µs, against ~500 µs), and the
-# route acts on what a scan showed of the chart's trust from the next scan on (README
+# (planner node p99 in partial mode on the held-out Broughton chart 80-101 µs against 415-842,
+# on kornati 137 against 443), and the route acts on what a scan showed of the chart's trust
+# from the next scan on (README
 # "Deciding before learning"; on the training charts partial-mode SPL 0.9608 -> 0.9603).
 route_defer_repricing: true

@@ -1,0 +1,2 @@
+add_executable(bench_dstar_lite bench_dstar_lite.cpp)
+target_link_libraries(bench_dstar_lite PRIVATE usv_planning usv_chart_io usv_scenario usv_knowledge)
