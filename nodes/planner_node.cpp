@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
                 "publish the planner's belief map on /usv/belief and its route after every step "
                 "on /usv/plan (planners that have them)",
                 "false");
-    args.flag("--stats", "print the decision latency (p50, p99) of the planner at exit, and of the work it does once each move is out");
+    args.flag("--stats",
+              "print the decision latency (p50, p99) of the planner at exit, and of the work it "
+              "does once each move is out");
     args.option("--namespace", "NS",
                 "ROS 2 namespace of the node's topics (default /usv; or --ros-args -r __ns:=NS)");
     args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");

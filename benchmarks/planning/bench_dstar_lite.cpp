@@ -63,8 +63,8 @@ Times run(const knowledge::World& world, const scenario::Scenario& scn, int epis
         occupancy[static_cast<std::size_t>(belief.index(pair.goal))] = core::kFree;
         belief = core::Grid(belief.width(), belief.height(), belief.resolution(), occupancy);
         t0 = Clock::now();
-        const auto found = planning::shortest_path(belief, scn.episode.motion, env.position(),
-                                                   pair.goal, 1.0);
+        const auto found =
+            planning::shortest_path(belief, scn.episode.motion, env.position(), pair.goal, 1.0);
         replan->decision.push_back(us_since(t0));
         (void)found;  // none on this belief is a search too
       }

@@ -168,8 +168,8 @@ class BeliefRoute {
   core::Cell goal_;
   RouteCosts costs_;
   bool distrusted_ = false;
-  bool repricing_due_ =
-      false;  // defer_repricing: observe() has counted a scan learn() has not priced
+  // defer_repricing: observe() has counted a scan that learn() has not priced yet.
+  bool repricing_due_ = false;
   std::vector<core::Cell> changed_;
   std::vector<core::Cell> first_seen_;
 

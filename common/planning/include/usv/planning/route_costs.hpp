@@ -16,7 +16,7 @@ struct RouteCosts {
   double unseen_land = 0.0;
   // 0: unseen_land stays as set. N >= 1 (with unseen_land set): the cost is learned from
   // what the episode's scans show of the chart's land, for its edge, the ring inside and
-  // its interior apart (BeliefRoute, below): unseen_land is the prior, weighing as N
+  // its interior apart (BeliefRoute, dstar_lite.hpp): unseen_land is the prior, weighing as N
   // charted land cells seen, and the cost only falls below it, as far as 1, where the
   // chart proves wrong. An outdated chart's errors are mostly at its coastlines.
   double unseen_land_prior_cells = 0.0;

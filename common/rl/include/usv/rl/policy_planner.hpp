@@ -38,14 +38,14 @@ namespace usv::rl {
 struct PolicyOptions {
   // Never a move into what the radar shows as land (the likeliest safe move instead).
   bool shield = false;
-  // When given, replaces the model's own (ObservationSpec::route_unseen_land_cost).
+  // When given, replaces the model's own (ObservationSpec::route.unseen_land).
   std::optional<double> route_unseen_land_cost;
   // When given, replaces the model's count (0: the cost stays fixed; N: the route learns it
   // from the scans, planning::RouteCosts).
   std::optional<double> route_unseen_land_prior_cells;
-  // When given, replaces the model's ObservationSpec::route_unknown_cost.
+  // When given, replaces the model's ObservationSpec::route.unknown.
   std::optional<double> route_unknown_cost;
-  // When given, replaces the model's ObservationSpec::route_defer_repricing.
+  // When given, replaces the model's ObservationSpec::route.defer_repricing.
   std::optional<bool> route_defer_repricing;
   // Guided models: at a cell visited more than this many times, the route's next move (0: never).
   int revisit_limit = 0;
