@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "usv/core/belief_map.hpp"
@@ -117,6 +118,34 @@ void expect_cost(double got, double expect, const std::string& where) {
     ASSERT_TRUE(std::isinf(got)) << where;
   else
     ASSERT_NEAR(got, expect, 1e-9) << where;
+}
+
+// An episode on a random truth (a quarter land) with a chart of it 15 % flipped and 15 %
+// unknown, a 3x3 radar and 200 steps; nothing when no connected pair was found.
+struct OutdatedEpisode {
+  std::shared_ptr<const core::Grid> truth, believed;
+  core::EpisodeConfig cfg;
+  Cell start, goal;
+};
+std::optional<OutdatedEpisode> outdated_episode(std::uint64_t seed, int w, int h) {
+  core::Rng rng(seed);
+  OutdatedEpisode e;
+  e.truth = std::make_shared<const core::Grid>(random_grid(rng, w, h, 0.25));
+  e.believed = std::make_shared<const core::Grid>(outdated(*e.truth, rng));
+  e.cfg.radar.range_m = 15.0;
+  e.cfg.step_limit = 200;
+  if (!pick_pair(*e.truth, e.cfg.motion, rng, e.start, e.goal)) return std::nullopt;
+  return e;
+}
+
+// What the planner's route pays now for each charted land cell no scan has shown.
+std::vector<double> charted_land_prices(const planning::DStarLitePlanner& planner,
+                                        const core::Grid& believed) {
+  std::vector<double> out;
+  for (int i = 0; i < believed.width() * believed.height(); ++i)
+    if (believed.value(believed.cell_at(i)) >= core::kWaterBelow)
+      out.push_back(planner.memory().unseen_land_cost(believed.cell_at(i)));
+  return out;
 }
 }  // namespace
 
@@ -553,37 +582,27 @@ TEST(DStarLite, RefusesALearnedUnseenLandCostWithoutACostOrBelowOneCell) {
 TEST(DStarLite, DeferredRepricingIsExactAtThePricesOfTheScanBefore) {
   int steps = 0, lagging = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    core::Rng rng(seed + 2300);
-    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
-    const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
-    core::EpisodeConfig cfg;
-    cfg.radar.range_m = 15.0;
-    cfg.step_limit = 200;
-    Cell s, g;
-    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+    const auto e = outdated_episode(seed + 2300, 16, 12);
+    if (!e) continue;
     const planning::RouteCosts exact_costs{32.0, 4.0};
     planning::RouteCosts deferred_costs = exact_costs;
     deferred_costs.defer_repricing = true;
     planning::DStarLitePlanner exact(exact_costs), deferred(deferred_costs);
-    exact.set_environment(believed, cfg);
-    ASSERT_TRUE(exact.begin_episode(s, g).ok());
+    exact.set_environment(e->believed, e->cfg);
+    ASSERT_TRUE(exact.begin_episode(e->start, e->goal).ok());
     auto prices = [&](const planning::DStarLitePlanner& p) {
-      std::vector<double> out;
-      for (int i = 0; i < believed->width() * believed->height(); ++i)
-        if (believed->value(believed->cell_at(i)) >= core::kWaterBelow)
-          out.push_back(p.memory().unseen_land_cost(believed->cell_at(i)));
-      return out;
+      return charted_land_prices(p, *e->believed);
     };
     // The deferred route's cost from `here`, against the brute force at its own prices.
     auto expect_exact_at_its_prices = [&](Cell here, const std::string& where) {
       expect_cost(
           deferred.search().cost_to_goal(here),
-          weighted_brute_force_cost(deferred.belief(), cfg.motion, 32.0, here, g,
+          weighted_brute_force_cost(deferred.belief(), e->cfg.motion, 32.0, here, e->goal,
                                     [&](Cell x) { return deferred.memory().unseen_land_cost(x); }),
           where);
     };
     std::vector<double> exact_before = prices(exact);
-    steps += sail(deferred, truth, believed, cfg, s, g,
+    steps += sail(deferred, e->truth, e->believed, e->cfg, e->start, e->goal,
                   [&](const core::Observation& seen, core::Action) {
                     const std::string where = "seed " + std::to_string(seed);
                     exact.next_action(seen);  // the same scan
@@ -606,36 +625,25 @@ TEST(DStarLite, DeferredRepricingIsExactAtThePricesOfTheScanBefore) {
 TEST(DStarLite, DeferredRepricingGivesTheSameMovesWithOrWithoutAfterAction) {
   int episodes = 0, repricings = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    core::Rng rng(seed + 2400);
-    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 20, 14, 0.25));
-    const auto believed = std::make_shared<const core::Grid>(outdated(*truth, rng));
-    core::EpisodeConfig cfg;
-    cfg.radar.range_m = 15.0;
-    cfg.step_limit = 200;
-    Cell s, g;
-    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-    // Per decision: the USV's cell, the route's cost from it and the sum of the land's prices.
+    const auto e = outdated_episode(seed + 2400, 20, 14);
+    if (!e) continue;
+    // Per decision: the USV's cell, the route's cost from it and the land's prices.
     auto decisions = [&](bool call_after_action) {
       planning::RouteCosts costs{32.0, 4.0};
       costs.defer_repricing = true;
       planning::DStarLitePlanner planner(costs);
-      auto price_sum = [&] {
-        double sum = 0.0;
-        for (int i = 0; i < believed->width() * believed->height(); ++i)
-          if (believed->value(believed->cell_at(i)) >= core::kWaterBelow)
-            sum += planner.memory().unseen_land_cost(believed->cell_at(i));
-        return sum;
-      };
       std::vector<double> out;
-      sail(planner, truth, believed, cfg, s, g, [&](const core::Observation& seen, core::Action) {
-        out.insert(out.end(),
-                   {static_cast<double>(seen.position.x), static_cast<double>(seen.position.y),
-                    planner.search().cost_to_goal(seen.position), price_sum()});
-        if (!call_after_action) return;
-        const double before = price_sum();
-        planner.after_action();
-        if (price_sum() != before) ++repricings;
-      });
+      sail(planner, e->truth, e->believed, e->cfg, e->start, e->goal,
+           [&](const core::Observation& seen, core::Action) {
+             const auto prices = charted_land_prices(planner, *e->believed);
+             out.insert(out.end(),
+                        {static_cast<double>(seen.position.x), static_cast<double>(seen.position.y),
+                         planner.search().cost_to_goal(seen.position)});
+             out.insert(out.end(), prices.begin(), prices.end());
+             if (!call_after_action) return;
+             planner.after_action();
+             if (charted_land_prices(planner, *e->believed) != prices) ++repricings;
+           });
       return out;
     };
     EXPECT_EQ(decisions(true), decisions(false)) << "seed " << seed;

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "support/temp_dir.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/planning/registry.hpp"
@@ -76,48 +79,44 @@ TEST(Registry, ListsEveryPlannersParameters) {
   EXPECT_EQ(dstar[3].default_value, "false");
 }
 
+namespace {
+// Each of `bodies` after "plugin: dstar_lite" is refused with a ConfigError naming the file
+// and `key`; `ok` is accepted.
+void expect_dstar_lite_configs_refused(const std::vector<std::string>& bodies,
+                                       const std::string& key, const std::string& ok) {
+  usv::testing::TempDir dir;
+  for (const std::string& body : bodies) {
+    const auto f = dir.write("d.yaml", "plugin: dstar_lite\n" + body);
+    try {
+      planning::make_planner(f.string(), std::nullopt);
+      ADD_FAILURE() << body;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("d.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  const auto accepted = dir.write("ok.yaml", "plugin: dstar_lite\n" + ok);
+  EXPECT_EQ(planning::make_planner(accepted.string(), std::nullopt)->type(), "dstar_lite");
+}
+}  // namespace
+
 // Deferring the repricing of a cost that is not learned would change nothing: the config
 // is wrong, and the error names the file and the key.
 TEST(Registry, RefusesDeferredRepricingWithNothingLearnedNamingTheFileAndKey) {
-  usv::testing::TempDir dir;
-  for (const char* body :
-       {"defer_repricing: true\n", "unseen_land_cost: 32\ndefer_repricing: true\n",
-        "unseen_land_cost: 32\nunseen_land_prior_cells: 8\ndefer_repricing: 2\n"}) {
-    const auto f = dir.write("d.yaml", std::string("plugin: dstar_lite\n") + body);
-    try {
-      planning::make_planner(f.string(), std::nullopt);
-      FAIL() << body;
-    } catch (const config::ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("d.yaml"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("defer_repricing"), std::string::npos) << e.what();
-    }
-  }
-  const auto ok = dir.write("ok.yaml",
-                            "plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: "
-                            "8\ndefer_repricing: true\n");
-  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
+  expect_dstar_lite_configs_refused(
+      {"defer_repricing: true\n", "unseen_land_cost: 32\ndefer_repricing: true\n",
+       "unseen_land_cost: 32\nunseen_land_prior_cells: 8\ndefer_repricing: 2\n"},
+      "defer_repricing",
+      "unseen_land_cost: 32\nunseen_land_prior_cells: 8\ndefer_repricing: true\n");
 }
 
 // Learning the cost of unseen land needs a cost to learn: alone, or out of range, the
 // key is an error naming the file.
 TEST(Registry, RefusesALearnedUnseenLandCostWithoutACostNamingTheFile) {
-  usv::testing::TempDir dir;
-  for (const char* body :
-       {"unseen_land_prior_cells: 8\n", "unseen_land_cost: 0\nunseen_land_prior_cells: 8\n",
-        "unseen_land_cost: 32\nunseen_land_prior_cells: 0.5\n"}) {
-    const auto f = dir.write("d.yaml", std::string("plugin: dstar_lite\n") + body);
-    try {
-      planning::make_planner(f.string(), std::nullopt);
-      FAIL() << body;
-    } catch (const config::ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("d.yaml"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("unseen_land_prior_cells"), std::string::npos)
-          << e.what();
-    }
-  }
-  const auto ok = dir.write(
-      "ok.yaml", "plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: 8\n");
-  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
+  expect_dstar_lite_configs_refused(
+      {"unseen_land_prior_cells: 8\n", "unseen_land_cost: 0\nunseen_land_prior_cells: 8\n",
+       "unseen_land_cost: 32\nunseen_land_prior_cells: 0.5\n"},
+      "unseen_land_prior_cells", "unseen_land_cost: 32\nunseen_land_prior_cells: 8\n");
 }
 
 TEST(Registry, RefusesAnUnknownCostBelowOneNamingTheFileAndKey) {
