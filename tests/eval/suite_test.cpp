@@ -74,9 +74,17 @@ TEST(SuiteMarkdown, PoolsEpisodesOverChartsPerModeAndPlanner) {
     r.summary.spl_episodes = episodes;
     return r;
   };
-  const std::vector<SuiteRow> rows = {row("a", "known", "x", 10, 10, 1.0),
-                                      row("b", "known", "x", 10, 5, 1.3)};
+  std::vector<SuiteRow> rows = {row("a", "known", "x", 10, 10, 1.0),
+                                row("b", "known", "x", 10, 5, 1.3)};
+  rows[0].decision_us_mean = 2.0;
+  rows[1].decision_us_mean = 4.0;
+  rows[0].decision_us_p99 = 9.0;
+  rows[1].decision_us_p99 = 5.0;
+  rows[0].after_action_us_p99 = 3.0;  // the work once a move is out, its own column
+  rows[1].after_action_us_p99 = 7.5;
   const auto md = suite_markdown(rows);
+  EXPECT_NE(md.find("| 3.0 / 9.0 | 7.5 |"), std::string::npos) << md;  // means' mean, p99s' max
+  EXPECT_EQ(to_json(rows)[1].at("after_action_us_p99"), 7.5);
   EXPECT_NE(md.find("### knowledge: known"), std::string::npos) << md;
   EXPECT_NE(md.find("| x | 20 | 75.0 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1.100 | 0.650 |"), std::string::npos)

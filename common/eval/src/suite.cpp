@@ -50,6 +50,7 @@ SuiteRow make_suite_row(const std::string& planner, const EvalReport& report) {
           summarise(report.episodes),
           report.decision_us_mean,
           report.decision_us_p99,
+          report.after_action_us_p99,
           episode_results(report.episodes)};
 }
 
@@ -91,7 +92,8 @@ nlohmann::json to_json(const std::vector<SuiteRow>& rows, const std::string& bas
                           {"mean_path_length_ratio", s.mean_path_length_ratio},
                           {"spl", s.spl},
                           {"decision_us_mean", r.decision_us_mean},
-                          {"decision_us_p99", r.decision_us_p99}};
+                          {"decision_us_p99", r.decision_us_p99},
+                          {"after_action_us_p99", r.after_action_us_p99}};
     if (!baseline.empty() && r.planner != baseline) {
       if (const SuiteRow* base = find_row(rows, r.chart, r.knowledge, baseline))
         row["vs_baseline"] = to_json(compare_paired(r.results, base->results), baseline);
@@ -167,11 +169,11 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
   for (const auto& mode : modes) {
     md << "### knowledge: " << mode << "\n\n";
     md << "| planner | episodes | success | collisions | out of bounds | timeouts | "
-          "mean path / optimum | SPL | decision µs mean / p99 |\n";
-    md << "|---|---|---|---|---|---|---|---|---|\n";
+          "mean path / optimum | SPL | decision µs mean / p99 | after the move µs p99 |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : planners) {
       int n = 0, goals = 0, coll = 0, oob = 0, to = 0, ratio_n = 0, spl_n = 0;
-      double ratio_sum = 0.0, spl_sum = 0.0, dec_sum = 0.0, dec_p99 = 0.0;
+      double ratio_sum = 0.0, spl_sum = 0.0, dec_sum = 0.0, dec_p99 = 0.0, after_p99 = 0.0;
       int cells = 0;
       for (const auto& r : rows) {
         if (r.knowledge != mode || r.planner != p) continue;
@@ -189,6 +191,7 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
         spl_n += s.spl_episodes;
         dec_sum += r.decision_us_mean;
         dec_p99 = std::max(dec_p99, r.decision_us_p99);
+        after_p99 = std::max(after_p99, r.after_action_us_p99);
         ++cells;
       }
       if (cells == 0) continue;
@@ -196,7 +199,8 @@ std::string suite_markdown(const std::vector<SuiteRow>& rows, const std::string&
          << coll << " | " << oob << " | " << to << " | "
          << (ratio_n ? fmt("%.3f", ratio_sum / ratio_n) : std::string("–")) << " | "
          << (spl_n ? fmt("%.3f", spl_sum / spl_n) : std::string("–")) << " | "
-         << fmt("%.1f", dec_sum / cells) << " / " << fmt("%.1f", dec_p99) << " |\n";
+         << fmt("%.1f", dec_sum / cells) << " / " << fmt("%.1f", dec_p99) << " | "
+         << fmt("%.1f", after_p99) << " |\n";
     }
     md << "\nSuccess per chart:\n\n| planner |";
     for (const auto& c : charts) md << " " << c << " |";

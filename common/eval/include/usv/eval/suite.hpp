@@ -53,6 +53,7 @@ struct SuiteRow {
   Summary summary;
   double decision_us_mean = 0.0;
   double decision_us_p99 = 0.0;
+  double after_action_us_p99 = 0.0;  // Planner::after_action(), the work once a move is out
   std::vector<EpisodeResult> results;  // per episode, for paired comparisons
 };
 
