@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The shipped generalists over 3 training seeds on the held-out zero-shot suite, the
-# README's 3-seed tables in one command (~3 min on an idle machine, Dec 22):
+# README's 3-seed tables in one command (~8 min on an idle machine, Dec 24: five pair sets, four guided configs and the pure one):
 #
 #   tools/generalist_seeds.sh [BUILD_DIR] [OUT_DIR]
 #
