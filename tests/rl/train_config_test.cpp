@@ -20,6 +20,13 @@ class TrainConfigFile : public ::testing::Test {
   void expect_error(const std::string& yaml, const std::string& key, const std::string& text) {
     test::expect_train_config_error(dir_, yaml, key, text);
   }
+  // The belief-mode spec that `memory` gives on an 8 x 8 open chart (what a model trained
+  // with it would record); throws as make_observation_spec does.
+  static ObservationSpec belief_spec(const MemoryConfig& memory) {
+    const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
+    return make_observation_spec(ObservationMode::kBelief, true, grid, core::EpisodeConfig{},
+                                 memory);
+  }
   TempDir dir_;
 };
 
@@ -150,17 +157,14 @@ TEST_F(TrainConfigFile, TheRoutesUnseenLandCostIsForGuidedModelsOnlyAndRecordedI
                                    "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: "
                                    "belief, guided: true, route_unseen_land_cost: 32}\n"));
   EXPECT_DOUBLE_EQ(c.memory.route.unseen_land, 32.0);
-  core::EpisodeConfig episode;
-  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
-  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto spec = belief_spec(c.memory);
   const auto j = to_json(spec);
   EXPECT_EQ(j.at("route_unseen_land_cost"), 32.0);
   EXPECT_EQ(observation_spec_from_json(j), spec);
   // Models made without it keep their bytes: the key is written only when set.
   MemoryConfig plain;
   plain.guided = true;
-  EXPECT_FALSE(to_json(make_observation_spec(ObservationMode::kBelief, true, grid, episode, plain))
-                   .contains("route_unseen_land_cost"));
+  EXPECT_FALSE(to_json(belief_spec(plain)).contains("route_unseen_land_cost"));
 }
 
 TEST_F(TrainConfigFile, TheRoutesDeferredRepricingIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
@@ -178,9 +182,7 @@ TEST_F(TrainConfigFile, TheRoutesDeferredRepricingIsForGuidedModelsOnlyAndRecord
       "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8, route_defer_repricing: "
       "true}\n"));
   EXPECT_TRUE(c.memory.route.defer_repricing);
-  core::EpisodeConfig episode;
-  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
-  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto spec = belief_spec(c.memory);
   EXPECT_EQ(to_json(spec).at("route_defer_repricing"), true);
 }
 
@@ -198,9 +200,7 @@ TEST_F(TrainConfigFile, TheRoutesUnknownCostIsForGuidedModelsOnlyAndRecordedInTh
                  "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: "
                  "true, chart_prior: false, route_unknown_cost: 2}\n"));
   EXPECT_DOUBLE_EQ(c.memory.route.unknown, 2.0);
-  core::EpisodeConfig episode;
-  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
-  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto spec = belief_spec(c.memory);
   const auto j = to_json(spec);
   EXPECT_EQ(j.at("route_unknown_cost"), 2.0);
   EXPECT_EQ(observation_spec_from_json(j), spec);
@@ -222,19 +222,16 @@ TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec
       "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
       "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 0.5}\n",
       "observation.route_unseen_land_prior_cells", "0 (off) or 1..1000000");
-  core::EpisodeConfig episode;
-  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
   MemoryConfig no_cost;
   no_cost.guided = true;
   no_cost.route.unseen_land_prior_cells = 8;  // nothing to learn: the chart's land is a wall
-  EXPECT_THROW(make_observation_spec(ObservationMode::kBelief, true, grid, episode, no_cost),
-               std::invalid_argument);
+  EXPECT_THROW(belief_spec(no_cost), std::invalid_argument);
   const auto c = load_train_config(
       dir_.write("train.yaml",
                  "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: "
                  "true, route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8}\n"));
   EXPECT_DOUBLE_EQ(c.memory.route.unseen_land_prior_cells, 8.0);
-  const auto spec = make_observation_spec(ObservationMode::kBelief, true, grid, episode, c.memory);
+  const auto spec = belief_spec(c.memory);
   const auto j = to_json(spec);
   EXPECT_EQ(j.at("route_unseen_land_prior_cells"), 8.0);
   EXPECT_EQ(observation_spec_from_json(j), spec);
@@ -248,8 +245,7 @@ TEST_F(TrainConfigFile, TheRoutesLearnedLandCostNeedsACostAndIsRecordedInTheSpec
   MemoryConfig plain;
   plain.guided = true;
   plain.route.unseen_land = 32;
-  EXPECT_FALSE(to_json(make_observation_spec(ObservationMode::kBelief, true, grid, episode, plain))
-                   .contains("route_unseen_land_prior_cells"));
+  EXPECT_FALSE(to_json(belief_spec(plain)).contains("route_unseen_land_prior_cells"));
 }
 
 TEST_F(TrainConfigFile, RejectsAKeyOfTheWrongType) {
