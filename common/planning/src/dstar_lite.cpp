@@ -191,6 +191,17 @@ void DStarLite::cells_changed(const std::vector<core::Cell>& cells) {
   update_around(cells);
 }
 
+// The paper stops once the top key is not below the start's. But a cell on a straight
+// octile line from the start towards the goal has, exactly, the start's k1 (its g plus the
+// heuristic is the start's g), and its k2 (its own g) then decides; in floating point the
+// two k1 sums round apart by an ulp either way, so a raised cell on the route could be
+// left unrepaired with the start's cost stale. So the loop runs on while any k1 is within
+// rounding of the start's: expanding those costs a few cells and can never make a cost
+// wrong (the brute-force tests caught the early stop once learned prices could rise).
+bool DStarLite::past(const Key& top, const Key& start) {
+  return top.k1 > start.k1 + 1e-9 * std::max(1.0, std::abs(start.k1));
+}
+
 void DStarLite::compute() {
   const int si = index_of(start_);
   const auto s = static_cast<std::size_t>(si);
@@ -209,7 +220,7 @@ void DStarLite::compute() {
       if (!(queued_[u] == now)) push(top.index, now);
       continue;
     }
-    if (!(top.key < key_of(si)) && rhs_[s] == g_[s]) break;
+    if (rhs_[s] == g_[s] && past(top.key, key_of(si))) break;
     pop();
     ++expanded_;
     const core::Cell c = cell_of(top.index);

@@ -98,6 +98,7 @@ class DStarLite {
   double edge_cost(core::Cell from, int action) const;
   double heuristic(core::Cell a, core::Cell b) const;
   Key key_of(int index) const;
+  static bool past(const Key& top, const Key& start);  // compute() may stop (see there)
   void update_vertex(core::Cell c);  // recompute_rhs, then queue_if_inconsistent
   void recompute_rhs(core::Cell c);  // rhs = the best of c's edges plus g (not the goal's)
   void queue_if_inconsistent(core::Cell c);
