@@ -486,9 +486,14 @@ TEST(DStarLite, RefusesAnUnseenLandCostBelowOne) {
 // class of charted land is repriced as the evidence comes in, and only round the cells
 // the search has reached: after every step the cost from the USV is still the brute
 // force's with each unseen land cell at its class's current price.
+// With landmass_prior_cells each landmass's classes are priced apart, and a landmass the
+// radar shows solid may cost more than the prior: still the brute force's at those prices.
+// (Those raises on the route are what showed compute()'s stop at the paper's key test to be
+// early by a rounding: this test fails with it, see DStarLite::past.)
 TEST(DStarLite, WithALearnedUnseenLandCostRepairedCostsMatchBruteForceAtEveryStep) {
-  int episodes = 0, steps = 0, repriced = 0;
-  for (const double prior_cells : {2.0, 8.0}) {
+  int episodes = 0, steps = 0, repriced = 0, dearer = 0;
+  for (const auto& [prior_cells, landmass_cells] :
+       std::vector<std::pair<double, double>>{{2.0, 0.0}, {8.0, 0.0}, {8.0, 1.0}, {4.0, 4.0}}) {
     for (std::uint64_t seed = 1; seed <= 15; ++seed) {
       core::Rng rng(seed + 1700);
       const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 16, 12, 0.25));
@@ -498,7 +503,9 @@ TEST(DStarLite, WithALearnedUnseenLandCostRepairedCostsMatchBruteForceAtEverySte
       cfg.step_limit = 200;
       Cell s, g;
       if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
-      planning::DStarLitePlanner planner(planning::RouteCosts{32.0, prior_cells});
+      planning::RouteCosts costs{32.0, prior_cells};
+      costs.landmass_prior_cells = landmass_cells;
+      planning::DStarLitePlanner planner(costs);
       core::Outcome outcome;
       ++episodes;
       steps += sail(
@@ -510,19 +517,22 @@ TEST(DStarLite, WithALearnedUnseenLandCostRepairedCostsMatchBruteForceAtEverySte
                 planner.search().cost_to_goal(here),
                 weighted_brute_force_cost(planner.belief(), cfg.motion, 32.0, here, g,
                                           [&](Cell x) { return memory.unseen_land_cost(x); }),
-                "seed " + std::to_string(seed));
+                "seed " + std::to_string(seed) + ", prior cells " + std::to_string(prior_cells) +
+                    ", landmass prior cells " + std::to_string(landmass_cells));
             for (int x = 0; x < believed->width(); ++x)
-              if (believed->value({x, 0}) >= core::kWaterBelow &&
-                  memory.unseen_land_cost({x, 0}) < 32)
-                ++repriced;
+              if (believed->value({x, 0}) >= core::kWaterBelow) {
+                repriced += memory.unseen_land_cost({x, 0}) < 32;
+                dearer += memory.unseen_land_cost({x, 0}) > 32;
+              }
           },
           &outcome);
       EXPECT_EQ(outcome, core::Outcome::kGoal) << "seed " << seed;
     }
   }
-  EXPECT_GT(episodes, 20);
-  EXPECT_GT(steps, 200);
+  EXPECT_GT(episodes, 40);
+  EXPECT_GT(steps, 400);
   EXPECT_GT(repriced, 0);  // the charts are 15 % wrong: the prices did fall
+  EXPECT_GT(dearer, 0);    // and per landmass, some rose above the prior
 }
 
 // The strait of the test above, shut on the chart, at a prior of 32 per cell: the long
@@ -561,6 +571,58 @@ TEST(DStarLite, ALearnedUnseenLandCostTakesTheStraitOnlyWhereTheChartProvesWrong
   EXPECT_GE(sail(right_elsewhere, learned), 24);
 }
 
+// A long wall charted a cell too wide on each side (its edges wrong, its middle real), a
+// phantom block by the start (its middle wrong too) and, far off, an island no scan sees.
+// Learned per class, the block makes all the chart's middles cheap, the wall's and the far
+// island's alike, and the route probes the wall for a way through; learned per landmass
+// (landmass_prior_cells), the wall's middle, seen solid, turns dearer than the prior while
+// the far island keeps the class's price, and the USV goes round sooner.
+TEST(DStarLite, LandmassPricesMakeAWallSeenSolidDearWhereItIsNotSeen) {
+  const int w = 30, h = 18;
+  auto at = [w](int x, int y) { return static_cast<std::size_t>(y * w + x); };
+  std::vector<std::int8_t> truth_occ(static_cast<std::size_t>(w * h), core::kFree);
+  for (int y = 0; y < 15; ++y) truth_occ[at(12, y)] = core::kOccupied;
+  auto chart_occ = truth_occ;
+  for (int y = 0; y < 15; ++y) chart_occ[at(11, y)] = chart_occ[at(13, y)] = core::kOccupied;
+  for (int y = 4; y <= 6; ++y)
+    for (int x = 3; x <= 5; ++x) chart_occ[at(x, y)] = core::kOccupied;  // the phantom block
+  for (int y = 13; y <= 16; ++y)
+    for (int x = 24; x <= 27; ++x)
+      chart_occ[at(x, y)] = truth_occ[at(x, y)] = core::kOccupied;  // the far island
+  const auto truth = std::make_shared<const core::Grid>(w, h, 10.0, truth_occ);
+  const auto chart = std::make_shared<const core::Grid>(w, h, 10.0, chart_occ);
+  core::EpisodeConfig cfg;
+  cfg.radar.range_m = 25.0;
+  cfg.step_limit = 300;
+  struct Result {
+    int steps;
+    double wall_middle, far_middle;  // at the end, the price of an unseen cell of each (0: none)
+  };
+  auto run = [&](double landmass_cells) {
+    planning::RouteCosts costs{32.0, 8.0};
+    costs.landmass_prior_cells = landmass_cells;
+    planning::DStarLitePlanner planner(costs);
+    core::Outcome outcome;
+    const int steps = sail(
+        planner, truth, chart, cfg, {4, 2}, {20, 2}, [](const core::Observation&, core::Action) {},
+        &outcome);
+    EXPECT_EQ(outcome, core::Outcome::kGoal) << landmass_cells;
+    Result r{steps, 0.0, 0.0};
+    for (int y = 0; y < 15; ++y)
+      if (!planner.belief().seen({12, y}))
+        r.wall_middle = planner.memory().unseen_land_cost({12, y});
+    EXPECT_FALSE(planner.belief().seen({25, 14}));
+    r.far_middle = planner.memory().unseen_land_cost({25, 14});
+    return r;
+  };
+  const Result per_class = run(0.0), per_landmass = run(1.0);
+  EXPECT_LT(per_class.far_middle, 32.0);      // the block's middle was water: middles are cheap
+  EXPECT_EQ(per_class.wall_middle, 0.0);      // and the USV probed the whole wall
+  EXPECT_GT(per_landmass.wall_middle, 32.0);  // seen solid, the wall is dear where unseen
+  EXPECT_EQ(per_landmass.far_middle, per_class.far_middle);  // no scan saw the far island
+  EXPECT_LT(per_landmass.steps, per_class.steps);            // 33 against 37
+}
+
 TEST(DStarLite, RefusesALearnedUnseenLandCostWithoutACostOrBelowOneCell) {
   core::BeliefMap belief;
   belief.reset(core::Grid(3, 3, 10.0, std::vector<std::int8_t>(9, core::kFree)));
@@ -584,7 +646,8 @@ TEST(DStarLite, DeferredRepricingIsExactAtThePricesOfTheScanBefore) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const auto e = outdated_episode(seed + 2300, 16, 12);
     if (!e) continue;
-    const planning::RouteCosts exact_costs{32.0, 4.0};
+    planning::RouteCosts exact_costs{32.0, 4.0};
+    exact_costs.landmass_prior_cells = seed % 2 == 0 ? 2.0 : 0.0;  // per landmass or not
     planning::RouteCosts deferred_costs = exact_costs;
     deferred_costs.defer_repricing = true;
     planning::DStarLitePlanner exact(exact_costs), deferred(deferred_costs);

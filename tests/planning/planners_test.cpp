@@ -65,18 +65,21 @@ TEST(Registry, ListsEveryPlannersParameters) {
     EXPECT_FALSE(registry.description(type).empty()) << type;
   }
   const auto& dstar = registry.params("dstar_lite");
-  ASSERT_EQ(dstar.size(), 4u);
+  ASSERT_EQ(dstar.size(), 5u);
   EXPECT_EQ(dstar[0].key, "unseen_land_cost");
   EXPECT_EQ(dstar[0].default_value, "0.0");
   EXPECT_EQ(dstar[0].range, "0 (off) or 1..1000000");
   EXPECT_EQ(dstar[1].key, "unseen_land_prior_cells");
   EXPECT_EQ(dstar[1].default_value, "0.0");
   EXPECT_EQ(dstar[1].range, "0 (off) or 1..1000000");
-  EXPECT_EQ(dstar[2].key, "unknown_cost");
-  EXPECT_EQ(dstar[2].default_value, "1.0");
-  EXPECT_EQ(dstar[2].range, "1..1000000");
-  EXPECT_EQ(dstar[3].key, "defer_repricing");
-  EXPECT_EQ(dstar[3].default_value, "false");
+  EXPECT_EQ(dstar[2].key, "unseen_land_landmass_prior_cells");
+  EXPECT_EQ(dstar[2].default_value, "0.0");
+  EXPECT_EQ(dstar[2].range, "0 (off) or 1..1000000");
+  EXPECT_EQ(dstar[3].key, "unknown_cost");
+  EXPECT_EQ(dstar[3].default_value, "1.0");
+  EXPECT_EQ(dstar[3].range, "1..1000000");
+  EXPECT_EQ(dstar[4].key, "defer_repricing");
+  EXPECT_EQ(dstar[4].default_value, "false");
 }
 
 namespace {
@@ -117,6 +120,17 @@ TEST(Registry, RefusesALearnedUnseenLandCostWithoutACostNamingTheFile) {
       {"unseen_land_prior_cells: 8\n", "unseen_land_cost: 0\nunseen_land_prior_cells: 8\n",
        "unseen_land_cost: 32\nunseen_land_prior_cells: 0.5\n"},
       "unseen_land_prior_cells", "unseen_land_cost: 32\nunseen_land_prior_cells: 8\n");
+}
+
+// Pricing each landmass apart needs a learned cost to price: alone, with a fixed cost, or
+// out of range, the key is an error naming the file.
+TEST(Registry, RefusesLandmassPricesWithNothingLearnedNamingTheFileAndKey) {
+  expect_dstar_lite_configs_refused(
+      {"unseen_land_landmass_prior_cells: 2\n",
+       "unseen_land_cost: 32\nunseen_land_landmass_prior_cells: 2\n",
+       "unseen_land_cost: 32\nunseen_land_prior_cells: 8\nunseen_land_landmass_prior_cells: 0.5\n"},
+      "unseen_land_landmass_prior_cells",
+      "unseen_land_cost: 32\nunseen_land_prior_cells: 8\nunseen_land_landmass_prior_cells: 2\n");
 }
 
 TEST(Registry, RefusesAnUnknownCostBelowOneNamingTheFileAndKey) {

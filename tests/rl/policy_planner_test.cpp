@@ -123,7 +123,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 11u);
+  ASSERT_EQ(params.size(), 12u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -147,6 +147,8 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[9].default_value, "the model's");
   EXPECT_EQ(params[10].key, "route_defer_repricing");
   EXPECT_EQ(params[10].default_value, "the model's");
+  EXPECT_EQ(params[11].key, "route_unseen_land_landmass_prior_cells");
+  EXPECT_EQ(params[11].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
 }
 
@@ -309,6 +311,51 @@ TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
   deferred_fixed.route.defer_repricing = true;
   EXPECT_THROW(
       make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), deferred_fixed),
+      std::invalid_argument);
+}
+
+// Per-landmass prices (planning::RouteCosts::landmass_prior_cells) need a route that learns
+// its price: for any other model the config is refused naming the model and key. Given, the
+// count replaces the model's and goes into the spec, which reads back the same; a spec or a
+// memory config pricing landmasses with nothing learned is refused.
+TEST(PolicyPlanner, TheConfigsLandmassPricesNeedALearnedRouteCost) {
+  TempDir dir;
+  const auto grid = open_grid();
+  MemoryConfig fixed, learned;
+  fixed.guided = learned.guided = true;
+  fixed.route.unseen_land = learned.route.unseen_land = 32;
+  learned.route.unseen_land_prior_cells = 8;
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed),
+              0, "fixed.safetensors");
+  const auto path = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
+      "learned.safetensors");
+  const auto refused = dir.write(
+      "p.yaml",
+      "plugin: policy\nmodel: fixed.safetensors\nroute_unseen_land_landmass_prior_cells: 2\n");
+  expect_refused<nn::ModelFileError>(
+      refused, {"fixed.safetensors", "route_unseen_land_landmass_prior_cells"});
+  const auto bad = dir.write(
+      "bad.yaml",
+      "plugin: policy\nmodel: learned.safetensors\nroute_unseen_land_landmass_prior_cells: 0.5\n");
+  expect_refused<config::ConfigError>(bad, {"bad.yaml: route_unseen_land_landmass_prior_cells"});
+  EXPECT_EQ(PolicyPlanner(path, true, 1).spec().route.landmass_prior_cells, 0.0);
+  PolicyOptions per_landmass;
+  per_landmass.route_unseen_land_landmass_prior_cells = 2.0;
+  const PolicyPlanner planner(path, true, 1, per_landmass);
+  EXPECT_EQ(planner.spec().route.landmass_prior_cells, 2.0);
+  EXPECT_EQ(to_json(planner.spec()).at("route_unseen_land_landmass_prior_cells"), 2.0);
+  EXPECT_EQ(observation_spec_from_json(to_json(planner.spec())), planner.spec());
+  EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec())
+                   .contains("route_unseen_land_landmass_prior_cells"));
+  auto j = to_json(make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed));
+  j["route_unseen_land_landmass_prior_cells"] = 2.0;
+  EXPECT_THROW(observation_spec_from_json(j), std::invalid_argument);
+  MemoryConfig landmass_fixed = fixed;
+  landmass_fixed.route.landmass_prior_cells = 2.0;
+  EXPECT_THROW(
+      make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), landmass_fixed),
       std::invalid_argument);
 }
 

@@ -186,6 +186,25 @@ TEST_F(TrainConfigFile, TheRoutesDeferredRepricingIsForGuidedModelsOnlyAndRecord
   EXPECT_EQ(to_json(spec).at("route_defer_repricing"), true);
 }
 
+TEST_F(TrainConfigFile, TheRoutesLandmassPricesAreForGuidedModelsOnlyAndRecordedInTheirSpec) {
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "
+      "route_unseen_land_landmass_prior_cells: 2}\n",
+      "observation.route_unseen_land_landmass_prior_cells", "only for guided belief models");
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8, "
+      "route_unseen_land_landmass_prior_cells: 0.5}\n",
+      "observation.route_unseen_land_landmass_prior_cells", "0 (off) or 1..1000000");
+  const auto c = load_train_config(dir_.write(
+      "train.yaml",
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8, "
+      "route_unseen_land_landmass_prior_cells: 2}\n"));
+  EXPECT_EQ(c.memory.route.landmass_prior_cells, 2.0);
+  EXPECT_EQ(to_json(belief_spec(c.memory)).at("route_unseen_land_landmass_prior_cells"), 2.0);
+}
+
 TEST_F(TrainConfigFile, TheRoutesUnknownCostIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
   expect_error(
       "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "

@@ -39,4 +39,33 @@ int WaterComponents::id(Cell c) const {
   return label_[static_cast<std::size_t>(c.y) * width_ + c.x];
 }
 
+int label_8_connected(const std::vector<std::uint8_t>& mask, int width, std::vector<int>& label) {
+  label.assign(mask.size(), -1);
+  const int height = width > 0 ? static_cast<int>(mask.size()) / width : 0;
+  int count = 0;
+  std::vector<int> stack;
+  for (int start = 0; start < static_cast<int>(mask.size()); ++start) {
+    if (mask[static_cast<std::size_t>(start)] == 0 || label[static_cast<std::size_t>(start)] >= 0)
+      continue;
+    label[static_cast<std::size_t>(start)] = count;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int x = i % width, y = i / width;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+          const auto j = static_cast<std::size_t>(ny * width + nx);
+          if (mask[j] == 0 || label[j] >= 0) continue;
+          label[j] = count;
+          stack.push_back(static_cast<int>(j));
+        }
+    }
+    ++count;
+  }
+  return count;
+}
+
 }  // namespace usv::core

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "usv/core/components.hpp"
+
 namespace usv::planning {
 
 namespace {
@@ -15,8 +17,8 @@ void DStarLite::refresh_weight(core::Cell c) {
   if (c != goal_ && !belief_->passable(c)) {
     if (costs_.trusts_chart() || belief_->seen(c)) {
       w = kInfinityF;
-    } else if (land_classes_) {
-      w = class_costs_[(*land_classes_)[static_cast<std::size_t>(index_of(c))]];
+    } else if (land_slots_) {
+      w = slot_costs_[(*land_slots_)[static_cast<std::size_t>(index_of(c))]];
     } else {
       w = static_cast<float>(costs_.unseen_land);
     }
@@ -61,7 +63,7 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   }
   costs.check();
   costs_ = costs;
-  land_classes_ = nullptr;
+  land_slots_ = nullptr;
   belief_ = &belief;
   rules_ = rules;
   width_ = belief.width();
@@ -84,14 +86,13 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
   push(gi, key_of(gi));
 }
 
-void DStarLite::price_land_by_class(const std::vector<std::uint8_t>* classes,
-                                    const std::array<double, kLandClasses>& class_costs) {
-  land_classes_ = classes;
-  for (std::size_t k = 0; k < class_costs.size(); ++k)
-    class_costs_[k] = static_cast<float>(class_costs[k]);
-  // reset() weighed every cell already; only charted land takes its class's price.
+void DStarLite::price_land_by_slot(const std::vector<std::uint32_t>* slots,
+                                   const std::vector<double>& slot_costs) {
+  land_slots_ = slots;
+  slot_costs_.assign(slot_costs.begin(), slot_costs.end());
+  // reset() weighed every cell already; only charted land takes its slot's price.
   for (int i = 0; i < width_ * height_; ++i)
-    if ((*classes)[static_cast<std::size_t>(i)] != 0) refresh_weight(cell_of(i));
+    if ((*slots)[static_cast<std::size_t>(i)] != 0) refresh_weight(cell_of(i));
 }
 
 void DStarLite::repriced(const std::vector<core::Cell>& cells) {
@@ -300,11 +301,12 @@ void BeliefRoute::begin(const core::Grid& believed, const core::MotionRules& rul
   distrusted_ = false;
   repricing_due_ = false;
   land_class_.clear();
+  land_slot_.clear();
   belief_.reset(believed);
   search_.reset(belief_, rules_, start, goal, costs_);
   if (costs_.learns_unseen_land()) {
     classify_charted_land(believed);
-    search_.price_land_by_class(&land_class_, class_cost_);
+    search_.price_land_by_slot(&land_slot_, slot_cost_);
   }
   search_.compute();
 }
@@ -343,56 +345,120 @@ void chessboard_depth(const core::Grid& chart, std::vector<std::uint8_t>& depth)
   for (auto& v : depth)
     if (v == 255) v = 3;
 }
+
 }  // namespace
 
 void BeliefRoute::classify_charted_land(const core::Grid& believed) {
   chessboard_depth(believed, land_class_);
-  for (auto& cells : class_cells_) cells.clear();
+  std::vector<int> landmass;
+  const int landmasses = costs_.learns_per_landmass()
+                             ? core::label_8_connected(land_class_, believed.width(), landmass)
+                             : 1;
+  const auto slots = static_cast<std::size_t>(kClasses * landmasses + 1);
+  land_slot_.assign(land_class_.size(), 0);
+  slot_cells_.assign(slots, {});
   for (int y = 0; y < believed.height(); ++y)
     for (int x = 0; x < believed.width(); ++x) {
-      const auto k = land_class_[static_cast<std::size_t>(y * believed.width() + x)];
-      if (k > 0) class_cells_[k].push_back({x, y});
+      const auto i = static_cast<std::size_t>(y * believed.width() + x);
+      const auto k = land_class_[i];
+      if (k == 0) continue;
+      const auto slot =
+          static_cast<std::uint32_t>(kClasses * (landmass.empty() ? 0 : landmass[i]) + k);
+      land_slot_[i] = slot;
+      slot_cells_[slot].push_back({x, y});
     }
   land_seen_.fill(0);
   water_seen_.fill(0);
   class_cost_.fill(costs_.unseen_land);
+  slot_land_seen_.assign(slots, 0);
+  slot_water_seen_.assign(slots, 0);
+  slot_cost_.assign(slots, costs_.unseen_land);
+  slot_marked_.assign(slots, 0);
+  slots_seen_.clear();
 }
 
 double BeliefRoute::unseen_land_cost(core::Cell c) const {
   if (land_class_.empty()) return costs_.unseen_land;
-  return class_cost_[land_class_[static_cast<std::size_t>(c.y * belief_.width() + c.x)]];
+  return slot_cost_[land_slot_[static_cast<std::size_t>(c.y * belief_.width() + c.x)]];
 }
 
 void BeliefRoute::learn_from_first_sight(const std::vector<core::Cell>& cells) {
   for (const core::Cell& c : cells) {
-    const auto k = land_class_[static_cast<std::size_t>(c.y * belief_.width() + c.x)];
+    const auto i = static_cast<std::size_t>(c.y * belief_.width() + c.x);
+    const auto k = land_class_[i];
     if (k == 0) continue;
+    const bool water = belief_.passable(c);
     ++land_seen_[k];
-    if (belief_.passable(c)) ++water_seen_[k];
+    if (water) ++water_seen_[k];
+    if (!costs_.learns_per_landmass()) continue;
+    const auto slot = land_slot_[i];
+    ++slot_land_seen_[slot];
+    if (water) ++slot_water_seen_[slot];
+    if (!slot_marked_[slot]) {
+      slot_marked_[slot] = 1;
+      slots_seen_.push_back(slot);
+    }
   }
+}
+
+namespace {
+// Powers of two only, so that the route is repaired only when an estimate has moved by
+// about a factor of two.
+double rounded_cost(double estimate, double most) {
+  return std::clamp(std::exp2(std::round(std::log2(estimate))), 1.0, most);
+}
+}  // namespace
+
+// A landmass's price for its class (slot - 1) % kClasses + 1: its cells' own odds against
+// water under a Beta prior whose mean is the class's chart-wide odds (1 / class_cost) and
+// that weighs as RouteCosts::landmass_prior_cells cells. Unlike the class's, it may rise
+// above unseen_land: a landmass seen solid is dearer than the chart's word alone.
+double BeliefRoute::slot_cost(std::size_t slot) const {
+  const double class_cost = class_cost_[(slot - 1) % kClasses + 1];
+  if (!costs_.learns_per_landmass() || slot_land_seen_[slot] == 0) return class_cost;
+  const double prior = costs_.landmass_prior_cells;
+  const double estimate =
+      (slot_land_seen_[slot] + prior) / (slot_water_seen_[slot] + prior / class_cost);
+  return rounded_cost(estimate, RouteCosts::kMaxLearnedCost);
 }
 
 // Per class, the cost that makes crossing a cell as dear as the odds against its being
 // water: 1 / P(water), P the posterior mean under a Beta prior of mean 1 / c0 (c0 the
 // configured unseen_land) that weighs as N cells (unseen_land_prior_cells):
-// (seen + N) / (water + N / c0). Rounded to a power of two, so that the route is
-// repaired only when the estimate has moved by about a factor of two, and kept within
-// [1, c0]: a chart that proves right keeps the prior (raising it made no route shorter on
-// the training charts, and every repair costs a search).
+// (seen + N) / (water + N / c0). Rounded to a power of two and kept within [1, c0]: a chart
+// that proves right keeps the prior (raising it made no route shorter on the training
+// charts, and every repair costs a search). With landmass_prior_cells each landmass's slot
+// is priced from its own cells too (slot_cost()): all of a class's slots when the class's
+// price moved, else those the last scan showed.
 void BeliefRoute::reprice_land_classes() {
-  for (int k = 1; k < DStarLite::kLandClasses; ++k) {
+  const bool per_landmass = costs_.learns_per_landmass();
+  const auto slots = slot_cost_.size();
+  for (int k = 1; k <= kClasses; ++k) {
     const double prior = costs_.unseen_land_prior_cells;
     const double estimate = (land_seen_[k] + prior) / (water_seen_[k] + prior / costs_.unseen_land);
-    const double cost =
-        std::clamp(std::exp2(std::round(std::log2(estimate))), 1.0, costs_.unseen_land);
-    if (cost == class_cost_[k]) continue;
+    const double cost = rounded_cost(estimate, costs_.unseen_land);
+    const bool class_moved = cost != class_cost_[k];
+    if (!class_moved && !per_landmass) continue;
     class_cost_[k] = cost;
-    search_.set_class_cost(k, cost);
     repriced_.clear();
-    for (const core::Cell& c : class_cells_[k])
-      if (!belief_.seen(c)) repriced_.push_back(c);
+    const auto reprice = [&](std::size_t slot) {
+      const double now = slot_cost(slot);
+      if (now == slot_cost_[slot]) return;
+      slot_cost_[slot] = now;
+      search_.set_slot_cost(slot, now);
+      for (const core::Cell& c : slot_cells_[slot])
+        if (!belief_.seen(c)) repriced_.push_back(c);
+    };
+    if (class_moved) {
+      for (auto slot = static_cast<std::size_t>(k); slot < slots; slot += kClasses) reprice(slot);
+    } else {
+      for (const std::uint32_t slot : slots_seen_)
+        if ((slot - 1) % kClasses + 1 == static_cast<std::uint32_t>(k)) reprice(slot);
+    }
     search_.repriced(repriced_);
   }
+  for (const std::uint32_t slot : slots_seen_) slot_marked_[slot] = 0;
+  slots_seen_.clear();
 }
 
 void BeliefRoute::learn() {
@@ -430,6 +496,7 @@ void BeliefRoute::observe(const core::Observation& observation) {
     distrusted_ = true;
     belief_.forget_unseen();
     land_class_.clear();  // no unseen charted land is left to price
+    land_slot_.clear();
     search_.reset(belief_, rules_, observation.position, goal_, costs_);
     search_.compute();
   }

@@ -16,6 +16,17 @@ void RouteCosts::check() const {
                                 prior_cells_range().text(false) + ", not " +
                                 std::to_string(unseen_land_prior_cells));
   }
+  if (!landmass_prior_cells_range().contains(landmass_prior_cells)) {
+    throw std::invalid_argument("unseen_land_landmass_prior_cells must be " +
+                                landmass_prior_cells_range().text(false) + ", not " +
+                                std::to_string(landmass_prior_cells));
+  }
+  if (landmass_prior_cells != 0.0 && !learns_unseen_land()) {
+    throw std::invalid_argument(
+        "unseen_land_landmass_prior_cells learns unseen_land_cost per landmass, which is not "
+        "learned here: set unseen_land_cost and unseen_land_prior_cells too, or leave "
+        "unseen_land_landmass_prior_cells out");
+  }
   if (!unknown_range().contains(unknown)) {
     throw std::invalid_argument("the cost of unknown cells must be " + unknown_range().text(false) +
                                 ", not " + std::to_string(unknown));

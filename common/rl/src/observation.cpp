@@ -28,12 +28,16 @@ void check_route(const planning::RouteCosts& route, bool guided, const std::stri
   in_range("route_unseen_land_cost", RouteCosts::unseen_land_range(), route.unseen_land);
   in_range("route_unseen_land_prior_cells", RouteCosts::prior_cells_range(),
            route.unseen_land_prior_cells);
+  in_range("route_unseen_land_landmass_prior_cells", RouteCosts::landmass_prior_cells_range(),
+           route.landmass_prior_cells);
   in_range("route_unknown_cost", RouteCosts::unknown_range(), route.unknown);
   const RouteCosts defaults;
   const std::pair<const char*, bool> set[] = {
       {"route_unseen_land_cost", route.unseen_land != defaults.unseen_land},
       {"route_unseen_land_prior_cells",
        route.unseen_land_prior_cells != defaults.unseen_land_prior_cells},
+      {"route_unseen_land_landmass_prior_cells",
+       route.landmass_prior_cells != defaults.landmass_prior_cells},
       {"route_unknown_cost", route.unknown != defaults.unknown},
       {"route_defer_repricing", route.defer_repricing != defaults.defer_repricing}};
   for (const auto& [key, is_set] : set)
@@ -43,6 +47,10 @@ void check_route(const planning::RouteCosts& route, bool guided, const std::stri
     throw std::invalid_argument(where +
                                 " route_unseen_land_prior_cells needs a route_unseen_land_cost to "
                                 "learn");
+  if (route.landmass_prior_cells != 0.0 && !route.learns_unseen_land())
+    throw std::invalid_argument(where +
+                                " route_unseen_land_landmass_prior_cells needs a learned route "
+                                "cost (route_unseen_land_prior_cells)");
   if (route.defer_repricing && !route.learns_unseen_land())
     throw std::invalid_argument(where +
                                 " route_defer_repricing needs a learned route cost "
@@ -145,6 +153,8 @@ nlohmann::json to_json(const ObservationSpec& spec) {
       j["route_unseen_land_cost"] = spec.route.unseen_land;
     if (spec.route.unseen_land_prior_cells != defaults.unseen_land_prior_cells)
       j["route_unseen_land_prior_cells"] = spec.route.unseen_land_prior_cells;
+    if (spec.route.landmass_prior_cells != defaults.landmass_prior_cells)
+      j["route_unseen_land_landmass_prior_cells"] = spec.route.landmass_prior_cells;
     if (spec.route.unknown != defaults.unknown) j["route_unknown_cost"] = spec.route.unknown;
     if (spec.route.defer_repricing) j["route_defer_repricing"] = true;
   }
@@ -188,6 +198,8 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     route.unseen_land = number_or("route_unseen_land_cost", route.unseen_land);
     route.unseen_land_prior_cells =
         number_or("route_unseen_land_prior_cells", route.unseen_land_prior_cells);
+    route.landmass_prior_cells =
+        number_or("route_unseen_land_landmass_prior_cells", route.landmass_prior_cells);
     route.unknown = number_or("route_unknown_cost", route.unknown);
     if (json.contains("route_defer_repricing"))
       route.defer_repricing = get<bool>(json, "route_defer_repricing");

@@ -67,8 +67,17 @@ void override_route(ObservationSpec& spec, const PolicyOptions& options,
     route.unknown = *options.route_unknown_cost;
   }
   if (options.route_defer_repricing) route.defer_repricing = *options.route_defer_repricing;
+  if (options.route_unseen_land_landmass_prior_cells)
+    route.landmass_prior_cells = *options.route_unseen_land_landmass_prior_cells;
   // Nothing learned (the cost fixed, or the chart's land a wall): nothing to reprice.
   if (!route.learns_unseen_land()) {
+    if (options.route_unseen_land_landmass_prior_cells.value_or(0.0) != 0.0) {
+      throw nn::ModelFileError(model_path,
+                               "route_unseen_land_landmass_prior_cells is set, but this model's "
+                               "route does not learn its cost of unseen charted land (set "
+                               "route_unseen_land_prior_cells too)");
+    }
+    route.landmass_prior_cells = 0.0;
     if (options.route_defer_repricing.value_or(false)) {
       throw nn::ModelFileError(model_path,
                                "route_defer_repricing is set, but this model's route does not "
@@ -238,6 +247,7 @@ struct PolicyParams {
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
   std::optional<double> route_unknown_cost;             // absent: the model's
   std::optional<bool> route_defer_repricing;            // absent: the model's
+  std::optional<double> route_unseen_land_landmass_prior_cells;  // absent: the model's
 };
 
 // A route setting that overrides the model's: absent, the model's stands; given, it must
@@ -267,6 +277,7 @@ PolicyOptions options_of(const PolicyParams& p) {
   o.route_unseen_land_prior_cells = p.route_unseen_land_prior_cells;
   o.route_unknown_cost = p.route_unknown_cost;
   o.route_defer_repricing = p.route_defer_repricing;
+  o.route_unseen_land_landmass_prior_cells = p.route_unseen_land_landmass_prior_cells;
   o.revisit_limit = p.revisit_limit;
   o.route_margin = p.route_margin;
   for (const auto& e : p.ensemble) o.ensemble.push_back(e.string());
@@ -332,6 +343,12 @@ config::ParamTable<PolicyParams> policy_params() {
        "scan shows of the chart's land after the move is decided, as dstar_lite's "
        "defer_repricing")
       .written_if([](const PolicyParams& p) { return p.route_defer_repricing.has_value(); });
+  add_route_override(t, "route_unseen_land_landmass_prior_cells",
+                     &PolicyParams::route_unseen_land_landmass_prior_cells,
+                     planning::RouteCosts::landmass_prior_cells_range(),
+                     "guided models with route_unseen_land_prior_cells: 0, the learned cost holds "
+                     "chart-wide; M, each landmass learns its own, as dstar_lite's "
+                     "unseen_land_landmass_prior_cells");
   return t;
 }
 }  // namespace

@@ -165,6 +165,16 @@ ParamTable<TrainConfig> observation_params() {
       .written_if(
           [](const TrainConfig& c) { return c.memory.route.unseen_land_prior_cells != 0.0; })
       .add_at<double>(
+          "route_unseen_land_landmass_prior_cells",
+          [](TrainConfig& c) -> double& { return c.memory.route.landmass_prior_cells; },
+          "guided, with route_unseen_land_prior_cells: each landmass learns its own cost from "
+          "what the scans show of it, the chart-wide one its prior weighing as this many cells; "
+          "0 learns one chart-wide (planning::RouteCosts)",
+          planning::RouteCosts::landmass_prior_cells_range())
+      .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
+                 "only for guided belief models (it is the route's)")
+      .written_if([](const TrainConfig& c) { return c.memory.route.landmass_prior_cells != 0.0; })
+      .add_at<double>(
           "route_unknown_cost", [](TrainConfig& c) -> double& { return c.memory.route.unknown; },
           "guided: the route's cost per cell of a cell neither the chart nor a scan has shown; 1 "
           "assumes it free like water (planning::RouteCosts)",
@@ -344,9 +354,10 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
   auto layout = [](const ObservationSpec& s) {
     nlohmann::json j = to_json(s);
     // chart_prior and the route's costs are no network inputs: this config's stand.
-    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
-                          "route_unseen_land_cost", "route_unseen_land_prior_cells",
-                          "route_unknown_cost", "route_defer_repricing"})
+    for (const char* k :
+         {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
+          "route_unseen_land_cost", "route_unseen_land_prior_cells",
+          "route_unseen_land_landmass_prior_cells", "route_unknown_cost", "route_defer_repricing"})
       j.erase(k);
     return j;
   };

@@ -1,5 +1,6 @@
 #pragma once
 // Which water cells can reach which: connected components under the motion rules.
+#include <cstdint>
 #include <vector>
 
 #include "usv/core/grid.hpp"
@@ -23,5 +24,10 @@ class WaterComponents {
   std::vector<int> label_;
   std::vector<std::vector<int>> members_;
 };
+
+// The 8-connected pieces of the cells of a `width`-wide row-major grid where `mask` is
+// non-zero (land: an island, a rock, a stretch of coast): label[i] the piece's number, from
+// 0 in the order a row-major scan meets them, -1 where mask is 0. Returns how many.
+int label_8_connected(const std::vector<std::uint8_t>& mask, int width, std::vector<int>& label);
 
 }  // namespace usv::core

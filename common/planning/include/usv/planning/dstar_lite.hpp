@@ -52,15 +52,15 @@ class DStarLite {
   core::Cell goal() const { return goal_; }
   long expanded() const { return expanded_; }  // cells popped and processed, all calls
 
-  // Prices unseen charted land by class instead of one RouteCosts::unseen_land: `classes`
+  // Prices unseen charted land by slot instead of one RouteCosts::unseen_land: `slots`
   // (one per cell, outliving the search; 0 for a cell that is not charted land) picks a
-  // cost from `class_costs`. Call after reset(); when a class's cost changes, set it with
-  // set_class_cost() and pass that class's unseen cells to repriced().
-  static constexpr int kLandClasses = 4;
-  void price_land_by_class(const std::vector<std::uint8_t>* classes,
-                           const std::array<double, kLandClasses>& class_costs);
-  void set_class_cost(int land_class, double cost) {
-    class_costs_[static_cast<std::size_t>(land_class)] = static_cast<float>(cost);
+  // cost from `slot_costs` (BeliefRoute's slots: a class of land, or a class of one
+  // landmass). Call after reset(); when a slot's cost changes, set it with set_slot_cost()
+  // and pass that slot's unseen cells to repriced().
+  void price_land_by_slot(const std::vector<std::uint32_t>* slots,
+                          const std::vector<double>& slot_costs);
+  void set_slot_cost(std::size_t slot, double cost) {
+    slot_costs_[slot] = static_cast<float>(cost);
   }
   // As cells_changed(), for cells whose belief stands but whose price changed (a class
   // cost): repairs only round those the search has reached.
@@ -117,8 +117,8 @@ class DStarLite {
   std::vector<double> g_;
   std::vector<double> rhs_;
   RouteCosts costs_;
-  const std::vector<std::uint8_t>* land_classes_ = nullptr;
-  std::array<float, kLandClasses> class_costs_{};
+  const std::vector<std::uint32_t>* land_slots_ = nullptr;
+  std::vector<float> slot_costs_;
   std::vector<float> weight_;
   // update_around(): the vertices to update, each once, and a mark per cell of being one.
   std::vector<core::Cell> repair_;
@@ -159,7 +159,8 @@ class BeliefRoute {
   std::optional<core::Cell> next_cell() const { return search_.next_cell(); }
   std::vector<core::Cell> route(int max_cells) const { return search_.route(max_cells); }
   // What the route pays now per cell of charted land at `c` that no scan has shown:
-  // RouteCosts::unseen_land, or with unseen_land_prior_cells its class's learned cost.
+  // RouteCosts::unseen_land, or with unseen_land_prior_cells its class's learned cost (with
+  // landmass_prior_cells, its class's on its landmass).
   double unseen_land_cost(core::Cell c) const;
 
  private:
@@ -177,14 +178,26 @@ class BeliefRoute {
   // RouteCosts::unseen_land_prior_cells: each charted land cell's class (1 its edge, next to
   // charted water or unknown; 2 the ring inside; 3 deeper; 0 not charted land), and per
   // class the charted land cells the radar has shown and how many of them were water.
+  // Prices are kept per slot: the class, or with RouteCosts::landmass_prior_cells the class
+  // of one landmass (slot kClasses * landmass + class, landmass 0 for every cell without),
+  // each with the same counts of its own cells and its price (slot 0: no land).
+  static constexpr int kClasses = 3;
   void classify_charted_land(const core::Grid& believed);
   void learn_from_first_sight(const std::vector<core::Cell>& cells);
   void reprice_land_classes();
+  double slot_cost(std::size_t slot) const;
   std::vector<std::uint8_t> land_class_;
-  std::array<std::vector<core::Cell>, DStarLite::kLandClasses> class_cells_;
-  std::array<int, DStarLite::kLandClasses> land_seen_{};
-  std::array<int, DStarLite::kLandClasses> water_seen_{};
-  std::array<double, DStarLite::kLandClasses> class_cost_{};
+  std::vector<std::uint32_t> land_slot_;
+  std::array<int, kClasses + 1> land_seen_{};
+  std::array<int, kClasses + 1> water_seen_{};
+  std::array<double, kClasses + 1> class_cost_{};
+  std::vector<std::vector<core::Cell>> slot_cells_;
+  std::vector<int> slot_land_seen_;
+  std::vector<int> slot_water_seen_;
+  std::vector<double> slot_cost_;
+  // Landmass slots whose counts changed since the last repricing, each once (and its mark).
+  std::vector<std::uint32_t> slots_seen_;
+  std::vector<std::uint8_t> slot_marked_;
   std::vector<core::Cell> repriced_;
 };
 

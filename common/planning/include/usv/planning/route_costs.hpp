@@ -20,6 +20,16 @@ struct RouteCosts {
   // charted land cells seen, and the cost only falls below it, as far as 1, where the
   // chart proves wrong. An outdated chart's errors are mostly at its coastlines.
   double unseen_land_prior_cells = 0.0;
+  // 0: each class's learned cost holds for all the chart's land. M >= 1 (with
+  // unseen_land_prior_cells): each landmass (8-connected charted land: an island, a rock, a
+  // stretch of mainland) learns its own cost per class from what the scans show of it, the
+  // chart-wide class cost its prior weighing as M cells. Charts are wrong by whole landmasses
+  // (an island that is not there) or along coasts, not cell by cell: an island the radar has
+  // shown solid in a few places is dear to cross where it has not looked (dearer than
+  // unseen_land, as far as kMaxLearnedCost), one it has shown missing is cheap, whatever the
+  // rest of the chart shows (README, "Learning each landmass's trust").
+  double landmass_prior_cells = 0.0;
+  static constexpr double kMaxLearnedCost = 1024.0;
   // A cell no scan has shown and the believed chart does not know (-1): 1 is the paper's
   // "unknown is free"; u > 1 makes the route prefer water the radar has shown.
   double unknown = 1.0;
@@ -31,16 +41,21 @@ struct RouteCosts {
   bool defer_repricing = false;
   bool trusts_chart() const { return unseen_land == 0.0; }
   bool learns_unseen_land() const { return !trusts_chart() && unseen_land_prior_cells > 0.0; }
+  bool learns_per_landmass() const { return learns_unseen_land() && landmass_prior_cells > 0.0; }
   // The values unseen_land may take, for every config that sets it: 0 (off) or 1..1e6
   // (below 1 the octile heuristic would overestimate and routes would not be shortest).
   static config::Range unseen_land_range() { return config::Range::between(1, 1e6).or_off(0); }
   static config::Range prior_cells_range() { return config::Range::between(1, 1e6).or_off(0); }
+  static config::Range landmass_prior_cells_range() {
+    return config::Range::between(1, 1e6).or_off(0);
+  }
   static config::Range unknown_range() { return config::Range::between(1, 1e6); }
   // Throws std::invalid_argument for a value out of its range, or a count with no cost to learn.
   void check() const;
   bool operator==(const RouteCosts& o) const {
     return unseen_land == o.unseen_land && unseen_land_prior_cells == o.unseen_land_prior_cells &&
-           unknown == o.unknown && defer_repricing == o.defer_repricing;
+           landmass_prior_cells == o.landmass_prior_cells && unknown == o.unknown &&
+           defer_repricing == o.defer_repricing;
   }
   bool operator!=(const RouteCosts& o) const { return !(*this == o); }
 };

@@ -43,6 +43,9 @@ struct PolicyOptions {
   // When given, replaces the model's count (0: the cost stays fixed; N: the route learns it
   // from the scans, planning::RouteCosts).
   std::optional<double> route_unseen_land_prior_cells;
+  // When given, replaces the model's route.landmass_prior_cells (0: the learned cost holds
+  // chart-wide; M: each landmass learns its own, planning::RouteCosts).
+  std::optional<double> route_unseen_land_landmass_prior_cells;
   // When given, replaces the model's ObservationSpec::route.unknown.
   std::optional<double> route_unknown_cost;
   // When given, replaces the model's ObservationSpec::route.defer_repricing.
