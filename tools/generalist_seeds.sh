@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The shipped generalists over 3 training seeds on the held-out zero-shot suite, the
-# README's 3-seed tables in one command (~8 min on an idle machine, Dec 24: five pair sets, four guided configs and the pure one):
+# README's 3-seed tables in one command (~10 min on an idle machine, Dec 24: five pair sets, five guided configs and the pure one):
 #
 #   tools/generalist_seeds.sh [BUILD_DIR] [OUT_DIR]
 #
@@ -18,11 +18,12 @@
 # model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
 # generalist_guided_fixed_price.yaml config), with the route learning the chart's trust
 # (route_unseen_land_prior_cells: 8) repriced before each move and, as shipped
-# (generalist_guided.yaml since Dec 24), after it (route_defer_repricing: true), and trusting
-# the chart.
+# (route_defer_repricing: true), that also per landmass as shipped (generalist_guided.yaml
+# since Dec 24: route_unseen_land_landmass_prior_cells: 2), and trusting the chart.
 # Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
 # the environment runs them without, as the tables before Dec 22 did).
-# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_defer_repricing*.md).
+# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's:
+# seeds_route_unseen_land_landmass_prior_cells*.md).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -59,6 +60,7 @@ place pure generalist
 suites guided config/train/generalist_guided_long.yaml "route_unseen_land_cost: 32"
 suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8'
 suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8\nroute_defer_repricing: true'
+suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8\nroute_defer_repricing: true\nroute_unseen_land_landmass_prior_cells: 2'
 suites guided config/train/generalist_guided_long.yaml
 suites pure config/train/generalist_long.yaml
 echo "generalist_seeds: tables in $out/guided/seeds*.md and $out/pure/seeds*.md"

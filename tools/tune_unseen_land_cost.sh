@@ -11,7 +11,9 @@
 # limit 400, 500 m radar) and its known and partial knowledge blocks, suite seed 5 (the
 # zero-shot tables use 1 and 2). PRIOR_CELLS (default none; the README's "8" and
 # "2 4 8 16 32 64") adds, per N, both planners at c = 32 learning the cost from the scans
-# (`unseen_land_prior_cells: N`, `route_unseen_land_prior_cells: N`). Prints success, mean
+# (`unseen_land_prior_cells: N`, `route_unseen_land_prior_cells: N`); LANDMASS_CELLS="0 2 ..."
+# in the environment runs each of those per landmass too, one variant per M
+# (`unseen_land_landmass_prior_cells: M`; 0: chart-wide classes only). Prints success, mean
 # path / optimum, SPL and timeouts per planner and mode, pooled over the charts
 # (tools/pooled_table.py), and writes OUT_DIR/tune.md.
 set -euo pipefail
@@ -38,12 +40,19 @@ head="$(training_chart_suite_head "$root" "$out" "$episodes" "known partial")"
     echo "  guided_$w: $out/planners/guided_$w.yaml"
   done
   for n in $prior_cells; do
-    printf 'plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: %s\n' "$n" \
-      > "$out/planners/dstar_lite_32_learned_$n.yaml"
-    printf 'plugin: policy\nmodel: %s\ndeterministic: true\nshield: true\nroute_unseen_land_cost: 32\nroute_unseen_land_prior_cells: %s\n' \
-      "$root/models/generalist_guided.safetensors" "$n" > "$out/planners/guided_32_learned_$n.yaml"
-    echo "  dstar_lite_32_learned_$n: $out/planners/dstar_lite_32_learned_$n.yaml"
-    echo "  guided_32_learned_$n: $out/planners/guided_32_learned_$n.yaml"
+    for m in ${LANDMASS_CELLS:-0}; do
+      # LANDMASS_CELLS unset: the names and configs of the tables before it.
+      local_tag="${LANDMASS_CELLS:+_landmass_$m}"
+      landmass=""
+      [ "$m" = 0 ] || landmass="unseen_land_landmass_prior_cells: $m"
+      { printf 'plugin: dstar_lite\nunseen_land_cost: 32\nunseen_land_prior_cells: %s\n' "$n"
+        [ -z "$landmass" ] || echo "$landmass"; } > "$out/planners/dstar_lite_32_learned_$n$local_tag.yaml"
+      { printf 'plugin: policy\nmodel: %s\ndeterministic: true\nshield: true\nroute_unseen_land_cost: 32\nroute_unseen_land_prior_cells: %s\n' \
+          "$root/models/generalist_guided.safetensors" "$n"
+        [ -z "$landmass" ] || echo "route_$landmass"; } > "$out/planners/guided_32_learned_$n$local_tag.yaml"
+      echo "  dstar_lite_32_learned_$n$local_tag: $out/planners/dstar_lite_32_learned_$n$local_tag.yaml"
+      echo "  guided_32_learned_$n$local_tag: $out/planners/guided_32_learned_$n$local_tag.yaml"
+    done
   done
 } > "$out/suite.yaml"
 "$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null

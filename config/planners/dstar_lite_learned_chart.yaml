@@ -7,3 +7,9 @@
 plugin: dstar_lite
 unseen_land_cost: 32
 unseen_land_prior_cells: 8
+# Charts are wrong by whole landmasses or along coasts, not cell by cell: each landmass
+# (8-connected charted land) also learns its own price from what the scans show of it, the
+# chart-wide one its prior weighing as 2 cells, so an island seen solid where the route
+# probed it is dear to cross where it has not looked (README "D* Lite's stop, and learning
+# each landmass's trust"; 2 chosen on the training charts, tools/tune_unseen_land_cost.sh).
+unseen_land_landmass_prior_cells: 2

@@ -64,7 +64,7 @@ void register_builtin_planners(PlannerRegistry& registry) {
       "with unseen_land_prior_cells: 0, each class's learned cost holds chart-wide; M, each "
       "landmass (8-connected charted land) learns its own from what the scans show of it, the "
       "chart-wide cost its prior weighing as M cells, so an island shown solid in a few places "
-      "is dear to cross elsewhere (README, \"Learning each landmass's trust\")",
+      "is dear to cross elsewhere (README, \"D* Lite's stop, and learning each landmass's trust\")",
       RouteCosts::landmass_prior_cells_range());
   dstar_params.add("unknown_cost", &RouteCosts::unknown,
                    "cost per cell of a cell neither the chart nor a scan has shown (water "

@@ -27,7 +27,7 @@ struct RouteCosts {
   // (an island that is not there) or along coasts, not cell by cell: an island the radar has
   // shown solid in a few places is dear to cross where it has not looked (dearer than
   // unseen_land, as far as kMaxLearnedCost), one it has shown missing is cheap, whatever the
-  // rest of the chart shows (README, "Learning each landmass's trust").
+  // rest of the chart shows (README, "D* Lite's stop, and learning each landmass's trust").
   double landmass_prior_cells = 0.0;
   static constexpr double kMaxLearnedCost = 1024.0;
   // A cell no scan has shown and the believed chart does not know (-1): 1 is the paper's
