@@ -345,7 +345,6 @@ void chessboard_depth(const core::Grid& chart, std::vector<std::uint8_t>& depth)
   for (auto& v : depth)
     if (v == 255) v = 3;
 }
-
 }  // namespace
 
 void BeliefRoute::classify_charted_land(const core::Grid& believed) {
@@ -409,12 +408,12 @@ double rounded_cost(double estimate, double most) {
 }
 }  // namespace
 
-// A landmass's price for its class (slot - 1) % kClasses + 1: its cells' own odds against
+// A landmass's price for its slot's class: its cells' own odds against
 // water under a Beta prior whose mean is the class's chart-wide odds (1 / class_cost) and
 // that weighs as RouteCosts::landmass_prior_cells cells. Unlike the class's, it may rise
 // above unseen_land: a landmass seen solid is dearer than the chart's word alone.
 double BeliefRoute::slot_cost(std::size_t slot) const {
-  const double class_cost = class_cost_[(slot - 1) % kClasses + 1];
+  const double class_cost = class_cost_[class_of_slot(slot)];
   if (!costs_.learns_per_landmass() || slot_land_seen_[slot] == 0) return class_cost;
   const double prior = costs_.landmass_prior_cells;
   const double estimate =
@@ -453,7 +452,7 @@ void BeliefRoute::reprice_land_classes() {
       for (auto slot = static_cast<std::size_t>(k); slot < slots; slot += kClasses) reprice(slot);
     } else {
       for (const std::uint32_t slot : slots_seen_)
-        if ((slot - 1) % kClasses + 1 == static_cast<std::uint32_t>(k)) reprice(slot);
+        if (class_of_slot(slot) == static_cast<std::size_t>(k)) reprice(slot);
     }
     search_.repriced(repriced_);
   }

@@ -186,6 +186,7 @@ class BeliefRoute {
   void learn_from_first_sight(const std::vector<core::Cell>& cells);
   void reprice_land_classes();
   double slot_cost(std::size_t slot) const;
+  static std::size_t class_of_slot(std::size_t slot) { return (slot - 1) % kClasses + 1; }
   std::vector<std::uint8_t> land_class_;
   std::vector<std::uint32_t> land_slot_;
   std::array<int, kClasses + 1> land_seen_{};
