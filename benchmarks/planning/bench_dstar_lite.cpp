@@ -1,8 +1,9 @@
 // D* Lite's repair against replanning from scratch, per step of real episodes: the radar's
 // scans feed the belief map, D* Lite repairs its route, and A* is searched again on the
 // same belief (unknown free, the believed chart's land a wall) in the same process as the
-// baseline. Then D* Lite learning the chart's trust, with the repricing before the move
-// and after it (RouteCosts::defer_repricing: the decision, and the work after the move).
+// baseline. Then D* Lite learning the chart's trust, chart-wide and per landmass, with the
+// repricing before the move and after it (RouteCosts::defer_repricing: the decision, and the
+// work after the move).
 // Prints mean and p99 per step and the ratios to A*; asserts nothing.
 //   bench_dstar_lite [SCENARIO.yaml] [EPISODES]   (default: the held-out kornati_partial.yaml, 100)
 #include <algorithm>
@@ -102,11 +103,20 @@ int main(int argc, char** argv) {
     planning::DStarLitePlanner exact(learned);
     learned.defer_repricing = true;
     planning::DStarLitePlanner deferred(learned);
+    // As config/planners/dstar_lite_learned_chart.yaml since Dec 24: per landmass too.
+    planning::RouteCosts per_landmass{32.0, 8.0};
+    per_landmass.landmass_prior_cells = 2.0;
+    planning::DStarLitePlanner landmass_exact(per_landmass);
+    per_landmass.defer_repricing = true;
+    planning::DStarLitePlanner landmass_deferred(per_landmass);
     const double base = replanned.mean();
     row("A* searched again on the belief", replanned, base);
     row("D* Lite, repaired", dstar, base);
     row("D* Lite learning the trust, repriced before", run(world, scn, episodes, exact), base);
     row("the same, repriced after the move", run(world, scn, episodes, deferred), base);
+    row("learning it per landmass, repriced before", run(world, scn, episodes, landmass_exact),
+        base);
+    row("the same, repriced after the move", run(world, scn, episodes, landmass_deferred), base);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_dstar_lite: %s\n", e.what());
     return 1;
