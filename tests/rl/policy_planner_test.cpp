@@ -269,6 +269,29 @@ TEST(PolicyPlanner, TheConfigsUnknownCostReplacesTheModelsForAnyGuidedModel) {
   EXPECT_FALSE(to_json(PolicyPlanner(path, true, 1).spec()).contains("route_unknown_cost"));
 }
 
+namespace {
+// Two guided belief models in `dir` for the route settings that need a learned price:
+// fixed.safetensors, whose route prices unseen charted land at a fixed 32, and
+// learned.safetensors, which learns that price (prior 8 cells). Returns the learned one's path.
+struct PricedModels {
+  MemoryConfig fixed, learned;
+  std::string learned_path;
+};
+PricedModels write_priced_models(const TempDir& dir, const core::Grid& grid) {
+  PricedModels m;
+  m.fixed.guided = m.learned.guided = true;
+  m.fixed.route.unseen_land = m.learned.route.unseen_land = 32;
+  m.learned.route.unseen_land_prior_cells = 8;
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, grid, radar(100), m.fixed),
+              0, "fixed.safetensors");
+  m.learned_path = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, grid, radar(100), m.learned), 0,
+      "learned.safetensors");
+  return m;
+}
+}  // namespace
+
 // Deferring the route's repricing (planning::RouteCosts::defer_repricing) needs a route
 // that learns its price: for any other model the config is refused naming the model and
 // key. Given, it replaces the model's; a model trained with it says so in its spec, and a
@@ -276,16 +299,7 @@ TEST(PolicyPlanner, TheConfigsUnknownCostReplacesTheModelsForAnyGuidedModel) {
 TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
   TempDir dir;
   const auto grid = open_grid();
-  MemoryConfig fixed, learned;
-  fixed.guided = learned.guided = true;
-  fixed.route.unseen_land = learned.route.unseen_land = 32;
-  learned.route.unseen_land_prior_cells = 8;
-  register_policy_planner();
-  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed),
-              0, "fixed.safetensors");
-  const auto path = write_model(
-      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
-      "learned.safetensors");
+  const auto [fixed, learned, path] = write_priced_models(dir, *grid);
   const auto refused = dir.write(
       "p.yaml", "plugin: policy\nmodel: fixed.safetensors\nroute_defer_repricing: true\n");
   expect_refused<nn::ModelFileError>(refused, {"fixed.safetensors", "route_defer_repricing"});
@@ -321,16 +335,7 @@ TEST(PolicyPlanner, TheConfigsDeferredRepricingNeedsALearnedRouteCost) {
 TEST(PolicyPlanner, TheConfigsLandmassPricesNeedALearnedRouteCost) {
   TempDir dir;
   const auto grid = open_grid();
-  MemoryConfig fixed, learned;
-  fixed.guided = learned.guided = true;
-  fixed.route.unseen_land = learned.route.unseen_land = 32;
-  learned.route.unseen_land_prior_cells = 8;
-  register_policy_planner();
-  write_model(dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), fixed),
-              0, "fixed.safetensors");
-  const auto path = write_model(
-      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), learned), 0,
-      "learned.safetensors");
+  const auto [fixed, learned, path] = write_priced_models(dir, *grid);
   const auto refused = dir.write(
       "p.yaml",
       "plugin: policy\nmodel: fixed.safetensors\nroute_unseen_land_landmass_prior_cells: 2\n");
