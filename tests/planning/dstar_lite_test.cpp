@@ -584,11 +584,12 @@ TEST(DStarLite, LandmassPricesMakeAWallSeenSolidDearWhereItIsNotSeen) {
   for (int y = 0; y < 15; ++y) truth_occ[at(12, y)] = core::kOccupied;
   auto chart_occ = truth_occ;
   for (int y = 0; y < 15; ++y) chart_occ[at(11, y)] = chart_occ[at(13, y)] = core::kOccupied;
-  for (int y = 4; y <= 6; ++y)
-    for (int x = 3; x <= 5; ++x) chart_occ[at(x, y)] = core::kOccupied;  // the phantom block
   for (int y = 13; y <= 16; ++y)
     for (int x = 24; x <= 27; ++x)
       chart_occ[at(x, y)] = truth_occ[at(x, y)] = core::kOccupied;  // the far island
+  const auto wall_only = std::make_shared<const core::Grid>(w, h, 10.0, chart_occ);
+  for (int y = 4; y <= 6; ++y)
+    for (int x = 3; x <= 5; ++x) chart_occ[at(x, y)] = core::kOccupied;  // the phantom block
   const auto truth = std::make_shared<const core::Grid>(w, h, 10.0, truth_occ);
   const auto chart = std::make_shared<const core::Grid>(w, h, 10.0, chart_occ);
   core::EpisodeConfig cfg;
@@ -598,14 +599,15 @@ TEST(DStarLite, LandmassPricesMakeAWallSeenSolidDearWhereItIsNotSeen) {
     int steps;
     double wall_middle, far_middle;  // at the end, the price of an unseen cell of each (0: none)
   };
-  auto run = [&](double landmass_cells) {
-    planning::RouteCosts costs{32.0, 8.0};
+  auto run = [&](double landmass_cells, double prior = 32.0,
+                 const std::shared_ptr<const core::Grid>& believed = nullptr) {
+    planning::RouteCosts costs{prior, 8.0};
     costs.landmass_prior_cells = landmass_cells;
     planning::DStarLitePlanner planner(costs);
     core::Outcome outcome;
     const int steps = sail(
-        planner, truth, chart, cfg, {4, 2}, {20, 2}, [](const core::Observation&, core::Action) {},
-        &outcome);
+        planner, truth, believed ? believed : chart, cfg, {4, 2}, {20, 2},
+        [](const core::Observation&, core::Action) {}, &outcome);
     EXPECT_EQ(outcome, core::Outcome::kGoal) << landmass_cells;
     Result r{steps, 0.0, 0.0};
     for (int y = 0; y < 15; ++y)
@@ -621,6 +623,9 @@ TEST(DStarLite, LandmassPricesMakeAWallSeenSolidDearWhereItIsNotSeen) {
   EXPECT_GT(per_landmass.wall_middle, 32.0);  // seen solid, the wall is dear where unseen
   EXPECT_EQ(per_landmass.far_middle, per_class.far_middle);  // no scan saw the far island
   EXPECT_LT(per_landmass.steps, per_class.steps);            // 33 against 37
+  // Without the block the middles keep a prior above RouteCosts::kMaxLearnedCost, and the
+  // wall seen solid keeps it too: never cheaper than a landmass nothing is known of.
+  EXPECT_EQ(run(1.0, 4096.0, wall_only).wall_middle, 4096.0);
 }
 
 TEST(DStarLite, RefusesALearnedUnseenLandCostWithoutACostOrBelowOneCell) {

@@ -418,7 +418,9 @@ double BeliefRoute::slot_cost(std::size_t slot) const {
   const double prior = costs_.landmass_prior_cells;
   const double estimate =
       (slot_land_seen_[slot] + prior) / (slot_water_seen_[slot] + prior / class_cost);
-  return rounded_cost(estimate, RouteCosts::kMaxLearnedCost);
+  // Never below the class's own cap: with a prior above kMaxLearnedCost, a landmass seen
+  // solid must not come out cheaper than one nothing is known of.
+  return rounded_cost(estimate, std::max(RouteCosts::kMaxLearnedCost, costs_.unseen_land));
 }
 
 // Per class, the cost that makes crossing a cell as dear as the odds against its being

@@ -26,8 +26,9 @@ struct RouteCosts {
   // chart-wide class cost its prior weighing as M cells. Charts are wrong by whole landmasses
   // (an island that is not there) or along coasts, not cell by cell: an island the radar has
   // shown solid in a few places is dear to cross where it has not looked (dearer than
-  // unseen_land, as far as kMaxLearnedCost), one it has shown missing is cheap, whatever the
-  // rest of the chart shows (README, "D* Lite's stop, and learning each landmass's trust").
+  // unseen_land, as far as kMaxLearnedCost or unseen_land if higher), one it has shown
+  // missing is cheap, whatever the rest of the chart shows (README, "D* Lite's stop, and
+  // learning each landmass's trust").
   double landmass_prior_cells = 0.0;
   static constexpr double kMaxLearnedCost = 1024.0;
   // A cell no scan has shown and the believed chart does not know (-1): 1 is the paper's
