@@ -12,6 +12,7 @@
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
 #include "usv/nn/model_file.hpp"
+#include "usv/planning/dstar_lite.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/rl/ppo.hpp"
 
@@ -626,6 +627,26 @@ TEST(ShippedPlannerConfigs, EveryOneLoads) {
     }
   }
   EXPECT_GE(loaded, 10);
+}
+
+// The README compares the guided generalist with D* Lite on the same route, the "learning the
+// chart's trust" yardstick: the shipped configs must keep pricing the route alike (the guided
+// one also reprices after the move, which changes when, not what).
+TEST(ShippedPlannerConfigs, TheGuidedGeneralistsRouteIsTheLearnedChartYardsticks) {
+  register_policy_planner();
+  const std::string dir = std::string(USV_SOURCE_DIR) + "/config/planners/";
+  const auto guided = planning::make_planner(dir + "generalist_guided.yaml", std::nullopt);
+  const auto yardstick =
+      planning::make_planner(dir + "dstar_lite_learned_chart.yaml", std::nullopt);
+  const auto* policy = dynamic_cast<const PolicyPlanner*>(guided.get());
+  const auto* dstar = dynamic_cast<const planning::DStarLitePlanner*>(yardstick.get());
+  ASSERT_NE(policy, nullptr);
+  ASSERT_NE(dstar, nullptr);
+  planning::RouteCosts route = policy->spec().route;
+  EXPECT_TRUE(route.defer_repricing);
+  route.defer_repricing = false;
+  EXPECT_EQ(route, dstar->costs());
+  EXPECT_TRUE(route.learns_per_landmass());
 }
 
 }  // namespace

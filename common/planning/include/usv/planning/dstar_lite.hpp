@@ -220,6 +220,7 @@ class DStarLitePlanner : public Planner {
   }
   const std::vector<core::Cell>& global_plan() const override { return route_; }
 
+  const RouteCosts& costs() const { return costs_; }
   const core::BeliefMap& belief() const { return memory_.belief(); }
   const DStarLite& search() const { return memory_.search(); }
   const BeliefRoute& memory() const { return memory_; }
