@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The generalists' training trajectory has not moved (label slow, ~2 min): 4e5 steps of the
-# guided generalist's first stage must give the weights today's code gave on Dec 22, the
-# code that trained the shipped models. A change to the simulator, the observation, D* Lite's
-# route (9f6bba8 moved it in one episode at step 358,767) or the learner fails it, and then
-# tools/train_generalists.sh no longer regenerates models/generalist*.safetensors: retrain and
-# --install them, or find what moved. Bytes depend on the instruction set, so the test holds
+# guided generalist's first stage must give the weights the code of Dec 24 gave after D* Lite's
+# stop was fixed (042b572). A change to the simulator, the observation, D* Lite's route
+# (9f6bba8 moved it in one episode at step 358,767; 042b572 moved it again) or the learner
+# fails it. The shipped models/generalist*.safetensors were trained by the Dec 22 code, whose
+# 4e5-step weights hashed ca66606687a228fc2bd3c8c89184e2b77e25f336fd107956be47494704d351a5:
+# until they are retrained with tools/train_generalists.sh and --installed (README, "Which
+# code made the models"), that command gives other weights than the shipped ones. Bytes depend on the instruction set, so the test holds
 # for the default build on an AVX2 + FMA CPU and is skipped elsewhere. The hash is of the
 # tensors (names, shapes, bytes), not of the file's metadata, which names the paths the run
 # was given (its config, an init_from model).
@@ -13,7 +15,7 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-expected=ca66606687a228fc2bd3c8c89184e2b77e25f336fd107956be47494704d351a5
+expected=f6ab2cc31fccc1effca51e474ae0dc6df0bd7a363fcaa4d9951c5b4be3079046
 
 "$bin/usv" train --config "$share/config/train/generalist_guided.yaml" --steps 400000 \
   --out "$tmp/run" > "$tmp/log" 2>&1 || { echo "FAIL: usv train:"; tail -5 "$tmp/log"; exit 1; }
@@ -29,7 +31,7 @@ print(hashlib.sha256(json.dumps(header, sort_keys=True).encode() + data[8 + n:])
 ' "$tmp/run/model.safetensors")"
 if [ "$got" != "$expected" ]; then
   echo "FAIL: the training trajectory moved: the tensors' sha256 is $got, expected $expected"
-  echo "(tools/train_generalists.sh no longer gives the shipped generalists' weights)"
+  echo "(tools/train_generalists.sh no longer gives the weights of the Dec 24 code)"
   exit 1
 fi
-echo "ok: 4e5 steps give the Dec 22 weights ($got)"
+echo "ok: 4e5 steps give the Dec 24 weights ($got)"
