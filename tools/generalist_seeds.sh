@@ -17,13 +17,13 @@
 # check's coasts (zero_shot_outside.yaml, Dec 24); the guided
 # model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
 # generalist_guided_fixed_price.yaml config), with the route learning the chart's trust
-# (route_unseen_land_prior_cells: 8) repriced before each move and, as shipped
-# (route_defer_repricing: true), that also per landmass as shipped (generalist_guided.yaml
-# since Dec 24: route_unseen_land_landmass_prior_cells: 2), and trusting the chart.
+# (route_unseen_land_prior_cells: 8) repriced before each move and after it
+# as shipped (generalist_guided.yaml since Dec 24: route_defer_repricing: true), that also per
+# landmass (route_unseen_land_landmass_prior_cells: 2, measured and not shipped), and trusting
+# the chart.
 # Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
 # the environment runs them without, as the tables before Dec 22 did).
-# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's:
-# seeds_route_unseen_land_landmass_prior_cells*.md).
+# Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_defer_repricing*.md).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"

@@ -7,9 +7,7 @@
 plugin: dstar_lite
 unseen_land_cost: 32
 unseen_land_prior_cells: 8
-# Charts are wrong by whole landmasses or along coasts, not cell by cell: each landmass
-# (8-connected charted land) also learns its own price from what the scans show of it, the
-# chart-wide one its prior weighing as 2 cells, so an island seen solid where the route
-# probed it is dear to cross where it has not looked (README "D* Lite's stop, and learning
-# each landmass's trust"; 2 chosen on the training charts, tools/tune_unseen_land_cost.sh).
-unseen_land_landmass_prior_cells: 2
+# Pricing each landmass apart too (unseen_land_landmass_prior_cells: 2) was measured and is
+# not shipped: a wash on the training charts, mixed on the held-out sets, and worse where a
+# shifted coast shuts channels inside a big landmass (README "D* Lite's stop, and learning
+# each landmass's trust").

@@ -17,16 +17,12 @@ revisit_limit: 2   # at a cell visited more than twice, the route's move: no end
 # on a chart known to be right, generalist_guided_trust_chart.yaml sails ~2 % shorter.
 route_unseen_land_cost: 32
 route_unseen_land_prior_cells: 8
-# And per landmass (8-connected charted land): what the scans show of an island prices that
-# island, the chart-wide price its prior weighing as 2 cells, so an island seen solid where
-# the route probed it is dear to cross where the radar has not looked (README "D* Lite's stop,
-# and learning each landmass's trust"; 2 chosen on the training charts, tools/tune_policy_setting.sh).
-route_unseen_land_landmass_prior_cells: 2
+# Per landmass too (route_unseen_land_landmass_prior_cells: 2) was measured and is not
+# shipped (README "D* Lite's stop, and learning each landmass's trust").
 # Once a scan shows a class of charted land wrong, its price falls and D* Lite repairs much
 # of the route: that repair runs after the move is decided, so the decision waits for none
 # (planner node p99 in partial mode on the held-out Broughton chart 80-101 µs against 415-842,
-# on kornati 137 against 443; 41 and 115 since the Dec 24 stop fix and per-landmass prices, on a
-# faster machine), and the route acts on what a scan showed of the chart's trust
+# on kornati 137 against 443), and the route acts on what a scan showed of the chart's trust
 # from the next scan on (README
 # "Deciding before learning"; on the training charts partial-mode SPL 0.9608 -> 0.9603).
 route_defer_repricing: true

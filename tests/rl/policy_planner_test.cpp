@@ -646,7 +646,7 @@ TEST(ShippedPlannerConfigs, TheGuidedGeneralistsRouteIsTheLearnedChartYardsticks
   EXPECT_TRUE(route.defer_repricing);
   route.defer_repricing = false;
   EXPECT_EQ(route, dstar->costs());
-  EXPECT_TRUE(route.learns_per_landmass());
+  EXPECT_TRUE(route.learns_unseen_land());
 }
 
 }  // namespace
