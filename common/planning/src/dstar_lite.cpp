@@ -78,7 +78,8 @@ void DStarLite::reset(const core::BeliefMap& belief, const core::MotionRules& ru
                  kInfinityF);
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) refresh_weight({x, y});
-  open_ = {};
+  heap_.clear();
+  heap_place_.assign(n, -1);
   queued_.assign(n, Key{-1.0, 0.0});
   to_update_.assign(n, 0);
   const int gi = index_of(goal);
@@ -171,16 +172,61 @@ void DStarLite::update_vertex(core::Cell c) {
   queue_if_inconsistent(c);
 }
 
+void DStarLite::sift_up(std::size_t place) {
+  const int cell = heap_[place];
+  while (place > 0) {
+    const std::size_t parent = (place - 1) / 2;
+    if (!heap_before(cell, heap_[parent])) break;
+    heap_[place] = heap_[parent];
+    heap_place_[static_cast<std::size_t>(heap_[place])] = static_cast<int>(place);
+    place = parent;
+  }
+  heap_[place] = cell;
+  heap_place_[static_cast<std::size_t>(cell)] = static_cast<int>(place);
+}
+
+void DStarLite::sift_down(std::size_t place) {
+  const int cell = heap_[place];
+  const std::size_t n = heap_.size();
+  for (;;) {
+    std::size_t child = 2 * place + 1;
+    if (child >= n) break;
+    if (child + 1 < n && heap_before(heap_[child + 1], heap_[child])) ++child;
+    if (!heap_before(heap_[child], cell)) break;
+    heap_[place] = heap_[child];
+    heap_place_[static_cast<std::size_t>(heap_[place])] = static_cast<int>(place);
+    place = child;
+  }
+  heap_[place] = cell;
+  heap_place_[static_cast<std::size_t>(cell)] = static_cast<int>(place);
+}
+
 void DStarLite::pop() {
-  const Entry& top = open_.top();
-  Key& queued = queued_[static_cast<std::size_t>(top.index)];
-  if (queued == top.key) queued = Key{-1.0, 0.0};
-  open_.pop();
+  const int top = heap_.front();
+  queued_[static_cast<std::size_t>(top)] = Key{-1.0, 0.0};
+  heap_place_[static_cast<std::size_t>(top)] = -1;
+  const int last = heap_.back();
+  heap_.pop_back();
+  if (heap_.empty()) return;
+  heap_[0] = last;
+  sift_down(0);
 }
 
 void DStarLite::push(int index, const Key& key) {
-  queued_[static_cast<std::size_t>(index)] = key;
-  open_.push({key, index});
+  const auto i = static_cast<std::size_t>(index);
+  const int place = heap_place_[i];
+  if (place < 0) {
+    queued_[i] = key;
+    heap_.push_back(index);
+    sift_up(heap_.size() - 1);
+    return;
+  }
+  const bool earlier = key < queued_[i];
+  queued_[i] = key;
+  if (earlier)
+    sift_up(static_cast<std::size_t>(place));
+  else
+    sift_down(static_cast<std::size_t>(place));
 }
 
 void DStarLite::cells_changed(const std::vector<core::Cell>& cells) {
@@ -206,25 +252,24 @@ bool DStarLite::past(const Key& top, const Key& start) {
 void DStarLite::compute() {
   const int si = index_of(start_);
   const auto s = static_cast<std::size_t>(si);
-  while (!open_.empty()) {
-    const Entry top = open_.top();
-    const auto u = static_cast<std::size_t>(top.index);
-    if (g_[u] == rhs_[u]) {  // consistent: a stale entry
+  while (!heap_.empty()) {
+    const int top = heap_.front();
+    const auto u = static_cast<std::size_t>(top);
+    if (g_[u] == rhs_[u]) {  // consistent since it was queued
       pop();
       continue;
     }
     // Keys go stale as km grows and the start moves: only a cell queued at its
-    // current key is expanded, any other entry is queued again at that key.
-    const Key now = key_of(top.index);
-    if (!(top.key == now)) {
-      pop();
-      if (!(queued_[u] == now)) push(top.index, now);
+    // current key is expanded, any other moves to that key.
+    const Key now = key_of(top);
+    if (!(queued_[u] == now)) {
+      push(top, now);
       continue;
     }
-    if (rhs_[s] == g_[s] && past(top.key, key_of(si))) break;
+    if (rhs_[s] == g_[s] && past(now, key_of(si))) break;
     pop();
     ++expanded_;
-    const core::Cell c = cell_of(top.index);
+    const core::Cell c = cell_of(top);
     // Only g(c) changes here, so a neighbour's rhs (its best edge plus g) can change only
     // through its edge to c (the paper's Figure 4): when g(c) falls, that one edge decides;
     // when it rises, the neighbour's rhs is searched again only if it came through c.

@@ -15,7 +15,6 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <vector>
 
 #include "usv/core/belief_map.hpp"
@@ -73,16 +72,6 @@ class DStarLite {
     bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
     bool operator==(const Key& o) const { return k1 == o.k1 && k2 == o.k2; }
   };
-  struct Entry {
-    Key key;
-    int index;
-    // std::priority_queue is a max-heap: "greater" is the smaller key, ties by index.
-    bool operator<(const Entry& o) const {
-      if (o.key < key) return true;
-      if (key < o.key) return false;
-      return index > o.index;
-    }
-  };
 
   // weight_ holds each cell's cost factor (1 water or unknown, RouteCosts::unseen_land,
   // infinity for a wall) with a one-cell border of walls round the map, so the inner
@@ -124,13 +113,23 @@ class DStarLite {
   std::vector<core::Cell> repair_;
   std::vector<std::uint8_t> to_update_;
   void update_around(const std::vector<core::Cell>& cells);
-  std::priority_queue<Entry> open_;  // lazy: stale entries are skipped when popped
-  // The key of each cell's newest entry still in open_ (k1 < 0: none), so update_vertex
-  // does not queue a cell again at the key it is already queued at: half the heap work
-  // was such duplicates, and a duplicate can never be expanded before its twin.
+  // The open list: a binary min-heap of cells by (queued key, cell index), each cell at
+  // most once; queued_ holds each cell's key there (k1 < 0: not queued) and heap_place_ its
+  // place. Queueing a queued cell moves it to its new key, where a heap of entries would
+  // keep the old one as a stale duplicate to pop later (keys go stale by the thousand as
+  // km grows); expansions come in the same order either way.
+  std::vector<int> heap_;
+  std::vector<int> heap_place_;
   std::vector<Key> queued_;
-  void push(int index, const Key& key);
-  void pop();  // open_.pop(), forgetting the cell's queued key if this was its newest entry
+  bool heap_before(int a, int b) const {
+    const Key& ka = queued_[static_cast<std::size_t>(a)];
+    const Key& kb = queued_[static_cast<std::size_t>(b)];
+    return ka < kb || (ka == kb && a < b);
+  }
+  void sift_up(std::size_t place);
+  void sift_down(std::size_t place);
+  void push(int index, const Key& key);  // queues the cell at `key`, or moves it there
+  void pop();                            // unqueues the top cell
   long expanded_ = 0;
 };
 
