@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The generalists' training trajectory has not moved (label slow, ~2 min): 4e5 steps of the
 # guided generalist's first stage must give the weights the code of Dec 24 gave after D* Lite's
-# stop was fixed (042b572). A change to the simulator, the observation, D* Lite's route
-# (9f6bba8 moved it in one episode at step 358,767; 042b572 moved it again) or the learner
-# fails it. The shipped models/generalist*.safetensors were trained by the Dec 22 code, whose
+# stop was fixed (042b572) and its open list indexed (265c089). A change to the simulator, the
+# observation, D* Lite's route (9f6bba8 moved it in one episode at step 358,767; 042b572 and
+# 265c089 moved it again) or the learner fails it. The shipped models/generalist*.safetensors were trained by the Dec 22 code, whose
 # 4e5-step weights hashed ca66606687a228fc2bd3c8c89184e2b77e25f336fd107956be47494704d351a5:
 # until they are retrained with tools/train_generalists.sh and --installed (README, "Which
 # code made the models"), that command gives other weights than the shipped ones. Bytes depend on the instruction set, so the test holds
@@ -15,7 +15,7 @@ bin="$1"
 share="$(cd "$(dirname "$0")/../.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-expected=f6ab2cc31fccc1effca51e474ae0dc6df0bd7a363fcaa4d9951c5b4be3079046
+expected=fb52b4eb86aa8e9c8bc5042ffed3ca756af64391906fb6bd6e5b420c60fb95c7
 
 "$bin/usv" train --config "$share/config/train/generalist_guided.yaml" --steps 400000 \
   --out "$tmp/run" > "$tmp/log" 2>&1 || { echo "FAIL: usv train:"; tail -5 "$tmp/log"; exit 1; }

@@ -115,9 +115,10 @@ class DStarLite {
   void update_around(const std::vector<core::Cell>& cells);
   // The open list: a binary min-heap of cells by (queued key, cell index), each cell at
   // most once; queued_ holds each cell's key there (k1 < 0: not queued) and heap_place_ its
-  // place. Queueing a queued cell moves it to its new key, where a heap of entries would
-  // keep the old one as a stale duplicate to pop later (keys go stale by the thousand as
-  // km grows); expansions come in the same order either way.
+  // place. Queueing a queued cell moves it to its new key, where a heap of entries kept the
+  // old one as a stale duplicate to pop later (keys go stale by the thousand as km grows):
+  // the p99 of a kornati partial-mode step fell from ~102 to ~58 µs (README, "An indexed open
+  // list").
   std::vector<int> heap_;
   std::vector<int> heap_place_;
   std::vector<Key> queued_;
