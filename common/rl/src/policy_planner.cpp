@@ -69,21 +69,20 @@ void override_route(ObservationSpec& spec, const PolicyOptions& options,
   if (options.route_defer_repricing) route.defer_repricing = *options.route_defer_repricing;
   if (options.route_unseen_land_landmass_prior_cells)
     route.landmass_prior_cells = *options.route_unseen_land_landmass_prior_cells;
-  // Nothing learned (the cost fixed, or the chart's land a wall): nothing to reprice.
+  // Nothing learned (the cost fixed, or the chart's land a wall): nothing to price per
+  // landmass or to reprice, and a config that asks for either is refused.
   if (!route.learns_unseen_land()) {
-    if (options.route_unseen_land_landmass_prior_cells.value_or(0.0) != 0.0) {
-      throw nn::ModelFileError(model_path,
-                               "route_unseen_land_landmass_prior_cells is set, but this model's "
-                               "route does not learn its cost of unseen charted land (set "
-                               "route_unseen_land_prior_cells too)");
-    }
+    const auto refuse_if = [&](bool set, const std::string& key) {
+      if (!set) return;
+      throw nn::ModelFileError(model_path, key +
+                                               " is set, but this model's route does not learn its "
+                                               "cost of unseen charted land (set "
+                                               "route_unseen_land_prior_cells too)");
+    };
+    refuse_if(options.route_unseen_land_landmass_prior_cells.value_or(0.0) != 0.0,
+              "route_unseen_land_landmass_prior_cells");
+    refuse_if(options.route_defer_repricing.value_or(false), "route_defer_repricing");
     route.landmass_prior_cells = 0.0;
-    if (options.route_defer_repricing.value_or(false)) {
-      throw nn::ModelFileError(model_path,
-                               "route_defer_repricing is set, but this model's route does not "
-                               "learn its cost of unseen charted land (set "
-                               "route_unseen_land_prior_cells too)");
-    }
     route.defer_repricing = false;
   }
 }
