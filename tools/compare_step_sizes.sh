@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Step sizes or steps (README "Generalisation", "Step sizes or steps?"): what the pure generalist's
+# Step sizes or steps (docs/generalisation.md, "Step sizes or steps?"): what the pure generalist's
 # 1e7-step stage adds over its 1e6-step one, taken apart on the TRAINING charts so the held-out
 # suites stay unseen:
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The architecture measurement (README "Generalisation", "Architectures"): trains the generalists'
+# The architecture measurement (docs/generalisation.md, "Architectures"): trains the generalists'
 # first two stages with another network or memory crop and runs them on the TRAINING charts beside
 # the shipped architecture's same stages, so the held-out suites stay unseen by the choice.
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The route's price of unknown cells (RouteCosts::unknown, README "Unknown cells at a price")
+# The route's price of unknown cells (RouteCosts::unknown, docs/generalisation.md, "Unknown cells at a price")
 # on the held-out pair sets, over the 3 training seeds of the pure generalist, in one command:
 #
 #   tools/unknown_cost_seeds.sh [BUILD_DIR] [OUT_DIR]

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The generalists as ensembles of their 3 training seeds (config/planners/generalist_ensemble.yaml,
 # generalist_guided_ensemble.yaml) beside the shipped single models and D* Lite, on the four
-# held-out pair sets of tools/generalist_seeds.sh (README "Ensembles"; ~4 min on an idle machine):
+# held-out pair sets of tools/generalist_seeds.sh (docs/generalisation.md, "Ensembles"; ~4 min on an idle machine):
 #
 #   tools/zero_shot_ensembles.sh [BUILD_DIR] [OUT_DIR]
 #

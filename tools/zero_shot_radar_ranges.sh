@@ -2,7 +2,7 @@
 # The fresh-coast suite (config/suites/zero_shot_fresh.yaml) at other radar ranges than the
 # 500 m the generalists were trained with: each range replaces range_m in copies of the
 # suite's scenarios, the classical planners and the shipped generalists run on the same
-# pairs, and OUT_DIR/rRANGE/results.md holds each suite's tables (README, "Other radar ranges").
+# pairs, and OUT_DIR/rRANGE/results.md holds each suite's tables (docs/generalisation.md, "Other radar ranges").
 #
 #   tools/zero_shot_radar_ranges.sh [BUILD_DIR] [OUT_DIR] [RANGES]
 #

@@ -68,7 +68,7 @@ sed -n '/mode: partial/,/}/p' "$root/config/suites/zero_shot_outside.yaml" | sed
 planner[guided_fixed]="$root/config/planners/generalist_guided_fixed_price.yaml"
 planner[dstar_learned]="$root/config/planners/dstar_lite_learned_chart.yaml"
 # The same two with the repricing before the move (guided_exact) or after it (dstar_deferred):
-# route_defer_repricing / defer_repricing, README "Deciding before learning".
+# route_defer_repricing / defer_repricing, docs/generalisation.md, "Deciding before learning".
 sed "s|^model: \.\./\.\./|model: $root/|" "${planner[guided]}" | grep -v '^route_defer_repricing:' > "$work/guided_exact.yaml"
 echo "route_defer_repricing: false" >> "$work/guided_exact.yaml"
 planner[guided_exact]="$work/guided_exact.yaml"

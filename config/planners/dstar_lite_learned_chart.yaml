@@ -3,7 +3,7 @@
 # show how often the chart's land is wrong, for its edge, the ring inside and its interior
 # apart, and the cost falls there (to 1 at the least) as the evidence comes in: a shifted
 # coastline or a phantom island makes the edge cheap to try, the interior stays dear.
-# 8: chosen on the training charts (README "Generalisation", "Learning the chart's trust").
+# 8: chosen on the training charts (docs/generalisation.md, "Learning the chart's trust").
 plugin: dstar_lite
 unseen_land_cost: 32
 unseen_land_prior_cells: 8

@@ -8,4 +8,4 @@ model: ../../models/generalist.safetensors
 deterministic: true
 shield: true   # never a move into what the radar shows as land (common/rl/README.md)
 revisit_limit: 2   # at a cell visited more than twice, the route's move: no endless cycle
-                   # (README "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)
+                   # (docs/generalisation.md, "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)

@@ -1,5 +1,5 @@
 # The pure generalist (generalist.yaml) as an ensemble of its 3 training seeds: one memory
-# and route, the three networks' outputs averaged before the argmax (README "Ensembles").
+# and route, the three networks' outputs averaged before the argmax (docs/generalisation.md, "Ensembles").
 # Twice the decision time of one model; as good as D* Lite in unknown mode, not better.
 plugin: policy
 model: ../../models/generalist.safetensors
@@ -7,4 +7,4 @@ ensemble: [../../models/seeds/generalist_seed2.safetensors, ../../models/seeds/g
 deterministic: true
 shield: true   # never a move into what the radar shows as land (common/rl/README.md)
 revisit_limit: 2   # at a cell visited more than twice, the route's move: no endless cycle
-                   # (README "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)
+                   # (docs/generalisation.md, "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)

@@ -6,7 +6,7 @@ model: ../../models/generalist_guided.safetensors
 deterministic: true
 shield: true   # never a move into what the radar shows as land (common/rl/README.md)
 revisit_limit: 2   # at a cell visited more than twice, the route's move: no endless cycle
-                   # (README "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)
+                   # (docs/generalisation.md, "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)
 # Its route treats charted land that no scan has shown as a prior, not a wall: charts are
 # often outdated. The prior is 32 per cell (as config/planners/dstar_lite_soft_chart.yaml),
 # and each episode's scans show how often the chart's land is wrong, for its edge, the ring
@@ -18,7 +18,7 @@ revisit_limit: 2   # at a cell visited more than twice, the route's move: no end
 route_unseen_land_cost: 32
 route_unseen_land_prior_cells: 8
 # Per landmass too (route_unseen_land_landmass_prior_cells: 2) was measured and is not
-# shipped (README "D* Lite's stop, and learning each landmass's trust").
+# shipped (docs/generalisation.md, "D* Lite's stop, and learning each landmass's trust").
 # Once a scan shows a class of charted land wrong, its price falls and D* Lite repairs much
 # of the route: that repair runs after the move is decided, so the decision waits for none
 # (planner node p99 in partial mode on the held-out Broughton chart 80-101 µs against 415-842,

@@ -1,4 +1,4 @@
-# Measured, not shipped (README "Unknown cells at a price"): a pure generalist continued for
+# Measured, not shipped (docs/generalisation.md, "Unknown cells at a price"): a pure generalist continued for
 # 3e6 steps with its route pricing unknown cells at 2 per cell (route_unknown_cost: 2,
 # planning::RouteCosts::unknown), the price at which D* Lite's unknown-mode mean path was
 # shortest on the training charts (tools/tune_unknown_cost.sh). tools/unknown_cost_seeds.sh

@@ -65,9 +65,9 @@ TEST_F(TrainConfigFile, TheImitationExperimentLoadsAndABadImitationWeightIsNamed
   }
 }
 
-// The architecture measurement (README "Architectures") compares networks and crop sizes, so
-// its configs must be the shipped stages' in everything but the one thing measured, or the
-// comparison says nothing.
+// The architecture measurement (docs/generalisation.md, "Architectures") compares networks and crop
+// sizes, so its configs must be the shipped stages' in everything but the one thing measured, or
+// the comparison says nothing.
 TEST_F(TrainConfigFile, TheArchitectureConfigsDifferFromTheShippedStagesOnlyInWhatTheyMeasure) {
   const std::string train = std::string(USV_SOURCE_DIR) + "/config/train/";
   for (const char* variant : {"wide", "deep", "crop"}) {

@@ -57,14 +57,15 @@ void register_builtin_planners(PlannerRegistry& registry) {
       "0: unseen_land_cost stays fixed; N: it is learned from what the episode's scans show "
       "of the chart's land (its edge, the ring inside and its interior apart), "
       "unseen_land_cost the prior weighing as N cells seen, and falls where the chart "
-      "proves wrong (README, \"Learning the chart's trust\")",
+      "proves wrong (docs/generalisation.md, \"Learning the chart's trust\")",
       RouteCosts::prior_cells_range());
   dstar_params.add(
       "unseen_land_landmass_prior_cells", &RouteCosts::landmass_prior_cells,
       "with unseen_land_prior_cells: 0, each class's learned cost holds chart-wide; M, each "
       "landmass (8-connected charted land) learns its own from what the scans show of it, the "
       "chart-wide cost its prior weighing as M cells, so an island shown solid in a few places "
-      "is dear to cross elsewhere (README, \"D* Lite's stop, and learning each landmass's trust\")",
+      "is dear to cross elsewhere (docs/generalisation.md, \"D* Lite's stop, and learning each "
+      "landmass's trust\")",
       RouteCosts::landmass_prior_cells_range());
   dstar_params.add("unknown_cost", &RouteCosts::unknown,
                    "cost per cell of a cell neither the chart nor a scan has shown (water "
@@ -75,7 +76,7 @@ void register_builtin_planners(PlannerRegistry& registry) {
                    "with unseen_land_prior_cells: what a scan shows of the chart's land "
                    "reprices the route from the next scan on, the repair done after the move "
                    "is decided: no decision waits for a repricing, each acts one scan late on "
-                   "the chart's trust (README, \"Deciding before learning\")");
+                   "the chart's trust (docs/generalisation.md, \"Deciding before learning\")");
   registry.add<RouteCosts>(
       "dstar_lite",
       "D* Lite on a belief map: the believed chart, corrected by every radar scan "

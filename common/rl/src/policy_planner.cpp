@@ -299,7 +299,7 @@ config::ParamTable<PolicyParams> policy_params() {
       .add("route_margin", &PolicyParams::route_margin,
            "guided models, deterministic: take the route's next move unless the network's "
            "most probable move beats it by more than this many nats of logit (0: the network "
-           "decides; README, \"What the network adds\")",
+           "decides; docs/generalisation.md, \"What the network adds\")",
            config::Range::non_negative())
       .custom(
           "ensemble", "list of paths", "none",

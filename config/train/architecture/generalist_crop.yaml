@@ -1,4 +1,4 @@
-# Architecture measurement (README "Generalisation", "Architectures"): the pure generalist's first stage,
+# Architecture measurement (docs/generalisation.md, "Architectures"): the pure generalist's first stage,
 # config/train/generalist.yaml, with every setting the same but the LARGER memory crop (23 x 23 cells),
 # continued from generalist_guided_crop.yaml's 4e6-step model as the shipped one continues the shipped first stage.
 #   usv train --config config/train/architecture/generalist_crop.yaml --out runs/architecture/crop/pure_1e6

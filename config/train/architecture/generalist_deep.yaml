@@ -1,4 +1,4 @@
-# Architecture measurement (README "Generalisation", "Architectures"): the pure generalist's first stage,
+# Architecture measurement (docs/generalisation.md, "Architectures"): the pure generalist's first stage,
 # config/train/generalist.yaml, with every setting the same but the DEEPER conv stack (conv [16, 32, 64]),
 # continued from generalist_guided_deep.yaml's 4e6-step model as the shipped one continues the shipped first stage.
 #   usv train --config config/train/architecture/generalist_deep.yaml --out runs/architecture/deep/pure_1e6

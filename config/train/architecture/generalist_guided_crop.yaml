@@ -1,4 +1,4 @@
-# Architecture measurement (README "Generalisation", "Architectures"): the guided generalist's first stage,
+# Architecture measurement (docs/generalisation.md, "Architectures"): the guided generalist's first stage,
 # config/train/generalist_guided.yaml, with every setting the same but a LARGER memory crop: 23 x 23 cells
 # instead of 15 x 15 (the coarse planes then cover 92 x 92 cells), the same network (about 2.2x the multiply-adds).
 #   usv train --config config/train/architecture/generalist_guided_crop.yaml --out runs/architecture/crop/guided_4e6

@@ -1,4 +1,4 @@
-# Architecture measurement (README "Generalisation", "Architectures"): the guided generalist's first stage,
+# Architecture measurement (docs/generalisation.md, "Architectures"): the guided generalist's first stage,
 # config/train/generalist_guided.yaml, with every setting the same but a DEEPER conv stack: a third stride-2
 # conv of 64 channels, so the last layer's cells see the whole 15 x 15 crop (about 1.3x the multiply-adds).
 #   usv train --config config/train/architecture/generalist_guided_deep.yaml --out runs/architecture/deep/guided_4e6

@@ -1,4 +1,4 @@
-# Architecture measurement (README "Generalisation", "Architectures"): the guided generalist's first stage,
+# Architecture measurement (docs/generalisation.md, "Architectures"): the guided generalist's first stage,
 # config/train/generalist_guided.yaml, with every setting the same but a WIDER network: twice the conv channels
 # and twice the hidden units (about 3.3x the multiply-adds per forward pass).
 #   usv train --config config/train/architecture/generalist_guided_wide.yaml --out runs/architecture/wide/guided_4e6

@@ -1,4 +1,4 @@
-# Architecture measurement (README "Generalisation", "Architectures"): the pure generalist's first stage,
+# Architecture measurement (docs/generalisation.md, "Architectures"): the pure generalist's first stage,
 # config/train/generalist.yaml, with every setting the same but the WIDER network (conv [32, 64], hidden [128, 128]),
 # continued from generalist_guided_wide.yaml's 4e6-step model as the shipped one continues the shipped first stage.
 #   usv train --config config/train/architecture/generalist_wide.yaml --out runs/architecture/wide/pure_1e6

@@ -38,7 +38,7 @@ struct RouteCosts {
   // from the next scan on, and the repair that costs (much of the route, when a class's
   // price falls) runs once the move is decided (BeliefRoute::learn(), Planner::after_action())
   // instead of before it. The move waits for no repricing, at the price of acting one scan
-  // late on the chart's trust (README, "Deciding before learning").
+  // late on the chart's trust (docs/generalisation.md, "Deciding before learning").
   bool defer_repricing = false;
   bool trusts_chart() const { return unseen_land == 0.0; }
   bool learns_unseen_land() const { return !trusts_chart() && unseen_land_prior_cells > 0.0; }
