@@ -24,6 +24,7 @@
 # Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
 # the environment runs them without, as the tables before Dec 22 did).
 # Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_defer_repricing*.md).
+# The README's "Where it stands" (the issue's targets) is OUT_DIR/targets.md, tools/targets_table.py.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -63,4 +64,5 @@ suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost:
 suites guided config/train/generalist_guided_long.yaml $'route_unseen_land_cost: 32\nroute_unseen_land_prior_cells: 8\nroute_defer_repricing: true\nroute_unseen_land_landmass_prior_cells: 2'
 suites guided config/train/generalist_guided_long.yaml
 suites pure config/train/generalist_long.yaml
-echo "generalist_seeds: tables in $out/guided/seeds*.md and $out/pure/seeds*.md"
+python3 "$root/tools/targets_table.py" "$out" > "$out/targets.md"
+echo "generalist_seeds: tables in $out/guided/seeds*.md and $out/pure/seeds*.md, the targets in $out/targets.md"
