@@ -3,10 +3,11 @@
 # guided generalist's first stage must give the weights the code of Dec 24 gave after D* Lite's
 # stop was fixed (042b572) and its open list indexed (265c089). A change to the simulator, the
 # observation, D* Lite's route (9f6bba8 moved it in one episode at step 358,767; 042b572 and
-# 265c089 moved it again) or the learner fails it. The shipped models/generalist*.safetensors were trained by the Dec 22 code, whose
-# 4e5-step weights hashed ca66606687a228fc2bd3c8c89184e2b77e25f336fd107956be47494704d351a5:
-# until they are retrained with tools/train_generalists.sh and --installed (README, "Which
-# code made the models"), that command gives other weights than the shipped ones. Bytes depend on the instruction set, so the test holds
+# 265c089 moved it again) or the learner fails it. The shipped models/generalist*.safetensors were
+# trained again by this code on Dec 24 (README, "Generalisation"; docs/generalisation.md, "Which
+# code made the models"), so tools/train_generalists.sh gives their bytes; the Dec 22 code's
+# 4e5-step weights, which the models before were grown from, hashed
+# ca66606687a228fc2bd3c8c89184e2b77e25f336fd107956be47494704d351a5. Bytes depend on the instruction set, so the test holds
 # for the default build on an AVX2 + FMA CPU and is skipped elsewhere. The hash is of the
 # tensors (names, shapes, bytes), not of the file's metadata, which names the paths the run
 # was given (its config, an init_from model).
