@@ -1,4 +1,5 @@
-# tests/ mirrors common/: one folder of unit tests per library, plus integration/.
+# tests/ mirrors common/: one folder of unit tests per library, plus integration/ and
+# tools/ (the Python statistics behind the README's 3-seed tables).
 # Labels: every test gets "unit" or "integration"; long ones also "slow", which the
 # default test command (tools/test.sh) leaves out.
 file(GLOB children RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")

@@ -7,59 +7,40 @@ held-out pair sets, from the suites tools/generalist_seeds.sh leaves in OUT_DIR:
 The guided rows are the shipped guided config's (its route repriced after the move), the pure rows
 the pure model's. D* Lite and greedy ran on the same pairs (the same for every seed); the pair counts
 and SPL differences pool the three seeds' episodes, each paired with D* Lite's on its pair."""
-import json, math, statistics, sys
+import os, statistics, sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from seed_stats import Paired, Pooled, charts, episodes, format_p, load_results, mean_ci
 if len(sys.argv) != 2:
     sys.exit("usage: tools/targets_table.py OUT_DIR (the folder tools/generalist_seeds.sh wrote)")
 out = sys.argv[1]
 sets = [("seed-1 pairs", ""), ("new pairs", "_seed2"), ("UTM grids", "_utm"), ("fresh coasts", "_fresh"),
         ("outside check", "_outside")]
-def load(kind, tag, suffix, seed):
-    return json.load(open(f"{out}/{kind}/seed{seed}/suite{tag}{suffix}/results.json"))
-def pooled(rows, mode, planner):
-    sel = [r for r in rows if r["knowledge"] == mode and r["planner"] == planner]
-    n = sum(r["episodes"] for r in sel)
-    goals = sum(round(r["success_rate"] * r["episodes"]) for r in sel)
-    ratio = sum(r["mean_path_length_ratio"] * round(r["success_rate"] * r["episodes"]) for r in sel)
-    return 100.0 * goals / n, ratio / goals, sum(r["spl"] * r["episodes"] for r in sel) / n
-def episodes(kind, tag, suffix, seed, mode, planner, charts):
-    eps = []
-    for chart in charts:
-        run = json.load(open(f"{out}/{kind}/seed{seed}/suite{tag}{suffix}/runs/{chart}_{mode}_{planner}.json"))
-        for e in run["episodes"]:
-            ok = e["outcome"] == "goal"
-            eps.append((ok, e["optimal_length_m"] / max(e["path_length_m"], e["optimal_length_m"]) if ok else 0.0))
-    return eps
-def mcnemar(b, c):
-    n, k = b + c, min(b, c)
-    return 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+SEEDS = (1, 2, 3)
 def cell(kind, tag, suffix, mode, what):
-    runs = [load(kind, tag, suffix, s) for s in (1, 2, 3)]
-    stats = [pooled(r, mode, "learned") for r in runs]
-    succ = [x[0] for x in stats]; path = [x[1] for x in stats]
-    d_s, d_p, _ = pooled(runs[0], mode, "dstar_lite")
-    g_s, _, _ = pooled(runs[0], mode, "greedy")
-    charts = sorted({r["chart"] for r in runs[0]})
-    theirs = episodes(kind, tag, suffix, 1, mode, "dstar_lite", charts)
-    mine = sum((episodes(kind, tag, suffix, s, mode, "learned", charts) for s in (1, 2, 3)), [])
-    theirs3 = theirs * 3
-    only_m = sum(a and not b for (a, _), (b, _) in zip(mine, theirs3))
-    only_t = sum(b and not a for (a, _), (b, _) in zip(mine, theirs3))
-    d = [x - y for (_, x), (_, y) in zip(mine, theirs3)]
-    spl_ci = 1.96 * statistics.stdev(d) / math.sqrt(len(d))
+    suite = lambda seed: f"{out}/{kind}/seed{seed}/suite{tag}{suffix}"
+    runs = [load_results(suite(s)) for s in SEEDS]
+    learned = [Pooled(r, mode, "learned") for r in runs]
+    succ = [x.success_percent for x in learned]; path = [x.path_ratio for x in learned]
+    dstar, greedy = Pooled(runs[0], mode, "dstar_lite"), Pooled(runs[0], mode, "greedy")
+    names = charts(runs[0])
+    # D* Lite is deterministic: its seed-1 episodes stand beside every seed's.
+    theirs = episodes(suite(1), names, mode, "dstar_lite")
+    mine = sum((episodes(suite(s), names, mode, "learned") for s in SEEDS), [])
+    pair = Paired(mine, theirs * len(SEEDS))
     m = statistics.mean
     if what == "success":
         return f"{m(succ):.1f} ± {statistics.stdev(succ):.1f} %"
     if what == "path":
         return f"{m(path):.3f} ± {statistics.stdev(path):.3f}"
     if what == "vs_dstar":
-        p = mcnemar(only_m, only_t)
-        return f"{m(succ):.1f} against {d_s:.1f} % ({only_m} / {only_t}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'})"
+        return (f"{m(succ):.1f} against {dstar.success_percent:.1f} % "
+                f"({pair.only_mine} / {pair.only_theirs}, p {format_p(pair.p)})")
     if what == "vs_greedy":
-        return f"{m(succ):.1f} against {g_s:.1f} %"
+        return f"{m(succ):.1f} against {greedy.success_percent:.1f} %"
     if what == "spl":
-        return f"{m(d):+.3f} ± {spl_ci:.3f}"
+        return "{:+.3f} ± {:.3f}".format(*mean_ci(pair.spl_differences))
     if what == "dstar_path":
-        return f"{m(path):.3f} against {d_p:.3f}"
+        return f"{m(path):.3f} against {dstar.path_ratio:.3f}"
 rows = [
     ("guided, known: success ≥ 99.5 %", "guided", "_route_defer_repricing", "known", "success"),
     ("guided, known: path ≤ 1.05 × optimum", "guided", "_route_defer_repricing", "known", "path"),

@@ -60,20 +60,14 @@ for seed in 1 2 3; do
 done
 extra_names=""
 for extra in ${EXTRA_PLANNERS:-}; do extra_names+="${extra%%=*} "; done
-python3 - "$out" "$config" "$tag_suffix" "$keys" "$suite_file" "${SUITE_SEED:-}" "$extra_names" <<'PY' | tee "$out/seeds$tag_suffix.md"
-import json, math, statistics, sys
+PYTHONPATH="$root/tools" python3 - "$out" "$config" "$tag_suffix" "$keys" "$suite_file" "${SUITE_SEED:-}" "$extra_names" <<'PY' | tee "$out/seeds$tag_suffix.md"
+import statistics, sys
+from seed_stats import Paired, Pooled, charts, episodes, format_p, load_results, mean_ci
 out, config, tag_suffix, keys, suite_file, suite_seed, extra_names = sys.argv[1:8]
 extra = tuple(extra_names.split())
-suite = "suite" + tag_suffix
-runs = [json.load(open(f"{out}/seed{s}/{suite}/results.json")) for s in (1, 2, 3)]
-def pooled(rows, mode, planner):
-    sel = [r for r in rows if r["knowledge"] == mode and r["planner"] == planner]
-    n = sum(r["episodes"] for r in sel)
-    goals = sum(round(r["success_rate"] * r["episodes"]) for r in sel)
-    ratio = sum(r["mean_path_length_ratio"] * round(r["success_rate"] * r["episodes"]) for r in sel)
-    spl = sum(r["spl"] * r["episodes"] for r in sel) / n
-    return (100.0 * goals / n, (ratio / goals if goals else float("nan")), sum(r["collisions"] for r in sel),
-            sum(r["timeouts"] for r in sel), spl)
+SEEDS = (1, 2, 3)
+suite = lambda seed: f"{out}/seed{seed}/suite{tag_suffix}"
+runs = [load_results(suite(s)) for s in SEEDS]
 def ms(xs):
     return f"{statistics.mean(xs):.1f} ± {statistics.stdev(xs):.1f}" if len(xs) > 1 else f"{xs[0]:.1f}"
 def ms3(xs):
@@ -84,38 +78,25 @@ print("| knowledge | planner | success % | mean path / optimum | SPL | collision
 print("|---|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
     for planner in ("astar", "dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart", "greedy") + extra:
-        s, r, c, t, spl = pooled(runs[0], mode, planner)
-        print(f"| {mode} | {planner} | {s:.1f} | {r:.3f} | {spl:.3f} | {c} | {t} |")
-    stats = [pooled(rows, mode, "learned") for rows in runs]
-    print(f"| {mode} | **learned (3 seeds)** | {ms([x[0] for x in stats])} | {ms3([x[1] for x in stats])} "
-          f"| {ms3([x[4] for x in stats])} | {'/'.join(str(x[2]) for x in stats)} | {'/'.join(str(x[3]) for x in stats)} |")
+        x = Pooled(runs[0], mode, planner)
+        print(f"| {mode} | {planner} | {x.success_percent:.1f} | {x.path_ratio:.3f} | {x.spl:.3f} "
+              f"| {x.collisions} | {x.timeouts} |")
+    stats = [Pooled(rows, mode, "learned") for rows in runs]
+    print(f"| {mode} | **learned (3 seeds)** | {ms([x.success_percent for x in stats])} "
+          f"| {ms3([x.path_ratio for x in stats])} | {ms3([x.spl for x in stats])} "
+          f"| {'/'.join(str(x.collisions) for x in stats)} | {'/'.join(str(x.timeouts) for x in stats)} |")
 
 # Pair by pair against D* Lite (as usv suite's baseline table): the pairs only one reached,
 # McNemar's exact p, the mean path / optimum difference where both reached, and the mean SPL
 # difference over all pairs (95 % CIs).
 # "3 seeds" pools the seeds' episodes, each seed's paired with D* Lite's on the same pair.
-def results(seed, mode, planner):  # (reached, path / optimum, SPL term) per episode, charts in one order
-    episodes = []
-    for chart in sorted({r["chart"] for r in runs[0]}):
-        run = json.load(open(f"{out}/seed{seed}/{suite}/runs/{chart}_{mode}_{planner}.json"))
-        for e in run["episodes"]:
-            reached = e["outcome"] == "goal" and e["optimal_length_m"] > 0
-            episodes.append((reached, e["path_length_m"] / e["optimal_length_m"] if reached else 0.0,
-                             e["optimal_length_m"] / max(e["path_length_m"], e["optimal_length_m"]) if reached else 0.0))
-    return episodes
-def mcnemar(b, c):
-    n, k = b + c, min(b, c)
-    return 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+names = charts(runs[0])
+def mean_ci_text(d):
+    return "{:+.3f} ± {:.3f}".format(*mean_ci(d)) if d else "–"
 def paired(mine, theirs):
-    only_mine = sum(a and not b for (a, _, _), (b, _, _) in zip(mine, theirs))
-    only_theirs = sum(b and not a for (a, _, _), (b, _, _) in zip(mine, theirs))
-    def mean_ci(d):
-        ci = 1.96 * statistics.stdev(d) / math.sqrt(len(d)) if len(d) > 1 else 0.0
-        return f"{statistics.mean(d):+.3f} ± {ci:.3f}" if d else "–"
-    path = mean_ci([x - y for (a, x, _), (b, y, _) in zip(mine, theirs) if a and b])
-    spl = mean_ci([x - y for (_, _, x), (_, _, y) in zip(mine, theirs)])
-    p = mcnemar(only_mine, only_theirs)
-    return f"{only_mine}/{only_theirs}, p {'< 0.001' if p < 0.001 else f'{p:.2f}'}, {path}, SPL {spl}"
+    pair = Paired(mine, theirs)
+    return (f"{pair.only_mine}/{pair.only_theirs}, p {format_p(pair.p)}, {mean_ci_text(pair.path_differences)}, "
+            f"SPL {mean_ci_text(pair.spl_differences)}")
 print("\nLearned against D* Lite, pair by pair: pairs only the learned / only D* Lite reached, "
       "McNemar's exact p, path / optimum difference where both reached, SPL difference over all pairs "
       "(95 % CIs)\n")
@@ -123,8 +104,8 @@ print("| knowledge | against | seed 1 | seed 2 | seed 3 | 3 seeds pooled |")
 print("|---|---|---|---|---|---|")
 for mode in ("known", "partial", "unknown"):
     for base in ("dstar_lite", "dstar_lite_soft_chart", "dstar_lite_learned_chart") + extra:
-        theirs = results(1, mode, base)
-        per_seed = [results(s, mode, "learned") for s in (1, 2, 3)]
-        pooled_pairs = paired(sum(per_seed, []), theirs * 3)
+        theirs = episodes(suite(1), names, mode, base)
+        per_seed = [episodes(suite(s), names, mode, "learned") for s in SEEDS]
+        pooled_pairs = paired(sum(per_seed, []), theirs * len(SEEDS))
         print(f"| {mode} | {base} | " + " | ".join(paired(m, theirs) for m in per_seed) + f" | {pooled_pairs} |")
 PY

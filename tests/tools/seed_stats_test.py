@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""tools/seed_stats.py and tools/targets_table.py on suite folders written here, in the layout
+`usv suite --out` writes, with episodes chosen so that every figure can be worked out by hand."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+TOOLS = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "../../tools")
+sys.path.insert(0, TOOLS)
+import seed_stats  # noqa: E402
+
+MODES = ("known", "partial", "unknown")
+
+
+def episode(reached, optimal=1000.0, ratio=1.0):
+    return {"outcome": "goal" if reached else "timeout", "optimal_length_m": optimal,
+            "path_length_m": optimal * ratio}
+
+
+def write_json(path, value):
+    with open(path, "w") as f:
+        json.dump(value, f)
+
+
+def write_suite(folder, planners):
+    """planners: {(chart, mode, planner): [episode, ...]}; results.json rows are made from them."""
+    os.makedirs(f"{folder}/runs", exist_ok=True)
+    rows = []
+    for (chart, mode, planner), eps in planners.items():
+        write_json(f"{folder}/runs/{chart}_{mode}_{planner}.json", {"episodes": eps})
+        goals = [e for e in eps if e["outcome"] == "goal"]
+        rows.append({
+            "chart": chart, "knowledge": mode, "planner": planner, "episodes": len(eps),
+            "success_rate": len(goals) / len(eps),
+            "mean_path_length_ratio": (sum(e["path_length_m"] / e["optimal_length_m"] for e in goals) / len(goals)
+                                       if goals else 0.0),
+            "spl": sum(e["optimal_length_m"] / max(e["path_length_m"], e["optimal_length_m"]) for e in goals) / len(eps),
+            "collisions": 0, "timeouts": len(eps) - len(goals)})
+    write_json(f"{folder}/results.json", rows)
+
+
+class SeedStats(unittest.TestCase):
+    def test_mcnemar_is_the_exact_two_sided_binomial(self):
+        self.assertEqual(seed_stats.mcnemar(0, 0), 1.0)
+        self.assertAlmostEqual(seed_stats.mcnemar(0, 6), 2 / 64)
+        self.assertAlmostEqual(seed_stats.mcnemar(3, 7), 2 * (1 + 10 + 45 + 120) / 1024)
+        self.assertEqual(seed_stats.mcnemar(5, 5), 1.0)  # capped, not 2 * 0.62
+
+    def test_pooled_path_ratio_weights_each_chart_by_its_goals(self):
+        with tempfile.TemporaryDirectory() as d:
+            # chart a: 1 of 2 reached at 1.2; chart b: 2 of 2 at 1.0 -> (1.2 + 2 * 1.0) / 3
+            write_suite(d, {("a", "unknown", "p"): [episode(True, ratio=1.2), episode(False)],
+                            ("b", "unknown", "p"): [episode(True), episode(True)]})
+            x = seed_stats.Pooled(seed_stats.load_results(d), "unknown", "p")
+            self.assertAlmostEqual(x.success_percent, 75.0)
+            self.assertAlmostEqual(x.path_ratio, 3.2 / 3)
+            self.assertAlmostEqual(x.spl, (1 / 1.2 + 2) / 4)
+            self.assertEqual(x.timeouts, 1)
+
+    def test_paired_counts_the_pairs_only_one_reached(self):
+        mine = [(True, 1.1, 0.9), (False, 0.0, 0.0), (True, 1.0, 1.0)]
+        theirs = [(False, 0.0, 0.0), (True, 1.0, 1.0), (True, 1.2, 0.8)]
+        p = seed_stats.Paired(mine, theirs)
+        self.assertEqual((p.only_mine, p.only_theirs), (1, 1))
+        self.assertEqual(p.path_differences, [1.0 - 1.2])
+        self.assertEqual(p.spl_differences, [0.9, -1.0, 1.0 - 0.8])
+
+    def test_episodes_follow_the_chart_order_given(self):
+        with tempfile.TemporaryDirectory() as d:
+            write_suite(d, {("b", "known", "p"): [episode(False)], ("a", "known", "p"): [episode(True, ratio=2.0)]})
+            names = seed_stats.charts(seed_stats.load_results(d))
+            self.assertEqual(names, ["a", "b"])
+            self.assertEqual(seed_stats.episodes(d, names, "known", "p"), [(True, 2.0, 0.5), (False, 0.0, 0.0)])
+
+
+class TargetsTable(unittest.TestCase):
+    """Two charts of 10 pairs. D* Lite misses pair 9 of chart a in every mode; the learner of seed s
+    misses pair s - 1 of chart a in unknown mode (seed 1 also pair 9) and sails 1.1 x the optimum."""
+
+    def test_the_targets_of_three_made_up_seeds(self):
+        sets = ("", "_seed2", "_utm", "_fresh", "_outside")
+        with tempfile.TemporaryDirectory() as out:
+            for kind, tag in (("guided", "_route_defer_repricing"), ("pure", "")):
+                for seed in (1, 2, 3):
+                    for suffix in sets:
+                        planners = {}
+                        for chart in ("a", "b"):
+                            for mode in MODES:
+                                planners[(chart, mode, "dstar_lite")] = [
+                                    episode(not (chart == "a" and i == 9)) for i in range(10)]
+                                planners[(chart, mode, "greedy")] = [episode(i < 8, ratio=1.5) for i in range(10)]
+                                missed = {seed - 1, 9} if seed == 1 else {seed - 1}
+                                planners[(chart, mode, "learned")] = [
+                                    episode(not (chart == "a" and mode == "unknown" and i in missed), ratio=1.1)
+                                    for i in range(10)]
+                        write_suite(f"{out}/{kind}/seed{seed}/suite{tag}{suffix}", planners)
+            table = subprocess.run([sys.executable, f"{TOOLS}/targets_table.py", out], check=True,
+                                   capture_output=True, text=True).stdout.splitlines()
+        rows = {line.split(" | ")[0].lstrip("| "): line.split(" | ")[1] for line in table[2:]}
+        self.assertEqual(len(table), 2 + 10)
+        self.assertEqual(rows["guided, known: success ≥ 99.5 %"], "100.0 ± 0.0 %")
+        self.assertEqual(rows["guided, known: path ≤ 1.05 × optimum"], "1.100 ± 0.000")
+        # Pure, unknown: seeds reach 18, 19, 19 of 20 (90, 95, 95 %); D* Lite 19 of 20 (95 %).
+        # Pooled over the seeds: only the learner reached pair a/9 for seeds 2 and 3 (2), only D* Lite
+        # pairs a/0, a/1, a/2 (3): McNemar p = 2 * (1 + 5 + 10) / 32 = 1.
+        self.assertEqual(rows["pure, unknown: success above greedy's"], "93.3 against 80.0 %")
+        self.assertEqual(rows["pure, unknown: success ≥ D* Lite's (pairs only it / only D* Lite reached, McNemar p)"],
+                         "93.3 against 95.0 % (2 / 3, p 1.00)")
+        self.assertEqual(rows["pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)"], "1.100 against 1.000")
+
+
+if __name__ == "__main__":
+    unittest.main()
