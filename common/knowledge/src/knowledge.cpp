@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <utility>
 
+#include "usv/core/components.hpp"
 #include "usv/core/rng.hpp"
 
 namespace usv::knowledge {
@@ -135,31 +136,26 @@ void add_uncharted_rocks(Layer& truth, const Perturbations& p, std::uint64_t see
   require_water(truth, "uncharted_rocks", p.uncharted_rocks, "true");
 }
 
-// Step 2. Land components (8-connected) of the chart that touch no edge and are small.
+// Step 2. Land components (8-connected) of the chart that touch no edge and are small, in
+// the order a row-major scan meets them (the seeded draw below picks by that order).
 std::vector<std::vector<int>> small_islands(const Layer& chart, int max_cells) {
+  std::vector<std::uint8_t> land(chart.cells.size());
+  for (std::size_t i = 0; i < land.size(); ++i) land[i] = is_land(chart.cells[i]) ? 1 : 0;
+  std::vector<int> label;
+  const int pieces = core::label_8_connected(land, chart.width, label);
+  std::vector<std::vector<int>> pieces_cells(static_cast<std::size_t>(pieces));
+  std::vector<char> touches_edge(static_cast<std::size_t>(pieces), 0);
+  for (int i = 0; i < static_cast<int>(label.size()); ++i) {
+    if (label[i] < 0) continue;
+    const auto piece = static_cast<std::size_t>(label[i]);
+    pieces_cells[piece].push_back(i);
+    const int x = i % chart.width, y = i / chart.width;
+    if (x == 0 || y == 0 || x == chart.width - 1 || y == chart.height - 1) touches_edge[piece] = 1;
+  }
   std::vector<std::vector<int>> islands;
-  std::vector<char> seen(chart.cells.size(), 0);
-  for (int start = 0; start < static_cast<int>(chart.cells.size()); ++start) {
-    if (seen[start] || !is_land(chart.cells[start])) continue;
-    std::vector<int> island{start};
-    seen[start] = 1;
-    bool touches_edge = false;
-    for (std::size_t k = 0; k < island.size(); ++k) {
-      const int x = island[k] % chart.width, y = island[k] / chart.width;
-      if (x == 0 || y == 0 || x == chart.width - 1 || y == chart.height - 1) touches_edge = true;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!chart.in_bounds(x + dx, y + dy)) continue;
-          const int j = chart.index(x + dx, y + dy);
-          if (!seen[j] && is_land(chart.cells[j])) {
-            seen[j] = 1;
-            island.push_back(j);
-          }
-        }
-      }
-    }
-    if (!touches_edge && static_cast<int>(island.size()) <= max_cells)
-      islands.push_back(std::move(island));
+  for (std::size_t piece = 0; piece < pieces_cells.size(); ++piece) {
+    if (!touches_edge[piece] && static_cast<int>(pieces_cells[piece].size()) <= max_cells)
+      islands.push_back(std::move(pieces_cells[piece]));
   }
   return islands;
 }
