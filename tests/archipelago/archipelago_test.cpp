@@ -106,6 +106,13 @@ std::string error_of(const ArchipelagoConfig& c) {
   return "";
 }
 
+// The error names the field and the value (or the limit it broke).
+void expect_named(const ArchipelagoConfig& c, const std::string& field, const std::string& value) {
+  const std::string message = error_of(c);
+  EXPECT_NE(message.find(field), std::string::npos) << message;
+  EXPECT_NE(message.find(value), std::string::npos) << message;
+}
+
 }  // namespace
 
 TEST(Archipelago, SameConfigAndSeedGiveTheSameGridByteForByte) {
@@ -243,11 +250,6 @@ TEST(Archipelago, AStarFindsRoutesBetweenRandomWaterCells) {
 }
 
 TEST(Archipelago, RejectsBadConfigsNamingTheField) {
-  const auto expect_named = [](ArchipelagoConfig c, const std::string& field, const std::string& value) {
-    const std::string message = error_of(c);
-    EXPECT_NE(message.find(field), std::string::npos) << message;
-    EXPECT_NE(message.find(value), std::string::npos) << message;
-  };
   ArchipelagoConfig c;
   c.width = 0;
   expect_named(c, "width", "0");
@@ -279,6 +281,31 @@ TEST(Archipelago, RejectsBadConfigsNamingTheField) {
   c = {};
   c.rocks = -3;
   expect_named(c, "rocks", "-3");
+}
+
+// Each feature gets a fixed number of random attempts, so a huge count was a hang (100,000
+// channels ran 51 s, 2e9 overflowed the attempt count), and an island wider than the chart
+// made the generator run for minutes: both are refused, naming the key and the limit.
+TEST(Archipelago, RefusesCountsAndIslandSizesThatWouldNotFinish) {
+  ArchipelagoConfig c;
+  c.channels = 2'000'000'000;
+  expect_named(c, "channels", "2000000000");
+  c = {};
+  c.bays = 10'001;
+  expect_named(c, "bays", "10001");
+  c = {};
+  c.rocks = 10'001;
+  expect_named(c, "rocks", "0 to 10000");
+  c = {};
+  c.feature_cells = 1e6;
+  expect_named(c, "feature_cells", "2 to 140 cells");
+  c = {};
+  c.feature_cells = 141.0;  // the default chart's longest side is 140
+  expect_named(c, "feature_cells", "141");
+  c = {};
+  c.feature_cells = 140.0;
+  c.rocks = 10'000;
+  EXPECT_NO_THROW(archipelago::validate(c));
 }
 
 TEST(ArchipelagoConfigReader, ReadsEveryKeyAndKeepsDefaultsForTheRest) {

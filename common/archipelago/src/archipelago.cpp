@@ -17,6 +17,10 @@ namespace usv::archipelago {
 namespace {
 
 constexpr long long kMaxCells = 4'000'000;
+// Each channel, bay and rock gets a fixed number of random attempts, so a count is also a
+// running time: 10,000 channels take ~5 s on the default chart and ~2 min on 2000 x 2000
+// cells (rocks and bays far less). More than that many of one kind is a typo, not a chart.
+constexpr int kMaxFeatures = 10'000;
 
 // Each stage draws from its own stream, so asking for more rocks does not move the
 // islands, and more channels do not move the rocks' candidates.
@@ -48,12 +52,22 @@ std::optional<Problem> find_problem(const ArchipelagoConfig& c) {
   if (!(c.land_share >= 0.0 && c.land_share <= 0.8)) {
     return Problem{"land_share", "expected a share of land cells in [0, 0.8], got " + number(c.land_share)};
   }
-  if (!(c.feature_cells >= 2.0 && c.feature_cells <= 1e6)) {
-    return Problem{"feature_cells", "expected a typical island size of at least 2 cells, got " + number(c.feature_cells)};
+  // An island larger than the chart is no island: the noise and the bays' sizes scale with it.
+  const int longest_side = std::max(c.width, c.height);
+  if (!(c.feature_cells >= 2.0 && c.feature_cells <= std::max(2, longest_side))) {
+    return Problem{"feature_cells", "expected a typical island size of 2 to " +
+                                        std::to_string(std::max(2, longest_side)) +
+                                        " cells (the chart's longest side), got " +
+                                        number(c.feature_cells)};
   }
-  if (c.channels < 0) return Problem{"channels", "expected a count >= 0, got " + std::to_string(c.channels)};
-  if (c.bays < 0) return Problem{"bays", "expected a count >= 0, got " + std::to_string(c.bays)};
-  if (c.rocks < 0) return Problem{"rocks", "expected a count >= 0, got " + std::to_string(c.rocks)};
+  const auto count_problem = [](const char* field, int n) -> std::optional<Problem> {
+    if (n >= 0 && n <= kMaxFeatures) return std::nullopt;
+    return Problem{field, "expected a count of 0 to " + std::to_string(kMaxFeatures) + ", got " +
+                              std::to_string(n)};
+  };
+  if (auto p = count_problem("channels", c.channels)) return p;
+  if (auto p = count_problem("bays", c.bays)) return p;
+  if (auto p = count_problem("rocks", c.rocks)) return p;
   return std::nullopt;
 }
 
@@ -247,7 +261,8 @@ int carve_channels(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng
   const int reach = max_run + 2;
   std::vector<int> dist;
   int carved = 0;
-  for (int attempt = 0; attempt < 200 * config.channels && carved < config.channels; ++attempt) {
+  for (long long attempt = 0; attempt < 200LL * config.channels && carved < config.channels;
+       ++attempt) {
     const int seed_cell = static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(chart.size())));
     const int dir = static_cast<int>(rng.uniform_int(8));
     const bool wide = rng.uniform_int(2) == 1;
@@ -297,7 +312,7 @@ int carve_channels(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng
 int place_bays(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng) {
   const double f = config.feature_cells;
   int placed = 0;
-  for (int attempt = 0; attempt < 300 * config.bays && placed < config.bays; ++attempt) {
+  for (long long attempt = 0; attempt < 300LL * config.bays && placed < config.bays; ++attempt) {
     const int inner = 3 + static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(std::max(1.0, f / 3.0))));
     const int depth_min = std::max(4, static_cast<int>(f / 2.0));
     const int depth = depth_min + static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(depth_min)));
@@ -350,7 +365,10 @@ int place_bays(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng) {
 // One navigable body of water: water bodies cut off from the largest one are joined to it
 // by the shortest cut through land when they are large, and filled with land when small.
 void connect_water(Chart& chart, const ArchipelagoConfig& config, ArchipelagoStats& stats) {
-  const int join_min = std::max(12, static_cast<int>(config.feature_cells * config.feature_cells / 4.0));
+  // An island's area; capped at the largest chart, so that the conversion stays in range.
+  const double island_area =
+      std::min(config.feature_cells * config.feature_cells / 4.0, double(kMaxCells));
+  const int join_min = std::max(12, static_cast<int>(island_area));
   const core::MotionRules rules{};
   for (int round = 0; round < 64; ++round) {
     const core::Grid grid = chart.to_grid(config.resolution_m);
@@ -418,7 +436,7 @@ void connect_water(Chart& chart, const ArchipelagoConfig& config, ArchipelagoSta
 // other or a coast, and never block a passage).
 int place_rocks(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng) {
   int placed = 0;
-  for (int attempt = 0; attempt < 100 * config.rocks && placed < config.rocks; ++attempt) {
+  for (long long attempt = 0; attempt < 100LL * config.rocks && placed < config.rocks; ++attempt) {
     const int i = static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(chart.size())));
     const int x = i % chart.width(), y = i / chart.width();
     if (!chart.open_water(x - 2, y - 2, x + 2, y + 2)) continue;

@@ -16,7 +16,7 @@ struct ArchipelagoConfig {
   int width = 140, height = 110;  // cells
   double resolution_m = 250.0;    // metres per cell
   double land_share = 0.30;       // target share of land cells, in [0, 0.8] (met within ~0.02)
-  double feature_cells = 12.0;    // typical island size (noise wavelength), cells, >= 2
+  double feature_cells = 12.0;    // typical island size (noise wavelength), cells, 2..longest side
   int channels = 3;               // narrow channels (1-2 cells wide) carved through land
   int bays = 4;                   // U-shaped bays / dead ends: a land horseshoe opening towards open water
   int rocks = 20;                 // single-cell obstacles in open water
@@ -36,7 +36,8 @@ struct ArchipelagoStats {
 
 // Throws std::invalid_argument naming the field, its value and what was expected for a
 // non-positive size or resolution, a grid over 4 million cells, land_share outside
-// [0, 0.8], feature_cells below 2 or negative counts.
+// [0, 0.8], feature_cells below 2 or above the chart's longest side, or a count of
+// channels, bays or rocks outside 0..10000.
 void validate(const ArchipelagoConfig& config);
 
 // An archipelago chart (kFree water, kOccupied land, origin 0, 0). Every water cell lies in
