@@ -44,6 +44,15 @@ expect_error "chart node with a perturbation outside partial mode" 'knowledge_ke
 expect_error "chart node with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999' "$bin/usv_chart_node" --scenario "$tmp/knowledge_fit.yaml" --domain 231
 expect_error "simulator with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999' "$bin/usv_radar_sim_node" --scenario "$tmp/knowledge_fit.yaml" --domain 231
 expect_error "logger with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999' "$bin/usv_logger_node" --scenario "$tmp/knowledge_fit.yaml" --out "$tmp/logger" --domain 231
+expect_error "eval with more islands than the chart has" 'knowledge_fit.yaml: knowledge.uncharted_islands: 999 islands asked for' "$bin/usv" eval --planner astar --scenario "$tmp/knowledge_fit.yaml" --episodes 1
+expect_error "knowledge with 2e9 phantom discs (ran on for minutes)" 'knowledge.phantom_land: expected an integer in 0..10000, got 2000000000' "$bin/usv" knowledge --scenario <(printf 'chart: %s/config/charts/kornati.yaml\nknowledge: {mode: partial, phantom_land: 2000000000}\n' "$share") -o "$tmp/k.png"
+# A suite's mode that does not fit its second chart fails before any run, naming the suite,
+# the mode and the scenario.
+printf 'episodes: 1\nscenarios:\n  - %s/config/scenarios/heldout/turku_random.yaml\n  - %s/config/scenarios/heldout/kornati_random.yaml\nknowledge:\n  - {mode: known}\n  - {mode: partial, uncharted_rocks: 10000}\nplanners:\n  astar: %s/config/planners/astar.yaml\n' "$share" "$share" "$share" > "$tmp/suite_fit.yaml"
+expect_error "suite with more rocks than fit" "suite_fit.yaml: knowledge[1] on $share/config/scenarios/heldout/turku_random.yaml: knowledge.uncharted_rocks: 10000 rocks asked for" "$bin/usv" suite --config "$tmp/suite_fit.yaml" --out "$tmp/suite_fit"
+if compgen -G "$tmp/suite_fit/runs/*.json" > /dev/null; then echo "FAIL: suite with more rocks than fit wrote runs before failing"; fails=$((fails + 1)); else pass=$((pass + 1)); fi
+expect_error "chart-generate with 2e9 channels (overflowed, ran on)" 'channels: expected a count of 0 to 10000, got 2000000000' "$bin/usv" chart-generate --seed 1 --channels 2000000000 -o "$tmp/g.yaml"
+expect_error "chart-generate with islands wider than the chart (ran for minutes)" 'feature_cells: expected a typical island size of 2 to 140 cells' "$bin/usv" chart-generate --seed 1 --feature-cells 1000000 -o "$tmp/g.yaml"
 expect_error "chart node with neither chart nor scenario" 'give --chart FILE.yaml, --scenario FILE.yaml or both' "$bin/usv_chart_node" --domain 231
 expect_error "simulator with an unknown scenario key" 'unknown key' "$bin/usv_radar_sim_node" --scenario <(printf 'chart: x.yaml\nspeed: 9\n')
 

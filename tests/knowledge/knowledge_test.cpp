@@ -454,6 +454,42 @@ TEST(KnowledgeErrors, NegativeCountsAndRadiiNameTheKey) {
             std::string::npos);
 }
 
+// Each disc, island and rock is drawn one at a time, so 2e9 of them ran on for minutes; and a
+// radius near INT_MAX wrapped round in the disc's bounds and painted nothing.
+TEST(KnowledgeErrors, HugeCountsAreRefusedAndHugeRadiiCoverTheChart) {
+  const std::vector<std::pair<std::string, std::function<void(knowledge::Perturbations&)>>> cases =
+      {
+          {"phantom_land", [](auto& p) { p.phantom_land = 2'000'000'000; }},
+          {"uncharted_islands", [](auto& p) { p.uncharted_islands = 10'001; }},
+          {"uncharted_rocks", [](auto& p) { p.uncharted_rocks = 2'000'000'000; }},
+          {"unknown_regions", [](auto& p) { p.unknown_regions = 10'001; }},
+      };
+  for (const auto& [key, set] : cases) {
+    const auto err = error_of([&set = set] { knowledge::validate(partial(1, set)); });
+    EXPECT_NE(err.find("knowledge." + key + ": expected an integer in 0..10000, got "),
+              std::string::npos)
+        << err;
+  }
+  const auto err = error_of([] {
+    knowledge::make_world(kornati(), partial(1, [](auto& p) {
+                            p.phantom_land = 1;
+                            p.phantom_radius_cells = 2'147'483'647;
+                          }));
+  });
+  EXPECT_NE(err.find("knowledge.phantom_land: 1 leaves no water on the believed chart"),
+            std::string::npos)
+      << err;
+  const auto unknown_err = error_of([] {
+    knowledge::make_world(kornati(), partial(1, [](auto& p) {
+                            p.unknown_regions = 1;
+                            p.unknown_radius_cells = 2'147'483'647;
+                          }));
+  });
+  EXPECT_NE(unknown_err.find("knowledge.unknown_regions: 1 leaves no water on the believed chart"),
+            std::string::npos)
+      << unknown_err;
+}
+
 TEST(KnowledgeErrors, PerturbationsOutsidePartialModeNameTheKey) {
   auto c = partial(1, [](auto& p) { p.coastline_shift_cells = -2; });
   c.mode = KnowledgeMode::kKnown;

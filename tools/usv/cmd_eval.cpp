@@ -107,10 +107,11 @@ int run_eval(const Args& argv) {
                 << "\n";
     if (quiet) progress.update(++done);
   };
+  // The perturbations come from the scenario (the mode perhaps from --knowledge).
   const auto world = knowledge::make_world(
       std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
           chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, scenario.file)),
-      scenario.knowledge);
+      scenario.knowledge, scenario.file, chart.metadata.yaml_path);
   std::unique_ptr<pictures::EpisodeVideo> video;
   if (auto out = args.get_optional("--video")) {
     options.step_episodes = static_cast<int>(args.get_int_at_least("--video-episodes", 1));

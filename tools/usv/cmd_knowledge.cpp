@@ -39,7 +39,7 @@ int run_knowledge(const Args& argv) {
   const auto world = knowledge::make_world(
       std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
           chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, scenario.file)),
-      config);
+      config, scenario.file, chart.metadata.yaml_path);
 
   const auto n = knowledge::count_cells(*world.truth, *world.believed);
   std::string title = chart.name + " - knowledge: " + knowledge::to_string(config.mode);

@@ -61,15 +61,29 @@ int run_suite(const Args& argv) {
     charts.push_back({std::move(sc), std::move(loaded), std::move(grid)});
   }
   for (const auto& p : suite.planners) planning::make_planner(p.config.string(), std::nullopt);
+  // The worlds too: a perturbation that does not fit one chart (too many rocks, no water
+  // left) fails here, naming the suite, the mode and the scenario, not after hours of runs.
+  std::vector<std::vector<knowledge::World>> worlds;  // [chart][knowledge mode]
+  for (const auto& c : charts) {
+    auto& of_chart = worlds.emplace_back();
+    for (std::size_t i = 0; i < suite.knowledge.size(); ++i) {
+      of_chart.push_back(knowledge::make_world(
+          c.grid, suite.knowledge[i],
+          suite.file + ": knowledge[" + std::to_string(i) + "] on " + c.scenario.file,
+          c.chart.metadata.yaml_path));
+    }
+  }
 
   const int total =
       static_cast<int>(charts.size() * suite.knowledge.size() * suite.planners.size());
   cli::ProgressBar progress(total, "runs");
   int done = 0;
   std::vector<eval::SuiteRow> rows;
-  for (const auto& c : charts) {
-    for (const auto& k : suite.knowledge) {
-      const auto world = knowledge::make_world(c.grid, k);
+  for (std::size_t ci = 0; ci < charts.size(); ++ci) {
+    const auto& c = charts[ci];
+    for (std::size_t ki = 0; ki < suite.knowledge.size(); ++ki) {
+      const auto& k = suite.knowledge[ki];
+      const auto& world = worlds[ci][ki];
       const std::string mode = knowledge::to_string(k.mode);
       for (const auto& p : suite.planners) {
         auto planner = planning::make_planner(p.config.string(), std::nullopt);

@@ -20,15 +20,11 @@ ScenarioWorld world_from_scenario(const scenario::Scenario& scenario,
   out.chart_name = chart.name;
   out.origin_yaw = chart.metadata.origin_yaw;
   out.mode = scenario.knowledge.mode;
-  try {
-    // No-go zones first: they are on the truth, and the believed chart starts from it.
-    out.world = knowledge::make_world(
-        std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
-            chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, where)),
-        scenario.knowledge);
-  } catch (const std::invalid_argument& e) {  // KnowledgeError included: its what() names the key
-    throw std::runtime_error(where + ": " + e.what() + " (chart " + chart.metadata.yaml_path + ")");
-  }
+  // No-go zones first: they are on the truth, and the believed chart starts from it.
+  out.world =
+      knowledge::make_world(std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
+                                chart.grid, scenario.no_go_zones, chart.metadata.yaml_path, where)),
+                            scenario.knowledge, where, chart.metadata.yaml_path);
   return out;
 }
 

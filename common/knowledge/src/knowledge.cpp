@@ -98,7 +98,7 @@ void add_uncharted_rocks(Layer& truth, const Perturbations& p, std::uint64_t see
   if (p.uncharted_rocks == 0) return;
   core::Rng rng(core::mix_seed(seed, kRockStream));
   const auto seeds = water_indices(truth);
-  const int max_draws = 200 * p.uncharted_rocks + 1000;
+  const int max_draws = 200 * p.uncharted_rocks + 1000;  // <= 2,001,000: counts are bounded
   int placed = 0;
   for (int draw = 0; draw < max_draws && placed < p.uncharted_rocks; ++draw) {
     const int size =
@@ -215,12 +215,17 @@ void shift_coastline(Layer& believed, int k) {
 // Cells of the disc of radius r round cell `centre` (dx^2 + dy^2 <= r^2), on the chart.
 template <class F>
 void for_each_in_disc(const Layer& layer, int centre, int r, F&& f) {
-  const int cx = centre % layer.width, cy = centre / layer.width;
-  const long long r2 = static_cast<long long>(r) * r;
-  for (int y = std::max(0, cy - r); y <= std::min(layer.height - 1, cy + r); ++y) {
-    for (int x = std::max(0, cx - r); x <= std::min(layer.width - 1, cx + r); ++x) {
+  // In 64 bits: a radius near INT_MAX (a disc over the whole chart) must not wrap.
+  const long long cx = centre % layer.width, cy = centre / layer.width, radius = r;
+  const long long r2 = radius * radius;
+  const long long y0 = std::max(0LL, cy - radius),
+                  y1 = std::min<long long>(layer.height - 1, cy + radius);
+  const long long x0 = std::max(0LL, cx - radius),
+                  x1 = std::min<long long>(layer.width - 1, cx + radius);
+  for (long long y = y0; y <= y1; ++y) {
+    for (long long x = x0; x <= x1; ++x) {
       const long long dx = x - cx, dy = y - cy;
-      if (dx * dx + dy * dy <= r2) f(layer.index(x, y));
+      if (dx * dx + dy * dy <= r2) f(layer.index(static_cast<int>(x), static_cast<int>(y)));
     }
   }
 }
@@ -299,6 +304,17 @@ void validate(const KnowledgeConfig& config) {
   for (const auto& [key, value] : non_negative) {
     if (value < 0) throw KnowledgeError(key, at_least(0, value));
   }
+  const std::pair<const char*, int> counts[] = {{"phantom_land", p.phantom_land},
+                                                {"uncharted_islands", p.uncharted_islands},
+                                                {"uncharted_rocks", p.uncharted_rocks},
+                                                {"unknown_regions", p.unknown_regions}};
+  for (const auto& [key, value] : counts) {
+    if (value > kMaxPerturbationCount) {
+      throw KnowledgeError(key, "expected an integer in 0.." +
+                                    std::to_string(kMaxPerturbationCount) + ", got " +
+                                    std::to_string(value));
+    }
+  }
   if (p.max_island_cells < 1)
     throw KnowledgeError("max_island_cells", at_least(1, p.max_island_cells) + " (cells)");
   if (p.rock_max_cells < 1 || p.rock_max_cells > kMaxRockCells) {
@@ -345,6 +361,15 @@ World make_world(std::shared_ptr<const core::Grid> chart, const KnowledgeConfig&
   add_phantom_land(believed, truth, p, config.seed);
   add_unknown_regions(believed, truth, p, config.seed);
   return {grid_of(*chart, std::move(truth.cells)), grid_of(*chart, std::move(believed.cells))};
+}
+
+World make_world(std::shared_ptr<const core::Grid> chart, const KnowledgeConfig& config,
+                 const std::string& where, const std::string& chart_file) {
+  try {
+    return make_world(std::move(chart), config);
+  } catch (const std::invalid_argument& e) {  // KnowledgeError included: its what() names the key
+    throw std::runtime_error(where + ": " + e.what() + " (chart " + chart_file + ")");
+  }
 }
 
 CellKnowledge classify(const core::Grid& truth, const core::Grid& believed, core::Cell c) {

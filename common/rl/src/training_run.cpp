@@ -190,7 +190,7 @@ TrainingCharts training_charts(const TrainConfig& config) {
   TrainingCharts charts;
   for (const auto& [name, grid] : sources) {
     for (const auto& k : modes) {
-      const knowledge::World world = knowledge::make_world(grid, k);
+      const knowledge::World world = knowledge::make_world(grid, k, config.file, name);
       const bool known = k.mode == knowledge::KnowledgeMode::kKnown;
       // One mode keeps the plain file name, as before the knowledge setting existed.
       charts.push_back(

@@ -62,6 +62,10 @@ KnowledgeMode parse_knowledge_mode(const std::string& name);
 
 // Rocks are small by definition; the bound also keeps placement cheap.
 constexpr int kMaxRockCells = 50;
+// Each disc, island and rock is drawn one at a time (rocks with up to 200 tries each), so a
+// count is also a running time; more than this many of one kind is a typo, not an outdated
+// chart (2e9 phantom discs ran on for minutes).
+constexpr int kMaxPerturbationCount = 10'000;
 
 struct Perturbations {
   int phantom_land = 0;           // discs of believed land over true water
@@ -110,6 +114,11 @@ struct World {
 // Throws KnowledgeError (validate(), too few rocks or islands, no water left) and
 // std::invalid_argument for a null chart or one without water.
 World make_world(std::shared_ptr<const core::Grid> chart, const KnowledgeConfig& config);
+// The same, for a caller that knows where the settings came from: every error becomes a
+// std::runtime_error "WHERE: knowledge.KEY: ... (chart CHART_FILE)", so that a user can find
+// the file (a scenario, a suite's mode, a training config) and the chart it failed on.
+World make_world(std::shared_ptr<const core::Grid> chart, const KnowledgeConfig& config,
+                 const std::string& where, const std::string& chart_file);
 
 // How a cell of the believed chart compares with the truth. A cell unknown on the believed
 // chart is kUnknown whatever the truth; a cell unknown on the truth counts as land.
