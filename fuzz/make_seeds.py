@@ -146,4 +146,14 @@ if __name__ == "__main__":
     yaml_seeds("fuzz_train_config", sorted((ROOT / "config" / "train").glob("*.yaml")),
                point_at_tiny_scenario)
     put("fuzz_model_file", "tiny_mlp.safetensors", tiny_model())
+    yaml_seeds("fuzz_suite_config", sorted((ROOT / "config" / "suites").glob("*.yaml")))
+    yaml_seeds("fuzz_experiment", [f for f in sorted((ROOT / "config" / "experiments").glob("*.yaml"))
+                                   if f.read_text().lstrip().startswith("runs:") or "\nruns:" in f.read_text()])
+    # Settings as `usv chart-generate --config` reads them, and a chart that verb wrote.
+    put("fuzz_archipelago_config", "settings.yaml",
+        "width: 48\nheight: 40\nresolution_m: 100\nland_share: 0.35\nfeature_cells: 6\n"
+        "channels: 2\nbays: 2\nrocks: 8\nland_border: true\n")
+    put("fuzz_archipelago_config", "chart_block.yaml",
+        "image: a.png\nresolution: 250\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\n"
+        "free_thresh: 0.196\nmode: trinary\nseed: 3\narchipelago:\n  width: 60\n  height: 50\n  feature_cells: 8\n")
     cdr_seeds()

@@ -9,7 +9,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 targets=(fuzz_chart fuzz_scenario fuzz_launch fuzz_planner_config fuzz_train_config
-         fuzz_model_file fuzz_cdr fuzz_mcap_reader)
+         fuzz_suite_config fuzz_archipelago_config fuzz_experiment fuzz_model_file fuzz_cdr
+         fuzz_mcap_reader)
 if [[ "${1:-}" == list ]]; then printf '%s\n' "${targets[@]}"; exit 0; fi
 if [[ $# -lt 2 || ! " ${targets[*]} " == *" $1 "* || ! "$2" =~ ^[0-9]+$ ]]; then
   echo "usage: tools/fuzz.sh TARGET MINUTES [BUILD_DIR]; TARGET one of: ${targets[*]}" >&2

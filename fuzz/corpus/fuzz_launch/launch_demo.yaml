@@ -28,6 +28,9 @@ arguments:
   readers:
     default: "1"
     description: "readers each simulator topic and /usv/cmd need before the first step (2 with usv bag record running)"
+  belief:
+    default: "true"
+    description: "the planner publishes its belief map (/usv/belief) and route (/usv/plan) after every step (false: only the route at each episode's start)"
 nodes:
   - name: chart
     respawn: true
@@ -43,7 +46,7 @@ nodes:
     respawn: true
     respawn_delay: 0.5
     executable: usv_planner_node
-    args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)"]
+    args: [--planner-config, "$(arg planner)", --scenario, "$(arg scenario)", --wait-for-readers, "$(arg readers)", --publish-belief, "$(arg belief)"]
   - name: simulator
     executable: usv_radar_sim_node
     args: [--scenario, "$(arg scenario)", --episodes, "$(arg episodes)", --seed, "$(arg seed)", --wait-for-logger, --wait-for-readers, "$(arg readers)", --step-timeout-ms, "30000"]

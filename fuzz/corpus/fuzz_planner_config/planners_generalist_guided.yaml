@@ -17,3 +17,12 @@ revisit_limit: 2   # at a cell visited more than twice, the route's move: no end
 # on a chart known to be right, generalist_guided_trust_chart.yaml sails ~2 % shorter.
 route_unseen_land_cost: 32
 route_unseen_land_prior_cells: 8
+# Per landmass too (route_unseen_land_landmass_prior_cells: 2) was measured and is not
+# shipped (docs/generalisation.md, "D* Lite's stop, and learning each landmass's trust").
+# Once a scan shows a class of charted land wrong, its price falls and D* Lite repairs much
+# of the route: that repair runs after the move is decided, so the decision waits for none
+# (planner node p99 in partial mode on the held-out Broughton chart 80-101 µs against 415-842,
+# on kornati 137 against 443), and the route acts on what a scan showed of the chart's trust
+# from the next scan on (README
+# "Deciding before learning"; on the training charts partial-mode SPL 0.9608 -> 0.9603).
+route_defer_repricing: true

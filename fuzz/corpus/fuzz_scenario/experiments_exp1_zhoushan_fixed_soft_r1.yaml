@@ -25,4 +25,4 @@ reward:
 start_goal:
   mode: fixed
   pairs:
-    - {start: [118, 60], goal: [160, 57]}
+    - {start: [120, 61], goal: [162, 57]}

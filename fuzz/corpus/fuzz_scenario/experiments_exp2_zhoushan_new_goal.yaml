@@ -1,6 +1,7 @@
 # Experiment 2 (PAPER.md): generalisation to a new goal on the training chart. The Experiment 1
 # scene of exp1_zhoushan_fixed_soft_r1.yaml (chart, start, radar, rewards, step limit) with the
-# goal moved south-west, past the small islands: A* 4.33 km, 35 moves (Experiment 1: 42 moves).
+# goal moved south-west, past the small islands: A* 4.37 km, 35 moves (Experiment 1: 42 moves).
+# (29.841197 N 122.213245 E; (100, 25) on the degree grid.)
 #   tools/paper_experiments.sh 2
 chart: chart.yaml
 episodes: 5
@@ -22,4 +23,4 @@ reward:
 start_goal:
   mode: fixed
   pairs:
-    - {start: [118, 60], goal: [100, 25]}
+    - {start: [120, 61], goal: [101, 26]}

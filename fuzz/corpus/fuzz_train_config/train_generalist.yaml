@@ -1,17 +1,18 @@
-# The pure generalist: radar and memory, no chart. The guided generalist's network,
+# Stage 3 of tools/train_generalists.sh, the first of the pure generalist (radar and
+# memory, no chart; stage 4, config/train/generalist_long.yaml, continues it into the
+# shipped model). The 4e6-step guided network (stage 1),
 # continued on the same training worlds with `chart_prior: false`: its memory starts
 # all unknown and the chart node's chart is never read, so the route channel is D* Lite
 # on what the radar has shown this episode (unknown cells assumed free), the way a
 # navigator without a chart plans. The held-out charts (config/charts/heldout/, kornati)
 # appear in no training config.
-#   usv train --config config/train/generalist_guided.yaml --out runs/generalist_guided
-#   cp runs/generalist_guided/model.safetensors models/generalist_guided.safetensors
-#   usv train --config config/train/generalist.yaml --out runs/generalist
+#   usv train --config config/train/generalist_guided.yaml --out runs/generalists/guided_4e6
+#   usv train --config config/train/generalist.yaml --out runs/generalists/pure_1e6
 # (A pure model without the route channel, config/train/generalist_no_route.yaml, reaches
 # 81.6 % in unknown mode: README, "Generalisation".)
 algorithm: ppo
 scenario: scenario.yaml
-init_from: ../../models/generalist_guided.safetensors
+init_from: ../../runs/generalists/guided_4e6/model.safetensors   # stage 1
 seed: 1
 total_steps: 1000000
 threads: 1

@@ -1,8 +1,10 @@
-# The pure generalist: radar and memory only (belief-map crop, no route, no chart beyond what it was told).
+# The first pure generalist, kept for comparison: memory only (belief-map crop, no route
+# channel; the memory starts from the chart it is told). 81.6 % in unknown mode on the
+# zero-shot suite; config/train/generalist.yaml replaced it.
 # Trained on four real charts and 24 procedural archipelagos, each in all three
 # knowledge modes (known, an outdated chart, nothing known): 84 training worlds. The
 # held-out charts (config/charts/heldout/, kornati) appear in no training config.
-#   usv train --config config/train/generalist.yaml --out runs/generalist
+#   usv train --config config/train/generalist_no_route.yaml --out runs/generalist_no_route
 algorithm: ppo
 scenario: scenario.yaml
 seed: 1

@@ -1,0 +1,9 @@
+width: 48
+height: 40
+resolution_m: 100
+land_share: 0.35
+feature_cells: 6
+channels: 2
+bays: 2
+rocks: 8
+land_border: true

@@ -1,0 +1,13 @@
+# The guided generalist as shipped (generalist_guided.yaml: the route learning the chart's
+# trust) as an ensemble of its 3 training seeds: one memory and route, the three networks'
+# outputs averaged before the argmax (docs/generalisation.md, "Ensembles"). Twice the decision time of one model.
+plugin: policy
+model: ../../models/generalist_guided.safetensors
+ensemble: [../../models/seeds/generalist_guided_seed2.safetensors,
+           ../../models/seeds/generalist_guided_seed3.safetensors]
+deterministic: true
+shield: true   # never a move into what the radar shows as land (common/rl/README.md)
+revisit_limit: 2   # at a cell visited more than twice, the route's move: no endless cycle
+                   # (docs/generalisation.md, "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)
+route_unseen_land_cost: 32
+route_unseen_land_prior_cells: 8

@@ -1,0 +1,61 @@
+# An experiment, not shipped: config/train/generalist_guided_long.yaml with the route that
+# learns how far to trust the chart, as config/planners/generalist_guided_learned_chart.yaml
+# runs it (observation.route_unseen_land_cost: 32, route_unseen_land_prior_cells: 8; README
+# "Learning the chart's trust"), so that the network trains on the routes it will be shown.
+# Over 3 seeds it did no better than the shipped model run with that route (README).
+# The shipped guided generalist's recipe otherwise: the 4e6-step model of
+# config/train/generalist_guided.yaml continued for 3e6 steps on the 16 real charts of the
+# wide scenario and the 24 archipelagos, every knowledge mode. ~14 min on an idle core; by hand:
+#   usv train --config config/train/generalist_guided_long_learned_route.yaml \
+#     --init-from runs/generalists/guided_4e6/model.safetensors --out runs/generalists/guided_learned_route
+# The held-out charts (config/charts/heldout/, kornati) appear in no training config.
+algorithm: ppo
+scenario: scenario.yaml
+init_from: ../../runs/generalists/guided_4e6/model.safetensors   # stage 1 of tools/train_generalists.sh
+seed: 1
+total_steps: 3000000
+threads: 1
+observation:
+  mode: belief          # egocentric crop of the episode's belief map (common/rl/README.md)
+  sensing: true
+  crop_radius: 7        # 15 x 15 cells
+  guided: true
+  route_lookahead: 6
+  coarse_scale: 4      # and the same memory in 4x4-cell blocks: 60 x 60 cells
+  route_unseen_land_cost: 32   # the route may cross charted land no scan has shown, at 32 per cell
+  route_unseen_land_prior_cells: 8   # and learns that price from the scans, the 32 weighing as 8 cells
+network:
+  conv_channels: [16, 32]
+  conv_stride: 2        # 15x15 -> 8x8 -> 4x4
+  hidden: [64, 64]
+  activation: tanh
+shaping:
+  geodesic_per_cell: 1.0   # potential-based, on the true geodesic distance (cannot be gamed by loops)
+  path_length_per_cell: 1.0  # and a cost per cell sailed: a move off the shortest path costs what it adds
+knowledge:
+  - {mode: known}
+  - {mode: partial, seed: 5, phantom_land: 4, uncharted_islands: 3, uncharted_rocks: 15,
+     coastline_shift_cells: 1, unknown_regions: 2}
+  - {mode: unknown}
+generated:
+  count: 24
+  seed: 100
+  chart: {width: 140, height: 110, resolution_m: 250, land_share: 0.3, channels: 3, bays: 4, rocks: 20}
+ppo:
+  n_envs: 16
+  n_steps: 128
+  epochs: 4
+  minibatches: 4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip: 0.2
+  entropy_coef: 0.01
+  value_coef: 0.5
+  max_grad_norm: 0.5
+  actor_lr: 1.0e-4      # continued training: smaller steps than from scratch
+  critic_lr: 3.0e-4
+  anneal_lr: true
+  reward_scale: 0.02
+convergence:
+  window: 200
+  band: 0.1
