@@ -53,6 +53,14 @@ expect_error "suite with more rocks than fit" "suite_fit.yaml: knowledge[1] on $
 if compgen -G "$tmp/suite_fit/runs/*.json" > /dev/null; then echo "FAIL: suite with more rocks than fit wrote runs before failing"; fails=$((fails + 1)); else pass=$((pass + 1)); fi
 expect_error "chart-generate with 2e9 channels (overflowed, ran on)" 'channels: expected a count of 0 to 10000, got 2000000000' "$bin/usv" chart-generate --seed 1 --channels 2000000000 -o "$tmp/g.yaml"
 expect_error "chart-generate with islands wider than the chart (ran for minutes)" 'feature_cells: expected a typical island size of 2 to 140 cells' "$bin/usv" chart-generate --seed 1 --feature-cells 1000000 -o "$tmp/g.yaml"
+# Playback times: a rate of 1e-300 overflowed the schedule (everything at once), an offset of
+# 1e300 s overflowed to 0 (everything played); now the rate is refused and the offset saturates.
+sample="$share/tests/bag/data/sample_none_300_24.mcap"
+expect_error "bag play at a rate of 1e-300" '--rate: expected a speed factor from 1e-06 to 1e+06, got 1e-300' "$bin/usv" bag play "$sample" --rate 1e-300 --domain 231
+past_end="$(timeout 60 "$bin/usv" bag play "$sample" --start-offset 10 --discovery-settle 0.1 --domain 231 2>&1 | grep -o 'published [0-9]* messages')"
+far_past_end="$(timeout 60 "$bin/usv" bag play "$sample" --start-offset 1e300 --discovery-settle 0.1 --domain 231 2>&1 | grep -o 'published [0-9]* messages')"
+if [ -n "$past_end" ] && [ "$past_end" = "$far_past_end" ]; then pass=$((pass + 1)); else
+  echo "FAIL: bag play --start-offset 1e300 should play what 10 s past the end plays: "$far_past_end" against "$past_end""; fails=$((fails + 1)); fi
 expect_error "chart node with neither chart nor scenario" 'give --chart FILE.yaml, --scenario FILE.yaml or both' "$bin/usv_chart_node" --domain 231
 expect_error "simulator with an unknown scenario key" 'unknown key' "$bin/usv_radar_sim_node" --scenario <(printf 'chart: x.yaml\nspeed: 9\n')
 

@@ -1,5 +1,9 @@
 #include "usv/bag/player.hpp"
 
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -14,10 +18,8 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
-#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
-#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -319,8 +321,14 @@ struct Player::Impl {
   // One pass over every file; false when stopped.
   bool play_once() {
     const Timestamp base = first_log_time();
-    const Timestamp offset_time =
-        base + static_cast<Timestamp>(std::max(options.start_offset_s, 0.0) * 1e9);
+    // Saturated: an offset beyond the last representable time plays nothing (a cast of a
+    // double beyond the range is undefined, and 1e300 s used to play everything).
+    // (Compared as doubles, cast only well below the headroom: its double may round up past it.)
+    const double offset_ns = std::max(options.start_offset_s, 0.0) * 1e9;
+    const double headroom_ns = static_cast<double>(std::numeric_limits<Timestamp>::max() - base);
+    const Timestamp offset_time = offset_ns < headroom_ns / 2
+                                      ? base + static_cast<Timestamp>(offset_ns)
+                                      : std::numeric_limits<Timestamp>::max();
     // Latched topics: the last sample before the offset goes out first.
     if (offset_time > base) {
       std::map<std::string, std::vector<std::uint8_t>> last;
@@ -355,9 +363,11 @@ struct Player::Impl {
         file_end = std::max(file_end, m.log_time);
         const std::string topic = dds_topic_name(c.topic);
         if (outs.find(topic) == outs.end()) continue;
-        const auto target =
-            wall0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                        static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate));
+        // At most kMaxWaitS ahead: the wall clock's duration must not overflow either.
+        const double wait_s =
+            std::min(static_cast<double>(m.log_time - offset_time) / 1e9 / options.rate, kMaxWaitS);
+        const auto target = wall0 + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(wait_s));
         if (!wait_until(target)) {
           stopped = true;
           break;
@@ -380,7 +390,8 @@ struct Player::Impl {
 Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = std::move(options);
-  if (!(m.options.rate > 0)) throw std::invalid_argument("--rate must be > 0");
+  if (!(m.options.rate >= kMinRate && m.options.rate <= kMaxRate))
+    throw std::invalid_argument("--rate must be in [1e-06, 1e+06]");
   if (m.options.files.empty()) throw std::invalid_argument("no file to play");
   for (const auto& t : m.options.topics) m.topics.insert(dds_topic_name(t));
   ReaderOptions ro;

@@ -10,9 +10,15 @@
 
 namespace usv::bag {
 
+// Playback faster or slower than a million times is a typo, not a replay (a rate of 1e-300
+// overflowed the schedule and played everything at once).
+constexpr double kMinRate = 1e-6, kMaxRate = 1e6;
+// No sample is scheduled more than this far ahead (~31 years), whatever its log time.
+constexpr double kMaxWaitS = 1e9;
+
 struct PlayerOptions {
   std::vector<std::string> files;  // played in order (a split recording's files)
-  double rate = 1.0;               // > 0
+  double rate = 1.0;               // kMinRate..kMaxRate
   bool loop = false;
   std::set<std::string> topics;  // DDS or ROS names; empty: every topic
   double start_offset_s = 0;     // skip this much of the recording
