@@ -59,7 +59,10 @@ def mcnemar(b, c):
 
 
 def format_p(p):
-    return "< 0.001" if p < 0.001 else f"{p:.2f}"
+    """Two decimals, three below 0.01 (0 / 9 pairs is p = 0.0039: "0.00" would read as none)."""
+    if p < 0.001:
+        return "< 0.001"
+    return f"{p:.3f}" if p < 0.01 else f"{p:.2f}"
 
 
 def mean_ci(d):

@@ -470,24 +470,20 @@ TEST(KnowledgeErrors, HugeCountsAreRefusedAndHugeRadiiCoverTheChart) {
               std::string::npos)
         << err;
   }
-  const auto err = error_of([] {
-    knowledge::make_world(kornati(), partial(1, [](auto& p) {
-                            p.phantom_land = 1;
-                            p.phantom_radius_cells = 2'147'483'647;
-                          }));
-  });
-  EXPECT_NE(err.find("knowledge.phantom_land: 1 leaves no water on the believed chart"),
-            std::string::npos)
-      << err;
-  const auto unknown_err = error_of([] {
-    knowledge::make_world(kornati(), partial(1, [](auto& p) {
-                            p.unknown_regions = 1;
-                            p.unknown_radius_cells = 2'147'483'647;
-                          }));
-  });
-  EXPECT_NE(unknown_err.find("knowledge.unknown_regions: 1 leaves no water on the believed chart"),
-            std::string::npos)
-      << unknown_err;
+  // One disc of radius INT_MAX covers the chart: no water left on the believed chart.
+  const std::vector<std::pair<std::string, std::function<void(knowledge::Perturbations&)>>> discs =
+      {
+          {"phantom_land",
+           [](auto& p) { p.phantom_land = 1, p.phantom_radius_cells = 2'147'483'647; }},
+          {"unknown_regions",
+           [](auto& p) { p.unknown_regions = 1, p.unknown_radius_cells = 2'147'483'647; }},
+      };
+  for (const auto& [key, set] : discs) {
+    const auto err = error_of([&set = set] { knowledge::make_world(kornati(), partial(1, set)); });
+    EXPECT_NE(err.find("knowledge." + key + ": 1 leaves no water on the believed chart"),
+              std::string::npos)
+        << err;
+  }
 }
 
 TEST(KnowledgeErrors, PerturbationsOutsidePartialModeNameTheKey) {

@@ -49,6 +49,11 @@ class SeedStats(unittest.TestCase):
         self.assertAlmostEqual(seed_stats.mcnemar(3, 7), 2 * (1 + 10 + 45 + 120) / 1024)
         self.assertEqual(seed_stats.mcnemar(5, 5), 1.0)  # capped, not 2 * 0.62
 
+    def test_small_p_values_keep_a_significant_digit(self):
+        self.assertEqual(seed_stats.format_p(seed_stats.mcnemar(0, 9)), "0.004")
+        self.assertEqual(seed_stats.format_p(0.0004), "< 0.001")
+        self.assertEqual(seed_stats.format_p(0.34), "0.34")
+
     def test_pooled_path_ratio_weights_each_chart_by_its_goals(self):
         with tempfile.TemporaryDirectory() as d:
             # chart a: 1 of 2 reached at 1.2; chart b: 2 of 2 at 1.0 -> (1.2 + 2 * 1.0) / 3
