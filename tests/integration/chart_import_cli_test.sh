@@ -86,6 +86,10 @@ expect_error "a bbox at a pole" "UTM covers 80°S to 84°N" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 10,85,11,90 -o "$tmp/x.yaml"
 expect_error "a huge grid" "cells a side (choose a larger cell)" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --cell 0.5 -o "$tmp/x.yaml"
+# With the side limit lifted, the whole grid is still bounded by what load_chart reads (a 1 mm
+# cell asked GDAL for 10^11 cells, got none, and crashed).
+expect_error "a huge grid under a huge --max-cells (crashed)" "cells; a chart may have at most 67108864 cells (8192 x 8192; choose a larger cell)" \
+  "$bin/usv" chart import "$tmp/coast.gpkg" --cell 0.001 --max-cells 2000000000 -o "$tmp/x.yaml"
 expect_error "an empty grid" "(choose a smaller cell)" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --cell 5000 -o "$tmp/x.yaml"
 expect_error "a draft on a vector file" "--draft needs depth areas" \

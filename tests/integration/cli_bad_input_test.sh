@@ -68,6 +68,7 @@ expect_error "chart make with west east of east" 'west (20) must be less than ea
 expect_error "chart make near a pole" 'UTM covers 80°S to 84°N' "$bin/usv" chart make --region 10/20/80/86 --cell 100 -o "$tmp/c.yaml"
 expect_error "chart make with a malformed region" '"x" is not a number of degrees' "$bin/usv" chart make --region 10/x/50/51 --cell 100 -o "$tmp/c.yaml"
 expect_error "chart make with a huge grid" 'a chart must have 2 to 4096 cells a side (choose a larger cell)' "$bin/usv" chart make --region 0/10/40/50 --cell 10 -o "$tmp/c.yaml"
+expect_error "chart make with a huge grid under a huge --max-cells" 'cells; a chart may have at most 67108864 cells' "$bin/usv" chart make --region 15/15.1/43/43.1 --cell 1 --max-cells 2000000000 -o "$tmp/c.yaml"
 expect_error "chart make with a cell larger than the region" 'choose a smaller cell' "$bin/usv" chart make --region 10/10.01/50/50.01 --cell 5000 -o "$tmp/c.yaml"
 expect_error "chart make with a zero cell" '--cell 0: must be a positive number of metres' "$bin/usv" chart make --region 10/11/50/51 --cell 0 -o "$tmp/c.yaml"
 printf '{"episodes": [{"index": 0}]}' > "$tmp/bad_eval.json"

@@ -165,6 +165,10 @@ double default_vector_cell(const chart_make::Region& r) {
 Dataset grid_raster(const chart_make::UtmGrid& g) {
   auto* mem = GetGDALDriverManager()->GetDriverByName("MEM");
   Dataset ds(mem->Create("", g.width, g.height, 2, GDT_Byte, nullptr));
+  if (!ds) {
+    throw ChartImportError("GDAL could not make a " + std::to_string(g.width) + " x " +
+                           std::to_string(g.height) + " raster in memory" + QuietGdal::last());
+  }
   double gt[6] = {g.x_min_m, g.cell_m, 0.0, g.y_min_m + g.height * g.cell_m, 0.0, -g.cell_m};
   ds->SetGeoTransform(gt);
   const auto utm = srs_of_epsg(g.epsg);

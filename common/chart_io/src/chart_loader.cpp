@@ -35,7 +35,6 @@ namespace {
 // decoding, within OpenCV's own limit of 2^30 pixels). The shipped charts are below 1 MB and
 // 1 M cells.
 constexpr std::uintmax_t kMaxChartImageBytes = std::uintmax_t{256} << 20;
-constexpr long long kMaxChartCells = 1LL << 26;  // 8192 x 8192
 
 // Width and height from a PNG or PNM header, read without decoding, so that a small file that
 // claims a huge image is refused before OpenCV allocates it. nullopt for other formats.

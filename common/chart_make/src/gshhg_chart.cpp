@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "usv/chart_io/chart_loader.hpp"
 #include "usv/geo/geo_reference.hpp"
 #include "usv/process/child.hpp"
 
@@ -165,6 +166,14 @@ UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_sid
     throw ChartMakeError("--cell " + num(cell_m) + " over --region " + region_text(region) + " gives " + num(w) + " x " +
                          num(h) + " cells; a chart must have 2 to " + std::to_string(max_cells_per_side) +
                          " cells a side (choose a " + (w < 2 || h < 2 ? "smaller" : "larger") + " cell)");
+  }
+  // --max-cells bounds a side; the whole grid must also be a chart that load_chart reads
+  // (with --max-cells 2000000000 a 1 mm cell asked GDAL for 10^12 cells, and it crashed).
+  if (w * h > static_cast<double>(chart_io::kMaxChartCells)) {
+    throw ChartMakeError("--cell " + num(cell_m) + " over --region " + region_text(region) +
+                         " gives " + num(w) + " x " + num(h) + " cells; a chart may have at most " +
+                         std::to_string(chart_io::kMaxChartCells) +
+                         " cells (8192 x 8192; choose a larger cell)");
   }
   g.width = static_cast<int>(w);
   g.height = static_cast<int>(h);

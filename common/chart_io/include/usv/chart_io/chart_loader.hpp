@@ -48,6 +48,10 @@ class ChartError : public std::runtime_error {
 
 // Throws config::ConfigError for a bad key and ChartError for a bad image or a
 // chart without water.
+// The most cells a chart may have (8192 x 8192): load_chart refuses a larger image before
+// decoding it, and the tools that write charts refuse to make one.
+constexpr long long kMaxChartCells = 1LL << 26;
+
 Chart load_chart(const std::filesystem::path& yaml_path);
 
 // Pixel values to occupancy, as map_server does (exposed for tests).
