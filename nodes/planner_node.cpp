@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     config.print_stats = args.flag_set("--stats");
     config.publish_belief = args.get_bool("--publish-belief");
-    config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
+    config.wait_for_readers = args.get_int_in("--wait-for-readers", 1);
     auto planner = usv::planning::make_planner(args.get_optional("--planner-config"),
                                                args.get_optional("--planner"));
     usv::graph::PlannerApp app(config, std::move(planner));

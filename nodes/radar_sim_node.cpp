@@ -31,13 +31,14 @@ int main(int argc, char** argv) {
     args.parse(ros_args.rest);
     usv::graph::SimulatorAppConfig config;
     config.scenario = usv::scenario::load_scenario(args.get("--scenario"));
-    if (args.has("--episodes"))
-      config.episodes = static_cast<int>(args.get_int_at_least("--episodes", 1));
+    if (args.has("--episodes")) config.episodes = args.get_int_in("--episodes", 1);
     if (args.has("--seed")) config.seed = args.get_int_at_least("--seed", 0);
     config.wait_for_logger = args.flag_set("--wait-for-logger");
     config.print_stats = args.flag_set("--stats");
-    config.wait_for_readers = static_cast<int>(args.get_int_at_least("--wait-for-readers", 1));
-    config.step_timeout = std::chrono::milliseconds(args.get_int_at_least("--step-timeout-ms", 1));
+    config.wait_for_readers = args.get_int_in("--wait-for-readers", 1);
+    // At most a day: now + 9e18 ms overflows the steady clock, and the deadline is undefined.
+    config.step_timeout =
+        std::chrono::milliseconds(args.get_int_in("--step-timeout-ms", 1, 86'400'000));
     config.domain_id = usv::dds::resolve_domain_id(args.get_optional("--domain"));
     config.names = usv::names::make_resolver(args.get_optional("--namespace"), ros_args);
     usv::graph::SimulatorApp app(config);

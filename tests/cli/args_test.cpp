@@ -42,6 +42,25 @@ TEST(ArgParser, ReadsGivenValuesAndFallsBackToDefaults) {
   EXPECT_FALSE(p.has("--nothing"));
 }
 
+// A count past INT_MAX used to be cast to int and wrap round (10000000000 -> 1410065408).
+TEST(ArgParser, AnIntOptionBeyondItsRangeIsAUsageError) {
+  ArgParser p = eval_like_parser();
+  p.parse({"--planner", "astar", "--episodes", "10000000000"});
+  try {
+    (void)p.get_int_in("--episodes", 1);
+    FAIL() << "no UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--episodes: must be at most 2147483647, got 10000000000"),
+              std::string::npos)
+        << e.what();
+  }
+  ArgParser q = eval_like_parser();
+  q.parse({"--planner", "astar", "--episodes", "7"});
+  EXPECT_EQ(q.get_int_in("--episodes", 1, 7), 7);
+  EXPECT_THROW((void)q.get_int_in("--episodes", 1, 6), UsageError);
+  EXPECT_THROW((void)q.get_int_in("--episodes", 8), UsageError);
+}
+
 TEST(ArgParser, AnOptionWithoutDefaultThatWasNotGivenIsAbsent) {
   ArgParser p = eval_like_parser();
   p.parse({"--planner", "astar"});

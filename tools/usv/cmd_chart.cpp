@@ -57,8 +57,7 @@ int make(const Args& argv) {
   args.parse(argv);
   const auto region = chart_make::parse_region(args.get("--region"));
   const double cell = args.get_double("--cell");
-  const auto grid = chart_make::plan_utm_grid(
-      region, cell, static_cast<int>(args.get_int_at_least("--max-cells", 2)));
+  const auto grid = chart_make::plan_utm_grid(region, cell, args.get_int_in("--max-cells", 2));
   const auto mask = chart_make::make_land_mask(region, grid);
   std::string command = "usv chart make --region " + args.get("--region") + " --cell " +
                         args.get("--cell") + " -o " +
@@ -105,7 +104,7 @@ int import(const Args& argv) {
   if (args.has("--safety-depth") && args.get("--safety-depth") != "0" && !o.draft_m) {
     args.fail("--safety-depth needs --draft");
   }
-  o.max_cells_per_side = static_cast<int>(args.get_int_at_least("--max-cells", 2));
+  o.max_cells_per_side = args.get_int_in("--max-cells", 2);
   chart_import::ImportSummary summary;
   const auto mask = chart_import::import_chart(o, &summary);
   std::string command = "usv chart import " + o.source.filename().string();
@@ -162,7 +161,7 @@ int render(const Args& argv) {
         scenario::burn_no_go_zones(chart.grid, sc.no_go_zones, chart.metadata.yaml_path, sc.file);
   }
   pictures::RenderOptions options;
-  options.pixels_per_cell = static_cast<int>(args.get_int_at_least("--pixels-per-cell", 1));
+  options.pixels_per_cell = args.get_int_in("--pixels-per-cell", 1);
   options.geo =
       chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
   options.title = chart.name;

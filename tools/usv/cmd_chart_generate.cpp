@@ -100,15 +100,14 @@ int run_chart_generate(const Args& argv) {
     config = archipelago::read_archipelago_config(
         node.has("archipelago") ? node.child("archipelago") : node);
   }
-  if (args.has("--width")) config.width = static_cast<int>(args.get_int_at_least("--width", 1));
-  if (args.has("--height")) config.height = static_cast<int>(args.get_int_at_least("--height", 1));
+  if (args.has("--width")) config.width = args.get_int_in("--width", 1);
+  if (args.has("--height")) config.height = args.get_int_in("--height", 1);
   if (args.has("--cell")) config.resolution_m = args.get_double("--cell");
   if (args.has("--land-share")) config.land_share = args.get_double("--land-share");
   if (args.has("--feature-cells")) config.feature_cells = args.get_double("--feature-cells");
-  if (args.has("--channels"))
-    config.channels = static_cast<int>(args.get_int_at_least("--channels", 0));
-  if (args.has("--bays")) config.bays = static_cast<int>(args.get_int_at_least("--bays", 0));
-  if (args.has("--rocks")) config.rocks = static_cast<int>(args.get_int_at_least("--rocks", 0));
+  if (args.has("--channels")) config.channels = args.get_int_in("--channels", 0);
+  if (args.has("--bays")) config.bays = args.get_int_in("--bays", 0);
+  if (args.has("--rocks")) config.rocks = args.get_int_in("--rocks", 0);
   if (args.flag_set("--land-border")) config.land_border = true;
   try {
     archipelago::validate(config);

@@ -91,9 +91,7 @@ int run_eval(const Args& argv) {
       planning::make_planner(args.get_optional("--planner-config"), args.get_optional("--planner"));
 
   eval::EvaluationOptions options;
-  options.episodes = args.has("--episodes")
-                         ? static_cast<int>(args.get_int_at_least("--episodes", 1))
-                         : scenario.episodes;
+  options.episodes = args.has("--episodes") ? args.get_int_in("--episodes", 1) : scenario.episodes;
   options.seed = args.has("--seed") ? static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0))
                                     : scenario.seed;
   const bool quiet = args.flag_set("--quiet");
@@ -114,7 +112,7 @@ int run_eval(const Args& argv) {
       scenario.knowledge, scenario.file, chart.metadata.yaml_path);
   std::unique_ptr<pictures::EpisodeVideo> video;
   if (auto out = args.get_optional("--video")) {
-    options.step_episodes = static_cast<int>(args.get_int_at_least("--video-episodes", 1));
+    options.step_episodes = args.get_int_in("--video-episodes", 1);
     const double fps = args.get_double("--video-fps");
     if (!(fps > 0 && fps <= 120))
       args.fail("--video-fps: " + args.get("--video-fps") + " is not in (0, 120]");

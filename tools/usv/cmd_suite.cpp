@@ -31,8 +31,7 @@ int run_suite(const Args& argv) {
   if (!args.has("--config"))
     args.fail("give --config FILE.yaml (for example config/suites/zero_shot.yaml)");
   auto suite = eval::load_suite_config(args.get("--config"));
-  if (args.has("--episodes"))
-    suite.episodes = static_cast<int>(args.get_int_at_least("--episodes", 1));
+  if (args.has("--episodes")) suite.episodes = args.get_int_in("--episodes", 1);
   const std::filesystem::path out = args.get("--out");
   // The error_code overload: a folder the file system refuses (a name over NAME_MAX, a path
   // through a file) would otherwise escape as filesystem_error, naming no option.

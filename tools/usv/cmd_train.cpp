@@ -166,7 +166,7 @@ int run_train(const Args& argv) {
   if (args.has("--steps")) config.total_steps = args.get_int_at_least("--steps", 1);
   if (auto model = args.get_optional("--init-from")) config.init_from = *model;
   if (args.has("--threads")) {
-    config.threads = static_cast<int>(args.get_int_at_least("--threads", 1));
+    config.threads = args.get_int_in("--threads", 1);
     if (config.threads > 2) args.fail("--threads must be 1 or 2");
   }
   const parallel::World& world = parallel::World::get();

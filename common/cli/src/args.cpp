@@ -139,6 +139,13 @@ long long ArgParser::get_int_at_least(const std::string& name, long long min_val
   return x;
 }
 
+int ArgParser::get_int_in(const std::string& name, int min_value, int max_value) const {
+  const long long x = get_int_at_least(name, min_value);
+  if (x > max_value)
+    fail(name + ": must be at most " + std::to_string(max_value) + ", got " + get(name));
+  return static_cast<int>(x);
+}
+
 double ArgParser::get_double(const std::string& name) const {
   const std::string v = get(name);
   char* end = nullptr;

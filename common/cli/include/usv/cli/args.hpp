@@ -5,6 +5,7 @@
 //   p.flag("--verbose", "print every step");
 //   p.parse(argc, argv);            // throws UsageError; handles --help
 //   int n = p.get_int_at_least("--episodes", 1);  // an error below 1, not a default
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -44,6 +45,10 @@ class ArgParser {
   std::optional<std::string> get_optional(const std::string& name) const;
   std::vector<std::string> get_all(const std::string& name) const;
   long long get_int_at_least(const std::string& name, long long min_value) const;
+  // An int option: min_value..max_value, an error beyond either (a count past INT_MAX used to
+  // wrap round when cast to int: --episodes 10000000000 became 1,410,065,408).
+  int get_int_in(const std::string& name, int min_value,
+                 int max_value = std::numeric_limits<int>::max()) const;
   double get_double(const std::string& name) const;
   // "true" or "false" (as a launch argument passes it); anything else is an error.
   bool get_bool(const std::string& name) const;
