@@ -61,6 +61,23 @@ TEST(ArgParser, AnIntOptionBeyondItsRangeIsAUsageError) {
   EXPECT_THROW((void)q.get_int_in("--episodes", 8), UsageError);
 }
 
+TEST(ArgParser, ANumberOptionBeyondItsRangeIsAUsageError) {
+  ArgParser p = eval_like_parser();
+  p.parse({"--planner", "astar", "--ratio", "1e300"});
+  try {
+    (void)p.get_double_in("--ratio", 0, 86400);
+    FAIL() << "no UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--ratio: expected a number from 0 to 86400, got 1e300"),
+              std::string::npos)
+        << e.what();
+  }
+  ArgParser q = eval_like_parser();
+  q.parse({"--planner", "astar", "--ratio", "0.5"});
+  EXPECT_DOUBLE_EQ(q.get_double_in("--ratio", 0, 1), 0.5);
+  EXPECT_THROW((void)q.get_double_in("--ratio", 0.6, 1), UsageError);
+}
+
 TEST(ArgParser, AnOptionWithoutDefaultThatWasNotGivenIsAbsent) {
   ArgParser p = eval_like_parser();
   p.parse({"--planner", "astar"});

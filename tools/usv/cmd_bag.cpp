@@ -20,6 +20,11 @@ namespace usv::tools {
 
 namespace {
 
+// Waits and timeouts, in seconds: at most a day; split durations at most 30 days. Beyond ~292
+// years they overflow the clocks' nanoseconds (--delay 1e300 did not wait at all).
+constexpr double kMaxSeconds = 86'400;
+constexpr double kMaxSplitSeconds = 30 * 86'400;
+
 std::string format_time(bag::Timestamp t) {
   const std::time_t secs = static_cast<std::time_t>(t / 1000000000ull);
   std::tm tm{};
@@ -150,8 +155,7 @@ int bag_record(const Args& argv) {
   o.include_regex = args.get_optional("-e").value_or("");
   o.exclude_regex = args.get_optional("-x").value_or("");
   o.max_bag_size = static_cast<std::uint64_t>(args.get_int_at_least("--max-bag-size", 0));
-  o.max_bag_duration_s = args.get_double("--max-bag-duration");
-  if (o.max_bag_duration_s < 0) args.fail("--max-bag-duration: expected >= 0");
+  o.max_bag_duration_s = args.get_double_in("--max-bag-duration", 0, kMaxSplitSeconds);
   const std::string c = args.get("--compression");
   if (c == "zstd")
     o.compression = bag::Compression::kZstd;
@@ -221,16 +225,13 @@ int bag_play(const Args& argv) {
   o.clock = args.flag_set("--clock");
   o.clock_hz = args.get_double("--clock-rate");
   if (!(o.clock_hz > 0)) args.fail("--clock-rate: expected > 0");
-  o.delay_s = args.get_double("--delay");
+  o.delay_s = args.get_double_in("--delay", 0, kMaxSeconds);
   o.wait_for_match = args.get_all("--wait-for-match");
-  o.wait_timeout_s = args.get_double("--wait-timeout");
-  o.discovery_settle_s = args.get_double("--discovery-settle");
-  if (!(o.discovery_settle_s >= 0)) args.fail("--discovery-settle: expected >= 0");
-  o.discovery_timeout_s = args.get_double("--discovery-timeout");
-  if (!(o.discovery_timeout_s >= 0)) args.fail("--discovery-timeout: expected >= 0");
+  o.wait_timeout_s = args.get_double_in("--wait-timeout", 0, kMaxSeconds);
+  o.discovery_settle_s = args.get_double_in("--discovery-settle", 0, kMaxSeconds);
+  o.discovery_timeout_s = args.get_double_in("--discovery-timeout", 0, kMaxSeconds);
   o.wait_for_acks = !args.flag_set("--no-wait-for-acks");
-  o.ack_timeout_s = args.get_double("--ack-timeout");
-  if (!(o.ack_timeout_s >= 0)) args.fail("--ack-timeout: expected >= 0");
+  o.ack_timeout_s = args.get_double_in("--ack-timeout", 0, kMaxSeconds);
   o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
 
   dds::block_shutdown_signals();

@@ -155,6 +155,16 @@ double ArgParser::get_double(const std::string& name) const {
   return x;
 }
 
+double ArgParser::get_double_in(const std::string& name, double min_value, double max_value) const {
+  const double x = get_double(name);
+  if (x < min_value || x > max_value) {
+    std::ostringstream range;
+    range << min_value << " to " << max_value;
+    fail(name + ": expected a number from " + range.str() + ", got " + get(name));
+  }
+  return x;
+}
+
 bool ArgParser::get_bool(const std::string& name) const {
   const std::string v = get(name);
   if (v == "true") return true;

@@ -50,6 +50,9 @@ class ArgParser {
   int get_int_in(const std::string& name, int min_value,
                  int max_value = std::numeric_limits<int>::max()) const;
   double get_double(const std::string& name) const;
+  // A number in [min_value, max_value], an error beyond either (seconds past ~292 years
+  // overflow the clocks' nanoseconds: bag play --delay 1e300 did not wait at all).
+  double get_double_in(const std::string& name, double min_value, double max_value) const;
   // "true" or "false" (as a launch argument passes it); anything else is an error.
   bool get_bool(const std::string& name) const;
   const std::vector<std::string>& rest_values() const { return rest_; }
