@@ -64,6 +64,7 @@ if [ -n "$past_end" ] && [ "$past_end" = "$far_past_end" ]; then pass=$((pass + 
   echo "FAIL: bag play --start-offset 1e300 should play what 10 s past the end plays: "$far_past_end" against "$past_end""; fails=$((fails + 1)); fi
 expect_error "eval with more episodes than an int holds (wrapped round)" '--episodes: must be at most 2147483647, got 10000000000' "$bin/usv" eval --planner astar --episodes 10000000000
 expect_error "simulator with a step timeout past a day (overflowed the deadline)" '--step-timeout-ms: must be at most 86400000' "$bin/usv_radar_sim_node" --scenario "$share/config/scenarios/kornati_partial.yaml" --step-timeout-ms 9223372036854775807 --domain 231
+expect_error "train for 2^63 - 1 steps (the round-up to whole batches overflowed: it trained none and exited 0)" '--steps: must be at most 1000000000000, got 9223372036854775807' "$bin/usv" train --config "$share/config/train/cnn_ppo_zhoushan.yaml" --steps 9223372036854775807 --out "$tmp/train_huge"
 expect_error "chart node with neither chart nor scenario" 'give --chart FILE.yaml, --scenario FILE.yaml or both' "$bin/usv_chart_node" --domain 231
 expect_error "simulator with an unknown scenario key" 'unknown key' "$bin/usv_radar_sim_node" --scenario <(printf 'chart: x.yaml\nspeed: 9\n')
 

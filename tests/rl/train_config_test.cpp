@@ -274,11 +274,14 @@ TEST_F(TrainConfigFile, RejectsAKeyOfTheWrongType) {
                "observation.sensing", "boolean");
 }
 
-TEST_F(TrainConfigFile, RejectsStepsThatAreNotPositive) {
+// 2^63 - 1 steps overflowed the round-up to whole batches: the run trained none and exited 0.
+TEST_F(TrainConfigFile, RejectsStepsThatAreNotPositiveOrBeyondAnyRun) {
   expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: 0\n", "total_steps",
-               "positive");
+               "must be 1..1e+12");
   expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: -5\n", "total_steps",
-               "positive");
+               "must be 1..1e+12");
+  expect_error("algorithm: ppo\nscenario: scenario.yaml\ntotal_steps: 9223372036854775807\n",
+               "total_steps", "must be 1..1e+12");
 }
 
 TEST_F(TrainConfigFile, RejectsAMisspeltKey) {

@@ -267,7 +267,8 @@ ParamTable<TrainConfig> make_train_params() {
            "chart, rules, rewards, start/goal (relative to this file)")
       .required()
       .add("seed", &TrainConfig::seed, "the one seeding point (networks, envs, sampling)")
-      .add("total_steps", &TrainConfig::total_steps, "env steps over all envs", Range::positive())
+      .add("total_steps", &TrainConfig::total_steps, "env steps over all envs",
+           Range::between(1, static_cast<double>(kMaxTotalSteps)))
       .add("init_from", &TrainConfig::init_from,
            "start from this model's networks (PPO: actor and critic, fresh optimisers; the "
            "model's observation must be this config's), relative to this file")

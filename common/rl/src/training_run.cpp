@@ -452,7 +452,9 @@ Experiment load_experiment(const std::filesystem::path& path) {
     if (e.seeds.empty()) node.fail("seeds", "needs at least one seed");
   }
   e.total_steps = node.optional<long long>("total_steps", 0);
-  if (e.total_steps < 0) node.fail("total_steps", "must be positive (or absent)");
+  if (e.total_steps < 0 || e.total_steps > kMaxTotalSteps)
+    node.fail("total_steps", "must be 1.." + std::to_string(kMaxTotalSteps) + " (or absent), got " +
+                                 std::to_string(e.total_steps));
   return e;
 }
 

@@ -114,13 +114,17 @@ struct GeneratedCharts {
   archipelago::ArchipelagoConfig chart;
 };
 
+// More env steps than a run can take (1e12: years at this trainer's speed). Beyond ~9e18 the
+// round-up to whole batches overflowed and a run of "9223372036854775807 steps" trained none.
+constexpr long long kMaxTotalSteps = 1'000'000'000'000;
+
 struct TrainConfig {
   std::string file;  // where it was read from
   std::string algorithm = "ppo";
   std::filesystem::path scenario_path;
   scenario::Scenario scenario;
   std::uint64_t seed = 1;
-  long long total_steps = 300000;
+  long long total_steps = 300000;  // 1..kMaxTotalSteps
   int threads = 2;
   ObservationMode observation_mode = ObservationMode::kPaper;
   bool sensing = true;
