@@ -215,8 +215,7 @@ int bag_play(const Args& argv) {
   bag::PlayerOptions o;
   o.files = bag::bag_files(args.get("BAG"));
   o.rate = args.get_double("--rate");
-  if (!(o.rate > 0)) args.fail("--rate: expected > 0");
-  if (o.rate < bag::kMinRate || o.rate > bag::kMaxRate)
+  if (!(o.rate >= bag::kMinRate && o.rate <= bag::kMaxRate))
     args.fail("--rate: expected a speed factor from 1e-06 to 1e+06, got " + args.get("--rate"));
   o.loop = args.flag_set("--loop");
   for (const auto& t : args.get_all("--topics")) o.topics.insert(t);

@@ -19,14 +19,6 @@ namespace usv::tools {
 
 namespace {
 
-// --steps, within what a training config allows (rl::kMaxTotalSteps).
-long long total_steps(const cli::ArgParser& args) {
-  const long long steps = args.get_int_at_least("--steps", 1);
-  if (steps > rl::kMaxTotalSteps)
-    args.fail("--steps: must be at most " + std::to_string(rl::kMaxTotalSteps) + ", got " +
-              args.get("--steps"));
-  return steps;
-}
 // A data-parallel rank other than 0 trains beside rank 0 (its envs, the same averaged
 // steps) and keeps quiet: its files go to a scratch folder that is removed afterwards.
 int run_train_follower(const rl::TrainConfig& config, const parallel::World& world) {
@@ -156,7 +148,8 @@ int run_train(const Args& argv) {
     if (parallel::World::get().parallel())
       args.fail("--experiment runs one process: start it without mpirun");
     rl::Experiment experiment = rl::load_experiment(args.get("--experiment"));
-    if (args.has("--steps")) experiment.total_steps = total_steps(args);
+    if (args.has("--steps"))
+      experiment.total_steps = args.get_int_between("--steps", 1, rl::kMaxTotalSteps);
     if (args.has("--seed"))
       experiment.seeds = {static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0))};
     rl::RunOptions options;
@@ -172,7 +165,8 @@ int run_train(const Args& argv) {
   rl::TrainConfig config = rl::load_train_config(args.get("--config"));
   if (args.has("--seed"))
     config.seed = static_cast<std::uint64_t>(args.get_int_at_least("--seed", 0));
-  if (args.has("--steps")) config.total_steps = total_steps(args);
+  if (args.has("--steps"))
+    config.total_steps = args.get_int_between("--steps", 1, rl::kMaxTotalSteps);
   if (auto model = args.get_optional("--init-from")) config.init_from = *model;
   if (args.has("--threads")) {
     config.threads = args.get_int_in("--threads", 1);

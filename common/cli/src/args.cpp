@@ -139,11 +139,16 @@ long long ArgParser::get_int_at_least(const std::string& name, long long min_val
   return x;
 }
 
-int ArgParser::get_int_in(const std::string& name, int min_value, int max_value) const {
+long long ArgParser::get_int_between(const std::string& name, long long min_value,
+                                     long long max_value) const {
   const long long x = get_int_at_least(name, min_value);
   if (x > max_value)
     fail(name + ": must be at most " + std::to_string(max_value) + ", got " + get(name));
-  return static_cast<int>(x);
+  return x;
+}
+
+int ArgParser::get_int_in(const std::string& name, int min_value, int max_value) const {
+  return static_cast<int>(get_int_between(name, min_value, max_value));
 }
 
 double ArgParser::get_double(const std::string& name) const {

@@ -45,8 +45,11 @@ class ArgParser {
   std::optional<std::string> get_optional(const std::string& name) const;
   std::vector<std::string> get_all(const std::string& name) const;
   long long get_int_at_least(const std::string& name, long long min_value) const;
-  // An int option: min_value..max_value, an error beyond either (a count past INT_MAX used to
-  // wrap round when cast to int: --episodes 10000000000 became 1,410,065,408).
+  // An integer in min_value..max_value, an error beyond either.
+  long long get_int_between(const std::string& name, long long min_value,
+                            long long max_value) const;
+  // The same for an int option (a count past INT_MAX used to wrap round when cast to int:
+  // --episodes 10000000000 became 1,410,065,408).
   int get_int_in(const std::string& name, int min_value,
                  int max_value = std::numeric_limits<int>::max()) const;
   double get_double(const std::string& name) const;
