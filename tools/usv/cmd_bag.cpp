@@ -222,8 +222,7 @@ int bag_play(const Args& argv) {
   o.start_offset_s = args.get_double("--start-offset");
   if (o.start_offset_s < 0) args.fail("--start-offset: expected >= 0");
   o.clock = args.flag_set("--clock");
-  o.clock_hz = args.get_double("--clock-rate");
-  if (!(o.clock_hz > 0)) args.fail("--clock-rate: expected > 0");
+  o.clock_hz = args.get_double_in("--clock-rate", bag::kMinClockHz, bag::kMaxClockHz);
   o.delay_s = args.get_double_in("--delay", 0, kMaxSeconds);
   o.wait_for_match = args.get_all("--wait-for-match");
   o.wait_timeout_s = args.get_double_in("--wait-timeout", 0, kMaxSeconds);

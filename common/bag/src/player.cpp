@@ -4,6 +4,7 @@
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 #include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -222,8 +223,8 @@ struct Player::Impl {
   }
 
   void clock_loop() {
-    const auto period = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(1.0 / std::max(options.clock_hz, 0.1)));
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+        1.0 / std::clamp(options.clock_hz, kMinClockHz, kMaxClockHz)));
     auto next = Clock::now();
     while (!stopping) {
       std::optional<std::pair<Clock::time_point, Timestamp>> origin;

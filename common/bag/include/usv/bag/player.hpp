@@ -15,6 +15,9 @@ namespace usv::bag {
 constexpr double kMinRate = 1e-6, kMaxRate = 1e6;
 // No sample is scheduled more than this far ahead (~31 years), whatever its log time.
 constexpr double kMaxWaitS = 1e9;
+// /clock at less than 0.1 Hz is no clock to follow, and past 10 kHz its thread does nothing but
+// publish (1e9 Hz busy-looped a core); rosbag2's default, like ours, is 40 Hz.
+constexpr double kMinClockHz = 0.1, kMaxClockHz = 1e4;
 
 struct PlayerOptions {
   std::vector<std::string> files;  // played in order (a split recording's files)
@@ -23,7 +26,7 @@ struct PlayerOptions {
   std::set<std::string> topics;  // DDS or ROS names; empty: every topic
   double start_offset_s = 0;     // skip this much of the recording
   bool clock = false;            // publish rosgraph_msgs/Clock on rt/clock
-  double clock_hz = 40;
+  double clock_hz = 40;          // kMinClockHz..kMaxClockHz
   double delay_s = 0;  // wait this long after creating the writers
   // Before playing, wait until each of these topics' writer has a matched reader.
   std::vector<std::string> wait_for_match;
