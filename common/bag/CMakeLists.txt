@@ -48,6 +48,7 @@ add_library(usv_bag STATIC
   src/recorder.cpp
   src/recorder_qos.cpp
   src/player.cpp
+  src/play_progress.cpp
   "${usv_bag_idl_cpp}")
 target_include_directories(usv_bag PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(usv_bag PUBLIC usv_bag_mcap fastrtps fastcdr Threads::Threads

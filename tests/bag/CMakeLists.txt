@@ -131,3 +131,7 @@ add_executable(bag_foxglove_layout_test foxglove_layout_test.cpp)
 target_link_libraries(bag_foxglove_layout_test
                       PRIVATE usv_bag usv_dds nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(bag_foxglove_layout_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)
+
+add_executable(bag_play_progress_test play_progress_test.cpp)
+target_link_libraries(bag_play_progress_test PRIVATE usv_bag GTest::gtest_main)
+gtest_discover_tests(bag_play_progress_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)

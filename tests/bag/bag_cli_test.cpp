@@ -8,6 +8,7 @@
 
 #include "bag_test_util.hpp"
 #include "integration/recording_harness.hpp"
+#include "support/test_domain.hpp"
 #include "usv/bag/mcap_writer.hpp"
 
 namespace {
@@ -185,6 +186,28 @@ TEST(BagCli, RecordRejectsABadCompressionNameAsAUsageError) {
   const Result r = usv_bag_cli({"record", "-a", "-o", dir.file("rec"), "--compression", "brotli"});
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("brotli"), std::string::npos) << r.output;
+}
+
+// rosbag2's progress line on stderr (a log here: a line at the first sample and at the end of
+// the pass), and none with --no-progress.
+TEST(BagCli, PlayShowsWhereItIsUnlessToldNot) {
+  TempDir dir;
+  const std::string good = good_file(dir, usv::bag::Compression::kNone);
+  const std::string domain = std::to_string(usv::testing::claim_domain());
+  const Result shown = usv_bag_cli({"play", good, "--discovery-settle", "0", "--domain", domain});
+  EXPECT_EQ(shown.status, 0) << shown.output;
+  EXPECT_NE(shown.output.find("[RUNNING]  Bag Time 0.000001  Duration 0.000/0.000 s\n"),
+            std::string::npos)
+      << shown.output;
+  EXPECT_NE(shown.output.find("[DONE]  Bag Time 0.000050  Duration 0.000/0.000 s\n"),
+            std::string::npos)
+      << shown.output;
+  EXPECT_NE(shown.output.find("published 50 messages"), std::string::npos) << shown.output;
+  const Result quiet =
+      usv_bag_cli({"play", good, "--discovery-settle", "0", "--domain", domain, "--no-progress"});
+  EXPECT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("Bag Time"), std::string::npos) << quiet.output;
+  EXPECT_NE(quiet.output.find("published 50 messages"), std::string::npos) << quiet.output;
 }
 
 TEST(BagCli, InfoReadsAGoodFile) {

@@ -210,6 +210,7 @@ int bag_play(const Args& argv) {
   args.option("--ack-timeout", "S",
               "how long to wait for the acknowledgements (exit 1 if some are missing)", "10");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  args.flag("--no-progress", "no progress bar on stderr (recorded seconds played, per pass)");
   args.parse(argv);
 
   bag::PlayerOptions o;
@@ -231,11 +232,16 @@ int bag_play(const Args& argv) {
   o.wait_for_acks = !args.flag_set("--no-wait-for-acks");
   o.ack_timeout_s = args.get_double_in("--ack-timeout", 0, kMaxSeconds);
   o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
+  bag::PlaybackProgressLine progress(stderr);
+  if (!args.flag_set("--no-progress"))
+    o.on_progress = [&progress](const bag::PlayProgress& p) { progress.update(p); };
 
   dds::block_shutdown_signals();
   bag::Player player(o);
   const auto stop_on_signal = dds::on_shutdown([&player] { player.stop(); });
-  if (!player.run()) {
+  const bool matched = player.run();
+  progress.end();  // a stopped pass's line ends as [STOPPED]
+  if (!matched) {
     std::cerr << "usv bag play: no subscriber matched the --wait-for-match topics within "
               << o.wait_timeout_s << " s\n";
     return 1;

@@ -126,6 +126,7 @@ struct Player::Impl {
   PlayStats stats;
   double error_sum = 0;
   std::uint64_t timed = 0;
+  int passes = 0;  // of --loop, for the progress reports
 
   // The playback clock, for --clock: bag time = base + (now - wall0) * rate while playing.
   std::mutex clock_mutex;
@@ -220,6 +221,17 @@ struct Player::Impl {
       if (!first || t < *first) first = t;
     }
     return first.value_or(0);
+  }
+
+  // The last log time of every file, from their summaries; 0 if a file has none (a recording
+  // cut short and not recovered), so that its length is not known without reading it all.
+  Timestamp last_log_time() const {
+    Timestamp last = 0;
+    for (const auto& r : readers) {
+      if (!r->statistics() || r->statistics()->message_count == 0) return 0;
+      last = std::max(last, r->statistics()->message_end_time);
+    }
+    return last;
   }
 
   void clock_loop() {
@@ -346,6 +358,10 @@ struct Player::Impl {
         ++stats.latched_primed;
       }
     }
+    PlayProgress progress;
+    progress.pass = ++passes;
+    const Timestamp last = last_log_time();
+    if (last > offset_time) progress.total_s = static_cast<double>(last - offset_time) / 1e9;
     const Clock::time_point wall0 = Clock::now();
     {
       std::lock_guard<std::mutex> lock(clock_mutex);
@@ -376,13 +392,24 @@ struct Player::Impl {
         publish(topic, m.data);
         const double error =
             std::abs(std::chrono::duration<double>(Clock::now() - target).count());
-        std::lock_guard<std::mutex> lock(mutex);
-        error_sum += error;
-        ++timed;
-        stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
-        stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          error_sum += error;
+          ++timed;
+          stats.max_abs_timing_error_s = std::max(stats.max_abs_timing_error_s, error);
+          stats.mean_abs_timing_error_s = error_sum / static_cast<double>(timed);
+        }
+        if (options.on_progress) {
+          progress.log_time = m.log_time;
+          progress.played_s = static_cast<double>(m.log_time - offset_time) / 1e9;
+          options.on_progress(progress);
+        }
       }
       previous_end = file_end;
+    }
+    if (options.on_progress && !stopped) {
+      progress.pass_done = true;
+      options.on_progress(progress);
     }
     return !stopped;
   }

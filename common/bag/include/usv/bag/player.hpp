@@ -2,11 +2,14 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "usv/bag/play_progress.hpp"
 
 namespace usv::bag {
 
@@ -42,6 +45,9 @@ struct PlayerOptions {
   bool wait_for_acks = true;
   double ack_timeout_s = 10;
   int domain_id = 0;
+  // Called on the playing thread after each timed sample and at the end of each pass; it
+  // must return quickly (a progress bar that redraws when due).
+  std::function<void(const PlayProgress&)> on_progress;
 };
 
 // A reliable topic whose readers had not acknowledged every sample when play ended.
