@@ -99,6 +99,25 @@ TEST(PlanUtmGrid, RefusesAnEmptyOrHugeGridNamingItsSize) {
   EXPECT_NE(huge.find("cells; a chart must have 2 to 4096 cells a side (choose a larger cell)"), std::string::npos) << huge;
 }
 
+// Transverse Mercator runs to infinity 90° off its meridian: a box of every longitude made a
+// chart 2,300 km wide, and one of 358° failed inside PROJ with no name to it.
+TEST(PlanUtmGrid, RefusesARegionWiderThanOneUtmGridHolds) {
+  const auto wide = error_of(
+      [] { chart_make::plan_utm_grid(chart_make::parse_region("-180/180/-80/80"), 80000); });
+  EXPECT_NE(
+      wide.find(
+          "the region -180/180/-80/80 spans 360° of longitude; one UTM grid holds at most 30°"),
+      std::string::npos)
+      << wide;
+  EXPECT_NE(error_of([] {
+              chart_make::plan_utm_grid(chart_make::parse_region("0/30.5/50/51"), 5000);
+            }).find("spans 30.5° of longitude"),
+            std::string::npos);
+  // Across the antimeridian the span is the short way round.
+  EXPECT_EQ(chart_make::plan_utm_grid(chart_make::parse_region("170/-170/50/60"), 5000).zone, 1);
+  EXPECT_EQ(chart_make::plan_utm_grid(chart_make::parse_region("0/30/50/51"), 5000).zone, 33);
+}
+
 TEST(MakeLandMask, ZhoushanOnUtmHasTheLandOfTheDegreeChart) {
   usv::testing::TempDir dir;
   const auto grid = chart_make::plan_utm_grid(kZhoushan, 102);

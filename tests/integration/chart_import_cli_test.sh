@@ -84,6 +84,8 @@ expect_error "a bbox with west east of east" "west (20) must be less than east (
   "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 20,59,10,60 -o "$tmp/x.yaml"
 expect_error "a bbox at a pole" "UTM covers 80°S to 84°N" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --bbox 10,85,11,90 -o "$tmp/x.yaml"
+expect_error "a bbox of every longitude (made a chart 2,300 km wide)" "coast.gpkg: box -180,-80,180,80 (W,S,E,N): the region -180/180/-80/80 spans 360° of longitude; one UTM grid holds at most 30°" \
+  "$bin/usv" chart import "$tmp/coast.gpkg" --bbox -180,-80,180,80 -o "$tmp/x.yaml"
 expect_error "a huge grid" "cells a side (choose a larger cell)" \
   "$bin/usv" chart import "$tmp/coast.gpkg" --cell 0.5 -o "$tmp/x.yaml"
 # With the side limit lifted, the whole grid is still bounded by what load_chart reads (a 1 mm

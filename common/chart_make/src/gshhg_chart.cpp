@@ -145,6 +145,16 @@ Region parse_region(const std::string& text) {
 
 UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_side) {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) throw ChartMakeError("--cell " + num(cell_m) + ": must be a positive number of metres");
+  // Transverse Mercator stretches with the distance from its central meridian: 15° off it a
+  // cell of the grid is 3.5 % more than its nominal size on the ground at the equator, and
+  // towards 90° off it the projection runs to infinity (a box of all longitudes made a chart
+  // 2,300 km wide, and PROJ failed on one of 358°).
+  if (region.east - region.west > kMaxLongitudeSpan) {
+    throw ChartMakeError("the region " + region_text(region) + " spans " +
+                         num(region.east - region.west) +
+                         "° of longitude; one UTM grid holds at most " + num(kMaxLongitudeSpan) +
+                         "° (15° each side of its central meridian): make several charts");
+  }
   const double lon_c = centre_longitude(region);
   const double lat_c = 0.5 * (region.south + region.north);
   UtmGrid g;

@@ -51,9 +51,13 @@ struct UtmGrid {
   int width = 0, height = 0;
 };
 
+// The widest region, in degrees of longitude, that one UTM grid covers (15° each side of its
+// central meridian, where a cell is at most 3.5 % larger on the ground than its nominal size).
+constexpr double kMaxLongitudeSpan = 30.0;
+
 // The UTM grid that covers `region` with square cells of `cell_m` metres. Throws for a
-// cell size that is not positive, or a grid of fewer than 2 or more than `max_cells`
-// cells along a side (the message gives the size it would have).
+// region wider than kMaxLongitudeSpan, a cell size that is not positive, or a grid of fewer
+// than 2 or more than `max_cells` cells along a side (the message gives the size it would have).
 UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_side = 4096);
 
 struct LandMask {
