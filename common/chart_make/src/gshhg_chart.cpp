@@ -145,8 +145,8 @@ Region parse_region(const std::string& text) {
 
 UtmGrid plan_utm_grid(const Region& region, double cell_m, int max_cells_per_side) {
   if (!(cell_m > 0) || !std::isfinite(cell_m)) throw ChartMakeError("--cell " + num(cell_m) + ": must be a positive number of metres");
-  // Transverse Mercator stretches with the distance from its central meridian: 15° off it a
-  // cell of the grid is 3.5 % more than its nominal size on the ground at the equator, and
+  // Transverse Mercator stretches with the distance from its central meridian: 15° off it at
+  // the equator a cell of the grid covers 3.5 % less ground than its nominal size, and
   // towards 90° off it the projection runs to infinity (a box of all longitudes made a chart
   // 2,300 km wide, and PROJ failed on one of 358°).
   if (region.east - region.west > kMaxLongitudeSpan) {

@@ -52,7 +52,7 @@ struct UtmGrid {
 };
 
 // The widest region, in degrees of longitude, that one UTM grid covers (15° each side of its
-// central meridian, where a cell is at most 3.5 % larger on the ground than its nominal size).
+// central meridian, where a cell covers at most 3.5 % less ground than its nominal size).
 constexpr double kMaxLongitudeSpan = 30.0;
 
 // The UTM grid that covers `region` with square cells of `cell_m` metres. Throws for a
