@@ -100,6 +100,19 @@ TEST(ChartInfo, ABadGeoBlockIsAnErrorNamingTheKey) {
             std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, x_min: 5, " + lon + rest).find("geo.x_min: only a UTM grid has x_min"),
             std::string::npos);
+  // Edges that are no coordinates of the zone: x_min 1e12 was taken, and pictures failed in PROJ.
+  EXPECT_NE(geo("crs: EPSG:32634, x_min: 1e12, y_min: 6652000, " + lon + rest)
+                .find("geo.x_min: the grid's eastings 1000000000000 to 1000000000600 m are not "
+                      "within 2,000 km"),
+            std::string::npos);
+  EXPECT_NE(
+      geo("crs: EPSG:32634, x_min: 533000, y_min: 1.9e7, " + lon + rest)
+          .find("geo.y_min: the grid's northings 19000000 to 19000400 m pass a pole (UTM zone 34N"),
+      std::string::npos);
+  EXPECT_NE(
+      geo("crs: EPSG:32734, x_min: 533000, y_min: -5e5, " + lon + rest)
+          .find("geo.y_min: the grid's northings -500000 to -499600 m pass a pole (UTM zone 34S"),
+      std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, west: 21.6, east: 21.5, " + rest).find("geo.east: must be east of west"),
             std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, " + lon + "south: 60.0, north: 59.0, width: 6, height: 4")

@@ -44,6 +44,31 @@ std::string longitude_text(double lon) {
   return fmt("%.6g", std::abs(lon)) + (lon < 0 ? "°W" : "°E");
 }
 
+// A UTM grid's edges must be coordinates of its zone: within 2,000 km of the central meridian's
+// 500,000 m easting (a grid of usv chart make reaches ~1,700 km at 30° of longitude), and on the
+// zone's side of the pole (northings from the equator, or from the false 10,000,000 m of a
+// southern zone, within 9,990 km). Beyond, the cells have no place on the earth: x_min: 1e12 was
+// taken, and every picture then failed inside PROJ, naming nothing.
+void check_utm_edges(const config::ConfigNode& block, const GeoBounds& g, double resolution_m) {
+  constexpr double kCentralEasting = 500000.0, kMaxOffMeridian = 2.0e6, kMaxFromEquator = 9.99e6;
+  const double x_max = g.x_min_m + g.width * resolution_m;
+  if (!(std::abs(g.x_min_m - kCentralEasting) <= kMaxOffMeridian &&
+        std::abs(x_max - kCentralEasting) <= kMaxOffMeridian)) {
+    block.fail("x_min",
+               "the grid's eastings " + fmt("%.0f", g.x_min_m) + " to " + fmt("%.0f", x_max) +
+                   " m are not within 2,000 km of the zone's central meridian (easting 500000 m)");
+  }
+  const double equator = g.utm_north ? 0.0 : 1.0e7;
+  const double y_max = g.y_min_m + g.height * resolution_m;
+  if (!(std::abs(g.y_min_m - equator) <= kMaxFromEquator &&
+        std::abs(y_max - equator) <= kMaxFromEquator)) {
+    block.fail("y_min", "the grid's northings " + fmt("%.0f", g.y_min_m) + " to " +
+                            fmt("%.0f", y_max) + " m pass a pole (UTM zone " +
+                            std::to_string(g.utm_zone) + (g.utm_north ? "N" : "S") +
+                            ": northings within 9,990 km of " + fmt("%.0f", equator) + " m)");
+  }
+}
+
 }  // namespace
 
 std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
@@ -97,6 +122,7 @@ std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
                              " cells but the image has " + std::to_string(expected_width) + " x " +
                              std::to_string(expected_height));
   }
+  if (utm) check_utm_edges(*block, g, doc.optional<double>("resolution", 0.0));
   return g;
 }
 

@@ -34,7 +34,8 @@ struct GeoBounds {
 
 // Reads the YAML's `geo` block; nullopt when there is none. Throws config::ConfigError
 // naming the file and key for a bad one (unknown crs, W >= E, S >= N, latitudes beyond
-// ±90, a size that disagrees with `expected_width` x `expected_height`).
+// ±90, a size that disagrees with `expected_width` x `expected_height`, a UTM grid whose
+// edges are more than 2,000 km off its zone's meridian or past a pole).
 std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
                                          int expected_width, int expected_height);
 
