@@ -115,6 +115,9 @@ TEST(ChartInfo, ABadGeoBlockIsAnErrorNamingTheKey) {
       std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, west: 21.6, east: 21.5, " + rest).find("geo.east: must be east of west"),
             std::string::npos);
+  EXPECT_NE(geo("crs: EPSG:4326, west: -180, east: 360, " + rest)
+                .find("geo.east: a chart spans at most 360° of longitude, got -180 to 360"),
+            std::string::npos);
   EXPECT_NE(geo("crs: EPSG:4326, " + lon + "south: 60.0, north: 59.0, width: 6, height: 4")
                 .find("geo.north: must be north of south"),
             std::string::npos);

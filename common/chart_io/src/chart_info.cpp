@@ -114,6 +114,10 @@ std::optional<GeoBounds> load_geo_bounds(const std::filesystem::path& yaml_path,
     block->fail("east", "must be east of west (" + fmt("%g", g.west) + "), got " + fmt("%g", g.east) +
                             "; a chart across the antimeridian takes east > 180");
   }
+  if (g.east - g.west > 360.0) {
+    block->fail("east", "a chart spans at most 360° of longitude, got " + fmt("%g", g.west) +
+                            " to " + fmt("%g", g.east));
+  }
   if (!(g.north > g.south)) {
     block->fail("north", "must be north of south (" + fmt("%g", g.south) + "), got " + fmt("%g", g.north));
   }
