@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include "support/temp_dir.hpp"
 
 namespace usv::cli {
 namespace {
@@ -59,6 +62,39 @@ TEST(ArgParser, AnIntOptionBeyondItsRangeIsAUsageError) {
   EXPECT_EQ(q.get_int_in("--episodes", 1, 7), 7);
   EXPECT_THROW((void)q.get_int_in("--episodes", 1, 6), UsageError);
   EXPECT_THROW((void)q.get_int_in("--episodes", 8), UsageError);
+}
+
+// `usv eval --json /tmp` ran every episode and then could not write: a file option is checked
+// before the work, for a folder where the file goes and a file where a folder goes.
+TEST(ArgParser, AnOutputFileThatCannotBeWrittenIsAUsageErrorBeforeAnyWork) {
+  usv::testing::TempDir dir;
+  std::ofstream(dir.file("afile")) << "x";
+  const auto error = [&](const std::string& value) -> std::string {
+    ArgParser p("usv eval", "Runs a planner.");
+    p.option("--json", "OUT.json", "where to write");
+    p.parse({"--json", value});
+    try {
+      (void)p.get_output_file("--json");
+    } catch (const UsageError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error(dir.path().string())
+                .find("--json: " + dir.path().string() + " is a folder; expected a file to write"),
+            std::string::npos);
+  EXPECT_NE(error(dir.file("new") + "/").find("is a folder"), std::string::npos);
+  EXPECT_NE(error(dir.file("afile") + "/sub/x.json")
+                .find("--json: " + dir.file("afile") + " is a file, not a folder"),
+            std::string::npos);
+  EXPECT_NE(error("").find("--json: expected a file to write, got an empty name"),
+            std::string::npos);
+  EXPECT_EQ(error(dir.file("new/sub/x.json")), "");  // its folders are made when it is written
+  EXPECT_EQ(error(dir.file("afile")), "");           // an existing file is written over
+  ArgParser none("usv eval", "Runs a planner.");
+  none.option("--json", "OUT.json", "where to write");
+  none.parse(std::vector<std::string>{});
+  EXPECT_EQ(none.get_output_file("--json"), std::nullopt);
 }
 
 TEST(ArgParser, ANumberOptionBeyondItsRangeIsAUsageError) {
@@ -168,9 +204,9 @@ TEST(ArgParser, HelpListsEveryOptionWithItsDefaultAndThrowsHelpRequested) {
   EXPECT_NE(help.find("--episodes N\n      how many episodes (default: 5)"), std::string::npos) << help;
   EXPECT_NE(help.find("--planner TYPE\n      planner type (required)"), std::string::npos) << help;
   EXPECT_NE(help.find("--topic NAME\n      a topic (may repeat)"), std::string::npos) << help;
-  testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStdout();
   EXPECT_THROW(p.parse({"--help"}), HelpRequested);
-  EXPECT_EQ(testing::internal::GetCapturedStdout(), help);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), help);
 }
 
 }  // namespace

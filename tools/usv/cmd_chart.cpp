@@ -55,6 +55,7 @@ int make(const Args& argv) {
               true);
   args.option("--max-cells", "N", "largest grid side allowed", "4096");
   args.parse(argv);
+  args.get_output_file("-o");  // before GMT's minutes of work
   const auto region = chart_make::parse_region(args.get("--region"));
   const double cell = args.get_double("--cell");
   const auto grid = chart_make::plan_utm_grid(region, cell, args.get_int_in("--max-cells", 2));
@@ -93,6 +94,7 @@ int import(const Args& argv) {
   args.option("--safety-depth", "M", "S-57: water kept under the keel", "0");
   args.option("--max-cells", "N", "largest grid side allowed", "4096");
   args.parse(argv);
+  args.get_output_file("-o");  // before GDAL's work
   chart_import::ImportOptions o;
   o.source = args.get("SRC");
   if (args.has("--cell")) o.cell_m = args.get_double("--cell");
@@ -154,6 +156,8 @@ int render(const Args& argv) {
     args.fail("--video needs --bag (usv eval --video draws a run as it happens)");
   if (!args.has("-o") && !args.has("--video"))
     args.fail("-o OUT.png is required (or --bag with --video)");
+  args.get_output_file("-o");
+  args.get_output_file("--video");
   auto chart = chart_io::load_chart(args.get("CHART.yaml"));
   if (const auto scenario_file = args.get_optional("--scenario")) {
     const auto sc = scenario::load_scenario(*scenario_file);

@@ -59,6 +59,9 @@ int run_eval(const Args& argv) {
         "for the planner config " +
         *type + " use --planner-config " + *type);
 
+  // The files to write, checked now: a folder named for one lost the whole run at its end.
+  for (const char* out : {"--json", "--png", "--video", "--geojson", "--gpx"})
+    args.get_output_file(out);
   auto scenario = scenario::load_scenario(args.get("--scenario"));
   if (auto chart = args.get_optional("--chart")) {
     scenario.chart_path = *chart;

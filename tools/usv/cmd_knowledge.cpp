@@ -22,6 +22,7 @@ int run_knowledge(const Args& argv) {
   args.option("-o", "OUT.png", "where to write the picture", std::nullopt, true);
   args.option("--seed", "S", "knowledge seed (default: the knowledge block's)");
   args.parse(argv);
+  args.get_output_file("-o");
 
   const auto scenario = scenario::load_scenario(args.get("--scenario"));
   auto chart_path = scenario.chart_path;

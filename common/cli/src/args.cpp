@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -115,6 +116,26 @@ std::optional<std::string> ArgParser::get_optional(const std::string& name) cons
   const Spec* s = find(name);
   if (s && s->fallback) return s->fallback;
   return std::nullopt;
+}
+
+std::optional<std::string> ArgParser::get_output_file(const std::string& name) const {
+  const auto value = get_optional(name);
+  if (!value) return std::nullopt;
+  namespace fs = std::filesystem;
+  const fs::path path(*value);
+  std::error_code ec;
+  if (value->empty()) fail(name + ": expected a file to write, got an empty name");
+  if (value->back() == '/' || fs::is_directory(path, ec))
+    fail(name + ": " + *value + " is a folder; expected a file to write");
+  // The nearest folder of the path that exists must be one (the rest is created).
+  for (fs::path up = path.parent_path(); !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up, ec)) {
+      if (!fs::is_directory(up, ec)) fail(name + ": " + up.string() + " is a file, not a folder");
+      break;
+    }
+    if (up == up.parent_path()) break;
+  }
+  return value;
 }
 
 std::string ArgParser::get(const std::string& name) const {

@@ -143,7 +143,11 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
     if (!out) throw std::runtime_error("error writing " + path.string());
   }
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot move " + tmp + " to " + path.string() + ": " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // no half-named file left beside it
+    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
+  }
 }
 
 std::string format_table_header() {

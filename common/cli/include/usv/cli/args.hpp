@@ -43,6 +43,9 @@ class ArgParser {
   bool flag_set(const std::string& name) const;
   std::string get(const std::string& name) const;
   std::optional<std::string> get_optional(const std::string& name) const;
+  // An option naming a file to write, checked before any work: not a folder, and no file
+  // where its folders go (`usv eval --json /tmp` ran every episode, then lost them at the end).
+  std::optional<std::string> get_output_file(const std::string& name) const;
   std::vector<std::string> get_all(const std::string& name) const;
   long long get_int_at_least(const std::string& name, long long min_value) const;
   // An integer in min_value..max_value, an error beyond either.
