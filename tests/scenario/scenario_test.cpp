@@ -304,6 +304,17 @@ TEST(NoGoZones, AVertexFarBeyondTheChartIsAZoneOffTheChart) {
   }
 }
 
+// Zones over the whole chart left no water, and the error came from make_world, naming no zone.
+TEST(NoGoZones, ZonesThatCoverEveryWaterCellAreAnErrorNamingThem) {
+  usv::testing::TempDir dir;
+  const auto all = error_of([&] {
+    load(dir, "no_go_zones: [{polygon: [[-1e6, -1e6], [1e6, -1e6], [1e6, 1e6], [-1e6, 1e6]]}]\n");
+  });
+  EXPECT_NE(all.find("s.yaml: no_go_zones: the zones cover every water cell of the chart"),
+            std::string::npos)
+      << all;
+}
+
 TEST(NoGoZones, NameAShortPolygonAZoneOffTheChartAndLatLonWithoutGeo) {
   usv::testing::TempDir dir;
   const auto short_zone =

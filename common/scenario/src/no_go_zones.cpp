@@ -112,6 +112,11 @@ core::Grid burn_no_go_zones(const core::Grid& chart, const std::vector<NoGoZone>
           std::to_string(chart.height()) + " cells): it is off the chart or thinner than a cell");
     }
   }
+  if (std::none_of(occupancy.begin(), occupancy.end(), [](auto c) { return c == core::kFree; })) {
+    throw config::ConfigError(where, "no_go_zones",
+                              "the zones cover every water cell of the chart " + chart_yaml +
+                                  ": no water is left to sail");
+  }
   return core::Grid(chart.width(), chart.height(), chart.resolution(), std::move(occupancy),
                     chart.origin_x(), chart.origin_y());
 }
