@@ -85,3 +85,23 @@ TEST(Radar, CoverageWarningNamesTheRangeTheCellsAndWhatWouldCover) {
   cfg.range_m = 250.0 * std::sqrt(2.0);
   EXPECT_EQ(radar_coverage_warning(cfg, 250.0), "");
 }
+
+// range_m 1e9 on 102 m cells asked one scan for ~4e14 cells (std::bad_alloc, naming nothing);
+// 153 m on cells of 1e-300 m was a window past int (an undefined cast).
+TEST(Radar, AWindowWiderThanTheLargestChartIsRefusedNamingTheRange) {
+  RadarConfig cfg;
+  cfg.range_m = 4096 * 102.0;
+  EXPECT_EQ(radar_window_problem(cfg, 102.0), "");
+  EXPECT_EQ(radar_half_size(cfg, 102.0), kMaxRadarHalfCells);
+  cfg.range_m = 1e9;
+  EXPECT_EQ(radar_window_problem(cfg, 102.0),
+            "1e+09 m is 9.80392e+06 cells of 102 m; a radar sees at most 4096 cells each way");
+  try {
+    (void)radar_scan(open_grid(3, 3), {1, 1}, cfg);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("radar.range_m: 1e+09 m is", 0), 0u) << e.what();
+  }
+  cfg.range_m = 153.0;
+  EXPECT_NE(radar_window_problem(cfg, 1e-300), "");
+}

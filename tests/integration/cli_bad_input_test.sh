@@ -65,6 +65,8 @@ far_past_end="$(timeout 60 "$bin/usv" bag play "$sample" --start-offset 1e300 --
 if [ -n "$past_end" ] && [ "$past_end" = "$far_past_end" ]; then pass=$((pass + 1)); else
   echo "FAIL: bag play --start-offset 1e300 should play what 10 s past the end plays: "$far_past_end" against "$past_end""; fails=$((fails + 1)); fi
 expect_error "eval writing its JSON to a folder (ran every episode, then failed)" "--json: $tmp is a folder; expected a file to write" "$bin/usv" eval --planner astar --episodes 1 --json "$tmp"
+printf 'chart: %s/config/charts/zhoushan.yaml\nradar: {range_m: 1e9}\n' "$share" > "$tmp/far_radar.yaml"
+expect_error "eval with a radar of 1e9 m (std::bad_alloc)" "far_radar.yaml: radar.range_m: 1e+09 m is 9.80392e+06 cells of 102 m; a radar sees at most 4096 cells each way" "$bin/usv" eval --scenario "$tmp/far_radar.yaml" --planner greedy --episodes 1
 expect_error "eval with more episodes than an int holds (wrapped round)" '--episodes: must be at most 2147483647, got 10000000000' "$bin/usv" eval --planner astar --episodes 10000000000
 expect_error "simulator with a step timeout past a day (overflowed the deadline)" '--step-timeout-ms: must be at most 86400000' "$bin/usv_radar_sim_node" --scenario "$share/config/scenarios/kornati_partial.yaml" --step-timeout-ms 9223372036854775807 --domain 231
 expect_error "train for 2^63 - 1 steps (the round-up to whole batches overflowed: it trained none and exited 0)" '--steps: must be at most 1000000000000, got 9223372036854775807' "$bin/usv" train --config "$share/config/train/cnn_ppo_zhoushan.yaml" --steps 9223372036854775807 --out "$tmp/train_huge"

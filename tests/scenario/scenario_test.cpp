@@ -304,6 +304,22 @@ TEST(NoGoZones, AVertexFarBeyondTheChartIsAZoneOffTheChart) {
   }
 }
 
+// The radar window against the chart it runs on: the file, the key and the chart are named.
+TEST(Scenario, ARadarWiderThanAnyChartOnItsCellsIsAnErrorNamingTheFileAndTheChart) {
+  usv::testing::TempDir dir;
+  const auto sc = load(dir, "radar: {range_m: 1e9}\n");
+  const auto far = error_of([&] { scenario::check_radar_on_chart(sc, 102.0, "c.yaml"); });
+  EXPECT_NE(
+      far.find("s.yaml: radar.range_m: 1e+09 m is 9.80392e+06 cells of 102 m; a radar sees at most "
+               "4096 cells each way (chart c.yaml)"),
+      std::string::npos)
+      << far;
+  const auto short_radar = load(dir, "radar: {range_m: 100}\n");
+  EXPECT_NE(scenario::check_radar_on_chart(short_radar, 250.0, "c.yaml").find("any neighbour"),
+            std::string::npos);
+  EXPECT_EQ(scenario::check_radar_on_chart(load(dir, ""), 102.0, "c.yaml"), "");
+}
+
 // Zones over the whole chart left no water, and the error came from make_world, naming no zone.
 TEST(NoGoZones, ZonesThatCoverEveryWaterCellAreAnErrorNamingThem) {
   usv::testing::TempDir dir;

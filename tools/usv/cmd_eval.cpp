@@ -71,8 +71,8 @@ int run_eval(const Args& argv) {
               " charts (for training); usv eval runs one: choose it with --chart FILE.yaml");
   }
   const auto chart = chart_io::load_chart(scenario.chart_path);
-  if (const auto blind =
-          core::radar_coverage_warning(scenario.episode.radar, chart.grid.resolution());
+  if (const auto blind = scenario::check_radar_on_chart(scenario, chart.grid.resolution(),
+                                                        chart.metadata.yaml_path);
       !blind.empty())
     std::cerr << "[WARN] " << scenario.file << " with " << chart.metadata.yaml_path << ": " << blind
               << "\n";

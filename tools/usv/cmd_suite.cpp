@@ -52,7 +52,8 @@ int run_suite(const Args& argv) {
   for (const auto& path : suite.scenarios) {
     auto sc = scenario::load_scenario(path);
     auto loaded = chart_io::load_chart(sc.chart_path);
-    if (const auto blind = core::radar_coverage_warning(sc.episode.radar, loaded.grid.resolution());
+    if (const auto blind =
+            scenario::check_radar_on_chart(sc, loaded.grid.resolution(), loaded.metadata.yaml_path);
         !blind.empty())
       std::cerr << "[WARN] " << sc.file << ": " << blind << "\n";
     auto grid = std::make_shared<const core::Grid>(scenario::burn_no_go_zones(

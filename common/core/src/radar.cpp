@@ -2,10 +2,23 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace usv::core {
 
+std::string radar_window_problem(const RadarConfig& config, double resolution_m) {
+  const double cells = std::floor(config.range_m / resolution_m + 1e-9);
+  if (cells <= kMaxRadarHalfCells) return "";  // as a double: beyond int the cast is undefined
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%g m is %g cells of %g m; a radar sees at most %d cells each way", config.range_m,
+                cells, resolution_m, kMaxRadarHalfCells);
+  return text;
+}
+
 int radar_half_size(const RadarConfig& config, double resolution_m) {
+  if (const auto problem = radar_window_problem(config, resolution_m); !problem.empty())
+    throw std::invalid_argument("radar.range_m: " + problem);
   // The small epsilon keeps a radius of exactly k cells from flooring to k - 1.
   return static_cast<int>(std::floor(config.range_m / resolution_m + 1e-9));
 }

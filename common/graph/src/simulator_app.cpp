@@ -126,7 +126,7 @@ SimulatorApp::Next SimulatorApp::receive_chart() {
   node_.stop_waking_on(chart_reader_);  // read once; a later sample is not taken
   grid_ = std::make_shared<const core::Grid>(dds::from_occupancy_grid(chart_msg));
   const std::string blind =
-      core::radar_coverage_warning(config_.scenario.episode.radar, grid_->resolution());
+      scenario::check_radar_on_chart(config_.scenario, grid_->resolution(), "on /usv/chart");
   if (!blind.empty()) log_.warn(config_.scenario.file + ": " + blind);
   if (!truth_) return Next::kGoOn;
   const auto& sc = config_.scenario;

@@ -213,8 +213,8 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
                                   json.dump());
     }
   }
-  if (spec.radar_half_size < 0 || spec.chart_width < 1 || spec.chart_height < 1 ||
-      !(spec.distance_scale_cells > 0)) {
+  if (spec.radar_half_size < 0 || spec.radar_half_size > core::kMaxRadarHalfCells ||
+      spec.chart_width < 1 || spec.chart_height < 1 || !(spec.distance_scale_cells > 0)) {
     throw std::invalid_argument("observation spec: out-of-range values in " + json.dump());
   }
   return spec;

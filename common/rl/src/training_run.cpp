@@ -204,13 +204,14 @@ TrainingCharts training_charts(const TrainConfig& config) {
 RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   check_writable_dir(options.out_dir);
   const TrainingCharts charts = training_charts(config);
-  if (options.on_warning) {
-    // Once per distinct warning: the knowledge modes repeat every chart, and generated
-    // archipelagos share one cell size.
-    std::vector<std::string> warned;
-    for (const auto& chart : charts) {
-      const std::string blind =
-          core::radar_coverage_warning(config.scenario.episode.radar, chart.grid->resolution());
+  // Every chart's radar window is checked before the first step; warned once per distinct
+  // warning: the knowledge modes repeat every chart, and generated archipelagos share one cell
+  // size.
+  std::vector<std::string> warned;
+  for (const auto& chart : charts) {
+    const std::string blind =
+        scenario::check_radar_on_chart(config.scenario, chart.grid->resolution(), chart.name);
+    if (options.on_warning) {
       if (blind.empty() || std::find(warned.begin(), warned.end(), blind) != warned.end()) continue;
       warned.push_back(blind);
       options.on_warning(config.file + " on " + chart.name + ": " + blind);

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "usv/chart_io/chart_loader.hpp"
+#include "usv/core/radar.hpp"
 #include "usv/geo/geo_reference.hpp"
 #include "usv/knowledge/knowledge_config.hpp"
 
@@ -161,6 +162,14 @@ Scenario read_scenario(const config::ConfigNode& node) {
     burn_no_go_zones(chart->grid, s.no_go_zones, s.chart_path.string(), s.file.empty() ? "scenario" : s.file);
   }
   return s;
+}
+
+std::string check_radar_on_chart(const Scenario& scenario, double resolution_m,
+                                 const std::string& chart) {
+  if (const auto problem = core::radar_window_problem(scenario.episode.radar, resolution_m);
+      !problem.empty())
+    throw config::ConfigError(scenario.file, "radar.range_m", problem + " (chart " + chart + ")");
+  return core::radar_coverage_warning(scenario.episode.radar, resolution_m);
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {

@@ -16,7 +16,17 @@ struct RadarConfig {
   bool off_chart_as_obstacle = true;
 };
 
-// Half the window's side in cells: floor(range / resolution).
+// The widest radar window, cells each way from the USV (a side of 8193: as many cells as the
+// largest chart). Farther, one scan asked for more memory than the machine has (range_m 1e9 on
+// 102 m cells: std::bad_alloc, naming nothing).
+constexpr int kMaxRadarHalfCells = 4096;
+
+// "" when the window fits kMaxRadarHalfCells, else what is wrong ("1e+06 m is 9803 cells of
+// 102 m; a radar sees at most 4096 cells each way").
+std::string radar_window_problem(const RadarConfig& config, double resolution_m);
+
+// Half the window's side in cells: floor(range / resolution). Throws std::invalid_argument
+// ("radar.range_m: " and the problem above) past kMaxRadarHalfCells.
 int radar_half_size(const RadarConfig& config, double resolution_m);
 
 // "" when the radar sees every cell one move away (range >= the diagonal, resolution * sqrt 2);

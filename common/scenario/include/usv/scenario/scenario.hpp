@@ -63,6 +63,13 @@ struct Scenario {
 
 Scenario load_scenario(const std::filesystem::path& path);
 
+// The scenario's radar on a chart of `resolution_m` cells (`chart` names it): throws
+// config::ConfigError naming the scenario file, radar.range_m and the chart when its window
+// is wider than core::kMaxRadarHalfCells; otherwise returns what
+// core::radar_coverage_warning() says ("" when the radar sees every neighbour).
+std::string check_radar_on_chart(const Scenario& scenario, double resolution_m,
+                                 const std::string& chart);
+
 // The blocks, for files that embed them (trainer configs, node configs).
 core::EpisodeConfig read_episode_config(const config::ConfigNode& node);
 StartGoalConfig read_start_goal(const config::ConfigNode& node);
