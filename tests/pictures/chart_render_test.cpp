@@ -115,3 +115,33 @@ TEST(RenderChartPng, AnUnwritablePathIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("/proc/usv_no/c.png"), std::string::npos) << e.what();
   }
 }
+
+// --pixels-per-cell 1000 on Zhoushan asked OpenCV for 43 GB, and 6 pixels a cell on a chart of
+// 4096 cells a side would be 604 million pixels: a picture stays within kMaxPicturePixels.
+TEST(RenderChartPng, APictureStaysWithinItsPixelBudget) {
+  EXPECT_EQ(pictures::fitting_pixels_per_cell(172, 84, 6), 6);
+  EXPECT_EQ(pictures::fitting_pixels_per_cell(2000, 2000, 6), 5);  // 10000 x 10000 = the budget
+  EXPECT_EQ(pictures::fitting_pixels_per_cell(8192, 8192, 6), 1);
+  EXPECT_EQ(pictures::fitting_pixels_per_cell(100, 100, 6, 100), 1);  // never below 1
+  EXPECT_EQ(pictures::picture_size_problem(172, 84, 83), "");
+  EXPECT_EQ(
+      pictures::picture_size_problem(172, 84, 1000),
+      "1000 pixels a cell draws the 172 x 84 cells in 172000 x 84000 pixels; a picture has at most "
+      "100000000: 83 a cell at most");
+  const auto grid = open_water(4, 4);
+  pictures::RenderOptions options;
+  options.pixels_per_cell = 6000;
+  usv::testing::TempDir dir;
+  try {
+    pictures::render_chart_png(grid, {}, dir.path() / "c.png", options);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("pixels per cell: 6000 pixels a cell draws the 4 x 4 cells"),
+        std::string::npos)
+        << e.what();
+  }
+  // 0, the default: 6 a cell where it fits.
+  pictures::render_chart_png(grid, {}, dir.path() / "d.png");
+  EXPECT_EQ(cv::imread((dir.path() / "d.png").string()).cols, 4 * 6);
+}

@@ -149,7 +149,8 @@ int render(const Args& argv) {
   args.option("--video-fps", "F", "frames (steps) per second of the video", "10");
   args.option("--scenario", "FILE.yaml", "burn this scenario's no_go_zones into the chart drawn");
   args.option("-o", "OUT.png", "the picture to write");
-  args.option("--pixels-per-cell", "N", "pixels per chart cell", "6");
+  args.option("--pixels-per-cell", "N",
+              "pixels per chart cell (default: 6, fewer on a chart too large for that)");
   args.parse(argv);
   if (args.has("--eval") && args.has("--bag")) args.fail("--eval and --bag: give one of them");
   if (args.has("--video") && !args.has("--bag"))
@@ -165,7 +166,13 @@ int render(const Args& argv) {
         scenario::burn_no_go_zones(chart.grid, sc.no_go_zones, chart.metadata.yaml_path, sc.file);
   }
   pictures::RenderOptions options;
-  options.pixels_per_cell = args.get_int_in("--pixels-per-cell", 1);
+  if (args.has("--pixels-per-cell")) {
+    options.pixels_per_cell = args.get_int_in("--pixels-per-cell", 1);
+    if (const auto problem = pictures::picture_size_problem(chart.grid.width(), chart.grid.height(),
+                                                            options.pixels_per_cell);
+        !problem.empty())
+      args.fail("--pixels-per-cell: " + problem);
+  }
   options.geo =
       chart_io::load_geo_bounds(args.get("CHART.yaml"), chart.grid.width(), chart.grid.height());
   options.title = chart.name;
@@ -224,7 +231,6 @@ int render(const Args& argv) {
       vo.fps = fps;
       vo.hold_frames = static_cast<int>(std::lround(fps));
       vo.radar_range_m = recorded.radar_range_m;
-      vo.pixels_per_cell = options.pixels_per_cell;
       vo.title = chart.name;
       const auto n = std::min<std::size_t>(
           recorded.episodes.size(),
@@ -235,6 +241,12 @@ int render(const Args& argv) {
       // A planner run with --publish-belief left its belief and route in the recording.
       const auto views = graph::read_recorded_planner_views(*bag_file, chart.grid, last_episode);
       vo.belief_panel = !views.beliefs.empty();
+      // The picture's 6 pixels a cell, or --pixels-per-cell; fewer where a frame would not fit.
+      vo.pixels_per_cell = options.pixels_per_cell > 0
+                               ? options.pixels_per_cell
+                               : pictures::fitting_pixels_per_cell(
+                                     (vo.belief_panel ? 2 : 1) * chart.grid.width(),
+                                     chart.grid.height(), 6, pictures::kMaxVideoFramePixels);
       core::RadarConfig radar;
       radar.range_m = recorded.radar_range_m;
       pictures::EpisodeVideo video(chart.grid, *out, vo);

@@ -152,7 +152,7 @@ int run_chart_generate(const Args& argv) {
             << stats.filled_pockets << " pockets filled\n";
   if (auto preview = args.get_optional("--preview")) {
     pictures::RenderOptions picture;  // a generated chart has no place on Earth: no geo ticks
-    picture.pixels_per_cell = 4;
+    picture.pixels_per_cell = pictures::fitting_pixels_per_cell(grid.width(), grid.height(), 4);
     picture.title = chart.name + " (seed " + std::to_string(seed) + ")";
     pictures::render_chart_png(grid, {}, *preview, picture);
     std::cout << "wrote " << *preview << "\n";

@@ -101,7 +101,8 @@ int run_suite(const Args& argv) {
             paths.push_back({e.path, e.outcome == core::Outcome::kGoal, e.goal,
                              std::to_string(e.index), core::outcome_name(e.outcome)});
           pictures::RenderOptions picture;
-          picture.pixels_per_cell = 4;
+          picture.pixels_per_cell =
+              pictures::fitting_pixels_per_cell(c.grid->width(), c.grid->height(), 4);
           picture.title = c.chart.name + " - " + p.name + " (" + mode + ")";
           picture.geo = chart_io::load_geo_bounds(c.chart.metadata.yaml_path, c.grid->width(),
                                                   c.grid->height());

@@ -134,9 +134,34 @@ void draw_edge_ticks(cv::Mat& img, cv::Rect chart, const chart_io::GeoBounds& ge
 
 }  // namespace
 
+int fitting_pixels_per_cell(int width, int height, int preferred, long long max_pixels) {
+  const double cells = static_cast<double>(width) * static_cast<double>(height);
+  const int fits = static_cast<int>(
+      std::floor(std::sqrt(static_cast<double>(max_pixels) / std::max(1.0, cells))));
+  return std::max(1, std::min(preferred, fits));
+}
+
+std::string picture_size_problem(int width, int height, int pixels_per_cell, long long max_pixels) {
+  const double w = static_cast<double>(width) * pixels_per_cell,
+               h = static_cast<double>(height) * pixels_per_cell;
+  if (w * h <= static_cast<double>(max_pixels)) return "";
+  char text[240];
+  std::snprintf(
+      text, sizeof text,
+      "%d pixels a cell draws the %d x %d cells in %.0f x %.0f pixels; a picture has at most %lld: "
+      "%d a cell at most",
+      pixels_per_cell, width, height, w, h, max_pixels,
+      fitting_pixels_per_cell(width, height, pixels_per_cell, max_pixels));
+  return text;
+}
+
 void render_chart_png(const core::Grid& grid, const std::vector<DrawnPath>& paths,
                       const std::filesystem::path& out, const RenderOptions& options) {
-  const int ppc = std::max(1, options.pixels_per_cell);
+  const int ppc = options.pixels_per_cell > 0
+                      ? options.pixels_per_cell
+                      : fitting_pixels_per_cell(grid.width(), grid.height(), 6);
+  if (const auto problem = picture_size_problem(grid.width(), grid.height(), ppc); !problem.empty())
+    throw std::invalid_argument("pixels per cell: " + problem);
   const int title_h = options.title.empty() ? 0 : 24;
   const int left = options.geo ? 78 : 0, bottom = options.geo ? 28 : 0;
   const cv::Rect chart_rect(left, title_h, grid.width() * ppc, grid.height() * ppc);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "chart_draw.hpp"
+#include "usv/pictures/chart_render.hpp"
 
 namespace usv::pictures {
 
@@ -29,7 +30,15 @@ struct Layout {
 
 Layout layout(const core::Grid& chart, const VideoOptions& o) {
   Layout l;
-  l.ppc = std::max(1, o.pixels_per_cell);
+  // With the belief panel a frame is two charts wide.
+  const int panels = o.belief_panel ? 2 : 1;
+  l.ppc = o.pixels_per_cell > 0 ? o.pixels_per_cell
+                                : fitting_pixels_per_cell(panels * chart.width(), chart.height(), 5,
+                                                          kMaxVideoFramePixels);
+  if (const auto problem =
+          picture_size_problem(panels * chart.width(), chart.height(), l.ppc, kMaxVideoFramePixels);
+      !problem.empty())
+    throw std::invalid_argument("video frame: " + problem);
   l.panel_w = chart.width() * l.ppc;
   l.panel_h = chart.height() * l.ppc;
   l.width = o.belief_panel ? 2 * l.panel_w + kGap : l.panel_w;

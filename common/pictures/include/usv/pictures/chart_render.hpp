@@ -24,15 +24,30 @@ struct DrawnPath {
   std::string outcome;
 };
 
+// The largest picture drawn: 100 million pixels (300 MB of colour). A 4096-cell chart at the
+// usual 6 pixels a cell would be 604 million, and --pixels-per-cell 1000 asked OpenCV for 43 GB.
+constexpr long long kMaxPicturePixels = 100'000'000;
+
+// Pixels a cell for a picture of width x height cells: `preferred`, or fewer (at least 1) where
+// the picture would pass `max_pixels`.
+int fitting_pixels_per_cell(int width, int height, int preferred,
+                            long long max_pixels = kMaxPicturePixels);
+
+// "" when `pixels_per_cell` draws width x height cells within `max_pixels`; else what is wrong,
+// with the most that fits.
+std::string picture_size_problem(int width, int height, int pixels_per_cell,
+                                 long long max_pixels = kMaxPicturePixels);
+
 struct RenderOptions {
-  int pixels_per_cell = 6;
+  int pixels_per_cell = 0;  // 0: 6, fewer on a chart too large for that (fitting_pixels_per_cell)
   std::string title;
   // A geo chart's place on Earth: ticks in degrees along the left and bottom edges, where
   // the parallels and meridians cross them (on UTM grids too). Without it, only the scale bar.
   std::optional<chart_io::GeoBounds> geo;
 };
 
-// Writes a PNG; throws std::runtime_error naming the path if it cannot be written.
+// Writes a PNG; throws std::runtime_error naming the path if it cannot be written, and
+// std::invalid_argument for a pixels_per_cell past kMaxPicturePixels.
 void render_chart_png(const core::Grid& grid, const std::vector<DrawnPath>& paths,
                       const std::filesystem::path& out, const RenderOptions& options = {});
 

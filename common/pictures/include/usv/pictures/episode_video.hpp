@@ -27,8 +27,11 @@ struct EpisodeFrame {
   std::vector<core::Cell> route;            // the route the planner means to follow from here
 };
 
+// The largest video frame: H.264's largest level (6.2) holds 35,651,584 pixels a frame.
+constexpr long long kMaxVideoFramePixels = 35'651'584;
+
 struct VideoOptions {
-  int pixels_per_cell = 5;
+  int pixels_per_cell = 0;  // 0: 5, fewer where a frame would pass kMaxVideoFramePixels
   double fps = 10.0;
   // An episode's last frame is held this many frames more, so its outcome can be read.
   int hold_frames = 10;
