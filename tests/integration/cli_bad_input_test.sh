@@ -57,6 +57,7 @@ expect_error "chart-generate with islands wider than the chart (ran for minutes)
 # 1e300 s overflowed to 0 (everything played); now the rate is refused and the offset saturates.
 sample="$share/tests/bag/data/sample_none_300_24.mcap"
 expect_error "bag play at a rate of 1e-300" '--rate: expected a speed factor from 1e-06 to 1e+06, got 1e-300' "$bin/usv" bag play "$sample" --rate 1e-300 --domain 231
+expect_error "bag record with chunks of 100 TB (the whole recording in memory)" '--chunk-size: must be at most 1073741824, got 99999999999999' "$bin/usv" bag record -a -o "$tmp/huge_chunks" --chunk-size 99999999999999 --domain 231
 expect_error "bag play with a clock of 1e9 Hz (busy-looped a core)" '--clock-rate: expected a number from 0.1 to 10000, got 1e9' "$bin/usv" bag play "$sample" --clock --clock-rate 1e9 --domain 231
 expect_error "bag play with a clock of 0.01 Hz (raised to 0.1 unsaid)" '--clock-rate: expected a number from 0.1 to 10000, got 0.01' "$bin/usv" bag play "$sample" --clock --clock-rate 0.01 --domain 231
 expect_error "bag play with a delay of 1e300 s (did not wait at all)" '--delay: expected a number from 0 to 86400, got 1e300' "$bin/usv" bag play "$sample" --delay 1e300 --domain 231

@@ -10,6 +10,7 @@
 #include "usv/bag/bag_tools.hpp"
 #include "usv/bag/channel_qos.hpp"
 #include "usv/bag/mcap_error.hpp"
+#include "usv/bag/mcap_writer.hpp"
 #include "usv/bag/player.hpp"
 #include "usv/bag/recorder.hpp"
 #include "usv/cli/args.hpp"
@@ -148,7 +149,8 @@ int bag_record(const Args& argv) {
   if (!schema_encoding)
     args.fail("--schema-encoding: expected ros2msg or omgidl, got \"" + encoding + "\"");
   o.schema_encoding = *schema_encoding;
-  o.chunk_size = static_cast<std::uint64_t>(args.get_int_at_least("--chunk-size", 1));
+  o.chunk_size = static_cast<std::uint64_t>(
+      args.get_int_between("--chunk-size", 1, static_cast<long long>(bag::kMaxChunkSize)));
   o.output = args.get("-o");
   o.all_topics = args.flag_set("-a");
   o.topics = args.rest_values();

@@ -11,6 +11,10 @@
 
 namespace usv::bag {
 
+// A chunk is held in memory until it is this large: past a GiB a crash loses that much, and
+// --chunk-size 99999999999999 held the whole recording in memory.
+constexpr std::uint64_t kMaxChunkSize = 1ull << 30;
+
 struct WriterOptions {
   // Chunk compression. zstd level 1 keeps a recorder ahead of its topics; lz4 is faster still.
   Compression compression = Compression::kZstd;
@@ -18,7 +22,7 @@ struct WriterOptions {
   int compression_level = 0;
   // A chunk is closed once its uncompressed records reach this many bytes. A crash loses at most
   // the chunk being filled, so this is also the data-loss bound.
-  std::uint64_t chunk_size = 1024 * 1024;
+  std::uint64_t chunk_size = 1024 * 1024;  // at most kMaxChunkSize
   // Also fsync() after each chunk, so a power cut (not only a killed process) keeps it.
   bool sync_each_chunk = false;
   // The Header's profile: "ros2" promises ros2msg/ros2idl schemas and rosbag2's
