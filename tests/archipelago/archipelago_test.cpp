@@ -159,6 +159,20 @@ TEST(Archipelago, AllWaterIsOneNavigableBody) {
   }
 }
 
+// Small islands on a large chart cut off hundreds of water bodies: joining stopped after 64 of
+// them and left 368 bodies (300 x 300 cells, islands of 4, half land); the rest are now filled.
+TEST(Archipelago, AllWaterIsOneBodyWhenMoreBodiesAreCutOffThanAreJoined) {
+  ArchipelagoConfig c;
+  c.width = c.height = 300;
+  c.feature_cells = 4;
+  c.land_share = 0.5;
+  archipelago::ArchipelagoStats stats;
+  const auto g = make_archipelago(c, 1, &stats);
+  EXPECT_EQ(stats.joined_pockets, 64);
+  EXPECT_GT(stats.filled_pockets, 0);
+  EXPECT_EQ(largest_component(g), static_cast<std::size_t>(g.water_cell_count()));
+}
+
 TEST(Archipelago, EmptyChartIsAllWaterWithOnlyItsRocks) {
   ArchipelagoConfig c;
   c.land_share = 0.0;

@@ -228,10 +228,23 @@ std::vector<std::pair<int, int>> line4(int x0, int y0, int x1, int y1) {
 
 // Length of the shortest 4-connected water path from a to b, or -1 when it is longer than
 // limit steps.
-int water_distance(const Chart& chart, int a, int b, int limit, std::vector<int>& dist) {
-  dist.assign(static_cast<std::size_t>(chart.size()), -1);
+// A bounded search's scratch, kept between searches: only the cells a search reached are reset
+// before the next (resetting the whole chart for every attempt made 10,000 channels on a chart of
+// 2000 x 2000 cells take two minutes).
+struct WaterSearch {
+  std::vector<int> dist;     // -1: not reached
+  std::vector<int> reached;  // the cells whose dist is set
+};
+
+int water_distance(const Chart& chart, int a, int b, int limit, WaterSearch& search) {
+  std::vector<int>& dist = search.dist;
+  if (dist.size() != static_cast<std::size_t>(chart.size()))
+    dist.assign(static_cast<std::size_t>(chart.size()), -1);
+  for (int i : search.reached) dist[static_cast<std::size_t>(i)] = -1;
+  search.reached.clear();
   std::vector<int> frontier{a}, next;
   dist[static_cast<std::size_t>(a)] = 0;
+  search.reached.push_back(a);
   for (int d = 1; d <= limit && !frontier.empty(); ++d) {
     next.clear();
     for (int i : frontier) {
@@ -243,6 +256,7 @@ int water_distance(const Chart& chart, int a, int b, int limit, std::vector<int>
         if (chart.land(j) || dist[static_cast<std::size_t>(j)] >= 0) continue;
         if (j == b) return d;
         dist[static_cast<std::size_t>(j)] = d;
+        search.reached.push_back(j);
         next.push_back(j);
       }
     }
@@ -259,7 +273,7 @@ constexpr int kDirections[8][2] = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 
 int carve_channels(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng) {
   const int max_run = std::max(6, static_cast<int>(3.0 * config.feature_cells));
   const int reach = max_run + 2;
-  std::vector<int> dist;
+  WaterSearch search;
   int carved = 0;
   for (long long attempt = 0; attempt < 200LL * config.channels && carved < config.channels;
        ++attempt) {
@@ -287,7 +301,7 @@ int carve_channels(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng
     }
     const int run = static_cast<int>(cut.size());
     if (ends[0] < 0 || ends[1] < 0 || run < 3 || run > max_run) continue;
-    const int detour = water_distance(chart, ends[0], ends[1], 4 * run + 8, dist);
+    const int detour = water_distance(chart, ends[0], ends[1], 4 * run + 8, search);
     if (detour >= 0) continue;  // the waters already meet nearby: the cut would be no channel
     // A second lane beside the first, across the main direction of the cut.
     const int px = std::abs(ax) >= std::abs(ay) ? 0 : 1, py = 1 - px;
@@ -364,16 +378,20 @@ int place_bays(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng) {
 
 // One navigable body of water: water bodies cut off from the largest one are joined to it
 // by the shortest cut through land when they are large, and filled with land when small.
+constexpr int kMaxJoinRounds = 64;
 void connect_water(Chart& chart, const ArchipelagoConfig& config, ArchipelagoStats& stats) {
   // An island's area; capped at the largest chart, so that the conversion stays in range.
   const double island_area =
       std::min(config.feature_cells * config.feature_cells / 4.0, double(kMaxCells));
   const int join_min = std::max(12, static_cast<int>(island_area));
   const core::MotionRules rules{};
-  for (int round = 0; round < 64; ++round) {
+  for (int round = 0;; ++round) {
     const core::Grid grid = chart.to_grid(config.resolution_m);
     const core::WaterComponents components(grid, rules);
     if (components.count() <= 1) return;
+    // Each round joins one body; past kMaxJoinRounds the bodies left are filled, so the chart
+    // still has one body of water (a 2000 x 2000 chart stopped after 64 joins with 4,416 left).
+    const bool last_round = round >= kMaxJoinRounds;
     int main_id = 0;
     for (int id = 1; id < components.count(); ++id) {
       if (components.members(id).size() > components.members(main_id).size()) main_id = id;
@@ -384,7 +402,7 @@ void connect_water(Chart& chart, const ArchipelagoConfig& config, ArchipelagoSta
       if (id == main_id || static_cast<int>(components.members(id).size()) < join_min) continue;
       if (join_id < 0 || components.members(id).size() > components.members(join_id).size()) join_id = id;
     }
-    if (join_id < 0) {
+    if (join_id < 0 || last_round) {
       for (int id = 0; id < components.count(); ++id) {
         if (id == main_id) continue;
         for (int i : components.members(id)) chart.set_land(i, true);
