@@ -277,6 +277,8 @@ TEST(Archipelago, RejectsBadConfigsNamingTheField) {
   c = {};
   c.resolution_m = 0.0;
   expect_named(c, "resolution_m", "0");
+  c.resolution_m = 1e-300;  // written, and every radar window on it overflowed
+  expect_named(c, "resolution_m", "from 0.001 to 1e+06");
   c = {};
   c.land_share = 0.85;
   expect_named(c, "land_share", "0.85");

@@ -113,20 +113,27 @@ std::string with(const std::string& key, const std::string& value) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ChartLoaderBadInput,
-    ::testing::Values(BadChart{"no_image", without("image"), "image: missing required key"},
-                      BadChart{"no_resolution", without("resolution"), "resolution: missing"},
-                      BadChart{"no_origin", without("origin"), "origin: missing"},
-                      BadChart{"no_negate", without("negate"), "negate: missing"},
-                      BadChart{"no_occupied", without("occupied_thresh"), "occupied_thresh: missing"},
-                      BadChart{"text_resolution", with("resolution", "fine"), "resolution: expected a number"},
-                      BadChart{"zero_resolution", with("resolution", "0"), "resolution: must be a positive"},
-                      BadChart{"short_origin", with("origin", "[1, 2]"), "origin: expected [x, y, yaw]"},
-                      BadChart{"negate_two", with("negate", "2"), "negate: expected 0 or 1"},
-                      BadChart{"thresholds_crossed", with("free_thresh", "0.9"), "free_thresh: must be below"},
-                      BadChart{"bad_mode", with("mode", "fuzzy"), "mode: expected trinary, scale or raw"},
-                      BadChart{"missing_image", with("image", "nothere.png"), "does not exist"},
-                      BadChart{"not_yaml", "image: [unclosed\n", "not valid YAML"},
-                      BadChart{"not_a_mapping", "- 1\n- 2\n", "must be a mapping"}),
+    ::testing::Values(
+        BadChart{"no_image", without("image"), "image: missing required key"},
+        BadChart{"no_resolution", without("resolution"), "resolution: missing"},
+        BadChart{"no_origin", without("origin"), "origin: missing"},
+        BadChart{"no_negate", without("negate"), "negate: missing"},
+        BadChart{"no_occupied", without("occupied_thresh"), "occupied_thresh: missing"},
+        BadChart{"text_resolution", with("resolution", "fine"), "resolution: expected a number"},
+        BadChart{"zero_resolution", with("resolution", "0"),
+                 "resolution: expected metres per cell from 0.001 to 1e+06, got 0"},
+        // Read, printed as 0.000000, and every radar window overflowed.
+        BadChart{"vanishing_resolution", with("resolution", "1e-300"),
+                 "resolution: expected metres per cell from 0.001 to 1e+06, got 1e-300"},
+        BadChart{"huge_resolution", with("resolution", "1e300"),
+                 "resolution: expected metres per cell from 0.001 to 1e+06, got 1e+300"},
+        BadChart{"short_origin", with("origin", "[1, 2]"), "origin: expected [x, y, yaw]"},
+        BadChart{"negate_two", with("negate", "2"), "negate: expected 0 or 1"},
+        BadChart{"thresholds_crossed", with("free_thresh", "0.9"), "free_thresh: must be below"},
+        BadChart{"bad_mode", with("mode", "fuzzy"), "mode: expected trinary, scale or raw"},
+        BadChart{"missing_image", with("image", "nothere.png"), "does not exist"},
+        BadChart{"not_yaml", "image: [unclosed\n", "not valid YAML"},
+        BadChart{"not_a_mapping", "- 1\n- 2\n", "must be a mapping"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(ChartLoader, RejectsAFileThatIsNotAnImage) {

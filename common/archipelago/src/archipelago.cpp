@@ -46,8 +46,11 @@ std::optional<Problem> find_problem(const ArchipelagoConfig& c) {
     return Problem{"width", "width x height must be at most 4000000 cells, got " + std::to_string(c.width) +
                                 " x " + std::to_string(c.height) + " = " + std::to_string(cells)};
   }
-  if (!(c.resolution_m > 0.0) || c.resolution_m > 1e9) {
-    return Problem{"resolution_m", "expected a positive number of metres per cell, got " + number(c.resolution_m)};
+  // The cell sizes chart_io::load_chart reads back (kMinResolutionM, kMaxResolutionM).
+  if (!(c.resolution_m >= 0.001 && c.resolution_m <= 1e6)) {
+    return Problem{"resolution_m",
+                   "expected metres per cell from 0.001 to 1e+06 (what a chart may declare), got " +
+                       number(c.resolution_m)};
   }
   if (!(c.land_share >= 0.0 && c.land_share <= 0.8)) {
     return Problem{"land_share", "expected a share of land cells in [0, 0.8], got " + number(c.land_share)};

@@ -5,9 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <optional>
-#include <utility>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <sstream>
+#include <utility>
 
 #include "usv/config/config_node.hpp"
 
@@ -88,9 +89,12 @@ ChartMetadata read_metadata(const std::filesystem::path& yaml_path) {
   if (image.empty()) doc.fail("image", "must name an image file");
   m.image_path = doc.resolve_path(image).string();
   m.resolution = doc.required<double>("resolution");
-  if (!(m.resolution > 0.0) || !std::isfinite(m.resolution)) {
-    doc.fail("resolution", "must be a positive number of metres per cell, got " +
-                               std::to_string(m.resolution));
+  // A millimetre to a thousand kilometres a cell: outside that no radar, move or scale bar is
+  // meaningful (1e-300 was read, printed as 0.000000, and every radar window overflowed).
+  if (!(m.resolution >= kMinResolutionM && m.resolution <= kMaxResolutionM)) {
+    std::ostringstream got;
+    got << m.resolution;
+    doc.fail("resolution", "expected metres per cell from 0.001 to 1e+06, got " + got.str());
   }
   const auto origin = doc.required<std::vector<double>>("origin");
   if (origin.size() != 3) {

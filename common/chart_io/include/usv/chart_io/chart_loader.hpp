@@ -52,6 +52,9 @@ class ChartError : public std::runtime_error {
 // decoding it, and the tools that write charts refuse to make one.
 constexpr long long kMaxChartCells = 1LL << 26;
 
+// The cell sizes a chart may declare (`resolution`, metres).
+constexpr double kMinResolutionM = 0.001, kMaxResolutionM = 1e6;
+
 Chart load_chart(const std::filesystem::path& yaml_path);
 
 // Pixel values to occupancy, as map_server does (exposed for tests).
