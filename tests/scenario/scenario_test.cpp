@@ -329,6 +329,10 @@ TEST(NoGoZones, ZonesThatCoverEveryWaterCellAreAnErrorNamingThem) {
   EXPECT_NE(all.find("s.yaml: no_go_zones: the zones cover every water cell of the chart"),
             std::string::npos)
       << all;
+  // Vertices at 1e300 m overflowed the point-in-polygon test in doubles: it held no cell centre.
+  const auto far = error_of(
+      [&] { load(dir, "no_go_zones: [{polygon: [[1e300, 0], [0, 1e300], [-1e300, -1e300]]}]\n"); });
+  EXPECT_NE(far.find("the zones cover every water cell"), std::string::npos) << far;
 }
 
 TEST(NoGoZones, NameAShortPolygonAZoneOffTheChartAndLatLonWithoutGeo) {

@@ -97,7 +97,10 @@ core::Grid burn_no_go_zones(const core::Grid& chart, const std::vector<NoGoZone>
         for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
           const auto& [xi, yi] = poly[i];
           const auto& [xj, yj] = poly[j];
-          if ((yi > py) != (yj > py) && px < (xj - xi) * (py - yi) / (yj - yi) + xi)
+          // In long double: with vertices far off the chart (1e300 m) the product overflowed a
+          // double, and a zone round the whole chart held no cell centre.
+          using L = long double;
+          if ((yi > py) != (yj > py) && px < (L(xj) - xi) * (L(py) - yi) / (L(yj) - yi) + xi)
             inside = !inside;
         }
         if (!inside) continue;
