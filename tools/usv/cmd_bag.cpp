@@ -212,7 +212,8 @@ int bag_play(const Args& argv) {
   args.option("--ack-timeout", "S",
               "how long to wait for the acknowledgements (exit 1 if some are missing)", "10");
   args.option("--domain", "ID", "DDS domain (default: ROS_DOMAIN_ID, else 0)");
-  args.flag("--no-progress", "no progress bar on stderr (recorded seconds played, per pass)");
+  args.flag("--no-progress",
+            "no progress line on stderr (rosbag2's: bag time, seconds played of the total)");
   args.parse(argv);
 
   bag::PlayerOptions o;

@@ -229,8 +229,6 @@ std::vector<std::pair<int, int>> line4(int x0, int y0, int x1, int y1) {
   return cells;
 }
 
-// Length of the shortest 4-connected water path from a to b, or -1 when it is longer than
-// limit steps.
 // A bounded search's scratch, kept between searches: only the cells a search reached are reset
 // before the next (resetting the whole chart for every attempt made 10,000 channels on a chart of
 // 2000 x 2000 cells take two minutes).
@@ -239,6 +237,8 @@ struct WaterSearch {
   std::vector<int> reached;  // the cells whose dist is set
 };
 
+// Length of the shortest 4-connected water path from a to b, or -1 when it is longer than
+// limit steps.
 int water_distance(const Chart& chart, int a, int b, int limit, WaterSearch& search) {
   std::vector<int>& dist = search.dist;
   if (dist.size() != static_cast<std::size_t>(chart.size()))
@@ -379,9 +379,11 @@ int place_bays(Chart& chart, const ArchipelagoConfig& config, core::Rng& rng) {
   return placed;
 }
 
+// Bodies joined one a round, at most; the rest are then filled.
+constexpr int kMaxJoinRounds = 64;
+
 // One navigable body of water: water bodies cut off from the largest one are joined to it
 // by the shortest cut through land when they are large, and filled with land when small.
-constexpr int kMaxJoinRounds = 64;
 void connect_water(Chart& chart, const ArchipelagoConfig& config, ArchipelagoStats& stats) {
   // An island's area; capped at the largest chart, so that the conversion stays in range.
   const double island_area =
