@@ -49,6 +49,11 @@ int run_launch(const Args& argv) {
   ctx.bin_dir = own_bin_dir();
   // std::filesystem::absolute throws filesystem_error for an empty path.
   if (args.get("--out").empty()) args.fail("--out: expected a folder, got an empty path");
+  // A file there failed only in the logger, which was respawned three times before the graph gave
+  // up.
+  if (std::error_code ec; std::filesystem::exists(args.get("--out"), ec) &&
+                          !std::filesystem::is_directory(args.get("--out"), ec))
+    args.fail("--out: " + args.get("--out") + " is a file; expected a folder");
   ctx.out_dir = std::filesystem::absolute(args.get("--out")).string();
   ctx.domain_id = resolve_domain(args.get_optional("--domain"));
   for (const auto& kv : args.rest_values()) {
@@ -61,7 +66,9 @@ int run_launch(const Args& argv) {
 
   launch::LauncherOptions options;
   options.domain_id = ctx.domain_id;
-  options.grace = std::chrono::milliseconds(args.get_int_at_least("--grace-ms", 100));
+  // At most a day: compared in nanoseconds, 9e18 ms overflowed and every node was sent SIGTERM at
+  // once.
+  options.grace = std::chrono::milliseconds(args.get_int_between("--grace-ms", 100, 86'400'000));
   launch::Launcher launcher(std::move(description), options);
   const int rc = launcher.run();
   for (const auto& e : launcher.exits()) {
