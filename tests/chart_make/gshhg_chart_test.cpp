@@ -11,6 +11,7 @@
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/geo/geo_reference.hpp"
+#include "usv/process/child.hpp"
 
 using namespace usv;
 
@@ -140,6 +141,39 @@ TEST(MakeLandMask, ZhoushanOnUtmHasTheLandOfTheDegreeChart) {
   EXPECT_NEAR(mask.land_share(), 1.0 - made.water_share, 1e-12);
 }
 
+// GMT takes much longer over a large box in one piece than in tiles, so the fine mask is made
+// in tiles, several at once; each pixel is rasterised on its own, so the chart must not depend
+// on either (every shipped chart remade with 97-pixel tiles is byte for byte the same, too).
+TEST(MakeLandMask, TheSameMaskInTilesOfAnySizeAndAnyNumberAtOnce) {
+  const auto grid = chart_make::plan_utm_grid(kZhoushan, 102);
+  const auto whole = chart_make::make_land_mask(kZhoushan, grid);
+  std::vector<std::pair<int, int>> reports;
+  chart_make::MaskOptions tiled;
+  tiled.jobs = 3;
+  tiled.tile_pixels = 211;
+  tiled.on_tile = [&](int done, int total) { reports.emplace_back(done, total); };
+  const auto in_tiles = chart_make::make_land_mask(kZhoushan, grid, tiled);
+  EXPECT_EQ(in_tiles.land, whole.land);
+  EXPECT_GT(whole.land_share(), 0.1);
+  // 172 x 84 cells, 4 fine pixels a side each (and one more each side): 4 x 2 tiles of 211.
+  ASSERT_EQ(reports.size(), 9u);
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    EXPECT_EQ(reports[i], std::make_pair(static_cast<int>(i), 8));
+  }
+}
+
+// Tiles of 97 over Bergen at 500 m left a last tile one pixel wide, which GDAL's netCDF
+// driver refuses ("1-pixel width/height files not supported"): the grid is split evenly.
+TEST(MakeLandMask, NoTileIsTooThinToRead) {
+  const auto region = chart_make::parse_region("4.8/5.4/60.2/60.5");
+  const auto grid = chart_make::plan_utm_grid(region, 500);
+  chart_make::MaskOptions tiled;
+  tiled.jobs = 2;
+  tiled.tile_pixels = 97;
+  EXPECT_EQ(chart_make::make_land_mask(region, grid, tiled).land,
+            chart_make::make_land_mask(region, grid).land);
+}
+
 // Before, a region across the antimeridian was refused; the fine mask's lat/lon box must be
 // one interval across 180 (PROJ's longitudes jump from 180 to -180 there).
 TEST(MakeLandMask, TaveuniAcrossTheAntimeridianIsOneIslandOnBothSides) {
@@ -185,6 +219,44 @@ TEST(MakeLandMask, ATmpdirThatIsNoFolderIsAnErrorNamingIt) {
   } else {
     unsetenv("TMPDIR");
   }
+}
+
+// One GMT run failing among several (here a gmt on PATH that fails for the third tile, as a
+// missing GSHHG file would): the error carries what GMT said, the runs still going are
+// stopped, and no temporary folder is left.
+TEST(MakeLandMask, AFailedTileIsAnErrorWithGmtsWordsAndLeavesNothingBehind) {
+  usv::testing::TempDir dir;
+  const auto real_gmt = process::find_on_path("gmt");
+  ASSERT_FALSE(real_gmt.empty());
+  const auto bin = dir.path() / "bin";
+  std::filesystem::create_directories(bin);
+  const auto fake = dir.write(
+      "bin/gmt",
+      "#!/bin/sh\ncase \"$*\" in *tile_2/*) echo 'grdlandmask: cannot find GSHHG file' >&2; "
+      "exit 1;; esac\nexec " +
+          real_gmt.string() + " \"$@\"\n");
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  const auto tmp = dir.path() / "tmp";
+  std::filesystem::create_directories(tmp);
+  const std::string path_before = std::getenv("PATH");
+  const char* tmp_before = std::getenv("TMPDIR");
+  const std::string tmp_kept = tmp_before ? tmp_before : "";
+  setenv("PATH", (bin.string() + ":" + path_before).c_str(), 1);
+  setenv("TMPDIR", tmp.c_str(), 1);
+  chart_make::MaskOptions tiled;
+  tiled.jobs = 2;
+  tiled.tile_pixels = 97;
+  const auto e = error_of<chart_make::ChartMakeError>([&] {
+    chart_make::make_land_mask(kZhoushan, chart_make::plan_utm_grid(kZhoushan, 102), tiled);
+  });
+  setenv("PATH", path_before.c_str(), 1);
+  tmp_before ? setenv("TMPDIR", tmp_kept.c_str(), 1) : unsetenv("TMPDIR");
+  EXPECT_EQ(e.rfind("gmt grdlandmask failed (is gmt-gshhg-full installed?): grdlandmask: cannot "
+                    "find GSHHG file",
+                    0),
+            0u)
+      << e;
+  EXPECT_TRUE(std::filesystem::is_empty(tmp));
 }
 
 TEST(WriteChart, RefusesAnOutputThatIsNotYaml) {

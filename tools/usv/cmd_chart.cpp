@@ -7,12 +7,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <thread>
 
 #include "commands.hpp"
 #include "usv/chart_import/chart_import.hpp"
 #include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_make/gshhg_chart.hpp"
 #include "usv/cli/args.hpp"
+#include "usv/cli/progress.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/core/belief_map.hpp"
 #include "usv/core/radar.hpp"
@@ -54,12 +57,29 @@ int make(const Args& argv) {
   args.option("-o", "NAME.yaml", "the chart YAML to write (NAME.png goes beside it)", std::nullopt,
               true);
   args.option("--max-cells", "N", "largest grid side allowed", "4096");
+  args.option("--jobs", "N",
+              "GMT runs at once (default: one a core); the chart is the same for any");
+  args.option("--tile-pixels", "N",
+              "GMT rasterises the shoreline in tiles of N x N pixels, 4 a cell side; the chart is "
+              "the same for any",
+              "1024");
   args.parse(argv);
   args.get_output_file("-o");  // before GMT's minutes of work
   const auto region = chart_make::parse_region(args.get("--region"));
   const double cell = args.get_double("--cell");
   const auto grid = chart_make::plan_utm_grid(region, cell, args.get_int_in("--max-cells", 2));
-  const auto mask = chart_make::make_land_mask(region, grid);
+  chart_make::MaskOptions mask_options;
+  mask_options.jobs = args.has("--jobs")
+                          ? args.get_int_in("--jobs", 1, 256)
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  mask_options.tile_pixels = args.get_int_in("--tile-pixels", 16, 65536);
+  std::optional<cli::ProgressBar> progress;  // only for a mask of more than one tile
+  mask_options.on_tile = [&](int done, int total) {
+    if (total < 2) return;
+    if (!progress) progress.emplace(total, "tiles");
+    done < total ? progress->update(done) : progress->finish();
+  };
+  const auto mask = chart_make::make_land_mask(region, grid, mask_options);
   std::string command = "usv chart make --region " + args.get("--region") + " --cell " +
                         args.get("--cell") + " -o " +
                         std::filesystem::path(args.get("-o")).filename().string();

@@ -1,6 +1,5 @@
 #include "usv/chart_make/gshhg_chart.hpp"
 
-#include <gdal_priv.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "shoreline_tiles.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/geo/geo_reference.hpp"
 #include "usv/process/child.hpp"
@@ -72,13 +72,6 @@ struct TempDir {
   }
   std::filesystem::path path;
 };
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The region's central longitude in [-180, 180), also for a region whose east passes 180.
 double centre_longitude(const Region& r) {
@@ -195,7 +188,7 @@ double LandMask::land_share() const {
   return static_cast<double>(std::count(land.begin(), land.end(), 1)) / static_cast<double>(land.size());
 }
 
-LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
+LandMask make_land_mask(const Region& region, const UtmGrid& grid, const MaskOptions& options) {
   const auto gmt = process::find_on_path("gmt");
   if (gmt.empty()) throw ChartMakeError("gmt not found on PATH (apt-get install gmt gmt-gshhg-full)");
   const geo::UtmProjection utm(grid.epsg);
@@ -212,36 +205,28 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
   const double widest_lat = (south <= 0 && north >= 0) ? 0.0 : std::min(std::abs(south), std::abs(north));
   const double dlon = dlat / std::cos(widest_lat * kPi / 180.0);
   west -= dlon, east += dlon, south -= dlat, north += dlat;
+  // GMT is given the box and the pixel size to 10 digits, and fits a whole number of pixels
+  // into the box (the same pixels as when it was one run); the grid is what it then rasterises.
+  detail::FineGrid fine_grid;
+  fine_grid.west = std::strtod(num(west).c_str(), nullptr);
+  fine_grid.east = std::strtod(num(east).c_str(), nullptr);
+  fine_grid.south = std::strtod(num(south).c_str(), nullptr);
+  fine_grid.north = std::strtod(num(north).c_str(), nullptr);
   const double fine_pixels = (east - west) / dlon * ((north - south) / dlat);
   if (fine_pixels > kMaxFinePixels) {
     throw ChartMakeError("the shoreline mask for this grid would have " + num(fine_pixels) + " pixels (limit " +
                          num(kMaxFinePixels) + "): choose a larger --cell or a smaller --region");
   }
+  fine_grid.columns =
+      std::llround((fine_grid.east - fine_grid.west) / std::strtod(num(dlon).c_str(), nullptr));
+  fine_grid.rows =
+      std::llround((fine_grid.north - fine_grid.south) / std::strtod(num(dlat).c_str(), nullptr));
 
   TempDir tmp;
-  const auto mask_path = tmp.path / "mask.nc";
-  const auto log_path = tmp.path / "gmt.log";
-  // Run in the temporary folder: GMT writes a gmt.history into its working folder.
-  auto child = process::spawn({gmt.string(), "grdlandmask",
-                               "-R" + num(west) + "/" + num(east) + "/" + num(south) + "/" + num(north),
-                               "-I" + num(dlon) + "/" + num(dlat), "-r", "-Df", "-N0/1", "-G" + mask_path.string()},
-                              {process::SpawnOptions::Output::kTruncateToFile, log_path, {}, true, tmp.path});
-  if (child.wait().shell_code() != 0) {
-    throw ChartMakeError("gmt grdlandmask failed (is gmt-gshhg-full installed?): " + read_text(log_path));
-  }
-
-  GDALAllRegister();
-  std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(GDALOpen(mask_path.c_str(), GA_ReadOnly)));
-  if (!ds || ds->GetRasterCount() < 1) throw ChartMakeError("GDAL cannot read the mask GMT wrote: " + mask_path.string());
-  double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None || gt[2] != 0.0 || gt[4] != 0.0) {
-    throw ChartMakeError("the mask GMT wrote has no north-up geotransform");
-  }
-  const int fw = ds->GetRasterXSize(), fh = ds->GetRasterYSize();
-  std::vector<std::uint8_t> fine(static_cast<std::size_t>(fw) * fh);
-  if (ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, fw, fh, fine.data(), fw, fh, GDT_Byte, 0, 0) != CE_None) {
-    throw ChartMakeError("GDAL failed to read the mask GMT wrote");
-  }
+  const std::vector<std::uint8_t> fine =
+      detail::rasterise_shoreline(gmt, fine_grid, options, tmp.path);
+  const long long fw = fine_grid.columns, fh = fine_grid.rows;
+  const double fine_dlon = fine_grid.dlon(), fine_dlat = fine_grid.dlat();
 
   LandMask mask;
   mask.grid = grid;
@@ -259,10 +244,13 @@ LandMask make_land_mask(const Region& region, const UtmGrid& grid) {
     utm.to_lon_lat(cx, cy);
     unwrap_longitudes(cx, lon_c);
     for (int col = 0; col < grid.width; ++col) {
-      const int fx = static_cast<int>(std::floor((cx[col] - gt[0]) / gt[1]));
-      const int fy = static_cast<int>(std::floor((cy[col] - gt[3]) / gt[5]));
+      const long long fx =
+          static_cast<long long>(std::floor((cx[col] - fine_grid.west) / fine_dlon));
+      const long long fy =
+          static_cast<long long>(std::floor((cy[col] - fine_grid.north) / -fine_dlat));
       if (fx < 0 || fy < 0 || fx >= fw || fy >= fh) throw ChartMakeError("a cell centre fell outside the shoreline mask");
-      mask.land[static_cast<std::size_t>(row) * grid.width + col] = fine[static_cast<std::size_t>(fy) * fw + fx] ? 1 : 0;
+      mask.land[static_cast<std::size_t>(row) * grid.width + col] =
+          fine[static_cast<std::size_t>(fy * fw + fx)] ? 1 : 0;
     }
   }
   return mask;

@@ -6,7 +6,8 @@
 //      (EPSG:326zz north of the equator, 327zz south) and the grid covers its bounding
 //      box, snapped to whole cells;
 //   2. GMT's `grdlandmask` rasterises the shoreline in degrees, four times finer than a
-//      cell, over the lat/lon box that holds the grid;
+//      cell, over the lat/lon box that holds the grid (in tiles, several at once: a
+//      large box takes GMT much longer in one piece than in many);
 //   3. each cell takes the land/water value of the fine pixel under its centre (the
 //      pixel registration grdlandmask itself uses), found through GDAL/PROJ's inverse
 //      UTM;
@@ -14,6 +15,7 @@
 //      projection and the grid's place in it (see chart_io/chart_info.hpp).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,9 +69,18 @@ struct LandMask {
   double land_share() const;
 };
 
+// How the fine mask is made; the mask is the same whatever these are.
+struct MaskOptions {
+  int jobs = 1;  // grdlandmask runs at once
+  long long tile_pixels =
+      1024;  // fine pixels along a tile's side (the fastest on the Aegean at 50 m)
+  // After each tile (and once with 0 before the first): tiles done, tiles in all.
+  std::function<void(int done, int total)> on_tile;
+};
+
 // Runs grdlandmask (needs `gmt` on PATH and the full-resolution GSHHG data) and samples
 // it onto `grid`. Throws ChartMakeError naming what is missing or what GMT said.
-LandMask make_land_mask(const Region& region, const UtmGrid& grid);
+LandMask make_land_mask(const Region& region, const UtmGrid& grid, const MaskOptions& options = {});
 
 // Writes NAME.png and NAME.yaml (`yaml_path` names the YAML; the PNG goes beside it).
 // `source` says in the YAML's first comment what the land came from.
