@@ -56,4 +56,17 @@ PY
 )"
 check "vs_baseline agrees with a recount of the episode files ($recount)" "[ '$recount' = 0 ]"
 check "a picture per chart and mode" "[ -s '$tmp/out/zhoushan_known.png' ] && [ -s '$tmp/out/zhoushan_unknown.png' ]"
-[ "$fails" -eq 0 ] || { echo "$out"; cat "$md"; exit 1; }
+check "no warning when every pair is within the step limit" "! grep -q WARN <<<\"\$out\""
+
+# Pairs at least 3 km apart on 102 m cells, and 10 moves: none can be reached, and the suite says so.
+sed 's/^step_limit: 400/step_limit: 10/' "$share/config/scenarios/zhoushan_random.yaml" |
+  sed "s|^chart: ../charts/|chart: $share/config/charts/|" > "$tmp/short.yaml"
+sed "s|^scenarios: .*|scenarios: [$tmp/short.yaml]|; s/^episodes: 12/episodes: 3/" "$tmp/suite.yaml" > "$tmp/short_suite.yaml"
+short="$("$bin/usv" suite --config "$tmp/short_suite.yaml" --out "$tmp/short_out" 2>&1)"
+check "a suite of pairs beyond the step limit runs" "[ $? -eq 0 ]"
+check "and warns once, naming the chart and the scenario" \
+  "[ \"\$(grep -c WARN <<<\"\$short\")\" = 1 ] && grep -qF '[WARN] zhoushan: 3 of 3 pairs have their goal farther along the water than 10 moves can go (step_limit of $tmp/short.yaml)' <<<\"\$short\""
+one="$("$bin/usv" eval --planner astar --scenario "$tmp/short.yaml" --episodes 2 --quiet 2>&1)"
+check "usv eval warns the same" \
+  "grep -qF '[WARN] 2 of 2 episodes had their goal farther along the water than 10 moves can go (step_limit of $tmp/short.yaml)' <<<\"\$one\""
+[ "$fails" -eq 0 ] || { echo "$out"; echo "$short"; echo "$one"; cat "$md"; exit 1; }

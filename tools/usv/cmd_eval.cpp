@@ -155,6 +155,15 @@ int run_eval(const Args& argv) {
   }
   const auto summary = eval::summarise(report.episodes);
   std::cout << eval::format_summary(summary) << "\n";
+  const int step_limit = scenario.episode.step_limit;
+  if (const int beyond =
+          eval::episodes_beyond_step_limit(report.episodes, chart.grid.resolution(), step_limit)) {
+    std::cerr
+        << "[WARN] " << beyond << " of " << report.episodes.size()
+        << " episodes had their goal farther along the water than " << step_limit
+        << " moves can go (step_limit of " << scenario.file
+        << "): no planner can reach it; bound start_goal.max_separation_m or raise step_limit\n";
+  }
   if (auto out = args.get_optional("--json")) {
     eval::write_json_file(*out, eval::to_json(report));
     std::cout << "wrote " << *out << "\n";

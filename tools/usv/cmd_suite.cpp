@@ -93,6 +93,19 @@ int run_suite(const Args& argv) {
         const auto report =
             eval::run_evaluation(world, k.mode, c.chart.name, c.scenario, *planner, options);
         rows.push_back(eval::make_suite_row(p.name, report));
+        // Every planner and mode of a chart runs the same pairs: one warning a chart.
+        if (ki == 0 && &p == &suite.planners.front()) {
+          const int step_limit = c.scenario.episode.step_limit;
+          if (const int beyond = eval::episodes_beyond_step_limit(
+                  report.episodes, c.grid->resolution(), step_limit)) {
+            std::cerr << "[WARN] " << c.chart.name << ": " << beyond << " of "
+                      << report.episodes.size()
+                      << " pairs have their goal farther along the water than " << step_limit
+                      << " moves can go (step_limit of " << c.scenario.file
+                      << "): no planner can reach it; bound start_goal.max_separation_m or raise "
+                         "step_limit\n";
+          }
+        }
         eval::write_json_file(out / "runs" / (c.chart.name + "_" + mode + "_" + p.name + ".json"),
                               eval::to_json(report));
         if (p.name == suite.picture) {

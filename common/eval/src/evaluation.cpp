@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "usv/core/percentile.hpp"
 #include "usv/planning/grid_search.hpp"
@@ -13,6 +14,14 @@ double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, 
                         core::Cell goal) {
   const auto found = planning::shortest_path(grid, rules, start, goal, 1.0);
   return found ? found->length_m : 0.0;
+}
+
+int episodes_beyond_step_limit(const std::vector<EpisodeRecord>& episodes, double resolution_m,
+                               int step_limit) {
+  const double reach_m = step_limit * std::sqrt(2.0) * resolution_m;
+  return static_cast<int>(
+      std::count_if(episodes.begin(), episodes.end(),
+                    [&](const EpisodeRecord& e) { return e.optimal_length_m > reach_m; }));
 }
 
 EpisodeRecord run_episode(core::Episode& env, planning::Planner& planner, core::StartGoal pair,

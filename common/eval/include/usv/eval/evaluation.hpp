@@ -18,6 +18,12 @@ namespace usv::eval {
 double optimal_length_m(const core::Grid& grid, const core::MotionRules& rules, core::Cell start,
                         core::Cell goal);
 
+// How many of `episodes` no planner could finish: the goal is farther along the water than
+// `step_limit` moves can go, each at most a diagonal of a cell (e.g. a scenario of random
+// pairs without max_separation_m given a chart far larger than its own).
+int episodes_beyond_step_limit(const std::vector<EpisodeRecord>& episodes, double resolution_m,
+                               int step_limit);
+
 // One moment of an episode, for pictures: before each move, after the planner chose it
 // (so its belief holds this step's scan), and once more when the episode has ended
 // (`action` empty, env.done()).
