@@ -210,6 +210,52 @@ TEST(BagCli, PlayShowsWhereItIsUnlessToldNot) {
   EXPECT_NE(quiet.output.find("published 50 messages"), std::string::npos) << quiet.output;
 }
 
+// rosbag2's --playback-duration: from the first message at 1 us, 10 us of the recording are
+// the messages at 1..11 us.
+TEST(BagCli, PlayPlaysOnlyThePlaybackDuration) {
+  TempDir dir;
+  const std::string good = good_file(dir, usv::bag::Compression::kNone);
+  const std::string domain = std::to_string(usv::testing::claim_domain());
+  const Result r =
+      usv_bag_cli({"play", good, "--discovery-settle", "0", "--domain", domain, "--no-progress",
+                   "--playback-duration", "0.00001", "--remap", "rt/m:=/elsewhere/m"});
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("published 11 messages"), std::string::npos) << r.output;
+}
+
+TEST(BagCli, PlayRefusesARemapOrDurationItCannotPlay) {
+  TempDir dir;
+  const std::string good = good_file(dir, usv::bag::Compression::kNone);
+  // Two topics, for two remapped onto one name.
+  const std::string two = dir.file("two.mcap");
+  {
+    usv::bag::McapWriter w(two, {});
+    const auto schema =
+        w.add_schema("pkg::msg::M", "omgidl",
+                     std::string("module pkg { module msg { struct M { uint32 a; }; }; };"));
+    usv::bag::KeyValueMap md = {{"dds_type_name", "pkg::msg::dds_::M_"}};
+    const std::uint8_t data[8] = {0, 1, 0, 0, 7, 0, 0, 0};
+    w.write(w.add_channel(schema, "/a", "cdr", md), 1000, 1000, data, sizeof data);
+    w.write(w.add_channel(schema, "/b", "cdr", md), 2000, 2000, data, sizeof data);
+    w.close();
+  }
+  const auto usage = [&](const std::vector<std::string>& args, const std::string& problem) {
+    std::vector<std::string> argv = {"play"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const Result r = usv_bag_cli(argv);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(problem), std::string::npos) << r.output;
+  };
+  usage({good, "--remap", "m"}, "--remap: ");
+  usage({good, "--remap", "rt/m:=/a", "--remap", "rt/m:=/b"}, "--remap: rt/m is remapped twice");
+  usage({good, "--playback-duration", "-1"}, "--playback-duration");
+  usage({good, "--playback-duration", "nan"}, "--playback-duration");
+  const Result missing = usv_bag_cli({"play", good, "--remap", "/n:=/x"});
+  expect_clear_error(missing, good, "--remap /n:=/x: /n is not a topic of " + good);
+  const Result onto_one = usv_bag_cli({"play", two, "--remap", "/a:=/b"});
+  expect_clear_error(onto_one, "--remap", "/a and /b would both be played on /b");
+}
+
 TEST(BagCli, InfoReadsAGoodFile) {
   TempDir dir;
   const std::string good = good_file(dir, usv::bag::Compression::kZstd);

@@ -149,6 +149,63 @@ TEST_F(LosslessPlayback, PlayIntoARunningRecorderDeliversEveryMessageOnEveryTopi
   std::cout << passed << " of " << n << " repeats delivered every message" << std::endl;
 }
 
+// rosbag2's --remap and --playback-duration: /usv/state arrives as /replay/state, byte for
+// byte, nothing on /usv/state; and only the messages of the first part of the recording.
+TEST_F(LosslessPlayback, PlayRemapsATopicAndPlaysOnlyTheDurationAsked) {
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const Recording original = usv::testing::load_recording(run_->bag);
+  std::uint64_t first = ~std::uint64_t{0}, last = 0;
+  for (const auto& [topic, messages] : original.messages) {
+    first = std::min(first, messages.front().log_time);
+    last = std::max(last, messages.back().log_time);
+  }
+  ASSERT_GT(last, first);
+  // A window ending halfway through the states (the graph is up some time before the first),
+  // midway between that state and the next message of any topic, so that rounding the
+  // duration to nanoseconds cannot move a message across its end.
+  const auto& states = original.messages.at("/usv/state");
+  const std::uint64_t middle_state = states[states.size() / 2].log_time;
+  std::uint64_t next = last;
+  for (const auto& [topic, messages] : original.messages) {
+    for (const auto& m : messages) {
+      if (m.log_time > middle_state) next = std::min(next, m.log_time);
+    }
+  }
+  ASSERT_GT(next, middle_state + 2);
+  const auto window_end = middle_state + (next - middle_state) / 2;
+  const double duration_s = static_cast<double>(window_end - first) / 1e9;
+  Recording want;
+  for (const auto& [topic, messages] : original.messages) {
+    for (const auto& m : messages) {
+      if (m.log_time <= window_end)
+        want.messages[topic == "/usv/state" ? "/replay/state" : topic].push_back(m);
+    }
+  }
+  ASSERT_GT(want.count("/replay/state"), 10u);
+  ASSERT_LT(want.count("/replay/state"), original.count("/usv/state"));
+
+  const int domain = usv::testing::unique_domain(63);
+  const fs::path out = dir_->path() / "remapped";
+  const fs::path log = dir_->path() / "remapped.log";
+  auto recorder = start_recorder(out, domain, log);
+  std::string play_out;
+  char duration[32];
+  std::snprintf(duration, sizeof duration, "%.9f", duration_s);
+  const int play_status = usv::testing::run_command(
+      {bin_dir() + "/usv", "bag", "play", run_->bag.string(), "--domain", std::to_string(domain),
+       "--remap", "/usv/state:=/replay/state", "--playback-duration", duration, "--no-progress"},
+      &play_out);
+  ASSERT_EQ(stop(*recorder), 0) << read_text(log);
+  EXPECT_EQ(play_status, 0) << play_out;
+  const Recording replayed = usv::testing::load_recording(out);
+  EXPECT_EQ(replayed.count("/usv/state"), 0u) << counts(replayed);
+  EXPECT_EQ(replayed.types.at("/replay/state"), original.types.at("/usv/state"));
+  EXPECT_TRUE(same_messages(want, replayed));
+  for (const auto& [topic, messages] : replayed.messages) {
+    EXPECT_EQ(messages.size(), want.count(topic)) << topic << ": nothing past the window";
+  }
+}
+
 // A recorder and a logger join the graph while it runs, both cores kept busy: the recorder gets
 // the chart and every episode event from its first one to the last, byte for byte as a recorder
 // that was there from the start; the logger's episodes are the live logger's.

@@ -16,6 +16,7 @@
 #include "usv/cli/args.hpp"
 #include "usv/dds/domain.hpp"
 #include "usv/dds/shutdown.hpp"
+#include "usv/names/names.hpp"
 
 namespace usv::tools {
 
@@ -196,6 +197,10 @@ int bag_play(const Args& argv) {
   args.flag("--loop", "play again from the start when done");
   args.multi_option("--topics", "TOPIC", "play only this topic (repeatable)");
   args.option("--start-offset", "S", "start this many seconds into the recording", "0");
+  args.option("--playback-duration", "S",
+              "play only this many seconds of the recording from the offset (default: to the end)");
+  args.multi_option("--remap", "FROM:=TO",
+                    "play the recorded topic FROM on TO, as rosbag2's --remap (repeatable)");
   args.flag("--clock", "publish rosgraph_msgs/Clock with the playback time on /clock");
   args.option("--clock-rate", "HZ", "how often --clock publishes", "40");
   args.option("--delay", "S", "wait this long after creating the writers", "0");
@@ -225,6 +230,17 @@ int bag_play(const Args& argv) {
   for (const auto& t : args.get_all("--topics")) o.topics.insert(t);
   o.start_offset_s = args.get_double("--start-offset");
   if (o.start_offset_s < 0) args.fail("--start-offset: expected >= 0");
+  if (args.has("--playback-duration"))
+    o.playback_duration_s = args.get_double_in("--playback-duration", 0, kMaxSeconds);
+  for (const auto& rule : args.get_all("--remap")) {
+    try {
+      const auto r = names::parse_remap(rule);
+      if (!o.remap.emplace(r.from, r.to).second)
+        args.fail("--remap: " + r.from + " is remapped twice");
+    } catch (const names::NameError& e) {
+      args.fail(std::string("--remap: ") + e.what());
+    }
+  }
   o.clock = args.flag_set("--clock");
   o.clock_hz = args.get_double_in("--clock-rate", bag::kMinClockHz, bag::kMaxClockHz);
   o.delay_s = args.get_double_in("--delay", 0, kMaxSeconds);

@@ -44,6 +44,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 using usv::dds::dds_topic_name;
+using usv::dds::ros_topic_name;
 
 // "a::b::C" (an omgidl schema name) or "a/b/C" (ros2msg, as rosbag2 writes) -> "a::b::dds_::C_",
 // the name fastddsgen -typeros2 and ROS 2 register, for files that do not store dds_type_name.
@@ -101,6 +102,7 @@ struct Player::Impl {
   PlayerOptions options;
   std::vector<std::unique_ptr<McapReader>> readers;
   std::set<std::string> topics;  // normalised filter
+  std::map<std::string, std::string> played_as;  // recorded DDS name -> played DDS name (--remap)
 
   struct Out {
     dds::DataWriter* writer = nullptr;
@@ -133,6 +135,13 @@ struct Player::Impl {
   std::optional<std::pair<Clock::time_point, Timestamp>> clock_origin;
 
   bool selected(const std::string& topic) const { return topics.empty() || topics.count(topic); }
+
+  // The DDS name a recorded channel's topic is played on.
+  std::string played(const std::string& recorded_topic) const {
+    const std::string recorded = dds_topic_name(recorded_topic);
+    const auto it = played_as.find(recorded);
+    return it == played_as.end() ? recorded : it->second;
+  }
 
   dds::DataWriter* make_writer(const std::string& topic, const std::string& type_name,
                                const std::optional<ChannelQos>& recorded) {
@@ -349,7 +358,7 @@ struct Player::Impl {
       before.end_time = offset_time - 1;
       for (auto& r : readers) {
         r->for_each_message(before, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
-          auto it = outs.find(dds_topic_name(c.topic));
+          auto it = outs.find(played(c.topic));
           if (it != outs.end() && it->second.latched) last[it->first] = m.data;
         });
       }
@@ -358,9 +367,17 @@ struct Player::Impl {
         ++stats.latched_primed;
       }
     }
+    // The end of the window --playback-duration plays, saturated as the offset is.
+    Timestamp end_time = std::numeric_limits<Timestamp>::max();
+    if (options.playback_duration_s >= 0) {
+      const double duration_ns = options.playback_duration_s * 1e9;
+      const double room_ns =
+          static_cast<double>(std::numeric_limits<Timestamp>::max() - offset_time);
+      if (duration_ns < room_ns / 2) end_time = offset_time + static_cast<Timestamp>(duration_ns);
+    }
     PlayProgress progress;
     progress.pass = ++passes;
-    const Timestamp last = last_log_time();
+    const Timestamp last = std::min(last_log_time(), end_time);
     if (last > offset_time) progress.total_s = static_cast<double>(last - offset_time) / 1e9;
     const Clock::time_point wall0 = Clock::now();
     {
@@ -373,12 +390,13 @@ struct Player::Impl {
       MessageFilter filter;
       // A split file repeats the latched samples of the one before; they were played already.
       filter.start_time = std::max(offset_time, i > 0 ? previous_end + 1 : offset_time);
+      filter.end_time = end_time;
       Timestamp file_end = previous_end;
       for (const ChannelMessage& cm : readers[i]->messages(filter, ReadOrder::kLogTime)) {
         const Channel& c = cm.channel;
         const Message& m = cm.message;
         file_end = std::max(file_end, m.log_time);
-        const std::string topic = dds_topic_name(c.topic);
+        const std::string topic = played(c.topic);
         if (outs.find(topic) == outs.end()) continue;
         // At most kMaxWaitS ahead: the wall clock's duration must not overflow either.
         const double wait_s =
@@ -422,9 +440,34 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
     throw std::invalid_argument("--rate must be in [1e-06, 1e+06]");
   if (m.options.files.empty()) throw std::invalid_argument("no file to play");
   for (const auto& t : m.options.topics) m.topics.insert(dds_topic_name(t));
+  for (const auto& [from, to] : m.options.remap)
+    m.played_as[dds_topic_name(from)] = dds_topic_name(to);
   ReaderOptions ro;
   ro.verify_data_crc = false;  // chunks are CRC-checked as they are read
   for (const auto& f : m.options.files) m.readers.push_back(std::make_unique<McapReader>(f, ro));
+
+  // --remap before any DDS entity: each FROM a topic of the files, no two played on one name.
+  std::set<std::string> recorded_topics;
+  std::map<std::string, std::string> recorded_of;  // played DDS name -> recorded DDS name
+  for (auto& r : m.readers) {
+    for (const auto& [id, c] : r->channels()) {
+      const std::string recorded = dds_topic_name(c.topic);
+      recorded_topics.insert(recorded);
+      if (!m.selected(recorded) || (m.options.clock && recorded == kClockTopic)) continue;
+      const auto [it, added] = recorded_of.emplace(m.played(recorded), recorded);
+      if (!added && it->second != recorded) {
+        throw std::invalid_argument("--remap: " + ros_topic_name(it->second) + " and " +
+                                    ros_topic_name(recorded) + " would both be played on " +
+                                    ros_topic_name(it->first));
+      }
+    }
+  }
+  for (const auto& [from, to] : m.options.remap) {
+    if (!recorded_topics.count(dds_topic_name(from))) {
+      throw std::invalid_argument("--remap " + from + ":=" + to + ": " + from +
+                                  " is not a topic of " + m.options.files.front());
+    }
+  }
 
   // The factory default, so a Fast DDS XML default profile still applies; its subscribers
   // may join while it plays, hence the quicker announcements.
@@ -454,9 +497,11 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   for (auto& r : m.readers) {
     for (const auto& [id, c] : r->channels()) {
       // Writers go by DDS name: new files name channels "/usv/chart", older ones "rt/usv/chart".
-      const std::string topic = dds_topic_name(c.topic);
-      if (m.outs.count(topic) || !m.selected(topic)) continue;
-      if (m.options.clock && topic == kClockTopic) continue;
+      const std::string recorded = dds_topic_name(c.topic);
+      if (!m.selected(recorded)) continue;
+      if (m.options.clock && recorded == kClockTopic) continue;
+      const std::string topic = m.played(recorded);
+      if (m.outs.count(topic)) continue;  // the same topic in another file of the recording
       std::string type_name;
       if (auto it = c.metadata.find(kDdsTypeNameKey); it != c.metadata.end())
         type_name = it->second;

@@ -28,6 +28,12 @@ struct PlayerOptions {
   bool loop = false;
   std::set<std::string> topics;  // DDS or ROS names; empty: every topic
   double start_offset_s = 0;     // skip this much of the recording
+  // Play only this much of the recording after the offset (each pass of a loop); < 0: all.
+  double playback_duration_s = -1;
+  // A recorded topic played under another name, rosbag2's --remap FROM:=TO (DDS or ROS
+  // names). `topics` and the files name topics as recorded; `wait_for_match` and the stats
+  // as played. Each FROM must be a topic of the files, and no two topics may be played on one.
+  std::map<std::string, std::string> remap;
   bool clock = false;            // publish rosgraph_msgs/Clock on rt/clock
   double clock_hz = 40;          // kMinClockHz..kMaxClockHz
   double delay_s = 0;  // wait this long after creating the writers
