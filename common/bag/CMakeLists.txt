@@ -44,6 +44,7 @@ add_custom_command(
 add_library(usv_bag STATIC
   src/passthrough_type.cpp
   src/idl_schemas.cpp
+  src/topic_filter.cpp
   src/topic_subscriber.cpp
   src/recorder.cpp
   src/recorder_qos.cpp

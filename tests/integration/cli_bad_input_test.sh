@@ -61,6 +61,14 @@ expect_error "bag record with chunks of 100 TB (the whole recording in memory)" 
 expect_error "bag play with a clock of 1e9 Hz (busy-looped a core)" '--clock-rate: expected a number from 0.1 to 10000, got 1e9' "$bin/usv" bag play "$sample" --clock --clock-rate 1e9 --domain 231
 expect_error "bag play with a clock of 0.01 Hz (raised to 0.1 unsaid)" '--clock-rate: expected a number from 0.1 to 10000, got 0.01' "$bin/usv" bag play "$sample" --clock --clock-rate 0.01 --domain 231
 expect_error "bag play with a delay of 1e300 s (did not wait at all)" '--delay: expected a number from 0 to 86400, got 1e300' "$bin/usv" bag play "$sample" --delay 1e300 --domain 231
+expect_error "bag play with a bad -e (the regex library's words, naming no option)" "-e (: not a regular expression (Mismatched '(' and ')' in regular expression)" "$bin/usv" bag play "$sample" -e '(' --domain 231
+expect_error "bag record with a bad -x" "-x [: not a regular expression" "$bin/usv" bag record -a -x '[' -o "$tmp/bad_regex" --domain 231
+# rosbag2's -e and -x on what is played: the sample has 16 /usv/state and 8 /usv/cmd messages.
+for case in "-e state:16" "-x cmd:16" "-e ^/usv -x state:8" "--topics /usv/cmd -e nothing:8"; do
+  played="$(timeout 60 "$bin/usv" bag play "$sample" ${case%%:*} --discovery-settle 0 --no-progress --domain 231 2>&1 | grep -o 'published [0-9]* messages')"
+  if [ "$played" = "published ${case##*:} messages" ]; then pass=$((pass + 1)); else
+    echo "FAIL: bag play ${case%%:*}: $played, expected ${case##*:}"; fails=$((fails + 1)); fi
+done
 past_end="$(timeout 60 "$bin/usv" bag play "$sample" --start-offset 10 --discovery-settle 0.1 --domain 231 2>&1 | grep -o 'published [0-9]* messages')"
 far_past_end="$(timeout 60 "$bin/usv" bag play "$sample" --start-offset 1e300 --discovery-settle 0.1 --domain 231 2>&1 | grep -o 'published [0-9]* messages')"
 if [ -n "$past_end" ] && [ "$past_end" = "$far_past_end" ]; then pass=$((pass + 1)); else

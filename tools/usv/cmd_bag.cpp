@@ -4,6 +4,7 @@
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 #include "commands.hpp"
@@ -21,6 +22,18 @@
 namespace usv::tools {
 
 namespace {
+
+// A topic expression (record's and play's -e, -x), checked before any DDS entity: an
+// ECMAScript regex, searched in the DDS and the ROS name.
+std::string regex_option(const cli::ArgParser& args, const std::string& name) {
+  const std::string value = args.get_optional(name).value_or("");
+  try {
+    if (!value.empty()) (void)std::regex(value, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    args.fail(name + " " + value + ": not a regular expression (" + e.what() + ")");
+  }
+  return value;
+}
 
 // Waits and timeouts, in seconds: at most a day; split durations at most 30 days. Beyond ~292
 // years they overflow the clocks' nanoseconds (--delay 1e300 did not wait at all).
@@ -155,8 +168,8 @@ int bag_record(const Args& argv) {
   o.output = args.get("-o");
   o.all_topics = args.flag_set("-a");
   o.topics = args.rest_values();
-  o.include_regex = args.get_optional("-e").value_or("");
-  o.exclude_regex = args.get_optional("-x").value_or("");
+  o.include_regex = regex_option(args, "-e");
+  o.exclude_regex = regex_option(args, "-x");
   o.max_bag_size = static_cast<std::uint64_t>(args.get_int_at_least("--max-bag-size", 0));
   o.max_bag_duration_s = args.get_double_in("--max-bag-duration", 0, kMaxSplitSeconds);
   const std::string c = args.get("--compression");
@@ -196,6 +209,8 @@ int bag_play(const Args& argv) {
   args.option("--rate", "R", "playback speed factor", "1");
   args.flag("--loop", "play again from the start when done");
   args.multi_option("--topics", "TOPIC", "play only this topic (repeatable)");
+  args.option("-e", "REGEX", "play only topics matching REGEX (beside --topics)");
+  args.option("-x", "REGEX", "do not play topics matching REGEX");
   args.option("--start-offset", "S", "start this many seconds into the recording", "0");
   args.option("--playback-duration", "S",
               "play only this many seconds of the recording from the offset (default: to the end)");
@@ -228,6 +243,8 @@ int bag_play(const Args& argv) {
     args.fail("--rate: expected a speed factor from 1e-06 to 1e+06, got " + args.get("--rate"));
   o.loop = args.flag_set("--loop");
   for (const auto& t : args.get_all("--topics")) o.topics.insert(t);
+  o.include_regex = regex_option(args, "-e");
+  o.exclude_regex = regex_option(args, "-x");
   o.start_offset_s = args.get_double("--start-offset");
   if (o.start_offset_s < 0) args.fail("--start-offset: expected >= 0");
   if (args.has("--playback-duration"))

@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "topic_filter.hpp"
 #include "usv/bag/channel_qos.hpp"
 #include "usv/bag/mcap_reader.hpp"
 #include "usv/bag/passthrough_type.hpp"
@@ -101,7 +102,7 @@ struct Player::Impl {
 
   PlayerOptions options;
   std::vector<std::unique_ptr<McapReader>> readers;
-  std::set<std::string> topics;  // normalised filter
+  std::optional<TopicFilter> filter;             // --topics, -e, -x
   std::map<std::string, std::string> played_as;  // recorded DDS name -> played DDS name (--remap)
 
   struct Out {
@@ -134,7 +135,7 @@ struct Player::Impl {
   std::mutex clock_mutex;
   std::optional<std::pair<Clock::time_point, Timestamp>> clock_origin;
 
-  bool selected(const std::string& topic) const { return topics.empty() || topics.count(topic); }
+  bool selected(const std::string& topic) const { return filter->wanted(topic); }
 
   // The DDS name a recorded channel's topic is played on.
   std::string played(const std::string& recorded_topic) const {
@@ -439,7 +440,9 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   if (!(m.options.rate >= kMinRate && m.options.rate <= kMaxRate))
     throw std::invalid_argument("--rate must be in [1e-06, 1e+06]");
   if (m.options.files.empty()) throw std::invalid_argument("no file to play");
-  for (const auto& t : m.options.topics) m.topics.insert(dds_topic_name(t));
+  m.filter.emplace(m.options.topics.empty() && m.options.include_regex.empty(),
+                   std::vector<std::string>(m.options.topics.begin(), m.options.topics.end()),
+                   m.options.include_regex, m.options.exclude_regex);
   for (const auto& [from, to] : m.options.remap)
     m.played_as[dds_topic_name(from)] = dds_topic_name(to);
   ReaderOptions ro;

@@ -24,28 +24,12 @@
 #include <vector>
 
 #include "recording_types.hpp"
+#include "topic_filter.hpp"
 #include "usv/bag/passthrough_type.hpp"
 #include "usv/bag/recorder.hpp"
 #include "usv/dds/peer_watch.hpp"
 
 namespace usv::bag {
-
-// Which topics to record: every one (-a), names (DDS "rt/usv/chart" or ROS "/usv/chart"), and
-// ECMAScript expressions matched against both names (-e, then -x to leave some out).
-class TopicFilter {
- public:
-  // Throws std::regex_error for a bad expression and std::runtime_error when it would match
-  // nothing.
-  TopicFilter(bool all_topics, const std::vector<std::string>& topics,
-              const std::string& include_regex, const std::string& exclude_regex);
-
-  bool wanted(const std::string& dds_topic) const;
-
- private:
-  bool all_topics_;
-  std::set<std::string> topics_;  // DDS names
-  std::optional<std::regex> include_, exclude_;
-};
 
 // Where the subscriber puts what it finds; the Recorder wires it to its split writer and its
 // sample queue.

@@ -26,7 +26,10 @@ struct PlayerOptions {
   std::vector<std::string> files;  // played in order (a split recording's files)
   double rate = 1.0;               // kMinRate..kMaxRate
   bool loop = false;
-  std::set<std::string> topics;  // DDS or ROS names; empty: every topic
+  std::set<std::string> topics;  // DDS or ROS names; empty (and no include_regex): every topic
+  // rosbag2's -e and -x: also the topics matching include_regex, none matching exclude_regex
+  // (ECMAScript, searched in the DDS and the ROS name).
+  std::string include_regex, exclude_regex;
   double start_offset_s = 0;     // skip this much of the recording
   // Play only this much of the recording after the offset (each pass of a loop); < 0: all.
   double playback_duration_s = -1;
