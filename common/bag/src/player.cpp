@@ -465,6 +465,19 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
       }
     }
   }
+  // A --topics name that is not in the files is most likely a slip: said, and nothing chosen at
+  // all (0 messages played, exit 0, before) is an error listing what the files hold.
+  for (const auto& t : m.options.topics) {
+    if (!recorded_topics.count(dds_topic_name(t))) {
+      std::cerr << "usv bag play: warning: --topics " << t << ": not a topic of " << m.options.files.front() << "\n";
+    }
+  }
+  if (recorded_of.empty() && !recorded_topics.empty() && !m.options.clock) {
+    std::string held;
+    for (const auto& t : recorded_topics) held += (held.empty() ? "" : ", ") + ros_topic_name(t);
+    throw std::invalid_argument("nothing to play: --topics, -e and -x choose none of the topics of " +
+                                m.options.files.front() + " (" + held + ")");
+  }
   for (const auto& [from, to] : m.options.remap) {
     if (!recorded_topics.count(dds_topic_name(from))) {
       throw std::invalid_argument("--remap " + from + ":=" + to + ": " + from +
