@@ -144,6 +144,47 @@ struct Player::Impl {
     return it == played_as.end() ? recorded : it->second;
   }
 
+  // The topics --topics, -e, -x and --remap choose, checked before any DDS entity exists: each
+  // remapped topic one of the files', no two played on one name, and at least one topic chosen.
+  void check_topic_choice() const {
+    std::set<std::string> recorded_topics;
+    std::map<std::string, std::string> recorded_of;  // played DDS name -> recorded DDS name
+    for (const auto& r : readers) {
+      for (const auto& [id, c] : r->channels()) {
+        const std::string recorded = dds_topic_name(c.topic);
+        recorded_topics.insert(recorded);
+        if (!selected(recorded) || (options.clock && recorded == kClockTopic)) continue;
+        const auto [it, added] = recorded_of.emplace(played(recorded), recorded);
+        if (!added && it->second != recorded) {
+          throw std::invalid_argument("--remap: " + ros_topic_name(it->second) + " and " +
+                                      ros_topic_name(recorded) + " would both be played on " +
+                                      ros_topic_name(it->first));
+        }
+      }
+    }
+    // A --topics name that is not in the files is most likely a slip: said, and nothing chosen at
+    // all (0 messages played, exit 0, before) is an error listing what the files hold.
+    for (const auto& t : options.topics) {
+      if (!recorded_topics.count(dds_topic_name(t))) {
+        std::cerr << "usv bag play: warning: --topics " << t << ": not a topic of "
+                  << options.files.front() << "\n";
+      }
+    }
+    if (recorded_of.empty() && !recorded_topics.empty() && !options.clock) {
+      std::string held;
+      for (const auto& t : recorded_topics) held += (held.empty() ? "" : ", ") + ros_topic_name(t);
+      throw std::invalid_argument(
+          "nothing to play: --topics, -e and -x choose none of the topics of " +
+          options.files.front() + " (" + held + ")");
+    }
+    for (const auto& [from, to] : options.remap) {
+      if (!recorded_topics.count(dds_topic_name(from))) {
+        throw std::invalid_argument("--remap " + from + ":=" + to + ": " + from +
+                                    " is not a topic of " + options.files.front());
+      }
+    }
+  }
+
   dds::DataWriter* make_writer(const std::string& topic, const std::string& type_name,
                                const std::optional<ChannelQos>& recorded) {
     if (participant->find_type(type_name).empty()) {
@@ -449,41 +490,7 @@ Player::Player(PlayerOptions options) : impl_(std::make_unique<Impl>()) {
   ro.verify_data_crc = false;  // chunks are CRC-checked as they are read
   for (const auto& f : m.options.files) m.readers.push_back(std::make_unique<McapReader>(f, ro));
 
-  // --remap before any DDS entity: each FROM a topic of the files, no two played on one name.
-  std::set<std::string> recorded_topics;
-  std::map<std::string, std::string> recorded_of;  // played DDS name -> recorded DDS name
-  for (auto& r : m.readers) {
-    for (const auto& [id, c] : r->channels()) {
-      const std::string recorded = dds_topic_name(c.topic);
-      recorded_topics.insert(recorded);
-      if (!m.selected(recorded) || (m.options.clock && recorded == kClockTopic)) continue;
-      const auto [it, added] = recorded_of.emplace(m.played(recorded), recorded);
-      if (!added && it->second != recorded) {
-        throw std::invalid_argument("--remap: " + ros_topic_name(it->second) + " and " +
-                                    ros_topic_name(recorded) + " would both be played on " +
-                                    ros_topic_name(it->first));
-      }
-    }
-  }
-  // A --topics name that is not in the files is most likely a slip: said, and nothing chosen at
-  // all (0 messages played, exit 0, before) is an error listing what the files hold.
-  for (const auto& t : m.options.topics) {
-    if (!recorded_topics.count(dds_topic_name(t))) {
-      std::cerr << "usv bag play: warning: --topics " << t << ": not a topic of " << m.options.files.front() << "\n";
-    }
-  }
-  if (recorded_of.empty() && !recorded_topics.empty() && !m.options.clock) {
-    std::string held;
-    for (const auto& t : recorded_topics) held += (held.empty() ? "" : ", ") + ros_topic_name(t);
-    throw std::invalid_argument("nothing to play: --topics, -e and -x choose none of the topics of " +
-                                m.options.files.front() + " (" + held + ")");
-  }
-  for (const auto& [from, to] : m.options.remap) {
-    if (!recorded_topics.count(dds_topic_name(from))) {
-      throw std::invalid_argument("--remap " + from + ":=" + to + ": " + from +
-                                  " is not a topic of " + m.options.files.front());
-    }
-  }
+  m.check_topic_choice();
 
   // The factory default, so a Fast DDS XML default profile still applies; its subscribers
   // may join while it plays, hence the quicker announcements.
