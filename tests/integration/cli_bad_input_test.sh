@@ -96,6 +96,7 @@ expect_error "chart make with a huge grid under a huge --max-cells" 'cells; a ch
 expect_error "chart make with a cell larger than the region" 'choose a smaller cell' "$bin/usv" chart make --region 10/10.01/50/50.01 --cell 5000 -o "$tmp/c.yaml"
 expect_error "chart make with a zero cell" '--cell 0: must be a positive number of metres' "$bin/usv" chart make --region 10/11/50/51 --cell 0 -o "$tmp/c.yaml"
 expect_error "chart make with no GMT runs" '--jobs: must be at least 1, got 0' "$bin/usv" chart make --region 10/11/50/51 --cell 500 --jobs 0 -o "$tmp/c.yaml"
+expect_error "chart make with 1000 GMT runs at once (60 MB each)" '--jobs: must be at most 64, got 1000' "$bin/usv" chart make --region 10/11/50/51 --cell 500 --jobs 1000 -o "$tmp/c.yaml"
 expect_error "chart make with tiles too small" '--tile-pixels: must be at least 16, got 5' "$bin/usv" chart make --region 10/11/50/51 --cell 500 --tile-pixels 5 -o "$tmp/c.yaml"
 printf '{"episodes": [{"index": 0}]}' > "$tmp/bad_eval.json"
 expect_error "chart render of a file that is not an eval run" 'bad_eval.json: not a usv eval --json file' "$bin/usv" chart render "$share/config/charts/zhoushan.yaml" --eval "$tmp/bad_eval.json" -o "$tmp/r.png"

@@ -58,7 +58,8 @@ int make(const Args& argv) {
               true);
   args.option("--max-cells", "N", "largest grid side allowed", "4096");
   args.option("--jobs", "N",
-              "GMT runs at once (default: one a core); the chart is the same for any");
+              "GMT runs at once, 1 to 64, each about 60 MB (default: one a core); the chart is the "
+              "same for any");
   args.option("--tile-pixels", "N",
               "GMT rasterises the shoreline in tiles of N x N pixels, 4 a cell side; the chart is "
               "the same for any",
@@ -70,7 +71,7 @@ int make(const Args& argv) {
   const auto grid = chart_make::plan_utm_grid(region, cell, args.get_int_in("--max-cells", 2));
   chart_make::MaskOptions mask_options;
   mask_options.jobs = args.has("--jobs")
-                          ? args.get_int_in("--jobs", 1, 256)
+                          ? args.get_int_in("--jobs", 1, 64)
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   mask_options.tile_pixels = args.get_int_in("--tile-pixels", 16, 65536);
   std::optional<cli::ProgressBar> progress;  // only for a mask of more than one tile
