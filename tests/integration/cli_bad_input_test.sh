@@ -65,6 +65,7 @@ expect_error "bag play with a bad -e (the regex library's words, naming no optio
 expect_error "bag record with a bad -x" "-x [: not a regular expression" "$bin/usv" bag record -a -x '[' -o "$tmp/bad_regex" --domain 231
 expect_error "bag play of no topic the file has (0 messages and exit 0 before)" "nothing to play: --topics, -e and -x choose none of the topics of $sample (/usv/cmd, /usv/state)" "$bin/usv" bag play "$sample" --topics /usv/stat -e nothing --domain 231
 expect_error "and a warning for each --topics name the file lacks" "warning: --topics /usv/stat: not a topic of $sample" "$bin/usv" bag play "$sample" --topics /usv/stat --domain 231
+expect_error "bag play for 1e300 s" '--playback-duration: expected a number from 0 to 1e+09, got 1e300' "$bin/usv" bag play "$sample" --playback-duration 1e300 --domain 231
 # rosbag2's -e and -x on what is played: the sample has 16 /usv/state and 8 /usv/cmd messages.
 for case in "-e state:16" "-x cmd:16" "-e ^/usv -x state:8" "--topics /usv/cmd -e nothing:8"; do
   played="$(timeout 60 "$bin/usv" bag play "$sample" ${case%%:*} --discovery-settle 0 --no-progress --domain 231 2>&1 | grep -o 'published [0-9]* messages')"

@@ -38,6 +38,8 @@ std::string regex_option(const cli::ArgParser& args, const std::string& name) {
 // Waits and timeouts, in seconds: at most a day; split durations at most 30 days. Beyond ~292
 // years they overflow the clocks' nanoseconds (--delay 1e300 did not wait at all).
 constexpr double kMaxSeconds = 86'400;
+// A stretch of a recording (--playback-duration): up to 1e9 s, 31 years, inside the clocks' 292.
+constexpr double kMaxBagSeconds = 1e9;
 constexpr double kMaxSplitSeconds = 30 * 86'400;
 
 std::string format_time(bag::Timestamp t) {
@@ -248,7 +250,7 @@ int bag_play(const Args& argv) {
   o.start_offset_s = args.get_double("--start-offset");
   if (o.start_offset_s < 0) args.fail("--start-offset: expected >= 0");
   if (args.has("--playback-duration"))
-    o.playback_duration_s = args.get_double_in("--playback-duration", 0, kMaxSeconds);
+    o.playback_duration_s = args.get_double_in("--playback-duration", 0, kMaxBagSeconds);
   for (const auto& rule : args.get_all("--remap")) {
     try {
       const auto r = names::parse_remap(rule);
