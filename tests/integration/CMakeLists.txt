@@ -36,6 +36,8 @@ if(MPI_CXX_FOUND)
   endif()
 endif()
 
+add_test(NAME cli.chart_make_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chart_make_interrupt_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(cli.chart_make_interrupt PROPERTIES LABELS integration TIMEOUT 120)
 add_test(NAME cli.chart_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/chart_import_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.chart_import PROPERTIES LABELS integration)
 # SIGKILL of the respawnable nodes (planner, logger, chart) in a 200-episode run: every

@@ -3,7 +3,9 @@
 // reads; `info` prints a chart's size, water, connected water areas and, for a
 // geo chart, its bounds and true cell size.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,6 +21,7 @@
 #include "usv/config/config_node.hpp"
 #include "usv/core/belief_map.hpp"
 #include "usv/core/radar.hpp"
+#include "usv/dds/shutdown.hpp"
 #include "usv/eval/episode_record.hpp"
 #include "usv/graph/recorded_episodes.hpp"
 #include "usv/pictures/chart_render.hpp"
@@ -80,7 +83,21 @@ int make(const Args& argv) {
     if (!progress) progress.emplace(total, "tiles");
     done < total ? progress->update(done) : progress->finish();
   };
-  const auto mask = chart_make::make_land_mask(region, grid, mask_options);
+  // Ctrl-C or SIGTERM ends GMT's runs and removes their files (they were left in the
+  // temporary folder, the whole mask of a large region among them, up to 1.2 GB).
+  dds::block_shutdown_signals();
+  std::atomic<bool> stop{false};
+  const auto stop_on_signal = dds::on_shutdown([&stop] { stop = true; });
+  mask_options.stop_requested = [&stop] { return stop.load(); };
+  chart_make::LandMask mask;
+  try {
+    mask = chart_make::make_land_mask(region, grid, mask_options);
+    if (stop) throw chart_make::ChartMakeInterrupted("interrupted");
+  } catch (const chart_make::ChartMakeInterrupted&) {
+    if (progress && progress->interactive()) std::fputs("\n", stderr);  // end the bar's line
+    std::cerr << "usv chart make: interrupted; " << args.get("-o") << " not written\n";
+    return 130;
+  }
   std::string command = "usv chart make --region " + args.get("--region") + " --cell " +
                         args.get("--cell") + " -o " +
                         std::filesystem::path(args.get("-o")).filename().string();

@@ -114,6 +114,9 @@ std::vector<std::uint8_t> rasterise_shoreline(const std::filesystem::path& gmt, 
     auto finished = running.end();
     std::optional<process::ExitStatus> status;
     while (finished == running.end()) {
+      if (options.stop_requested && options.stop_requested()) {
+        throw ChartMakeInterrupted("interrupted: the shoreline mask was not finished");
+      }
       for (auto it = running.begin(); it != running.end() && finished == running.end(); ++it) {
         if ((status = it->child.try_wait())) finished = it;
       }

@@ -28,6 +28,12 @@ class ChartMakeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Stopped by MaskOptions::stop_requested (Ctrl-C): the GMT runs are ended and nothing is left.
+class ChartMakeInterrupted : public ChartMakeError {
+ public:
+  using ChartMakeError::ChartMakeError;
+};
+
 struct Region {
   double west = 0.0, east = 0.0, south = 0.0, north = 0.0;  // degrees, west/south negative
 };
@@ -76,6 +82,9 @@ struct MaskOptions {
       1024;  // fine pixels along a tile's side (the fastest on the Aegean at 50 m)
   // After each tile (and once with 0 before the first): tiles done, tiles in all.
   std::function<void(int done, int total)> on_tile;
+  // Asked every 20 ms while GMT runs; true ends the runs, removes their files and throws
+  // ChartMakeInterrupted.
+  std::function<bool()> stop_requested;
 };
 
 // Runs grdlandmask (needs `gmt` on PATH and the full-resolution GSHHG data) and samples
