@@ -1,8 +1,8 @@
 #pragma once
 // The fine shoreline mask in tiles: GMT's grdlandmask takes time that grows faster than the
-// area it covers (a 2° x 1.4° box of the Aegean at 12.5 m pixels: one run 376 s, the same box
-// in 20 bands of rows 57 s), so a large mask is made as tiles, several GMT processes at once,
-// and put together. Every pixel is rasterised on its own, so the mask does not depend on the
+// area it covers (a 2° x 1.4° box of the Aegean at 12.5 m pixels: 376 s in one run, 78 s as
+// tiles of 2048 pixels one at a time), so a large mask is made as tiles, several GMT processes
+// at once (40 s as tiles of 1024, two at a time), and put together. Every pixel is rasterised on its own, so the mask does not depend on the
 // tiling or on how many run at once (tests/chart_make compare them).
 #include <cstdint>
 #include <filesystem>
