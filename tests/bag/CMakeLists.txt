@@ -103,6 +103,12 @@ else()
   gtest_discover_tests(bag_recording_integration_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
 endif()
 
+# usv bag convert on a demo recorded as split files (the recorder and the graph are real).
+add_executable(bag_convert_test convert_test.cpp)
+target_link_libraries(bag_convert_test PRIVATE usv_recording_harness GTest::gtest_main)
+add_dependencies(bag_convert_test usv usv_chart_node usv_radar_sim_node usv_planner_node usv_logger_node)
+gtest_discover_tests(bag_convert_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
+
 add_executable(bag_idl_schemas_test idl_schemas_test.cpp)
 target_link_libraries(bag_idl_schemas_test PRIVATE usv_bag GTest::gtest_main)
 gtest_discover_tests(bag_idl_schemas_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS unit)

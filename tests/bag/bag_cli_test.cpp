@@ -256,6 +256,35 @@ TEST(BagCli, PlayRefusesARemapOrDurationItCannotPlay) {
   expect_clear_error(onto_one, "--remap", "/a and /b would both be played on /b");
 }
 
+TEST(BagCli, ConvertRefusesWhatItCannotWrite) {
+  TempDir dir;
+  const std::string good = good_file(dir, usv::bag::Compression::kNone);
+  const auto usage = [&](const std::vector<std::string>& args, const std::string& problem) {
+    std::vector<std::string> argv = {"convert", good};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const Result r = usv_bag_cli(argv);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(problem), std::string::npos) << r.output;
+  };
+  usage({"-o", good}, "-o " + good + ": exists; convert writes a new file");
+  usage({"-o", dir.path().string()}, "is a folder; expected a file to write");
+  usage({"-o", dir.file("c.mcap"), "--compression", "bz2"},
+        "--compression: expected zstd, lz4 or none, got \"bz2\"");
+  usage({"-o", dir.file("c.mcap"), "--chunk-size", "0"}, "--chunk-size");
+  usage({"-o", dir.file("c.mcap"), "-x", "("}, "-x (: not a regular expression");
+  const Result none = usv_bag_cli({"convert", good, "-o", dir.file("c.mcap"), "--topics", "/n"});
+  expect_clear_error(
+      none, good,
+      "nothing to convert: --topics, -e and -x choose none of the topics of " + good + " (/m)");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("c.mcap")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("c.mcap.converting")));
+  const Result ok =
+      usv_bag_cli({"convert", good, "-o", dir.file("c.mcap"), "--compression", "lz4"});
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_NE(ok.output.find("50 messages on 1 topics from 1 file(s), lz4 chunks"), std::string::npos)
+      << ok.output;
+}
+
 TEST(BagCli, InfoReadsAGoodFile) {
   TempDir dir;
   const std::string good = good_file(dir, usv::bag::Compression::kZstd);

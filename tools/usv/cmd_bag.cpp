@@ -2,12 +2,14 @@
 // manner of `ros2 bag` (design: common/bag/README.md).
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <regex>
 #include <sstream>
 
 #include "commands.hpp"
+#include "usv/bag/bag_convert.hpp"
 #include "usv/bag/bag_tools.hpp"
 #include "usv/bag/channel_qos.hpp"
 #include "usv/bag/mcap_error.hpp"
@@ -33,6 +35,15 @@ std::string regex_option(const cli::ArgParser& args, const std::string& name) {
     args.fail(name + " " + value + ": not a regular expression (" + e.what() + ")");
   }
   return value;
+}
+
+// --compression of record and convert.
+bag::Compression compression_option(const cli::ArgParser& args) {
+  const std::string c = args.get("--compression");
+  if (c == "zstd") return bag::Compression::kZstd;
+  if (c == "lz4") return bag::Compression::kLz4;
+  if (c == "none") return bag::Compression::kNone;
+  args.fail("--compression: expected zstd, lz4 or none, got \"" + c + "\"");
 }
 
 // Waits and timeouts, in seconds: at most a day; split durations at most 30 days. Beyond ~292
@@ -138,6 +149,40 @@ int bag_recover(const Args& argv) {
   return 0;
 }
 
+int bag_convert(const Args& argv) {
+  cli::ArgParser args(
+      "usv bag convert",
+      "Rewrites a recording (a file or a split recording's folder) as one MCAP file, with "
+      "other compression or chunks, and only the topics chosen (ros2 bag convert).");
+  args.positional("BAG", "an .mcap file or a recording folder");
+  args.option("-o", "OUT.mcap", "the file to write (must not exist)", std::nullopt, true);
+  args.option("--compression", "zstd|lz4|none", "chunk compression", "zstd");
+  args.option("--chunk-size", "BYTES", "close a chunk at this size", "1048576");
+  args.multi_option("--topics", "TOPIC", "keep only this topic (repeatable)");
+  args.option("-e", "REGEX", "keep only topics matching REGEX (beside --topics)");
+  args.option("-x", "REGEX", "leave out topics matching REGEX");
+  args.parse(argv);
+  bag::ConvertOptions o;
+  o.files = bag::bag_files(args.get("BAG"));
+  o.output = *args.get_output_file("-o");
+  if (std::filesystem::exists(o.output))
+    args.fail("-o " + o.output + ": exists; convert writes a new file");
+  o.compression = compression_option(args);
+  o.chunk_size = static_cast<std::uint64_t>(
+      args.get_int_between("--chunk-size", 1, static_cast<long long>(bag::kMaxChunkSize)));
+  o.topics = args.get_all("--topics");
+  o.include_regex = regex_option(args, "-e");
+  o.exclude_regex = regex_option(args, "-x");
+  const auto r = bag::convert(o);
+  std::cout << "wrote " << o.output << ": " << r.messages << " messages on " << r.topics
+            << " topics from " << o.files.size() << " file(s), " << args.get("--compression")
+            << " chunks";
+  if (r.skipped_repeats)
+    std::cout << "; " << r.skipped_repeats << " repeated latched samples of split files left out";
+  std::cout << "\n";
+  return 0;
+}
+
 int bag_record(const Args& argv) {
   cli::ArgParser args("usv bag record",
                       "Records DDS topics, discovered at run time, into MCAP files.");
@@ -174,15 +219,7 @@ int bag_record(const Args& argv) {
   o.exclude_regex = regex_option(args, "-x");
   o.max_bag_size = static_cast<std::uint64_t>(args.get_int_at_least("--max-bag-size", 0));
   o.max_bag_duration_s = args.get_double_in("--max-bag-duration", 0, kMaxSplitSeconds);
-  const std::string c = args.get("--compression");
-  if (c == "zstd")
-    o.compression = bag::Compression::kZstd;
-  else if (c == "lz4")
-    o.compression = bag::Compression::kLz4;
-  else if (c == "none")
-    o.compression = bag::Compression::kNone;
-  else
-    args.fail("--compression: expected zstd, lz4 or none, got \"" + c + "\"");
+  o.compression = compression_option(args);
   if (!o.all_topics && o.topics.empty() && o.include_regex.empty())
     args.fail("give -a, topics or -e REGEX");
   o.domain_id = dds::resolve_domain_id(args.get_optional("--domain"));
@@ -317,7 +354,8 @@ int run_bag(const Args& args) {
       "  record   record DDS topics into MCAP files\n"
       "  info     summarise a recording (works without a summary)\n"
       "  play     republish a recording under its types and QoS\n"
-      "  recover  rewrite a file cut short as a complete one\n";
+      "  recover  rewrite a file cut short as a complete one\n"
+      "  convert  rewrite a recording as one file: compression, chunks, topics\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << usage;
     return args.empty() ? 2 : 0;
@@ -327,6 +365,7 @@ int run_bag(const Args& args) {
   if (args[0] == "info") return bag_info(rest);
   if (args[0] == "play") return bag_play(rest);
   if (args[0] == "recover") return bag_recover(rest);
+  if (args[0] == "convert") return bag_convert(rest);
   std::cerr << "usv bag: unknown subverb \"" << args[0] << "\"\n" << usage;
   return 2;
 }
