@@ -107,7 +107,14 @@ endif()
 add_executable(bag_convert_test convert_test.cpp)
 target_link_libraries(bag_convert_test PRIVATE usv_recording_harness GTest::gtest_main)
 add_dependencies(bag_convert_test usv usv_chart_node usv_radar_sim_node usv_planner_node usv_logger_node)
-gtest_discover_tests(bag_convert_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
+if(USV_NODE AND USV_NPM)
+  # The converted file decoded by the Foxglove npm packages too (installed by bag_js_npm_ci).
+  target_compile_definitions(bag_convert_test PRIVATE USV_NODE_EXECUTABLE="${USV_NODE}" USV_BAG_JS_DIR="${js_dir}")
+  gtest_discover_tests(bag_convert_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag."
+                       PROPERTIES LABELS integration FIXTURES_REQUIRED bag_js)
+else()
+  gtest_discover_tests(bag_convert_test DISCOVERY_TIMEOUT ${USV_GTEST_DISCOVERY_TIMEOUT} TEST_PREFIX "bag." PROPERTIES LABELS integration)
+endif()
 
 add_executable(bag_idl_schemas_test idl_schemas_test.cpp)
 target_link_libraries(bag_idl_schemas_test PRIVATE usv_bag GTest::gtest_main)

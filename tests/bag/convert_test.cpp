@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "bag_test_util.hpp"
 #include "integration/recording_harness.hpp"
@@ -74,6 +75,21 @@ TEST_F(SplitRecording, ConvertedToOneFileItHoldsEveryMessageOnce) {
   }
   EXPECT_NE(rosbag2.find("message_count: " + std::to_string(total) + "\n"), std::string::npos) << rosbag2;
   EXPECT_NE(rosbag2.find("relative_file_paths:\n  - one.mcap\n"), std::string::npos) << rosbag2;
+#ifdef USV_NODE_EXECUTABLE
+  // Foxglove's readers (tests/bag/js) decode every message of it from the schemas in it.
+  std::string decoded_out;
+  ASSERT_EQ(
+      usv::testing::run_command(
+          {USV_NODE_EXECUTABLE, std::string(USV_BAG_JS_DIR) + "/decode_recording.js", one.string()},
+          &decoded_out),
+      0)
+      << decoded_out;
+  const auto decoded = nlohmann::json::parse(decoded_out.substr(decoded_out.find('{')));
+  EXPECT_EQ(decoded.at("counts").size(), split.messages.size()) << decoded_out;
+  for (const auto& [topic, messages] : split.messages) {
+    EXPECT_EQ(decoded.at("counts").value(topic, 0u), messages.size()) << topic;
+  }
+#endif
   const auto info = usv::bag::info(one.string());
   EXPECT_TRUE(info.complete);
   EXPECT_EQ(info.chunks_by_compression.count("zstd"), 1u);
