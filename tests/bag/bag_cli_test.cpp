@@ -272,6 +272,10 @@ TEST(BagCli, ConvertRefusesWhatItCannotWrite) {
         "--compression: expected zstd, lz4 or none, got \"bz2\"");
   usage({"-o", dir.file("c.mcap"), "--chunk-size", "0"}, "--chunk-size");
   usage({"-o", dir.file("c.mcap"), "-x", "("}, "-x (: not a regular expression");
+  usage({"-o", dir.file("c.mcap"), "--start-offset", "-1"},
+        "--start-offset: expected a number from 0 to 1e+09, got -1");
+  usage({"-o", dir.file("c.mcap"), "--duration", "nan"},
+        "--duration: expected a number, got \"nan\"");
   const Result none = usv_bag_cli({"convert", good, "-o", dir.file("c.mcap"), "--topics", "/n"});
   expect_clear_error(
       none, good,

@@ -3,6 +3,8 @@
 // starts with copies of the latched samples of the one before); topics left out are left out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -112,4 +114,52 @@ TEST_F(SplitRecording, ConvertLeavesOutTheTopicsAsked) {
   EXPECT_EQ(kept.messages.size(), split.messages.size() - 1 - split.messages.count("/usv/belief"));
   EXPECT_EQ(kept.count("/usv/state"), split.count("/usv/state"));
   EXPECT_EQ(usv::bag::info(some.string()).chunks_by_compression.count("lz4"), 1u);
+}
+
+// A stretch of the recording: from halfway through the states to the end, with each latched
+// topic's last sample from before it (the chart, published once at the start, among them), as
+// `play --start-offset` primes them.
+TEST_F(SplitRecording, ConvertKeepsAStretchAndTheLatchedSamplesFromBeforeIt) {
+  ASSERT_EQ(run_->record_status, 0) << run_->record_log;
+  const Recording split = usv::testing::load_recording(run_->bag);
+  std::uint64_t first = ~std::uint64_t{0}, last = 0;
+  for (const auto& [topic, messages] : split.messages) {
+    first = std::min(first, messages.front().log_time);
+    last = std::max(last, messages.back().log_time);
+  }
+  // Between the middle state and the next message of any topic, so that rounding the offset to
+  // nanoseconds cannot move a message across it.
+  const auto& states = split.messages.at("/usv/state");
+  const std::uint64_t middle = states[states.size() / 2].log_time;
+  std::uint64_t next = last;
+  for (const auto& [topic, messages] : split.messages) {
+    for (const auto& m : messages) {
+      if (m.log_time > middle) next = std::min(next, m.log_time);
+    }
+  }
+  ASSERT_GT(next, middle + 2);
+  const std::uint64_t start = middle + (next - middle) / 2;
+  char offset[32];
+  std::snprintf(offset, sizeof offset, "%.9f", static_cast<double>(start - first) / 1e9);
+  const fs::path stretch = dir_->path() / "stretch.mcap";
+  std::string out;
+  ASSERT_EQ(convert({run_->bag.string(), "-o", stretch.string(), "--start-offset", offset}, &out),
+            0)
+      << out;
+  const Recording kept = usv::testing::load_recording(stretch);
+  ASSERT_EQ(kept.count("/usv/chart"), 1u) << "the latched chart from before the stretch";
+  EXPECT_EQ(kept.messages.at("/usv/chart").front().data,
+            split.messages.at("/usv/chart").back().data);
+  // Every topic of the graph is latched (the lockstep ones too): each keeps its last sample from
+  // before the stretch, then the stretch.
+  std::size_t in_stretch = 0;
+  for (const auto& m : states) in_stretch += m.log_time >= start;
+  ASSERT_EQ(kept.count("/usv/state"), in_stretch + 1);
+  // The last state before the stretch (the recorder stamps a batch of samples with one time, so
+  // the middle state's batch mates share its time).
+  const std::size_t before = states.size() - in_stretch - 1;
+  EXPECT_EQ(kept.messages.at("/usv/state").front().data, states[before].data);
+  EXPECT_EQ(kept.messages.at("/usv/state")[1].data, states[before + 1].data);
+  EXPECT_NE(out.find("latched samples from before the offset among them"), std::string::npos)
+      << out;
 }

@@ -161,8 +161,15 @@ int bag_convert(const Args& argv) {
   args.multi_option("--topics", "TOPIC", "keep only this topic (repeatable)");
   args.option("-e", "REGEX", "keep only topics matching REGEX (beside --topics)");
   args.option("-x", "REGEX", "leave out topics matching REGEX");
+  args.option(
+      "--start-offset", "S",
+      "skip this many seconds of the recording (each latched topic's last sample before is kept)",
+      "0");
+  args.option("--duration", "S", "keep this many seconds from the offset (default: to the end)");
   args.parse(argv);
   bag::ConvertOptions o;
+  o.start_offset_s = args.get_double_in("--start-offset", 0, kMaxBagSeconds);
+  if (args.has("--duration")) o.duration_s = args.get_double_in("--duration", 0, kMaxBagSeconds);
   o.files = bag::bag_files(args.get("BAG"));
   o.output = *args.get_output_file("-o");
   if (std::filesystem::exists(o.output))
@@ -177,6 +184,8 @@ int bag_convert(const Args& argv) {
   std::cout << "wrote " << o.output << ": " << r.messages << " messages on " << r.topics
             << " topics from " << o.files.size() << " file(s), " << args.get("--compression")
             << " chunks";
+  if (r.latched_kept)
+    std::cout << " (" << r.latched_kept << " latched samples from before the offset among them)";
   if (r.skipped_repeats)
     std::cout << "; " << r.skipped_repeats << " repeated latched samples of split files left out";
   std::cout << "\n";

@@ -1,9 +1,12 @@
 #include "usv/bag/bag_convert.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -26,6 +29,28 @@ using usv::dds::ros_topic_name;
 // channels afresh, so the same topic may have other ids in each.
 using SchemaKey = std::tuple<std::string, std::string, std::vector<std::uint8_t>>;
 using ChannelKey = std::tuple<std::string, std::string, std::uint16_t>;  // topic, encoding, out schema
+
+// The earliest log time of the files (0 for files without messages).
+Timestamp first_log_time(std::vector<std::unique_ptr<McapReader>>& readers) {
+  std::optional<Timestamp> first;
+  for (auto& r : readers) {
+    MessageView view = r->messages({}, ReadOrder::kLogTime);
+    const MessageView::Iterator earliest = view.begin();
+    if (earliest == view.end()) continue;
+    const Timestamp t = (*earliest).message.log_time;
+    if (!first || t < *first) first = t;
+  }
+  return first.value_or(0);
+}
+
+// `from` + `seconds`, saturated at the largest time (a double beyond the range is undefined to
+// cast).
+Timestamp later_by(Timestamp from, double seconds) {
+  const double ns = seconds * 1e9;
+  const double room_ns = static_cast<double>(std::numeric_limits<Timestamp>::max() - from);
+  return ns < room_ns / 2 ? from + static_cast<Timestamp>(ns)
+                          : std::numeric_limits<Timestamp>::max();
+}
 
 }  // namespace
 
@@ -79,6 +104,25 @@ ConvertResult convert(const ConvertOptions& options) {
     std::map<std::uint16_t, WrittenTopic> written;
     std::map<SchemaKey, std::uint16_t> schema_ids;
     std::map<ChannelKey, std::uint16_t> channel_ids;
+    std::set<std::uint16_t> latched;  // output channels of latched (transient local) topics
+    // The stretch kept, and each latched topic's last sample before it (written at its start).
+    const Timestamp window_start =
+        later_by(first_log_time(readers), std::max(options.start_offset_s, 0.0));
+    const Timestamp window_end = options.duration_s < 0
+                                     ? std::numeric_limits<Timestamp>::max()
+                                     : later_by(window_start, options.duration_s);
+    std::map<std::uint16_t, Message> before_window;
+    const auto write_latched_before_window = [&] {
+      std::vector<Message> kept;
+      for (auto& [id, m] : before_window) kept.push_back(std::move(m));
+      before_window.clear();
+      std::sort(kept.begin(), kept.end(),
+                [](const Message& a, const Message& b) { return a.log_time < b.log_time; });
+      for (const Message& m : kept) writer.write(m);
+      result.latched_kept += kept.size();
+      result.messages += kept.size();
+    };
+    bool in_window = false;
     Timestamp previous_end = 0;
     for (std::size_t i = 0; i < readers.size(); ++i) {
       McapReader& r = *readers[i];
@@ -104,7 +148,10 @@ ConvertResult convert(const ConvertOptions& options) {
         out_channel[id] = out;
         WrittenTopic& w = written[out];
         w.name = ros_topic_name(dds_topic_name(c.topic));
-        w.qos = read_qos(c.metadata).value_or(ChannelQos{});
+        const std::optional<ChannelQos> qos = read_qos(c.metadata);
+        w.qos = qos.value_or(ChannelQos{});
+        // As the player: a channel that does not say is replayed latched.
+        if (!qos || qos->durability != Durability::kVolatile) latched.insert(out);
         // rosbag2 names a type pkg/msg/T; an omgidl schema is named pkg::msg::T.
         if (const auto sch = r.schemas().find(c.schema_id); sch != r.schemas().end()) {
           w.type = sch->second.name;
@@ -115,21 +162,34 @@ ConvertResult convert(const ConvertOptions& options) {
       // player skips them): they are in the output already.
       const Timestamp first_new = i > 0 ? previous_end + 1 : 0;
       Timestamp file_end = previous_end;
-      r.for_each_message({}, ReadOrder::kLogTime, [&](const Channel& c, const Message& m) {
-        file_end = std::max(file_end, m.log_time);
-        const auto out = out_channel.find(c.id);
-        if (out == out_channel.end()) return;
-        if (m.log_time < first_new) {
-          ++result.skipped_repeats;
-          return;
-        }
-        Message copy = m;
-        copy.channel_id = out->second;
-        writer.write(copy);
-        ++result.messages;
-      });
+      MessageFilter up_to_the_end;
+      up_to_the_end.end_time = window_end;
+      r.for_each_message(up_to_the_end, ReadOrder::kLogTime,
+                         [&](const Channel& c, const Message& m) {
+                           file_end = std::max(file_end, m.log_time);
+                           const auto out = out_channel.find(c.id);
+                           if (out == out_channel.end()) return;
+                           if (m.log_time < first_new) {
+                             ++result.skipped_repeats;
+                             return;
+                           }
+                           Message copy = m;
+                           copy.channel_id = out->second;
+                           if (m.log_time < window_start) {
+                             if (latched.count(copy.channel_id))
+                               before_window[copy.channel_id] = std::move(copy);
+                             return;
+                           }
+                           if (!in_window) {
+                             write_latched_before_window();
+                             in_window = true;
+                           }
+                           writer.write(copy);
+                           ++result.messages;
+                         });
       previous_end = file_end;
     }
+    if (!in_window) write_latched_before_window();  // a stretch past the last message
     if (rosbag2_record) {
       // The output's own BagMetadata, as the recorder writes into each of its files.
       const Statistics& stats = writer.statistics();

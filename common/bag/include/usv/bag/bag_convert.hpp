@@ -18,12 +18,18 @@ struct ConvertOptions {
   // As `usv bag play` chooses: names (DDS or ROS), then -e and -x expressions; none: every topic.
   std::vector<std::string> topics;
   std::string include_regex, exclude_regex;
+  // Only this stretch of the recording, from its first message: skip `start_offset_s`, then keep
+  // `duration_s` (< 0: to the end). As `play --start-offset` does, the last sample of each latched
+  // topic from before the stretch is kept too (a trimmed recording still has its chart).
+  double start_offset_s = 0;
+  double duration_s = -1;
 };
 
 struct ConvertResult {
   std::uint64_t messages = 0;
   std::uint64_t topics = 0;           // topics written
   std::uint64_t skipped_repeats = 0;  // a split file's copies of latched samples of the file before
+  std::uint64_t latched_kept = 0;     // latched samples from before the stretch, kept
 };
 
 // Writes `output` beside itself and renames it into place, so a failure leaves nothing behind.
