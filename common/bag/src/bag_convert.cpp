@@ -30,19 +30,6 @@ using usv::dds::ros_topic_name;
 using SchemaKey = std::tuple<std::string, std::string, std::vector<std::uint8_t>>;
 using ChannelKey = std::tuple<std::string, std::string, std::uint16_t>;  // topic, encoding, out schema
 
-// The earliest log time of the files (0 for files without messages).
-Timestamp first_log_time(std::vector<std::unique_ptr<McapReader>>& readers) {
-  std::optional<Timestamp> first;
-  for (auto& r : readers) {
-    MessageView view = r->messages({}, ReadOrder::kLogTime);
-    const MessageView::Iterator earliest = view.begin();
-    if (earliest == view.end()) continue;
-    const Timestamp t = (*earliest).message.log_time;
-    if (!first || t < *first) first = t;
-  }
-  return first.value_or(0);
-}
-
 // `from` + `seconds`, saturated at the largest time (a double beyond the range is undefined to
 // cast).
 Timestamp later_by(Timestamp from, double seconds) {
@@ -107,7 +94,7 @@ ConvertResult convert(const ConvertOptions& options) {
     std::set<std::uint16_t> latched;  // output channels of latched (transient local) topics
     // The stretch kept, and each latched topic's last sample before it (written at its start).
     const Timestamp window_start =
-        later_by(first_log_time(readers), std::max(options.start_offset_s, 0.0));
+        later_by(earliest_log_time(readers), std::max(options.start_offset_s, 0.0));
     const Timestamp window_end = options.duration_s < 0
                                      ? std::numeric_limits<Timestamp>::max()
                                      : later_by(window_start, options.duration_s);

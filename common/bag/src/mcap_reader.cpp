@@ -616,4 +616,16 @@ std::vector<Attachment> McapReader::read_attachments() {
   return out;
 }
 
+Timestamp earliest_log_time(std::vector<std::unique_ptr<McapReader>>& readers) {
+  std::optional<Timestamp> first;
+  for (auto& r : readers) {
+    MessageView view = r->messages({}, ReadOrder::kLogTime);
+    const MessageView::Iterator earliest = view.begin();
+    if (earliest == view.end()) continue;
+    const Timestamp t = (*earliest).message.log_time;
+    if (!first || t < *first) first = t;
+  }
+  return first.value_or(0);
+}
+
 }  // namespace usv::bag

@@ -261,19 +261,6 @@ struct Player::Impl {
     return !cv.wait_until(lock, t, [this] { return stopping.load(); });
   }
 
-  Timestamp first_log_time() {
-    std::optional<Timestamp> first;
-    for (auto& r : readers) {
-      // Only the earliest message of each file is read.
-      MessageView view = r->messages({}, ReadOrder::kLogTime);
-      const MessageView::Iterator earliest = view.begin();
-      if (earliest == view.end()) continue;
-      const Timestamp t = (*earliest).message.log_time;
-      if (!first || t < *first) first = t;
-    }
-    return first.value_or(0);
-  }
-
   // The last log time of every file, from their summaries; 0 if a file has none (a recording
   // cut short and not recovered), so that its length is not known without reading it all.
   Timestamp last_log_time() const {
@@ -384,7 +371,7 @@ struct Player::Impl {
 
   // One pass over every file; false when stopped.
   bool play_once() {
-    const Timestamp base = first_log_time();
+    const Timestamp base = earliest_log_time(readers);
     // Saturated: an offset beyond the last representable time plays nothing (a cast of a
     // double beyond the range is undefined, and 1e300 s used to play everything).
     // (Compared as doubles, cast only well below the headroom: its double may round up past it.)

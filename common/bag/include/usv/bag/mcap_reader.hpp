@@ -192,4 +192,8 @@ class McapReader {
   std::vector<std::unique_ptr<Slot>> slots_;  // chunks and loose messages, in file order
 };
 
+// The earliest log time of a recording's files, reading only the first message of each (0 when
+// none has a message): where `play --start-offset` and `convert --start-offset` count from.
+Timestamp earliest_log_time(std::vector<std::unique_ptr<McapReader>>& readers);
+
 }  // namespace usv::bag
