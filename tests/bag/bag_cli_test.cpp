@@ -254,6 +254,10 @@ TEST(BagCli, PlayRefusesARemapOrDurationItCannotPlay) {
   expect_clear_error(missing, good, "--remap /n:=/x: /n is not a topic of " + good);
   const Result onto_one = usv_bag_cli({"play", two, "--remap", "/a:=/b"});
   expect_clear_error(onto_one, "--remap", "/a and /b would both be played on /b");
+  // --clock writes /clock itself, of another type than the remapped topic.
+  const Result onto_clock = usv_bag_cli({"play", two, "--clock", "--remap", "/a:=/clock"});
+  expect_clear_error(onto_clock, "--remap",
+                     "/a would be played on /clock, which --clock publishes");
 }
 
 TEST(BagCli, ConvertRefusesWhatItCannotWrite) {

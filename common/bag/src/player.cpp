@@ -155,6 +155,12 @@ struct Player::Impl {
         recorded_topics.insert(recorded);
         if (!selected(recorded) || (options.clock && recorded == kClockTopic)) continue;
         const auto [it, added] = recorded_of.emplace(played(recorded), recorded);
+        // --clock publishes /clock itself (rosgraph_msgs/Clock); a recorded topic remapped onto
+        // it would be a second writer of another type on that name, which Fast DDS refuses.
+        if (options.clock && it->first == kClockTopic) {
+          throw std::invalid_argument("--remap: " + ros_topic_name(recorded) +
+                                      " would be played on /clock, which --clock publishes");
+        }
         if (!added && it->second != recorded) {
           throw std::invalid_argument("--remap: " + ros_topic_name(it->second) + " and " +
                                       ros_topic_name(recorded) + " would both be played on " +
