@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "rl_test_support.hpp"
+#include "usv/chart_io/chart_loader.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/rl/training_run.hpp"
@@ -110,6 +111,28 @@ TEST_F(TrainConfigFile, ShippedThreeChartConfigTrainsOnEveryChart) {
   for (const auto& chart : result.summary["charts"])
     EXPECT_GT(chart["episodes"].get<int>(), 0) << chart;
   EXPECT_EQ(result.summary["observation_spec"]["radar_half_size"], 2);
+}
+
+TEST_F(TrainConfigFile, AScenariosNoGoZonesAreLandOnTheTrainingChart) {
+  // A square of 2 x 2 cell centres in the chart frame (metres), on the small chart's open water.
+  dir_.write(
+      "scenario.yaml",
+      "chart: small.yaml\nstep_limit: 40\nradar: {range_m: 150}\n"
+      "start_goal:\n  mode: fixed\n  pairs:\n    - {start: [1, 3], goal: [6, 4]}\n"
+      "no_go_zones:\n  - {name: anchorage, polygon: [[0, 0], [250, 0], [250, 250], [0, 250]]}\n");
+  const auto file = dir_.write("train.yaml", test::small_train_yaml(1000));
+  const TrainConfig c = load_train_config(file);
+  ASSERT_EQ(c.scenario.no_go_zones.size(), 1u);
+  const TrainingCharts charts = training_charts(c);
+  ASSERT_EQ(charts.size(), 1u);
+  const core::Grid plain = chart_io::load_chart(dir_.path() / "small.yaml").grid;
+  EXPECT_EQ(charts[0].grid->water_cell_count(), plain.water_cell_count() - 4);
+  int burnt = 0;
+  for (int i = 0; i < plain.width() * plain.height(); ++i) {
+    const core::Cell cell = plain.cell_at(i);
+    if (plain.is_water(cell) && !charts[0].grid->is_water(cell)) ++burnt;
+  }
+  EXPECT_EQ(burnt, 4);
 }
 
 TEST_F(TrainConfigFile, ShippedDqnAndModelConfigsLoad) {

@@ -18,6 +18,7 @@
 #include "usv/rl/curve.hpp"
 #include "usv/rl/learner.hpp"
 #include "usv/rl/summary.hpp"
+#include "usv/scenario/no_go_zones.hpp"
 
 namespace usv::rl {
 
@@ -174,9 +175,15 @@ std::vector<EpisodeStats> read_episodes_csv(const std::filesystem::path& path,
 
 TrainingCharts training_charts(const TrainConfig& config) {
   std::vector<std::pair<std::string, std::shared_ptr<const core::Grid>>> sources;
+  // A scenario's no-go zones are land on its chart (the loader allows them on one chart only),
+  // as for usv eval and the graph: a model is trained on the water it will be run on.
+  const std::string scenario_file =
+      config.scenario.file.empty() ? std::string("scenario") : config.scenario.file;
   for (const auto& path : config.scenario.chart_paths) {
     sources.emplace_back(path.lexically_normal().string(),
-                         std::make_shared<const core::Grid>(chart_io::load_chart(path).grid));
+                         std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
+                             chart_io::load_chart(path).grid, config.scenario.no_go_zones,
+                             path.string(), scenario_file)));
   }
   for (int i = 0; i < config.generated.count; ++i) {
     const std::uint64_t seed = config.generated.seed + static_cast<std::uint64_t>(i);
