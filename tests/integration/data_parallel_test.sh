@@ -2,7 +2,8 @@
 # Data-parallel PPO over Open MPI (common/parallel): `mpirun -np 2 usv train` runs two
 # ranks whose averaged gradients keep one model; the same seed and rank count give the
 # same bytes; one rank under mpirun gives the bytes of a plain run; rank 1 leaves no
-# files behind; a learner without data-parallel training, and an experiment, are refused by name;
+# files behind; --resume continues a 2-rank run on 2 ranks, the same way twice, and refuses
+# another rank count; a learner without data-parallel training, and an experiment, are refused by name;
 # an error on either rank ends both (no hang), naming the rank.
 set -u
 bin="$1"
@@ -43,6 +44,45 @@ cmp -s "$tmp/plain/model.safetensors" "$tmp/np1/model.safetensors" \
   || fail "one rank under mpirun gave another model than a plain run"
 cmp -s "$tmp/plain/model.safetensors" "$tmp/np2_a/model.safetensors" \
   && fail "2 ranks gave the model of 1 rank: the second rank's batches were not used"
+
+# --resume on 2 ranks: rank 1 gets rank 0's checkpoint over MPI (its host need not hold the run
+# folder), and the run ends only if both ranks' networks are the same bits (checked at the end,
+# so a rank that resumed from other weights fails the run). The same checkpoint resumed twice
+# gives the same model.
+TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --config "$config" --steps 6000 --checkpoint-every 3000 \
+  --out "$tmp/ck" > "$tmp/ck.log" 2>&1 || { cat "$tmp/ck.log"; fail "2-rank run with checkpoints failed"; }
+cp -r "$tmp/ck" "$tmp/ck_copy"
+for run in ck ck_copy; do
+  TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --config "$config" --steps 12000 --resume "$tmp/$run" \
+    > "$tmp/$run.resume.log" 2>&1 || { cat "$tmp/$run.resume.log"; fail "resuming $run on 2 ranks failed"; }
+done
+python3 - "$tmp/ck/summary.json" "$tmp/ck/metrics.csv" <<'PY' || fail "summary of the resumed 2-rank run"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["ranks"] == 2 and s["resumed_at_step"] == 6000 and s["total_steps"] == 12000, s
+rows = open(sys.argv[2]).read().splitlines()[1:]
+assert [int(r.split(",")[1]) for r in rows] == [3000, 6000, 9000, 12000], rows  # 2 updates, then 2 more
+PY
+cmp -s "$tmp/ck/model.safetensors" "$tmp/ck_copy/model.safetensors" \
+  || fail "one 2-rank checkpoint resumed twice gave two models"
+cmp -s "$tmp/ck/model.safetensors" "$tmp/np2_a/model.safetensors" \
+  && fail "the resumed run's model is the 6000-step model: it did not train on"
+leftover=$(ls "$tmp" | grep -c '^usv-train-rank' || true)
+[ "$leftover" -eq 0 ] || fail "rank 1 left its scratch folder behind after resuming"
+# Another rank count than the checkpoint's is refused by name, on every rank, without a hang.
+TMPDIR="$tmp" timeout 60 "$bin/usv" train --config "$config" --steps 18000 --resume "$tmp/ck" > "$tmp/ranks.log" 2>&1 \
+  && fail "a 2-rank checkpoint resumed as one process was not refused"
+grep -qF "is of a run on 2 rank(s); this one has 1: resume it with mpirun -np 2" "$tmp/ranks.log" \
+  || { cat "$tmp/ranks.log"; fail "no message naming the ranks"; }
+TMPDIR="$tmp" "$bin/usv" train --config "$config" --steps 3000 --checkpoint-every 3000 --out "$tmp/ck1" > /dev/null 2>&1 \
+  || fail "one-process run with a checkpoint failed"
+TMPDIR="$tmp" timeout 60 mpirun -np 2 "$bin/usv" train --config "$config" --steps 6000 --resume "$tmp/ck1" \
+  > "$tmp/ranks1.log" 2>&1
+code=$?
+[ "$code" -ne 124 ] || { cat "$tmp/ranks1.log"; fail "a refused resume left the run hanging"; }
+[ "$code" -ne 0 ] || fail "a one-process checkpoint resumed on 2 ranks was not refused"
+grep -qF "is of a run on 1 rank(s); this one has 2: resume it as one process, without mpirun" "$tmp/ranks1.log" \
+  || { cat "$tmp/ranks1.log"; fail "no message naming the ranks"; }
 
 TMPDIR="$tmp" mpirun -np 2 "$bin/usv" train --config "$share/config/train/dqn_zhoushan.yaml" --steps 2000 \
   --out "$tmp/dqn" > "$tmp/dqn.log" 2>&1 && fail "DQN over 2 ranks was not refused"

@@ -21,7 +21,9 @@ namespace {
 
 // A data-parallel rank other than 0 trains beside rank 0 (its envs, the same averaged
 // steps) and keeps quiet: its files go to a scratch folder that is removed afterwards.
-int run_train_follower(const rl::TrainConfig& config, const parallel::World& world) {
+// Resuming, it gets rank 0's checkpoint from rank 0 (run_training), so its host need not
+// hold the run folder.
+int run_train_follower(const rl::TrainConfig& config, const parallel::World& world, bool resume) {
   // The error_code overload: a TMPDIR that is no folder would otherwise escape as a bare
   // filesystem_error from this rank, naming neither the variable nor the rank.
   std::error_code ec;
@@ -34,6 +36,7 @@ int run_train_follower(const rl::TrainConfig& config, const parallel::World& wor
   rl::RunOptions options;
   options.out_dir = tmp / ("usv-train-rank" + std::to_string(world.rank()) + "-" +
                            std::to_string(static_cast<long long>(::getpid())));
+  options.resume = resume;
   try {
     rl::run_training(config, options);
   } catch (...) {
@@ -175,11 +178,12 @@ int run_train(const Args& argv) {
   const parallel::World& world = parallel::World::get();
   if (world.parallel() && config.algorithm != "ppo")
     args.fail("mpirun -np N: only PPO trains data-parallel, not " + config.algorithm);
-  if (world.parallel() && args.has("--resume"))
-    args.fail("--resume: a data-parallel run cannot resume yet; resume it as one process");
   nn::keep_freed_buffers_in_heap();
   // Rank 0 writes the run; the others train beside it and write into a scratch folder.
-  if (world.rank() > 0) return on_every_rank_or_none(world, [&] { return run_train_follower(config, world); });
+  if (world.rank() > 0) {
+    return on_every_rank_or_none(
+        world, [&] { return run_train_follower(config, world, args.has("--resume")); });
+  }
   return on_every_rank_or_none(world, [&] { return run_train_leader(args, config, world); });
 }
 

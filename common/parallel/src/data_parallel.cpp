@@ -1,5 +1,7 @@
 #include "usv/parallel/data_parallel.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
@@ -121,6 +123,39 @@ void World::broadcast_parameters(const nn::ParameterList<float>& parameters) {
     at += static_cast<std::size_t>(p.value->size());
   }
 #endif
+}
+
+void World::broadcast_bytes(std::string& bytes) {
+  if (size_ == 1) return;
+#ifdef USV_WITH_MPI
+  long long n = rank_ == 0 ? static_cast<long long>(bytes.size()) : 0;
+  check(MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD), "MPI_Bcast of a size");
+  bytes.resize(static_cast<std::size_t>(n));
+  // MPI counts are ints: pieces of at most 1 GiB.
+  constexpr long long kPiece = 1LL << 30;
+  for (long long at = 0; at < n; at += kPiece) {
+    check(MPI_Bcast(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_BYTE, 0,
+                    MPI_COMM_WORLD),
+          "MPI_Bcast of bytes");
+  }
+#endif
+}
+
+bool World::same_on_every_rank(const nn::ParameterList<float>& parameters) {
+  if (size_ == 1) return true;
+  // FNV-1a over the values' bytes: equal values give equal sums, and a rank whose values
+  // differ in any bit is all but certain to give another.
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& p : parameters) {
+    const auto* b = reinterpret_cast<const unsigned char*>(p.value->data());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(p.value->size()) * sizeof(float); ++i)
+      h = (h ^ b[i]) * 1099511628211ull;
+  }
+  std::uint64_t leader = h;
+#ifdef USV_WITH_MPI
+  check(MPI_Bcast(&leader, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast of a checksum");
+#endif
+  return all(h == leader);
 }
 
 double World::sum(double value) {

@@ -403,6 +403,7 @@ void PpoLearner::save_checkpoint(const std::string& path, const nn::Metadata& ex
   meta["sample_rng"] = rng.str();
   meta["completed_updates"] = std::to_string(completed_updates_);
   meta["global_step"] = std::to_string(envs_->total_steps() * ranks_);
+  meta["ranks"] = std::to_string(ranks_);
   nn::save_safetensors(path + ".optimizer.tmp", t, meta);
   nn::Metadata net_meta = extra;
   net_meta["completed_updates"] = meta["completed_updates"];
@@ -421,6 +422,17 @@ void PpoLearner::resume(const std::string& path) {
                                        meta_at(opt, "completed_updates") +
                                        ", the networks of update " + updates +
                                        " (a checkpoint cut short)");
+  }
+  // An update's steps and the learning-rate schedule are counted in updates of N ranks'
+  // batches, so a run continues on as many ranks as it ran on (older checkpoints: one).
+  const auto ranks_at = opt.metadata.find("ranks");
+  const std::string ranks = ranks_at == opt.metadata.end() ? "1" : ranks_at->second;
+  if (ranks != std::to_string(ranks_)) {
+    throw std::invalid_argument("--resume: the checkpoint '" + path + "' is of a run on " + ranks +
+                                " rank(s); this one has " + std::to_string(ranks_) +
+                                ": resume it " +
+                                (ranks == "1" ? std::string("as one process, without mpirun")
+                                              : "with mpirun -np " + ranks));
   }
   nn::load_parameters(nets, "actor", *actor_);
   nn::load_parameters(nets, "critic", *critic_);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -136,6 +137,29 @@ ResumePoint check_resumable(const std::string& checkpoint, const nlohmann::json&
       (now.contains(key) ? now.at(key).dump() : "absent") + " here)");
 }
 
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  if (!in.good() && !in.eof()) throw std::runtime_error("--resume: cannot read '" + path + "'");
+  return bytes;
+}
+
+// Data-parallel: only rank 0's host need hold the run folder. Its checkpoint's two files (the
+// networks, the optimiser) are sent to every rank, which writes them into its scratch folder
+// at the same name and resumes from them as rank 0 does. One process: nothing to do.
+void receive_checkpoint_from_rank_0(const std::string& checkpoint, parallel::World& world) {
+  if (!world.parallel()) return;
+  for (const std::string& path : {checkpoint, checkpoint + ".optimizer"}) {
+    std::string bytes;
+    if (world.rank() == 0) bytes = read_whole_file(path);
+    world.broadcast_bytes(bytes);
+    if (world.rank() == 0) continue;
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out.flush()) throw std::runtime_error("--resume: cannot write '" + path + "'");
+  }
+}
+
 std::string curve_y_label(int window) {
   return "average reward (moving mean of " + std::to_string(window) + " episodes)";
 }
@@ -233,12 +257,20 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
   const auto cfg_json = to_json(config);
   std::vector<EpisodeStats> episodes;
   long long resumed_at = 0;  // env steps done before this process started
+  parallel::World& world = parallel::World::get();
   if (options.resume) {
-    const ResumePoint point = check_resumable(checkpoint, cfg_json);
+    // Rank 0 checks its run folder first: its refusal ends every rank (the caller's
+    // World::abort_all) while they wait for the checkpoint.
+    ResumePoint point;
+    if (world.rank() == 0) point = check_resumable(checkpoint, cfg_json);
+    receive_checkpoint_from_rank_0(checkpoint, world);
+    if (world.rank() > 0) point = check_resumable(checkpoint, cfg_json);
     resumed_at = point.global_step;
     learner->resume(checkpoint);  // before the cut: a checkpoint it refuses leaves the CSVs be
-    cut_csvs_back_to_checkpoint(point.metadata, options.out_dir);
-    episodes = read_episodes_csv(options.out_dir / "episodes.csv", "--resume");
+    if (world.rank() == 0) {      // the other ranks' CSVs are scratch, written anew
+      cut_csvs_back_to_checkpoint(point.metadata, options.out_dir);
+      episodes = read_episodes_csv(options.out_dir / "episodes.csv", "--resume");
+    }
   } else if (!config.init_from.empty()) {
     learner->init_from(config.init_from.string());
   }
@@ -302,6 +334,17 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
                      << ',' << core::outcome_name(e.outcome) << ',' << e.chart << "\n";
       });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The ranks' averaged gradients and identical steps keep one model; checked, so a rank that
+  // started or resumed from other weights cannot leave rank 0's model silently wrong.
+  if (world.parallel()) {
+    nn::ParameterList<float> parameters;
+    for (const auto& [name, network] : learner->networks())
+      for (const auto& p : network->parameters()) parameters.push_back(p);
+    if (!world.same_on_every_rank(parameters)) {
+      throw std::runtime_error(
+          "data-parallel: the ranks' networks differ after training; no model written");
+    }
+  }
   metrics.close();
   episodes_csv.close();
   if (!metrics || !episodes_csv)

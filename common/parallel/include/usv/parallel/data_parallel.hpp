@@ -30,6 +30,12 @@ class World {
   // Rank 0's parameter values on every rank (networks start identical even when a
   // rank's initialisation would differ). Collective.
   void broadcast_parameters(const nn::ParameterList<float>& parameters);
+  // Rank 0's bytes on every rank (a checkpoint's files, which only rank 0's host has).
+  // Collective.
+  void broadcast_bytes(std::string& bytes);
+  // True on every rank when every rank's parameter values are rank 0's, bit for bit (a
+  // checksum of each rank's values against rank 0's). Collective.
+  bool same_on_every_rank(const nn::ParameterList<float>& parameters);
   // The sum over ranks. Collective.
   double sum(double value);
   long long sum(long long value);
