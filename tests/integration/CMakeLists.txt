@@ -72,7 +72,7 @@ add_test(NAME security.graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_t
 # Back in the default set: its stall (pairs of participants that never authenticated) was a
 # race in Fast DDS 2.9, worked around by common/dds/src/fastdds_security_match_lock.cpp
 # (README "Why the secured graph stalled"; 37-40 s beside two busy loops).
-set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 180)
+set_tests_properties(security.graph PROPERTIES LABELS integration TIMEOUT 300)
 # 14 bare secured participants must all authenticate each other (91 pairs) and see each other's
 # endpoints: without the match lock Fast DDS 2.9 left 10-15 of 153 pairs of an 18-participant
 # mesh unauthenticated in every run (README "Why the secured graph stalled").

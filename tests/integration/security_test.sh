@@ -115,16 +115,19 @@ secured_attempt
 # About 1 secured run in 50 under load has a pair of participants that never authenticated, a
 # Fast DDS 2.9 race the match lock does not cover (README, "Why the secured graph stalled"): the
 # graph stalls, its waiting node naming the match it lacks, or the recorder misses the chart, its
-# summary naming the chart node. Such a run, and only that, gets one more try, after its
-# reports; every check below is made on the second try, which must pass.
-if unauthenticated_pair; then
-  echo "a pair of the secured run never authenticated; its reports, then one more try:"
+# summary naming the chart node. Such a run, and only that, gets more tries, each after its
+# reports; every check below is made on the last try, which must pass. Two more: in one CI run
+# (Dec 25, beside the parallel unit tests) two tries in a row each had one node that authenticated
+# none of its 6 peers (the planner, then the logger), and the test passed alone at once after it.
+for retry in 1 2; do
+  unauthenticated_pair || break
+  echo "a pair of the secured run never authenticated; its reports, then try $((retry + 1)) of 3:"
   stall_report
-  mv "$tmp/secure.log" "$tmp/secure_first.log"
-  mv "$tmp/record.log" "$tmp/record_first.log"
+  mv "$tmp/secure.log" "$tmp/secure_try$retry.log"
+  mv "$tmp/record.log" "$tmp/record_try$retry.log"
   rm -rf "$tmp/secure" "$tmp/bag"
   secured_attempt
-fi
+done
 
 check "secured graph exits 0 (got $secure_rc)" '[ "$secure_rc" -eq 0 ]'
 [ "$secure_rc" -eq 0 ] || stall_report
