@@ -13,6 +13,7 @@
 #include "usv/eval/evaluation.hpp"
 #include "usv/nn/model_file.hpp"
 #include "usv/planning/dstar_lite.hpp"
+#include "usv/planning/grid_search.hpp"
 #include "usv/planning/registry.hpp"
 #include "usv/rl/ppo.hpp"
 
@@ -124,7 +125,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 12u);
+  ASSERT_EQ(params.size(), 13u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -148,6 +149,8 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[9].default_value, "the model's");
   EXPECT_EQ(params[10].key, "route_defer_repricing");
   EXPECT_EQ(params[10].default_value, "the model's");
+  EXPECT_EQ(params[12].key, "route_tie_tolerance");
+  EXPECT_EQ(params[12].default_value, "off");
   EXPECT_EQ(params[11].key, "route_unseen_land_landmass_prior_cells");
   EXPECT_EQ(params[11].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
@@ -439,6 +442,73 @@ TEST(PolicyPlanner, TheRevisitLimitHandsACycleToTheRoute) {
   EXPECT_EQ(run(0, &takeovers, 10.0), core::Outcome::kGoal);
   EXPECT_GT(takeovers, 0);
   EXPECT_EQ(run(0, &takeovers, 1.0), core::Outcome::kTimeout);
+}
+
+// With route_tie_tolerance 0 the network chooses only among the route's equally short moves:
+// the policy that cycles east and west at a wall (above) then sails a shortest route round
+// it on the known chart, whatever it prefers; with a tolerance wider than any detour it
+// is the network again, and cycles.
+TEST(PolicyPlanner, ARouteTieToleranceOfZeroKeepsTheNetworkToTheRoutesShortestMoves) {
+  TempDir dir;
+  const int w = 21, h = 16;
+  std::vector<std::int8_t> occ(static_cast<std::size_t>(w * h), core::kFree);
+  for (int y = 0; y < 14; ++y) occ[static_cast<std::size_t>(y * w + 10)] = core::kOccupied;
+  const auto chart = std::make_shared<const core::Grid>(w, h, 100.0, occ);
+  core::EpisodeConfig episode = radar(150);
+  episode.step_limit = 400;
+  MemoryConfig guided;
+  guided.guided = true;
+  const auto spec = make_observation_spec(ObservationMode::kBelief, true, *chart, episode, guided);
+  const auto path =
+      write_model_with_biases(dir, spec, {{core::Action::kEast, 5.0f}, {core::Action::kWest, 4.0f}},
+                              "east_then_west.safetensors");
+  const core::Cell start{9, 2}, goal{18, 2};
+  auto run = [&](double tolerance, double* length_m) {
+    PolicyOptions options;
+    options.shield = true;
+    options.route_tie_tolerance = tolerance;
+    PolicyPlanner planner(path, true, 1, options);
+    planner.set_environment(chart, episode);
+    core::Episode env(chart, episode);
+    env.reset(start, goal);
+    EXPECT_TRUE(planner.begin_episode(start, goal).ok());
+    while (!env.done()) env.step(planner.next_action(env.observation()));
+    *length_m = env.path_length_m();
+    return env.outcome();
+  };
+  const auto shortest = planning::shortest_path(*chart, episode.motion, start, goal, 1.0);
+  ASSERT_TRUE(shortest);
+  double length = 0.0;
+  EXPECT_EQ(run(0.0, &length), core::Outcome::kGoal);
+  EXPECT_NEAR(length, shortest->length_m, 1e-6);
+  EXPECT_EQ(run(1e6, &length), core::Outcome::kTimeout);
+}
+
+// The tolerance needs a route and argmax moves, and cannot be negative.
+TEST(PolicyPlanner, RefusesARouteTieToleranceWithoutARouteOnSampledMovesOrBelowZero) {
+  TempDir dir;
+  const auto grid = open_grid();
+  register_policy_planner();
+  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100)), 0,
+              "ego.safetensors");
+  MemoryConfig guided;
+  guided.guided = true;
+  const auto route_model = write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided), 0,
+      "guided.safetensors");
+  expect_refused<nn::ModelFileError>(
+      dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_tie_tolerance: 0\n"),
+      {"ego.safetensors", "route_tie_tolerance"});
+  for (const std::string bad : {"-1", "nan", "1e9", "abc"}) {
+    expect_refused<config::ConfigError>(
+        dir.write("q.yaml",
+                  "plugin: policy\nmodel: guided.safetensors\nroute_tie_tolerance: " + bad + "\n"),
+        {"q.yaml", "route_tie_tolerance"});
+  }
+  PolicyOptions sampled;
+  sampled.route_tie_tolerance = 0.0;
+  EXPECT_THROW(PolicyPlanner(route_model, false, 1, sampled), std::invalid_argument);
+  EXPECT_NO_THROW(PolicyPlanner(route_model, true, 1, sampled));
 }
 
 // The margin needs a route, argmax moves, and cannot be negative.

@@ -323,6 +323,20 @@ std::optional<core::Cell> DStarLite::best_successor(core::Cell c) const {
   return out;
 }
 
+std::array<double, core::kActionCount> DStarLite::successor_costs(core::Cell c) const {
+  std::array<double, core::kActionCount> out;
+  out.fill(kInfinity);
+  if (!belief_) return out;
+  for (int a = 0; a < core::kActionCount; ++a) {
+    const double cost = edge_cost(c, a);
+    if (cost == kInfinity) continue;
+    const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+    out[static_cast<std::size_t>(a)] =
+        cost + g_[static_cast<std::size_t>(index_of({c.x + d.dx, c.y + d.dy}))];
+  }
+  return out;
+}
+
 std::vector<core::Cell> DStarLite::route(int max_cells) const {
   std::vector<core::Cell> out{start_};
   if (cost_to_goal(start_) == kInfinity) return out;

@@ -322,6 +322,12 @@ std::optional<core::Action> ObservationEncoder::route_move(core::Cell from) cons
   return core::action_between(from, r[1]);
 }
 
+std::optional<std::array<double, core::kActionCount>> ObservationEncoder::route_move_costs(
+    core::Cell from) const {
+  if (!memory_ || !memory_->started || !memory_->guided) return std::nullopt;
+  return memory_->route.search().successor_costs(from);
+}
+
 void ObservationEncoder::begin_episode(const core::Grid& believed, const core::MotionRules& rules,
                                        core::Cell start, core::Cell goal) {
   if (!memory_) return;

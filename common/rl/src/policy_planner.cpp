@@ -96,6 +96,7 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
       shield_(options.shield),
       revisit_limit_(options.revisit_limit),
       route_margin_(options.route_margin),
+      route_tie_tolerance_(options.route_tie_tolerance),
       rng_(seed) {
   const nn::SafetensorsFile file = nn::load_safetensors(model_path);
   const ObservationSpec file_spec = observation_spec_of(file, model_path);  // before overrides
@@ -119,6 +120,14 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
     throw nn::ModelFileError(model_path,
                              "route_margin is set, but this model has no route to prefer "
                              "(it needs a guided belief model)");
+  }
+  if (route_tie_tolerance_ && !deterministic_)
+    throw std::invalid_argument(
+        "PolicyPlanner: route_tie_tolerance needs deterministic moves (it takes an argmax)");
+  if (route_tie_tolerance_ && (!spec_.memory() || !spec_.guided)) {
+    throw nn::ModelFileError(model_path,
+                             "route_tie_tolerance is set, but this model has no route to "
+                             "measure moves by (it needs a guided belief model)");
   }
   override_route(spec_, options, model_path);
   const auto alg = file.metadata.find("algorithm");
@@ -190,6 +199,25 @@ std::optional<core::Action> PolicyPlanner::route_move_if_revisited(
 
 core::Action PolicyPlanner::argmax_or_route(const nn::Matrix& logits,
                                             const core::Observation& observation) {
+  if (route_tie_tolerance_) {
+    if (const auto costs = encoder_->route_move_costs(observation.position)) {
+      double cheapest = planning::DStarLite::kInfinity;
+      for (int i = 0; i < core::kActionCount; ++i)
+        if (observation.allowed[static_cast<std::size_t>(i)] && logits(i, 0) > -1e8f)
+          cheapest = std::min(cheapest, (*costs)[static_cast<std::size_t>(i)]);
+      if (cheapest != planning::DStarLite::kInfinity) {
+        int best = -1;
+        for (int i = 0; i < core::kActionCount; ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          if (!observation.allowed[u] || logits(i, 0) <= -1e8f ||
+              (*costs)[u] > cheapest + *route_tie_tolerance_ + 1e-9)
+            continue;
+          if (best < 0 || logits(i, 0) > logits(best, 0)) best = i;
+        }
+        return core::action_from_int(best);
+      }
+    }
+  }
   dist_.set_logits(logits);
   const int best = dist_.argmax()[0];
   if (route_margin_ <= 0.0) return core::action_from_int(best);
@@ -241,6 +269,7 @@ struct PolicyParams {
   bool shield = false;
   int revisit_limit = 0;
   double route_margin = 0.0;
+  std::optional<double> route_tie_tolerance;  // absent: the network among all moves
   std::vector<std::filesystem::path> ensemble;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
@@ -279,6 +308,7 @@ PolicyOptions options_of(const PolicyParams& p) {
   o.route_unseen_land_landmass_prior_cells = p.route_unseen_land_landmass_prior_cells;
   o.revisit_limit = p.revisit_limit;
   o.route_margin = p.route_margin;
+  o.route_tie_tolerance = p.route_tie_tolerance;
   for (const auto& e : p.ensemble) o.ensemble.push_back(e.string());
   return o;
 }
@@ -348,6 +378,23 @@ config::ParamTable<PolicyParams> policy_params() {
                      "guided models with route_unseen_land_prior_cells: 0, the learned cost holds "
                      "chart-wide; M, each landmass learns its own, as dstar_lite's "
                      "unseen_land_landmass_prior_cells");
+  t.custom(
+       "route_tie_tolerance", "number", "off",
+       [](const config::ConfigNode& parent, const std::string& key, PolicyParams& p) {
+         const double v = parent.required<double>(key);
+         if (!(v >= 0.0 && v <= 1e6))
+           parent.fail(key, "must be from 0 to 1e6 cells, got " + config::format_number(v));
+         p.route_tie_tolerance = v;
+       },
+       [](const PolicyParams& p) {
+         return p.route_tie_tolerance ? nlohmann::json(*p.route_tie_tolerance)
+                                      : nlohmann::json(nullptr);
+       },
+       "guided models, deterministic: the network's most probable move among those whose cost "
+       "to the goal by the route's search is within this many cells of the cheapest (0: among "
+       "the route's equally short moves; off: among all moves; docs/generalisation.md, "
+       "\"Choosing among the route's equals\")")
+      .written_if([](const PolicyParams& p) { return p.route_tie_tolerance.has_value(); });
   return t;
 }
 }  // namespace

@@ -45,6 +45,9 @@ class DStarLite {
   double cost_to_goal(core::Cell c) const;
   // The neighbour of the start on a shortest route, or nullopt when there is none.
   std::optional<core::Cell> next_cell() const { return best_successor(start_); }
+  // For each move from `c`: its edge cost plus g of the cell it leads to (kInfinity where
+  // it cannot be made); the smallest is next_cell()'s from the start.
+  std::array<double, core::kActionCount> successor_costs(core::Cell c) const;
   // The route from the start, up to max_cells cells after it (start included first).
   std::vector<core::Cell> route(int max_cells) const;
   core::Cell start() const { return start_; }

@@ -46,6 +46,7 @@
 // each only when not its default. Like chart_prior they are no network inputs, only what
 // the route says.
 
+#include <array>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -178,6 +179,10 @@ class ObservationEncoder {
   std::vector<core::Cell> route(int max_cells) const;
   // The route's first move from `from` (the USV's cell), nullopt without a route.
   std::optional<core::Action> route_move(core::Cell from) const;
+  // Mode belief, guided: each move's cost to the goal by the route's search (the move's
+  // cost plus the search's cost from where it leads; infinity where it cannot be made);
+  // nullopt otherwise.
+  std::optional<std::array<double, core::kActionCount>> route_move_costs(core::Cell from) const;
 
  private:
   struct Memory;

@@ -55,6 +55,10 @@ struct PolicyOptions {
   // Guided models, deterministic: the route's next move unless the network's most probable
   // move beats it by more than this many nats of logit (0: the network decides).
   double route_margin = 0.0;
+  // Guided models, deterministic: the network's most probable move among those whose cost to
+  // the goal by the route's search is within this many cells of the cheapest (0: among the
+  // route's equally short moves); absent: among all moves.
+  std::optional<double> route_tie_tolerance;
   // More model files of the same observation, their outputs averaged with the model's.
   std::vector<std::string> ensemble;
 };
@@ -105,6 +109,7 @@ class PolicyPlanner : public planning::Planner {
   bool shield_ = false;
   int revisit_limit_ = 0;
   double route_margin_ = 0.0;
+  std::optional<double> route_tie_tolerance_;
   int route_takeovers_ = 0;
   std::uint64_t episode_count_ = 0;
   std::unique_ptr<nn::Network> actor_;
