@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -208,6 +209,51 @@ TEST(DStarLite, OnAKnownChartTheFirstRouteIsAsShortAsAStar) {
     EXPECT_EQ(planner.global_plan().front(), s);
     EXPECT_EQ(planner.global_plan().back(), g);
   }
+}
+
+// tie_break goal_bearing chooses another of the search's equally short moves, never a
+// longer one: on known random charts its episodes are as short as A*'s; on open water,
+// where many routes are equally short, it keeps nearer the straight line to the goal than
+// the lowest action index does.
+TEST(DStarLite, TheGoalBearingTieBreakSailsAsShortAndNearerTheStraightLine) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    core::Rng rng(seed + 300);
+    const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 20, 15, 0.3));
+    core::EpisodeConfig cfg;
+    cfg.step_limit = 400;
+    Cell s, g;
+    if (!pick_pair(*truth, cfg.motion, rng, s, g)) continue;
+    planning::DStarLitePlanner planner({}, planning::TieBreak::kGoalBearing);
+    planner.set_environment(truth, cfg);
+    ASSERT_TRUE(planner.begin_episode(s, g).ok());
+    core::Episode ep(truth, cfg);
+    ep.reset(s, g);
+    while (!ep.done()) ep.step(planner.next_action(ep.observation()));
+    ASSERT_EQ(ep.outcome(), core::Outcome::kGoal) << "seed " << seed;
+    const auto astar = planning::shortest_path(*truth, cfg.motion, s, g, 1.0);
+    EXPECT_NEAR(ep.path_length_m(), astar->length_m, 1e-9) << "seed " << seed;
+  }
+  const auto open =
+      std::make_shared<const core::Grid>(30, 30, 10.0, std::vector<std::int8_t>(900, core::kFree));
+  core::EpisodeConfig cfg;
+  const Cell s{2, 3}, g{26, 11};
+  auto widest_gap = [&](planning::TieBreak tie) {
+    planning::DStarLitePlanner planner({}, tie);
+    planner.set_environment(open, cfg);
+    EXPECT_TRUE(planner.begin_episode(s, g).ok());
+    core::Episode ep(open, cfg);
+    ep.reset(s, g);
+    while (!ep.done()) ep.step(planner.next_action(ep.observation()));
+    EXPECT_EQ(ep.outcome(), core::Outcome::kGoal);
+    // The farthest any cell of the path lies from the line through start and goal, in cells.
+    const double dx = g.x - s.x, dy = g.y - s.y;
+    double widest = 0.0;
+    for (const Cell c : ep.path())
+      widest = std::max(widest, std::abs(dy * (c.x - s.x) - dx * (c.y - s.y)) / std::hypot(dx, dy));
+    return widest;
+  };
+  EXPECT_LT(widest_gap(planning::TieBreak::kGoalBearing), 2.0);
+  EXPECT_GT(widest_gap(planning::TieBreak::kActionOrder), 4.0);
 }
 
 TEST(DStarLite, WithEverythingUnknownItStillReachesTheGoalByScanning) {

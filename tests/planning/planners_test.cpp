@@ -65,7 +65,7 @@ TEST(Registry, ListsEveryPlannersParameters) {
     EXPECT_FALSE(registry.description(type).empty()) << type;
   }
   const auto& dstar = registry.params("dstar_lite");
-  ASSERT_EQ(dstar.size(), 5u);
+  ASSERT_EQ(dstar.size(), 6u);
   EXPECT_EQ(dstar[0].key, "unseen_land_cost");
   EXPECT_EQ(dstar[0].default_value, "0.0");
   EXPECT_EQ(dstar[0].range, "0 (off) or 1..1000000");
@@ -80,6 +80,8 @@ TEST(Registry, ListsEveryPlannersParameters) {
   EXPECT_EQ(dstar[3].range, "1..1000000");
   EXPECT_EQ(dstar[4].key, "defer_repricing");
   EXPECT_EQ(dstar[4].default_value, "false");
+  EXPECT_EQ(dstar[5].key, "tie_break");
+  EXPECT_EQ(dstar[5].default_value, "\"action_order\"");
 }
 
 namespace {
@@ -146,6 +148,22 @@ TEST(Registry, RefusesAnUnknownCostBelowOneNamingTheFileAndKey) {
     }
   }
   const auto ok = dir.write("ok.yaml", "plugin: dstar_lite\nunknown_cost: 2\n");
+  EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
+}
+
+TEST(Registry, RefusesAnUnknownTieBreakNamingTheFileKeyAndChoices) {
+  usv::testing::TempDir dir;
+  for (const char* value : {"sideways", "0", "[goal_bearing]", "''"}) {
+    const auto f =
+        dir.write("d.yaml", std::string("plugin: dstar_lite\ntie_break: ") + value + "\n");
+    try {
+      planning::make_planner(f.string(), std::nullopt);
+      FAIL() << value;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("d.yaml: tie_break"), std::string::npos) << e.what();
+    }
+  }
+  const auto ok = dir.write("ok.yaml", "plugin: dstar_lite\ntie_break: goal_bearing\n");
   EXPECT_EQ(planning::make_planner(ok.string(), std::nullopt)->type(), "dstar_lite");
 }
 

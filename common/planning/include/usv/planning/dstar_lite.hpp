@@ -205,6 +205,18 @@ class BeliefRoute {
   std::vector<core::Cell> repriced_;
 };
 
+// How the replanning planner chooses among the moves its search finds equally short.
+enum class TieBreak {
+  kActionOrder,  // the lowest action index, as DStarLite::next_cell() (the default)
+  kGoalBearing,  // the one whose heading is nearest the bearing to the goal
+};
+
+// The replanning planner's parameters.
+struct DStarLiteOptions {
+  RouteCosts costs;
+  TieBreak tie_break = TieBreak::kActionOrder;
+};
+
 // The replanning planner (`plugin: dstar_lite`): a BeliefRoute from the believed chart
 // it is given; takes the route's next move, and where there is none (or it is onto
 // land the radar has not shown, with a radar too short for the diagonals) the move
@@ -212,7 +224,11 @@ class BeliefRoute {
 class DStarLitePlanner : public Planner {
  public:
   // Throws std::invalid_argument for costs that RouteCosts::check() refuses.
-  explicit DStarLitePlanner(const RouteCosts& costs = {}) : costs_(costs) { costs_.check(); }
+  explicit DStarLitePlanner(const RouteCosts& costs = {},
+                            TieBreak tie_break = TieBreak::kActionOrder)
+      : costs_(costs), tie_break_(tie_break) {
+    costs_.check();
+  }
   std::string type() const override { return "dstar_lite"; }
   void set_environment(std::shared_ptr<const core::Grid> chart,
                        const core::EpisodeConfig& episode) override;
@@ -237,8 +253,14 @@ class DStarLitePlanner : public Planner {
   std::shared_ptr<const core::Grid> chart_;
   core::MotionRules rules_;
   RouteCosts costs_;
+  TieBreak tie_break_ = TieBreak::kActionOrder;
   BeliefRoute memory_;
   bool started_ = false;  // a search exists for this episode
+  // tie_break kGoalBearing: among the allowed moves the search finds cheapest, the one whose
+  // heading is nearest the bearing to the goal (the lower action index on equal angles);
+  // nullopt without a route.
+  std::optional<core::Action> shortest_move_towards_goal(
+      const core::Observation& observation) const;
   std::vector<core::Cell> route_;
 };
 
