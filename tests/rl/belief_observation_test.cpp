@@ -2,15 +2,18 @@
 // model files, geodesic shaping, training worlds and the bad configs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "rl_test_support.hpp"
+#include "usv/chart_io/chart_loader.hpp"
 #include "usv/config/config_node.hpp"
 #include "usv/core/episode.hpp"
-#include "usv/planning/grid_search.hpp"
-#include "usv/chart_io/chart_loader.hpp"
 #include "usv/eval/evaluation.hpp"
+#include "usv/planning/grid_search.hpp"
 #include "usv/rl/observation.hpp"
 #include "usv/rl/policy_planner.hpp"
 #include "usv/rl/training_run.hpp"
@@ -345,6 +348,59 @@ TEST_F(BeliefTrainConfig, AShortGuidedRunTrainsAndItsModelPlansWithTheSameMemory
   EXPECT_EQ(report.knowledge, "unknown");
   EXPECT_EQ(report.episodes.size(), 2u);
   EXPECT_GT(report.episodes[0].optimal_length_m, 0.0);  // of the truth, not of the unknown chart
+}
+
+// ppo.route_ties: every move sampled in training is one of the route's equally short ones. On
+// the known chart the route's search is exact, so every episode, from the first update on,
+// reaches the goal in the fewest moves, where the same run without the setting collides and
+// wanders while it learns.
+TEST_F(BeliefTrainConfig, RouteTiesSampleOnlyTheRoutesEquallyShortMoves) {
+  auto run = [&](bool ties) {
+    std::string yaml = test::small_train_yaml(1024, "belief") + "knowledge: [{mode: known}]\n";
+    yaml.replace(yaml.find("observation: {mode: belief, sensing: true}"),
+                 std::string("observation: {mode: belief, sensing: true}").size(),
+                 "observation: {mode: belief, sensing: true, crop_radius: 3, guided: true, "
+                 "coarse_scale: 2}");
+    if (ties) yaml.replace(yaml.find("ppo: {"), 6, "ppo: {route_ties: true, ");
+    const auto c = load_train_config(dir_.write("train.yaml", yaml));
+    EXPECT_EQ(c.ppo.route_ties, ties);
+    EXPECT_EQ(to_json(c).at("ppo").contains("route_ties"), ties);  // older models' bytes stand
+    RunOptions options;
+    options.out_dir = dir_.path() / (ties ? "ties" : "free");
+    run_training(c, options);
+    std::ifstream csv(options.out_dir / "episodes.csv");
+    std::string line;
+    std::getline(csv, line);                       // header
+    std::vector<std::pair<int, std::string>> out;  // length, outcome
+    while (std::getline(csv, line)) {
+      std::stringstream row(line);
+      std::string end, env, ret, length, outcome;
+      std::getline(row, end, ',');
+      std::getline(row, env, ',');
+      std::getline(row, ret, ',');
+      std::getline(row, length, ',');
+      std::getline(row, outcome, ',');
+      out.emplace_back(std::stoi(length), outcome);
+    }
+    return out;
+  };
+  // (1, 3) to (6, 4) round the wall: 6 moves.
+  const auto tied = run(true);
+  ASSERT_GT(tied.size(), 50u);
+  for (const auto& [length, outcome] : tied) {
+    EXPECT_EQ(outcome, "goal");
+    EXPECT_EQ(length, 6);
+  }
+  const auto free = run(false);
+  EXPECT_TRUE(std::any_of(free.begin(), free.end(),
+                          [](const auto& e) { return e.second != "goal" || e.first > 6; }));
+}
+
+TEST_F(BeliefTrainConfig, RouteTiesAreForGuidedBeliefModelsOnly) {
+  dir_.write("train.yaml", test::small_train_yaml(1024, "belief"));
+  std::string yaml = test::small_train_yaml(1024, "belief");
+  yaml.replace(yaml.find("ppo: {"), 6, "ppo: {route_ties: true, ");
+  test::expect_train_config_error(dir_, yaml, "route_ties", "guided");
 }
 
 }  // namespace

@@ -112,6 +112,11 @@ PpoLearner::PpoLearner(const TrainConfig& config, const TrainingCharts& charts)
   obs_.resize(spec_.input_dim(), batch_size);
   actions_.assign(static_cast<std::size_t>(batch), 0);
   if (imitates()) oracle_moves_.assign(static_cast<std::size_t>(batch), 0);
+  if (config_.ppo.route_ties) {
+    if (!spec_.memory() || !spec_.guided)
+      throw std::invalid_argument("ppo.route_ties needs a guided belief observation");
+    tie_moves_.assign(static_cast<std::size_t>(batch), 0xFF);
+  }
   logp_.assign(static_cast<std::size_t>(batch), 0.0f);
   values_ = rewards_ = dones_ = logp_;
 }
@@ -127,6 +132,23 @@ long long PpoLearner::planned_steps() const {
   return (config_.total_steps + batch - 1) / batch * batch * ranks_;
 }
 
+namespace {
+// PpoConfig::route_ties: a move outside sample j's set gets a logit no softmax gives weight to,
+// as the policy planner's shield does; `moves` holds each column's set as bits.
+constexpr float kMaskedLogit = -1e9f;
+void mask_logits(nn::Matrix& logits, const std::uint8_t* moves) {
+  for (Eigen::Index j = 0; j < logits.cols(); ++j)
+    for (int a = 0; a < core::kActionCount; ++a)
+      if (((moves[j] >> a) & 1u) == 0) logits(a, j) = kMaskedLogit;
+}
+// The gradient of a masked logit is not the network's: the mask set it.
+void mask_gradient(nn::Matrix& grad, const std::uint8_t* moves) {
+  for (Eigen::Index j = 0; j < grad.cols(); ++j)
+    for (int a = 0; a < core::kActionCount; ++a)
+      if (((moves[j] >> a) & 1u) == 0) grad(a, j) = 0.0f;
+}
+}  // namespace
+
 void PpoLearner::rollout() {
   const auto t0 = Clock::now();
   const int n = envs_->size();
@@ -137,7 +159,14 @@ void PpoLearner::rollout() {
   for (int t = 0; t < config_.ppo.n_steps; ++t) {
     const auto base = static_cast<std::size_t>(t) * n;
     obs_.middleCols(static_cast<Eigen::Index>(base), n) = envs_->observations();
-    dist.set_logits(actor.forward(envs_->observations()));
+    if (config_.ppo.route_ties) {
+      for (int e = 0; e < n; ++e) tie_moves_[base + e] = envs_->route_tie_moves(e);
+      nn::Matrix logits = actor.forward(envs_->observations());
+      mask_logits(logits, tie_moves_.data() + base);
+      dist.set_logits(logits);
+    } else {
+      dist.set_logits(actor.forward(envs_->observations()));
+    }
     const std::vector<int> actions = dist.sample(sample_rng_);
     const nn::Vector logp = dist.log_prob(actions);
     const nn::Matrix& value = critic.forward(envs_->observations());
@@ -200,6 +229,8 @@ void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& total
   nn::Matrix obs;
   std::vector<int> actions(static_cast<std::size_t>(mb_size));
   std::vector<std::uint8_t> oracle(imitates() ? static_cast<std::size_t>(mb_size) : 0);
+  std::vector<std::uint8_t> ties(config_.ppo.route_ties ? static_cast<std::size_t>(mb_size) : 0);
+  nn::Matrix logits;
   nn::Vector old_logp(mb_size);
   std::vector<float> adv(static_cast<std::size_t>(mb_size));
   nn::Categorical dist;
@@ -214,10 +245,17 @@ void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& total
       old_logp[j] = logp_[i];
       adv[static_cast<std::size_t>(j)] = advantages_[i];
       if (imitates()) oracle[static_cast<std::size_t>(j)] = oracle_moves_[i];
+      if (!ties.empty()) ties[static_cast<std::size_t>(j)] = tie_moves_[i];
     }
     if (p.normalize_advantages) normalize_advantages(adv);
     actor_->zero_grad();
-    dist.set_logits(actor_->forward(obs));
+    if (!ties.empty()) {
+      logits = actor_->forward(obs);
+      mask_logits(logits, ties.data());
+      dist.set_logits(logits);
+    } else {
+      dist.set_logits(actor_->forward(obs));
+    }
     const nn::Vector new_logp = dist.log_prob(actions);
     const ClippedLoss cl = clipped_policy_loss(new_logp, old_logp, adv, p.clip, mb_size);
     nn::Matrix grad = dist.log_prob_grad(actions, cl.grad) + dist.entropy_grad(ent_weight);
@@ -227,6 +265,7 @@ void PpoLearner::update_actor(const std::vector<int>& orders, ActorTotals& total
       totals.imitation_loss += il.loss / mb_size;
       totals.oracle_agreement += static_cast<double>(il.argmax_in_set) / mb_size;
     }
+    if (!ties.empty()) mask_gradient(grad, ties.data());
     actor_->backward(grad);
     parallel::World::get().average_gradients(actor_->parameters());
     totals.last_grad_norm = nn::clip_grad_norm(actor_->parameters(), p.max_grad_norm);

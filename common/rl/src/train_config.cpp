@@ -43,6 +43,10 @@ ParamTable<PpoConfig> ppo_params() {
       .add("reward_scale", &PpoConfig::reward_scale,
            "the learner sees reward x reward_scale (logs and returns stay unscaled)",
            Range::positive())
+      .add("route_ties", &PpoConfig::route_ties,
+           "guided belief models: sample and learn only among the moves the route finds "
+           "equally short (the policy planner's route_tie_tolerance: 0); false: all moves")
+      .written_if([](const PpoConfig& c) { return c.route_ties; })
       .check([](const ConfigNode& n, const PpoConfig& c) {
         if (c.minibatches > c.batch())
           n.fail("minibatches", "more minibatches than samples in a batch");
@@ -328,6 +332,8 @@ TrainConfig read_train_config(const config::ConfigNode& node) {
   TrainConfig c;
   c.file = node.file();
   train_config_params().read(node, c);
+  if (c.ppo.route_ties && !(belief(c) && c.memory.guided))
+    node.child("ppo").fail("route_ties", "only for guided belief models (it is the route's)");
   c.scenario = scenario::load_scenario(c.scenario_path);
   return c;
 }

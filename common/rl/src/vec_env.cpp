@@ -131,6 +131,29 @@ std::uint8_t VecEnv::oracle_moves(int i) const {
   return moves;
 }
 
+std::uint8_t VecEnv::route_tie_moves(int i) const {
+  const auto& env = current(i);
+  const auto costs = encoders_[static_cast<std::size_t>(i)].route_move_costs(env.position());
+  if (!costs) throw std::logic_error("VecEnv::route_tie_moves: the observation has no route");
+  std::array<bool, core::kActionCount> allowed;
+  if (env.config().edge_policy == core::EdgePolicy::kMask)
+    allowed = core::in_bounds_moves(env.grid(), env.position());
+  else
+    allowed.fill(true);
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < core::kActionCount; ++a)
+    if (allowed[static_cast<std::size_t>(a)])
+      best = std::min(best, (*costs)[static_cast<std::size_t>(a)]);
+  if (best == std::numeric_limits<double>::infinity()) return 0xFF;
+  std::uint8_t moves = 0;
+  // As the planner's: equal within rounding (the same length summed in another order).
+  for (int a = 0; a < core::kActionCount; ++a)
+    if (allowed[static_cast<std::size_t>(a)] &&
+        (*costs)[static_cast<std::size_t>(a)] <= best + 1e-9)
+      moves |= static_cast<std::uint8_t>(1u << a);
+  return moves;
+}
+
 int VecEnv::route_move(int i) const {
   const auto a = encoders_[static_cast<std::size_t>(i)].route_move(current(i).position());
   return a ? static_cast<int>(*a) : -1;

@@ -83,6 +83,7 @@ class PpoLearner : public Learner {
   std::vector<int> actions_;
   std::vector<std::uint8_t> oracle_moves_;  // PpoConfig::imitation_coef: VecEnv::oracle_moves
   bool imitates() const { return config_.ppo.imitation_coef > 0.0; }
+  std::vector<std::uint8_t> tie_moves_;  // PpoConfig::route_ties: VecEnv::route_tie_moves
   long long route_agrees_ = 0;  // this rollout's states where the route's move is an oracle's
   std::vector<float> logp_, values_, rewards_, dones_, advantages_, returns_;
   double rollout_seconds_ = 0.0;

@@ -50,6 +50,10 @@ struct PpoConfig {
   // states the learner's own rollouts reach: on-policy imitation of a privileged teacher
   // (DAgger's aggregation, the learner's own states), beside the PPO surrogate. 0: off.
   double imitation_coef = 0.0;
+  // Guided belief models: moves are sampled, and learnt, only among those the route's search
+  // finds equally short (the policy planner's route_tie_tolerance: 0), so the policy learns
+  // which of the route's equals to take. false: among all moves.
+  bool route_ties = false;
   int batch() const { return n_envs * n_steps; }
   int minibatch_size() const { return batch() / minibatches; }
 };

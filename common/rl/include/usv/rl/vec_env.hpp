@@ -75,6 +75,11 @@ class VecEnv {
   // keeps each episode's distance field, as geodesic shaping does.
   void enable_oracle();
   std::uint8_t oracle_moves(int i) const;
+  // The moves of env i that its route's search finds equally short (guided observations; the
+  // policy planner's route_tie_tolerance: 0), as bits, among those the planner would be
+  // allowed; every bit when the route has no way to the goal (the planner's network then
+  // chooses among all moves too).
+  std::uint8_t route_tie_moves(int i) const;
   // The next move of env i's route channel (guided observations), -1 without one: what
   // the learner is shown, for comparing its agreement with the oracle's.
   int route_move(int i) const;
