@@ -22,7 +22,9 @@
 # landmass (route_unseen_land_landmass_prior_cells: 2, measured and not shipped), and trusting
 # the chart.
 # Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
-# the environment runs them without, as the tables before Dec 22 did).
+# the environment runs them without, as the tables before Dec 22 did) and route_tie_tolerance
+# (ROUTE_TIE_TOLERANCE=off: without, as before Dec 25), and D* Lite with the goal-bearing
+# tie-break runs beside plain D* Lite (EXTRA_PLANNERS).
 # Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_defer_repricing*.md).
 # The README's "Where it stands" (the issue's targets) is OUT_DIR/targets.md, tools/targets_table.py.
 set -euo pipefail
@@ -48,10 +50,17 @@ place() {  # KIND SHIPPED_NAME: seed 1 from models/, seeds 2 and 3 from models/s
 limit="${REVISIT_LIMIT:-$(sed -n 's/^revisit_limit: *\([0-9]*\).*/\1/p' "$root/config/planners/generalist_guided.yaml")}"
 [ -n "$limit" ] || { echo "generalist_seeds: no revisit_limit in config/planners/generalist_guided.yaml" >&2; exit 1; }
 
+# And their tie tolerance (absent: the network among all moves, as the tables before Dec 25;
+# ROUTE_TIE_TOLERANCE=off in the environment runs them so).
+ties="${ROUTE_TIE_TOLERANCE:-$(sed -n 's/^route_tie_tolerance: *\([0-9.]*\).*/\1/p' "$root/config/planners/generalist_guided.yaml")}"
+[ "$ties" != off ] || ties=""
+# D* Lite with the goal-bearing tie-break beside plain D* Lite: the stronger classical yardstick.
+export EXTRA_PLANNERS="${EXTRA_PLANNERS-dstar_lite_bearing=$root/config/planners/dstar_lite_bearing.yaml}"
+
 suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]; tables named by the last key, as before the limit
   local dir="$out/$1" config="$root/$2" keys="${3:-}" tag
   tag="${keys##*$'\n'}"; tag="${tag%%:*}"
-  keys="revisit_limit: $limit${keys:+$'\n'$keys}"
+  keys="revisit_limit: $limit${ties:+$'\n'route_tie_tolerance: $ties}${keys:+$'\n'$keys}"
   export SEEDS_TAG="$tag"
   on_held_out_pair_sets "$root" "$build" "$dir" "$config" "$keys"
 }

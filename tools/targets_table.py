@@ -16,15 +16,15 @@ out = sys.argv[1]
 sets = [("seed-1 pairs", ""), ("new pairs", "_seed2"), ("UTM grids", "_utm"), ("fresh coasts", "_fresh"),
         ("outside check", "_outside")]
 SEEDS = (1, 2, 3)
-def cell(kind, tag, suffix, mode, what):
+def cell(kind, tag, suffix, mode, what, yardstick="dstar_lite"):
     suite = lambda seed: f"{out}/{kind}/seed{seed}/suite{tag}{suffix}"
     runs = [load_results(suite(s)) for s in SEEDS]
     learned = [Pooled(r, mode, "learned") for r in runs]
     succ = [x.success_percent for x in learned]; path = [x.path_ratio for x in learned]
-    dstar, greedy = Pooled(runs[0], mode, "dstar_lite"), Pooled(runs[0], mode, "greedy")
+    dstar, greedy = Pooled(runs[0], mode, yardstick), Pooled(runs[0], mode, "greedy")
     names = charts(runs[0])
     # D* Lite is deterministic: its seed-1 episodes stand beside every seed's.
-    theirs = episodes(suite(1), names, mode, "dstar_lite")
+    theirs = episodes(suite(1), names, mode, yardstick)
     mine = sum((episodes(suite(s), names, mode, "learned") for s in SEEDS), [])
     pair = Paired(mine, theirs * len(SEEDS))
     m = statistics.mean
@@ -53,7 +53,18 @@ rows = [
     ("pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)", "pure", "", "unknown", "dstar_path"),
     ("pure, unknown: SPL minus D* Lite's (95 % CI)", "pure", "", "unknown", "spl"),
 ]
+# Beside the targets, the stronger classical yardstick when the suites ran it (generalist_seeds.sh's
+# EXTRA_PLANNERS): D* Lite choosing among equally short moves the one headed nearest the goal.
+bearing = "dstar_lite_bearing"
+if any(r["planner"] == bearing for r in load_results(f"{out}/pure/seed1/suite")):
+    rows += [
+        ("guided, partial: success against D* Lite (goal bearing)'s (pairs only it / only D* Lite reached, McNemar p)", "guided", "_route_defer_repricing", "partial", "vs_dstar", bearing),
+        ("guided, partial: SPL minus D* Lite (goal bearing)'s (95 % CI)", "guided", "_route_defer_repricing", "partial", "spl", bearing),
+        ("pure, unknown: success against D* Lite (goal bearing)'s (pairs only it / only D* Lite reached, McNemar p)", "pure", "", "unknown", "vs_dstar", bearing),
+        ("pure, unknown: path ÷ optimum against D* Lite (goal bearing)'s", "pure", "", "unknown", "dstar_path", bearing),
+        ("pure, unknown: SPL minus D* Lite (goal bearing)'s (95 % CI)", "pure", "", "unknown", "spl", bearing),
+    ]
 print("| target (3 seeds, mean ± std) | " + " | ".join(s for s, _ in sets) + " |")
 print("|---|" + "---|" * len(sets))
-for label, kind, tag, mode, what in rows:
-    print(f"| {label} | " + " | ".join(cell(kind, tag, suf, mode, what) for _, suf in sets) + " |")
+for label, kind, tag, mode, what, *yardstick in rows:
+    print(f"| {label} | " + " | ".join(cell(kind, tag, suf, mode, what, *yardstick) for _, suf in sets) + " |")

@@ -12,7 +12,9 @@
 # path / optimum, SPL and timeouts per planner and mode, pooled over the charts
 # (tools/pooled_table.py), and writes OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
 # training seeds, models/seeds/). GENERALISTS="generalist_guided" in the environment sweeps
-# only that config (for a key the other does not take, e.g. route_defer_repricing).
+# only that config (for a key the other does not take, e.g. route_defer_repricing). The value
+# "off" leaves KEY out (the planner's default). EXTRA_PLANNERS="NAME=CONFIG ..." adds classical
+# planners beside dstar_lite.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(realpath "${1:-$root/build}")"
@@ -31,13 +33,14 @@ head="$(training_chart_suite_head "$root" "$out" "$episodes")"
   echo "$head"
   echo "planners:"
   echo "  dstar_lite: $root/config/planners/dstar_lite.yaml"
+  for extra in ${EXTRA_PLANNERS:-}; do echo "  ${extra%%=*}: $(realpath "${extra#*=}")"; done
   for v in $values; do
     for g in ${GENERALISTS:-generalist_guided generalist}; do
       # The shipped config with its model path made absolute and the setting replaced.
       grep -v "^$key:" "$root/config/planners/$g.yaml" \
         | sed "s|^model: \.\./\.\./|model: $root/|" > "$out/planners/${g}_$v.yaml"
       [ -z "${model[$g]}" ] || sed -i "s|^model: .*|model: $(realpath "${model[$g]}")|" "$out/planners/${g}_$v.yaml"
-      echo "$key: $v" >> "$out/planners/${g}_$v.yaml"
+      [ "$v" = off ] || echo "$key: $v" >> "$out/planners/${g}_$v.yaml"
       echo "  ${g}_$v: $out/planners/${g}_$v.yaml"
     done
   done

@@ -9,3 +9,6 @@ deterministic: true
 shield: true   # never a move into what the radar shows as land (common/rl/README.md)
 revisit_limit: 2   # at a cell visited more than twice, the route's move: no endless cycle
                    # (docs/generalisation.md, "Cycles"; chosen on the training charts, tools/tune_revisit_limit.sh)
+route_tie_tolerance: 0   # the network chooses among the route's equally short moves only
+                         # (docs/generalisation.md, "Choosing among the route's equals"; chosen
+                         # on the training charts, tools/tune_policy_setting.sh)
