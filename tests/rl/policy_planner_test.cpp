@@ -125,7 +125,7 @@ TEST(PolicyPlanner, NamesTheValueOfAParameterOfTheWrongType) {
 TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   register_policy_planner();
   const auto& params = planning::builtin_registry().params("policy");
-  ASSERT_EQ(params.size(), 13u);
+  ASSERT_EQ(params.size(), 14u);
   EXPECT_EQ(params[0].key, "model");
   EXPECT_EQ(params[0].type, "path");
   EXPECT_EQ(params[0].default_value, "(required)");
@@ -151,6 +151,7 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[10].default_value, "the model's");
   EXPECT_EQ(params[12].key, "route_tie_tolerance");
   EXPECT_EQ(params[12].default_value, "off");
+  EXPECT_EQ(params[13].key, "route_tie_break");
   EXPECT_EQ(params[11].key, "route_unseen_land_landmass_prior_cells");
   EXPECT_EQ(params[11].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
@@ -482,6 +483,56 @@ TEST(PolicyPlanner, ARouteTieToleranceOfZeroKeepsTheNetworkToTheRoutesShortestMo
   EXPECT_EQ(run(0.0, &length), core::Outcome::kGoal);
   EXPECT_NEAR(length, shortest->length_m, 1e-6);
   EXPECT_EQ(run(1e6, &length), core::Outcome::kTimeout);
+}
+
+// route_tie_break: goal_bearing changes which of the equally short routes the route channel
+// shows, not its length: on open water it keeps near the straight line to the goal.
+TEST(PolicyPlanner, TheRouteTieBreakChoosesAmongEquallyShortRoutes) {
+  TempDir dir;
+  const auto chart =
+      std::make_shared<const core::Grid>(30, 30, 100.0, std::vector<std::int8_t>(900, core::kFree));
+  MemoryConfig guided;
+  guided.guided = true;
+  const auto spec =
+      make_observation_spec(ObservationMode::kBelief, true, *chart, radar(150), guided);
+  const auto path = write_model(dir, spec, 0, "g.safetensors");
+  const core::Cell start{2, 3}, goal{26, 11};
+  auto route_of = [&](planning::TieBreak tie) {
+    PolicyOptions options;
+    options.route_tie_break = tie;
+    PolicyPlanner planner(path, true, 1, options);
+    planner.set_environment(chart, radar(150));
+    EXPECT_TRUE(planner.begin_episode(start, goal).ok());
+    core::Episode env(chart, radar(150));
+    env.reset(start, goal);
+    planner.next_action(env.observation());
+    return planner.current_route();
+  };
+  auto length = [](const std::vector<core::Cell>& r) {
+    double l = 0.0;
+    for (std::size_t i = 1; i < r.size(); ++i)
+      l += std::hypot(double(r[i].x - r[i - 1].x), double(r[i].y - r[i - 1].y));
+    return l;
+  };
+  auto widest_gap = [&](const std::vector<core::Cell>& r) {
+    const double dx = goal.x - start.x, dy = goal.y - start.y;
+    double widest = 0.0;
+    for (const core::Cell c : r)
+      widest = std::max(widest,
+                        std::abs(dy * (c.x - start.x) - dx * (c.y - start.y)) / std::hypot(dx, dy));
+    return widest;
+  };
+  const auto by_index = route_of(planning::TieBreak::kActionOrder);
+  const auto by_bearing = route_of(planning::TieBreak::kGoalBearing);
+  ASSERT_EQ(by_index.back(), goal);
+  ASSERT_EQ(by_bearing.back(), goal);
+  EXPECT_NEAR(length(by_index), length(by_bearing), 1e-9);
+  EXPECT_LT(widest_gap(by_bearing), 2.0);
+  EXPECT_GT(widest_gap(by_index), 4.0);
+  register_policy_planner();
+  const auto bad =
+      dir.write("b.yaml", "plugin: policy\nmodel: g.safetensors\nroute_tie_break: left\n");
+  expect_refused<config::ConfigError>(bad, {"b.yaml: route_tie_break"});
 }
 
 // The tolerance needs a route and argmax moves, and cannot be negative.

@@ -320,6 +320,21 @@ std::optional<core::Cell> DStarLite::best_successor(core::Cell c) const {
       out = n;
     }
   }
+  if (tie_break_ == TieBreak::kActionOrder || !out) return out;
+  // Among the moves as short as the best (within rounding: the same length summed in another
+  // order), the one whose heading is nearest the bearing to the goal: the largest cosine.
+  const auto totals = successor_costs(c);
+  const double gx = goal_.x - c.x, gy = goal_.y - c.y;
+  double best_cosine = -2.0;
+  for (int a = 0; a < core::kActionCount; ++a) {
+    if (totals[static_cast<std::size_t>(a)] > best + 1e-9) continue;
+    const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+    const double cosine = (d.dx * gx + d.dy * gy) / std::hypot(double(d.dx), double(d.dy));
+    if (cosine > best_cosine + 1e-12) {
+      best_cosine = cosine;
+      out = core::Cell{c.x + d.dx, c.y + d.dy};
+    }
+  }
   return out;
 }
 
@@ -590,45 +605,10 @@ std::vector<core::Cell> DStarLitePlanner::current_route() const {
   return memory_.route(chart_->width() * chart_->height());
 }
 
-std::optional<core::Action> DStarLitePlanner::shortest_move_towards_goal(
-    const core::Observation& observation) const {
-  if (!memory_.has_route()) return std::nullopt;
-  const auto costs = memory_.search().successor_costs(observation.position);
-  double cheapest = DStarLite::kInfinity;
-  for (int i = 0; i < core::kActionCount; ++i)
-    if (observation.allowed[static_cast<std::size_t>(i)])
-      cheapest = std::min(cheapest, costs[static_cast<std::size_t>(i)]);
-  if (cheapest == DStarLite::kInfinity) return std::nullopt;
-  // Nearest the bearing: the largest cosine between the move and the line to the goal.
-  const double gx = observation.goal.x - observation.position.x;
-  const double gy = observation.goal.y - observation.position.y;
-  std::optional<core::Action> best;
-  double best_cosine = -2.0;
-  for (int i = 0; i < core::kActionCount; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    // Equal within rounding: the same length summed in another order.
-    if (!observation.allowed[u] || costs[u] > cheapest + 1e-9) continue;
-    const auto a = static_cast<core::Action>(i);
-    const auto d = core::delta(a);
-    const double cosine = (d.dx * gx + d.dy * gy) / std::hypot(double(d.dx), double(d.dy));
-    if (cosine > best_cosine + 1e-12) {
-      best_cosine = cosine;
-      best = a;
-    }
-  }
-  return best;
-}
-
 core::Action DStarLitePlanner::next_action(const core::Observation& observation) {
   if (!started_) throw std::logic_error("dstar_lite: next_action before begin_episode");
   memory_.observe(observation);
   const core::BeliefMap& belief = memory_.belief();
-  if (tie_break_ == TieBreak::kGoalBearing) {
-    if (const auto a = shortest_move_towards_goal(observation)) {
-      const core::Cell n = core::apply(observation.position, *a);
-      if (belief.passable(n) || n == observation.goal) return *a;
-    }
-  }
   if (const auto next = memory_.next_cell();
       next && (belief.passable(*next) || *next == observation.goal)) {
     if (const auto a = core::action_between(observation.position, *next)) return *a;

@@ -322,6 +322,10 @@ std::optional<core::Action> ObservationEncoder::route_move(core::Cell from) cons
   return core::action_between(from, r[1]);
 }
 
+void ObservationEncoder::set_route_tie_break(planning::TieBreak tie_break) {
+  if (memory_) memory_->route.set_tie_break(tie_break);
+}
+
 std::optional<std::array<double, core::kActionCount>> ObservationEncoder::route_move_costs(
     core::Cell from) const {
   if (!memory_ || !memory_->started || !memory_->guided) return std::nullopt;

@@ -143,6 +143,7 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   }
   input_.resize(spec_.input_dim(), 1);
   encoder_ = std::make_unique<ObservationEncoder>(spec_);
+  encoder_->set_route_tie_break(options.route_tie_break);
 }
 
 void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart,
@@ -270,6 +271,7 @@ struct PolicyParams {
   int revisit_limit = 0;
   double route_margin = 0.0;
   std::optional<double> route_tie_tolerance;  // absent: the network among all moves
+  planning::TieBreak route_tie_break = planning::TieBreak::kActionOrder;
   std::vector<std::filesystem::path> ensemble;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
@@ -309,6 +311,7 @@ PolicyOptions options_of(const PolicyParams& p) {
   o.revisit_limit = p.revisit_limit;
   o.route_margin = p.route_margin;
   o.route_tie_tolerance = p.route_tie_tolerance;
+  o.route_tie_break = p.route_tie_break;
   for (const auto& e : p.ensemble) o.ensemble.push_back(e.string());
   return o;
 }
@@ -395,6 +398,14 @@ config::ParamTable<PolicyParams> policy_params() {
        "the route's equally short moves; off: among all moves; docs/generalisation.md, "
        "\"Choosing among the route's equals\")")
       .written_if([](const PolicyParams& p) { return p.route_tie_tolerance.has_value(); });
+  t.add_choice("route_tie_break", &PolicyParams::route_tie_break,
+               {{"action_order", planning::TieBreak::kActionOrder},
+                {"goal_bearing", planning::TieBreak::kGoalBearing}},
+               "guided models: how the route chooses among equally short moves, as dstar_lite's "
+               "tie_break (the models were trained with action_order)")
+      .written_if([](const PolicyParams& p) {
+        return p.route_tie_break != planning::TieBreak::kActionOrder;
+      });
   return t;
 }
 }  // namespace

@@ -24,6 +24,13 @@
 
 namespace usv::planning {
 
+// How a route chooses among the moves its search finds equally short (DStarLite::next_cell(),
+// route()): the search's costs are the same either way, only which of the equals is taken.
+enum class TieBreak {
+  kActionOrder,  // the lowest action index (the default, as before the choice existed)
+  kGoalBearing,  // the one whose heading is nearest the bearing from its cell to the goal
+};
+
 class DStarLite {
  public:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -43,6 +50,9 @@ class DStarLite {
   // Cost in cells from `c` to the goal on the current belief; kInfinity if none. Exact
   // for the start after compute(); an upper bound elsewhere.
   double cost_to_goal(core::Cell c) const;
+  // Kept across reset(): how next_cell() and route() choose among equally short moves.
+  void set_tie_break(TieBreak tie_break) { tie_break_ = tie_break; }
+  TieBreak tie_break() const { return tie_break_; }
   // The neighbour of the start on a shortest route, or nullopt when there is none.
   std::optional<core::Cell> next_cell() const { return best_successor(start_); }
   // For each move from `c`: its edge cost plus g of the cell it leads to (kInfinity where
@@ -135,6 +145,7 @@ class DStarLite {
   void push(int index, const Key& key);  // queues the cell at `key`, or moves it there
   void pop();                            // unqueues the top cell
   long expanded_ = 0;
+  TieBreak tie_break_ = TieBreak::kActionOrder;
 };
 
 // A navigator's memory and route for one episode: the belief map, fed every radar scan,
@@ -160,6 +171,8 @@ class BeliefRoute {
   const DStarLite& search() const { return search_; }
   bool has_route() const { return search_.cost_to_goal(search_.start()) != DStarLite::kInfinity; }
   std::optional<core::Cell> next_cell() const { return search_.next_cell(); }
+  // How next_cell() and route() choose among equally short moves; kept across begin().
+  void set_tie_break(TieBreak tie_break) { search_.set_tie_break(tie_break); }
   std::vector<core::Cell> route(int max_cells) const { return search_.route(max_cells); }
   // What the route pays now per cell of charted land at `c` that no scan has shown:
   // RouteCosts::unseen_land, or with unseen_land_prior_cells its class's learned cost (with
@@ -205,12 +218,6 @@ class BeliefRoute {
   std::vector<core::Cell> repriced_;
 };
 
-// How the replanning planner chooses among the moves its search finds equally short.
-enum class TieBreak {
-  kActionOrder,  // the lowest action index, as DStarLite::next_cell() (the default)
-  kGoalBearing,  // the one whose heading is nearest the bearing to the goal
-};
-
 // The replanning planner's parameters.
 struct DStarLiteOptions {
   RouteCosts costs;
@@ -226,8 +233,9 @@ class DStarLitePlanner : public Planner {
   // Throws std::invalid_argument for costs that RouteCosts::check() refuses.
   explicit DStarLitePlanner(const RouteCosts& costs = {},
                             TieBreak tie_break = TieBreak::kActionOrder)
-      : costs_(costs), tie_break_(tie_break) {
+      : costs_(costs) {
     costs_.check();
+    memory_.set_tie_break(tie_break);
   }
   std::string type() const override { return "dstar_lite"; }
   void set_environment(std::shared_ptr<const core::Grid> chart,
@@ -253,14 +261,8 @@ class DStarLitePlanner : public Planner {
   std::shared_ptr<const core::Grid> chart_;
   core::MotionRules rules_;
   RouteCosts costs_;
-  TieBreak tie_break_ = TieBreak::kActionOrder;
   BeliefRoute memory_;
   bool started_ = false;  // a search exists for this episode
-  // tie_break kGoalBearing: among the allowed moves the search finds cheapest, the one whose
-  // heading is nearest the bearing to the goal (the lower action index on equal angles);
-  // nullopt without a route.
-  std::optional<core::Action> shortest_move_towards_goal(
-      const core::Observation& observation) const;
   std::vector<core::Cell> route_;
 };
 

@@ -57,6 +57,7 @@
 #include "usv/core/belief_map.hpp"
 #include "usv/core/episode.hpp"
 #include "usv/core/grid.hpp"
+#include "usv/planning/dstar_lite.hpp"
 #include "usv/planning/route_costs.hpp"
 
 namespace usv::nn {
@@ -179,6 +180,10 @@ class ObservationEncoder {
   std::vector<core::Cell> route(int max_cells) const;
   // The route's first move from `from` (the USV's cell), nullopt without a route.
   std::optional<core::Action> route_move(core::Cell from) const;
+  // Mode belief, guided: how the route (its channel, route_move()) chooses among equally
+  // short moves, from the next episode on; models are trained with kActionOrder. Copies
+  // start with kActionOrder.
+  void set_route_tie_break(planning::TieBreak tie_break);
   // Mode belief, guided: each move's cost to the goal by the route's search (the move's
   // cost plus the search's cost from where it leads; infinity where it cannot be made);
   // nullopt otherwise.

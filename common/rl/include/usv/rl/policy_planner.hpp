@@ -59,6 +59,9 @@ struct PolicyOptions {
   // the goal by the route's search is within this many cells of the cheapest (0: among the
   // route's equally short moves); absent: among all moves.
   std::optional<double> route_tie_tolerance;
+  // Guided models: how the route (its channel, and the moves revisit_limit and route_margin
+  // hand to it) chooses among equally short moves; models are trained with kActionOrder.
+  planning::TieBreak route_tie_break = planning::TieBreak::kActionOrder;
   // More model files of the same observation, their outputs averaged with the model's.
   std::vector<std::string> ensemble;
 };
