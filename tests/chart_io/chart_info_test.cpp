@@ -72,6 +72,15 @@ TEST(ChartInfo, ADegreeGridsCellSizeMatchesASphericalEstimate) {
   EXPECT_NEAR(info.cell_size->worst_deviation, 1.0 - info.cell_size->east_west_north_m / 100.0, 1e-9);
   const auto text = chart_io::format_chart_info(info);
   EXPECT_NE(text.find("60°N to 60.004°N, 21.6°E to 21.606°E (EPSG:4326)"), std::string::npos) << text;
+  // 100 m declared for cells of ~56 x 111 m: said, with the file and the sizes.
+  ASSERT_TRUE(info.resolution_warning);
+  EXPECT_NE(info.resolution_warning->find(
+                "c.yaml: resolution 100 m, but its geo block makes the cells 56-56 m "
+                "east-west and 111 m north-south on earth (up to 44 % off)"),
+            std::string::npos)
+      << *info.resolution_warning;
+  EXPECT_NE(text.find("warning      "), std::string::npos);
+  EXPECT_EQ(chart_io::to_json(info).at("resolution_warning"), *info.resolution_warning);
   const auto j = chart_io::to_json(info);
   EXPECT_EQ(j.at("water_areas").size(), 2u);
   EXPECT_DOUBLE_EQ(j.at("geo").at("north").get<double>(), 60.004);
@@ -82,6 +91,7 @@ TEST(ChartInfo, TheShippedChartsCellsAreWithinOnePercentOfTheirResolution) {
     const auto info = chart_io::describe_chart(std::string(USV_SOURCE_DIR) + "/config/charts/" + name + ".yaml");
     ASSERT_TRUE(info.cell_size) << name;
     EXPECT_LT(info.cell_size->worst_deviation, 0.01) << name;
+    EXPECT_FALSE(info.resolution_warning) << name;
     EXPECT_EQ(std::accumulate(info.water_areas.begin(), info.water_areas.end(), 0LL), info.water_cells) << name;
   }
 }

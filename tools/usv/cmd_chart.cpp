@@ -41,6 +41,9 @@ int info(const Args& argv) {
   args.flag("--json", "print JSON instead of text");
   args.parse(argv);
   const auto info = chart_io::describe_chart(args.get("CHART.yaml"));
+  // Also on stderr, where a script that reads the JSON or a person piping the text sees it.
+  if (info.resolution_warning)
+    std::cerr << "usv chart info: warning: " << *info.resolution_warning << "\n";
   if (args.flag_set("--json")) {
     std::cout << chart_io::to_json(info).dump(2) << "\n";
   } else {

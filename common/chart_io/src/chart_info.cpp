@@ -181,6 +181,19 @@ ChartInfo describe_chart(const std::filesystem::path& yaml_path) {
   std::sort(info.water_areas.begin(), info.water_areas.end(), std::greater<>());
   info.geo = load_geo_bounds(yaml_path, info.width, info.height);
   if (info.geo) info.cell_size = cell_size_on_earth(*info.geo, info.resolution_m);
+  if (info.cell_size && info.cell_size->worst_deviation > kResolutionWarning) {
+    const auto& c = *info.cell_size;
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "%s: resolution %g m, but its geo block makes the cells %.0f-%.0f m east-west "
+                  "and %.0f m north-south on earth (up to %.0f %% off): distances, the radar's "
+                  "range in cells and path lengths all follow resolution; is it right?",
+                  yaml_path.string().c_str(), info.resolution_m,
+                  std::min(c.east_west_north_m, c.east_west_south_m),
+                  std::max(c.east_west_north_m, c.east_west_south_m), c.north_south_m,
+                  100.0 * c.worst_deviation);
+    info.resolution_warning = text;
+  }
   return info;
 }
 
@@ -227,6 +240,7 @@ std::string format_chart_info(const ChartInfo& info) {
     out << "             up to " << fmt("%.2f", 100.0 * c.worst_deviation) << " % off the declared "
         << fmt("%g", info.resolution_m) << " m (a degree grid's cells are not square metres)\n";
   }
+  if (info.resolution_warning) out << "warning      " << *info.resolution_warning << "\n";
   return out.str();
 }
 
@@ -255,6 +269,7 @@ nlohmann::json to_json(const ChartInfo& info) {
                                  {"north_south", c.north_south_m},
                                  {"worst_deviation", c.worst_deviation}};
   }
+  if (info.resolution_warning) j["resolution_warning"] = *info.resolution_warning;
   return j;
 }
 

@@ -60,7 +60,12 @@ struct ChartInfo {
   std::vector<long long> water_areas;  // cells per connected water area, largest first
   std::optional<GeoBounds> geo;
   std::optional<CellSizeOnEarth> cell_size;
+  // Set when the cells on earth are more than kResolutionWarning off the declared
+  // resolution: every distance, radar range in cells and path length follows `resolution`,
+  // so a wrong one is wrong everywhere. Said, not refused: the chart is still a grid.
+  std::optional<std::string> resolution_warning;
 };
+constexpr double kResolutionWarning = 0.10;  // the shipped degree grids are within 0.84 %
 
 // Loads the chart and measures it; throws what load_chart and load_geo_bounds throw.
 ChartInfo describe_chart(const std::filesystem::path& yaml_path);
