@@ -75,12 +75,17 @@ TEST(ChartInfo, ADegreeGridsCellSizeMatchesASphericalEstimate) {
   // 100 m declared for cells of ~56 x 111 m: said, with the file and the sizes.
   ASSERT_TRUE(info.resolution_warning);
   EXPECT_NE(info.resolution_warning->find(
-                "c.yaml: resolution 100 m, but its geo block makes the cells 56-56 m "
+                "c.yaml: resolution 100 m, but its geo block makes the cells 56 m "
                 "east-west and 111 m north-south on earth (up to 44 % off)"),
             std::string::npos)
       << *info.resolution_warning;
   EXPECT_NE(text.find("warning      "), std::string::npos);
   EXPECT_EQ(chart_io::to_json(info).at("resolution_warning"), *info.resolution_warning);
+  // The same for the verbs that only load the chart (eval, suite, train).
+  EXPECT_EQ(chart_io::resolution_warning(dir.path() / "c.yaml", 6, 4, 100.0),
+            info.resolution_warning);
+  write_png(dir.path() / "d.png");
+  EXPECT_FALSE(chart_io::resolution_warning(dir.write("d.yaml", kChartKeys), 6, 4, 100.0));
   const auto j = chart_io::to_json(info);
   EXPECT_EQ(j.at("water_areas").size(), 2u);
   EXPECT_DOUBLE_EQ(j.at("geo").at("north").get<double>(), 60.004);

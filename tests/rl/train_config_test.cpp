@@ -135,6 +135,25 @@ TEST_F(TrainConfigFile, AScenariosNoGoZonesAreLandOnTheTrainingChart) {
   EXPECT_EQ(burnt, 4);
 }
 
+// A chart whose geo block makes its cells far from its resolution (100 m declared, 0.001° cells
+// at 60° N: ~56 x 111 m) is said once, naming the file, before training starts.
+TEST_F(TrainConfigFile, AChartWhoseCellsAreFarFromItsResolutionIsWarnedAbout) {
+  std::string yaml = test::read_bytes(dir_.path() / "small.yaml");
+  dir_.write("small.yaml", yaml +
+                               "geo: {crs: EPSG:4326, west: 21.6, east: 21.608, south: 60.0, "
+                               "north: 60.008, width: 8, height: 8}\n");
+  const TrainConfig c = load_train_config(dir_.write("train.yaml", test::small_train_yaml(256)));
+  std::vector<std::string> warnings;
+  RunOptions options{dir_.path() / "out", nullptr};
+  options.on_warning = [&](const std::string& w) { warnings.push_back(w); };
+  run_training(c, options);
+  const auto said = std::count_if(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("small.yaml: resolution 100 m, but its geo block makes the cells") !=
+           std::string::npos;
+  });
+  EXPECT_EQ(said, 1) << (warnings.empty() ? "" : warnings.front());
+}
+
 TEST_F(TrainConfigFile, ShippedDqnAndModelConfigsLoad) {
   const std::string train = std::string(USV_SOURCE_DIR) + "/config/train/";
   EXPECT_EQ(load_train_config(train + "dqn_zhoushan.yaml").algorithm, "dqn");

@@ -76,6 +76,9 @@ int run_eval(const Args& argv) {
       !blind.empty())
     std::cerr << "[WARN] " << scenario.file << " with " << chart.metadata.yaml_path << ": " << blind
               << "\n";
+  if (const auto off = chart_io::resolution_warning(chart.metadata.yaml_path, chart.grid.width(),
+                                                    chart.grid.height(), chart.grid.resolution()))
+    std::cerr << "[WARN] " << *off << "\n";
   // Before the run, so a chart without a geo block fails at once.
   std::optional<geo::GeoReference> georef;
   if (args.has("--geojson") || args.has("--gpx"))

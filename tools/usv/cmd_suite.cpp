@@ -56,6 +56,10 @@ int run_suite(const Args& argv) {
             scenario::check_radar_on_chart(sc, loaded.grid.resolution(), loaded.metadata.yaml_path);
         !blind.empty())
       std::cerr << "[WARN] " << sc.file << ": " << blind << "\n";
+    if (const auto off =
+            chart_io::resolution_warning(loaded.metadata.yaml_path, loaded.grid.width(),
+                                         loaded.grid.height(), loaded.grid.resolution()))
+      std::cerr << "[WARN] " << *off << "\n";
     auto grid = std::make_shared<const core::Grid>(scenario::burn_no_go_zones(
         loaded.grid, sc.no_go_zones, loaded.metadata.yaml_path, sc.file));
     charts.push_back({std::move(sc), std::move(loaded), std::move(grid)});

@@ -165,6 +165,37 @@ CellSizeOnEarth cell_size_on_earth(const GeoBounds& geo, double resolution_m) {
   return c;
 }
 
+namespace {
+std::optional<std::string> warning_of(const std::filesystem::path& yaml_path,
+                                      const std::optional<CellSizeOnEarth>& size,
+                                      double resolution_m) {
+  if (!size || size->worst_deviation <= kResolutionWarning) return std::nullopt;
+  const auto& c = *size;
+  const double lo = std::min(c.east_west_north_m, c.east_west_south_m);
+  const double hi = std::max(c.east_west_north_m, c.east_west_south_m);
+  char east_west[64];
+  if (std::lround(lo) == std::lround(hi))
+    std::snprintf(east_west, sizeof east_west, "%.0f", lo);
+  else
+    std::snprintf(east_west, sizeof east_west, "%.0f-%.0f", lo, hi);
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "%s: resolution %g m, but its geo block makes the cells %s m east-west "
+                "and %.0f m north-south on earth (up to %.0f %% off): distances, the radar's "
+                "range in cells and path lengths all follow resolution; is it right?",
+                yaml_path.string().c_str(), resolution_m, east_west, c.north_south_m,
+                100.0 * c.worst_deviation);
+  return std::string(text);
+}
+}  // namespace
+
+std::optional<std::string> resolution_warning(const std::filesystem::path& yaml_path, int width,
+                                              int height, double resolution_m) {
+  const auto geo = load_geo_bounds(yaml_path, width, height);
+  if (!geo) return std::nullopt;
+  return warning_of(yaml_path, cell_size_on_earth(*geo, resolution_m), resolution_m);
+}
+
 ChartInfo describe_chart(const std::filesystem::path& yaml_path) {
   const Chart chart = load_chart(yaml_path);
   ChartInfo info;
@@ -181,19 +212,7 @@ ChartInfo describe_chart(const std::filesystem::path& yaml_path) {
   std::sort(info.water_areas.begin(), info.water_areas.end(), std::greater<>());
   info.geo = load_geo_bounds(yaml_path, info.width, info.height);
   if (info.geo) info.cell_size = cell_size_on_earth(*info.geo, info.resolution_m);
-  if (info.cell_size && info.cell_size->worst_deviation > kResolutionWarning) {
-    const auto& c = *info.cell_size;
-    char text[512];
-    std::snprintf(text, sizeof text,
-                  "%s: resolution %g m, but its geo block makes the cells %.0f-%.0f m east-west "
-                  "and %.0f m north-south on earth (up to %.0f %% off): distances, the radar's "
-                  "range in cells and path lengths all follow resolution; is it right?",
-                  yaml_path.string().c_str(), info.resolution_m,
-                  std::min(c.east_west_north_m, c.east_west_south_m),
-                  std::max(c.east_west_north_m, c.east_west_south_m), c.north_south_m,
-                  100.0 * c.worst_deviation);
-    info.resolution_warning = text;
-  }
+  info.resolution_warning = warning_of(yaml_path, info.cell_size, info.resolution_m);
   return info;
 }
 

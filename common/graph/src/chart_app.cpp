@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/dds/conversions.hpp"
 #include "usv/dds/qos.hpp"
@@ -43,10 +44,16 @@ ChartApp::Chart ChartApp::load(const ChartAppConfig& config) {
     const auto chart = chart_io::load_chart(config.chart_yaml);
     out.message = dds::to_occupancy_grid(chart.grid, chart.metadata.origin_yaw);
     out.description = "chart " + grid_summary(chart.name, chart.grid);
+    out.resolution_warning = chart_io::resolution_warning(
+        config.chart_yaml, chart.grid.width(), chart.grid.height(), chart.grid.resolution());
     return out;
   }
   const auto sc = scenario::load_scenario(config.scenario_yaml);
   const auto w = world_from_scenario(sc, config.chart_yaml);
+  const auto& truth = *w.world.truth;
+  out.resolution_warning = chart_io::resolution_warning(
+      config.chart_yaml.empty() ? sc.chart_path : std::filesystem::path(config.chart_yaml),
+      truth.width(), truth.height(), truth.resolution());
   out.message = dds::to_occupancy_grid(*w.world.believed, w.origin_yaw);
   out.description = std::string(knowledge::to_string(w.mode)) + " chart of " + sc.file + ": " +
                     grid_summary(w.chart_name, *w.world.believed) + "; believed against true: " +
@@ -55,6 +62,7 @@ ChartApp::Chart ChartApp::load(const ChartAppConfig& config) {
 }
 
 int ChartApp::run() {
+  if (chart_.resolution_warning) log_.warn(*chart_.resolution_warning);
   chart_writer_.write(chart_.message);
   log_.info("published on " + names_.resolve(dds::relative_topics::kChart) + ": " +
             chart_.description);

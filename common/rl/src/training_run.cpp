@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "usv/chart_io/chart_info.hpp"
 #include "usv/chart_io/chart_loader.hpp"
 #include "usv/core/radar.hpp"
 #include "usv/nn/model_file.hpp"
@@ -246,6 +247,19 @@ RunResult run_training(const TrainConfig& config, const RunOptions& options) {
       if (blind.empty() || std::find(warned.begin(), warned.end(), blind) != warned.end()) continue;
       warned.push_back(blind);
       options.on_warning(config.file + " on " + chart.name + ": " + blind);
+    }
+  }
+  // A chart file whose geo block says its cells are far from its resolution: said once per file.
+  if (options.on_warning) {
+    for (const auto& path : config.scenario.chart_paths) {
+      const std::string name = path.lexically_normal().string();
+      const auto it = std::find_if(charts.begin(), charts.end(), [&](const TrainingChart& c) {
+        return c.name == name || c.name.rfind(name + " [", 0) == 0;
+      });
+      if (it == charts.end()) continue;
+      if (const auto off = chart_io::resolution_warning(path, it->grid->width(), it->grid->height(),
+                                                        it->grid->resolution()))
+        options.on_warning(config.file + ": " + *off);
     }
   }
   const std::unique_ptr<Learner> learner = make_learner(config, charts);

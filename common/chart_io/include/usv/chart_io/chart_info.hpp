@@ -67,6 +67,12 @@ struct ChartInfo {
 };
 constexpr double kResolutionWarning = 0.10;  // the shipped degree grids are within 0.84 %
 
+// ChartInfo::resolution_warning for a chart already loaded (`grid` from `yaml_path`), for the
+// verbs that run on it (eval, suite, train); nullopt without a geo block or within
+// kResolutionWarning. Throws what load_geo_bounds throws.
+std::optional<std::string> resolution_warning(const std::filesystem::path& yaml_path, int width,
+                                              int height, double resolution_m);
+
 // Loads the chart and measures it; throws what load_chart and load_geo_bounds throw.
 ChartInfo describe_chart(const std::filesystem::path& yaml_path);
 

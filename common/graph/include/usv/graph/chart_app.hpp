@@ -5,6 +5,7 @@
 // the chart itself; partial: the perturbed chart; unknown: every cell -1), applied to
 // the chart file or, without one, to the scenario's own chart. The simulator moves the
 // USV on the truth, which it builds from the same scenario (world_from_scenario.hpp).
+#include <optional>
 #include <string>
 
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
@@ -34,6 +35,8 @@ class ChartApp {
   struct Chart {
     nav_msgs::msg::OccupancyGrid message;
     std::string description;  // what is published, for the log
+    // chart_io::resolution_warning of the chart file, logged as a warning at the start.
+    std::optional<std::string> resolution_warning;
   };
   static Chart load(const ChartAppConfig& config);
 
