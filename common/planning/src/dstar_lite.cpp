@@ -305,34 +305,52 @@ double DStarLite::cost_to_goal(core::Cell c) const {
   return g_[static_cast<std::size_t>(index_of(c))];
 }
 
+std::uint8_t moves_within(const std::array<double, core::kActionCount>& costs,
+                          const std::array<bool, core::kActionCount>& allowed, double tolerance) {
+  double cheapest = DStarLite::kInfinity;
+  for (int a = 0; a < core::kActionCount; ++a)
+    if (allowed[static_cast<std::size_t>(a)])
+      cheapest = std::min(cheapest, costs[static_cast<std::size_t>(a)]);
+  if (cheapest == DStarLite::kInfinity) return 0;
+  std::uint8_t moves = 0;
+  for (int a = 0; a < core::kActionCount; ++a) {
+    const auto u = static_cast<std::size_t>(a);
+    if (allowed[u] && costs[u] <= cheapest + tolerance + 1e-9)
+      moves |= static_cast<std::uint8_t>(1u << a);
+  }
+  return moves;
+}
+
 std::optional<core::Cell> DStarLite::best_successor(core::Cell c) const {
   if (!belief_ || c == goal_) return std::nullopt;
+  const auto totals = successor_costs(c);
+  const auto step = [&](int a) {
+    const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
+    return core::Cell{c.x + d.dx, c.y + d.dy};
+  };
   double best = kInfinity;
   std::optional<core::Cell> out;
   for (int a = 0; a < core::kActionCount; ++a) {
-    const double cost = edge_cost(c, a);
-    if (cost == kInfinity) continue;
-    const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
-    const core::Cell n{c.x + d.dx, c.y + d.dy};
-    const double total = cost + g_[static_cast<std::size_t>(index_of(n))];
-    if (total < best) {  // ties: the lower action index, so the choice is deterministic
-      best = total;
-      out = n;
+    if (totals[static_cast<std::size_t>(a)] < best) {  // ties: the lower action index
+      best = totals[static_cast<std::size_t>(a)];
+      out = step(a);
     }
   }
   if (tie_break_ == TieBreak::kActionOrder || !out) return out;
-  // Among the moves as short as the best (within rounding: the same length summed in another
-  // order), the one whose heading is nearest the bearing to the goal: the largest cosine.
-  const auto totals = successor_costs(c);
+  // Among the equally short moves, the one whose heading is nearest the bearing to the goal:
+  // the largest projection on the line to the goal (the lower action index on equal ones).
+  std::array<bool, core::kActionCount> any;
+  any.fill(true);
+  const std::uint8_t equals = moves_within(totals, any, 0.0);
   const double gx = goal_.x - c.x, gy = goal_.y - c.y;
   double best_cosine = -2.0;
   for (int a = 0; a < core::kActionCount; ++a) {
-    if (totals[static_cast<std::size_t>(a)] > best + 1e-9) continue;
+    if (((equals >> a) & 1u) == 0) continue;
     const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
     const double cosine = (d.dx * gx + d.dy * gy) / std::hypot(double(d.dx), double(d.dy));
     if (cosine > best_cosine + 1e-12) {
       best_cosine = cosine;
-      out = core::Cell{c.x + d.dx, c.y + d.dy};
+      out = step(a);
     }
   }
   return out;

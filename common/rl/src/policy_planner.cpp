@@ -202,19 +202,15 @@ core::Action PolicyPlanner::argmax_or_route(const nn::Matrix& logits,
                                             const core::Observation& observation) {
   if (route_tie_tolerance_) {
     if (const auto costs = encoder_->route_move_costs(observation.position)) {
-      double cheapest = planning::DStarLite::kInfinity;
+      // A move the shield masked (logit -1e9) is no candidate.
+      std::array<bool, core::kActionCount> open = observation.allowed;
       for (int i = 0; i < core::kActionCount; ++i)
-        if (observation.allowed[static_cast<std::size_t>(i)] && logits(i, 0) > -1e8f)
-          cheapest = std::min(cheapest, (*costs)[static_cast<std::size_t>(i)]);
-      if (cheapest != planning::DStarLite::kInfinity) {
+        open[static_cast<std::size_t>(i)] =
+            open[static_cast<std::size_t>(i)] && logits(i, 0) > -1e8f;
+      if (const std::uint8_t moves = planning::moves_within(*costs, open, *route_tie_tolerance_)) {
         int best = -1;
-        for (int i = 0; i < core::kActionCount; ++i) {
-          const auto u = static_cast<std::size_t>(i);
-          if (!observation.allowed[u] || logits(i, 0) <= -1e8f ||
-              (*costs)[u] > cheapest + *route_tie_tolerance_ + 1e-9)
-            continue;
-          if (best < 0 || logits(i, 0) > logits(best, 0)) best = i;
-        }
+        for (int i = 0; i < core::kActionCount; ++i)
+          if (((moves >> i) & 1u) != 0 && (best < 0 || logits(i, 0) > logits(best, 0))) best = i;
         return core::action_from_int(best);
       }
     }

@@ -8,6 +8,7 @@
 
 #include "usv/core/motion.hpp"
 #include "usv/core/rng.hpp"
+#include "usv/planning/dstar_lite.hpp"
 #include "usv/planning/grid_search.hpp"
 
 namespace usv::rl {
@@ -140,18 +141,10 @@ std::uint8_t VecEnv::route_tie_moves(int i) const {
     allowed = core::in_bounds_moves(env.grid(), env.position());
   else
     allowed.fill(true);
-  double best = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < core::kActionCount; ++a)
-    if (allowed[static_cast<std::size_t>(a)])
-      best = std::min(best, (*costs)[static_cast<std::size_t>(a)]);
-  if (best == std::numeric_limits<double>::infinity()) return 0xFF;
-  std::uint8_t moves = 0;
-  // As the planner's: equal within rounding (the same length summed in another order).
-  for (int a = 0; a < core::kActionCount; ++a)
-    if (allowed[static_cast<std::size_t>(a)] &&
-        (*costs)[static_cast<std::size_t>(a)] <= best + 1e-9)
-      moves |= static_cast<std::uint8_t>(1u << a);
-  return moves;
+  // As the planner's route_tie_tolerance: 0 (planning::moves_within); with no way to the goal
+  // the planner's network chooses among all moves, so every bit.
+  const std::uint8_t moves = planning::moves_within(*costs, allowed, 0.0);
+  return moves == 0 ? 0xFF : moves;
 }
 
 int VecEnv::route_move(int i) const {

@@ -31,6 +31,14 @@ enum class TieBreak {
   kGoalBearing,  // the one whose heading is nearest the bearing from its cell to the goal
 };
 
+// The moves, as bits (bit a: action a), whose cost in `costs` (DStarLite::successor_costs) is
+// within `tolerance` cells of the cheapest among those `allowed`; 0 when none is finite.
+// Equal within rounding counts as equal (the same length summed in another order). The
+// search's goal-bearing tie-break, the policy planner's route_tie_tolerance and the trainer's
+// ppo.route_ties all take their sets from here, so they agree.
+std::uint8_t moves_within(const std::array<double, core::kActionCount>& costs,
+                          const std::array<bool, core::kActionCount>& allowed, double tolerance);
+
 class DStarLite {
  public:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
