@@ -256,6 +256,32 @@ TEST(DStarLite, TheGoalBearingTieBreakSailsAsShortAndNearerTheStraightLine) {
   EXPECT_GT(widest_gap(planning::TieBreak::kActionOrder), 4.0);
 }
 
+TEST(DStarLite, TheGoalBearingTieBreakTakesTheLeastAwayMoveOutOfAPocket) {
+  // The USV in a walled box whose one opening lies 5 cells west and 1 north or south of it,
+  // the goal 12 cells east outside: west and the diagonal to the opening are equally short,
+  // both head away from the goal, and the diagonal less so (cosine -0.71 against -1).
+  for (const int side : {-1, 1}) {
+    std::vector<std::int8_t> cells(30 * 15, core::kFree);
+    const auto set = [&](int x, int y) {
+      cells[static_cast<std::size_t>(y * 30 + x)] = core::kOccupied;
+    };
+    for (int x = 10; x <= 20; ++x) set(x, 2), set(x, 12);
+    for (int y = 2; y <= 12; ++y) set(20, y);
+    for (int y = 2; y <= 12; ++y)
+      if (y != 7 + side) set(10, y);
+    const auto chart = std::make_shared<const core::Grid>(30, 15, 10.0, cells);
+    core::EpisodeConfig cfg;
+    const Cell s{15, 7}, g{27, 7};
+    planning::DStarLitePlanner planner({}, planning::TieBreak::kGoalBearing);
+    planner.set_environment(chart, cfg);
+    ASSERT_TRUE(planner.begin_episode(s, g).ok());
+    core::Episode ep(chart, cfg);
+    ep.reset(s, g);
+    const auto first = core::apply(s, planner.next_action(ep.observation()));
+    EXPECT_EQ(first, (Cell{14, 7 + side})) << "opening on side " << side;
+  }
+}
+
 TEST(DStarLite, WithEverythingUnknownItStillReachesTheGoalByScanning) {
   core::Rng rng(7);
   const auto truth = std::make_shared<const core::Grid>(random_grid(rng, 30, 20, 0.2));

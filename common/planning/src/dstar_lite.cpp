@@ -338,16 +338,20 @@ std::optional<core::Cell> DStarLite::best_successor(core::Cell c) const {
   }
   if (tie_break_ == TieBreak::kActionOrder || !out) return out;
   // Among the equally short moves, the one whose heading is nearest the bearing to the goal:
-  // the largest projection on the line to the goal (the lower action index on equal ones).
+  // the largest cosine of the angle between move and goal bearing (the lower action index on
+  // equal ones). A true cosine, in [-1, 1], so that among moves that all head away from the
+  // goal (out of a pocket) the least-away one wins too.
   std::array<bool, core::kActionCount> any;
   any.fill(true);
   const std::uint8_t equals = moves_within(totals, any, 0.0);
   const double gx = goal_.x - c.x, gy = goal_.y - c.y;
+  const double goal_distance = std::hypot(gx, gy);  // > 0: c is not the goal
   double best_cosine = -2.0;
   for (int a = 0; a < core::kActionCount; ++a) {
     if (((equals >> a) & 1u) == 0) continue;
     const auto d = core::kActionDeltas[static_cast<std::size_t>(a)];
-    const double cosine = (d.dx * gx + d.dy * gy) / std::hypot(double(d.dx), double(d.dy));
+    const double cosine =
+        (d.dx * gx + d.dy * gy) / (std::hypot(double(d.dx), double(d.dy)) * goal_distance);
     if (cosine > best_cosine + 1e-12) {
       best_cosine = cosine;
       out = step(a);
