@@ -4,6 +4,10 @@
 
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "support/temp_dir.hpp"
 #include "usv/config/config_node.hpp"
@@ -181,38 +185,69 @@ bool overlap(const GeoBox& a, const GeoBox& b) {
   return a.west < b.east && b.west < a.east && a.south < b.north && b.south < a.north;
 }
 
+// The charts a shipped suite (config/suites/FILE) runs on, each with its geo box.
+std::vector<std::pair<std::filesystem::path, GeoBox>> suite_charts(const std::string& suite_file) {
+  const auto suite =
+      load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/" + suite_file);
+  std::vector<std::pair<std::filesystem::path, GeoBox>> out;
+  for (const auto& sc : suite.scenarios) {
+    const auto node = config::ConfigNode::load_file(sc);
+    const auto chart = node.resolve_path(node.required<std::string>("chart")).lexically_normal();
+    const auto box = geo_box(chart);
+    if (!box) throw std::runtime_error(chart.string() + " has no geo block");
+    out.emplace_back(chart, *box);
+  }
+  return out;
+}
+
+// The held-out suites and the validation suite, each with its number of charts.
+const std::pair<const char*, int> kHeldOutSuites[] = {{"zero_shot.yaml", 7},
+                                                      {"zero_shot_utm.yaml", 7},
+                                                      {"zero_shot_fresh.yaml", 6},
+                                                      {"zero_shot_outside.yaml", 4},
+                                                      {"zero_shot_fresh2.yaml", 6}};
+
 TEST(SuiteConfig, TheShippedZeroShotSuiteTouchesNoTrainingChartNorItsWaters) {
   // The held-out promise: no chart of the suite is a chart the generalists train on,
-  // nor a chart of the same waters under another name.
-  const std::pair<const char*, int> suites[] = {{"zero_shot.yaml", 7},
-                                                {"zero_shot_utm.yaml", 7},
-                                                {"zero_shot_fresh.yaml", 6},
-                                                {"zero_shot_outside.yaml", 4}};
+  // nor a chart of the same waters under another name. The validation coasts, where
+  // settings are chosen, keep the same promise.
+  std::vector<std::pair<const char*, int>> suites(std::begin(kHeldOutSuites),
+                                                  std::end(kHeldOutSuites));
+  suites.emplace_back("validation.yaml", 6);
   for (const auto& [suite_file, charts] : suites) {
-    const auto suite =
-        load_suite_config(std::string(USV_SOURCE_DIR) + "/config/suites/" + suite_file);
+    const auto suite = suite_charts(suite_file);
+    EXPECT_EQ(static_cast<int>(suite.size()), charts) << suite_file;
     int compared = 0;
     for (const char* training : {"generalist_train.yaml", "generalist_train_wide.yaml"}) {
       const auto train = config::ConfigNode::load_file(std::string(USV_SOURCE_DIR) +
                                                        "/config/scenarios/" + training);
-      for (const auto& sc : suite.scenarios) {
-        const auto node = config::ConfigNode::load_file(sc);
-        const auto chart =
-            node.resolve_path(node.required<std::string>("chart")).lexically_normal();
-        const auto held_out = geo_box(chart);
-        ASSERT_TRUE(held_out) << chart << " has no geo block";
+      for (const auto& [chart, held_out] : suite) {
         for (const auto& t : train.elements("charts")) {
           const auto trained = train.resolve_path(t.as<std::string>()).lexically_normal();
           EXPECT_NE(trained, chart) << training << " trains on " << chart;
           const auto box = geo_box(trained);
           ASSERT_TRUE(box) << trained << " has no geo block";
-          EXPECT_FALSE(overlap(*box, *held_out)) << trained << " covers waters of " << chart;
+          EXPECT_FALSE(overlap(*box, held_out)) << trained << " covers waters of " << chart;
           ++compared;
         }
       }
     }
     EXPECT_EQ(compared, charts * (4 + 16)) << suite_file;
   }
+}
+
+TEST(SuiteConfig, TheValidationCoastsShareNoWatersWithAHeldOutChart) {
+  // A setting chosen on the validation coasts must not have seen a held-out coast.
+  int compared = 0;
+  for (const auto& [chart, box] : suite_charts("validation.yaml")) {
+    EXPECT_NE(chart.string().find("/config/charts/validation/"), std::string::npos) << chart;
+    for (const auto& [suite_file, charts] : kHeldOutSuites)
+      for (const auto& [held_out, held_out_box] : suite_charts(suite_file)) {
+        EXPECT_FALSE(overlap(box, held_out_box)) << chart << " covers waters of " << held_out;
+        ++compared;
+      }
+  }
+  EXPECT_EQ(compared, 6 * (7 + 7 + 6 + 4 + 6));
 }
 
 }  // namespace
