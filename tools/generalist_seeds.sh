@@ -14,7 +14,8 @@
 # (which trains nothing when the models are there) runs it on five sets of pairs: the suite's
 # (seed 1), new pairs on the same charts (SUITE_SEED=2), the UTM grids
 # (config/suites/zero_shot_utm.yaml), the fresh coasts (zero_shot_fresh.yaml) and the outside
-# check's coasts (zero_shot_outside.yaml, Dec 24); the guided
+# check's coasts (zero_shot_outside.yaml, Dec 24), and the fresh coasts II (zero_shot_fresh2.yaml,
+# Dec 25); the guided
 # model with the price of unseen charted land fixed (route_unseen_land_cost: 32, the
 # generalist_guided_fixed_price.yaml config), with the route learning the chart's trust
 # (route_unseen_land_prior_cells: 8) repriced before each move and after it
@@ -23,7 +24,8 @@
 # the chart.
 # Every variant runs with the shipped configs' revisit_limit (LIMIT below; REVISIT_LIMIT=0 in
 # the environment runs them without, as the tables before Dec 22 did) and route_tie_tolerance
-# (ROUTE_TIE_TOLERANCE=off: without, as before Dec 25), and D* Lite with the goal-bearing
+# (ROUTE_TIE_TOLERANCE=off: without, as before Dec 25) and route_tie_break (ROUTE_TIE_BREAK=off:
+# the action order, as before Dec 25 2026), and D* Lite with the goal-bearing
 # tie-break runs beside plain D* Lite (EXTRA_PLANNERS).
 # Tables: OUT_DIR/{guided,pure}/seeds*.md (the shipped config's: seeds_route_defer_repricing*.md).
 # The README's "Where it stands" (the issue's targets) is OUT_DIR/targets.md, tools/targets_table.py.
@@ -54,13 +56,17 @@ limit="${REVISIT_LIMIT:-$(sed -n 's/^revisit_limit: *\([0-9]*\).*/\1/p' "$root/c
 # ROUTE_TIE_TOLERANCE=off in the environment runs them so).
 ties="${ROUTE_TIE_TOLERANCE:-$(sed -n 's/^route_tie_tolerance: *\([0-9.]*\).*/\1/p' "$root/config/planners/generalist_guided.yaml")}"
 [ "$ties" != off ] || ties=""
+# And the route's tie-break (absent: the action order, as the tables before Dec 25 2026;
+# ROUTE_TIE_BREAK=off runs them so).
+tie_break="${ROUTE_TIE_BREAK:-$(sed -n 's/^route_tie_break: *\([a-z_]*\).*/\1/p' "$root/config/planners/generalist_guided.yaml")}"
+[ "$tie_break" != off ] || tie_break=""
 # D* Lite with the goal-bearing tie-break beside plain D* Lite: the stronger classical yardstick.
 export EXTRA_PLANNERS="${EXTRA_PLANNERS-dstar_lite_bearing=$root/config/planners/dstar_lite_bearing.yaml}"
 
 suites() {  # KIND TRAIN_CONFIG [PLANNER_KEYS]; tables named by the last key, as before the limit
   local dir="$out/$1" config="$root/$2" keys="${3:-}" tag
   tag="${keys##*$'\n'}"; tag="${tag%%:*}"
-  keys="revisit_limit: $limit${ties:+$'\n'route_tie_tolerance: $ties}${keys:+$'\n'$keys}"
+  keys="revisit_limit: $limit${ties:+$'\n'route_tie_tolerance: $ties}${tie_break:+$'\n'route_tie_break: $tie_break}${keys:+$'\n'$keys}"
   export SEEDS_TAG="$tag"
   on_held_out_pair_sets "$root" "$build" "$dir" "$config" "$keys"
 }

@@ -14,7 +14,7 @@ if len(sys.argv) != 2:
     sys.exit("usage: tools/targets_table.py OUT_DIR (the folder tools/generalist_seeds.sh wrote)")
 out = sys.argv[1]
 sets = [("seed-1 pairs", ""), ("new pairs", "_seed2"), ("UTM grids", "_utm"), ("fresh coasts", "_fresh"),
-        ("outside check", "_outside")]
+        ("outside check", "_outside"), ("fresh coasts II", "_fresh2")]
 SEEDS = (1, 2, 3)
 def cell(kind, tag, suffix, mode, what, yardstick="dstar_lite"):
     suite = lambda seed: f"{out}/{kind}/seed{seed}/suite{tag}{suffix}"

@@ -31,3 +31,19 @@ training_chart_suite_head() {
   case " $modes " in *" unknown "*) ;; *) block=$(sed '/mode: unknown/d' <<< "$block") ;; esac
   echo "$block"
 }
+
+# The same head over the validation coasts instead (config/suites/validation.yaml: six real
+# coasts no training config touches and no reported table is made on; their scenarios, suite
+# seed 5, all three knowledge blocks), EPISODES pairs per chart:
+#
+#   validation_suite_head ROOT EPISODES
+validation_suite_head() {
+  local root="$1" episodes="$2" suite="$1/config/suites/validation.yaml" scenarios
+  scenarios=$(sed -n 's|^  - \.\./scenarios/\(validation/.*\.yaml\)$|\1|p' "$suite")
+  [ -n "$scenarios" ] || { echo "validation_suite_head: no scenarios in $suite" >&2; return 1; }
+  echo "episodes: $episodes"
+  echo "seed: 5"
+  echo "scenarios:"
+  for s in $scenarios; do echo "  - $root/config/scenarios/$s"; done
+  sed -n '/^knowledge:/,/^planners:/p' "$suite" | sed '/^planners:/d'
+}

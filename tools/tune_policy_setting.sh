@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Sweeps one setting of the `policy` planner (config/planners/generalist*.yaml) on the
-# TRAINING charts, so that the held-out suites stay unseen by the choice:
+# TRAINING charts, or with TUNE_ON=validation on the six validation coasts
+# (config/charts/validation/README.md: real coasts the models never saw, where settings are
+# chosen since Dec 25 2026), so that the held-out suites stay unseen by the choice:
 #
 #   tools/tune_policy_setting.sh [BUILD_DIR] [OUT_DIR] [EPISODES] KEY "VALUES" [GUIDED_MODEL PURE_MODEL]
 #
@@ -28,7 +30,11 @@ usv="$build/bin/usv"
 mkdir -p "$out/planners"
 
 . "$root/tools/training_chart_scenarios.sh"
-head="$(training_chart_suite_head "$root" "$out" "$episodes")"
+case "${TUNE_ON:-training}" in
+  training) head="$(training_chart_suite_head "$root" "$out" "$episodes")" ;;
+  validation) head="$(validation_suite_head "$root" "$episodes")" ;;
+  *) echo "tune_policy_setting: TUNE_ON=${TUNE_ON}: expected training or validation" >&2; exit 2 ;;
+esac
 {
   echo "$head"
   echo "planners:"

@@ -12,3 +12,6 @@ revisit_limit: 2   # at a cell visited more than twice, the route's move: no end
 route_tie_tolerance: 0   # the network chooses among the route's equally short moves only
                          # (docs/generalisation.md, "Choosing among the route's equals"; chosen
                          # on the training charts, tools/tune_policy_setting.sh)
+route_tie_break: goal_bearing   # the route it is shown takes, among equally short moves, the one
+                                # headed nearest the goal (as dstar_lite_bearing.yaml); chosen on the
+                                # validation coasts (config/charts/validation/, docs/generalisation.md)
