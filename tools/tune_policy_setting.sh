@@ -12,7 +12,8 @@
 # with the zero-shot suite's rules and all three of its knowledge blocks, suite seed 5 (the
 # zero-shot tables use 1 and 2; tools/training_chart_scenarios.sh). Prints success, mean
 # path / optimum, SPL and timeouts per planner and mode, pooled over the charts
-# (tools/pooled_table.py), and writes OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
+# (tools/pooled_table.py), then every other value against the first pair by pair (the SPL
+# difference with its 95 % interval, the pairs only one reached), and writes OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
 # training seeds, models/seeds/). GENERALISTS="generalist_guided" in the environment sweeps
 # only that config (for a key the other does not take, e.g. route_defer_repricing). The value
 # "off" leaves KEY out (the planner's default). EXTRA_PLANNERS="NAME=CONFIG ..." adds classical
@@ -53,4 +54,10 @@ esac
 } > "$out/suite.yaml"
 "$usv" suite --config "$out/suite.yaml" --out "$out/suite" > /dev/null
 
-"$root/tools/pooled_table.py" "$out/suite/results.json" | tee "$out/tune.md"
+# Then each value against the first, pair by pair, model by model.
+first="${values%% *}" against=()
+for v in $values; do
+  [ "$v" = "$first" ] && continue
+  for g in ${GENERALISTS:-generalist_guided generalist}; do against+=("${g}_$v=${g}_$first"); done
+done
+"$root/tools/pooled_table.py" "$out/suite/results.json" "${against[@]}" | tee "$out/tune.md"

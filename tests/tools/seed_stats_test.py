@@ -86,7 +86,7 @@ class TargetsTable(unittest.TestCase):
     misses pair s - 1 of chart a in unknown mode (seed 1 also pair 9) and sails 1.1 x the optimum."""
 
     def test_the_targets_of_three_made_up_seeds(self):
-        sets = ("", "_seed2", "_utm", "_fresh", "_outside")
+        sets = ("", "_seed2", "_utm", "_fresh", "_outside", "_fresh2")
         with tempfile.TemporaryDirectory() as out:
             for kind, tag in (("guided", "_route_defer_repricing"), ("pure", "")):
                 for seed in (1, 2, 3):
@@ -115,6 +115,46 @@ class TargetsTable(unittest.TestCase):
         self.assertEqual(rows["pure, unknown: success ≥ D* Lite's (pairs only it / only D* Lite reached, McNemar p)"],
                          "93.3 against 95.0 % (2 / 3, p 1.00)")
         self.assertEqual(rows["pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)"], "1.100 against 1.000")
+
+
+class PooledTable(unittest.TestCase):
+    """tools/pooled_table.py, what the tuning tools print: two charts of 4 pairs, unknown mode."""
+
+    def suite(self, d):
+        write_suite(d, {("a", "unknown", "x"): [episode(True, ratio=1.25), episode(True), episode(False), episode(True)],
+                        ("a", "unknown", "y"): [episode(True), episode(True), episode(True), episode(True)],
+                        ("b", "unknown", "x"): [episode(True)] * 4,
+                        ("b", "unknown", "y"): [episode(True, ratio=2.0)] + [episode(True)] * 3})
+
+    def run_tool(self, *args):
+        return subprocess.run([sys.executable, f"{TOOLS}/pooled_table.py", *args], capture_output=True, text=True)
+
+    def test_pairs_each_planner_with_another_pair_by_pair(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.suite(d)
+            out = self.run_tool(f"{d}/results.json", "x=y")
+        self.assertEqual(out.returncode, 0, out.stderr)
+        lines = out.stdout.splitlines()
+        # Pooled: x reaches 7 of 8, path (1.25 + 6) / 7, SPL (0.8 + 6) / 8; y 8 of 8, (2 + 7) / 8, (0.5 + 7) / 8.
+        self.assertIn("| x | 87.5 % / 1.036 / 0.8500 (1) |", lines)
+        self.assertIn("| y | 100.0 % / 1.125 / 0.9375 (0) |", lines)
+        # Paired SPL differences: -0.2, 0, -1, 0 on a and +0.5, 0, 0, 0 on b: mean -0.0875, and x
+        # reached no pair that y missed, y one (a/2): McNemar p 1.
+        row = next(line for line in lines if line.startswith("| x | y |"))
+        self.assertTrue(row.startswith("| x | y | -0.0875 ± "), row)
+        self.assertTrue(row.endswith(", 0 / 1 (p 1.00) |"), row)
+
+    def test_refuses_a_planner_the_suite_does_not_have_or_a_pair_without_an_equals_sign(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.suite(d)
+            unknown = self.run_tool(f"{d}/results.json", "x=z")
+            malformed = self.run_tool(f"{d}/results.json", "x")
+        self.assertNotEqual(unknown.returncode, 0)
+        self.assertIn("z is not a planner of", unknown.stderr)
+        self.assertIn("(it has x, y)", unknown.stderr)
+        self.assertEqual(unknown.stdout, "")  # no half table
+        self.assertNotEqual(malformed.returncode, 0)
+        self.assertIn("usage: tools/pooled_table.py RESULTS_JSON [PLANNER=AGAINST ...]", malformed.stderr)
 
 
 if __name__ == "__main__":
