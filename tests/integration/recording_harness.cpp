@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -93,10 +94,12 @@ std::string read_text(const fs::path& p) {
 }
 }  // namespace
 
-RecordedRun record_launch(const fs::path& work, const fs::path& launch_file,
-                          const std::vector<std::string>& launch_args, int domain,
-                          std::chrono::seconds timeout,
-                          const std::vector<std::string>& record_args) {
+namespace {
+
+RecordedRun record_launch_once(const fs::path& work, const fs::path& launch_file,
+                               const std::vector<std::string>& launch_args, int domain,
+                               std::chrono::seconds timeout,
+                               const std::vector<std::string>& record_args) {
   RecordedRun run;
   run.bag = work / "bag";
   run.out_dir = work / "live";
@@ -124,6 +127,42 @@ RecordedRun record_launch(const fs::path& work, const fs::path& launch_file,
   run.record_status = recorder.wait(std::chrono::seconds(15));
   run.record_log = read_text(record_log);
   run.launch_log = read_text(launch_log);
+  return run;
+}
+
+// The first line of a node's stall report (dds::PeerWatch::report: "peers N announced"), which
+// a node prints only while it waits for a match; empty when there is none.
+std::string stall_report(const std::string& log) {
+  const auto at = log.find(" announced");
+  if (at == std::string::npos) return "";
+  const auto begin = log.rfind('\n', at);
+  const auto end = log.find('\n', at);
+  return log.substr(begin == std::string::npos ? 0 : begin + 1,
+                    end == std::string::npos ? std::string::npos : end - begin - 1);
+}
+
+}  // namespace
+
+RecordedRun record_launch(const fs::path& work, const fs::path& launch_file,
+                          const std::vector<std::string>& launch_args, int domain,
+                          std::chrono::seconds timeout,
+                          const std::vector<std::string>& record_args) {
+  RecordedRun run =
+      record_launch_once(work, launch_file, launch_args, domain, timeout, record_args);
+  // A graph whose nodes never found each other: Fast DDS 2.9 discovery now and then leaves a
+  // participant hearing only some of its peers for minutes (seen once in CI, unsecured; the
+  // secured graph test retries its handshake stall the same way). Once more, on a fresh
+  // domain, in a folder of its own; a graph that cannot start at all fails both times.
+  if (const std::string stall = stall_report(run.launch_log);
+      run.launch_status != 0 && !stall.empty()) {
+    std::cerr << "record_launch: the launch failed (status " << run.launch_status
+              << ") with nodes still waiting for their peers (\"" << stall
+              << "\"); once more on a fresh domain (its log: " << (work / "launch.log").string()
+              << ")\n";
+    fs::create_directories(work / "second_try");
+    run = record_launch_once(work / "second_try", launch_file, launch_args,
+                             claim_domain(100000 + domain), timeout, record_args);
+  }
   return run;
 }
 

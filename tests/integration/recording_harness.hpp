@@ -77,6 +77,8 @@ struct RecordedRun {
 
 // Starts `usv bag record -a RECORD_ARGS`, waits until its first file exists, runs `usv launch
 // FILE ARGS --out OUT --domain D`, then stops the recorder with SIGINT once the launch has exited.
+// A launch that fails while a node still waits for its peers (a discovery stall) runs once more
+// on a fresh domain in WORK/second_try, saying so on stderr; the second try's run is returned.
 RecordedRun record_launch(const std::filesystem::path& work,
                           const std::filesystem::path& launch_file,
                           const std::vector<std::string>& launch_args, int domain,
