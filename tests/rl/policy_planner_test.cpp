@@ -58,6 +58,18 @@ std::string write_model(const TempDir& dir, const ObservationSpec& spec, int fav
   return write_model_with_biases(dir, spec, {{core::action_from_int(favourite), 5.0f}}, name);
 }
 
+// For the route settings' refusals: an egocentric model (no route) as ego.safetensors and a
+// guided belief model (a route) as guided.safetensors in `dir`; returns the guided one's path.
+std::string write_models_without_and_with_a_route(const TempDir& dir, const core::Grid& grid) {
+  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, grid, radar(100)), 0,
+              "ego.safetensors");
+  MemoryConfig guided;
+  guided.guided = true;
+  return write_model(
+      dir, make_observation_spec(ObservationMode::kBelief, true, grid, radar(100), guided), 0,
+      "guided.safetensors");
+}
+
 // make_planner(config) must refuse with an E whose message holds every one of `needles`.
 template <class E>
 void expect_refused(const std::filesystem::path& config, const std::vector<std::string>& needles) {
@@ -540,13 +552,7 @@ TEST(PolicyPlanner, RefusesARouteTieToleranceWithoutARouteOnSampledMovesOrBelowZ
   TempDir dir;
   const auto grid = open_grid();
   register_policy_planner();
-  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100)), 0,
-              "ego.safetensors");
-  MemoryConfig guided;
-  guided.guided = true;
-  const auto route_model = write_model(
-      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided), 0,
-      "guided.safetensors");
+  const auto route_model = write_models_without_and_with_a_route(dir, *grid);
   expect_refused<nn::ModelFileError>(
       dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_tie_tolerance: 0\n"),
       {"ego.safetensors", "route_tie_tolerance"});
@@ -567,13 +573,7 @@ TEST(PolicyPlanner, RefusesARouteMarginWithoutARouteOnSampledMovesOrBelowZero) {
   TempDir dir;
   const auto grid = open_grid();
   register_policy_planner();
-  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *grid, radar(100)), 0,
-              "ego.safetensors");
-  MemoryConfig guided;
-  guided.guided = true;
-  const auto route_model = write_model(
-      dir, make_observation_spec(ObservationMode::kBelief, true, *grid, radar(100), guided), 0,
-      "guided.safetensors");
+  const auto route_model = write_models_without_and_with_a_route(dir, *grid);
   expect_refused<nn::ModelFileError>(
       dir.write("p.yaml", "plugin: policy\nmodel: ego.safetensors\nroute_margin: 2\n"),
       {"ego.safetensors", "route_margin"});
