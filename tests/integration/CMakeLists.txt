@@ -116,5 +116,7 @@ add_test(NAME rl.training_trajectory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tr
 set_tests_properties(rl.training_trajectory PROPERTIES LABELS "integration;slow" TIMEOUT 900 SKIP_RETURN_CODE 77)
 add_test(NAME cli.suite COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.suite PROPERTIES LABELS integration TIMEOUT 120)
+add_test(NAME tools.tune_policy_setting COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_policy_setting_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(tools.tune_policy_setting PROPERTIES LABELS integration TIMEOUT 180)
 add_test(NAME cli.eval_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/video_cli_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(cli.eval_video PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77)
