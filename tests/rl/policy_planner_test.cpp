@@ -164,6 +164,7 @@ TEST(PolicyPlanner, ListsItsParametersWithDefaultsAndDocs) {
   EXPECT_EQ(params[12].key, "route_tie_tolerance");
   EXPECT_EQ(params[12].default_value, "off");
   EXPECT_EQ(params[13].key, "route_tie_break");
+  EXPECT_EQ(params[13].default_value, "\"model\"");
   EXPECT_EQ(params[11].key, "route_unseen_land_landmass_prior_cells");
   EXPECT_EQ(params[11].default_value, "the model's");
   for (const auto& p : params) EXPECT_FALSE(p.doc.empty()) << p.key;
@@ -509,7 +510,7 @@ TEST(PolicyPlanner, TheRouteTieBreakChoosesAmongEquallyShortRoutes) {
       make_observation_spec(ObservationMode::kBelief, true, *chart, radar(150), guided);
   const auto path = write_model(dir, spec, 0, "g.safetensors");
   const core::Cell start{2, 3}, goal{26, 11};
-  auto route_of = [&](planning::TieBreak tie) {
+  auto route_of = [&](std::optional<planning::TieBreak> tie) {
     PolicyOptions options;
     options.route_tie_break = tie;
     PolicyPlanner planner(path, true, 1, options);
@@ -536,6 +537,21 @@ TEST(PolicyPlanner, TheRouteTieBreakChoosesAmongEquallyShortRoutes) {
   };
   const auto by_index = route_of(planning::TieBreak::kActionOrder);
   const auto by_bearing = route_of(planning::TieBreak::kGoalBearing);
+  // Absent, the model's own: action order for a model trained so, the goal bearing for one
+  // whose training config set it (ObservationSpec::route_tie_break).
+  EXPECT_EQ(route_of(std::nullopt), by_index);
+  auto bearing_spec = spec;
+  bearing_spec.route_tie_break = planning::TieBreak::kGoalBearing;
+  const auto trained_so = write_model(dir, bearing_spec, 0, "g_bearing.safetensors");
+  {
+    PolicyPlanner planner(trained_so, true, 1);
+    planner.set_environment(chart, radar(150));
+    EXPECT_TRUE(planner.begin_episode(start, goal).ok());
+    core::Episode env(chart, radar(150));
+    env.reset(start, goal);
+    planner.next_action(env.observation());
+    EXPECT_EQ(planner.current_route(), by_bearing);
+  }
   ASSERT_EQ(by_index.back(), goal);
   ASSERT_EQ(by_bearing.back(), goal);
   EXPECT_NEAR(length(by_index), length(by_bearing), 1e-9);
@@ -545,6 +561,12 @@ TEST(PolicyPlanner, TheRouteTieBreakChoosesAmongEquallyShortRoutes) {
   const auto bad =
       dir.write("b.yaml", "plugin: policy\nmodel: g.safetensors\nroute_tie_break: left\n");
   expect_refused<config::ConfigError>(bad, {"b.yaml: route_tie_break"});
+  write_model(dir, make_observation_spec(ObservationMode::kEgocentric, true, *chart, radar(150)), 0,
+              "ego.safetensors");
+  expect_refused<nn::ModelFileError>(
+      dir.write("e.yaml",
+                "plugin: policy\nmodel: ego.safetensors\nroute_tie_break: goal_bearing\n"),
+      {"ego.safetensors", "route_tie_break"});
 }
 
 // The tolerance needs a route and argmax moves, and cannot be negative.

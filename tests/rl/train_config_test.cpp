@@ -228,6 +228,40 @@ TEST_F(TrainConfigFile, TheRoutesDeferredRepricingIsForGuidedModelsOnlyAndRecord
   EXPECT_EQ(to_json(spec).at("route_defer_repricing"), true);
 }
 
+TEST_F(TrainConfigFile, TheRoutesTieBreakIsForGuidedModelsOnlyAndRecordedInTheirSpec) {
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "
+      "route_tie_break: goal_bearing}\n",
+      "observation.route_tie_break", "only for guided belief models");
+  expect_error(
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_tie_break: left}\n",
+      "observation.route_tie_break",
+      "unknown route_tie_break \"left\" (known: action_order, "
+      "goal_bearing)");
+  const auto c = load_train_config(dir_.write(
+      "train.yaml",
+      "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, guided: true, "
+      "route_tie_break: goal_bearing}\n"));
+  EXPECT_EQ(c.route_tie_break, planning::TieBreak::kGoalBearing);
+  const core::Grid grid(8, 8, 100.0, std::vector<std::int8_t>(64, core::kFree));
+  const auto spec = observation_spec_for(c, grid);
+  EXPECT_EQ(spec.route_tie_break, planning::TieBreak::kGoalBearing);
+  EXPECT_EQ(to_json(spec).at("route_tie_break"), "goal_bearing");
+  EXPECT_EQ(observation_spec_from_json(to_json(spec)), spec);
+  // Models made without it keep their bytes: the key is written only when set.
+  MemoryConfig plain;
+  plain.guided = true;
+  EXPECT_FALSE(to_json(belief_spec(plain)).contains("route_tie_break"));
+  // A spec that names another tie-break, or one for a model without a route, is refused.
+  auto j = to_json(spec);
+  j["route_tie_break"] = "left";
+  EXPECT_THROW(observation_spec_from_json(j), std::invalid_argument);
+  j = to_json(belief_spec(MemoryConfig{}));
+  j["route_tie_break"] = "goal_bearing";
+  EXPECT_THROW(observation_spec_from_json(j), std::invalid_argument);
+}
+
 TEST_F(TrainConfigFile, TheRoutesLandmassPricesAreForGuidedModelsOnlyAndRecordedInTheirSpec) {
   expect_error(
       "algorithm: ppo\nscenario: scenario.yaml\nobservation: {mode: belief, "

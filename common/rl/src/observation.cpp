@@ -80,7 +80,8 @@ bool ObservationSpec::operator==(const ObservationSpec& o) const {
          chart_width == o.chart_width && chart_height == o.chart_height &&
          distance_scale_cells == o.distance_scale_cells && crop_radius == o.crop_radius &&
          guided == o.guided && route_lookahead == o.route_lookahead &&
-         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior && route == o.route;
+         coarse_scale == o.coarse_scale && chart_prior == o.chart_prior && route == o.route &&
+         route_tie_break == o.route_tie_break;
 }
 
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
@@ -128,6 +129,13 @@ ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const 
   return spec;
 }
 
+ObservationSpec with_input_free_settings_of(ObservationSpec spec, const ObservationSpec& from) {
+  spec.chart_prior = from.chart_prior;
+  spec.route = from.route;
+  spec.route_tie_break = from.route_tie_break;
+  return spec;
+}
+
 nlohmann::json to_json(const ObservationSpec& spec) {
   nlohmann::json j = {
       {"mode", to_string(spec.mode)},
@@ -157,6 +165,8 @@ nlohmann::json to_json(const ObservationSpec& spec) {
       j["route_unseen_land_landmass_prior_cells"] = spec.route.landmass_prior_cells;
     if (spec.route.unknown != defaults.unknown) j["route_unknown_cost"] = spec.route.unknown;
     if (spec.route.defer_repricing) j["route_defer_repricing"] = true;
+    if (spec.route_tie_break == planning::TieBreak::kGoalBearing)
+      j["route_tie_break"] = "goal_bearing";
   }
   return j;
 }
@@ -204,6 +214,18 @@ ObservationSpec observation_spec_from_json(const nlohmann::json& json) {
     if (json.contains("route_defer_repricing"))
       route.defer_repricing = get<bool>(json, "route_defer_repricing");
     check_route(route, spec.guided, "observation spec:");
+    if (json.contains("route_tie_break")) {
+      const auto tie_break = get<std::string>(json, "route_tie_break");
+      if (tie_break == "goal_bearing")
+        spec.route_tie_break = planning::TieBreak::kGoalBearing;
+      else if (tie_break != "action_order")
+        throw std::invalid_argument(
+            "observation spec: route_tie_break must be action_order or "
+            "goal_bearing, got \"" +
+            tie_break + "\"");
+      if (!spec.guided)
+        throw std::invalid_argument("observation spec: route_tie_break needs guided: true");
+    }
     if (spec.coarse_scale != 0 && (spec.coarse_scale < 2 || spec.coarse_scale > 16))
       throw std::invalid_argument("observation spec: coarse_scale must be 0 or 2..16 in " +
                                   json.dump());
@@ -297,12 +319,12 @@ struct ObservationEncoder::Memory {
 };
 
 ObservationEncoder::ObservationEncoder(const ObservationSpec& spec) : spec_(spec) {
-  if (spec_.memory()) memory_ = std::make_unique<Memory>();
+  if (!spec_.memory()) return;
+  memory_ = std::make_unique<Memory>();
+  memory_->route.set_tie_break(spec_.route_tie_break);
 }
-ObservationEncoder::ObservationEncoder(const ObservationEncoder& o) : spec_(o.spec_) {
-  // A copy starts without an episode: the search points into its own belief map.
-  if (spec_.memory()) memory_ = std::make_unique<Memory>();
-}
+ObservationEncoder::ObservationEncoder(const ObservationEncoder& o)
+    : ObservationEncoder(o.spec_) {}  // a copy starts without an episode: its own belief map
 ObservationEncoder::ObservationEncoder(ObservationEncoder&&) noexcept = default;
 ObservationEncoder::~ObservationEncoder() = default;
 
@@ -320,10 +342,6 @@ std::optional<core::Action> ObservationEncoder::route_move(core::Cell from) cons
   const std::vector<core::Cell> r = route(1);
   if (r.size() < 2) return std::nullopt;  // no way to the goal on the belief map
   return core::action_between(from, r[1]);
-}
-
-void ObservationEncoder::set_route_tie_break(planning::TieBreak tie_break) {
-  if (memory_) memory_->route.set_tie_break(tie_break);
 }
 
 std::optional<std::array<double, core::kActionCount>> ObservationEncoder::route_move_costs(

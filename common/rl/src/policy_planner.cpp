@@ -67,6 +67,14 @@ void override_route(ObservationSpec& spec, const PolicyOptions& options,
     route.unknown = *options.route_unknown_cost;
   }
   if (options.route_defer_repricing) route.defer_repricing = *options.route_defer_repricing;
+  if (options.route_tie_break) {
+    if (!guided) {
+      throw nn::ModelFileError(model_path,
+                               "route_tie_break is set, but this model has no route (it needs a "
+                               "guided belief model)");
+    }
+    spec.route_tie_break = *options.route_tie_break;
+  }
   if (options.route_unseen_land_landmass_prior_cells)
     route.landmass_prior_cells = *options.route_unseen_land_landmass_prior_cells;
   // Nothing learned (the cost fixed, or the chart's land a wall): nothing to price per
@@ -143,7 +151,6 @@ PolicyPlanner::PolicyPlanner(const std::string& model_path, bool deterministic, 
   }
   input_.resize(spec_.input_dim(), 1);
   encoder_ = std::make_unique<ObservationEncoder>(spec_);
-  encoder_->set_route_tie_break(options.route_tie_break);
 }
 
 void PolicyPlanner::set_environment(std::shared_ptr<const core::Grid> chart,
@@ -267,7 +274,7 @@ struct PolicyParams {
   int revisit_limit = 0;
   double route_margin = 0.0;
   std::optional<double> route_tie_tolerance;  // absent: the network among all moves
-  planning::TieBreak route_tie_break = planning::TieBreak::kActionOrder;
+  std::optional<planning::TieBreak> route_tie_break;  // absent: the model's
   std::vector<std::filesystem::path> ensemble;
   std::optional<double> route_unseen_land_cost;  // absent: the model's
   std::optional<double> route_unseen_land_prior_cells;  // absent: the model's
@@ -395,13 +402,13 @@ config::ParamTable<PolicyParams> policy_params() {
        "\"Choosing among the route's equals\")")
       .written_if([](const PolicyParams& p) { return p.route_tie_tolerance.has_value(); });
   t.add_choice("route_tie_break", &PolicyParams::route_tie_break,
-               {{"action_order", planning::TieBreak::kActionOrder},
+               {{"model", std::nullopt},
+                {"action_order", planning::TieBreak::kActionOrder},
                 {"goal_bearing", planning::TieBreak::kGoalBearing}},
                "guided models: how the route chooses among equally short moves, as dstar_lite's "
-               "tie_break (the models were trained with action_order)")
-      .written_if([](const PolicyParams& p) {
-        return p.route_tie_break != planning::TieBreak::kActionOrder;
-      });
+               "tie_break (model: as the model was trained, action_order unless its training "
+               "config set observation.route_tie_break)")
+      .written_if([](const PolicyParams& p) { return p.route_tie_break.has_value(); });
   return t;
 }
 }  // namespace

@@ -502,12 +502,11 @@ void PpoLearner::resume(const std::string& path) {
 void PpoLearner::init_from(const std::string& path) {
   // observation_spec_for gave this learner the model's observation when the config
   // names it; a model given here directly must see what this learner sees.
-  // chart_prior and the route's costs are no network inputs: a model may continue with
-  // either.
+  // chart_prior and the route's settings are no network inputs: a model may continue with
+  // others.
   const auto model = nn::load_safetensors(path);
-  ObservationSpec theirs = observation_spec_of(model, path);
-  theirs.chart_prior = spec_.chart_prior;
-  theirs.route = spec_.route;
+  const ObservationSpec theirs =
+      with_input_free_settings_of(observation_spec_of(model, path), spec_);
   if (!(theirs == spec_)) {
     throw nn::ModelFileError(path, "the model sees " + to_json(theirs).dump() +
                                        ", this config's observation is " + to_json(spec_).dump());

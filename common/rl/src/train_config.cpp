@@ -194,6 +194,17 @@ ParamTable<TrainConfig> observation_params() {
       .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
                  "only for guided belief models (it is the route's)")
       .written_if([](const TrainConfig& c) { return c.memory.route.defer_repricing; })
+      .add_choice("route_tie_break", &TrainConfig::route_tie_break,
+                  {{"action_order", planning::TieBreak::kActionOrder},
+                   {"goal_bearing", planning::TieBreak::kGoalBearing}},
+                  "guided: how the route the network is shown chooses among its equally short "
+                  "moves, as dstar_lite's tie_break; recorded in the model, the policy planner's "
+                  "default")
+      .only_when([](const TrainConfig& c) { return belief(c) && c.memory.guided; },
+                 "only for guided belief models (it is the route's)")
+      .written_if([](const TrainConfig& c) {
+        return c.route_tie_break != planning::TieBreak::kActionOrder;
+      })
       .check([](const ConfigNode& n, const TrainConfig& c) {
         if (belief(c) && !c.sensing)
           n.fail("sensing", "mode belief builds its map from the radar: sensing must be true");
@@ -353,19 +364,17 @@ ObservationSpec model_observation_spec(const std::filesystem::path& model) {
 ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid& grid) {
   ObservationSpec spec = make_observation_spec(config.observation_mode, config.sensing, grid,
                                                config.scenario.episode, config.memory);
+  spec.route_tie_break = config.route_tie_break;  // the key is refused without a guided model
   if (config.init_from.empty()) return spec;
   // Continued training keeps the inputs as the model learnt them: on another chart the
   // paper observation's chart size and distance scale stay the model's, as they do when
   // the policy planner runs it there. Everything else must match.
   ObservationSpec model = model_observation_spec(config.init_from);
+  // chart_prior and the route's settings are no network inputs: this config's stand.
+  model = with_input_free_settings_of(model, spec);
   auto layout = [](const ObservationSpec& s) {
     nlohmann::json j = to_json(s);
-    // chart_prior and the route's costs are no network inputs: this config's stand.
-    for (const char* k :
-         {"chart_width", "chart_height", "distance_scale_cells", "chart_prior",
-          "route_unseen_land_cost", "route_unseen_land_prior_cells",
-          "route_unseen_land_landmass_prior_cells", "route_unknown_cost", "route_defer_repricing"})
-      j.erase(k);
+    for (const char* k : {"chart_width", "chart_height", "distance_scale_cells"}) j.erase(k);
     return j;
   };
   if (layout(model) != layout(spec)) {
@@ -373,8 +382,6 @@ ObservationSpec observation_spec_for(const TrainConfig& config, const core::Grid
                                                             ", this config's observation is " +
                                                             to_json(spec).dump());
   }
-  model.chart_prior = spec.chart_prior;
-  model.route = spec.route;
   return model;
 }
 

@@ -96,6 +96,9 @@ struct ObservationSpec {
   // Guided: what the route may cross and at what cost (the defaults: the chart's land a
   // wall, unknown free, the paper's assumptions).
   planning::RouteCosts route;
+  // Guided: how the route chooses among its equally short moves (no network input, like the
+  // costs: the route it shows and the moves handed to it).
+  planning::TieBreak route_tie_break = planning::TieBreak::kActionOrder;
 
   bool memory() const { return mode == ObservationMode::kBelief; }
   int image_channels() const {
@@ -131,6 +134,10 @@ struct MemoryConfig {
 ObservationSpec make_observation_spec(ObservationMode mode, bool sensing, const core::Grid& grid,
                                       const core::EpisodeConfig& episode,
                                       const MemoryConfig& memory);
+
+// `spec` with the settings that are no network input taken from `from`: chart_prior, the
+// route's costs and its tie-break. A model may continue training, or run, with other ones.
+ObservationSpec with_input_free_settings_of(ObservationSpec spec, const ObservationSpec& from);
 
 nlohmann::json to_json(const ObservationSpec& spec);
 // Throws std::invalid_argument naming the key for a missing or bad value.
@@ -180,10 +187,6 @@ class ObservationEncoder {
   std::vector<core::Cell> route(int max_cells) const;
   // The route's first move from `from` (the USV's cell), nullopt without a route.
   std::optional<core::Action> route_move(core::Cell from) const;
-  // Mode belief, guided: how the route (its channel, route_move()) chooses among equally
-  // short moves, from the next episode on; models are trained with kActionOrder. Copies
-  // start with kActionOrder.
-  void set_route_tie_break(planning::TieBreak tie_break);
   // Mode belief, guided: each move's cost to the goal by the route's search (the move's
   // cost plus the search's cost from where it leads; infinity where it cannot be made);
   // nullopt otherwise.

@@ -60,8 +60,9 @@ struct PolicyOptions {
   // route's equally short moves); absent: among all moves.
   std::optional<double> route_tie_tolerance;
   // Guided models: how the route (its channel, and the moves revisit_limit and route_margin
-  // hand to it) chooses among equally short moves; models are trained with kActionOrder.
-  planning::TieBreak route_tie_break = planning::TieBreak::kActionOrder;
+  // hand to it) chooses among equally short moves; absent: as the model was trained
+  // (ObservationSpec::route_tie_break).
+  std::optional<planning::TieBreak> route_tie_break;
   // More model files of the same observation, their outputs averaged with the model's.
   std::vector<std::string> ensemble;
 };

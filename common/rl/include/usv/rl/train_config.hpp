@@ -133,6 +133,9 @@ struct TrainConfig {
   ObservationMode observation_mode = ObservationMode::kPaper;
   bool sensing = true;
   MemoryConfig memory;             // observation mode belief
+  // Guided: how the route the network is shown breaks its ties (observation.route_tie_break;
+  // recorded in the model, ObservationSpec::route_tie_break).
+  planning::TieBreak route_tie_break = planning::TieBreak::kActionOrder;
   RewardShaping shaping;           // shaping.*
   // Start from this model's networks instead of fresh ones (fine-tuning, the paper's
   // continued training on a new scene); empty: fresh networks.
