@@ -260,6 +260,20 @@ TEST(BagCli, PlayRefusesARemapOrDurationItCannotPlay) {
                      "/a would be played on /clock, which --clock publishes");
 }
 
+// --loop over a window with no message in it would replay nothing as fast as the CPU goes,
+// forever: it plays once and stops with an error naming the file and the window.
+TEST(BagCli, PlayLoopOfAWindowWithoutAMessageStopsWithAnError) {
+  TempDir dir;
+  const std::string good = good_file(dir, usv::bag::Compression::kNone);
+  const std::string domain = std::to_string(usv::testing::claim_domain());
+  const auto started = std::chrono::steady_clock::now();
+  const Result r = usv_bag_cli({"play", good, "--loop", "--start-offset", "1000",
+                                "--discovery-settle", "0", "--no-progress", "--domain", domain});
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(20));
+  expect_clear_error(r, good, "--loop: nothing to loop");
+  EXPECT_NE(r.output.find("start offset 1000 s"), std::string::npos) << r.output;
+}
+
 TEST(BagCli, ConvertRefusesWhatItCannotWrite) {
   TempDir dir;
   const std::string good = good_file(dir, usv::bag::Compression::kNone);

@@ -331,6 +331,16 @@ int bag_play(const Args& argv) {
     return 1;
   }
   const auto& s = player.stats();
+  if (s.nothing_to_loop) {
+    std::cerr << "usv bag play: error: --loop: nothing to loop: the playback window of "
+              << o.files.front() << (o.files.size() > 1 ? " (and the files after it)" : "")
+              << " holds no message of the played topics (start offset " << o.start_offset_s
+              << " s, playback duration "
+              << (o.playback_duration_s >= 0 ? std::to_string(o.playback_duration_s) + " s"
+                                             : std::string("all"))
+              << "); played once\n";
+    return 1;
+  }
   for (const auto& [topic, n] : s.unmatched_at_start) {
     std::cerr << "usv bag play: warning: " << topic << ": " << n
               << " discovered reader(s) had not matched after " << o.discovery_timeout_s

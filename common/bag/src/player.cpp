@@ -130,6 +130,7 @@ struct Player::Impl {
   double error_sum = 0;
   std::uint64_t timed = 0;
   int passes = 0;  // of --loop, for the progress reports
+  std::uint64_t pass_messages = 0;  // of the window, published by the last pass (no latched)
 
   // The playback clock, for --clock: bag time = base + (now - wall0) * rate while playing.
   std::mutex clock_mutex;
@@ -421,6 +422,7 @@ struct Player::Impl {
     }
     Timestamp previous_end = 0;
     bool stopped = false;
+    pass_messages = 0;
     for (std::size_t i = 0; i < readers.size() && !stopped; ++i) {
       MessageFilter filter;
       // A split file repeats the latched samples of the one before; they were played already.
@@ -443,6 +445,7 @@ struct Player::Impl {
           break;
         }
         publish(topic, m.data);
+        ++pass_messages;
         const double error =
             std::abs(std::chrono::duration<double>(Clock::now() - target).count());
         {
@@ -590,6 +593,11 @@ bool Player::run() {
   if (m.clock_writer) clock_thread = std::thread([&m] { m.clock_loop(); });
   while (!m.stopping) {
     if (!m.play_once() || !m.options.loop) break;
+    // A window with no message would loop as fast as the CPU goes, forever.
+    if (m.pass_messages == 0) {
+      m.stats.nothing_to_loop = true;
+      break;
+    }
   }
   if (m.options.wait_for_acks && !m.stopping) m.wait_for_acknowledgments();
   stop();

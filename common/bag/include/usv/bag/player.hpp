@@ -77,6 +77,9 @@ struct PlayStats {
   std::map<std::string, int> unmatched_at_start;
   std::vector<UnacknowledgedTopic> unacknowledged;  // with wait_for_acks
   double settle_s = 0;                              // time spent waiting for discovery
+  // With loop: a pass published no message of its window (an empty bag, or a start offset
+  // and duration, or topics, that leave nothing), so play stopped after it.
+  bool nothing_to_loop = false;
 };
 
 // Replays MCAP files onto DDS, like `ros2 bag play`: each channel gets a pass-through writer
