@@ -31,11 +31,7 @@ usv="$build/bin/usv"
 mkdir -p "$out/planners"
 
 . "$root/tools/training_chart_scenarios.sh"
-case "${TUNE_ON:-training}" in
-  training) head="$(training_chart_suite_head "$root" "$out" "$episodes")" ;;
-  validation) head="$(validation_suite_head "$root" "$episodes")" ;;
-  *) echo "tune_policy_setting: TUNE_ON=${TUNE_ON}: expected training or validation" >&2; exit 2 ;;
-esac
+head="$(tuning_suite_head "$root" "$out" "$episodes")"
 {
   echo "$head"
   echo "planners:"

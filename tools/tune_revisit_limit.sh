@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Chooses the generalists' `revisit_limit` (common/rl/include/usv/rl/policy_planner.hpp: at a
-# cell visited more than K times, the move is the route's) on the TRAINING charts, so the
-# held-out suites stay unseen by the choice:
+# cell visited more than K times, the move is the route's) on the TRAINING charts, or with
+# TUNE_ON=validation on the six validation coasts, so the held-out suites stay unseen by the
+# choice:
 #
 #   tools/tune_revisit_limit.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [LIMITS] [GUIDED_MODEL PURE_MODEL]
 #

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Chooses the route's cost of charted land no scan has shown (`unseen_land_cost` of
-# dstar_lite, `route_unseen_land_cost` of the guided generalist) on the TRAINING charts,
-# so the held-out suite stays unseen by the choice:
+# dstar_lite, `route_unseen_land_cost` of the guided generalist) on the TRAINING charts, or
+# with TUNE_ON=validation on the six validation coasts (tools/training_chart_scenarios.sh), so
+# the held-out suite stays unseen by the choice:
 #
 #   tools/tune_unseen_land_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS] [PRIOR_CELLS]
 #
@@ -28,7 +29,7 @@ usv="$build/bin/usv"
 mkdir -p "$out/planners"
 
 . "$root/tools/training_chart_scenarios.sh"
-head="$(training_chart_suite_head "$root" "$out" "$episodes" "known partial")"
+head="$(tuning_suite_head "$root" "$out" "$episodes" "known partial")"
 {
   echo "$head"
   echo "planners:"

@@ -2,7 +2,7 @@
 # tools/tune_policy_setting.sh end to end on the validation coasts, where the learned planners'
 # settings are chosen: it runs the shipped generalist configs with the setting replaced on the
 # six validation scenarios only (no training chart, no held-out one), pairs each value with the
-# first, and refuses a TUNE_ON it does not know.
+# first, and refuses a TUNE_ON it does not know; the other tuning tools take the same TUNE_ON.
 set -u
 bin="$1"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -28,8 +28,15 @@ check "and each value is paired with the first, model by model" \
 check "over 12 pairs a mode (six coasts, 2 pairs each)" \
   "[ \"\$(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(sum(x[\"episodes\"] for x in r if x[\"planner\"]==\"dstar_lite\" and x[\"knowledge\"]==\"unknown\"))' '$tmp/v/suite/results.json')\" = 12 ]"
 
+# The other tuning tools take the same TUNE_ON (tools/training_chart_scenarios.sh).
+unknown="$(TUNE_ON=validation "$root/tools/tune_unknown_cost.sh" "$build" "$tmp/u" 2 "1 2" 2>&1)"
+check "tune_unknown_cost.sh sweeps on the validation coasts too" \
+  "[ $? -eq 0 ] && [ \"\$(grep -c '^  - $root/config/scenarios/validation/' '$tmp/u/suite.yaml')\" = 6 ] && grep -q '^| pure_2 | ' '$tmp/u/tune.md'"
+check "in unknown mode only" "grep -q 'mode: unknown' '$tmp/u/suite.yaml' && ! grep -q 'mode: known\|mode: partial' '$tmp/u/suite.yaml'"
+expect_error "tune_unseen_land_cost.sh refuses an unknown TUNE_ON by name" "TUNE_ON=coast: expected training or validation" \
+  env TUNE_ON=coast "$root/tools/tune_unseen_land_cost.sh" "$build" "$tmp/y" 2 "0 32"
 expect_error "an unknown TUNE_ON is refused by name" "TUNE_ON=coast: expected training or validation" \
   env TUNE_ON=coast "$root/tools/tune_policy_setting.sh" "$build" "$tmp/x" 2 route_tie_tolerance "0"
 expect_error "a sweep without its values is refused" "give the VALUES of route_tie_tolerance" \
   "$root/tools/tune_policy_setting.sh" "$build" "$tmp/x" 2 route_tie_tolerance
-[ "$fails" -eq 0 ] || { echo "$out"; cat "$suite" "$md"; exit 1; }
+[ "$fails" -eq 0 ] || { echo "$out"; echo "$unknown"; cat "$suite" "$md"; exit 1; }
