@@ -10,7 +10,7 @@
 # for the guided and the pure generalist, beside dstar_lite, on the 16 charts of
 # config/scenarios/generalist_train_wide.yaml, EPISODES (default 50) random pairs per chart
 # with the zero-shot suite's rules and all three of its knowledge blocks, suite seed 5 (the
-# zero-shot tables use 1 and 2; tools/training_chart_scenarios.sh). Prints success, mean
+# zero-shot tables use 1 and 2; tools/tuning_suites.sh). Prints success, mean
 # path / optimum, SPL and timeouts per planner and mode, pooled over the charts
 # (tools/pooled_table.py), then every other value against the first pair by pair (the SPL
 # difference with its 95 % interval, the pairs only one reached), and writes OUT_DIR/tune.md. GUIDED_MODEL and PURE_MODEL run other models in those configs (the other
@@ -30,7 +30,7 @@ usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "tune_policy_setting: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$out/planners"
 
-. "$root/tools/training_chart_scenarios.sh"
+. "$root/tools/tuning_suites.sh"
 head="$(tuning_suite_head "$root" "$out" "$episodes")"
 {
   echo "$head"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Chooses the route's cost of a cell neither the chart nor a scan has shown (`unknown_cost`
 # of dstar_lite, `route_unknown_cost` of the pure generalist) on the TRAINING charts, or with
-# TUNE_ON=validation on the six validation coasts (tools/training_chart_scenarios.sh), so the
+# TUNE_ON=validation on the six validation coasts (tools/tuning_suites.sh), so the
 # held-out suites stay unseen by the choice:
 #
 #   tools/tune_unknown_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS]
@@ -23,7 +23,7 @@ usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "tune_unknown_cost: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$out/planners"
 
-. "$root/tools/training_chart_scenarios.sh"
+. "$root/tools/tuning_suites.sh"
 head="$(tuning_suite_head "$root" "$out" "$episodes" "unknown")"
 # The shipped pure generalist's config, its model's path made absolute, its route's price swept.
 pure_config() {

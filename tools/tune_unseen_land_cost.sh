@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Chooses the route's cost of charted land no scan has shown (`unseen_land_cost` of
 # dstar_lite, `route_unseen_land_cost` of the guided generalist) on the TRAINING charts, or
-# with TUNE_ON=validation on the six validation coasts (tools/training_chart_scenarios.sh), so
+# with TUNE_ON=validation on the six validation coasts (tools/tuning_suites.sh), so
 # the held-out suite stays unseen by the choice:
 #
 #   tools/tune_unseen_land_cost.sh [BUILD_DIR] [OUT_DIR] [EPISODES] [COSTS] [PRIOR_CELLS]
@@ -28,7 +28,7 @@ usv="$build/bin/usv"
 [ -x "$usv" ] || { echo "tune_unseen_land_cost: $usv not found: build first (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$out/planners"
 
-. "$root/tools/training_chart_scenarios.sh"
+. "$root/tools/tuning_suites.sh"
 head="$(tuning_suite_head "$root" "$out" "$episodes" "known partial")"
 {
   echo "$head"

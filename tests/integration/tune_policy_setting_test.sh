@@ -28,7 +28,7 @@ check "and each value is paired with the first, model by model" \
 check "over 12 pairs a mode (six coasts, 2 pairs each)" \
   "[ \"\$(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(sum(x[\"episodes\"] for x in r if x[\"planner\"]==\"dstar_lite\" and x[\"knowledge\"]==\"unknown\"))' '$tmp/v/suite/results.json')\" = 12 ]"
 
-# The other tuning tools take the same TUNE_ON (tools/training_chart_scenarios.sh).
+# The other tuning tools take the same TUNE_ON (tools/tuning_suites.sh).
 unknown="$(TUNE_ON=validation "$root/tools/tune_unknown_cost.sh" "$build" "$tmp/u" 2 "1 2" 2>&1)"
 check "tune_unknown_cost.sh sweeps on the validation coasts too" \
   "[ $? -eq 0 ] && [ \"\$(grep -c '^  - $root/config/scenarios/validation/' '$tmp/u/suite.yaml')\" = 6 ] && grep -q '^| pure_2 | ' '$tmp/u/tune.md'"
