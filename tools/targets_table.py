@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's "Where it stands" table: issue 9's targets over 3 training seeds and the five
+"""The README's "Where it stands" table: issue 9's targets over 3 training seeds and the six
 held-out pair sets, from the suites tools/generalist_seeds.sh leaves in OUT_DIR:
 
     tools/targets_table.py OUT_DIR > OUT_DIR/targets.md
@@ -41,6 +41,10 @@ def cell(kind, tag, suffix, mode, what, yardstick="dstar_lite"):
         return "{:+.3f} ± {:.3f}".format(*mean_ci(pair.spl_differences))
     if what == "dstar_path":
         return f"{m(path):.3f} against {dstar.path_ratio:.3f}"
+    if what == "both_path":
+        # Each mean is over its own planner's successes above; here over the same pairs.
+        both = [(x, y) for (a, x, _), (b, y, _) in zip(mine, theirs * len(SEEDS)) if a and b]
+        return f"{m(x for x, _ in both):.4f} against {m(y for _, y in both):.4f}"
 rows = [
     ("guided, known: success ≥ 99.5 %", "guided", "_route_defer_repricing", "known", "success"),
     ("guided, known: path ≤ 1.05 × optimum", "guided", "_route_defer_repricing", "known", "path"),
@@ -51,6 +55,7 @@ rows = [
     ("pure, unknown: success above greedy's", "pure", "", "unknown", "vs_greedy"),
     ("pure, unknown: success ≥ D* Lite's (pairs only it / only D* Lite reached, McNemar p)", "pure", "", "unknown", "vs_dstar"),
     ("pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)", "pure", "", "unknown", "dstar_path"),
+    ("pure, unknown: path ÷ optimum on the pairs both it and D* Lite reached", "pure", "", "unknown", "both_path"),
     ("pure, unknown: SPL minus D* Lite's (95 % CI)", "pure", "", "unknown", "spl"),
 ]
 # Beside the targets, the stronger classical yardstick when the suites ran it (generalist_seeds.sh's

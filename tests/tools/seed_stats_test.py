@@ -105,7 +105,7 @@ class TargetsTable(unittest.TestCase):
             table = subprocess.run([sys.executable, f"{TOOLS}/targets_table.py", out], check=True,
                                    capture_output=True, text=True).stdout.splitlines()
         rows = {line.split(" | ")[0].lstrip("| "): line.split(" | ")[1] for line in table[2:]}
-        self.assertEqual(len(table), 2 + 10)
+        self.assertEqual(len(table), 2 + 11)
         self.assertEqual(rows["guided, known: success ≥ 99.5 %"], "100.0 ± 0.0 %")
         self.assertEqual(rows["guided, known: path ≤ 1.05 × optimum"], "1.100 ± 0.000")
         # Pure, unknown: seeds reach 18, 19, 19 of 20 (90, 95, 95 %); D* Lite 19 of 20 (95 %).
@@ -115,6 +115,9 @@ class TargetsTable(unittest.TestCase):
         self.assertEqual(rows["pure, unknown: success ≥ D* Lite's (pairs only it / only D* Lite reached, McNemar p)"],
                          "93.3 against 95.0 % (2 / 3, p 1.00)")
         self.assertEqual(rows["pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)"], "1.100 against 1.000")
+        # On the pairs both reached, the same pairs for both: the learner 1.1 on each, D* Lite 1.0.
+        self.assertEqual(rows["pure, unknown: path ÷ optimum on the pairs both it and D* Lite reached"],
+                         "1.1000 against 1.0000")
 
 
 class PooledTable(unittest.TestCase):
