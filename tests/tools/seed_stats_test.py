@@ -83,7 +83,8 @@ class SeedStats(unittest.TestCase):
 
 class TargetsTable(unittest.TestCase):
     """Two charts of 10 pairs. D* Lite misses pair 9 of chart a in every mode; the learner of seed s
-    misses pair s - 1 of chart a in unknown mode (seed 1 also pair 9) and sails 1.1 x the optimum."""
+    misses pair s - 1 of chart a in unknown mode (seed 1 also pair 9) and sails 1.1 x the optimum,
+    2 x on pair a/9 in unknown mode."""
 
     def test_the_targets_of_three_made_up_seeds(self):
         sets = ("", "_seed2", "_utm", "_fresh", "_outside", "_fresh2")
@@ -98,8 +99,10 @@ class TargetsTable(unittest.TestCase):
                                     episode(not (chart == "a" and i == 9)) for i in range(10)]
                                 planners[(chart, mode, "greedy")] = [episode(i < 8, ratio=1.5) for i in range(10)]
                                 missed = {seed - 1, 9} if seed == 1 else {seed - 1}
+                                # Pair a/9 in unknown mode, which D* Lite misses, the learner sails at 2 x the optimum.
                                 planners[(chart, mode, "learned")] = [
-                                    episode(not (chart == "a" and mode == "unknown" and i in missed), ratio=1.1)
+                                    episode(not (chart == "a" and mode == "unknown" and i in missed),
+                                            ratio=2.0 if (chart, mode, i) == ("a", "unknown", 9) else 1.1)
                                     for i in range(10)]
                         write_suite(f"{out}/{kind}/seed{seed}/suite{tag}{suffix}", planners)
             table = subprocess.run([sys.executable, f"{TOOLS}/targets_table.py", out], check=True,
@@ -114,8 +117,9 @@ class TargetsTable(unittest.TestCase):
         self.assertEqual(rows["pure, unknown: success above greedy's"], "93.3 against 80.0 %")
         self.assertEqual(rows["pure, unknown: success ≥ D* Lite's (pairs only it / only D* Lite reached, McNemar p)"],
                          "93.3 against 95.0 % (2 / 3, p 1.00)")
-        self.assertEqual(rows["pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)"], "1.100 against 1.000")
-        # On the pairs both reached, the same pairs for both: the learner 1.1 on each, D* Lite 1.0.
+        # Each over its own successes: seed 1 18 pairs at 1.1; seeds 2 and 3 also a/9 at 2.0, (18 * 1.1 + 2) / 19.
+        self.assertEqual(rows["pure, unknown: path ≤ 1.15 × optimum (D* Lite's beside it)"], "1.132 against 1.000")
+        # On the pairs both reached, a/9 left out: the learner 1.1 on each, D* Lite 1.0.
         self.assertEqual(rows["pure, unknown: path ÷ optimum on the pairs both it and D* Lite reached"],
                          "1.1000 against 1.0000")
 
